@@ -1,0 +1,13 @@
+# hw: wire codec (no Qt), serial link, session, teleoperation, simulator.
+
+# The codec: pure C++, shared by the host, the simulator and the fuzzer.
+add_library(trigrasp_hw_codec STATIC
+  codec/Cobs.h codec/Cobs.cpp
+  codec/Crc16.h codec/Crc16.cpp
+  codec/Messages.h codec/Messages.cpp
+  codec/Wire.h codec/Wire.cpp
+  codec/FrameDecoder.h codec/FrameDecoder.cpp
+  codec/SeqTracker.h codec/Throughput.h
+)
+target_include_directories(trigrasp_hw_codec PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(trigrasp_hw_codec PRIVATE trigrasp_options)
