@@ -1,0 +1,66 @@
+#include "Headless.h"
+
+#include <QCoreApplication>
+#include <QRegularExpression>
+#include <QStringList>
+
+namespace trigrasp::app {
+
+bool parseOptions(const QStringList& args, Options& out, QString& error) {
+    for (int i = 1; i < args.size(); ++i) {
+        const QString a = args[i];
+        auto value = [&](QString& into) {
+            if (i + 1 >= args.size()) {
+                error = QStringLiteral("%1 needs a value").arg(a);
+                return false;
+            }
+            into = args[++i];
+            return true;
+        };
+        if (a == "--scene") { if (!value(out.scenePath)) return false; }
+        else if (a == "--mesh") { if (!value(out.meshPath)) return false; }
+        else if (a == "--screenshot") { if (!value(out.screenshotPath)) return false; }
+        else if (a == "--screenshot-window") { if (!value(out.windowScreenshotPath)) return false; }
+        else if (a == "--size") {
+            QString s;
+            if (!value(s)) return false;
+            const auto m = QRegularExpression("^(\\d+)x(\\d+)$").match(s);
+            if (!m.hasMatch() || m.captured(1).toInt() < 16 || m.captured(2).toInt() < 16 ||
+                m.captured(1).toInt() > 8192 || m.captured(2).toInt() > 8192) {
+                error = QStringLiteral("--size expects WIDTHxHEIGHT between 16 and 8192, got '%1'").arg(s);
+                return false;
+            }
+            out.size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
+        } else if (a == "--bench-frames") {
+            QString s;
+            if (!value(s)) return false;
+            bool ok = false;
+            out.benchFrames = s.toInt(&ok);
+            if (!ok || out.benchFrames <= 0) {
+                error = QStringLiteral("--bench-frames expects a positive integer, got '%1'").arg(s);
+                return false;
+            }
+        } else if (!a.startsWith('-') && out.scenePath.isEmpty() && out.meshPath.isEmpty()) {
+            // A file given without a flag: a scene or a mesh by its name.
+            (a.endsWith(".trigrasp.json") ? out.scenePath : out.meshPath) = a;
+        } else {
+            error = QStringLiteral("unknown argument '%1' (see --help)").arg(a);
+            return false;
+        }
+    }
+    return true;
+}
+
+bool displayAvailable(QString& message) {
+    const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+    const bool hasDisplay = !qgetenv("DISPLAY").isEmpty() || !qgetenv("WAYLAND_DISPLAY").isEmpty();
+    if (hasDisplay) return true;
+    message = QStringLiteral(
+        "trigrasp needs a display with OpenGL 3.3 and none is available (DISPLAY is not set%1).\n"
+        "Run it under a virtual X server, for example:\n"
+        "  xvfb-run -a -s \"-screen 0 1280x1024x24\" trigrasp ...")
+        .arg(platform.isEmpty() ? QString() : QStringLiteral(", QT_QPA_PLATFORM=%1").arg(QString::fromLatin1(platform)));
+    return false;
+}
+
+}  // namespace trigrasp::app

@@ -1,0 +1,94 @@
+// trigrasp: the desktop application, and its headless screenshot and
+// frame-benchmark modes.
+#include "Headless.h"
+#include "MainWindow.h"
+
+#include "document/GraspDocument.h"
+#include "viewport/OffscreenView.h"
+#include "viewport/Viewport.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QOpenGLContext>
+#include <QSurfaceFormat>
+#include <cstdio>
+
+namespace {
+
+constexpr const char* kUsage =
+    "Usage: trigrasp [--scene FILE.trigrasp.json] [--mesh FILE]\n"
+    "                [--screenshot OUT.png] [--screenshot-window OUT.png] [--size WxH]\n"
+    "                [--bench-frames N]\n";
+
+QStringList argumentList(int argc, char** argv) {
+    QStringList out;
+    for (int i = 0; i < argc; ++i) out << QString::fromLocal8Bit(argv[i]);
+    return out;
+}
+
+int noOpenGl(const QString& reason) {
+    std::fprintf(stderr,
+                 "trigrasp: %s\nOpenGL 3.3 is needed. On a machine without a display run it "
+                 "under a virtual X server:\n  xvfb-run -a -s \"-screen 0 1280x1024x24\" trigrasp ...\n",
+                 qPrintable(reason));
+    return 2;
+}
+
+int screenshot(trigrasp::widgets::GraspDocument& doc, const trigrasp::app::Options& o) {
+    trigrasp::widgets::OffscreenView view;
+    QString error;
+    if (!view.create(o.size, &error)) return noOpenGl(error);
+    doc.setViewSize(o.size);
+    trigrasp::widgets::Camera camera;
+    camera.yawDeg = float(doc.scene().camera.yawDeg);
+    camera.pitchDeg = float(doc.scene().camera.pitchDeg);
+    camera.frame(doc.viewState().objectCentre, doc.viewState().objectRadius * 1.3f);
+    const QImage image = view.render(doc.viewState(), camera);
+    if (!image.save(o.screenshotPath)) {
+        std::fprintf(stderr, "trigrasp: cannot write '%s'\n", qPrintable(o.screenshotPath));
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace trigrasp;
+    const QStringList args = argumentList(argc, argv);
+    if (args.contains("--help") || args.contains("-h")) {
+        std::fputs(kUsage, stdout);
+        return 0;
+    }
+    app::Options options;
+    QString error;
+    if (!app::parseOptions(args, options, error)) {
+        std::fprintf(stderr, "trigrasp: %s\n%s", qPrintable(error), kUsage);
+        return 2;
+    }
+    if (!app::displayAvailable(error)) {
+        std::fprintf(stderr, "trigrasp: %s\n", qPrintable(error));
+        return 2;
+    }
+    QSurfaceFormat::setDefaultFormat(widgets::defaultSurfaceFormat());
+    QApplication application(argc, argv);
+    QApplication::setApplicationName("TriGrasp");
+    QApplication::setOrganizationName("TriGrasp");
+
+    widgets::GraspDocument document;
+    if (options.scenePath.isEmpty() && options.meshPath.isEmpty())
+        options.scenePath = QDir(QCoreApplication::applicationDirPath())
+                                .filePath("../../assets/scenes/default.trigrasp.json");
+    if (!options.scenePath.isEmpty() && !document.loadScene(options.scenePath, &error)) {
+        std::fprintf(stderr, "trigrasp: %s\n", qPrintable(error));
+        return 2;
+    }
+    if (!options.screenshotPath.isEmpty()) return screenshot(document, options);
+
+    QOpenGLContext probe;
+    if (!probe.create()) return noOpenGl(QStringLiteral("no OpenGL context could be created"));
+
+    app::MainWindow window(&document);
+    window.show();
+    return QApplication::exec();
+}

@@ -1,0 +1,10 @@
+# Compiler warnings and sanitizers shared by every target of the project.
+add_library(trigrasp_options INTERFACE)
+target_compile_options(trigrasp_options INTERFACE -Wall -Wextra -Wpedantic)
+if(TRIGRASP_WERROR)
+  target_compile_options(trigrasp_options INTERFACE -Werror)
+endif()
+if(TRIGRASP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()

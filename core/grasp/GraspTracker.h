@@ -1,0 +1,39 @@
+// The per-frame entry of the pipeline: an immutable grasp model set once,
+// then update(tips, wrench) per frame into a caller-owned ForceSolution.
+#pragma once
+
+#include "grasp/GraspTypes.h"
+
+namespace trigrasp::grasp {
+
+class GraspTracker {
+public:
+    /// Validates the spec (throws InputError) and computes or validates the
+    /// initial grasping force. An infeasible initial grasp does not throw:
+    /// initial().feasible is false and update() reports every step infeasible.
+    explicit GraspTracker(const GraspSpec& spec);
+
+    const GraspSpec& spec() const { return spec_; }
+    const InitialGrasp& initial() const { return initial_; }
+    const Triple& tipsInitial() const { return tipsInitial_; }
+
+    /// One full step (ALGORITHM.md sections 3-6). Allocates nothing.
+    /// Throws nothing; non-finite input yields feasible = false.
+    void update(const Triple& tipsNow, const Wrench& wrench, ForceSolution& out) const;
+
+    /// Slip tolerance on the rigidity residual, relative to the grasp size.
+    double slipToleranceMetres() const { return slipTolerance_; }
+
+private:
+    GraspSpec spec_;
+    InitialGrasp initial_;
+    Triple tipsInitial_{};
+    Triple normalsInitial_{};
+    double slipTolerance_ = 0.0;
+};
+
+/// English description of why a step failed ("slips at finger 2", ...),
+/// for logs and the command line; the GUI builds its own translated text.
+std::string describeFailure(const ForceSolution& s, const GraspSpec& spec);
+
+}  // namespace trigrasp::grasp

@@ -1,0 +1,63 @@
+// The trigrasp executable's headless behaviour, run as a separate process.
+#include <QImage>
+#include <QProcess>
+#include <QSet>
+#include <QTemporaryDir>
+#include <QtTest>
+
+class AppHeadlessTest : public QObject {
+    Q_OBJECT
+    const QString app = QStringLiteral(TRIGRASP_BINARY_DIR "/bin/trigrasp");
+    const QString scene = QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json");
+
+    int run(const QStringList& args, const QProcessEnvironment& env, QByteArray* err = nullptr) {
+        QProcess p;
+        p.setProcessEnvironment(env);
+        p.start(app, args);
+        if (!p.waitForFinished(60000)) return -1;
+        if (err) *err = p.readAllStandardError();
+        return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    }
+
+private slots:
+    void noDisplayExplains() {
+        // Under the offscreen platform with no display: a clear message and
+        // status 2, not a crash.
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove("DISPLAY");
+        env.remove("WAYLAND_DISPLAY");
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        for (const QStringList& args : {QStringList{"--scene", scene},
+                                        QStringList{"--scene", scene, "--screenshot", "/tmp/x.png"}}) {
+            QByteArray err;
+            QCOMPARE(run(args, env, &err), 2);
+            QVERIFY2(err.contains("xvfb-run"), err.constData());
+        }
+    }
+
+    void badArgumentsRefused() {
+        QByteArray err;
+        QCOMPARE(run({"--size", "800by600"}, QProcessEnvironment::systemEnvironment(), &err), 2);
+        QVERIFY(err.contains("WIDTHxHEIGHT"));
+        QCOMPARE(run({"--frobnicate"}, QProcessEnvironment::systemEnvironment(), &err), 2);
+        QVERIFY(err.contains("--frobnicate"));
+    }
+
+    void screenshotShowsObject() {
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
+        QTemporaryDir dir;
+        const QString out = dir.filePath("shot.png");
+        QByteArray err;
+        QCOMPARE(run({"--scene", scene, "--screenshot", out, "--size", "800x600"},
+                     QProcessEnvironment::systemEnvironment(), &err), 0);
+        const QImage img(out);
+        QCOMPARE(img.size(), QSize(800, 600));
+        QSet<QRgb> colours;
+        for (int y = 0; y < img.height(); y += 2)
+            for (int x = 0; x < img.width(); x += 2) colours.insert(img.pixel(x, y));
+        QVERIFY2(colours.size() > 50, "screenshot is blank or flat");
+    }
+};
+
+QTEST_GUILESS_MAIN(AppHeadlessTest)
+#include "tst_app_headless.moc"

@@ -1,0 +1,4 @@
+trigrasp_add_test(tst_render
+  SOURCES tst_render.cpp ImageCompare.h ImageCompare.cpp
+  LIBS trigrasp_viewport
+  LABELS render)

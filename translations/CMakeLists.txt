@@ -1,0 +1,1 @@
+# Translations are attached to the GUI targets in app/CMakeLists.txt.

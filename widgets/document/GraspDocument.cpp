@@ -1,0 +1,306 @@
+#include "document/GraspDocument.h"
+
+#include "scene/MeshLoader.h"
+#include "scene/SceneIO.h"
+
+#include <QFileInfo>
+#include <QLocale>
+#include <QPainter>
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace trigrasp::widgets {
+namespace {
+
+QVector3D toQt(const Eigen::Vector3d& v) { return QVector3D(float(v.x()), float(v.y()), float(v.z())); }
+
+QMatrix4x4 toQt(const Eigen::Isometry3d& p) {
+    QMatrix4x4 m;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) m(r, c) = float(p.matrix()(r, c));
+    return m;
+}
+
+}  // namespace
+
+GraspDocument::GraspDocument(QObject* parent) : QObject(parent) {}
+GraspDocument::~GraspDocument() = default;
+
+bool GraspDocument::loadScene(const QString& path, QString* error) {
+    try {
+        const scene::Scene s = scene::loadScene(path.toStdString());
+        const auto loaded =
+            scene::loadMesh(scene::resolveMeshPath(s, path.toStdString()), s.object.unitScale);
+        setScene(s, loaded.mesh, path);
+        return true;
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+void GraspDocument::setScene(const scene::Scene& s, scene::MeshPtr mesh, const QString& path) {
+    scene_ = s;
+    mesh_ = std::move(mesh);
+    path_ = path;
+    placed_ = 3;
+    worldFromObject_ = scene_.object.worldFromObject;
+    rebuildTracker();
+    emit sceneReplaced();
+}
+
+void GraspDocument::setScene(const scene::Scene& s) {
+    const bool poseChanged = !s.object.worldFromObject.isApprox(scene_.object.worldFromObject);
+    scene_ = s;
+    if (poseChanged) worldFromObject_ = scene_.object.worldFromObject;
+    rebuildTracker();
+}
+
+Eigen::Vector3d GraspDocument::centreOfMassObject() const {
+    if (scene_.object.centerOfMassOverride) return *scene_.object.centerOfMassOverride;
+    if (!mesh_) return Eigen::Vector3d::Zero();
+    return 0.5 * (mesh_->boundsMin + mesh_->boundsMax);
+}
+
+double GraspDocument::massKg() const { return scene_.object.massKg.value_or(0.3); }
+
+grasp::Wrench GraspDocument::requiredWrench() const {
+    // The fingers carry the weight: F = -m g + F_user, M = x_c x F_weight + M_user.
+    const Eigen::Vector3d weight = massKg() * scene_.environment.gravity;
+    const Eigen::Vector3d com = worldFromObject_ * centreOfMassObject();
+    grasp::Wrench w = scene_.externalWrench;
+    w.head<3>() -= weight;
+    w.tail<3>() -= com.cross(weight);
+    return w;
+}
+
+grasp::Triple GraspDocument::tipsNow() const {
+    grasp::Triple t;
+    for (int i = 0; i < 3; ++i) t[i] = worldFromObject_ * scene_.contacts[i].position;
+    return t;
+}
+
+void GraspDocument::rebuildTracker() {
+    tracker_.reset();
+    graspError_.clear();
+    if (placed_ == 3) {
+        grasp::GraspSpec spec;
+        const Eigen::Isometry3d& initial = scene_.object.worldFromObject;
+        for (int i = 0; i < 3; ++i) {
+            spec.contacts[i].position = initial * scene_.contacts[i].position;
+            spec.contacts[i].normalInward = initial.linear() * scene_.contacts[i].normalInward;
+        }
+        spec.friction = scene_.friction;
+        const auto& f = scene_.fingers;
+        if (f[0].maxForceNewton && f[1].maxForceNewton && f[2].maxForceNewton)
+            spec.maxForceNewton = std::array<double, 3>{*f[0].maxForceNewton, *f[1].maxForceNewton,
+                                                        *f[2].maxForceNewton};
+        try {
+            tracker_ = std::make_unique<grasp::GraspTracker>(spec);
+            if (!tracker_->initial().feasible)
+                graspError_ = QString::fromStdString(tracker_->initial().reason);
+        } catch (const std::exception& e) {
+            graspError_ = QString::fromStdString(e.what());
+        }
+    } else {
+        graspError_ = tr("Place %n more contact(s) on the object", nullptr, 3 - placed_);
+    }
+    emit graspRebuilt();
+    recompute();
+}
+
+void GraspDocument::recompute() {
+    if (hasSolution()) tracker_->update(tipsNow(), requiredWrench(), solution_);
+    else solution_ = grasp::ForceSolution{};
+    refreshView();
+    emit solutionChanged();
+}
+
+void GraspDocument::setPose(const Eigen::Isometry3d& p) {
+    worldFromObject_ = p;
+    recompute();
+}
+
+void GraspDocument::translate(const Eigen::Vector3d& d) {
+    Eigen::Isometry3d p = worldFromObject_;
+    p.pretranslate(d);
+    setPose(p);
+}
+
+void GraspDocument::rotateAboutCentre(const Eigen::Vector3d& axis, double angle) {
+    const Eigen::Vector3d c = worldFromObject_ * centreOfMassObject();
+    Eigen::Isometry3d p = Eigen::Translation3d(c) * Eigen::AngleAxisd(angle, axis.normalized()) *
+                          Eigen::Translation3d(-c) * worldFromObject_;
+    setPose(p);
+}
+
+void GraspDocument::resetPose() { setPose(scene_.object.worldFromObject); }
+
+void GraspDocument::setContact(int finger, const grasp::Contact& c) {
+    if (finger < 0 || finger > 2) return;
+    scene_.contacts[finger] = c;
+    placed_ = std::max(placed_, finger + 1);
+    // Contacts are placed on the object as it stands: that pose becomes the initial grasp.
+    scene_.object.worldFromObject = worldFromObject_;
+    rebuildTracker();
+}
+
+void GraspDocument::clearContacts() {
+    placed_ = 0;
+    rebuildTracker();
+}
+
+void GraspDocument::setFriction(const grasp::Friction& f) {
+    scene_.friction = f;
+    rebuildTracker();
+}
+
+void GraspDocument::setViewOptions(const ViewOptions& o) {
+    view_.options = o;
+    emit viewChanged();
+}
+
+void GraspDocument::setViewSize(QSize size) {
+    if (size == viewSize_ || size.isEmpty()) return;
+    viewSize_ = size;
+    overlayKey_.clear();
+    refreshOverlay();
+    emit viewChanged();
+}
+
+void GraspDocument::refreshView() {
+    ViewState& v = view_;
+    v.mesh = mesh_;
+    v.worldFromObject = toQt(worldFromObject_);
+    const double radius = mesh_ ? 0.5 * mesh_->diagonal() : 0.1;
+    v.objectRadius = float(radius);
+    v.objectCentre = toQt(worldFromObject_ * (mesh_ ? Eigen::Vector3d(0.5 * (mesh_->boundsMin + mesh_->boundsMax))
+                                                     : Eigen::Vector3d::Zero()));
+    v.hasTable = scene_.environment.hasTable;
+    v.tableZ = float(scene_.environment.tableHeight);
+    v.boxCount = int(std::min<std::size_t>(scene_.environment.boxes.size(), v.boxes.size()));
+    for (int i = 0; i < v.boxCount; ++i) {
+        v.boxes[i].worldFromBox = toQt(scene_.environment.boxes[i].worldFromBox);
+        v.boxes[i].halfExtents = toQt(scene_.environment.boxes[i].halfExtents);
+    }
+    const double mu = scene_.friction.mu0 * scene_.friction.safetyFactor;
+    v.mu0 = float(scene_.friction.mu0);
+    v.muSafety = float(mu);
+    v.coneHeight = float(radius * 0.45);
+    const bool solved = hasSolution();
+    double largest = 0;
+    for (int i = 0; i < 3 && solved; ++i)
+        largest = std::max({largest, solution_.finalForce[i].norm(), solution_.manipulationForce[i].norm()});
+    // Longest arrow about the object's size; the overlay states the scale.
+    v.metresPerNewton = largest > 0 ? float(radius * 0.9 / largest) : 0.01f;
+    const grasp::Triple tips = tipsNow();
+    for (int i = 0; i < 3; ++i) {
+        FingerItem& f = v.fingers[i];
+        f.placed = i < placed_;
+        f.tip = toQt(tips[i]);
+        f.normalInward = toQt(worldFromObject_.linear() * scene_.contacts[i].normalInward);
+        f.capsuleRadius = float(scene_.fingers[i].capsuleRadius);
+        f.capsuleLength = float(scene_.fingers[i].capsuleLength);
+        f.hasForces = solved;
+        f.critical = solved && solution_.criticalFinger == i + 1;
+        if (solved) {
+            f.manipulation = toQt(solution_.manipulationForce[i]);
+            f.internal = toQt(solution_.k * solution_.graspForce[i]);
+            f.final = toQt(solution_.finalForce[i]);
+            // Margin in degrees against the safety cone's half-angle.
+            const double half = std::atan(mu) * 180.0 / M_PI;
+            f.marginRatio = float(std::clamp(solution_.marginsDegree[i] / std::max(half, 1e-9), 0.0, 1.0));
+        } else {
+            f.marginRatio = 1.0f;
+        }
+    }
+    v.hasScrewAxis = solved && solution_.displacement.hasAxisPoint;
+    if (v.hasScrewAxis) {
+        v.screwPoint = toQt(solution_.displacement.axisPoint);
+        v.screwDirection = toQt(solution_.displacement.axis);
+    }
+    refreshOverlay();
+    emit viewChanged();
+}
+
+QString GraspDocument::bannerText() const {
+    if (!tracker_ || !tracker_->initial().feasible) {
+        if (!tracker_ && placed_ == 3) return tr("Invalid grasp: %1").arg(graspError_);
+        if (!tracker_) return graspError_;
+        return tr("No feasible initial grasp: no internal force lies inside all three grasp cones "
+                  "(worst at finger %1)").arg(tracker_->initial().worstContact);
+    }
+    const auto& s = solution_;
+    const QLocale loc;
+    switch (s.failure) {
+        case grasp::StepFailure::None: return {};
+        case grasp::StepFailure::Slip:
+            return tr("Fingertips slip: distances changed by %1 mm").arg(loc.toString(s.rigidityResidual * 1e3, 'f', 2));
+        case grasp::StepFailure::NoFiniteK:
+            return tr("Slips at finger %1").arg(s.failingFinger);
+        case grasp::StepFailure::OverForceLimit: {
+            const auto& lim = scene_.fingers[std::max(s.failingFinger, 1) - 1].maxForceNewton;
+            return tr("Finger %1 needs %2 N, its limit is %3 N")
+                .arg(s.failingFinger)
+                .arg(loc.toString(s.failingForceNewton, 'f', 1))
+                .arg(loc.toString(lim.value_or(0.0), 'f', 1));
+        }
+    }
+    return {};
+}
+
+void GraspDocument::refreshOverlay() {
+    const QLocale loc;
+    const bool solved = hasSolution();
+    const QString kText = solved ? tr("k = %1 N").arg(loc.toString(solution_.k, 'f', 3)) : QString();
+    const QString critical = solved && solution_.criticalFinger > 0
+                                 ? tr("critical finger: %1").arg(solution_.criticalFinger)
+                                 : (solved ? tr("no finger is critical") : QString());
+    const QString banner = bannerText();
+    const double newtonsPerArrow = view_.metresPerNewton > 0 ? view_.objectRadius * 0.3 / view_.metresPerNewton : 0;
+    const QString scale = solved ? tr("scale: %1 N per %2 mm")
+                                       .arg(loc.toString(newtonsPerArrow, 'g', 3))
+                                       .arg(loc.toString(view_.objectRadius * 0.3 * 1e3, 'f', 0))
+                                 : QString();
+    const QString key = kText + '|' + critical + '|' + banner + '|' + scale;
+    if (key == overlayKey_ && !view_.overlay.isNull()) return;
+    overlayKey_ = key;
+
+    QImage img(viewSize_, QImage::Format_RGBA8888);
+    img.fill(Qt::transparent);
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    QFont font = p.font();
+    font.setPixelSize(std::max(12, viewSize_.height() / 40));
+    p.setFont(font);
+    const int pad = font.pixelSize() / 2, line = font.pixelSize() + pad;
+    int y = pad;
+    auto text = [&](const QString& s, const QColor& c) {
+        if (s.isEmpty()) return;
+        p.setPen(c);
+        p.drawText(QRect(pad, y, viewSize_.width() - 2 * pad, line), Qt::AlignLeft | Qt::AlignVCenter, s);
+        y += line;
+    };
+    text(kText, QColor(20, 20, 30));
+    text(critical, QColor(20, 20, 30));
+    if (solved) {
+        text(tr("blue: manipulation force"), QColor(50, 115, 240));
+        text(tr("orange: internal force k\u00b7fg"), QColor(230, 150, 25));
+        text(tr("magenta: final force"), QColor(215, 40, 190));
+        text(scale, QColor(60, 60, 70));
+    }
+    if (!banner.isEmpty()) {
+        const QRect r(0, viewSize_.height() - 2 * line, viewSize_.width(), 2 * line);
+        p.fillRect(r, QColor(200, 30, 30, 220));
+        p.setPen(Qt::white);
+        QFont bold = font;
+        bold.setBold(true);
+        p.setFont(bold);
+        p.drawText(r, Qt::AlignCenter, banner);
+    }
+    p.end();
+    view_.overlay = img;
+    ++view_.overlayVersion;
+}
+
+}  // namespace trigrasp::widgets

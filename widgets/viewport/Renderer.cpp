@@ -1,0 +1,430 @@
+#include "viewport/Renderer.h"
+
+#include "viewport/Primitives.h"
+
+#include <QtMath>
+#include <cmath>
+
+namespace trigrasp::widgets {
+namespace {
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat4 model;
+uniform mat4 viewProj;
+uniform mat3 normalMatrix;
+out vec3 worldPos;
+out vec3 worldNormal;
+void main() {
+    vec4 w = model * vec4(position, 1.0);
+    worldPos = w.xyz;
+    worldNormal = normalMatrix * normal;
+    gl_Position = viewProj * w;
+})";
+
+const char* kFragmentShader = R"(#version 330 core
+in vec3 worldPos;
+in vec3 worldNormal;
+uniform vec4 color;
+uniform int lit;
+uniform vec3 eye;
+out vec4 fragColor;
+void main() {
+    if (lit == 0) { fragColor = color; return; }
+    vec3 n = normalize(worldNormal);
+    vec3 v = normalize(eye - worldPos);
+    if (dot(n, v) < 0.0) n = -n;  // two-sided: open meshes and translucent cones
+    vec3 key = normalize(v + vec3(0.3, 0.2, 0.6));
+    vec3 fill = normalize(vec3(-0.5, -0.3, 0.4));
+    float diffuse = 0.65 * max(dot(n, key), 0.0) + 0.25 * max(dot(n, fill), 0.0);
+    float spec = pow(max(dot(n, normalize(key + v)), 0.0), 40.0) * 0.35;
+    vec3 c = color.rgb * (0.22 + diffuse) + vec3(spec);
+    fragColor = vec4(c, color.a);
+})";
+
+const char* kOverlayVertex = R"(#version 330 core
+layout(location = 0) in vec2 position;
+out vec2 uv;
+void main() { uv = vec2(position.x * 0.5 + 0.5, 0.5 - position.y * 0.5); gl_Position = vec4(position, 0.0, 1.0); })";
+
+const char* kOverlayFragment = R"(#version 330 core
+in vec2 uv;
+uniform sampler2D image;
+out vec4 fragColor;
+void main() { fragColor = texture(image, uv); })";
+
+/// Model matrix taking the unit +z axis to `dir` (unit) at `origin`, scaled.
+QMatrix4x4 alongAxis(const QVector3D& origin, const QVector3D& dir, float length, float radius) {
+    QVector3D z = dir.normalized();
+    QVector3D helper = std::abs(z.z()) < 0.9f ? QVector3D(0, 0, 1) : QVector3D(1, 0, 0);
+    QVector3D x = QVector3D::crossProduct(helper, z).normalized();
+    QVector3D y = QVector3D::crossProduct(z, x);
+    QMatrix4x4 m(x.x() * radius, y.x() * radius, z.x() * length, origin.x(),
+                 x.y() * radius, y.y() * radius, z.y() * length, origin.y(),
+                 x.z() * radius, y.z() * radius, z.z() * length, origin.z(),
+                 0, 0, 0, 1);
+    return m;
+}
+
+QVector4D marginColor(float ratio, float alpha) {
+    const float t = std::clamp(ratio, 0.0f, 1.0f);
+    return {0.9f * (1 - t) + 0.15f * t, 0.2f * (1 - t) + 0.75f * t, 0.15f, alpha};
+}
+
+const QVector4D kObjectColor(0.72f, 0.74f, 0.78f, 1.0f);
+const QVector4D kCollidingColor(0.95f, 0.25f, 0.2f, 1.0f);
+const QVector4D kManipulationColor(0.2f, 0.45f, 0.95f, 1.0f);
+const QVector4D kInternalColor(0.95f, 0.6f, 0.1f, 1.0f);
+const QVector4D kFinalColor(0.85f, 0.15f, 0.75f, 1.0f);
+
+}  // namespace
+
+Renderer::~Renderer() { release(); }
+
+void Renderer::uploadShape(Shape& shape, const std::vector<float>& v,
+                           const std::vector<unsigned>& i) {
+    if (!shape.vao.isCreated()) shape.vao.create();
+    shape.vao.bind();
+    if (!shape.vbo.isCreated()) shape.vbo.create();
+    shape.vbo.bind();
+    shape.vbo.allocate(v.data(), static_cast<int>(v.size() * sizeof(float)));
+    if (!shape.ibo.isCreated()) shape.ibo.create();
+    shape.ibo.bind();
+    shape.ibo.allocate(i.data(), static_cast<int>(i.size() * sizeof(unsigned)));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<void*>(3 * sizeof(float)));
+    shape.vao.release();
+    shape.indexCount = static_cast<int>(i.size());
+}
+
+bool Renderer::initialize(QString* error) {
+    if (initialized_) return true;
+    if (!initializeOpenGLFunctions()) {
+        if (error) *error = QStringLiteral("OpenGL 3.3 core functions are not available");
+        return false;
+    }
+    program_ = std::make_unique<QOpenGLShaderProgram>();
+    if (!program_->addShaderFromSourceCode(QOpenGLShader::Vertex, kVertexShader) ||
+        !program_->addShaderFromSourceCode(QOpenGLShader::Fragment, kFragmentShader) ||
+        !program_->link()) {
+        if (error) *error = program_->log();
+        return false;
+    }
+    uModel_ = program_->uniformLocation("model");
+    uViewProj_ = program_->uniformLocation("viewProj");
+    uNormal_ = program_->uniformLocation("normalMatrix");
+    uColor_ = program_->uniformLocation("color");
+    uLit_ = program_->uniformLocation("lit");
+    uEye_ = program_->uniformLocation("eye");
+
+    overlayProgram_ = std::make_unique<QOpenGLShaderProgram>();
+    if (!overlayProgram_->addShaderFromSourceCode(QOpenGLShader::Vertex, kOverlayVertex) ||
+        !overlayProgram_->addShaderFromSourceCode(QOpenGLShader::Fragment, kOverlayFragment) ||
+        !overlayProgram_->link()) {
+        if (error) *error = overlayProgram_->log();
+        return false;
+    }
+
+    const primitives::Geometry geoms[ShapeCount] = {
+        primitives::sphere(24, 16), primitives::cylinder(24), primitives::cone(48),
+        primitives::box(), primitives::disc(64)};
+    for (int s = 0; s < ShapeCount; ++s) uploadShape(shapes_[s], geoms[s].vertices, geoms[s].indices);
+
+    linesVao_.create();
+    linesVao_.bind();
+    linesVbo_.create();
+    linesVbo_.setUsagePattern(QOpenGLBuffer::DynamicDraw);
+    linesVbo_.bind();
+    linesVbo_.allocate(kMaxLinePoints * 6 * static_cast<int>(sizeof(float)));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<void*>(3 * sizeof(float)));
+    linesVao_.release();
+
+    overlayVao_.create();
+    overlayVao_.bind();
+    overlayVbo_.create();
+    overlayVbo_.bind();
+    const float quadCorners[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+    overlayVbo_.allocate(quadCorners, sizeof(quadCorners));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    overlayVao_.release();
+    overlayTexture_ = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
+    initialized_ = true;
+    return true;
+}
+
+void Renderer::release() {
+    if (!initialized_) return;
+    for (auto& s : shapes_) {
+        s.vao.destroy();
+        s.vbo.destroy();
+        s.ibo.destroy();
+    }
+    mesh_.vao.destroy();
+    mesh_.vbo.destroy();
+    mesh_.ibo.destroy();
+    grid_.vao.destroy();
+    grid_.vbo.destroy();
+    linesVao_.destroy();
+    linesVbo_.destroy();
+    overlayVao_.destroy();
+    overlayVbo_.destroy();
+    overlayTexture_.reset();
+    program_.reset();
+    overlayProgram_.reset();
+    uploadedMesh_ = nullptr;
+    overlayVersion_ = -1;
+    initialized_ = false;
+}
+
+void Renderer::uploadMesh(const scene::MeshPtr& mesh) {
+    uploadedMesh_ = mesh.get();
+    if (!mesh) return;
+    std::vector<float> v;
+    v.reserve(mesh->vertices.size() * 6);
+    for (std::size_t i = 0; i < mesh->vertices.size(); ++i) {
+        const auto& p = mesh->vertices[i];
+        const auto& n = mesh->vertexNormals[i];
+        v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()),
+                           float(n.z())});
+    }
+    std::vector<unsigned> idx;
+    idx.reserve(mesh->triangles.size() * 3);
+    for (const auto& t : mesh->triangles) idx.insert(idx.end(), {t[0], t[1], t[2]});
+    uploadShape(mesh_, v, idx);
+}
+
+void Renderer::buildGrid() {
+    // A 21 x 21 line grid whose spacing is a power of ten near the object size.
+    std::vector<float> v;
+    const int n = 10;
+    for (int i = -n; i <= n; ++i) {
+        const float a = float(i) * gridSpacing_, e = float(n) * gridSpacing_;
+        v.insert(v.end(), {a, -e, 0, 0, 0, 1, a, e, 0, 0, 0, 1, -e, a, 0, 0, 0, 1, e, a, 0, 0, 0, 1});
+    }
+    if (!grid_.vao.isCreated()) grid_.vao.create();
+    grid_.vao.bind();
+    if (!grid_.vbo.isCreated()) grid_.vbo.create();
+    grid_.vbo.bind();
+    grid_.vbo.allocate(v.data(), static_cast<int>(v.size() * sizeof(float)));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<void*>(3 * sizeof(float)));
+    grid_.vao.release();
+    gridVertexCount_ = static_cast<int>(v.size() / 6);
+}
+
+void Renderer::drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, bool lit) {
+    program_->setUniformValue(uModel_, model);
+    program_->setUniformValue(uNormal_, model.normalMatrix());
+    program_->setUniformValue(uColor_, color);
+    program_->setUniformValue(uLit_, lit ? 1 : 0);
+    Shape& s = shapes_[id];
+    s.vao.bind();
+    glDrawElements(GL_TRIANGLES, s.indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+void Renderer::drawArrow(const QVector3D& tip, const QVector3D& vec, float radius,
+                         const QVector4D& color) {
+    const float length = vec.length();
+    if (!(length > radius * 0.5f)) return;
+    const QVector3D dir = vec / length;
+    const float head = std::min(length * 0.35f, radius * 5.0f);
+    const QVector3D tail = tip - vec;
+    drawShape(Cylinder, alongAxis(tail, dir, length - head, radius), color);
+    // Cone apex at the tip: the unit cone opens along +z from its apex.
+    drawShape(Cone, alongAxis(tip, -dir, head, radius * 2.4f), color);
+}
+
+void Renderer::drawLines(const QVector3D* points, int count, const QVector4D& color) {
+    if (count <= 0) return;
+    float buffer[kMaxLinePoints * 6];
+    const int n = std::min(count, kMaxLinePoints);
+    for (int i = 0; i < n; ++i) {
+        float* b = buffer + 6 * i;
+        b[0] = points[i].x(); b[1] = points[i].y(); b[2] = points[i].z();
+        b[3] = 0; b[4] = 0; b[5] = 1;
+    }
+    linesVbo_.bind();
+    linesVbo_.write(0, buffer, n * 6 * static_cast<int>(sizeof(float)));
+    program_->setUniformValue(uModel_, QMatrix4x4());
+    program_->setUniformValue(uNormal_, QMatrix3x3());
+    program_->setUniformValue(uColor_, color);
+    program_->setUniformValue(uLit_, 0);
+    linesVao_.bind();
+    glDrawArrays(GL_LINES, 0, n);
+}
+
+void Renderer::drawFingers(const ViewState& s) {
+    const float forceRadius = s.coneHeight * 0.045f;
+    for (const auto& f : s.fingers) {
+        if (!f.placed) continue;
+        const QVector3D outward = -f.normalInward;
+        const QVector4D tipColor = f.critical ? QVector4D(1.0f, 0.85f, 0.1f, 1)
+                                              : QVector4D(0.95f, 0.95f, 0.3f, 1);
+        QMatrix4x4 tip;
+        tip.translate(f.tip);
+        tip.scale(f.capsuleRadius * 0.6f);
+        drawShape(Sphere, tip, tipColor);
+        if (s.options.fingers) {
+            const QVector4D c = f.colliding ? kCollidingColor : QVector4D(0.45f, 0.5f, 0.58f, 1);
+            const QVector3D a = f.tip + outward * f.capsuleRadius * 1.6f;
+            const float len = std::max(f.capsuleLength - f.capsuleRadius * 1.6f, 0.0f);
+            drawShape(Cylinder, alongAxis(a, outward, len, f.capsuleRadius), c);
+            QMatrix4x4 end;
+            end.translate(a + outward * len);
+            end.scale(f.capsuleRadius);
+            drawShape(Sphere, end, c);
+        }
+        if (!f.hasForces) continue;
+        const float scale = s.metresPerNewton;
+        if (s.options.manipulationForces)
+            drawArrow(f.tip, f.manipulation * scale, forceRadius, kManipulationColor);
+        if (s.options.internalForces)
+            drawArrow(f.tip, f.internal * scale, forceRadius, kInternalColor);
+        if (s.options.finalForces)
+            drawArrow(f.tip, f.final * scale, forceRadius * 1.3f, kFinalColor);
+    }
+}
+
+void Renderer::drawCones(const ViewState& s) {
+    if (!s.options.cones) return;
+    glDepthMask(GL_FALSE);
+    for (const auto& f : s.fingers) {
+        if (!f.placed) continue;
+        const QVector3D outward = -f.normalInward;
+        // Physical cone (mu0) pale; safety cone (sf mu0) coloured by the margin.
+        drawShape(Cone, alongAxis(f.tip, outward, s.coneHeight, s.coneHeight * s.mu0),
+                  QVector4D(0.6f, 0.7f, 0.9f, 0.18f));
+        drawShape(Cone, alongAxis(f.tip, outward, s.coneHeight, s.coneHeight * s.muSafety),
+                  marginColor(f.marginRatio, 0.32f));
+    }
+    glDepthMask(GL_TRUE);
+}
+
+void Renderer::drawBasis(const ViewState& s) {
+    const auto& f = s.fingers;
+    if (!(f[0].placed && f[1].placed && f[2].placed)) return;
+    if (s.options.basis) {
+        const QVector3D lines[6] = {f[0].tip, f[1].tip, f[0].tip, f[2].tip, f[1].tip, f[2].tip};
+        glLineWidth(2.0f);
+        drawLines(lines, 6, QVector4D(0.1f, 0.6f, 0.55f, 1));
+    }
+    if (s.options.screwAxis && s.hasScrewAxis) {
+        const float half = s.objectRadius * 2.5f;
+        const QVector3D axis[2] = {s.screwPoint - s.screwDirection * half,
+                                   s.screwPoint + s.screwDirection * half};
+        glLineWidth(3.0f);
+        drawLines(axis, 2, QVector4D(0.9f, 0.1f, 0.1f, 1));
+    }
+    glLineWidth(1.0f);
+}
+
+void Renderer::drawOverlay(const ViewState& s, int w, int h) {
+    if (s.overlay.isNull()) return;
+    if (overlayVersion_ != s.overlayVersion) {
+        overlayTexture_->destroy();
+        overlayTexture_->create();
+        overlayTexture_->bind();
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, s.overlay.width(), s.overlay.height(), 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, s.overlay.constBits());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        overlayVersion_ = s.overlayVersion;
+    }
+    (void)w;
+    (void)h;
+    glDisable(GL_DEPTH_TEST);
+    overlayProgram_->bind();
+    overlayTexture_->bind(0);
+    overlayProgram_->setUniformValue("image", 0);
+    overlayVao_.bind();
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glEnable(GL_DEPTH_TEST);
+}
+
+void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
+    glViewport(0, 0, w, h);
+    glClearColor(0.93f, 0.94f, 0.96f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDisable(GL_CULL_FACE);
+    if (s.mesh.get() != uploadedMesh_) uploadMesh(s.mesh);
+    const float spacing = std::pow(10.0f, std::floor(std::log10(std::max(s.objectRadius, 1e-4f))));
+    if (spacing != gridSpacing_) {
+        gridSpacing_ = spacing;
+        buildGrid();
+    }
+
+    viewProj_ = camera.projection(float(w) / float(std::max(h, 1))) * camera.view();
+    program_->bind();
+    program_->setUniformValue(uViewProj_, viewProj_);
+    program_->setUniformValue(uEye_, camera.eye());
+
+    if (s.hasTable) {
+        QMatrix4x4 table;
+        table.translate(s.objectCentre.x(), s.objectCentre.y(), s.tableZ - 1e-4f * s.objectRadius);
+        table.scale(s.objectRadius * 6.0f);
+        drawShape(Disc, table, s.tableColliding ? kCollidingColor : QVector4D(0.82f, 0.76f, 0.66f, 1));
+    }
+    if (s.options.grid && gridVertexCount_ > 0) {
+        QMatrix4x4 g;
+        g.translate(0, 0, s.tableZ);
+        program_->setUniformValue(uModel_, g);
+        program_->setUniformValue(uColor_, QVector4D(0.45f, 0.45f, 0.5f, 0.5f));
+        program_->setUniformValue(uLit_, 0);
+        grid_.vao.bind();
+        glDrawArrays(GL_LINES, 0, gridVertexCount_);
+    }
+    if (s.options.axes) {
+        const float a = s.objectRadius * 0.8f;
+        const QVector3D o(0, 0, s.tableZ);
+        const QVector3D x[2] = {o, o + QVector3D(a, 0, 0)}, y[2] = {o, o + QVector3D(0, a, 0)},
+                        z[2] = {o, o + QVector3D(0, 0, a)};
+        glLineWidth(2.0f);
+        drawLines(x, 2, QVector4D(0.85f, 0.1f, 0.1f, 1));
+        drawLines(y, 2, QVector4D(0.1f, 0.7f, 0.1f, 1));
+        drawLines(z, 2, QVector4D(0.1f, 0.2f, 0.9f, 1));
+        glLineWidth(1.0f);
+    }
+    for (int i = 0; i < s.boxCount; ++i) {
+        QMatrix4x4 m = s.boxes[i].worldFromBox;
+        m.scale(s.boxes[i].halfExtents);
+        drawShape(Box, m, s.boxes[i].colliding ? kCollidingColor : QVector4D(0.6f, 0.55f, 0.5f, 1));
+    }
+    if (s.mesh && mesh_.indexCount > 0) {
+        program_->setUniformValue(uModel_, s.worldFromObject);
+        program_->setUniformValue(uNormal_, s.worldFromObject.normalMatrix());
+        program_->setUniformValue(uColor_, s.objectColliding ? kCollidingColor : kObjectColor);
+        program_->setUniformValue(uLit_, 1);
+        mesh_.vao.bind();
+        glDrawElements(GL_TRIANGLES, mesh_.indexCount, GL_UNSIGNED_INT, nullptr);
+    }
+    drawFingers(s);
+    drawBasis(s);
+    if (s.options.gizmo) {
+        glDepthMask(GL_FALSE);
+        QMatrix4x4 g;
+        g.translate(s.objectCentre);
+        g.scale(s.objectRadius * 1.1f);
+        drawShape(Sphere, g, QVector4D(0.3f, 0.5f, 0.9f, 0.08f));
+        glDepthMask(GL_TRUE);
+    }
+    drawCones(s);
+    drawOverlay(s, w, h);
+    glBindVertexArray(0);
+}
+
+}  // namespace trigrasp::widgets

@@ -1,0 +1,74 @@
+// OpenGL 3.3 core renderer of a ViewState, independent of any widget: the
+// viewport widget and the offscreen screenshot path both call it inside a
+// current context. GL objects live from initialize() to release().
+#pragma once
+
+#include "viewport/Camera.h"
+#include "viewport/ViewState.h"
+
+#include <QOpenGLBuffer>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLTexture>
+#include <QOpenGLVertexArrayObject>
+#include <array>
+#include <memory>
+
+namespace trigrasp::widgets {
+
+class Renderer : protected QOpenGLFunctions_3_3_Core {
+public:
+    Renderer() = default;
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    /// Needs a current 3.3 core context; returns false with a reason when the
+    /// context cannot run the shaders.
+    bool initialize(QString* error = nullptr);
+    void release();
+    bool isInitialized() const { return initialized_; }
+
+    /// Draws one frame into the currently bound framebuffer.
+    void render(const ViewState& state, const Camera& camera, int widthPx, int heightPx);
+
+private:
+    struct Shape {
+        QOpenGLVertexArrayObject vao;
+        QOpenGLBuffer vbo{QOpenGLBuffer::VertexBuffer};
+        QOpenGLBuffer ibo{QOpenGLBuffer::IndexBuffer};
+        int indexCount = 0;
+    };
+    enum ShapeId { Sphere, Cylinder, Cone, Box, Disc, ShapeCount };
+
+    void uploadShape(Shape& shape, const std::vector<float>& v, const std::vector<unsigned>& i);
+    void uploadMesh(const scene::MeshPtr& mesh);
+    void buildGrid();
+    void drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, bool lit = true);
+    void drawArrow(const QVector3D& tip, const QVector3D& vec, float radius, const QVector4D& color);
+    void drawLines(const QVector3D* points, int count, const QVector4D& color);
+    void drawFingers(const ViewState& s);
+    void drawCones(const ViewState& s);
+    void drawBasis(const ViewState& s);
+    void drawOverlay(const ViewState& s, int w, int h);
+
+    bool initialized_ = false;
+    std::unique_ptr<QOpenGLShaderProgram> program_, overlayProgram_;
+    int uModel_ = -1, uViewProj_ = -1, uNormal_ = -1, uColor_ = -1, uLit_ = -1, uEye_ = -1;
+    std::array<Shape, ShapeCount> shapes_;
+    Shape mesh_;
+    const scene::TriangleMesh* uploadedMesh_ = nullptr;
+    Shape grid_;
+    int gridVertexCount_ = 0;
+    float gridSpacing_ = 0.0f;
+    QOpenGLVertexArrayObject linesVao_;
+    QOpenGLBuffer linesVbo_{QOpenGLBuffer::VertexBuffer};
+    static constexpr int kMaxLinePoints = 64;
+    QOpenGLVertexArrayObject overlayVao_;
+    QOpenGLBuffer overlayVbo_{QOpenGLBuffer::VertexBuffer};
+    std::unique_ptr<QOpenGLTexture> overlayTexture_;
+    int overlayVersion_ = -1;
+    QMatrix4x4 viewProj_;
+};
+
+}  // namespace trigrasp::widgets

@@ -1,0 +1,77 @@
+// What the renderer draws in one frame: plain data with fixed capacity, so
+// that painting allocates nothing. Filled by the document when the grasp
+// changes, read by Renderer::render.
+#pragma once
+
+#include "scene/Mesh.h"
+
+#include <QImage>
+#include <QMatrix4x4>
+#include <QVector3D>
+#include <QVector4D>
+#include <array>
+
+namespace trigrasp::widgets {
+
+struct FingerItem {
+    bool placed = false;
+    QVector3D tip;            ///< world frame
+    QVector3D normalInward;   ///< world frame, unit
+    float capsuleRadius = 0.008f;
+    float capsuleLength = 0.08f;
+    bool colliding = false;
+    /// 0 = force on the safety cone's surface (red) .. 1 = comfortable margin (green).
+    float marginRatio = 1.0f;
+    bool hasForces = false;
+    QVector3D manipulation, internal, final;  ///< newtons, world frame
+    bool critical = false;
+};
+
+struct BoxItem {
+    QMatrix4x4 worldFromBox;
+    QVector3D halfExtents;
+    bool colliding = false;
+};
+
+struct ViewOptions {
+    bool cones = true;
+    bool manipulationForces = true;
+    bool internalForces = true;
+    bool finalForces = true;
+    bool basis = true;
+    bool screwAxis = true;
+    bool grid = true;
+    bool axes = true;
+    bool fingers = true;
+    bool gizmo = false;
+};
+
+struct ViewState {
+    scene::MeshPtr mesh;
+    QMatrix4x4 worldFromObject;
+    bool objectColliding = false;
+    QVector3D objectCentre;   ///< world, for the trackball gizmo
+    float objectRadius = 0.1f;
+
+    bool hasTable = true;
+    float tableZ = 0.0f;
+    bool tableColliding = false;
+    std::array<BoxItem, 8> boxes{};
+    int boxCount = 0;
+
+    std::array<FingerItem, 3> fingers{};
+    float mu0 = 0.6f;
+    float muSafety = 0.54f;
+    float coneHeight = 0.03f;     ///< metres, sized to the object
+    float metresPerNewton = 0.01f;
+
+    bool hasScrewAxis = false;
+    QVector3D screwPoint, screwDirection;
+
+    ViewOptions options;
+    /// Text and legend drawn over the 3D view (made outside the paint path).
+    QImage overlay;
+    int overlayVersion = 0;
+};
+
+}  // namespace trigrasp::widgets

@@ -1,0 +1,77 @@
+// The QOpenGLWidget hosting the Renderer: camera interaction, picking rays
+// and object dragging. It draws whatever ViewState it is given and reports
+// what the user does through signals; the document computes the grasp.
+#pragma once
+
+#include "viewport/Camera.h"
+#include "viewport/Renderer.h"
+
+#include <QOpenGLWidget>
+#include <QPoint>
+
+namespace trigrasp::widgets {
+
+class Viewport : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    enum class Mode { Camera, MoveObject, RotateObject, PlaceContacts };
+    Q_ENUM(Mode)
+
+    explicit Viewport(QWidget* parent = nullptr);
+    ~Viewport() override;
+
+    void setViewState(const ViewState* state);  ///< not owned; must outlive the widget's use
+    Camera& camera() { return camera_; }
+    const Camera& camera() const { return camera_; }
+    Mode mode() const { return mode_; }
+    QString glError() const { return glError_; }
+
+    /// World-space ray through a widget pixel.
+    void rayThrough(const QPointF& pixel, QVector3D& origin, QVector3D& direction) const;
+
+public slots:
+    void setMode(Mode mode);
+    void frameAll();
+    void setStandardView(Camera::View view);
+    void stateChanged();  ///< call after the ViewState changed
+
+signals:
+    void modeChanged(Mode mode);
+    /// Left click in PlaceContacts mode (or with Alt): a world ray to pick along.
+    void surfaceClicked(QVector3D origin, QVector3D direction);
+    /// Dragging a placed contact in PlaceContacts mode.
+    void contactDragged(int finger, QVector3D origin, QVector3D direction);
+    /// Object drag: translation (world metres) and rotation (axis-angle about the object centre).
+    void objectTranslated(QVector3D deltaWorld);
+    void objectRotated(QVector3D axisWorld, float angleRad);
+    void dragFinished();
+    void glInitFailed(QString reason);
+    void resized(QSize size);
+
+protected:
+    void initializeGL() override;
+    void resizeGL(int w, int h) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* e) override;
+    void mouseMoveEvent(QMouseEvent* e) override;
+    void mouseReleaseEvent(QMouseEvent* e) override;
+    void wheelEvent(QWheelEvent* e) override;
+    void keyPressEvent(QKeyEvent* e) override;
+
+private:
+    void releaseGL();
+    int fingerNear(const QPointF& pixel) const;
+    QVector3D trackballPoint(const QPointF& pixel) const;
+
+    const ViewState* state_ = nullptr;
+    Renderer renderer_;
+    Camera camera_;
+    Mode mode_ = Mode::Camera;
+    QPointF lastPos_;
+    Qt::MouseButton dragButton_ = Qt::NoButton;
+    int draggedFinger_ = -1;
+    bool objectDrag_ = false;
+    QString glError_;
+};
+
+}  // namespace trigrasp::widgets
