@@ -1,0 +1,59 @@
+// The scene document (*.trigrasp.json, "format": "trigrasp.scene/1"):
+// everything the application saves about an object and its grasp.
+#pragma once
+
+#include "grasp/GraspTypes.h"
+
+#include <Eigen/Geometry>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace trigrasp::scene {
+
+struct ObjectDesc {
+    std::string meshPath;        ///< as written in the file: relative to the scene file
+    double unitScale = 1.0;      ///< file units to metres
+    Eigen::Isometry3d worldFromObject = Eigen::Isometry3d::Identity();  ///< initial pose
+    std::optional<double> massKg;
+    std::optional<double> densityKgPerM3;
+    std::optional<Eigen::Vector3d> centerOfMassOverride;  ///< object frame
+};
+
+struct FingerDesc {
+    double capsuleRadius = 0.008;  ///< metres
+    double capsuleLength = 0.08;   ///< metres
+    std::optional<double> maxForceNewton;
+};
+
+struct BoxDesc {
+    Eigen::Isometry3d worldFromBox = Eigen::Isometry3d::Identity();
+    Eigen::Vector3d halfExtents = Eigen::Vector3d::Constant(0.05);
+};
+
+struct EnvironmentDesc {
+    bool hasTable = true;
+    double tableHeight = 0.0;  ///< world z of the table plane
+    std::vector<BoxDesc> boxes;
+    Eigen::Vector3d gravity{0.0, 0.0, -9.81};
+};
+
+struct CameraDesc {
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    double distance = 0.4;
+    double yawDeg = 30.0;
+    double pitchDeg = 25.0;
+};
+
+struct Scene {
+    ObjectDesc object;
+    std::array<grasp::Contact, 3> contacts;  ///< object frame, inward normals
+    grasp::Friction friction;
+    std::array<FingerDesc, 3> fingers;
+    grasp::Wrench externalWrench = grasp::Wrench::Zero();  ///< added to the weight
+    EnvironmentDesc environment;
+    CameraDesc camera;
+};
+
+}  // namespace trigrasp::scene

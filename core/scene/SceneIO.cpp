@@ -1,0 +1,223 @@
+#include "scene/SceneIO.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+#include <cmath>
+
+namespace trigrasp::scene {
+namespace {
+
+constexpr const char* kFormat = "trigrasp.scene/1";
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+    throw SceneError(where + ": " + what);
+}
+
+std::string kindOf(const QJsonValue& v) {
+    switch (v.type()) {
+        case QJsonValue::Null: return "null";
+        case QJsonValue::Bool: return "a boolean";
+        case QJsonValue::Double: return "a number";
+        case QJsonValue::String: return "a string";
+        case QJsonValue::Array: return "an array";
+        case QJsonValue::Object: return "an object";
+        default: return "nothing";
+    }
+}
+
+double number(const QJsonValue& v, const std::string& field) {
+    if (!v.isDouble()) fail(field, "expected a number, got " + kindOf(v));
+    const double d = v.toDouble();
+    if (!std::isfinite(d)) fail(field, "expected a finite number");
+    return d;
+}
+
+Eigen::Vector3d vec3(const QJsonValue& v, const std::string& field) {
+    if (!v.isArray() || v.toArray().size() != 3)
+        fail(field, "expected an array of 3 numbers, got " + kindOf(v));
+    const QJsonArray a = v.toArray();
+    return {number(a[0], field + "[0]"), number(a[1], field + "[1]"), number(a[2], field + "[2]")};
+}
+
+QJsonObject object(const QJsonValue& v, const std::string& field) {
+    if (!v.isObject()) fail(field, "expected an object, got " + kindOf(v));
+    return v.toObject();
+}
+
+QJsonArray toJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+Eigen::Isometry3d pose(const QJsonValue& v, const std::string& field) {
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    if (v.isUndefined()) return p;
+    const QJsonObject o = object(v, field);
+    if (o.contains("position")) p.translation() = vec3(o["position"], field + ".position");
+    if (o.contains("rotation_axis_angle")) {
+        const QJsonArray a = o["rotation_axis_angle"].toArray();
+        if (a.size() != 4) fail(field + ".rotation_axis_angle", "expected [x, y, z, angle_rad]");
+        Eigen::Vector3d axis(number(a[0], field), number(a[1], field), number(a[2], field));
+        if (axis.norm() == 0.0) fail(field + ".rotation_axis_angle", "expected a non-zero axis");
+        p.linear() = Eigen::AngleAxisd(number(a[3], field), axis.normalized()).toRotationMatrix();
+    }
+    return p;
+}
+
+QJsonObject poseJson(const Eigen::Isometry3d& p) {
+    const Eigen::AngleAxisd aa(p.linear());
+    return {{"position", toJson(p.translation())},
+            {"rotation_axis_angle", QJsonArray{aa.axis().x(), aa.axis().y(), aa.axis().z(), aa.angle()}}};
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
+    QJsonParseError err{};
+    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(jsonText), &err);
+    if (err.error != QJsonParseError::NoError)
+        fail(sourceName, "not valid JSON (" + err.errorString().toStdString() + " at offset " +
+                             std::to_string(err.offset) + ")");
+    if (!doc.isObject()) fail(sourceName, "expected a JSON object at the top level");
+    const QJsonObject root = doc.object();
+    const QString format = root["format"].toString();
+    if (format != kFormat) {
+        if (format.startsWith("trigrasp.scene/"))
+            fail("format", "this TriGrasp reads \"" + std::string(kFormat) + "\", the file is \"" +
+                               format.toStdString() + "\" (written by a newer version?)");
+        fail("format", "expected \"" + std::string(kFormat) + "\", got " + kindOf(root["format"]));
+    }
+    Scene s;
+    const QJsonObject obj = object(root["object"], "object");
+    if (!obj["mesh"].isString()) fail("object.mesh", "expected a file path, got " + kindOf(obj["mesh"]));
+    s.object.meshPath = obj["mesh"].toString().toStdString();
+    if (obj.contains("unit_scale")) s.object.unitScale = number(obj["unit_scale"], "object.unit_scale");
+    if (!(s.object.unitScale > 0)) fail("object.unit_scale", "expected a positive scale");
+    s.object.worldFromObject = pose(obj["pose"], "object.pose");
+    if (obj.contains("mass_kg")) s.object.massKg = number(obj["mass_kg"], "object.mass_kg");
+    if (obj.contains("density_kg_m3"))
+        s.object.densityKgPerM3 = number(obj["density_kg_m3"], "object.density_kg_m3");
+    if (obj.contains("center_of_mass"))
+        s.object.centerOfMassOverride = vec3(obj["center_of_mass"], "object.center_of_mass");
+
+    const QJsonValue cv = root["contacts"];
+    if (!cv.isArray() || cv.toArray().size() != 3)
+        fail("contacts", "expected an array of 3 contacts, got " + kindOf(cv));
+    for (int i = 0; i < 3; ++i) {
+        const std::string f = "contacts[" + std::to_string(i) + "]";
+        const QJsonObject c = object(cv.toArray()[i], f);
+        s.contacts[i].position = vec3(c["position"], f + ".position");
+        s.contacts[i].normalInward = vec3(c["normal"], f + ".normal");
+        if (s.contacts[i].normalInward.norm() == 0.0) fail(f + ".normal", "expected a non-zero normal");
+        s.contacts[i].normalInward.normalize();
+    }
+    const QJsonObject fr = object(root["friction"], "friction");
+    s.friction.mu0 = number(fr["mu0"], "friction.mu0");
+    s.friction.safetyFactor = number(fr["safety_factor"], "friction.safety_factor");
+    if (!(s.friction.mu0 > 0)) fail("friction.mu0", "expected a positive number");
+    if (!(s.friction.safetyFactor > 0 && s.friction.safetyFactor < 1))
+        fail("friction.safety_factor", "expected a number strictly between 0 and 1");
+
+    if (root.contains("fingers")) {
+        const QJsonArray fa = root["fingers"].toArray();
+        if (fa.size() != 3) fail("fingers", "expected an array of 3 fingers");
+        for (int i = 0; i < 3; ++i) {
+            const std::string f = "fingers[" + std::to_string(i) + "]";
+            const QJsonObject o = object(fa[i], f);
+            if (o.contains("capsule_radius")) s.fingers[i].capsuleRadius = number(o["capsule_radius"], f + ".capsule_radius");
+            if (o.contains("capsule_length")) s.fingers[i].capsuleLength = number(o["capsule_length"], f + ".capsule_length");
+            if (o.contains("max_force")) s.fingers[i].maxForceNewton = number(o["max_force"], f + ".max_force");
+        }
+    }
+    if (root.contains("external_wrench")) {
+        const QJsonArray w = root["external_wrench"].toArray();
+        if (w.size() != 6) fail("external_wrench", "expected [Fx, Fy, Fz, Mx, My, Mz]");
+        for (int i = 0; i < 6; ++i) s.externalWrench[i] = number(w[i], "external_wrench");
+    }
+    if (root.contains("environment")) {
+        const QJsonObject e = object(root["environment"], "environment");
+        if (e.contains("table")) s.environment.hasTable = e["table"].toBool();
+        if (e.contains("table_height")) s.environment.tableHeight = number(e["table_height"], "environment.table_height");
+        if (e.contains("gravity")) s.environment.gravity = vec3(e["gravity"], "environment.gravity");
+        const QJsonArray boxes = e["boxes"].toArray();
+        for (int i = 0; i < boxes.size(); ++i) {
+            const std::string f = "environment.boxes[" + std::to_string(i) + "]";
+            const QJsonObject b = object(boxes[i], f);
+            BoxDesc box;
+            box.worldFromBox = pose(b["pose"], f + ".pose");
+            box.halfExtents = vec3(b["half_extents"], f + ".half_extents");
+            s.environment.boxes.push_back(box);
+        }
+    }
+    if (root.contains("camera")) {
+        const QJsonObject c = object(root["camera"], "camera");
+        if (c.contains("target")) s.camera.target = vec3(c["target"], "camera.target");
+        if (c.contains("distance")) s.camera.distance = number(c["distance"], "camera.distance");
+        if (c.contains("yaw_deg")) s.camera.yawDeg = number(c["yaw_deg"], "camera.yaw_deg");
+        if (c.contains("pitch_deg")) s.camera.pitchDeg = number(c["pitch_deg"], "camera.pitch_deg");
+    }
+    return s;
+}
+
+Scene loadScene(const std::string& path) {
+    QFile f(QString::fromStdString(path));
+    if (!f.open(QIODevice::ReadOnly))
+        throw SceneError("cannot open scene '" + path + "': " + f.errorString().toStdString());
+    return parseScene(f.readAll().toStdString(), path);
+}
+
+std::string serializeScene(const Scene& s) {
+    QJsonObject obj{{"mesh", QString::fromStdString(s.object.meshPath)},
+                    {"unit_scale", s.object.unitScale},
+                    {"pose", poseJson(s.object.worldFromObject)}};
+    if (s.object.massKg) obj["mass_kg"] = *s.object.massKg;
+    if (s.object.densityKgPerM3) obj["density_kg_m3"] = *s.object.densityKgPerM3;
+    if (s.object.centerOfMassOverride) obj["center_of_mass"] = toJson(*s.object.centerOfMassOverride);
+    QJsonArray contacts, fingers, boxes, wrench;
+    for (const auto& c : s.contacts)
+        contacts.append(QJsonObject{{"position", toJson(c.position)}, {"normal", toJson(c.normalInward)}});
+    for (const auto& f : s.fingers) {
+        QJsonObject o{{"capsule_radius", f.capsuleRadius}, {"capsule_length", f.capsuleLength}};
+        if (f.maxForceNewton) o["max_force"] = *f.maxForceNewton;
+        fingers.append(o);
+    }
+    for (const auto& b : s.environment.boxes)
+        boxes.append(QJsonObject{{"pose", poseJson(b.worldFromBox)}, {"half_extents", toJson(b.halfExtents)}});
+    for (int i = 0; i < 6; ++i) wrench.append(s.externalWrench[i]);
+    const QJsonObject root{
+        {"format", kFormat},
+        {"object", obj},
+        {"contacts", contacts},
+        {"friction", QJsonObject{{"mu0", s.friction.mu0}, {"safety_factor", s.friction.safetyFactor}}},
+        {"fingers", fingers},
+        {"external_wrench", wrench},
+        {"environment", QJsonObject{{"table", s.environment.hasTable},
+                                    {"table_height", s.environment.tableHeight},
+                                    {"gravity", toJson(s.environment.gravity)},
+                                    {"boxes", boxes}}},
+        {"camera", QJsonObject{{"target", toJson(s.camera.target)},
+                               {"distance", s.camera.distance},
+                               {"yaw_deg", s.camera.yawDeg},
+                               {"pitch_deg", s.camera.pitchDeg}}}};
+    return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
+}
+
+void saveScene(const Scene& scene, const std::string& path) {
+    QSaveFile f(QString::fromStdString(path));
+    if (!f.open(QIODevice::WriteOnly))
+        throw SceneError("cannot write scene '" + path + "': " + f.errorString().toStdString());
+    const std::string text = serializeScene(scene);
+    f.write(text.data(), static_cast<qint64>(text.size()));
+    if (!f.commit())
+        throw SceneError("cannot write scene '" + path + "': " + f.errorString().toStdString());
+}
+
+std::string resolveMeshPath(const Scene& scene, const std::string& scenePath) {
+    const QString mesh = QString::fromStdString(scene.object.meshPath);
+    if (QFileInfo(mesh).isAbsolute()) return scene.object.meshPath;
+    return QFileInfo(QString::fromStdString(scenePath)).dir().filePath(mesh).toStdString();
+}
+
+}  // namespace trigrasp::scene

@@ -1,0 +1,25 @@
+// Reading and writing the scene document; see docs/scene-format.md.
+#pragma once
+
+#include "scene/Scene.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace trigrasp::scene {
+
+class SceneError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Parses and validates; errors name the field, what was expected and what came.
+Scene loadScene(const std::string& path);
+Scene parseScene(const std::string& jsonText, const std::string& sourceName);
+std::string serializeScene(const Scene& scene);
+/// Atomic write: temporary file in the same directory, then rename.
+void saveScene(const Scene& scene, const std::string& path);
+/// The mesh path resolved against the scene file's directory.
+std::string resolveMeshPath(const Scene& scene, const std::string& scenePath);
+
+}  // namespace trigrasp::scene
