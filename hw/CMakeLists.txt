@@ -7,7 +7,18 @@ add_library(trigrasp_hw_codec STATIC
   codec/Messages.h codec/Messages.cpp
   codec/Wire.h codec/Wire.cpp
   codec/FrameDecoder.h codec/FrameDecoder.cpp
-  codec/SeqTracker.h codec/Throughput.h
+  codec/SeqTracker.h codec/Throughput.h codec/ForceLimit.h
 )
 target_include_directories(trigrasp_hw_codec PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trigrasp_hw_codec PRIVATE trigrasp_options)
+
+# The simulated hand: POSIX only, no Qt.
+add_library(trigrasp_handsim_model STATIC
+  sim/RigidMotion.h sim/RigidMotion.cpp
+  sim/HandModel.h sim/HandModel.cpp
+  sim/SimOptions.h sim/SimOptions.cpp
+  sim/SimPort.h sim/SimPort.cpp
+)
+target_link_libraries(trigrasp_handsim_model PUBLIC trigrasp_hw_codec PRIVATE trigrasp_options)
+add_executable(trigrasp-handsim sim/handsim_main.cpp)
+target_link_libraries(trigrasp-handsim PRIVATE trigrasp_handsim_model trigrasp_options)

@@ -1,0 +1,129 @@
+#include "hw/sim/HandModel.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace trigrasp::hw::sim {
+
+namespace {
+constexpr std::uint64_t kWatchdogUs = 100'000;
+}
+
+HandModel::HandModel(const HandConfig& config, FrameSink& sink)
+    : config_(config), sink_(sink), tips_(config.restTipsM), targets_(config.restTipsM) {}
+
+std::uint8_t HandModel::status() const {
+    return static_cast<std::uint8_t>((relaxed_ ? kStatusRelaxed : 0) |
+                                     (watchdogTripped_ ? kStatusWatchdog : 0) |
+                                     (overForce_ ? kStatusOverForce : 0));
+}
+
+void HandModel::onFrame(const Message& m, std::uint64_t nowUs) {
+    lastValidUs_ = nowUs;
+    if (m.type == MsgType::Hello) {
+        onHello(m, nowUs);
+        return;
+    }
+    if (!session_) return;
+    stats_.lost += hostSeq_.observe(m.seq);
+    switch (m.type) {
+    case MsgType::Command: onCommand(std::get<Command>(m.body), nowUs); break;
+    case MsgType::Estop:
+        ++stats_.estops;
+        relax();
+        send(makeAck(m.seq));
+        break;
+    default: break;  // HEARTBEAT keeps the watchdog fed; hand-to-host types are ignored
+    }
+}
+
+void HandModel::onHello(const Message& m, std::uint64_t nowUs) {
+    ++stats_.hellos;
+    hostSeq_.reset();
+    hostSeq_.observe(m.seq);
+    send(makeAck(m.seq));
+    seq_.reset();
+    send(makeHelloAck({config_.maxForceN, config_.maxForceN, config_.maxForceN},
+                      config_.name.data(), config_.name.size()));
+    session_ = true;
+    relaxed_ = false;
+    watchdogTripped_ = false;
+    overForce_ = false;
+    grasping_ = false;
+    forces_.fill(0.0f);
+    targets_ = tips_;
+    nextTelemetryUs_ = nowUs;
+}
+
+void HandModel::onCommand(const Command& c, std::uint64_t nowUs) {
+    ++stats_.commands;
+    if (relaxed_) return;  // after ESTOP or the watchdog, only a HELLO re-arms
+    for (int f = 0; f < 3; ++f) {
+        if (!forceWithinLimit(c.forcesN, f, config_.maxForceN)) {
+            ++stats_.refused;
+            overForce_ = true;
+            return;
+        }
+    }
+    overForce_ = false;
+    targets_ = c.tipsM;
+    const bool feasible = (c.flags & kFlagFeasible) != 0;
+    forces_ = feasible ? c.forcesN : Floats9{};
+    if (feasible && !grasping_) {
+        grasping_ = true;
+        graspStartUs_ = nowUs;
+        graspTips_ = tips_;
+    }
+    if (!feasible) grasping_ = false;
+}
+
+void HandModel::relax() {
+    relaxed_ = true;
+    grasping_ = false;
+    forces_.fill(0.0f);
+}
+
+void HandModel::servo(double dtS) {
+    if (relaxed_) return;
+    if (grasping_ && config_.motion.kind != MotionKind::None) {
+        tips_ = config_.motion.apply(graspTips_, double(lastTickUs_ - graspStartUs_) * 1e-6);
+        return;
+    }
+    const double step = config_.tipSpeedMps * dtS;
+    for (int f = 0; f < 3; ++f) {
+        double d[3], norm2 = 0;
+        for (int k = 0; k < 3; ++k) {
+            d[k] = double(targets_[3 * f + k]) - tips_[3 * f + k];
+            norm2 += d[k] * d[k];
+        }
+        const double norm = std::sqrt(norm2);
+        const double scale = norm <= step ? 1.0 : step / norm;
+        for (int k = 0; k < 3; ++k)
+            tips_[3 * f + k] = norm <= step ? targets_[3 * f + k]
+                                            : static_cast<float>(tips_[3 * f + k] + d[k] * scale);
+    }
+}
+
+void HandModel::tick(std::uint64_t nowUs) {
+    const double dtS = lastTickUs_ == 0 ? 0.0 : double(nowUs - lastTickUs_) * 1e-6;
+    lastTickUs_ = nowUs;
+    if (!session_) return;
+    if (!relaxed_ && nowUs - lastValidUs_ > kWatchdogUs) {
+        ++stats_.watchdogTrips;
+        watchdogTripped_ = true;
+        relax();
+    }
+    servo(dtS);
+    if (nowUs < nextTelemetryUs_) return;
+    const auto periodUs = static_cast<std::uint64_t>(1e6 / config_.telemetryHz);
+    nextTelemetryUs_ = std::max(nextTelemetryUs_ + periodUs, nowUs + periodUs / 2);
+    Telemetry t;
+    t.tUs = static_cast<std::uint32_t>(nowUs);
+    t.tipsM = tips_;
+    t.forcesN = forces_;
+    t.status = status();
+    ++stats_.telemetrySent;
+    send(makeTelemetry(t));
+}
+
+}  // namespace trigrasp::hw::sim

@@ -1,0 +1,82 @@
+// The simulated hand's behaviour under the protocol, driven by frames and a
+// clock: handshake, servoing to commanded targets, scripted object motion,
+// its own 100 ms watchdog and force limit. No I/O here.
+#pragma once
+
+#include "hw/codec/ForceLimit.h"
+#include "hw/codec/Messages.h"
+#include "hw/codec/SeqTracker.h"
+#include "hw/sim/RigidMotion.h"
+
+#include <cstdint>
+#include <string>
+
+namespace trigrasp::hw::sim {
+
+/// Where the model's frames go (with the seq the model assigned).
+class FrameSink {
+public:
+    virtual ~FrameSink() = default;
+    virtual void send(const Message& m, std::uint16_t seq) = 0;
+};
+
+struct HandConfig {
+    float maxForceN = 10.0f;       ///< per finger
+    double telemetryHz = 200.0;
+    double tipSpeedMps = 0.25;     ///< servo speed towards the targets
+    RigidMotion motion;
+    std::string name = "trigrasp-handsim";
+    Floats9 restTipsM{0.06f, 0.0f, 0.05f, -0.03f, 0.052f, 0.05f, -0.03f, -0.052f, 0.05f};
+};
+
+struct HandStats {
+    std::uint64_t hellos = 0;
+    std::uint64_t commands = 0;
+    std::uint64_t refused = 0;      ///< over max force
+    std::uint64_t lost = 0;         ///< seq gaps of the host's frames
+    std::uint64_t watchdogTrips = 0;
+    std::uint64_t estops = 0;
+    std::uint64_t telemetrySent = 0;
+};
+
+class HandModel {
+public:
+    HandModel(const HandConfig& config, FrameSink& sink);
+
+    void onFrame(const Message& m, std::uint64_t nowUs);
+    /// Advances servo, motion and watchdog; sends TELEMETRY when due.
+    void tick(std::uint64_t nowUs);
+
+    bool relaxed() const { return relaxed_; }
+    std::uint8_t status() const;
+    const Floats9& tips() const { return tips_; }
+    const HandStats& stats() const { return stats_; }
+
+private:
+    void onHello(const Message& m, std::uint64_t nowUs);
+    void onCommand(const Command& c, std::uint64_t nowUs);
+    void relax();
+    void servo(double dtS);
+    void send(const Message& m) { sink_.send(m, seq_.take()); }
+
+    HandConfig config_;
+    FrameSink& sink_;
+    SeqCounter seq_;
+    SeqTracker hostSeq_;
+    bool session_ = false;   ///< a HELLO has come
+    bool relaxed_ = true;
+    bool watchdogTripped_ = false;
+    bool overForce_ = false;
+    bool grasping_ = false;
+    std::uint64_t lastValidUs_ = 0;
+    std::uint64_t lastTickUs_ = 0;
+    std::uint64_t nextTelemetryUs_ = 0;
+    std::uint64_t graspStartUs_ = 0;
+    Floats9 tips_{};
+    Floats9 targets_{};
+    Floats9 forces_{};
+    Floats9 graspTips_{};
+    HandStats stats_;
+};
+
+}  // namespace trigrasp::hw::sim

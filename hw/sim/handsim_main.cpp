@@ -1,0 +1,146 @@
+// trigrasp-handsim: a simulated hand on a pseudo-terminal or serial device,
+// for developing and testing the host without hardware.
+#include "hw/codec/FrameDecoder.h"
+#include "hw/sim/HandModel.h"
+#include "hw/sim/SimOptions.h"
+#include "hw/sim/SimPort.h"
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <poll.h>
+#include <random>
+#include <thread>
+#include <unistd.h>
+
+using namespace trigrasp::hw;
+using namespace trigrasp::hw::sim;
+
+namespace {
+
+volatile std::sig_atomic_t gStop = 0;
+void onSignal(int) { gStop = 1; }
+
+std::uint64_t nowUs() {
+    static const auto start = std::chrono::steady_clock::now();
+    return static_cast<std::uint64_t>(
+        std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start).count());
+}
+
+/// Encodes frames onto the line, dropping or corrupting some when asked.
+class LineSink : public FrameSink {
+public:
+    LineSink(const SimOptions& o, SimPort& port) : o_(o), port_(port), rng_(o.seed) {}
+    void send(const Message& m, std::uint16_t seq) override {
+        std::uint8_t buf[kMaxWireFrame];
+        const std::size_t n = encodeFrame(m, seq, buf);
+        if (port_.fd() < 0 || silent) return;
+        if (o_.dropP > 0 && chance_(rng_) < o_.dropP) {
+            ++dropped;
+            return;
+        }
+        if (o_.corruptP > 0 && chance_(rng_) < o_.corruptP) {
+            const std::size_t at = std::uniform_int_distribution<std::size_t>(0, n - 2)(rng_);
+            buf[at] ^= static_cast<std::uint8_t>(1u << std::uniform_int_distribution<int>(0, 7)(rng_));
+            ++corrupted;
+        }
+        const ssize_t w = ::write(port_.fd(), buf, n);
+        if (w != static_cast<ssize_t>(n)) ++writeFailures;
+    }
+    bool silent = false;
+    std::uint64_t dropped = 0, corrupted = 0, writeFailures = 0;
+
+private:
+    const SimOptions& o_;
+    SimPort& port_;
+    std::mt19937 rng_;
+    std::uniform_real_distribution<double> chance_{0.0, 1.0};
+};
+
+bool openLine(const SimOptions& o, SimPort& port) {
+    const bool ok = o.pty ? port.openPty(o.link) : port.openDevice(o.port, o.baud);
+    if (!ok) {
+        std::fprintf(stderr, "trigrasp-handsim: %s\n", port.error().c_str());
+        return false;
+    }
+    std::printf("%s\n", o.link.empty() ? port.path().c_str() : o.link.c_str());
+    std::fflush(stdout);
+    return true;
+}
+
+void printStats(const HandModel& hand, const FrameDecoder& dec, const LineSink& sink) {
+    const HandStats& s = hand.stats();
+    std::fprintf(stderr,
+                 "trigrasp-handsim: hellos=%llu commands=%llu lost=%llu refused=%llu watchdog=%llu "
+                 "estops=%llu telemetry=%llu bad_frames=%llu crc_errors=%llu dropped=%llu corrupted=%llu\n",
+                 (unsigned long long)s.hellos, (unsigned long long)s.commands, (unsigned long long)s.lost,
+                 (unsigned long long)s.refused, (unsigned long long)s.watchdogTrips,
+                 (unsigned long long)s.estops, (unsigned long long)s.telemetrySent,
+                 (unsigned long long)dec.stats().badFrames(), (unsigned long long)dec.stats().badCrc,
+                 (unsigned long long)sink.dropped, (unsigned long long)sink.corrupted);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i)
+        if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+            std::fputs(simUsage(), stdout);
+            return 0;
+        }
+    std::string error;
+    const auto opts = parseSimOptions(argc, argv, error);
+    if (!opts) {
+        std::fprintf(stderr, "trigrasp-handsim: %s\n%s", error.c_str(), simUsage());
+        return 2;
+    }
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    std::signal(SIGPIPE, SIG_IGN);
+    SimPort port;
+    if (!openLine(*opts, port)) return 1;
+    LineSink sink(*opts, port);
+    HandModel hand(opts->hand, sink);
+    FrameDecoder decoder;
+    std::uint64_t firstHelloUs = 0;
+    bool stalled = false, disconnected = false;
+    std::uint8_t in[4096];
+    while (!gStop) {
+        const std::uint64_t now = nowUs();
+        if (opts->quitAfterS > 0 && now > opts->quitAfterS * 1e6) break;
+        if (firstHelloUs == 0 && hand.stats().hellos > 0) firstHelloUs = now;
+        const double sinceHelloS = firstHelloUs ? double(now - firstHelloUs) * 1e-6 : -1.0;
+        const bool stalling = opts->stallMs > 0 && sinceHelloS >= opts->stallAtS &&
+                              sinceHelloS < opts->stallAtS + opts->stallMs * 1e-3;
+        if (stalling && !stalled) std::fprintf(stderr, "trigrasp-handsim: stalling %.0f ms\n", opts->stallMs);
+        stalled = stalled || stalling;
+        if (!disconnected && opts->disconnectAfterS > 0 && sinceHelloS >= opts->disconnectAfterS) {
+            disconnected = true;
+            std::fprintf(stderr, "trigrasp-handsim: disconnecting for %.0f ms\n", opts->reappearMs);
+            port.close();
+            std::this_thread::sleep_for(std::chrono::microseconds(std::int64_t(opts->reappearMs * 1e3)));
+            if (!openLine(*opts, port)) return 1;
+            continue;
+        }
+        pollfd p{port.fd(), POLLIN, 0};
+        ::poll(&p, 1, 1);
+        const ssize_t got = ::read(port.fd(), in, sizeof in);
+        const std::uint64_t at = nowUs();
+        if (got > 0 && !stalling) {
+            const std::uint8_t* q = in;
+            std::size_t left = static_cast<std::size_t>(got);
+            while (left > 0) {
+                const std::size_t used = decoder.feed(q, left);
+                q += used;
+                left -= used;
+                if (decoder.hasFrame()) hand.onFrame(decoder.frame(), at);
+            }
+        }
+        sink.silent = stalling;
+        if (!stalling) hand.tick(at);
+    }
+    printStats(hand, decoder, sink);
+    return 0;
+}
