@@ -1,5 +1,10 @@
+# core/scene: meshes (assimp), mass properties, picking and collisions (Bullet),
+# the scene document (QtCore JSON). No widgets here.
 add_library(trigrasp_scene STATIC
-  Mesh.h MeshLoader.h MeshLoader.cpp
+  Mesh.h Mesh.cpp Units.h Units.cpp
+  MeshCleanup.h MeshCleanup.cpp AssimpScene.h AssimpScene.cpp MeshLoader.h MeshLoader.cpp
+  MassProperties.h MassProperties.cpp
+  BulletMesh.h BulletMesh.cpp RayPicker.h RayPicker.cpp CollisionWorld.h CollisionWorld.cpp
   Scene.h SceneIO.h SceneIO.cpp
 )
 target_include_directories(trigrasp_scene PUBLIC ${PROJECT_SOURCE_DIR}/core)

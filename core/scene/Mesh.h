@@ -17,6 +17,7 @@ struct TriangleMesh {
     std::vector<std::array<std::uint32_t, 3>> triangles;  ///< counter-clockwise seen from outside
     Eigen::Vector3d boundsMin = Eigen::Vector3d::Zero();
     Eigen::Vector3d boundsMax = Eigen::Vector3d::Zero();
+    bool watertight = false;  ///< closed, manifold, consistently wound (see MeshCleanup.h)
 
     Eigen::Vector3d faceNormal(std::size_t t) const;  ///< outward unit normal of triangle t
     double diagonal() const { return (boundsMax - boundsMin).norm(); }

@@ -1,77 +1,172 @@
 #include "scene/MeshLoader.h"
 
+#include "scene/AssimpScene.h"
+
 #include <assimp/Importer.hpp>
+#include <assimp/ProgressHandler.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include <Eigen/Geometry>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <system_error>
 
 namespace trigrasp::scene {
-
-Eigen::Vector3d TriangleMesh::faceNormal(std::size_t t) const {
-    const auto& tri = triangles[t];
-    const Eigen::Vector3d e1 = vertices[tri[1]] - vertices[tri[0]];
-    const Eigen::Vector3d e2 = vertices[tri[2]] - vertices[tri[0]];
-    return e1.cross(e2).normalized();
-}
-
 namespace {
 
-void appendNode(const aiScene& s, const aiNode& node, const aiMatrix4x4& parent, double scale,
-                TriangleMesh& out) {
-    const aiMatrix4x4 world = parent * node.mTransformation;
-    for (unsigned m = 0; m < node.mNumMeshes; ++m) {
-        const aiMesh& mesh = *s.mMeshes[node.mMeshes[m]];
-        if (!(mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-        const auto base = static_cast<std::uint32_t>(out.vertices.size());
-        for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-            const aiVector3D p = world * mesh.mVertices[v];
-            out.vertices.emplace_back(p.x * scale, p.y * scale, p.z * scale);
-        }
-        for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
-            const aiFace& face = mesh.mFaces[f];
-            if (face.mNumIndices != 3) continue;
-            out.triangles.push_back(
-                {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
-        }
+/// Forwards assimp's progress (import share: 0 .. 0.7) and aborts on cancel.
+class Handler : public Assimp::ProgressHandler {
+public:
+    Handler(const MeshLoader::Progress& progress, const MeshLoader& loader)
+        : progress_(progress), loader_(loader) {}
+    bool Update(float percentage) override {
+        if (progress_ && percentage >= 0) progress_(0.7 * std::clamp(double(percentage), 0.0, 1.0));
+        return !loader_.cancelled();
     }
-    for (unsigned c = 0; c < node.mNumChildren; ++c)
-        appendNode(s, *node.mChildren[c], world, scale, out);
+
+private:
+    const MeshLoader::Progress& progress_;
+    const MeshLoader& loader_;
+};
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    if (!ext.empty()) ext.erase(0, 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
 }
 
-void computeVertexNormals(TriangleMesh& mesh) {
-    mesh.vertexNormals.assign(mesh.vertices.size(), Eigen::Vector3d::Zero());
-    for (const auto& tri : mesh.triangles) {
-        const Eigen::Vector3d n = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]])
-                                      .cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
-        for (auto i : tri) mesh.vertexNormals[i] += n;  // area weighted
-    }
-    for (auto& n : mesh.vertexNormals) {
-        const double len = n.norm();
-        n = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::UnitZ();
-    }
+std::string joined(const std::vector<std::string>& items) {
+    std::string s;
+    for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
+    return s;
+}
+
+void checkFile(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const auto status = fs::status(path, ec);
+    if (ec || !fs::exists(status)) throw MeshLoadError("cannot open mesh '" + path + "': no such file");
+    if (!fs::is_regular_file(status)) throw MeshLoadError("cannot open mesh '" + path + "': not a regular file");
+    if (fs::file_size(path, ec) == 0 && !ec)
+        throw MeshLoadError("cannot read mesh '" + path + "': the file is empty (0 bytes)");
+    const std::string ext = lowerExtension(path);
+    const auto known = supportedMeshExtensions();
+    if (std::find(known.begin(), known.end(), ext) == known.end())
+        throw MeshLoadError("cannot read mesh '" + path + "': expected a mesh file extension (" +
+                            joined({"obj", "stl", "ply", "off", "gltf", "glb", "3mf", "dae", "..."}) +
+                            "), got '" + (ext.empty() ? std::string("no extension") : "." + ext) + "'");
+}
+
+std::string scaleText(double s) {
+    std::ostringstream o;
+    o << s;
+    return o.str();
 }
 
 }  // namespace
 
-MeshLoadResult loadMesh(const std::string& path, double scale) {
-    Assimp::Importer importer;
-    const aiScene* s = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-    if (!s || !s->mRootNode)
-        throw MeshLoadError("cannot read mesh '" + path + "': " + importer.GetErrorString());
-    auto mesh = std::make_shared<TriangleMesh>();
-    appendNode(*s, *s->mRootNode, aiMatrix4x4(), scale, *mesh);
-    if (mesh->triangles.empty())
-        throw MeshLoadError("mesh '" + path + "' has no triangles");
-    mesh->boundsMin = mesh->boundsMax = mesh->vertices.front();
-    for (const auto& v : mesh->vertices) {
-        mesh->boundsMin = mesh->boundsMin.cwiseMin(v);
-        mesh->boundsMax = mesh->boundsMax.cwiseMax(v);
-    }
-    computeVertexNormals(*mesh);
-    return {mesh, {}};
+std::vector<std::string> supportedMeshExtensions() {
+    static const std::vector<std::string> list = [] {
+        Assimp::Importer importer;
+        std::string all;
+        importer.GetExtensionList(all);  // "*.3ds;*.obj;..."
+        std::vector<std::string> out;
+        std::stringstream ss(all);
+        for (std::string item; std::getline(ss, item, ';');)
+            if (item.size() > 2) out.push_back(item.substr(2));
+        return out;
+    }();
+    return list;
 }
+
+void MeshLoader::report(double fraction) const {
+    if (progress_) progress_(fraction);
+}
+
+void MeshLoader::checkCancelled() const {
+    if (cancelled()) throw MeshLoadCancelled("loading cancelled");
+}
+
+MeshLoadResult MeshLoader::load(const std::string& path, Units units) {
+    return loadScaled(path, units, unitScale(units));
+}
+
+MeshLoadResult MeshLoader::load(const std::string& path, double scale) {
+    if (!std::isfinite(scale) || !(scale > 0))
+        throw MeshLoadError("mesh scale: expected a finite positive number, got " + scaleText(scale));
+    Units units = Units::Auto;  // a custom scale has no unit name
+    for (Units u : {Units::Millimetre, Units::Centimetre, Units::Metre})
+        if (unitScale(u) == scale) units = u;
+    MeshLoadResult r = loadScaled(path, units == Units::Auto ? Units::Metre : units, scale);
+    r.units = units;
+    return r;
+}
+
+MeshLoadResult MeshLoader::loadScaled(const std::string& path, Units units, double scale) {
+    checkFile(path);
+    checkCancelled();
+    Assimp::Importer importer;
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);  // keep file axes
+    importer.SetProgressHandler(new Handler(progress_, *this));  // owned by the importer
+    const aiScene* s = nullptr;
+    try {
+        s = importer.ReadFile(path, aiProcess_Triangulate);
+    } catch (const std::exception& e) {
+        throw MeshLoadError("cannot read mesh '" + path + "': " + e.what());
+    }
+    checkCancelled();
+    if (!s || !s->mRootNode)
+        throw MeshLoadError("cannot read mesh '" + path + "': expected a valid ." + lowerExtension(path) +
+                            " file, assimp says: " + importer.GetErrorString());
+    RawMesh raw;
+    CollectCounts counts;
+    collectTriangles(*s, raw, counts);
+    importer.FreeScene();
+    report(0.75);
+    checkCancelled();
+
+    MeshLoadResult result;
+    auto mesh = std::make_shared<TriangleMesh>(cleanupMesh(std::move(raw), result.report));
+    report(0.95);
+    if (mesh->triangles.empty()) {
+        std::string why = "expected at least one usable triangle, got none";
+        if (result.report.droppedTriangles())
+            why += " (all " + std::to_string(result.report.inputTriangles) + " were degenerate or non-finite)";
+        if (counts.otherPrimitives) why += " (" + std::to_string(counts.otherPrimitives) + " points/lines ignored)";
+        throw MeshLoadError("cannot use mesh '" + path + "': " + why);
+    }
+    const Eigen::Vector3d extent = mesh->boundsMax - mesh->boundsMin;
+    result.fileExtent = extent.maxCoeff();
+    if (units == Units::Auto) {
+        units = guessUnits(result.fileExtent);
+        scale = unitScale(units);
+        result.unitsGuessed = true;
+    }
+    result.units = units;
+    result.scale = scale;
+    if (scale != 1.0) {
+        for (auto& v : mesh->vertices) v *= scale;
+        mesh->boundsMin *= scale;
+        mesh->boundsMax *= scale;
+    }
+    if (counts.badIndices)
+        result.warnings.push_back("dropped " + std::to_string(counts.badIndices) +
+                                  " triangles whose vertex indices are out of range");
+    if (counts.otherPrimitives)
+        result.warnings.push_back("ignored " + std::to_string(counts.otherPrimitives) + " point and line primitives");
+    for (auto& w : result.report.warnings()) result.warnings.push_back(std::move(w));
+    result.mesh = std::move(mesh);
+    report(1.0);
+    return result;
+}
+
+MeshLoadResult loadMesh(const std::string& path, double scale) { return MeshLoader().load(path, scale); }
+
+MeshLoadResult loadMesh(const std::string& path, Units units) { return MeshLoader().load(path, units); }
 
 }  // namespace trigrasp::scene

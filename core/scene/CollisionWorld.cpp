@@ -1,0 +1,188 @@
+#include "scene/CollisionWorld.h"
+
+#include <btBulletCollisionCommon.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace trigrasp::scene {
+namespace {
+
+enum Group : int { kObjectGroup = 1, kEnvGroup = 2, kFingerGroup = 4 };
+
+btVector3 toBt(const Eigen::Vector3d& v) {
+    return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z())};
+}
+
+Eigen::Vector3d fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+btTransform toBt(const Eigen::Isometry3d& p) {
+    const Eigen::Matrix3d r = p.linear();
+    const btMatrix3x3 m(btScalar(r(0, 0)), btScalar(r(0, 1)), btScalar(r(0, 2)), btScalar(r(1, 0)),
+                        btScalar(r(1, 1)), btScalar(r(1, 2)), btScalar(r(2, 0)), btScalar(r(2, 1)),
+                        btScalar(r(2, 2)));
+    return btTransform(m, toBt(p.translation()));
+}
+
+/// Pose of a z-axis capsule whose rounded end touches TIP and which runs along OUTWARD.
+Eigen::Isometry3d capsulePose(const FingerPose& f, double radius, double segment) {
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    const Eigen::Vector3d out = f.outward.normalized();
+    p.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), out).toRotationMatrix();
+    p.translation() = f.tip + (radius + 0.5 * segment) * out;
+    return p;
+}
+
+BodyId bodyOf(const btCollisionObject* o) {
+    return {static_cast<BodyKind>(o->getUserIndex()), o->getUserIndex2()};
+}
+
+}  // namespace
+
+std::string describe(BodyId body) {
+    switch (body.kind) {
+        case BodyKind::Object: return "object";
+        case BodyKind::Table: return "table";
+        case BodyKind::Box: return "box " + std::to_string(body.index);
+        case BodyKind::Finger: return "finger " + std::to_string(body.index);
+    }
+    return "?";
+}
+
+struct CollisionWorld::Impl {
+    BulletMeshPtr mesh;
+    CollisionSettings settings;
+    EnvironmentDesc env;
+    std::array<FingerDesc, 3> fingerDesc;
+    btDefaultCollisionConfiguration config;
+    btCollisionDispatcher dispatcher{&config};
+    btDbvtBroadphase broadphase;
+    btCollisionWorld world{&dispatcher, &broadphase, &config};
+    btCollisionObject object;
+    btStaticPlaneShape tableShape{btVector3(0, 0, 1), 0};
+    btCollisionObject table;
+    std::vector<std::unique_ptr<btBoxShape>> boxShapes;
+    std::vector<std::unique_ptr<btCollisionObject>> boxes;
+    std::array<std::unique_ptr<btCapsuleShapeZ>, 3> capsuleShapes;
+    std::array<btCollisionObject, 3> capsules;
+    std::array<Eigen::Vector3d, 3> tipsObject{};
+    std::vector<CollisionPair> pairs;
+
+    void add(btCollisionObject& o, btCollisionShape* shape, BodyKind kind, int index, int group, int mask) {
+        o.setCollisionShape(shape);
+        o.setUserIndex(static_cast<int>(kind));
+        o.setUserIndex2(index);
+        world.addCollisionObject(&o, group, mask);
+    }
+
+    bool ownContact(const CollisionPair& p, const Eigen::Vector3d& onObject) const {
+        const int finger = p.a.kind == BodyKind::Finger ? p.a.index : p.b.index;
+        const double r = fingerDesc[finger - 1].capsuleRadius;
+        return (onObject - tipsObject[finger - 1]).norm() < r && p.depth < 0.5 * r;
+    }
+
+    void objectOnTable(const Eigen::Isometry3d& worldFromObject) {
+        if (!env.hasTable) return;
+        const auto& verts = mesh->mesh().vertices;
+        const Eigen::RowVector3d zRow = worldFromObject.linear().row(2);
+        double lowest = INFINITY;
+        std::size_t at = 0;
+        for (std::size_t i = 0; i < verts.size(); ++i) {
+            const double z = zRow.dot(verts[i]);
+            if (z < lowest) lowest = z, at = i;
+        }
+        const double depth = env.tableHeight - (lowest + worldFromObject.translation().z());
+        if (depth > settings.touchToleranceM)
+            pairs.push_back({{BodyKind::Object, 0}, {BodyKind::Table, 0}, depth, worldFromObject * verts[at]});
+    }
+};
+
+CollisionWorld::CollisionWorld(BulletMeshPtr object, const EnvironmentDesc& environment,
+                               const std::array<FingerDesc, 3>& fingers, CollisionSettings settings)
+    : impl_(std::make_unique<Impl>()) {
+    Impl& w = *impl_;
+    if (!object) throw std::invalid_argument("CollisionWorld: expected an object mesh, got none");
+    w.mesh = std::move(object);
+    w.settings = settings;
+    w.env = environment;
+    w.fingerDesc = fingers;
+    w.add(w.object, w.mesh->shape(), BodyKind::Object, 0, kObjectGroup, kEnvGroup | kFingerGroup);
+    if (environment.hasTable) w.add(w.table, &w.tableShape, BodyKind::Table, 0, kEnvGroup, kFingerGroup);
+    for (std::size_t i = 0; i < environment.boxes.size(); ++i) {
+        const Eigen::Vector3d h = environment.boxes[i].halfExtents;
+        if (!(h.minCoeff() > 0)) throw std::invalid_argument("environment.boxes: expected positive half extents");
+        w.boxShapes.push_back(std::make_unique<btBoxShape>(toBt(h)));
+        w.boxShapes.back()->setMargin(static_cast<btScalar>(std::min(1e-3, 0.1 * h.minCoeff())));
+        w.boxes.push_back(std::make_unique<btCollisionObject>());
+        w.add(*w.boxes.back(), w.boxShapes.back().get(), BodyKind::Box, static_cast<int>(i + 1), kEnvGroup,
+              kObjectGroup | kFingerGroup);
+    }
+    for (int i = 0; i < 3; ++i) {
+        const double r = fingers[i].capsuleRadius, len = fingers[i].capsuleLength;
+        if (!(r > 0) || !(len >= 2 * r))
+            throw std::invalid_argument("fingers[" + std::to_string(i) +
+                                        "]: expected capsule_radius > 0 and capsule_length >= 2 * capsule_radius");
+        w.capsuleShapes[i] = std::make_unique<btCapsuleShapeZ>(static_cast<btScalar>(r), static_cast<btScalar>(len - 2 * r));
+        w.add(w.capsules[i], w.capsuleShapes[i].get(), BodyKind::Finger, i + 1, kFingerGroup,
+              kObjectGroup | kEnvGroup | kFingerGroup);
+    }
+    const std::size_t bodies = 2 + environment.boxes.size() + 3;
+    w.pairs.reserve(bodies * bodies);
+}
+
+CollisionWorld::~CollisionWorld() {
+    auto& w = *impl_;
+    for (int i = w.world.getNumCollisionObjects() - 1; i >= 0; --i)
+        w.world.removeCollisionObject(w.world.getCollisionObjectArray()[i]);
+}
+
+const std::vector<CollisionPair>& CollisionWorld::query(const Eigen::Isometry3d& worldFromObject,
+                                                        const std::array<FingerPose, 3>& fingers) {
+    Impl& w = *impl_;
+    w.pairs.clear();
+    const Eigen::Isometry3d objectFromWorld = worldFromObject.inverse();
+    Eigen::Isometry3d tableWorld = Eigen::Isometry3d::Identity();
+    tableWorld.translation().z() = w.env.tableHeight;
+    w.table.setWorldTransform(toBt(objectFromWorld * tableWorld));
+    for (std::size_t i = 0; i < w.boxes.size(); ++i)
+        w.boxes[i]->setWorldTransform(toBt(objectFromWorld * w.env.boxes[i].worldFromBox));
+    for (int i = 0; i < 3; ++i) {
+        const FingerDesc& d = w.fingerDesc[i];
+        const FingerPose local{objectFromWorld * fingers[i].tip, objectFromWorld.linear() * fingers[i].outward};
+        w.tipsObject[i] = local.tip;
+        w.capsules[i].setWorldTransform(toBt(capsulePose(local, d.capsuleRadius, d.capsuleLength - 2 * d.capsuleRadius)));
+    }
+    for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) w.dispatcher.getManifoldByIndexInternal(i)->clearManifold();
+    w.world.performDiscreteCollisionDetection();
+
+    w.objectOnTable(worldFromObject);
+    for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) {
+        const btPersistentManifold* m = w.dispatcher.getManifoldByIndexInternal(i);
+        CollisionPair pair{bodyOf(m->getBody0()), bodyOf(m->getBody1()), 0.0, {}};
+        const bool fingerObject = (pair.a.kind == BodyKind::Object) != (pair.b.kind == BodyKind::Object) &&
+                                  (pair.a.kind == BodyKind::Finger || pair.b.kind == BodyKind::Finger);
+        for (int k = 0; k < m->getNumContacts(); ++k) {
+            const btManifoldPoint& pt = m->getContactPoint(k);
+            CollisionPair candidate = pair;
+            candidate.depth = -pt.getDistance();
+            if (candidate.depth <= w.settings.touchToleranceM || candidate.depth <= pair.depth) continue;
+            const btVector3& onObject = pair.a.kind == BodyKind::Object ? pt.m_positionWorldOnA : pt.m_positionWorldOnB;
+            if (fingerObject && w.ownContact(candidate, fromBt(onObject))) continue;
+            pair.depth = candidate.depth;
+            pair.pointWorld = worldFromObject * fromBt(pt.m_positionWorldOnA);
+        }
+        if (pair.depth > 0) w.pairs.push_back(pair);
+    }
+    return w.pairs;
+}
+
+std::array<FingerPose, 3> fingerPoses(const Scene& scene, const Eigen::Isometry3d& worldFromObject) {
+    std::array<FingerPose, 3> f;
+    for (int i = 0; i < 3; ++i) {
+        f[i].tip = worldFromObject * scene.contacts[i].position;
+        f[i].outward = -(worldFromObject.linear() * scene.contacts[i].normalInward).normalized();
+    }
+    return f;
+}
+
+}  // namespace trigrasp::scene

@@ -1,0 +1,70 @@
+// Collision checks for the grasp scene (Bullet): the object's concave mesh,
+// the table plane and boxes, one capsule per finger. The object moves; the
+// world is evaluated in the object frame (the BVH of the mesh stays fixed, the
+// table, boxes and fingers move by the inverse pose), which is the same
+// geometry as moving the mesh and keeps the query cheap.
+#pragma once
+
+#include "scene/BulletMesh.h"
+#include "scene/Scene.h"
+
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace trigrasp::scene {
+
+enum class BodyKind { Object, Table, Box, Finger };
+
+struct BodyId {
+    BodyKind kind = BodyKind::Object;
+    int index = 0;  ///< box index, or finger 1..3; 0 otherwise
+    bool operator==(const BodyId&) const = default;
+};
+
+std::string describe(BodyId body);  ///< "object", "table", "box 2", "finger 1"
+
+struct CollisionPair {
+    BodyId a, b;
+    double depth = 0.0;                                       ///< penetration, m, > tolerance
+    Eigen::Vector3d pointWorld = Eigen::Vector3d::Zero();     ///< deepest point found, on body a
+};
+
+/// A fingertip in the world frame and the direction its finger comes from.
+struct FingerPose {
+    Eigen::Vector3d tip = Eigen::Vector3d::Zero();
+    Eigen::Vector3d outward = Eigen::Vector3d::UnitX();  ///< unit, out of the object at the contact
+};
+
+struct CollisionSettings {
+    /// Overlaps up to this depth count as touching (a resting object, a finger on its contact).
+    double touchToleranceM = 2e-4;
+};
+
+class CollisionWorld {
+public:
+    /// Object mesh (object frame, metres), environment and finger capsules from the scene.
+    CollisionWorld(BulletMeshPtr object, const EnvironmentDesc& environment, const std::array<FingerDesc, 3>& fingers,
+                   CollisionSettings settings = {});
+    ~CollisionWorld();
+    CollisionWorld(const CollisionWorld&) = delete;
+    CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+    /// Every colliding pair for the object at WORLDFROMOBJECT and the fingers
+    /// at their poses. The returned buffer is reused by the next query; the
+    /// query allocates nothing of its own.
+    const std::vector<CollisionPair>& query(const Eigen::Isometry3d& worldFromObject,
+                                            const std::array<FingerPose, 3>& fingers);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// Finger poses for the scene's contacts at the object's pose: the tip on the
+/// contact, the finger along the outward normal.
+std::array<FingerPose, 3> fingerPoses(const Scene& scene, const Eigen::Isometry3d& worldFromObject);
+
+}  // namespace trigrasp::scene

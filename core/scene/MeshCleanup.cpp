@@ -1,0 +1,248 @@
+#include "scene/MeshCleanup.h"
+
+#include <Eigen/Geometry>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace trigrasp::scene {
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+std::uint64_t bitsOf(double d) {
+    d += 0.0;  // -0.0 and 0.0 weld
+    std::uint64_t u = 0;
+    std::memcpy(&u, &d, sizeof u);
+    return u;
+}
+
+std::uint64_t hashPosition(const Eigen::Vector3d& p) {
+    std::uint64_t h = bitsOf(p.x()) * 0x9E3779B97F4A7C15ull;
+    h ^= bitsOf(p.y()) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
+    h ^= bitsOf(p.z()) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+    return h ^ (h >> 29);
+}
+
+/// Welds exactly equal positions (open addressing); non-finite ones map to kNone.
+std::vector<std::uint32_t> weld(const std::vector<Eigen::Vector3d>& in, std::vector<Eigen::Vector3d>& out) {
+    const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, 2 * in.size()));
+    std::vector<std::uint32_t> table(capacity, kNone);
+    std::vector<std::uint32_t> remap(in.size(), kNone);
+    out.clear();
+    out.reserve(in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        const Eigen::Vector3d& p = in[i];
+        if (!p.allFinite()) continue;
+        std::size_t slot = hashPosition(p) & (capacity - 1);
+        while (table[slot] != kNone && out[table[slot]] != p) slot = (slot + 1) & (capacity - 1);
+        if (table[slot] == kNone) {
+            table[slot] = static_cast<std::uint32_t>(out.size());
+            out.push_back(p);
+        }
+        remap[i] = table[slot];
+    }
+    return remap;
+}
+
+bool degenerate(const std::array<std::uint32_t, 3>& t, const std::vector<Eigen::Vector3d>& v) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+    const Eigen::Vector3d e1 = v[t[1]] - v[t[0]], e2 = v[t[2]] - v[t[0]], e3 = v[t[2]] - v[t[1]];
+    const double longest = std::max({e1.squaredNorm(), e2.squaredNorm(), e3.squaredNorm()});
+    return e1.cross(e2).norm() <= 1e-12 * longest;  // corners collinear to rounding
+}
+
+/// Faces around each vertex, compressed rows.
+struct VertexFaces {
+    std::vector<std::uint32_t> start, faces;
+    VertexFaces(std::size_t vertexCount, const std::vector<std::array<std::uint32_t, 3>>& tris)
+        : start(vertexCount + 1, 0), faces(3 * tris.size()) {
+        for (const auto& t : tris)
+            for (auto i : t) ++start[i + 1];
+        for (std::size_t i = 0; i < vertexCount; ++i) start[i + 1] += start[i];
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::uint32_t f = 0; f < tris.size(); ++f)
+            for (auto i : tris[f]) faces[fill[i]++] = f;
+    }
+};
+
+int cornerOf(const std::array<std::uint32_t, 3>& t, std::uint32_t v) {
+    return t[0] == v ? 0 : t[1] == v ? 1 : t[2] == v ? 2 : -1;
+}
+
+struct Topology {
+    /// Per face edge (3f + e, edge from corner e to e+1): the other face, kNone
+    /// on a boundary or non-manifold edge.
+    std::vector<std::uint32_t> neighbour;
+    std::vector<bool> manifoldClosed;  ///< per face: all three edges shared by exactly two faces
+};
+
+Topology analyse(const std::vector<std::array<std::uint32_t, 3>>& tris, std::size_t vertexCount,
+                 CleanupReport& report) {
+    const VertexFaces around(vertexCount, tris);
+    Topology topo{std::vector<std::uint32_t>(3 * tris.size(), kNone), std::vector<bool>(tris.size(), true)};
+    for (std::uint32_t f = 0; f < tris.size(); ++f) {
+        for (int e = 0; e < 3; ++e) {
+            const std::uint32_t a = tris[f][e], b = tris[f][(e + 1) % 3];
+            std::uint32_t users = 1, other = kNone, smallest = f;
+            for (std::uint32_t k = around.start[a]; k < around.start[a + 1]; ++k) {
+                const std::uint32_t g = around.faces[k];
+                if (g == f || cornerOf(tris[g], b) < 0) continue;
+                ++users;
+                other = g;
+                smallest = std::min(smallest, g);
+            }
+            if (users == 2) {
+                topo.neighbour[3 * f + e] = other;
+                continue;
+            }
+            topo.manifoldClosed[f] = false;
+            if (users == 1) ++report.boundaryEdges;
+            else if (smallest == f) ++report.nonManifoldEdges;
+        }
+    }
+    return topo;
+}
+
+/// Edge a->b of face f runs the same way in face g (before any flips)?
+bool sameDirection(const std::array<std::uint32_t, 3>& g, std::uint32_t a, std::uint32_t b) {
+    const int ca = cornerOf(g, a);
+    return g[(ca + 1) % 3] == b;
+}
+
+double signedVolume(const std::vector<std::uint32_t>& faces, const std::vector<std::array<std::uint32_t, 3>>& tris,
+                    const std::vector<std::uint8_t>& flip, const std::vector<Eigen::Vector3d>& v) {
+    double six = 0;
+    for (auto f : faces) {
+        const auto& t = tris[f];
+        const double d = v[t[0]].dot(v[t[1]].cross(v[t[2]]));
+        six += flip[f] ? -d : d;
+    }
+    return six / 6.0;
+}
+
+/// Consistent winding per edge-connected part; closed parts face outward,
+/// open ones keep the winding most of their triangles had.
+void orient(std::vector<std::array<std::uint32_t, 3>>& tris, const std::vector<Eigen::Vector3d>& v,
+            const Topology& topo, CleanupReport& report) {
+    std::vector<std::uint8_t> flip(tris.size(), 0), seen(tris.size(), 0);
+    std::vector<std::uint32_t> part;
+    for (std::uint32_t seed = 0; seed < tris.size(); ++seed) {
+        if (seen[seed]) continue;
+        ++report.components;
+        part.clear();
+        part.push_back(seed);
+        seen[seed] = 1;
+        bool closed = true;
+        for (std::size_t q = 0; q < part.size(); ++q) {
+            const std::uint32_t f = part[q];
+            closed = closed && topo.manifoldClosed[f];
+            for (int e = 0; e < 3; ++e) {
+                const std::uint32_t g = topo.neighbour[3 * f + e];
+                if (g == kNone) continue;
+                const bool same = sameDirection(tris[g], tris[f][e], tris[f][(e + 1) % 3]);
+                const std::uint8_t want = static_cast<std::uint8_t>(same ^ flip[f]);
+                if (!seen[g]) {
+                    seen[g] = 1;
+                    flip[g] = want;
+                    part.push_back(g);
+                } else if (flip[g] != want) {
+                    report.orientable = false;
+                }
+            }
+        }
+        std::size_t flipped = 0;
+        for (auto f : part) flipped += flip[f];
+        const bool turn = closed ? signedVolume(part, tris, flip, v) < 0 : 2 * flipped > part.size();
+        if (turn)
+            for (auto f : part) flip[f] ^= 1;
+    }
+    for (std::size_t f = 0; f < tris.size(); ++f) {
+        if (!flip[f]) continue;
+        std::swap(tris[f][1], tris[f][2]);
+        ++report.flippedTriangles;
+    }
+}
+
+}  // namespace
+
+std::vector<std::string> CleanupReport::warnings() const {
+    std::vector<std::string> w;
+    if (nonFiniteTriangles)
+        w.push_back("dropped " + std::to_string(nonFiniteTriangles) + " of " + std::to_string(inputTriangles) +
+                    " triangles with a NaN or infinite coordinate");
+    if (degenerateTriangles)
+        w.push_back("dropped " + std::to_string(degenerateTriangles) + " of " + std::to_string(inputTriangles) +
+                    " degenerate triangles (zero area)");
+    if (boundaryEdges)
+        w.push_back("the mesh is open (" + std::to_string(boundaryEdges) +
+                    " boundary edges): volume, centre of mass and inertia are not those of a solid");
+    if (nonManifoldEdges)
+        w.push_back(std::to_string(nonManifoldEdges) +
+                    " non-manifold edges (shared by three or more triangles): mass properties are unreliable");
+    if (!orientable) w.push_back("the surface has no consistent winding: mass properties are unreliable");
+    if (flippedTriangles)
+        w.push_back("re-wound " + std::to_string(flippedTriangles) + " triangles to a consistent outward winding");
+    return w;
+}
+
+TriangleMesh cleanupMesh(RawMesh raw, CleanupReport& report) {
+    report = CleanupReport{};
+    report.inputTriangles = raw.triangles.size();
+    std::vector<Eigen::Vector3d> welded;
+    const std::vector<std::uint32_t> remap = weld(raw.positions, welded);
+    raw.positions = {};
+
+    std::vector<std::array<std::uint32_t, 3>> kept;
+    kept.reserve(raw.triangles.size());
+    for (const auto& t : raw.triangles) {
+        std::array<std::uint32_t, 3> m{};
+        bool finite = true;
+        for (int k = 0; k < 3; ++k) {
+            m[k] = t[k] < remap.size() ? remap[t[k]] : kNone;
+            finite = finite && m[k] != kNone;
+        }
+        if (!finite) ++report.nonFiniteTriangles;
+        else if (degenerate(m, welded)) ++report.degenerateTriangles;
+        else kept.push_back(m);
+    }
+    raw.triangles = {};
+
+    TriangleMesh mesh;
+    std::vector<std::uint32_t> compact(welded.size(), kNone);
+    for (auto& t : kept)
+        for (auto& i : t) {
+            if (compact[i] == kNone) {
+                compact[i] = static_cast<std::uint32_t>(mesh.vertices.size());
+                mesh.vertices.push_back(welded[i]);
+            }
+            i = compact[i];
+        }
+    mesh.triangles = std::move(kept);
+    const Topology topo = analyse(mesh.triangles, mesh.vertices.size(), report);
+    orient(mesh.triangles, mesh.vertices, topo, report);
+    mesh.watertight = report.watertight() && !mesh.triangles.empty();
+    finishMesh(mesh);
+    return mesh;
+}
+
+void finishMesh(TriangleMesh& mesh) {
+    mesh.boundsMin = mesh.boundsMax = mesh.vertices.empty() ? Eigen::Vector3d::Zero() : mesh.vertices.front();
+    for (const auto& v : mesh.vertices) {
+        mesh.boundsMin = mesh.boundsMin.cwiseMin(v);
+        mesh.boundsMax = mesh.boundsMax.cwiseMax(v);
+    }
+    mesh.vertexNormals.assign(mesh.vertices.size(), Eigen::Vector3d::Zero());
+    for (const auto& t : mesh.triangles) {
+        const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                                      .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+        for (auto i : t) mesh.vertexNormals[i] += n;  // area weighted
+    }
+    for (auto& n : mesh.vertexNormals) {
+        const double len = n.norm();
+        n = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::UnitZ();
+    }
+}
+
+}  // namespace trigrasp::scene

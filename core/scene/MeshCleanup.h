@@ -1,0 +1,41 @@
+// Turns a triangle soup into a usable TriangleMesh: welds equal positions,
+// drops triangles with non-finite or coincident corners, makes the winding
+// consistent across shared edges and outward on closed parts, and reports
+// what it found (boundary and non-manifold edges, what was dropped).
+#pragma once
+
+#include "scene/Mesh.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace trigrasp::scene {
+
+struct RawMesh {
+    std::vector<Eigen::Vector3d> positions;
+    std::vector<std::array<std::uint32_t, 3>> triangles;  ///< indices into positions
+};
+
+struct CleanupReport {
+    std::size_t inputTriangles = 0;
+    std::size_t nonFiniteTriangles = 0;   ///< a corner with a NaN or infinite coordinate
+    std::size_t degenerateTriangles = 0;  ///< two corners at one point, or zero area
+    std::size_t boundaryEdges = 0;        ///< used by one triangle: the mesh is open
+    std::size_t nonManifoldEdges = 0;     ///< used by three or more triangles
+    std::size_t flippedTriangles = 0;     ///< re-wound to agree with their neighbours / face outward
+    std::size_t components = 0;           ///< edge-connected parts
+    bool orientable = true;               ///< false when no consistent winding exists (Moebius-like)
+    bool watertight() const { return boundaryEdges == 0 && nonManifoldEdges == 0 && orientable; }
+    std::size_t droppedTriangles() const { return nonFiniteTriangles + degenerateTriangles; }
+    /// Human-readable warnings, one per finding; empty for a clean closed mesh.
+    std::vector<std::string> warnings() const;
+};
+
+/// Consumes RAW. The result may have zero triangles (the caller decides).
+TriangleMesh cleanupMesh(RawMesh raw, CleanupReport& report);
+
+/// Sets boundsMin/boundsMax and the smoothed outward vertex normals.
+void finishMesh(TriangleMesh& mesh);
+
+}  // namespace trigrasp::scene
