@@ -22,3 +22,13 @@ add_library(trigrasp_handsim_model STATIC
 target_link_libraries(trigrasp_handsim_model PUBLIC trigrasp_hw_codec PRIVATE trigrasp_options)
 add_executable(trigrasp-handsim sim/handsim_main.cpp)
 target_link_libraries(trigrasp-handsim PRIVATE trigrasp_handsim_model trigrasp_options)
+
+# The host side: serial link and session (QtCore, QtSerialPort; no widgets).
+add_library(trigrasp_hw STATIC
+  link/Clock.h link/LinkStats.h
+  link/CommandSource.h link/CommandSource.cpp
+  link/SerialLink.h link/SerialLink.cpp
+  link/Session.h link/Session.cpp link/SessionFrames.cpp link/SessionTimers.cpp
+)
+target_link_libraries(trigrasp_hw PUBLIC trigrasp_hw_codec trigrasp_grasp Qt6::Core Qt6::SerialPort
+  PRIVATE trigrasp_options)

@@ -1,3 +1,6 @@
 # hw: the wire codec (unit), and the link against the simulator over a pty (hw).
 trigrasp_add_test(test_hw_codec SOURCES test_codec.cpp LIBS trigrasp_hw_codec LABELS unit hw)
 trigrasp_add_test(test_hw_stream SOURCES test_stream_decoder.cpp LIBS trigrasp_hw_codec LABELS unit hw)
+trigrasp_add_test(test_hw_session SOURCES test_session.cpp SimProcess.h FixedSource.h SessionProbe.h
+  LIBS trigrasp_hw LABELS hw)
+add_dependencies(test_hw_session trigrasp-handsim)

@@ -1,0 +1,43 @@
+// What the session streams: the approach targets and, per TELEMETRY, the
+// next COMMAND's targets and forces or the reason it must not be sent.
+#pragma once
+
+#include "hw/codec/Messages.h"
+
+#include <QString>
+#include <array>
+
+namespace trigrasp::hw {
+
+enum class Withheld {
+    None,        ///< send it
+    Infeasible,  ///< the pipeline has no feasible solution (code says which failure)
+    OverLimit,   ///< a finger's force exceeds its max_force (finger, valueN, limitN)
+    NonFinite,   ///< NaN or infinite component
+};
+
+struct Verdict {
+    Withheld reason = Withheld::None;
+    int code = 0;        ///< source-specific failure code, for explain()
+    int finger = 0;      ///< 1..3 when one finger is to blame
+    double valueN = 0.0;
+    double limitN = 0.0;
+    bool operator==(const Verdict&) const = default;
+};
+
+class CommandSource {
+public:
+    virtual ~CommandSource() = default;
+
+    /// Fingertip targets of the planned grasp, hand frame, metres.
+    virtual Floats9 approachTargets() const = 0;
+    /// The hand's limits from HELLO_ACK, before the first compute().
+    virtual void onConnected(const std::array<float, 3>& handMaxForceN) { (void)handMaxForceN; }
+    /// Fills out.tipsM and out.forcesN from one TELEMETRY. Called in the
+    /// per-frame path: must not allocate or block.
+    virtual Verdict compute(const Telemetry& t, Command& out) = 0;
+    /// User-facing text for a withheld verdict (called only when it changes).
+    virtual QString explain(const Verdict& v) const;
+};
+
+}  // namespace trigrasp::hw

@@ -1,0 +1,62 @@
+// The host's byte pipe to the hand: a QSerialPort, the frame decoder on its
+// input, the sender's seq counter and the receiver's gap counter. Reading
+// and writing use fixed buffers; nothing blocks except flush().
+#pragma once
+
+#include "hw/codec/FrameDecoder.h"
+#include "hw/codec/SeqTracker.h"
+
+#include <QObject>
+#include <QSerialPort>
+#include <QString>
+#include <array>
+#include <cstdint>
+
+namespace trigrasp::hw {
+
+class SerialLink : public QObject {
+    Q_OBJECT
+public:
+    explicit SerialLink(QObject* parent = nullptr);
+    ~SerialLink() override;
+
+    /// Opens port at baud, 8N1, no flow control. On failure error says why.
+    bool open(const QString& port, int baud, QString& error);
+    void close();
+    bool isOpen() const { return port_.isOpen(); }
+    QString portName() const { return portName_; }
+    int baud() const { return baud_; }
+
+    /// Encodes with the next seq and queues it; returns the seq used, or -1
+    /// when the port is closed or refuses the bytes.
+    int send(const Message& m);
+    /// Next frame from this host gets seq 0 (just before a HELLO).
+    void restartSeq() { txSeq_.reset(); }
+    /// Waits up to ms for queued bytes to leave (only when closing).
+    void flush(int ms);
+
+    const DecoderStats& decoderStats() const { return decoder_.stats(); }
+    SeqTracker& rxSeq() { return rxSeq_; }
+    std::uint64_t framesSent() const { return framesSent_; }
+
+signals:
+    /// A valid frame; receivedUs is the monotonicUs() when its bytes were read.
+    void frameReceived(const trigrasp::hw::Message& m, qint64 receivedUs);
+    /// The device went away or failed; the port is closed already.
+    void deviceLost(const QString& reason);
+
+private:
+    void onReadyRead();
+    void onError(QSerialPort::SerialPortError e);
+
+    QSerialPort port_;
+    QString portName_;
+    int baud_ = 0;
+    FrameDecoder decoder_;
+    SeqCounter txSeq_;
+    SeqTracker rxSeq_;
+    std::uint64_t framesSent_ = 0;
+    std::array<std::uint8_t, 4096> rx_{};
+};
+
+}  // namespace trigrasp::hw

@@ -1,0 +1,133 @@
+// The host's protocol state machine over a SerialLink: HELLO and retries,
+// approach, streaming at a rate the baud carries, heartbeats, the host
+// watchdog, ESTOP, reconnecting after the hand or its port disappears.
+#pragma once
+
+#include "hw/codec/Messages.h"
+#include "hw/link/CommandSource.h"
+#include "hw/link/LinkStats.h"
+#include "hw/link/SerialLink.h"
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <array>
+#include <cstdint>
+
+namespace trigrasp::hw {
+
+struct SessionConfig {
+    QString port;
+    int baud = 115200;
+    int rateHz = 100;                   ///< requested; lowered to what the baud carries
+    double approachToleranceM = 0.002;
+    int approachTimeoutMs = 5000;
+    int helloAttempts = 3;              ///< 500 ms apart, then "no hand answered"
+};
+
+enum class SessionState {
+    Closed,
+    Connecting,        ///< HELLO sent, waiting for HELLO_ACK
+    Approaching,       ///< commanding targets with zero forces
+    Streaming,         ///< commanding forces while the solution is feasible
+    Holding,           ///< connected, heartbeats only (approach failed)
+    Stopped,           ///< ESTOP sent; the hand stays relaxed until restart()
+    Reconnecting,      ///< lost the hand: HELLO every 500 ms until it answers
+    WaitingForDevice,  ///< the port went away: reopening every 500 ms
+};
+
+enum class NoticeLevel { Info, Warning, Error };
+
+struct HandInfo {
+    QString name;
+    std::array<float, 3> maxForceN{};
+};
+
+class Session : public QObject {
+    Q_OBJECT
+public:
+    static constexpr int kHelloRetryMs = 500;
+    static constexpr int kHeartbeatMs = 40;     ///< below the protocol's 50 ms
+    static constexpr int kHostWatchdogMs = 250;
+    static constexpr int kReopenMs = 500;
+
+    explicit Session(CommandSource& source, QObject* parent = nullptr);
+    ~Session() override;
+
+    /// Opens the port and sends HELLO. False (with a notice) when the port fails.
+    bool start(const SessionConfig& config);
+    /// HELLO and a new approach, e.g. after an emergency stop.
+    void restart();
+    /// Sends ESTOP at once; commanding stops until restart().
+    void emergencyStop();
+    /// ESTOP first when commanding, then closes the port.
+    void close();
+
+    SessionState state() const { return state_; }
+    bool commanding() const { return state_ == SessionState::Approaching || state_ == SessionState::Streaming; }
+    const LinkStats& stats() const;
+    const HandInfo& hand() const { return hand_; }
+    const Telemetry& lastTelemetry() const { return lastTelemetry_; }
+    int rateHz() const { return rateHz_; }
+    const SessionConfig& config() const { return config_; }
+    /// The reason the current solution is withheld (None while it is sent).
+    const Verdict& withheld() const { return withheld_; }
+
+    static QString stateName(SessionState s);
+
+signals:
+    void stateChanged(trigrasp::hw::SessionState s);
+    void notice(trigrasp::hw::NoticeLevel level, const QString& text);
+    void noHandAnswered();
+    void telemetryReceived(const trigrasp::hw::Telemetry& t, qint64 receivedUs);
+    void commandSent(const trigrasp::hw::Command& c, qint64 sentUs);
+
+private:
+    void onFrame(const Message& m, qint64 receivedUs);
+    void onHelloAck(const HelloAck& a, qint64 nowUs);
+    void onTelemetry(const Telemetry& t, qint64 nowUs);
+    void onDeviceLost(const QString& reason);
+    void serviceTick();
+    void commandTick();
+    void checkApproach(const Telemetry& t, qint64 nowUs);
+    void reportStatus(std::uint8_t status);
+    void computeCommand(const Telemetry& t);
+    bool commandDue(qint64 nowUs) const;
+    void writeCommand(qint64 nowUs);
+    void sendHello();
+    void sendFrame(const Message& m);
+    void lose(const QString& why);
+    void setState(SessionState s);
+    void say(NoticeLevel level, const QString& text);
+
+    CommandSource& source_;
+    SerialLink link_;
+    QTimer service_;
+    QTimer commandTimer_;
+    SessionConfig config_;
+    SessionState state_ = SessionState::Closed;
+    HandInfo hand_;
+    Telemetry lastTelemetry_;
+    Command pending_;
+    bool pendingValid_ = false;
+    Verdict withheld_;
+    int rateHz_ = 100;
+    qint64 periodUs_ = 10000;
+    int helloCount_ = 0;
+    bool reportedNoHand_ = false;
+    qint64 helloSentUs_ = 0;
+    qint64 lastSentUs_ = 0;
+    qint64 lastCommandUs_ = 0;
+    qint64 lastTelemetryUs_ = 0;
+    qint64 approachStartUs_ = 0;
+    qint64 nextReopenUs_ = 0;
+    qint64 nextCommandUs_ = 0;
+    bool resumeAfterReopen_ = true;
+    double worstApproachM_ = 0.0;
+    int worstApproachFinger_ = 0;
+    int estopSeq_ = -1;
+    std::uint8_t lastStatus_ = 0;
+    mutable LinkStats stats_;
+};
+
+}  // namespace trigrasp::hw

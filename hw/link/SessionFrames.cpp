@@ -1,0 +1,148 @@
+// Session: what the host does with each frame from the hand.
+#include "hw/codec/ForceLimit.h"
+#include "hw/link/Clock.h"
+#include "hw/link/Session.h"
+
+#include <cmath>
+
+namespace trigrasp::hw {
+
+void Session::onFrame(const Message& m, qint64 receivedUs) {
+    switch (m.type) {
+    case MsgType::Telemetry: onTelemetry(std::get<Telemetry>(m.body), receivedUs); break;
+    case MsgType::HelloAck: onHelloAck(std::get<HelloAck>(m.body), receivedUs); break;
+    case MsgType::Ack:
+        if (estopSeq_ >= 0 && std::get<Ack>(m.body).ackedSeq == estopSeq_ && state_ == SessionState::Stopped) {
+            say(NoticeLevel::Info, tr("the hand acknowledged the emergency stop"));
+            estopSeq_ = -1;
+        }
+        break;
+    case MsgType::Error: {
+        const auto& e = std::get<ErrorMsg>(m.body);
+        say(NoticeLevel::Warning, tr("the hand reports error %1: %2")
+                                      .arg(e.code)
+                                      .arg(QString::fromUtf8(e.text.data(), e.textLen)));
+        break;
+    }
+    default: break;  // host-to-hand types from the hand are ignored
+    }
+}
+
+void Session::onHelloAck(const HelloAck& a, qint64 nowUs) {
+    if (state_ != SessionState::Connecting && state_ != SessionState::Reconnecting) return;
+    QString problem;
+    if (a.version != kProtocolVersion)
+        problem = tr("the hand speaks protocol version %1, expected %2").arg(a.version).arg(kProtocolVersion);
+    else if (a.fingers != 3)
+        problem = tr("the hand reports %1 fingers, expected 3").arg(a.fingers);
+    for (int f = 0; f < 3 && problem.isEmpty(); ++f)
+        if (!std::isfinite(a.maxForceN[f]) || a.maxForceN[f] <= 0.0f)
+            //: max_force is the largest force (newtons) a finger may be commanded to apply.
+            problem = tr("the hand reports max_force %1 N for finger %2, expected a positive number")
+                          .arg(double(a.maxForceN[f]))
+                          .arg(f + 1);
+    if (!problem.isEmpty()) {
+        say(NoticeLevel::Error, problem);
+        setState(SessionState::Holding);
+        return;
+    }
+    hand_.name = QString::fromUtf8(a.name.data(), a.nameLen);
+    hand_.maxForceN = a.maxForceN;
+    source_.onConnected(hand_.maxForceN);
+    reportedNoHand_ = false;
+    lastStatus_ = 0;
+    withheld_ = Verdict{};
+    lastTelemetryUs_ = nowUs;
+    approachStartUs_ = nowUs;
+    pending_ = Command{};
+    pending_.tipsM = source_.approachTargets();
+    pendingValid_ = true;
+    nextCommandUs_ = nowUs;
+    setState(SessionState::Approaching);
+    say(NoticeLevel::Info,
+        //: The fingers first move to the planned grasp with zero force.
+        tr("connected to %1 (max force %2, %3, %4 N); approaching the grasp at %5 Hz")
+            .arg(hand_.name.isEmpty() ? tr("an unnamed hand") : hand_.name)
+            .arg(double(a.maxForceN[0]))
+            .arg(double(a.maxForceN[1]))
+            .arg(double(a.maxForceN[2]))
+            .arg(rateHz_));
+}
+
+void Session::reportStatus(std::uint8_t status) {
+    const std::uint8_t rising = status & ~lastStatus_;
+    lastStatus_ = status;
+    if (rising & kStatusWatchdog)
+        say(NoticeLevel::Warning, tr("the hand's watchdog tripped: it got no frame for 100 ms and relaxed"));
+    if (rising & kStatusOverForce)
+        say(NoticeLevel::Warning, tr("the hand refused a command above its force limit"));
+}
+
+void Session::onTelemetry(const Telemetry& t, qint64 nowUs) {
+    ++stats_.telemetryReceived;
+    lastTelemetry_ = t;
+    lastTelemetryUs_ = nowUs;
+    reportStatus(t.status);
+    if (commanding() && (t.status & kStatusRelaxed)) {
+        lose(tr("the hand relaxed on its own (status 0x%1): re-arming it with HELLO and a new approach")
+                 .arg(t.status, 2, 16, QLatin1Char('0')));
+    } else if (state_ == SessionState::Approaching) {
+        checkApproach(t, nowUs);
+    }
+    if (state_ == SessionState::Streaming) {
+        computeCommand(t);
+        if (pendingValid_ && commandDue(nowUs)) {
+            writeCommand(monotonicUs());
+            stats_.processingUs.add(double(monotonicUs() - nowUs));
+        }
+    }
+    emit telemetryReceived(t, nowUs);
+}
+
+void Session::checkApproach(const Telemetry& t, qint64 nowUs) {
+    (void)nowUs;
+    worstApproachM_ = 0.0;
+    worstApproachFinger_ = 0;
+    for (int f = 0; f < 3; ++f) {
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) {
+            const double d = double(t.tipsM[3 * f + k]) - double(pending_.tipsM[3 * f + k]);
+            d2 += d * d;
+        }
+        const double d = std::sqrt(d2);
+        if (!(d <= worstApproachM_)) {
+            worstApproachM_ = d;
+            worstApproachFinger_ = f + 1;
+        }
+    }
+    if (worstApproachM_ > config_.approachToleranceM || !std::isfinite(worstApproachM_)) return;
+    setState(SessionState::Streaming);
+    say(NoticeLevel::Info, tr("approach done: every fingertip within %1 mm of its target; commanding forces")
+                               .arg(config_.approachToleranceM * 1000.0));
+}
+
+void Session::computeCommand(const Telemetry& t) {
+    Verdict v = source_.compute(t, pending_);
+    if (v.reason == Withheld::None) {
+        for (float x : pending_.forcesN)
+            if (!std::isfinite(x)) v.reason = Withheld::NonFinite;
+        for (float x : pending_.tipsM)
+            if (!std::isfinite(x)) v.reason = Withheld::NonFinite;
+    }
+    if (v.reason == Withheld::None) {
+        const int f = firstFingerOverLimit(pending_.forcesN, hand_.maxForceN);
+        if (f >= 0) v = Verdict{Withheld::OverLimit, 0, f + 1, forceMagnitudeN(pending_.forcesN, f), hand_.maxForceN[f]};
+    }
+    pendingValid_ = v.reason == Withheld::None;
+    pending_.flags = pendingValid_ ? kFlagFeasible : 0;
+    if (!pendingValid_) ++stats_.commandsWithheld;
+    const bool changed = v.reason != withheld_.reason || v.code != withheld_.code || v.finger != withheld_.finger;
+    withheld_ = v;
+    if (!changed) return;
+    if (pendingValid_)
+        say(NoticeLevel::Info, tr("force solution feasible again: commanding forces"));
+    else
+        say(NoticeLevel::Warning, tr("not sending forces, staying on HEARTBEAT: %1").arg(source_.explain(v)));
+}
+
+}  // namespace trigrasp::hw

@@ -1,0 +1,98 @@
+// Session: timing — HELLO retries, heartbeats, the host watchdog, the
+// approach timeout, reopening a lost port, and the COMMAND schedule.
+#include "hw/codec/ForceLimit.h"
+#include "hw/link/Clock.h"
+#include "hw/link/Session.h"
+
+namespace trigrasp::hw {
+
+void Session::serviceTick() {
+    const qint64 now = monotonicUs();
+    switch (state_) {
+    case SessionState::WaitingForDevice: {
+        if (now < nextReopenUs_) return;
+        QString error;
+        if (!link_.open(config_.port, config_.baud, error)) {
+            nextReopenUs_ = now + kReopenMs * 1000;
+            return;
+        }
+        ++stats_.reconnects;
+        say(NoticeLevel::Info, tr("the port %1 is back").arg(config_.port));
+        if (!resumeAfterReopen_) {
+            setState(SessionState::Stopped);
+            break;
+        }
+        helloCount_ = 0;
+        setState(SessionState::Reconnecting);
+        sendHello();
+        return;
+    }
+    case SessionState::Connecting:
+    case SessionState::Reconnecting:
+        if (now - helloSentUs_ < kHelloRetryMs * 1000) break;
+        if (state_ == SessionState::Connecting && helloCount_ >= config_.helloAttempts && !reportedNoHand_) {
+            reportedNoHand_ = true;
+            say(NoticeLevel::Error, tr("no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK; "
+                                       "still trying")
+                                        .arg(helloCount_)
+                                        .arg(kHelloRetryMs)
+                                        .arg(config_.port));
+            setState(SessionState::Reconnecting);
+            emit noHandAnswered();
+        }
+        sendHello();
+        return;
+    case SessionState::Approaching:
+    case SessionState::Streaming:
+    case SessionState::Holding:
+        if (now - lastTelemetryUs_ >= kHostWatchdogMs * 1000) {
+            lose(tr("no TELEMETRY for %1 ms: stopped commanding; reconnecting with HELLO and a new approach")
+                     .arg((now - lastTelemetryUs_) / 1000));
+            return;
+        }
+        if (state_ == SessionState::Approaching && now - approachStartUs_ >= config_.approachTimeoutMs * 1000LL) {
+            pendingValid_ = false;
+            setState(SessionState::Holding);
+            say(NoticeLevel::Error, tr("approach failed: after %1 s finger %2 is still %3 mm from its target "
+                                       "(tolerance %4 mm); not commanding forces")
+                                        .arg(config_.approachTimeoutMs / 1000.0)
+                                        .arg(worstApproachFinger_)
+                                        .arg(worstApproachM_ * 1000.0, 0, 'f', 1)
+                                        .arg(config_.approachToleranceM * 1000.0));
+            return;
+        }
+        break;
+    case SessionState::Closed:
+    case SessionState::Stopped: break;
+    }
+    if (link_.isOpen() && now - lastSentUs_ >= kHeartbeatMs * 1000) {
+        sendFrame(makeHeartbeat());
+        ++stats_.heartbeatsSent;
+    }
+}
+
+bool Session::commandDue(qint64 nowUs) const { return nowUs >= nextCommandUs_ - periodUs_ / 4; }
+
+void Session::commandTick() {
+    if (!commanding() || !pendingValid_) return;
+    const qint64 now = monotonicUs();
+    if (commandDue(now)) writeCommand(now);
+}
+
+void Session::writeCommand(qint64 nowUs) {
+    // The last gate before the wire: nothing over max_force ever leaves.
+    if (firstFingerOverLimit(pending_.forcesN, hand_.maxForceN) >= 0) {
+        pendingValid_ = false;
+        ++stats_.commandsWithheld;
+        return;
+    }
+    pending_.tUs = static_cast<std::uint32_t>(nowUs);
+    if (link_.send(makeCommand(pending_)) < 0) return;
+    lastSentUs_ = lastCommandUs_ = nowUs;
+    ++stats_.commandsSent;
+    nextCommandUs_ += periodUs_;
+    if (nextCommandUs_ < nowUs - periodUs_) nextCommandUs_ = nowUs;
+    emit commandSent(pending_, nowUs);
+}
+
+}  // namespace trigrasp::hw

@@ -1,0 +1,235 @@
+// The host session against trigrasp-handsim over a pseudo-terminal:
+// handshake, approach, streaming, rate cap, host watchdog, reconnect, ESTOP,
+// faults counted and survived, over-limit forces never sent.
+#include "FixedSource.h"
+#include "SessionProbe.h"
+#include "SimProcess.h"
+
+#include "hw/codec/ForceLimit.h"
+#include "hw/link/Session.h"
+
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+#include <cstdlib>
+#include <fcntl.h>
+#include <unistd.h>
+
+using namespace trigrasp::hw;
+
+namespace {
+
+SessionConfig configFor(const QString& port, int rateHz = 100, int baud = 115200) {
+    SessionConfig c;
+    c.port = port;
+    c.rateHz = rateHz;
+    c.baud = baud;
+    return c;
+}
+
+void runFor(int ms) {
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < ms) QTest::qWait(5);
+}
+
+}  // namespace
+
+class TestSession : public QObject {
+    Q_OBJECT
+private slots:
+    void handshakeApproachAndStream() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty"});
+        QVERIFY(!pty.isEmpty());
+        FixedSource source;
+        Session session(source);
+        SessionProbe probe(session);
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        QCOMPARE(session.hand().name, QString("trigrasp-handsim"));
+        QCOMPARE(session.hand().maxForceN[1], 10.0f);
+        // Every fingertip of the last telemetry is within 2 mm of its target.
+        const Telemetry& t = session.lastTelemetry();
+        for (int i = 0; i < 9; ++i) QVERIFY(std::abs(t.tipsM[i] - source.targets[i]) <= 0.002f);
+        const auto before = session.stats().commandsSent;
+        runFor(1000);
+        const LinkStats& s = session.stats();
+        const auto inOneSecond = s.commandsSent - before;
+        QVERIFY2(inOneSecond >= 80 && inOneSecond <= 110, qPrintable(QString::number(inOneSecond)));
+        QVERIFY(s.telemetryReceived > 150);  // the simulator streams at 200 Hz
+        QCOMPARE(s.lost, std::uint64_t(0));
+        QCOMPARE(s.badFrames, std::uint64_t(0));
+        QVERIFY(s.processingUs.count() > 50);
+        QVERIFY(t.forcesN[0] == source.forces[0]);  // the hand applies what was commanded
+        session.close();
+        const auto c = sim.stop();
+        QVERIFY2(c.value("commands") >= 80, qPrintable(sim.stderrText()));
+        QCOMPARE(c.value("lost"), 0);
+        QCOMPARE(c.value("refused"), 0);
+        QCOMPARE(c.value("bad_frames"), 0);
+        QCOMPARE(c.value("estops"), 1);  // closing while commanding sends ESTOP
+        QCOMPARE(c.value("watchdog"), 0);
+    }
+
+    void rateCappedByBaud() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty"});
+        FixedSource source;
+        Session session(source);
+        SessionProbe probe(session);
+        QVERIFY(session.start(configFor(pty, 500, 115200)));
+        QCOMPARE(session.rateHz(), 137);
+        QVERIFY(probe.said("137 Hz"));
+        QVERIFY(probe.said("84 bytes"));
+    }
+
+    void noHandAnswered() {
+        // A pty with nobody on the other end.
+        const int master = posix_openpt(O_RDWR | O_NOCTTY);
+        QVERIFY(master >= 0 && grantpt(master) == 0 && unlockpt(master) == 0);
+        const QString pty = QString::fromLocal8Bit(ptsname(master));
+        FixedSource source;
+        Session session(source);
+        QSignalSpy spy(&session, &Session::noHandAnswered);
+        QElapsedTimer t;
+        t.start();
+        QVERIFY(session.start(configFor(pty)));
+        QVERIFY(spy.wait(4000));
+        // Three HELLOs 500 ms apart, then the report: 1.5 s, with slack for a busy machine.
+        QVERIFY2(t.elapsed() >= 1400 && t.elapsed() <= 2500, qPrintable(QString::number(t.elapsed())));
+        QCOMPARE(session.stats().hellosSent, std::uint64_t(4));  // the fourth keeps trying
+        QCOMPARE(session.state(), SessionState::Reconnecting);
+        session.close();
+        ::close(master);
+    }
+
+    void emergencyStop() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty"});
+        FixedSource source;
+        Session session(source);
+        SessionProbe probe(session);
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        session.emergencyStop();
+        QCOMPARE(session.state(), SessionState::Stopped);
+        QTRY_VERIFY_WITH_TIMEOUT(probe.said("acknowledged the emergency stop"), 1000);
+        QTRY_VERIFY_WITH_TIMEOUT(session.lastTelemetry().status & kStatusRelaxed, 1000);
+        const auto commands = session.stats().commandsSent;
+        runFor(300);  // no commands after ESTOP, heartbeats keep the link alive
+        QCOMPARE(session.stats().commandsSent, commands);
+        QVERIFY(session.stats().heartbeatsSent >= 5);
+        session.restart();  // HELLO re-arms the hand
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        QVERIFY(!(session.lastTelemetry().status & kStatusRelaxed));
+        session.emergencyStop();
+        session.close();  // not commanding any more: no second ESTOP
+        const auto c = sim.stop();
+        QCOMPARE(c.value("estops"), 2);
+        QCOMPARE(c.value("hellos"), 2);
+        QCOMPARE(c.value("watchdog"), 0);
+    }
+
+    void hostWatchdogAndReconnect() {
+        SimProcess sim;
+        // The hand goes silent for 600 ms, 0.5 s after the first HELLO.
+        const QString pty = sim.start({"--pty", "--stall-at", "0.5", "--stall-ms", "600"});
+        FixedSource source;
+        Session session(source);
+        SessionProbe probe(session);
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Reconnecting, 2000);
+        const qint64 silentUs = probe.enteredAt(SessionState::Reconnecting) - probe.lastTelemetryUs;
+        // 250 ms without TELEMETRY; the service tick is 10 ms, the rest is scheduling slack.
+        QVERIFY2(silentUs >= 250'000 && silentUs <= 400'000, qPrintable(QString::number(silentUs)));
+        QVERIFY(probe.said("no TELEMETRY"));
+        const auto commands = session.stats().commandsSent;
+        runFor(100);
+        QCOMPARE(session.stats().commandsSent, commands);  // stopped commanding
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        session.close();
+        const auto c = sim.stop();
+        QVERIFY(c.value("hellos") >= 2);
+        QCOMPARE(c.value("watchdog"), 1);  // the hand's own watchdog tripped during the stall
+    }
+
+    void reconnectAfterDisconnect() {
+        QTemporaryDir dir;
+        const QString link = dir.filePath("hand");
+        SimProcess sim;
+        QCOMPARE(sim.start({"--pty", "--link", link, "--disconnect-after", "0.6", "--reappear-ms", "400"}), link);
+        FixedSource source;
+        Session session(source);
+        SessionProbe probe(session);
+        QVERIFY(session.start(configFor(link)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        QTRY_VERIFY_WITH_TIMEOUT(probe.enteredAt(SessionState::WaitingForDevice) > 0 ||
+                                     probe.enteredAt(SessionState::Reconnecting) > 0,
+                                 2000);
+        const qint64 lostAt = trigrasp::hw::monotonicUs();
+        QTRY_VERIFY_WITH_TIMEOUT(probe.enteredAt(SessionState::Streaming, lostAt) > 0, 4000);
+        QVERIFY(session.stats().reconnects >= 1);
+        session.close();
+        sim.stop();
+    }
+
+    void faultsCountedAndSurvived() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty", "--corrupt", "0.05", "--drop", "0.05", "--seed", "3"});
+        FixedSource source;
+        Session session(source);
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 4000);
+        runFor(1500);
+        QVERIFY(session.commanding());
+        const LinkStats& s = session.stats();
+        session.close();
+        const auto c = sim.stop();
+        QVERIFY2(c.value("corrupted") > 0 && c.value("dropped") > 0, qPrintable(sim.stderrText()));
+        // Each corrupted frame fails its check (a flipped bit may split it in two).
+        QVERIFY(s.badFrames >= std::uint64_t(c.value("corrupted")) * 9 / 10);
+        QVERIFY(s.crcErrors > 0);
+        // Dropped and corrupted frames show up as seq gaps.
+        QVERIFY(s.lost > 0);
+        QVERIFY(s.lost <= std::uint64_t(c.value("dropped") + c.value("corrupted")));
+    }
+
+    void overLimitNeverSent() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty", "--max-force", "2"});
+        FixedSource source;
+        source.forces = {1.0f, 0.0f, 0.0f, 0.0f, 2.5f, 0.0f, 0.0f, 0.0f, 1.0f};  // finger 2 over 2 N
+        Session session(source);
+        SessionProbe probe(session);
+        int forceCommands = 0;
+        connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
+            if (c.flags & kFlagFeasible) ++forceCommands;
+            QVERIFY(firstFingerOverLimit(c.forcesN, {2.0f, 2.0f, 2.0f}) < 0);
+        });
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        runFor(400);
+        QCOMPARE(forceCommands, 0);
+        QVERIFY(source.computed > 10);
+        QVERIFY(session.stats().commandsWithheld > 10);
+        QCOMPARE(session.withheld().reason, Withheld::OverLimit);
+        QVERIFY(probe.said("finger 2"));
+        QVERIFY(probe.said("HEARTBEAT"));
+        // Just above the limit once rounded to binary32: still withheld, never scaled.
+        source.forces = {0.0f, 0.0f, 0.0f, 0.0f, std::nextafter(2.0f, 3.0f), 0.0f, 0.0f, 0.0f, 0.0f};
+        runFor(200);
+        QCOMPARE(forceCommands, 0);
+        source.forces = {0.0f, 0.0f, 0.0f, 0.0f, 2.0f, 0.0f, 0.0f, 0.0f, 0.0f};  // exactly at the limit: sent
+        QTRY_VERIFY_WITH_TIMEOUT(forceCommands > 5, 1000);
+        session.close();
+        const auto c = sim.stop();
+        QCOMPARE(c.value("refused"), 0);
+        QCOMPARE(c.value("watchdog"), 0);  // heartbeats kept the hand armed
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSession)
+#include "test_session.moc"
