@@ -4,3 +4,6 @@ trigrasp_add_test(test_hw_stream SOURCES test_stream_decoder.cpp LIBS trigrasp_h
 trigrasp_add_test(test_hw_session SOURCES test_session.cpp SimProcess.h FixedSource.h SessionProbe.h
   LIBS trigrasp_hw LABELS hw)
 add_dependencies(test_hw_session trigrasp-handsim)
+trigrasp_add_test(test_hw_handsim SOURCES test_handsim.cpp RawClient.h SimProcess.h
+  LIBS trigrasp_hw LABELS hw)
+add_dependencies(test_hw_handsim trigrasp-handsim)

@@ -1,0 +1,110 @@
+// trigrasp-handsim as firmware would behave: handshake, its 100 ms watchdog,
+// ESTOP, its force limit, reaching targets. Over its pty, from a raw client.
+#include "RawClient.h"
+#include "SimProcess.h"
+
+#include <QTest>
+
+using namespace trigrasp::hw;
+
+namespace {
+
+bool isTelemetry(const Message& m, std::uint8_t mask, std::uint8_t want) {
+    return m.type == MsgType::Telemetry && (std::get<Telemetry>(m.body).status & mask) == want;
+}
+
+bool handshake(RawClient& c) {
+    c.hello();
+    bool acked = false;
+    return c.readUntil(
+        [&](const Message& m) {
+            if (m.type == MsgType::Ack) acked = std::get<Ack>(m.body).ackedSeq == 0;
+            return m.type == MsgType::HelloAck && acked && m.seq == 0;
+        },
+        1000);
+}
+
+Command commandAt(const Floats9& tips, const Floats9& forces, bool feasible) {
+    Command c;
+    c.tipsM = tips;
+    c.forcesN = forces;
+    c.flags = feasible ? kFlagFeasible : 0;
+    return c;
+}
+
+}  // namespace
+
+class TestHandSim : public QObject {
+    Q_OBJECT
+private slots:
+    void watchdogTripsAfter100ms() {
+        SimProcess sim;
+        RawClient c(sim.start({"--pty", "--telemetry-hz", "500"}));
+        QVERIFY(c.ok());
+        QVERIFY(handshake(c));
+        // Fed every 40 ms (as the host does), the watchdog stays quiet.
+        bool tripped = false;
+        c.heartbeatFor(400, 40, [&](const Message& m) { tripped = tripped || isTelemetry(m, kStatusWatchdog, kStatusWatchdog); });
+        QVERIFY(!tripped);
+        const qint64 silentFrom = c.lastSentUs;
+        QVERIFY(c.readUntil([](const Message& m) { return isTelemetry(m, 0x03, 0x03); }, 1000));
+        const qint64 ms = (monotonicUs() - silentFrom) / 1000;
+        // 100 ms of silence, then the next TELEMETRY (2 ms apart) carries bits 0 and 1;
+        // the upper bound leaves room for a busy machine.
+        QVERIFY2(ms >= 95 && ms <= 200, qPrintable(QString::number(ms)));
+        // Relaxed until the next HELLO: a COMMAND does not re-arm it.
+        c.send(makeCommand(commandAt({}, {}, false)));
+        QVERIFY(c.readUntil([](const Message& m) { return isTelemetry(m, 0x01, 0x01); }, 200));
+        QVERIFY(handshake(c));
+        QVERIFY(c.readUntil([](const Message& m) { return isTelemetry(m, 0x03, 0x00); }, 200));
+        QCOMPARE(sim.stop().value("watchdog"), 1);
+    }
+
+    void estopRelaxesAndAcks() {
+        SimProcess sim;
+        RawClient c(sim.start({"--pty"}));
+        QVERIFY(handshake(c));
+        c.send(makeEstop());  // seq 1
+        QVERIFY(c.readUntil([](const Message& m) { return m.type == MsgType::Ack && std::get<Ack>(m.body).ackedSeq == 1; }, 500));
+        QVERIFY(c.readUntil([](const Message& m) { return isTelemetry(m, 0x01, 0x01); }, 200));
+        QCOMPARE(sim.stop().value("estops"), 1);
+    }
+
+    void refusesOverForceAndReachesTargets() {
+        SimProcess sim;
+        RawClient c(sim.start({"--pty", "--max-force", "3"}));
+        QVERIFY(handshake(c));
+        const Floats9 targets{0.05f, 0.01f, 0.04f, -0.03f, 0.05f, 0.04f, -0.03f, -0.05f, 0.04f};
+        Telemetry last;
+        auto keep = [&](const Message& m) {
+            if (m.type == MsgType::Telemetry) last = std::get<Telemetry>(m.body);
+        };
+        for (int i = 0; i < 30; ++i) {
+            c.send(makeCommand(commandAt(targets, {}, false)));
+            c.readUntil([&](const Message& m) { keep(m); return false; }, 10);
+        }
+        for (int i = 0; i < 9; ++i) QCOMPARE(last.tipsM[i], targets[i]);
+        const Floats9 over{0, 0, 0, 3.0f, 0.1f, 0, 0, 0, 0};  // |f2| = 3.0017 N > 3 N
+        c.send(makeCommand(commandAt(targets, over, true)));
+        QVERIFY(c.readUntil([](const Message& m) { return isTelemetry(m, kStatusOverForce, kStatusOverForce); }, 200));
+        const Floats9 ok{0, 0, 0, 3.0f, 0, 0, 0, 0, -2.0f};
+        c.send(makeCommand(commandAt(targets, ok, true)));
+        QVERIFY(c.readUntil([](const Message& m) {
+            return isTelemetry(m, kStatusOverForce, 0) && std::get<Telemetry>(m.body).forcesN[8] == -2.0f;
+        }, 200));
+        const auto counters = sim.stop();
+        QCOMPARE(counters.value("refused"), 1);
+        QCOMPARE(counters.value("lost"), 0);
+    }
+
+    void rejectsBadOptions() {
+        QProcess p;
+        p.start(SimProcess::binary(), {"--drop", "2"});
+        QVERIFY(p.waitForFinished(3000));
+        QCOMPARE(p.exitCode(), 2);
+        QVERIFY(p.readAllStandardError().contains("--drop expects a number in [0"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestHandSim)
+#include "test_handsim.moc"
