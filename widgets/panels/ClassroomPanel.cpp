@@ -1,0 +1,122 @@
+#include "panels/ClassroomPanel.h"
+
+#include "document/GraspDocument.h"
+
+#include <QCheckBox>
+#include <QHBoxLayout>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTextBrowser>
+#include <QVBoxLayout>
+
+namespace trigrasp::widgets {
+namespace {
+
+QString stepHtml(const PipelineStep& s) {
+    auto list = [](const QStringList& items) {
+        QString out = QStringLiteral("<ul>");
+        for (const QString& i : items) out += QStringLiteral("<li>%1</li>").arg(i.toHtmlEscaped());
+        return out + QStringLiteral("</ul>");
+    };
+    return QStringLiteral("<h2>%1</h2><p><i>%2</i></p><p><code>%3</code></p><h3>%4</h3>%5<h3>%6</h3>%7")
+        .arg(s.title.toHtmlEscaped(), s.equations.toHtmlEscaped(), s.formula.toHtmlEscaped(),
+             ClassroomPanel::tr("Inputs"), list(s.inputs), ClassroomPanel::tr("Numbers"), list(s.numbers));
+}
+
+}  // namespace
+
+ClassroomPanel::ClassroomPanel(QWidget* parent)
+    : QWidget(parent), tabs_(new QTabWidget(this)), list_(new QListWidget), detail_(new QTextBrowser),
+      prev_(new QPushButton(tr("\u25c0 Previous"))), next_(new QPushButton(tr("Next \u25b6"))),
+      projector_(new QCheckBox(tr("Projector mode"))) {
+    list_->setObjectName("classroomSteps");
+    detail_->setObjectName("classroomDetail");
+    projector_->setObjectName("projectorMode");
+    auto* split = new QSplitter(Qt::Horizontal);
+    split->addWidget(list_);
+    split->addWidget(detail_);
+    split->setStretchFactor(1, 3);
+    auto* stepsPage = new QWidget;
+    auto* column = new QVBoxLayout(stepsPage);
+    column->addWidget(split, 1);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(prev_);
+    buttons->addWidget(next_);
+    buttons->addStretch(1);
+    buttons->addWidget(projector_);
+    column->addLayout(buttons);
+    tabs_->addTab(stepsPage, tr("Step through"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(tabs_);
+    connect(prev_, &QPushButton::clicked, this, &ClassroomPanel::previous);
+    connect(next_, &QPushButton::clicked, this, &ClassroomPanel::next);
+    connect(list_, &QListWidget::currentRowChanged, this, &ClassroomPanel::setCurrentStep);
+    connect(projector_, &QCheckBox::toggled, this, &ClassroomPanel::setProjectorMode);
+}
+
+void ClassroomPanel::addPage(QWidget* page, const QString& title) { tabs_->addTab(page, title); }
+
+void ClassroomPanel::showDocument(const GraspDocument* doc) {
+    PipelineState st;
+    if (doc) {
+        st.tracker = doc->tracker();
+        st.tipsNow = doc->tipsNow();
+        st.wrench = doc->requiredWrench();
+        st.solution = doc->hasSolution() ? &doc->solution() : nullptr;
+    }
+    steps_ = pipelineSteps(st);
+    const QSignalBlocker block(list_);
+    list_->clear();
+    for (const PipelineStep& s : steps_) list_->addItem(s.title);
+    current_ = std::clamp(current_, 0, int(steps_.size()) - 1);
+    list_->setCurrentRow(current_);
+    detail_->setHtml(stepHtml(steps_[current_]));
+    prev_->setEnabled(current_ > 0);
+    next_->setEnabled(current_ + 1 < int(steps_.size()));
+}
+
+void ClassroomPanel::setCurrentStep(int index) {
+    if (index < 0 || index >= int(steps_.size())) return;
+    current_ = index;
+    showCurrent();
+}
+
+void ClassroomPanel::showCurrent() {
+    {
+        const QSignalBlocker block(list_);
+        list_->setCurrentRow(current_);
+    }
+    detail_->setHtml(stepHtml(steps_[current_]));
+    prev_->setEnabled(current_ > 0);
+    next_->setEnabled(current_ + 1 < int(steps_.size()));
+    emit highlightRequested(steps_[current_].highlight);
+}
+
+void ClassroomPanel::next() { setCurrentStep(current_ + 1); }
+void ClassroomPanel::previous() { setCurrentStep(current_ - 1); }
+
+QString ClassroomPanel::detailText() const { return detail_->toPlainText(); }
+
+bool ClassroomPanel::projectorMode() const { return projector_->isChecked(); }
+
+void ClassroomPanel::setProjectorMode(bool on) {
+    if (projector_->isChecked() != on) {
+        projector_->setChecked(on);  // re-enters through toggled
+        return;
+    }
+    emit projectorModeChanged(on);
+}
+
+QString ClassroomPanel::projectorStyleSheet() {
+    return QStringLiteral(
+        "QWidget { font-size: 22pt; background: #000000; color: #ffffff; }"
+        "QTextBrowser, QListWidget, QTableWidget, QPlainTextEdit, QLineEdit { background: #000000; color: #ffff66; }"
+        "QListWidget::item:selected, QTableWidget::item:selected { background: #ffff66; color: #000000; }"
+        "QPushButton { border: 2px solid #ffffff; padding: 6px; }"
+        "QHeaderView::section { background: #202020; color: #ffffff; }");
+}
+
+}  // namespace trigrasp::widgets

@@ -1,0 +1,61 @@
+// Classroom mode: the pipeline for the current state, one stage at a time
+// (paper's equation numbers, formula, inputs, numbers), the matching objects
+// highlighted in the viewport, and a projector mode with large, high-contrast
+// type.
+#pragma once
+
+#include "panels/PipelineSteps.h"
+
+#include <QWidget>
+
+class QCheckBox;
+class QListWidget;
+class QPushButton;
+class QTabWidget;
+class QTextBrowser;
+
+namespace trigrasp::widgets {
+
+class GraspDocument;
+
+class ClassroomPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ClassroomPanel(QWidget* parent = nullptr);
+
+    int stepCount() const { return int(steps_.size()); }
+    int currentStep() const { return current_; }
+    const std::vector<PipelineStep>& steps() const { return steps_; }
+    QString detailText() const;  ///< plain text of the shown step
+    bool projectorMode() const;
+    /// Extra pages (comparisons, operation counts) added by the application.
+    void addPage(QWidget* page, const QString& title);
+
+    /// Style sheet for projector mode: large type, high contrast.
+    static QString projectorStyleSheet();
+
+public slots:
+    void showDocument(const trigrasp::widgets::GraspDocument* document);
+    void setCurrentStep(int index);
+    void next();
+    void previous();
+    void setProjectorMode(bool on);
+
+signals:
+    void highlightRequested(const trigrasp::widgets::ViewOptions& options);
+    void projectorModeChanged(bool on);
+
+private:
+    void showCurrent();
+
+    std::vector<PipelineStep> steps_;
+    int current_ = 0;
+    QTabWidget* tabs_;
+    QListWidget* list_;
+    QTextBrowser* detail_;
+    QPushButton* prev_;
+    QPushButton* next_;
+    QCheckBox* projector_;
+};
+
+}  // namespace trigrasp::widgets

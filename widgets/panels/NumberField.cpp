@@ -1,0 +1,78 @@
+#include "panels/NumberField.h"
+
+#include "panels/Format.h"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <cmath>
+
+namespace trigrasp::widgets {
+
+NumberField::NumberField(Rule rule, int decimals, bool optional, QWidget* parent)
+    : QWidget(parent), rule_(std::move(rule)), decimals_(decimals), optional_(optional),
+      edit_(new QLineEdit(this)), reason_(new QLabel(this)) {
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(edit_, 1);
+    layout->addWidget(reason_, 1);
+    reason_->setStyleSheet(QStringLiteral("color: #b00020;"));
+    reason_->setWordWrap(true);
+    reason_->hide();
+    if (optional_) edit_->setPlaceholderText(tr("none"));
+    connect(edit_, &QLineEdit::editingFinished, this, &NumberField::commit);
+}
+
+void NumberField::setValue(std::optional<double> value) {
+    value_ = value;
+    edit_->setText(value ? formatNumber(*value, decimals_) : QString());
+    reason_->clear();
+    reason_->hide();
+}
+
+QString NumberField::reason() const { return reason_->text(); }
+
+void NumberField::commit() {
+    const QString text = edit_->text().trimmed();
+    QString why;
+    std::optional<double> parsed;
+    if (text.isEmpty()) {
+        if (!optional_) why = tr("a number is needed here");
+    } else {
+        bool ok = false;
+        const double v = QLocale().toDouble(text, &ok);
+        if (!ok || !std::isfinite(v)) why = tr("expected a number, got \u201c%1\u201d").arg(text);
+        else if (const QString r = rule_(v); !r.isEmpty()) why = r;
+        else parsed = v;
+    }
+    reason_->setText(why);
+    reason_->setVisible(!why.isEmpty());
+    if (!why.isEmpty() || parsed == value_) return;
+    value_ = parsed;
+    emit committed(value_);
+}
+
+NumberField::Rule NumberField::positive() {
+    return [](double v) { return v > 0 ? QString() : tr("must be greater than 0, got %1").arg(formatNumber(v)); };
+}
+
+NumberField::Rule NumberField::range(double lo, double hi) {
+    return [lo, hi](double v) {
+        return v > lo && v < hi ? QString()
+                                : tr("must lie strictly between %1 and %2, got %3")
+                                      .arg(formatNumber(lo, 2), formatNumber(hi, 2), formatNumber(v));
+    };
+}
+
+NumberField::Rule NumberField::atLeast(double low) {
+    return [low](double v) {
+        return v >= low ? QString() : tr("must be at least %1, got %2").arg(formatNumber(low, 2), formatNumber(v));
+    };
+}
+
+NumberField::Rule NumberField::any() {
+    return [](double) { return QString(); };
+}
+
+}  // namespace trigrasp::widgets

@@ -1,0 +1,48 @@
+// A number entry with its rule: the text is read in the user's locale,
+// checked against the rule, and either committed or refused with the reason
+// shown right next to the field. An optional field also accepts empty text.
+#pragma once
+
+#include <QWidget>
+#include <functional>
+#include <optional>
+
+class QLabel;
+class QLineEdit;
+
+namespace trigrasp::widgets {
+
+class NumberField : public QWidget {
+    Q_OBJECT
+public:
+    /// Returns an empty string when the value is acceptable, else why not.
+    using Rule = std::function<QString(double)>;
+
+    NumberField(Rule rule, int decimals, bool optional, QWidget* parent = nullptr);
+
+    void setValue(std::optional<double> value);  ///< shows it; emits nothing
+    std::optional<double> value() const { return value_; }
+    QString reason() const;                       ///< the refusal shown, or empty
+    QLineEdit* editor() const { return edit_; }
+
+    /// Common rules, with translated reasons.
+    static Rule positive();
+    static Rule range(double lowExclusive, double highExclusive);
+    static Rule atLeast(double low);
+    static Rule any();
+
+signals:
+    void committed(std::optional<double> value);
+
+private:
+    void commit();
+
+    Rule rule_;
+    int decimals_;
+    bool optional_;
+    std::optional<double> value_;
+    QLineEdit* edit_;
+    QLabel* reason_;
+};
+
+}  // namespace trigrasp::widgets

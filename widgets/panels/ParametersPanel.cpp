@@ -1,0 +1,187 @@
+#include "panels/ParametersPanel.h"
+
+#include "panels/NumberField.h"
+
+#include <QCheckBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+namespace trigrasp::widgets {
+
+ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
+    auto* inner = new QWidget;
+    auto* column = new QVBoxLayout(inner);
+    column->addWidget(frictionGroup());
+    column->addWidget(objectGroup());
+    column->addWidget(wrenchGroup());
+    column->addWidget(fingersGroup());
+    column->addWidget(displayGroup());
+    column->addStretch(1);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(inner);
+    scroll->setWidgetResizable(true);
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    outer->addWidget(scroll);
+}
+
+NumberField* ParametersPanel::bind(QFormLayout* form, const QString& key, const QString& label,
+                                   NumberField* f, Get get, Set set) {
+    f->setObjectName(key);
+    form->addRow(label, f);
+    bindings_.push_back({key, f, get});
+    connect(f, &NumberField::committed, this, [this, set, label](std::optional<double> v) {
+        scene::Scene next = scene_;
+        set(next, v);
+        scene_ = next;
+        emit sceneEdited(next, tr("Change %1").arg(label));
+    });
+    return f;
+}
+
+QWidget* ParametersPanel::frictionGroup() {
+    auto* box = new QGroupBox(tr("Friction"));
+    auto* form = new QFormLayout(box);
+    //: mu0: the assumed friction coefficient of the paper (dimensionless)
+    bind(form, "mu0", tr("\u03bc\u2080"), new NumberField(NumberField::range(0.0, 10.0), 3, false),
+         [](const scene::Scene& s) { return std::optional(s.friction.mu0); },
+         [](scene::Scene& s, std::optional<double> v) { s.friction.mu0 = *v; });
+    //: sf: the safety factor, strictly between 0 and 1
+    bind(form, "sf", tr("Safety factor sf"), new NumberField(NumberField::range(0.0, 1.0), 3, false),
+         [](const scene::Scene& s) { return std::optional(s.friction.safetyFactor); },
+         [](scene::Scene& s, std::optional<double> v) { s.friction.safetyFactor = *v; });
+    return box;
+}
+
+QWidget* ParametersPanel::objectGroup() {
+    auto* box = new QGroupBox(tr("Object"));
+    auto* form = new QFormLayout(box);
+    //: mass of the object in kilograms; empty uses the density
+    bind(form, "mass", tr("Mass (kg)"), new NumberField(NumberField::positive(), 4, true),
+         [](const scene::Scene& s) { return s.object.massKg; },
+         [](scene::Scene& s, std::optional<double> v) { s.object.massKg = v; });
+    //: density in kilograms per cubic metre, used when no mass is given
+    bind(form, "density", tr("Density (kg/m\u00b3)"), new NumberField(NumberField::positive(), 1, true),
+         [](const scene::Scene& s) { return s.object.densityKgPerM3; },
+         [](scene::Scene& s, std::optional<double> v) { s.object.densityKgPerM3 = v; });
+    comOverride_ = new QCheckBox(tr("Override the centre of mass"));
+    comOverride_->setObjectName("comOverride");
+    form->addRow(comOverride_);
+    connect(comOverride_, &QCheckBox::toggled, this, [this](bool on) {
+        if (on == scene_.object.centerOfMassOverride.has_value()) return;
+        scene::Scene next = scene_;
+        if (on) next.object.centerOfMassOverride = Eigen::Vector3d::Zero();
+        else next.object.centerOfMassOverride.reset();
+        scene_ = next;
+        emit sceneEdited(next, tr("Change the centre of mass"));
+    });
+    const char* axes[] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) {
+        //: a coordinate of the centre of mass in the object frame, metres
+        bind(form, QStringLiteral("com.%1").arg(axes[i]), tr("Centre of mass %1 (m)").arg(axes[i]),
+             new NumberField(NumberField::any(), 4, false),
+             [i](const scene::Scene& s) {
+                 return s.object.centerOfMassOverride ? std::optional((*s.object.centerOfMassOverride)[i])
+                                                      : std::optional(0.0);
+             },
+             [i](scene::Scene& s, std::optional<double> v) {
+                 if (!s.object.centerOfMassOverride) s.object.centerOfMassOverride = Eigen::Vector3d::Zero();
+                 (*s.object.centerOfMassOverride)[i] = *v;
+             });
+    }
+    return box;
+}
+
+QWidget* ParametersPanel::wrenchGroup() {
+    auto* box = new QGroupBox(tr("External wrench (added to the weight)"));
+    auto* form = new QFormLayout(box);
+    //: components of the external force (N) and moment (N·m) in the world frame
+    const QString labels[] = {tr("Fx (N)"), tr("Fy (N)"), tr("Fz (N)"),
+                              tr("Mx (N\u00b7m)"), tr("My (N\u00b7m)"), tr("Mz (N\u00b7m)")};
+    for (int i = 0; i < 6; ++i)
+        bind(form, QStringLiteral("wrench.%1").arg(i), labels[i], new NumberField(NumberField::any(), 3, false),
+             [i](const scene::Scene& s) { return std::optional(s.externalWrench[i]); },
+             [i](scene::Scene& s, std::optional<double> v) { s.externalWrench[i] = *v; });
+    return box;
+}
+
+QWidget* ParametersPanel::fingersGroup() {
+    auto* box = new QGroupBox(tr("Fingers"));
+    auto* form = new QFormLayout(box);
+    for (int j = 0; j < 3; ++j) {
+        const QString k = QStringLiteral("finger%1.").arg(j + 1);
+        //: largest force the finger can apply, newtons; empty means unlimited
+        bind(form, k + "maxForce", tr("Finger %1 force limit (N)").arg(j + 1),
+             new NumberField(NumberField::positive(), 2, true),
+             [j](const scene::Scene& s) { return s.fingers[j].maxForceNewton; },
+             [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].maxForceNewton = v; });
+        bind(form, k + "radius", tr("Finger %1 capsule radius (m)").arg(j + 1),
+             new NumberField(NumberField::positive(), 4, false),
+             [j](const scene::Scene& s) { return std::optional(s.fingers[j].capsuleRadius); },
+             [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].capsuleRadius = *v; });
+        bind(form, k + "length", tr("Finger %1 capsule length (m)").arg(j + 1),
+             new NumberField(NumberField::positive(), 4, false),
+             [j](const scene::Scene& s) { return std::optional(s.fingers[j].capsuleLength); },
+             [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].capsuleLength = *v; });
+    }
+    return box;
+}
+
+QWidget* ParametersPanel::displayGroup() {
+    auto* box = new QGroupBox(tr("Display"));
+    auto* column = new QVBoxLayout(box);
+    const std::pair<const char*, QString> entries[] = {
+        {"cones", tr("Friction cones")},          {"manipulationForces", tr("Manipulation forces")},
+        {"internalForces", tr("Internal forces")}, {"finalForces", tr("Final forces")},
+        {"basis", tr("Internal-force basis")},     {"screwAxis", tr("Screw axis")},
+        {"grid", tr("Ground grid")},               {"axes", tr("Axes")},
+        {"fingers", tr("Finger capsules")},        {"gizmo", tr("Rotation gizmo")}};
+    for (const auto& [key, label] : entries) {
+        auto* c = new QCheckBox(label);
+        c->setObjectName(QString::fromLatin1(key));
+        column->addWidget(c);
+        toggles_.emplace_back(QString::fromLatin1(key), c);
+        connect(c, &QCheckBox::toggled, this, [this] {
+            ViewOptions o;
+            bool* flags[] = {&o.cones, &o.manipulationForces, &o.internalForces, &o.finalForces, &o.basis,
+                             &o.screwAxis, &o.grid, &o.axes, &o.fingers, &o.gizmo};
+            for (std::size_t i = 0; i < toggles_.size(); ++i) *flags[i] = toggles_[i].second->isChecked();
+            options_ = o;
+            emit viewOptionsEdited(o);
+        });
+    }
+    return box;
+}
+
+void ParametersPanel::showScene(const scene::Scene& s) {
+    scene_ = s;
+    for (const Binding& b : bindings_) b.field->setValue(b.get(s));
+    const QSignalBlocker block(comOverride_);
+    comOverride_->setChecked(s.object.centerOfMassOverride.has_value());
+}
+
+void ParametersPanel::showViewOptions(const ViewOptions& o) {
+    options_ = o;
+    const bool flags[] = {o.cones, o.manipulationForces, o.internalForces, o.finalForces, o.basis,
+                          o.screwAxis, o.grid, o.axes, o.fingers, o.gizmo};
+    for (std::size_t i = 0; i < toggles_.size(); ++i) {
+        const QSignalBlocker block(toggles_[i].second);
+        toggles_[i].second->setChecked(flags[i]);
+    }
+}
+
+NumberField* ParametersPanel::field(const QString& key) const {
+    for (const Binding& b : bindings_)
+        if (b.key == key) return b.field;
+    return nullptr;
+}
+
+QCheckBox* ParametersPanel::toggle(const QString& key) const {
+    for (const auto& [k, c] : toggles_)
+        if (k == key) return c;
+    return nullptr;
+}
+
+}  // namespace trigrasp::widgets

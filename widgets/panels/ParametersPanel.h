@@ -1,0 +1,60 @@
+// The parameters of the open grasp: friction, mass, centre of mass, external
+// wrench, finger limits and capsules, and the display toggles. Each accepted
+// edit is announced as a whole new Scene, so the caller can apply it through
+// the undo stack; refused values show their reason next to the field.
+#pragma once
+
+#include "scene/Scene.h"
+#include "viewport/ViewState.h"
+
+#include <QWidget>
+#include <functional>
+#include <optional>
+#include <vector>
+
+class QCheckBox;
+class QFormLayout;
+
+namespace trigrasp::widgets {
+
+class NumberField;
+
+class ParametersPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ParametersPanel(QWidget* parent = nullptr);
+
+    void showScene(const scene::Scene& scene);
+    void showViewOptions(const ViewOptions& options);
+    /// The field bound to a parameter key ("mu0", "sf", "mass", "finger2.maxForce", ...).
+    NumberField* field(const QString& key) const;
+    QCheckBox* toggle(const QString& key) const;
+
+signals:
+    void sceneEdited(const trigrasp::scene::Scene& scene, const QString& description);
+    void viewOptionsEdited(const trigrasp::widgets::ViewOptions& options);
+
+private:
+    using Get = std::function<std::optional<double>(const scene::Scene&)>;
+    using Set = std::function<void(scene::Scene&, std::optional<double>)>;
+    struct Binding {
+        QString key;
+        NumberField* field;
+        Get get;
+    };
+    NumberField* bind(QFormLayout* form, const QString& key, const QString& label, NumberField* field,
+                      Get get, Set set);
+    QWidget* frictionGroup();
+    QWidget* objectGroup();
+    QWidget* wrenchGroup();
+    QWidget* fingersGroup();
+    QWidget* displayGroup();
+
+    scene::Scene scene_;
+    ViewOptions options_;
+    std::vector<Binding> bindings_;
+    QCheckBox* comOverride_ = nullptr;
+    std::vector<std::pair<QString, QCheckBox*>> toggles_;
+};
+
+}  // namespace trigrasp::widgets

@@ -1,0 +1,111 @@
+#include "panels/PlotsPanel.h"
+
+#include "panels/SolutionExport.h"
+#include "panels/SolutionHistory.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QLineSeries>
+#include <QPainter>
+#include <QValueAxis>
+#include <QVBoxLayout>
+#include <algorithm>
+
+namespace trigrasp::widgets {
+
+PlotsPanel::PlotsPanel(SolutionHistory* history, QWidget* parent)
+    : QWidget(parent), history_(history), k_(new QLineSeries) {
+    auto* forces = new QChart;
+    k_->setName(tr("k"));
+    forces->addSeries(k_);
+    auto* margins = new QChart;
+    for (int j = 0; j < 3; ++j) {
+        final_[j] = new QLineSeries;
+        final_[j]->setName(tr("|ff%1|").arg(j + 1));
+        forces->addSeries(final_[j]);
+        margins_[j] = new QLineSeries;
+        margins_[j]->setName(tr("finger %1").arg(j + 1));
+        margins->addSeries(margins_[j]);
+    }
+    //: vertical axis of the force plot: newtons
+    forcesView_ = makeView(forces, tr("Squeeze and final forces over the drag"), tr("N"));
+    //: vertical axis of the margin plot: degrees to the safety cone's surface
+    marginsView_ = makeView(margins, tr("Cone margins"), tr("degrees"));
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(forcesView_);
+    layout->addWidget(marginsView_);
+    connect(history_, &SolutionHistory::changed, this, &PlotsPanel::refresh);
+    refresh();
+}
+
+QChartView* PlotsPanel::makeView(QChart* chart, const QString& title, const QString& yTitle) {
+    chart->setTitle(title);
+    auto* x = new QValueAxis;
+    x->setTitleText(tr("step"));
+    x->setLabelFormat("%d");
+    auto* y = new QValueAxis;
+    y->setTitleText(yTitle);
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    for (auto* s : chart->series()) {
+        s->attachAxis(x);
+        s->attachAxis(y);
+    }
+    auto* view = new QChartView(chart, this);
+    view->setRenderHint(QPainter::Antialiasing);
+    view->setMinimumHeight(160);
+    return view;
+}
+
+void PlotsPanel::refresh() {
+    QList<QPointF> k;
+    std::array<QList<QPointF>, 3> ff, mg;
+    double lo = 0, hi = 1, mlo = 0, mhi = 1, x0 = 0, x1 = 1;
+    const auto& samples = history_->samples();
+    if (!samples.empty()) {
+        x0 = samples.front().step;
+        x1 = std::max(x0 + 1, double(samples.back().step));
+    }
+    for (const HistorySample& h : samples) {
+        k.append(QPointF(h.step, h.k));
+        hi = std::max(hi, h.k);
+        for (int j = 0; j < 3; ++j) {
+            ff[j].append(QPointF(h.step, h.finalNewton[j]));
+            mg[j].append(QPointF(h.step, h.marginDegree[j]));
+            hi = std::max(hi, h.finalNewton[j]);
+            mlo = std::min(mlo, h.marginDegree[j]);
+            mhi = std::max(mhi, h.marginDegree[j]);
+        }
+    }
+    k_->replace(k);
+    for (int j = 0; j < 3; ++j) {
+        final_[j]->replace(ff[j]);
+        margins_[j]->replace(mg[j]);
+    }
+    for (QChartView* v : {forcesView_, marginsView_}) v->chart()->axes(Qt::Horizontal).front()->setRange(x0, x1);
+    forcesView_->chart()->axes(Qt::Vertical).front()->setRange(lo, hi * 1.05);
+    marginsView_->chart()->axes(Qt::Vertical).front()->setRange(mlo, mhi * 1.05);
+}
+
+int PlotsPanel::pointCount() const { return int(k_->count()); }
+
+bool PlotsPanel::exportPng(const QString& path, QString* error) const {
+    const QImage a = forcesView_->grab().toImage(), b = marginsView_->grab().toImage();
+    QImage out(std::max(a.width(), b.width()), a.height() + b.height(), QImage::Format_RGB32);
+    out.fill(Qt::white);
+    QPainter p(&out);
+    p.drawImage(0, 0, a);
+    p.drawImage(0, a.height(), b);
+    p.end();
+    if (!out.save(path, "PNG")) {
+        if (error) *error = tr("cannot write the image %1").arg(path);
+        return false;
+    }
+    return true;
+}
+
+bool PlotsPanel::exportCsv(const QString& path, QString* error) const {
+    return writeTextFile(path, history_->toCsv().toUtf8(), error);
+}
+
+}  // namespace trigrasp::widgets

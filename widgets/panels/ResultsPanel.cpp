@@ -1,0 +1,138 @@
+#include "panels/ResultsPanel.h"
+
+#include "document/GraspDocument.h"
+#include "panels/Format.h"
+
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+namespace trigrasp::widgets {
+
+ResultsPanel::ResultsPanel(QWidget* parent)
+    : QWidget(parent), table_(new QTableWidget(RowCount, 3, this)), summaryBox_(new QWidget(this)) {
+    auto* form = new QFormLayout(summaryBox_);
+    //: k: the squeeze, the magnitude of the optimal internal force, newtons
+    summary("k", tr("Squeeze k (N)"));
+    summary("feasible", tr("Feasible"));
+    summary("case", tr("Displacement case"));
+    summary("angle", tr("Rotation angle (\u00b0)"));
+    summary("axis", tr("Screw axis"));
+    //: pitch: translation along the screw axis (eq 28), millimetres
+    summary("pitch", tr("Pitch (mm)"));
+    //: largest change of a fingertip distance since the initial grasp, millimetres
+    summary("residual", tr("Rigidity residual (mm)"));
+    for (const auto& [key, label] : summary_) form->addRow(label->property("caption").toString(), label);
+
+    table_->setObjectName("resultsTable");
+    table_->setHorizontalHeaderLabels({tr("Finger 1"), tr("Finger 2"), tr("Finger 3")});
+    table_->setVerticalHeaderLabels({
+        tr("Manipulation force fm (N)"), tr("|fm| (N)"),
+        //: the internal (grasping) force k·fg at this finger
+        tr("Grasping force k\u00b7fg (N)"), tr("|k\u00b7fg| (N)"),
+        tr("Final force ff (N)"), tr("|ff| (N)"),
+        //: distance of the final force from the safety cone's surface
+        tr("Cone margin (N)"), tr("Cone margin (\u00b0)"),
+        //: a_j: the smallest k that puts this finger's force in its safety cone
+        tr("Lower bound a\u2c7c (N)"), tr("Critical")});
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    for (int r = 0; r < RowCount; ++r)
+        for (int c = 0; c < 3; ++c) table_->setItem(r, c, new QTableWidgetItem);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(summaryBox_);
+    layout->addWidget(table_, 1);
+    clear(QString());
+}
+
+QLabel* ResultsPanel::summary(const QString& key, const QString& caption) {
+    auto* label = new QLabel(summaryBox_);
+    label->setObjectName(key);
+    label->setProperty("caption", caption);
+    label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    label->setWordWrap(true);
+    summary_.emplace_back(key, label);
+    return label;
+}
+
+QString ResultsPanel::summaryText(const QString& key) const {
+    for (const auto& [k, label] : summary_)
+        if (k == key) return label->text();
+    return {};
+}
+
+QString ResultsPanel::caseName(grasp::DisplacementCase c) {
+    switch (c) {
+        case grasp::DisplacementCase::Translation: return tr("translation or none (eq 29)");
+        case grasp::DisplacementCase::General: return tr("general (eq 26)");
+        case grasp::DisplacementCase::AxisInPlane: return tr("axis in the contact plane (eqs 30\u201333)");
+        case grasp::DisplacementCase::AxisAlongEdge: return tr("axis along an edge (eqs 34\u201335)");
+        case grasp::DisplacementCase::Triad: return tr("orthonormal triads (robust fallback)");
+    }
+    return {};
+}
+
+QString ResultsPanel::failureText(const grasp::ForceSolution& s, const scene::Scene& scene) {
+    switch (s.failure) {
+        case grasp::StepFailure::None: return {};
+        case grasp::StepFailure::Slip:
+            return tr("the fingertips slip: their distances changed by %1 mm")
+                .arg(formatNumber(s.rigidityResidual * 1e3, 2));
+        case grasp::StepFailure::NoFiniteK:
+            return tr("slips at finger %1: no squeeze puts its force in the safety cone").arg(s.failingFinger);
+        case grasp::StepFailure::OverForceLimit: {
+            const int j = std::clamp(s.failingFinger, 1, 3) - 1;
+            return tr("finger %1 needs %2 N, its limit is %3 N")
+                .arg(s.failingFinger)
+                .arg(formatNumber(s.failingForceNewton, 1))
+                .arg(formatNumber(scene.fingers[j].maxForceNewton.value_or(0.0), 1));
+        }
+    }
+    return {};
+}
+
+void ResultsPanel::clear(const QString& reason) {
+    for (const auto& [key, label] : summary_) label->setText(key == "feasible" ? reason : tr("\u2014"));
+    for (int r = 0; r < RowCount; ++r)
+        for (int c = 0; c < 3; ++c) table_->item(r, c)->setText(QString());
+}
+
+void ResultsPanel::showDocument(const GraspDocument* doc) {
+    if (!doc || !doc->hasSolution()) {
+        clear(doc ? tr("no: %1").arg(doc->graspError()) : QString());
+        return;
+    }
+    const grasp::ForceSolution& s = doc->solution();
+    auto set = [this](int row, int col, const QString& text) { table_->item(row, col)->setText(text); };
+    for (int j = 0; j < 3; ++j) {
+        const grasp::Vec3 internal = s.k * s.graspForce[j];
+        set(Manipulation, j, formatVector(s.manipulationForce[j]));
+        set(ManipulationNorm, j, formatNumber(s.manipulationForce[j].norm()));
+        set(Internal, j, formatVector(internal));
+        set(InternalNorm, j, formatNumber(internal.norm()));
+        set(Final, j, formatVector(s.finalForce[j]));
+        set(FinalNorm, j, formatNumber(s.finalForce[j].norm()));
+        set(MarginNewton, j, formatNumber(s.marginsNewton[j]));
+        set(MarginDegree, j, formatNumber(s.marginsDegree[j], 2));
+        set(LowerBound, j, formatNumber(s.kLowerBounds[j]));
+        set(Critical, j, s.criticalFinger == j + 1 ? tr("yes") : tr("no"));
+    }
+    auto put = [this](const QString& key, const QString& text) {
+        for (const auto& [k, label] : summary_)
+            if (k == key) label->setText(text);
+    };
+    put("k", formatNumber(s.k));
+    put("feasible", s.feasible ? tr("yes") : tr("no: %1").arg(failureText(s, doc->scene())));
+    const grasp::Displacement& d = s.displacement;
+    put("case", caseName(d.kind));
+    put("angle", formatNumber(d.angleRad * 180.0 / M_PI, 2));
+    put("axis", d.hasAxis ? formatVector(d.axis) : tr("none (stationary)"));
+    put("pitch", formatNumber(d.translationAlongAxis * 1e3, 2));
+    put("residual", formatNumber(s.rigidityResidual * 1e3, 4));
+}
+
+}  // namespace trigrasp::widgets

@@ -1,0 +1,47 @@
+// What the latest ForceSolution holds, per finger and for the grasp:
+// forces (vectors and magnitudes), cone margins, a_j, the critical finger,
+// k, feasibility and its reason, the displacement and the rigidity residual.
+#pragma once
+
+#include "grasp/GraspTypes.h"
+#include "scene/Scene.h"
+
+#include <QWidget>
+
+class QLabel;
+class QTableWidget;
+
+namespace trigrasp::widgets {
+
+class GraspDocument;
+
+class ResultsPanel : public QWidget {
+    Q_OBJECT
+public:
+    /// Rows of the per-finger table; the columns are fingers 1, 2, 3.
+    enum Row {
+        Manipulation, ManipulationNorm, Internal, InternalNorm, Final, FinalNorm,
+        MarginNewton, MarginDegree, LowerBound, Critical, RowCount
+    };
+    explicit ResultsPanel(QWidget* parent = nullptr);
+
+    QTableWidget* table() const { return table_; }
+    QString summaryText(const QString& key) const;  ///< "k", "feasible", "case", "angle", "axis", "pitch", "residual"
+
+    /// Translated "why not feasible" for a step (empty when feasible).
+    static QString failureText(const grasp::ForceSolution& s, const scene::Scene& scene);
+    static QString caseName(grasp::DisplacementCase c);
+
+public slots:
+    void showDocument(const trigrasp::widgets::GraspDocument* document);
+
+private:
+    void clear(const QString& reason);
+    QLabel* summary(const QString& key, const QString& label);
+
+    QTableWidget* table_;
+    QWidget* summaryBox_;
+    std::vector<std::pair<QString, QLabel*>> summary_;
+};
+
+}  // namespace trigrasp::widgets
