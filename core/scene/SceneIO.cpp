@@ -14,6 +14,15 @@ namespace {
 
 constexpr const char* kFormat = "trigrasp.scene/1";
 
+std::string quoted(const std::string& text) {
+    std::string q;
+    q.reserve(text.size() + 2);
+    q += '"';
+    q += text;
+    q += '"';
+    return q;
+}
+
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
     throw SceneError(where + ": " + what);
 }
@@ -49,6 +58,25 @@ QJsonObject object(const QJsonValue& v, const std::string& field) {
     return v.toObject();
 }
 
+QJsonArray array(const QJsonValue& v, const std::string& field, qsizetype size) {
+    if (!v.isArray()) fail(field, "expected an array, got " + kindOf(v));
+    const QJsonArray a = v.toArray();
+    if (size >= 0 && a.size() != size)
+        fail(field, "expected " + std::to_string(size) + " entries, got " + std::to_string(a.size()));
+    return a;
+}
+
+double positive(const QJsonValue& v, const std::string& field) {
+    const double d = number(v, field);
+    if (!(d > 0)) fail(field, "expected a positive number, got " + std::to_string(d));
+    return d;
+}
+
+bool boolean(const QJsonValue& v, const std::string& field) {
+    if (!v.isBool()) fail(field, "expected true or false, got " + kindOf(v));
+    return v.toBool();
+}
+
 QJsonArray toJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 Eigen::Isometry3d pose(const QJsonValue& v, const std::string& field) {
@@ -57,11 +85,13 @@ Eigen::Isometry3d pose(const QJsonValue& v, const std::string& field) {
     const QJsonObject o = object(v, field);
     if (o.contains("position")) p.translation() = vec3(o["position"], field + ".position");
     if (o.contains("rotation_axis_angle")) {
+        const std::string f = field + ".rotation_axis_angle";
+        if (!o["rotation_axis_angle"].isArray() || o["rotation_axis_angle"].toArray().size() != 4)
+            fail(f, "expected [x, y, z, angle_rad], got " + kindOf(o["rotation_axis_angle"]));
         const QJsonArray a = o["rotation_axis_angle"].toArray();
-        if (a.size() != 4) fail(field + ".rotation_axis_angle", "expected [x, y, z, angle_rad]");
-        Eigen::Vector3d axis(number(a[0], field), number(a[1], field), number(a[2], field));
+        Eigen::Vector3d axis(number(a[0], f + "[0]"), number(a[1], f + "[1]"), number(a[2], f + "[2]"));
         if (axis.norm() == 0.0) fail(field + ".rotation_axis_angle", "expected a non-zero axis");
-        p.linear() = Eigen::AngleAxisd(number(a[3], field), axis.normalized()).toRotationMatrix();
+        p.linear() = Eigen::AngleAxisd(number(a[3], f + "[3]"), axis.normalized()).toRotationMatrix();
     }
     return p;
 }
@@ -84,27 +114,31 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
     const QJsonObject root = doc.object();
     const QString format = root["format"].toString();
     if (format != kFormat) {
-        if (format.startsWith("trigrasp.scene/"))
-            fail("format", "this TriGrasp reads \"" + std::string(kFormat) + "\", the file is \"" +
-                               format.toStdString() + "\" (written by a newer version?)");
-        fail("format", "expected \"" + std::string(kFormat) + "\", got " + kindOf(root["format"]));
+        bool numeric = false;
+        const int version = format.startsWith("trigrasp.scene/") ? format.mid(15).toInt(&numeric) : 0;
+        if (numeric && version > 1)
+            fail("format", "the file is " + quoted(format.toStdString()) + ", written by a newer TriGrasp; this one reads " +
+                               quoted(kFormat) + " only");
+        fail("format", "expected " + quoted(kFormat) + ", got " +
+                           (root["format"].isString() ? quoted(format.toStdString()) : kindOf(root["format"])));
     }
     Scene s;
     const QJsonObject obj = object(root["object"], "object");
     if (!obj["mesh"].isString()) fail("object.mesh", "expected a file path, got " + kindOf(obj["mesh"]));
     s.object.meshPath = obj["mesh"].toString().toStdString();
     if (obj.contains("unit_scale")) s.object.unitScale = number(obj["unit_scale"], "object.unit_scale");
-    if (!(s.object.unitScale > 0)) fail("object.unit_scale", "expected a positive scale");
+    if (!(s.object.unitScale > 0)) fail("object.unit_scale", "expected a positive scale, got " + std::to_string(s.object.unitScale));
     s.object.worldFromObject = pose(obj["pose"], "object.pose");
-    if (obj.contains("mass_kg")) s.object.massKg = number(obj["mass_kg"], "object.mass_kg");
+    if (obj.contains("mass_kg")) s.object.massKg = positive(obj["mass_kg"], "object.mass_kg");
     if (obj.contains("density_kg_m3"))
-        s.object.densityKgPerM3 = number(obj["density_kg_m3"], "object.density_kg_m3");
+        s.object.densityKgPerM3 = positive(obj["density_kg_m3"], "object.density_kg_m3");
     if (obj.contains("center_of_mass"))
         s.object.centerOfMassOverride = vec3(obj["center_of_mass"], "object.center_of_mass");
 
     const QJsonValue cv = root["contacts"];
     if (!cv.isArray() || cv.toArray().size() != 3)
-        fail("contacts", "expected an array of 3 contacts, got " + kindOf(cv));
+        fail("contacts", "expected an array of 3 contacts, got " +
+                             (cv.isArray() ? std::to_string(cv.toArray().size()) + " entries" : kindOf(cv)));
     for (int i = 0; i < 3; ++i) {
         const std::string f = "contacts[" + std::to_string(i) + "]";
         const QJsonObject c = object(cv.toArray()[i], f);
@@ -121,40 +155,43 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
         fail("friction.safety_factor", "expected a number strictly between 0 and 1");
 
     if (root.contains("fingers")) {
-        const QJsonArray fa = root["fingers"].toArray();
-        if (fa.size() != 3) fail("fingers", "expected an array of 3 fingers");
+        const QJsonArray fa = array(root["fingers"], "fingers", 3);
         for (int i = 0; i < 3; ++i) {
             const std::string f = "fingers[" + std::to_string(i) + "]";
             const QJsonObject o = object(fa[i], f);
-            if (o.contains("capsule_radius")) s.fingers[i].capsuleRadius = number(o["capsule_radius"], f + ".capsule_radius");
-            if (o.contains("capsule_length")) s.fingers[i].capsuleLength = number(o["capsule_length"], f + ".capsule_length");
-            if (o.contains("max_force")) s.fingers[i].maxForceNewton = number(o["max_force"], f + ".max_force");
+            if (o.contains("capsule_radius")) s.fingers[i].capsuleRadius = positive(o["capsule_radius"], f + ".capsule_radius");
+            if (o.contains("capsule_length")) s.fingers[i].capsuleLength = positive(o["capsule_length"], f + ".capsule_length");
+            if (o.contains("max_force")) s.fingers[i].maxForceNewton = positive(o["max_force"], f + ".max_force");
+            if (s.fingers[i].capsuleLength < 2 * s.fingers[i].capsuleRadius)
+                fail(f + ".capsule_length", "expected at least twice capsule_radius (" +
+                                                std::to_string(2 * s.fingers[i].capsuleRadius) + "), got " +
+                                                std::to_string(s.fingers[i].capsuleLength));
         }
     }
     if (root.contains("external_wrench")) {
-        const QJsonArray w = root["external_wrench"].toArray();
-        if (w.size() != 6) fail("external_wrench", "expected [Fx, Fy, Fz, Mx, My, Mz]");
-        for (int i = 0; i < 6; ++i) s.externalWrench[i] = number(w[i], "external_wrench");
+        const QJsonArray w = array(root["external_wrench"], "external_wrench", 6);  // [Fx, Fy, Fz, Mx, My, Mz]
+        for (int i = 0; i < 6; ++i) s.externalWrench[i] = number(w[i], "external_wrench[" + std::to_string(i) + "]");
     }
     if (root.contains("environment")) {
         const QJsonObject e = object(root["environment"], "environment");
-        if (e.contains("table")) s.environment.hasTable = e["table"].toBool();
+        if (e.contains("table")) s.environment.hasTable = boolean(e["table"], "environment.table");
         if (e.contains("table_height")) s.environment.tableHeight = number(e["table_height"], "environment.table_height");
         if (e.contains("gravity")) s.environment.gravity = vec3(e["gravity"], "environment.gravity");
-        const QJsonArray boxes = e["boxes"].toArray();
+        const QJsonArray boxes = e.contains("boxes") ? array(e["boxes"], "environment.boxes", -1) : QJsonArray();
         for (int i = 0; i < boxes.size(); ++i) {
             const std::string f = "environment.boxes[" + std::to_string(i) + "]";
             const QJsonObject b = object(boxes[i], f);
             BoxDesc box;
             box.worldFromBox = pose(b["pose"], f + ".pose");
             box.halfExtents = vec3(b["half_extents"], f + ".half_extents");
+            if (!(box.halfExtents.minCoeff() > 0)) fail(f + ".half_extents", "expected three positive numbers");
             s.environment.boxes.push_back(box);
         }
     }
     if (root.contains("camera")) {
         const QJsonObject c = object(root["camera"], "camera");
         if (c.contains("target")) s.camera.target = vec3(c["target"], "camera.target");
-        if (c.contains("distance")) s.camera.distance = number(c["distance"], "camera.distance");
+        if (c.contains("distance")) s.camera.distance = positive(c["distance"], "camera.distance");
         if (c.contains("yaw_deg")) s.camera.yawDeg = number(c["yaw_deg"], "camera.yaw_deg");
         if (c.contains("pitch_deg")) s.camera.pitchDeg = number(c["pitch_deg"], "camera.pitch_deg");
     }

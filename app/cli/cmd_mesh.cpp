@@ -1,0 +1,79 @@
+// trigrasp-cli mesh FILE [--units auto|mm|cm|m]: size, topology and mass
+// properties of a mesh as JSON (SI units after scaling; inertia about the
+// centre of mass for density 1 kg/m^3).
+#include "Command.h"
+
+#include "scene/MassProperties.h"
+#include "scene/MeshLoader.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cstdio>
+
+namespace {
+
+using namespace trigrasp;
+
+QJsonArray vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+int usage(const char* why) {
+    std::fprintf(stderr, "trigrasp-cli mesh: %s\nUsage: trigrasp-cli mesh FILE [--units auto|mm|cm|m]\n", why);
+    return cli::kBadInput;
+}
+
+int run(const QStringList& args) {
+    QString file;
+    scene::Units units = scene::Units::Auto;
+    for (int i = 0; i < args.size(); ++i) {
+        if (args[i] == "--help" || args[i] == "-h") {
+            std::printf("Usage: trigrasp-cli mesh FILE [--units auto|mm|cm|m]\n");
+            return cli::kOk;
+        }
+        if (args[i] == "--units") {
+            if (i + 1 >= args.size()) return usage("--units: expected auto, mm, cm or m, got nothing");
+            const auto u = scene::parseUnits(args[++i].toStdString());
+            if (!u) return usage(qPrintable("--units: expected auto, mm, cm or m, got '" + args[i] + "'"));
+            units = *u;
+        } else if (args[i].startsWith("--")) {
+            return usage(qPrintable("unknown option '" + args[i] + "'"));
+        } else if (file.isEmpty()) {
+            file = args[i];
+        } else {
+            return usage("expected one mesh file, got several");
+        }
+    }
+    if (file.isEmpty()) return usage("expected a mesh file, got none");
+    try {
+        const scene::MeshLoadResult r = scene::loadMesh(file.toStdString(), units);
+        const scene::MassProperties p = scene::computeMassProperties(*r.mesh);
+        QJsonArray inertia, warnings;
+        for (int row = 0; row < 3; ++row) inertia.append(vec(p.inertiaUnitDensity.row(row).transpose()));
+        for (const auto& w : r.warnings) warnings.append(QString::fromStdString(w));
+        for (const auto& w : p.warnings)
+            if (!r.report.watertight() || w.find("not closed") == std::string::npos) warnings.append(QString::fromStdString(w));
+        const QJsonObject out{
+            {"file", file},
+            {"triangles", static_cast<qint64>(r.mesh->triangles.size())},
+            {"vertices", static_cast<qint64>(r.mesh->vertices.size())},
+            {"bounds", QJsonObject{{"min", vec(r.mesh->boundsMin)}, {"max", vec(r.mesh->boundsMax)}}},
+            {"watertight", r.mesh->watertight},
+            {"volume", p.volume},
+            {"center_of_mass", vec(p.centerOfMass)},
+            {"inertia", inertia},
+            {"units", QString::fromStdString(r.units == scene::Units::Auto ? "custom" : scene::unitName(r.units))},
+            {"units_guessed", r.unitsGuessed},
+            {"scale", r.scale},
+            {"warnings", warnings}};
+        std::printf("%s", QJsonDocument(out).toJson(QJsonDocument::Indented).constData());
+        return cli::kOk;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "trigrasp-cli mesh: %s\n", e.what());
+        return cli::kBadInput;
+    }
+}
+
+const cli::CommandRegistration registration{
+    cli::Command{"mesh", "mesh statistics and mass properties of a mesh file as JSON", run}};
+
+}  // namespace

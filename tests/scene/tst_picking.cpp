@@ -1,0 +1,103 @@
+// Picking on known geometry: hit point, inward normal, triangle, miss; and
+// the automatic three-contact placement.
+#include "TestMeshes.h"
+#include "grasp/GraspTracker.h"
+#include "scene/MassProperties.h"
+#include "scene/MeshCleanup.h"
+#include "scene/RayPicker.h"
+
+#include <QtTest>
+#include <numbers>
+
+using namespace trigrasp::scene;
+namespace t = trigrasp::scene::test;
+
+namespace {
+
+BulletMeshPtr bulletOf(const t::Soup& s) {
+    CleanupReport r;
+    return std::make_shared<BulletMesh>(std::make_shared<TriangleMesh>(cleanupMesh(RawMesh{s.v, s.t}, r)));
+}
+
+}  // namespace
+
+class TestPicking : public QObject {
+    Q_OBJECT
+private slots:
+    void hitsTheBoxFace() {
+        const RayPicker picker(bulletOf(t::box({0.06, 0.05, 0.10})));
+        const auto hit = picker.pick({0.1, 0.01, 0.02}, {-2, 0, 0});
+        QVERIFY(hit);
+        // Refined in double on the triangle Bullet found: exact to rounding.
+        QVERIFY((hit->position - Eigen::Vector3d(0.03, 0.01, 0.02)).norm() < 1e-15);
+        QVERIFY((hit->normalInward - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-15);
+        QVERIFY(std::abs(hit->distance - 0.07) < 1e-15);
+        const auto& m = picker.bulletMesh().mesh();
+        QVERIFY(m.faceNormal(hit->triangle).isApprox(Eigen::Vector3d::UnitX()));
+    }
+
+    void obliqueRay() {
+        const RayPicker picker(bulletOf(t::box({0.06, 0.05, 0.10})));
+        const Eigen::Vector3d dir = Eigen::Vector3d(-1, 0, -1).normalized();
+        const auto hit = picker.pick({0.05, 0.0, 0.10}, dir);  // lands on the top face at x = 0
+        QVERIFY(hit);
+        QVERIFY((hit->position - Eigen::Vector3d(0, 0, 0.05)).norm() < 1e-15);
+        QVERIFY(hit->normalInward.dot(dir) > 0);  // inward normals point along the incoming ray
+    }
+
+    void missesReturnNothing() {
+        const RayPicker picker(bulletOf(t::box({0.06, 0.05, 0.10})));
+        QVERIFY(!picker.pick({0.1, 0.2, 0.0}, {-1, 0, 0}));
+        QVERIFY(!picker.pick({0.1, 0.0, 0.0}, {1, 0, 0}));  // pointing away
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, picker.pick({0, 0, 0}, {0, 0, 0}));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, picker.pick({NAN, 0, 0}, {1, 0, 0}));
+    }
+
+    void fromInsideHitsTheFarSideWithInwardNormal() {
+        const RayPicker picker(bulletOf(t::box({0.06, 0.05, 0.10})));
+        const auto hit = picker.pick({0, 0, 0}, {0, 0, 1});
+        QVERIFY(hit);
+        QVERIFY(std::abs(hit->position.z() - 0.05) < 1e-15);
+        QVERIFY((hit->normalInward - Eigen::Vector3d(0, 0, -1)).norm() < 1e-15);
+    }
+
+    void sphereSmoothNormalPointsToTheCentre() {
+        const RayPicker picker(bulletOf(t::uvSphere(0.04, 48, 24)));
+        const Eigen::Vector3d origin(0.1, 0.03, 0.02);
+        const auto aim = (Eigen::Vector3d(0.012, 0.0, 0.0) - origin).normalized();
+        const auto flat = picker.pick(origin, aim, NormalMode::Flat);
+        const auto smooth = picker.pick(origin, aim, NormalMode::Smooth);
+        QVERIFY(flat && smooth);
+        const Eigen::Vector3d toCentre = -flat->position.normalized();
+        // A face of the 48x24 sphere spans 7.5 degrees: its normal is within
+        // that of the radial direction; the interpolated normal much closer.
+        const double flatDeg = std::acos(std::min(1.0, flat->normalInward.dot(toCentre))) * 180 / std::numbers::pi;
+        const double smoothDeg = std::acos(std::min(1.0, smooth->normalInward.dot(toCentre))) * 180 / std::numbers::pi;
+        QVERIFY2(flatDeg < 7.5, QByteArray::number(flatDeg));
+        QVERIFY2(smoothDeg < 1.0, QByteArray::number(smoothDeg));
+        QVERIFY(std::abs(flat->position.norm() - 0.04) < 0.04 * (1 - std::cos(7.5 * std::numbers::pi / 180)));
+    }
+
+    void autoPlacementIsAFeasibleGrasp() {
+        const auto mesh = bulletOf(t::cylinder(0.035, 0.12, 64));
+        const RayPicker picker(mesh);
+        const MassProperties props = computeMassProperties(mesh->mesh());
+        const auto contacts = autoPlaceContacts(picker, props.centerOfMass, Eigen::Vector3d::UnitZ(), 0.1);
+        for (int k = 0; k < 3; ++k) {
+            QVERIFY(std::abs(contacts[k].position.z() - 0.06) < 1e-12);
+            QVERIFY(std::abs(contacts[k].normalInward.z()) < 1e-12);
+            QVERIFY(contacts[k].normalInward.dot(contacts[k].position - props.centerOfMass) < 0);
+            const double angle = std::atan2(contacts[k].position.y(), contacts[k].position.x());
+            const double want = std::remainder(0.1 + 2 * std::numbers::pi * k / 3, 2 * std::numbers::pi);
+            QVERIFY(std::abs(std::remainder(angle - want, 2 * std::numbers::pi)) < 1e-9);
+        }
+        trigrasp::grasp::GraspSpec spec;
+        spec.contacts = contacts;
+        spec.friction = {0.8, 0.9};
+        const trigrasp::grasp::GraspTracker tracker(spec);
+        QVERIFY2(tracker.initial().feasible, tracker.initial().reason.c_str());
+    }
+};
+
+QTEST_APPLESS_MAIN(TestPicking)
+#include "tst_picking.moc"

@@ -1,0 +1,99 @@
+// trigrasp-cli mesh, pick and collide: JSON on stdout, exit 2 with a message
+// on stderr for unusable input.
+#include "TestMeshes.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace t = trigrasp::scene::test;
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QJsonObject json;
+    QString err;
+};
+
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(QString(TRIGRASP_BINARY_DIR) + "/bin/trigrasp-cli", args);
+    p.waitForFinished(60000);
+    Run r;
+    r.code = p.exitCode();
+    r.json = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+}  // namespace
+
+class TestSceneCli : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString box_;
+
+private slots:
+    void initTestCase() {
+        box_ = QString::fromStdString(t::write(t::box({60, 50, 100}), t::Format::StlBinary, dir_.path().toStdString(), "box"));
+    }
+
+    void meshReportsSiNumbers() {
+        const Run r = cli({"mesh", box_});
+        QCOMPARE(r.code, 0);
+        QCOMPARE(r.json["triangles"].toInt(), 12);
+        QCOMPARE(r.json["vertices"].toInt(), 8);
+        QCOMPARE(r.json["units"].toString(), QString("mm"));
+        QCOMPARE(r.json["scale"].toDouble(), 0.001);
+        QVERIFY(r.json["watertight"].toBool());
+        QVERIFY(std::abs(r.json["volume"].toDouble() - 3e-4) < 1e-12);
+        QVERIFY(std::abs(r.json["inertia"].toArray()[2].toArray()[2].toDouble() - 3e-4 / 12 * (0.0036 + 0.0025)) < 1e-14);
+        QCOMPARE(r.json["bounds"].toObject()["max"].toArray()[2].toDouble(), 0.05);
+        QVERIFY(r.json["warnings"].toArray().isEmpty());
+        QCOMPARE(cli({"mesh", box_, "--units", "cm"}).json["scale"].toDouble(), 0.01);
+    }
+
+    void pickHitsAndMisses() {
+        const Run hit = cli({"pick", "--mesh", box_, "--origin", "0.1", "0", "0.01", "--direction", "-1", "0", "0"});
+        QCOMPARE(hit.code, 0);
+        QVERIFY(hit.json["hit"].toBool());
+        QVERIFY(std::abs(hit.json["position"].toArray()[0].toDouble() - 0.03) < 1e-9);
+        QCOMPARE(hit.json["normal"].toArray()[0].toDouble(), -1.0);
+        QVERIFY(std::abs(hit.json["distance"].toDouble() - 0.07) < 1e-9);
+        const Run miss = cli({"pick", "--mesh", box_, "--origin", "0.1", "1", "0", "--direction", "-1", "0", "0"});
+        QCOMPARE(miss.code, 0);
+        QCOMPARE(miss.json, QJsonObject({{"hit", false}}));
+    }
+
+    void collideDefaultSceneIsClear() {
+        const Run r = cli({"collide", "--scene", QString(TRIGRASP_SOURCE_DIR) + "/assets/scenes/default.trigrasp.json"});
+        QCOMPARE(r.code, 0);
+        QCOMPARE(r.json["colliding"].toBool(), false);
+    }
+
+    void unusableInputExitsTwo_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("mesh missing") << QStringList{"mesh", "/nonexistent.stl"};
+        QTest::newRow("mesh no file") << QStringList{"mesh"};
+        QTest::newRow("mesh bad units") << QStringList{"mesh", "x.stl", "--units", "inch"};
+        QTest::newRow("pick no direction") << QStringList{"pick", "--mesh", "x.stl", "--origin", "0", "0", "0"};
+        QTest::newRow("pick bad number") << QStringList{"pick", "--mesh", "x.stl", "--origin", "0", "a", "0", "--direction", "1", "0", "0"};
+        QTest::newRow("pick zero direction") << QStringList{"pick", "--mesh", "x.stl", "--origin", "0", "0", "0", "--direction", "0", "0", "0"};
+        QTest::newRow("collide no scene") << QStringList{"collide"};
+        QTest::newRow("collide missing") << QStringList{"collide", "--scene", "/nonexistent.json"};
+    }
+    void unusableInputExitsTwo() {
+        QFETCH(QStringList, args);
+        const Run r = cli(args);
+        QCOMPARE(r.code, 2);
+        QVERIFY(!r.err.isEmpty());
+        QVERIFY(r.json.isEmpty());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSceneCli)
+#include "tst_scene_cli.moc"

@@ -1,0 +1,151 @@
+// The scene document: round trip, atomic save, validation errors naming the
+// field, newer versions refused; every asset scene is a feasible grasp.
+#include "grasp/GraspTracker.h"
+#include "scene/CollisionWorld.h"
+#include "scene/MassProperties.h"
+#include "scene/MeshLoader.h"
+#include "scene/SceneIO.h"
+
+#include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace trigrasp::scene;
+
+namespace {
+
+const std::string kAssets = std::string(TRIGRASP_SOURCE_DIR) + "/assets/scenes/";
+
+std::string defaultText() {
+    QFile f(QString::fromStdString(kAssets + "default.trigrasp.json"));
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    return f.readAll().toStdString();
+}
+
+/// The default scene with one JSON edit applied by PATCH.
+std::string edited(const std::function<void(QJsonObject&)>& patch) {
+    QJsonObject root = QJsonDocument::fromJson(QByteArray::fromStdString(defaultText())).object();
+    patch(root);
+    return QJsonDocument(root).toJson().toStdString();
+}
+
+}  // namespace
+
+class TestSceneIo : public QObject {
+    Q_OBJECT
+private slots:
+    void roundTrip() {
+        Scene s = parseScene(defaultText(), "default");
+        s.object.centerOfMassOverride = Eigen::Vector3d(0.001, 0.002, 0.05);
+        s.object.worldFromObject = Eigen::Translation3d(0.1, 0.2, 0.0) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ());
+        s.externalWrench << 1, 2, 3, 0.1, 0.2, 0.3;
+        BoxDesc box;
+        box.halfExtents = {0.1, 0.2, 0.3};
+        s.environment.boxes.push_back(box);
+        const std::string text = serializeScene(s);
+        const Scene back = parseScene(text, "round trip");
+        QCOMPARE(serializeScene(back), text);
+        QVERIFY(back.object.worldFromObject.isApprox(s.object.worldFromObject, 1e-12));
+        QVERIFY((back.externalWrench - s.externalWrench).norm() == 0);
+        QCOMPARE(back.environment.boxes.size(), std::size_t(1));
+        QCOMPARE(*back.object.massKg, 0.4);
+        QCOMPARE(back.friction.mu0, 0.8);
+    }
+
+    void saveIsAtomicAndLoadable() {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("a.trigrasp.json").toStdString();
+        const Scene s = parseScene(defaultText(), "default");
+        saveScene(s, path);
+        QCOMPARE(serializeScene(loadScene(path)), serializeScene(s));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 1);  // no temporary left behind
+        QVERIFY_THROWS_EXCEPTION(SceneError, saveScene(s, dir.filePath("missing/dir/x.json").toStdString()));
+    }
+
+    void errorsNameTheField_data() {
+        QTest::addColumn<QByteArray>("json");
+        QTest::addColumn<QString>("field");
+        auto row = [](const char* name, const std::function<void(QJsonObject&)>& patch, const char* field) {
+            QTest::newRow(name) << QByteArray::fromStdString(edited(patch)) << field;
+        };
+        row("newer version", [](QJsonObject& r) { r["format"] = "trigrasp.scene/2"; }, "newer");
+        row("no format", [](QJsonObject& r) { r.remove("format"); }, "format: expected");
+        row("no mesh", [](QJsonObject& r) { auto o = r["object"].toObject(); o.remove("mesh"); r["object"] = o; }, "object.mesh");
+        row("bad scale", [](QJsonObject& r) { auto o = r["object"].toObject(); o["unit_scale"] = -1; r["object"] = o; }, "object.unit_scale");
+        row("negative mass", [](QJsonObject& r) { auto o = r["object"].toObject(); o["mass_kg"] = -2; r["object"] = o; }, "object.mass_kg");
+        row("two contacts", [](QJsonObject& r) { auto a = r["contacts"].toArray(); a.removeLast(); r["contacts"] = a; }, "contacts: expected an array of 3 contacts, got 2");
+        row("string position", [](QJsonObject& r) {
+            auto a = r["contacts"].toArray(); auto c = a[1].toObject(); c["position"] = "x"; a[1] = c; r["contacts"] = a; }, "contacts[1].position");
+        row("zero normal", [](QJsonObject& r) {
+            auto a = r["contacts"].toArray(); auto c = a[2].toObject(); c["normal"] = QJsonArray{0, 0, 0}; a[2] = c; r["contacts"] = a; }, "contacts[2].normal");
+        row("sf 1", [](QJsonObject& r) { r["friction"] = QJsonObject{{"mu0", 0.8}, {"safety_factor", 1.0}}; }, "friction.safety_factor");
+        row("fingers object", [](QJsonObject& r) { r["fingers"] = QJsonObject(); }, "fingers: expected an array");
+        row("short capsule", [](QJsonObject& r) {
+            auto a = r["fingers"].toArray(); auto f = a[0].toObject(); f["capsule_length"] = 0.01; a[0] = f; r["fingers"] = a; }, "fingers[0].capsule_length");
+        row("wrench length", [](QJsonObject& r) { r["external_wrench"] = QJsonArray{1, 2}; }, "external_wrench: expected 6 entries, got 2");
+        row("table string", [](QJsonObject& r) { auto e = r["environment"].toObject(); e["table"] = "yes"; r["environment"] = e; }, "environment.table");
+        row("box extents", [](QJsonObject& r) {
+            auto e = r["environment"].toObject(); e["boxes"] = QJsonArray{QJsonObject{{"half_extents", QJsonArray{1, 0, 1}}}}; r["environment"] = e; }, "environment.boxes[0].half_extents");
+        row("rotation", [](QJsonObject& r) {
+            auto o = r["object"].toObject(); o["pose"] = QJsonObject{{"rotation_axis_angle", QJsonArray{0, 0, 1, "a"}}}; r["object"] = o; }, "object.pose.rotation_axis_angle[3]");
+        QTest::newRow("not json") << QByteArray("{ nope") << "not valid JSON";
+        QTest::newRow("array") << QByteArray("[]") << "JSON object";
+    }
+    void errorsNameTheField() {
+        QFETCH(QByteArray, json);
+        QFETCH(QString, field);
+        try {
+            parseScene(json.toStdString(), "test.trigrasp.json");
+            QFAIL("expected a SceneError");
+        } catch (const SceneError& e) {
+            QVERIFY2(QString(e.what()).contains(field), e.what());
+        }
+    }
+
+    void meshPathIsRelativeToTheScene() {
+        Scene s;
+        s.object.meshPath = "../meshes/can.obj";
+        QCOMPARE(QDir::cleanPath(QString::fromStdString(resolveMeshPath(s, "/a/scenes/x.json"))), QString("/a/meshes/can.obj"));
+        s.object.meshPath = "/abs/m.stl";
+        QCOMPARE(resolveMeshPath(s, "/a/scenes/x.json"), std::string("/abs/m.stl"));
+    }
+
+    void assetScenesAreFeasibleAndClear_data() {
+        QTest::addColumn<QString>("name");
+        for (const auto& f : QDir(QString::fromStdString(kAssets)).entryList({"*.trigrasp.json"})) QTest::newRow(qPrintable(f)) << f;
+    }
+    void assetScenesAreFeasibleAndClear() {
+        QFETCH(QString, name);
+        const std::string path = kAssets + name.toStdString();
+        const Scene s = loadScene(path);
+        const auto loaded = loadMesh(resolveMeshPath(s, path), s.object.unitScale);
+        QVERIFY(loaded.mesh->watertight);
+        const MassProperties props = computeMassProperties(*loaded.mesh);
+        trigrasp::grasp::GraspSpec spec;
+        spec.contacts = s.contacts;
+        spec.friction = s.friction;
+        spec.maxForceNewton = std::array<double, 3>{*s.fingers[0].maxForceNewton, *s.fingers[1].maxForceNewton,
+                                                    *s.fingers[2].maxForceNewton};
+        const trigrasp::grasp::GraspTracker tracker(spec);
+        QVERIFY2(tracker.initial().feasible, tracker.initial().reason.c_str());
+        // Holding the object against its weight at the initial grasp (object frame = world at identity pose).
+        trigrasp::grasp::ForceSolution sol;
+        trigrasp::grasp::Triple tips;
+        for (int k = 0; k < 3; ++k) tips[k] = s.contacts[k].position;
+        tracker.update(tips, sceneWrenchWorld(s, props), sol);
+        QVERIFY2(sol.feasible, trigrasp::grasp::describeFailure(sol, spec).c_str());
+        CollisionWorld world(std::make_shared<BulletMesh>(loaded.mesh), s.environment, s.fingers);
+        const auto& pairs = world.query(s.object.worldFromObject, fingerPoses(s, s.object.worldFromObject));
+        for (const auto& p : pairs) qWarning("%s - %s: %.5f m", describe(p.a).c_str(), describe(p.b).c_str(), p.depth);
+        QVERIFY(pairs.empty());
+        for (int k = 0; k < 3; ++k) {  // contacts lie on the surface
+            const auto& c = s.contacts[k];
+            QVERIFY(c.position.z() > loaded.mesh->boundsMin.z() && c.position.z() < loaded.mesh->boundsMax.z());
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSceneIo)
+#include "tst_scene_io.moc"
