@@ -1,4 +1,19 @@
 # core/grasp: the math of ALGORITHM.md. No Qt here.
-add_library(trigrasp_grasp INTERFACE)
-target_include_directories(trigrasp_grasp INTERFACE ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(trigrasp_grasp INTERFACE Eigen3::Eigen)
+add_library(trigrasp_grasp STATIC
+  GraspTypes.h GraspTracker.h GraspTracker.cpp
+  GraspModel.h GraspModel.cpp
+  InitialGraspSolver.h InitialGraspProblem.cpp MaxMargin.cpp InitialGraspSolver.cpp
+  FrameModel.h FrameModel.cpp
+  ManipulationForceT.h DisplacementT.h ScrewT.h ForceStagesT.h
+  CountingScalar.h OpCount.h OpCount.cpp
+  PaperVariants.h PaperVariants.cpp
+  FullOptimum.h FullOptimum.cpp
+  Pipeline.h Pipeline.cpp PaperReducedT.h
+)
+target_include_directories(trigrasp_grasp PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(trigrasp_grasp PUBLIC Eigen3::Eigen PRIVATE trigrasp_options)
+if(TARGET NLopt::nlopt_cxx)
+  target_link_libraries(trigrasp_grasp PRIVATE NLopt::nlopt_cxx)
+else()
+  target_link_libraries(trigrasp_grasp PRIVATE NLopt::nlopt)
+endif()

@@ -2,6 +2,7 @@
 // then update(tips, wrench) per frame into a caller-owned ForceSolution.
 #pragma once
 
+#include "grasp/FrameModel.h"
 #include "grasp/GraspTypes.h"
 
 namespace trigrasp::grasp {
@@ -30,7 +31,12 @@ private:
     Triple tipsInitial_{};
     Triple normalsInitial_{};
     double slipTolerance_ = 0.0;
+    FrameModelT<double> frame_;  ///< constants the per-frame stages read
 };
+
+/// The per-frame constants of a validated spec and initial grasp (for the
+/// operation counter, the benchmarks and the paper-variant comparisons).
+FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& unitNormals, const InitialGrasp& initial);
 
 /// English description of why a step failed ("slips at finger 2", ...),
 /// for logs and the command line; the GUI builds its own translated text.

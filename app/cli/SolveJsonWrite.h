@@ -1,0 +1,89 @@
+// Writing trigrasp.solution/1.
+#pragma once
+
+#include "SolveJson.h"
+
+#include <QJsonArray>
+
+namespace trigrasp::cli {
+namespace detail_write {
+
+using namespace trigrasp::grasp;
+
+inline QJsonArray vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+inline QJsonArray arr3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+inline QJsonArray rows(const Triple& t) { return {vec(t[0]), vec(t[1]), vec(t[2])}; }
+inline QJsonArray rows(const Mat3& m) { return {vec(m.row(0)), vec(m.row(1)), vec(m.row(2))}; }
+
+inline const char* caseName(DisplacementCase c) {
+    switch (c) {
+    case DisplacementCase::Translation: return "translation";
+    case DisplacementCase::General: return "general";
+    case DisplacementCase::AxisInPlane: return "axis_in_plane";
+    case DisplacementCase::AxisAlongEdge: return "axis_along_edge";
+    case DisplacementCase::Triad: return "triad";
+    }
+    return "unknown";
+}
+
+inline QJsonObject displacementJson(const Displacement& d) {
+    QJsonObject o;
+    o["case"] = caseName(d.kind);
+    o["rotation"] = rows(d.rotation);
+    o["axis"] = d.hasAxis ? QJsonValue(vec(d.axis)) : QJsonValue(QJsonValue::Null);
+    o["angle"] = d.angleRad;
+    o["translation_along_axis"] = d.translationAlongAxis;
+    o["axis_point"] = d.hasAxisPoint ? QJsonValue(vec(d.axisPoint)) : QJsonValue(QJsonValue::Null);
+    return o;
+}
+
+}  // namespace detail_write
+
+inline QJsonObject stepJson(const grasp::ForceSolution& s, const grasp::GraspSpec& spec) {
+    using namespace detail_write;
+    QJsonObject o;
+    o["displacement"] = displacementJson(s.displacement);
+    o["rigidity_residual"] = s.rigidityResidual;
+    o["slip"] = s.slip;
+    o["grasp_force"] = rows(s.graspForce);
+    o["normals"] = rows(s.normals);
+    o["manipulation_force"] = rows(s.manipulationForce);
+    o["k"] = s.k;
+    o["k_lower_bounds"] = arr3(s.kLowerBounds);
+    o["critical_finger"] = s.criticalFinger > 0 ? QJsonValue(s.criticalFinger) : QJsonValue(QJsonValue::Null);
+    o["final_force"] = rows(s.finalForce);
+    o["margins_newton"] = arr3(s.marginsNewton);
+    o["margins_degree"] = arr3(s.marginsDegree);
+    o["feasible"] = s.feasible;
+    o["reason"] = QString::fromStdString(describeFailure(s, spec));
+    return o;
+}
+
+inline QJsonObject solveProblem(const Problem& problem) {
+    using namespace detail_write;
+    const GraspTracker tracker(problem.spec);  // throws InputError on a bad spec
+    QJsonObject root;
+    root["format"] = "trigrasp.solution/1";
+    const InitialGrasp& init = tracker.initial();
+    root["feasible"] = init.feasible;
+    if (!init.feasible) {
+        root["reason"] = QString::fromStdString(init.reason);
+        root["steps"] = QJsonArray();
+        return root;
+    }
+    QJsonObject initial;
+    initial["lambda"] = vec(init.lambda);
+    initial["grasp_force"] = rows(init.graspForce);
+    initial["objective"] = init.objective;
+    root["initial"] = initial;
+    QJsonArray steps;
+    ForceSolution s;
+    for (const ProblemStep& st : problem.steps) {
+        tracker.update(st.fingertips, st.wrench, s);
+        steps.append(stepJson(s, tracker.spec()));
+    }
+    root["steps"] = steps;
+    return root;
+}
+
+}  // namespace trigrasp::cli

@@ -1,0 +1,143 @@
+// Object displacement from the fingertips (ALGORITHM.md section 4).
+// Every screw formula is evaluated in homogeneous (quaternion) form: the
+// Rodrigues vector b = x / w is never formed, so half turns (w = 0) need no
+// special case. The formula is chosen by dimensionless conditioning tests
+// and, for the in-plane formulas, by the rigidity-equation residual; the
+// orthonormal-triad fit is the fallback. See docs/algorithm.md.
+#pragma once
+
+#include "grasp/FrameModel.h"
+#include "grasp/GraspTypes.h"
+
+namespace trigrasp::grasp {
+
+template <class S>
+struct DisplacementT {
+    DisplacementCase kind = DisplacementCase::Translation;
+    M3<S> rotation = M3<S>::Identity();
+    S qw = 1;                       ///< quaternion (qw, qv), unnormalised, qw >= 0
+    V3<S> qv = V3<S>::Zero();
+    bool hasAxis = false;
+    V3<S> axis = V3<S>::Zero();
+    S angle = 0;
+};
+
+/// R = I + 2 (w [x]x + [x]x^2) / (w^2 + |x|^2), angle 2 atan2(|x|, w), axis x/|x|.
+template <class S>
+void rotationFromQuaternion(S w, V3<S> x, DisplacementT<S>& d) {
+    if (w < S(0)) {
+        w = -w;
+        x = -x;
+    }
+    const S xx = x.x() * x.x(), yy = x.y() * x.y(), zz = x.z() * x.z();
+    const S n2 = xx + yy + zz;
+    const S f = S(2) / (n2 + w * w);
+    const S xy = x.x() * x.y(), xz = x.x() * x.z(), yz = x.y() * x.z();
+    const S wx = w * x.x(), wy = w * x.y(), wz = w * x.z();
+    M3<S>& r = d.rotation;
+    r(0, 0) = S(1) - f * (yy + zz);
+    r(1, 1) = S(1) - f * (xx + zz);
+    r(2, 2) = S(1) - f * (xx + yy);
+    r(0, 1) = f * (xy - wz);
+    r(1, 0) = f * (xy + wz);
+    r(0, 2) = f * (xz + wy);
+    r(2, 0) = f * (xz - wy);
+    r(1, 2) = f * (yz - wx);
+    r(2, 1) = f * (yz + wx);
+    d.qw = w;
+    d.qv = x;
+    const S norm = sqrt(n2);
+    d.angle = S(2) * atan2(norm, w);
+    d.hasAxis = norm > S(0);
+    if (d.hasAxis) d.axis = x * (S(1) / norm);
+}
+
+/// Special cases 2 and 3 (eqs 30-35) in homogeneous form: (n.sv, n x dv)
+/// from v, or, when that is ill-conditioned (axis along v = p - q), the same
+/// from w = p - r; accepted only when the u equation du = b x su holds to
+/// round-off (the formulas assume the axis lies exactly in the plane).
+template <class S>
+bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& du, const V3<S>& dv, const V3<S>& sv,
+                      const V3<S>& u2, S dd2, DisplacementT<S>& d) {
+    const V3<S> su = u2 + m.u0;
+    const S need = m.planeCond * dd2;
+    V3<S> nc = m.plane0.cross(dv);
+    S dc = m.plane0.dot(sv);
+    S kc = nc.squaredNorm() + dc * dc;
+    d.kind = DisplacementCase::AxisInPlane;
+    if (!(kc >= need)) {
+        const V3<S> dw = dv - du, sw = sv - su;
+        nc = m.plane0.cross(dw);
+        dc = m.plane0.dot(sw);
+        kc = nc.squaredNorm() + dc * dc;
+        d.kind = DisplacementCase::AxisAlongEdge;
+        if (!(kc >= need)) return false;
+    }
+    const V3<S> ru = du * dc - nc.cross(su);
+    if (!(ru.squaredNorm() <= m.planeResidualTol * kc)) return false;
+    rotationFromQuaternion(dc, nc, d);
+    return true;
+}
+
+/// Robust fallback: R = T_now T_initial^T from orthonormal triads.
+template <class S>
+void triadFit(const FrameModelT<S>& m, const V3<S>& u2, const V3<S>& v2, DisplacementT<S>& d) {
+    const V3<S> e1 = v2 * (S(1) / v2.norm());
+    const V3<S> n = v2.cross(u2);
+    const V3<S> e3 = n * (S(1) / n.norm());
+    const V3<S> e2 = e3.cross(e1);
+    M3<S> t;
+    t.col(0) = e1;
+    t.col(1) = e2;
+    t.col(2) = e3;
+    d.kind = DisplacementCase::Triad;
+    d.rotation = t * m.triad0.transpose();
+    // Axis and angle from R, well conditioned near half turns too.
+    const M3<S>& r = d.rotation;
+    const V3<S> om(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));  // 2 sin(phi) s
+    const S cm1 = r(0, 0) + r(1, 1) + r(2, 2) - S(1);                           // 2 cos(phi)
+    const S sn = om.norm();
+    d.angle = atan2(sn, cm1);
+    V3<S> s = om;
+    if (cm1 < S(0)) {  // near a half turn: the largest column of R + R^T - 2cos(phi) I
+        const M3<S> b = r + r.transpose() - cm1 * M3<S>::Identity();
+        int best = 0;
+        for (int i = 1; i < 3; ++i)
+            if (b(i, i) > b(best, best)) best = i;
+        s = b.col(best);
+        if (s.dot(om) < S(0)) s = -s;
+    }
+    const S sn2 = s.norm();
+    d.hasAxis = sn2 > S(0);
+    if (d.hasAxis) d.axis = s * (S(1) / sn2);
+    d.qw = cos(d.angle / S(2));
+    d.qv = d.axis * sin(d.angle / S(2));
+}
+
+template <class S>
+void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d) {
+    const V3<S> u2 = tips[2] - tips[1], v2 = tips[0] - tips[1];
+    const V3<S> du = u2 - m.u0, dv = v2 - m.v0;
+    const S dd2 = du.squaredNorm() + dv.squaredNorm();
+    if (dd2 <= m.translationTol2Base + m.translationTol2Factor * tips[1].squaredNorm()) {
+        d.kind = DisplacementCase::Translation;  // eq 29: body vectors unchanged to round-off
+        d.rotation.setIdentity();
+        d.qw = 1;
+        d.qv.setZero();
+        d.angle = 0;
+        d.hasAxis = false;
+        return;
+    }
+    const V3<S> sv = v2 + m.v0;
+    const V3<S> nb = du.cross(dv);  // eq 26 numerator
+    const S den = du.dot(sv);       // eq 26 denominator
+    if (nb.squaredNorm() + den * den >= m.generalCond * dd2) {
+        d.kind = DisplacementCase::General;
+        rotationFromQuaternion(den, nb, d);
+        return;
+    }
+    if (inPlaneCandidate(m, du, dv, sv, u2, dd2, d)) return;
+    triadFit(m, u2, v2, d);
+}
+
+}  // namespace trigrasp::grasp

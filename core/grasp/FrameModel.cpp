@@ -1,0 +1,62 @@
+#include "grasp/GraspTracker.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+
+namespace trigrasp::grasp {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+// Body vectors unchanged to within 16 ulps of the coordinates: no rotation.
+constexpr double kTranslationTol2 = (16 * kEps) * (16 * kEps);
+// Eq 26 in homogeneous form loses about 1/delta digits; delta = 1e-3 keeps
+// R within ~1e3 eps. Below it the axis lies within ~1e-3 of the contact plane.
+constexpr double kDelta2 = 1e-6;
+// In-plane formulas are exact only for an axis exactly in the plane: their
+// u-equation residual must be below 1e-12 relative (round-off is ~1e-15).
+constexpr double kTau2 = 1e-24;
+// Slip: a pairwise fingertip distance changed by more than 1 % of the grasp.
+constexpr double kSlipFraction = 1e-2;
+
+M3<double> triad(const Vec3& v, const Vec3& u) {
+    M3<double> t;
+    t.col(0) = v.normalized();
+    t.col(2) = v.cross(u).normalized();
+    t.col(1) = t.col(2).cross(t.col(0));
+    return t;
+}
+
+}  // namespace
+
+FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& normals, const InitialGrasp& initial) {
+    FrameModelT<double> m;
+    for (int j = 0; j < 3; ++j) {
+        m.tips0[j] = spec.contacts[j].position;
+        m.normals0[j] = normals[j];
+    }
+    m.u0 = m.tips0[2] - m.tips0[1];
+    m.v0 = m.tips0[0] - m.tips0[1];
+    m.w0 = m.tips0[0] - m.tips0[2];
+    m.plane0 = m.v0.cross(m.u0);
+    m.triad0 = triad(m.v0, m.u0);
+    m.lambda = initial.lambda;
+    m.coneMu = spec.friction.safetyFactor * spec.friction.mu0;
+    m.coneM = 1 + m.coneMu * m.coneMu;
+    m.coneAngleDeg = std::atan(m.coneMu) * 180.0 / M_PI;
+    m.edge0[0] = m.u0.norm();
+    m.edge0[1] = m.v0.norm();
+    m.edge0[2] = m.w0.norm();
+    const double u2 = m.u0.squaredNorm(), v2 = m.v0.squaredNorm();
+    m.translationTol2Base = kTranslationTol2 * (m.tips0[1].squaredNorm() + u2 + v2);
+    m.translationTol2Factor = kTranslationTol2;
+    m.generalCond = kDelta2 * 4 * (u2 + v2);
+    m.planeCond = kDelta2 * m.plane0.squaredNorm();
+    m.planeResidualTol = kTau2 * 16 * u2;
+    m.hasLimits = spec.maxForceNewton.has_value();
+    for (int j = 0; j < 3; ++j) m.maxForce2[j] = m.hasLimits ? (*spec.maxForceNewton)[j] * (*spec.maxForceNewton)[j] : 0;
+    m.slipTol = kSlipFraction * std::max({m.edge0[0], m.edge0[1], m.edge0[2]});
+    return m;
+}
+
+}  // namespace trigrasp::grasp

@@ -1,0 +1,68 @@
+// Constants of one grasp that the per-frame stages need, derived once from
+// the initial grasp (model and data apart: the tracker builds this at
+// construction; update() only reads it). Templated on the scalar so the
+// operation counter can run the same stages.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+
+namespace trigrasp::grasp {
+
+template <class S> using V3 = Eigen::Matrix<S, 3, 1>;
+template <class S> using M3 = Eigen::Matrix<S, 3, 3>;
+template <class S> using Tri = std::array<V3<S>, 3>;
+
+template <class S>
+struct FrameModelT {
+    Tri<S> tips0{};     ///< p1, q1, r1: fingers 1, 2, 3 at the initial grasp
+    Tri<S> normals0{};  ///< unit inward normals at the initial grasp
+    V3<S> u0, v0, w0;   ///< body vectors r-q, p-q, p-r at the initial grasp
+    V3<S> plane0;       ///< v0 x u0, normal of the initial contact plane
+    M3<S> triad0;       ///< columns e1, e2, e3 of the initial orthonormal triad
+    V3<S> lambda;       ///< Fg = N lambda
+    S coneM = 0;        ///< 1 + mu^2, mu = sf * mu0 (safety cone)
+    S coneMu = 0;       ///< mu
+    S coneAngleDeg = 0; ///< atan(mu) in degrees
+    S edge0[3] = {0, 0, 0};  ///< |u0|, |v0|, |w0|
+    // Dimensionless dispatch tests, scaled once by the grasp size:
+    S translationTol2Base = 0;   ///< (c eps)^2 (|q0|^2 + |u0|^2 + |v0|^2)
+    S translationTol2Factor = 0; ///< (c eps)^2, times |q_now|^2
+    S generalCond = 0;           ///< delta^2 * 4 (|u0|^2 + |v0|^2)
+    S planeCond = 0;             ///< delta^2 * |plane0|^2
+    S planeResidualTol = 0;      ///< tau^2 * 8 |u0|^2
+    bool hasLimits = false;
+    S maxForce2[3] = {0, 0, 0};  ///< f_max^2 per finger
+    S slipTol = 0;               ///< metres
+};
+
+template <class S>
+FrameModelT<S> castFrameModel(const FrameModelT<double>& m) {
+    FrameModelT<S> r;
+    for (int j = 0; j < 3; ++j) {
+        r.tips0[j] = m.tips0[j].template cast<S>();
+        r.normals0[j] = m.normals0[j].template cast<S>();
+        r.edge0[j] = m.edge0[j];
+        r.maxForce2[j] = m.maxForce2[j];
+    }
+    r.u0 = m.u0.template cast<S>();
+    r.v0 = m.v0.template cast<S>();
+    r.w0 = m.w0.template cast<S>();
+    r.plane0 = m.plane0.template cast<S>();
+    r.triad0 = m.triad0.template cast<S>();
+    r.lambda = m.lambda.template cast<S>();
+    r.coneM = m.coneM;
+    r.coneMu = m.coneMu;
+    r.coneAngleDeg = m.coneAngleDeg;
+    r.translationTol2Base = m.translationTol2Base;
+    r.translationTol2Factor = m.translationTol2Factor;
+    r.generalCond = m.generalCond;
+    r.planeCond = m.planeCond;
+    r.planeResidualTol = m.planeResidualTol;
+    r.hasLimits = m.hasLimits;
+    r.slipTol = m.slipTol;
+    return r;
+}
+
+}  // namespace trigrasp::grasp

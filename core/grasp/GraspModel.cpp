@@ -1,0 +1,117 @@
+#include "grasp/GraspModel.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <sstream>
+
+namespace trigrasp::grasp {
+namespace {
+
+// Contacts whose triangle is thinner than this (twice the area over the
+// squared longest edge) are collinear for the model: W W^T then has a
+// condition number above ~1e12 and forces would lose most of their digits.
+constexpr double kMinTriangleShape = 1e-6;
+
+std::string fmt(const Vec3& v) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+    return s.str();
+}
+
+void requireFinite(const Vec3& v, const std::string& field) {
+    if (!v.allFinite()) throw InputError(field + ": expected finite numbers, got " + fmt(v));
+}
+
+Vec3 unitNormal(const Vec3& n, const std::string& field) {
+    requireFinite(n, field);
+    const double len = n.stableNorm();
+    const Vec3 unit = n / len;
+    if (!(len > 0.0) || !unit.allFinite())
+        throw InputError(field + ": expected a non-zero vector, got " + fmt(n));
+    return unit;
+}
+
+}  // namespace
+
+double triangleShape(const Triple& p) {
+    const Vec3 a = p[1] - p[0], b = p[2] - p[0], c = p[2] - p[1];
+    const double longest = std::max({a.norm(), b.norm(), c.norm()});
+    if (!(longest > 0.0)) return 0.0;
+    return a.cross(b).norm() / (longest * longest);
+}
+
+void checkNonCollinear(const Triple& p, const char* field) {
+    const double shape = triangleShape(p);
+    if (!(shape > kMinTriangleShape)) {
+        std::ostringstream s;
+        s << field << ": expected three non-collinear, distinct points, got collinear or coincident ones"
+          << " (2*area/longest_edge^2 = " << shape << ", needs > " << kMinTriangleShape << ")";
+        throw InputError(s.str());
+    }
+}
+
+Triple validatedNormals(const GraspSpec& spec) {
+    const double mu0 = spec.friction.mu0, sf = spec.friction.safetyFactor;
+    if (!std::isfinite(mu0) || !(mu0 > 0.0))
+        throw InputError("friction.mu0: expected a finite number > 0, got " + std::to_string(mu0));
+    if (!std::isfinite(sf) || !(sf > 0.0 && sf < 1.0))
+        throw InputError("friction.safety_factor: expected a number in (0, 1), got " + std::to_string(sf));
+    if (spec.maxForceNewton)
+        for (int j = 0; j < 3; ++j) {
+            const double f = (*spec.maxForceNewton)[j];
+            if (!std::isfinite(f) || !(f > 0.0))
+                throw InputError("max_force[" + std::to_string(j) + "]: expected a finite force > 0 N, got " +
+                                 std::to_string(f));
+        }
+    Triple normals;
+    for (int j = 0; j < 3; ++j) {
+        const std::string base = "contacts[" + std::to_string(j) + "]";
+        requireFinite(spec.contacts[j].position, base + ".position");
+        normals[j] = unitNormal(spec.contacts[j].normalInward, base + ".normal");
+    }
+    checkNonCollinear(contactPositions(spec), "contacts");
+    return normals;
+}
+
+Triple contactPositions(const GraspSpec& spec) {
+    return {spec.contacts[0].position, spec.contacts[1].position, spec.contacts[2].position};
+}
+
+GraspMatrix graspMatrix(const Triple& p) {
+    GraspMatrix w = GraspMatrix::Zero();
+    for (int j = 0; j < 3; ++j) {
+        w.block<3, 3>(0, 3 * j).setIdentity();
+        const Vec3& r = p[j];
+        w.block<3, 3>(3, 3 * j) << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+    }
+    return w;
+}
+
+NullBasis nullBasis(const Triple& p) {
+    NullBasis n = NullBasis::Zero();
+    n.block<3, 1>(0, 0) = p[1] - p[0];
+    n.block<3, 1>(3, 0) = p[0] - p[1];
+    n.block<3, 1>(0, 1) = p[2] - p[0];
+    n.block<3, 1>(6, 1) = p[0] - p[2];
+    n.block<3, 1>(3, 2) = p[2] - p[1];
+    n.block<3, 1>(6, 2) = p[1] - p[2];
+    return n;
+}
+
+Triple internalForces(const NullBasis& n, const Vec3& lambda) {
+    const Eigen::Matrix<double, 9, 1> f = n * lambda;
+    return {f.segment<3>(0), f.segment<3>(3), f.segment<3>(6)};
+}
+
+double equalityObjective(const Triple& fg) {
+    const double a = fg[0].norm(), b = fg[1].norm(), c = fg[2].norm();
+    return (a - b) * (a - b) + (a - c) * (a - c);
+}
+
+double coneMargin(const Vec3& f, const Vec3& n, double c) {
+    const double fn = f.dot(n);
+    return c * fn - (f - fn * n).norm();
+}
+
+}  // namespace trigrasp::grasp

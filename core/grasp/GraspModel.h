@@ -1,0 +1,42 @@
+// The grasp model (ALGORITHM.md section 1): validation at the door, grasp
+// matrix W and the internal-force basis N1..N3.
+#pragma once
+
+#include "grasp/GraspTypes.h"
+
+#include <Eigen/Core>
+
+namespace trigrasp::grasp {
+
+using GraspMatrix = Eigen::Matrix<double, 6, 9>;
+using NullBasis = Eigen::Matrix<double, 9, 3>;
+
+/// Throws InputError naming the field when the spec is not usable:
+/// non-finite numbers, zero normals, mu0 <= 0, sf outside (0, 1), bad force
+/// limits, collinear or coincident contacts. Returns unit inward normals.
+Triple validatedNormals(const GraspSpec& spec);
+
+/// Throws InputError("<field>: expected three non-collinear ...") when the
+/// points are collinear or coincident (dimensionless test on the triangle).
+void checkNonCollinear(const Triple& points, const char* field);
+
+/// Twice the triangle area over the squared longest edge: 0 for collinear,
+/// sqrt(3)/2 for equilateral points. Scale free.
+double triangleShape(const Triple& points);
+
+GraspMatrix graspMatrix(const Triple& points);
+NullBasis nullBasis(const Triple& points);
+
+/// Fg = N lambda, one force per finger.
+Triple internalForces(const NullBasis& n, const Vec3& lambda);
+
+/// Eq 8: (|fg1|-|fg2|)^2 + (|fg1|-|fg3|)^2.
+double equalityObjective(const Triple& fg);
+
+/// Cone margin c (f.n) - |f_t| in newtons.
+double coneMargin(const Vec3& f, const Vec3& n, double c);
+
+/// Contact positions as a Triple.
+Triple contactPositions(const GraspSpec& spec);
+
+}  // namespace trigrasp::grasp

@@ -1,0 +1,111 @@
+#include "grasp/GraspTracker.h"
+
+#include "grasp/GraspModel.h"
+#include "grasp/InitialGraspSolver.h"
+#include "grasp/Pipeline.h"
+
+#include <sstream>
+
+namespace trigrasp::grasp {
+
+GraspTracker::GraspTracker(const GraspSpec& spec) : spec_(spec) {
+    const Triple normals = validatedNormals(spec);
+    const Triple positions = contactPositions(spec);
+    if (spec.initialGraspForce)
+        initial_ = adoptInitialGrasp(positions, normals, spec.friction, *spec.initialGraspForce);
+    else
+        initial_ = solveInitialGrasp(positions, normals, spec.friction);
+    for (int j = 0; j < 3; ++j) spec_.contacts[j].normalInward = normals[j];
+    tipsInitial_ = positions;
+    normalsInitial_ = normals;
+    frame_ = makeFrameModel(spec_, normals, initial_);
+    slipTolerance_ = frame_.slipTol;
+}
+
+namespace {
+
+bool allFinite(const Triple& tips, const Wrench& wrench) {
+    return wrench.allFinite() && tips[0].allFinite() && tips[1].allFinite() && tips[2].allFinite();
+}
+
+void copyDisplacement(const DisplacementT<double>& d, const ScrewT<double>& sc, Displacement& out) {
+    out.kind = d.kind;
+    out.rotation = d.rotation;
+    out.translation = sc.translation;
+    out.hasAxis = d.hasAxis;
+    out.axis = d.hasAxis ? d.axis : Vec3::Zero();
+    out.angleRad = d.angle;
+    out.translationAlongAxis = sc.pitch;
+    out.hasAxisPoint = sc.hasAxisPoint;
+    out.axisPoint = sc.hasAxisPoint ? sc.axisPoint : Vec3::Zero();
+}
+
+void copyInternal(const InternalT<double>& in, ForceSolution& out) {
+    for (int j = 0; j < 3; ++j) {
+        out.c0[j] = in.c0[j];
+        out.c1[j] = in.c1[j];
+        out.c2[j] = in.c2[j];
+        out.kLowerBounds[j] = in.a[j];
+    }
+    out.k = in.k;
+    out.criticalFinger = in.critical;
+    out.finalForce = in.ff;
+    out.failure = in.failure;
+    out.failingFinger = in.failingFinger;
+    out.failingForceNewton = in.failingForce;
+}
+
+}  // namespace
+
+void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolution& out) const {
+    if (!allFinite(tipsNow, wrench)) {
+        out = ForceSolution{};
+        out.failure = StepFailure::NoFiniteK;  // non-finite input: no k exists
+        return;
+    }
+    DisplacementT<double> d;
+    displacementT(frame_, tipsNow, d);
+    ScrewT<double> screw;
+    screwParametersT(frame_, tipsNow, d, screw);
+    copyDisplacement(d, screw, out.displacement);
+    out.rigidityResidual = rigidityResidualT(frame_, tipsNow);
+    out.slip = !(out.rigidityResidual <= slipTolerance_);
+    graspForceT(frame_, tipsNow, d.rotation, out.graspForce, out.normals);
+    manipulationForceT<double>(tipsNow, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
+    InternalT<double> in;
+    internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, in);
+    copyInternal(in, out);
+    coneMarginsT(frame_, out.finalForce, out.normals, out.marginsNewton.data(), out.marginsDegree.data());
+    if (!initial_.feasible) {
+        out.failure = StepFailure::NoFiniteK;  // no initial grasping force to scale
+        out.failingFinger = initial_.worstContact;
+    } else if (out.slip && out.failure == StepFailure::None) {
+        out.failure = StepFailure::Slip;
+        out.failingFinger = 0;
+    }
+    out.feasible = out.failure == StepFailure::None;
+}
+
+std::string describeFailure(const ForceSolution& s, const GraspSpec& spec) {
+    std::ostringstream o;
+    switch (s.failure) {
+    case StepFailure::None: return "";
+    case StepFailure::Slip:
+        o << "fingertips not rigid: a pairwise distance changed by " << s.rigidityResidual << " m (slip)";
+        break;
+    case StepFailure::NoFiniteK:
+        if (s.failingFinger == 0) o << "no finite k: the input is not finite";
+        else o << "no finite k at finger " << s.failingFinger
+               << ": its grasping force is not strictly inside the safety cone";
+        break;
+    case StepFailure::OverForceLimit: {
+        const double limit = spec.maxForceNewton ? (*spec.maxForceNewton)[s.failingFinger - 1] : 0.0;
+        o << "not feasible for this hand: finger " << s.failingFinger << " would need " << s.failingForceNewton
+          << " N, limit " << limit << " N";
+        break;
+    }
+    }
+    return o.str();
+}
+
+}  // namespace trigrasp::grasp

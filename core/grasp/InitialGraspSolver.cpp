@@ -1,0 +1,156 @@
+#include "grasp/InitialGraspSolver.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <nlopt.hpp>
+#include <sstream>
+
+namespace trigrasp::grasp {
+namespace {
+
+double objectiveCb(unsigned, const double* x, double* g, void* data) {
+    const auto& p = *static_cast<const InitialGraspProblem*>(data);
+    Vec3 grad;
+    const double v = p.objective(Vec3(x[0], x[1], x[2]), g ? &grad : nullptr);
+    if (g) for (int i = 0; i < 3; ++i) g[i] = grad[i];
+    return v;
+}
+
+void inequalityCb(unsigned, double* out, unsigned, const double* x, double* g, void* data) {
+    const auto& p = *static_cast<const InitialGraspProblem*>(data);
+    double c[7];
+    Eigen::Matrix<double, 7, 3> grad;
+    p.constraints(Vec3(x[0], x[1], x[2]), c, g ? &grad : nullptr);
+    for (int i = 0; i < 6; ++i) {
+        out[i] = c[i];
+        if (g) for (int k = 0; k < 3; ++k) g[3 * i + k] = grad(i, k);
+    }
+}
+
+double equalityCb(unsigned, const double* x, double* g, void* data) {
+    const auto& p = *static_cast<const InitialGraspProblem*>(data);
+    double c[7];
+    Eigen::Matrix<double, 7, 3> grad;
+    p.constraints(Vec3(x[0], x[1], x[2]), c, g ? &grad : nullptr);
+    if (g) for (int k = 0; k < 3; ++k) g[k] = grad(6, k);
+    return c[6];
+}
+
+// Forces here have |Fg| = 1, so these are relative: a candidate counts as
+// feasible when its constraints hold to 1e-10 and every normal component is
+// positive (then it is strictly inside the wider safety cone).
+constexpr double kFeasTol = 1e-10;
+
+bool feasible(const InitialGraspProblem& p, const Vec3& lambda) {
+    double c[7];
+    p.constraints(lambda, c, nullptr);
+    for (int j = 0; j < 3; ++j)
+        if (!(c[j] <= kFeasTol) || !(-c[3 + j] > kFeasTol)) return false;
+    return std::abs(c[6]) <= kFeasTol;
+}
+
+Vec3 normalised(const NullBasis& n, const Vec3& lambda) { return lambda / (n * lambda).norm(); }
+
+Vec3 runSlsqp(const InitialGraspProblem& p, Vec3 start) {
+    nlopt::opt opt(nlopt::LD_SLSQP, 3);
+    opt.set_min_objective(objectiveCb, const_cast<InitialGraspProblem*>(&p));
+    opt.add_inequality_mconstraint(inequalityCb, const_cast<InitialGraspProblem*>(&p), std::vector<double>(6, 1e-14));
+    opt.add_equality_constraint(equalityCb, const_cast<InitialGraspProblem*>(&p), 1e-14);
+    opt.set_xtol_rel(1e-12);
+    opt.set_ftol_abs(1e-16);
+    opt.set_maxeval(500);
+    std::vector<double> x{start.x(), start.y(), start.z()};
+    double value = 0;
+    try {
+        opt.optimize(x, value);
+    } catch (const std::exception&) {
+        // stopped early (round-off limited): x is the last iterate, checked below
+    }
+    return Vec3(x[0], x[1], x[2]);
+}
+
+std::string infeasibleReason(const MaxMarginResult& mm, double muG) {
+    std::ostringstream s;
+    s << "no internal force lies inside all three grasp cones (sf^2*mu0 = " << muG << "); contact "
+      << mm.worstContact << " fails worst (best margin " << mm.margins[mm.worstContact - 1]
+      << " per unit normal force): its cone axis leaves the contact plane by more than the cone half-angle";
+    return s.str();
+}
+
+}  // namespace
+
+InitialGrasp solveInitialGrasp(const Triple& positions, const Triple& normals, const Friction& friction) {
+    const double muG = friction.safetyFactor * friction.safetyFactor * friction.mu0;
+    InitialGraspProblem p{nullBasis(positions), normals, 1 + muG * muG};
+    const MaxMarginResult mm = maxMargin(positions, normals, muG);
+    InitialGrasp r;
+    r.maxMargin = mm.margin;
+    if (!(mm.margin > 0)) {
+        r.worstContact = mm.worstContact;
+        r.reason = infeasibleReason(mm, muG);
+        return r;
+    }
+    const Vec3 centre = normalised(p.basis, mm.lambda);
+    Vec3 best = centre;
+    double bestValue = p.objective(centre, nullptr);
+    const double spread = 0.3 * centre.norm();
+    const Vec3 starts[] = {centre, centre + spread * Vec3::UnitX(), centre + spread * Vec3::UnitY(),
+                           centre + spread * Vec3::UnitZ(), centre - spread * Vec3::Ones() / std::sqrt(3.0)};
+    for (const Vec3& s : starts) {
+        const Vec3 lambda = runSlsqp(p, normalised(p.basis, s));
+        if (!lambda.allFinite() || !feasible(p, lambda)) continue;
+        const double v = p.objective(lambda, nullptr);
+        if (v < bestValue) { bestValue = v; best = lambda; }
+    }
+    r.feasible = true;
+    r.lambda = normalised(p.basis, best);
+    r.graspForce = internalForces(p.basis, r.lambda);
+    r.objective = equalityObjective(r.graspForce);
+    return r;
+}
+
+InitialGrasp adoptInitialGrasp(const Triple& positions, const Triple& normals, const Friction& friction,
+                               const Triple& fg) {
+    double size = 0, reach = 0;
+    Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+    for (int j = 0; j < 3; ++j) {
+        if (!fg[j].allFinite())
+            throw InputError("initial_grasp_force[" + std::to_string(j) + "]: expected finite numbers");
+        size += fg[j].norm();
+        reach += positions[j].norm() * fg[j].norm();
+        force += fg[j];
+        moment += positions[j].cross(fg[j]);
+    }
+    if (!(size > 0)) throw InputError("initial_grasp_force: expected a non-zero internal force, got all zeros");
+    // Equilibrium to the precision of typed numbers (about 10 significant
+    // digits): residuals relative to the sums of the magnitudes that cancel.
+    constexpr double kEquilibriumTol = 1e-9;
+    if (force.norm() > kEquilibriumTol * size || moment.norm() > kEquilibriumTol * std::max(reach, 1e-300)) {
+        std::ostringstream s;
+        s << "initial_grasp_force: expected an internal force (W Fg = 0), got net force " << force.norm()
+          << " N and net moment " << moment.norm() << " N m";
+        throw InputError(s.str());
+    }
+    const double mu = friction.safetyFactor * friction.mu0, m = 1 + mu * mu;
+    for (int j = 0; j < 3; ++j) {
+        const double fn = fg[j].dot(normals[j]);
+        if (!(fn > 0) || !(fg[j].squaredNorm() - m * fn * fn < 0)) {
+            std::ostringstream s;
+            s << "initial_grasp_force[" << j << "]: expected a force strictly inside the safety cone (sf*mu0 = "
+              << mu << ") of contact " << j + 1 << ", got margin " << coneMargin(fg[j], normals[j], mu) << " N";
+            throw InputError(s.str());
+        }
+    }
+    const NullBasis n = nullBasis(positions);
+    Eigen::Matrix<double, 9, 1> stacked;
+    stacked << fg[0], fg[1], fg[2];
+    InitialGrasp r;
+    r.lambda = (n.transpose() * n).ldlt().solve(n.transpose() * stacked);
+    r.graspForce = fg;
+    r.objective = equalityObjective(fg);
+    r.feasible = true;
+    r.maxMargin = maxMargin(positions, normals, friction.safetyFactor * mu).margin;
+    return r;
+}
+
+}  // namespace trigrasp::grasp
