@@ -29,6 +29,8 @@ add_library(trigrasp_hw STATIC
   link/CommandSource.h link/CommandSource.cpp
   link/SerialLink.h link/SerialLink.cpp
   link/Session.h link/Session.cpp link/SessionFrames.cpp link/SessionTimers.cpp
+  teleop/TeleopLoad.h teleop/TeleopLoop.h teleop/TeleopLoop.cpp
+  teleop/CsvLog.h teleop/CsvLog.cpp
 )
 target_link_libraries(trigrasp_hw PUBLIC trigrasp_hw_codec trigrasp_grasp Qt6::Core Qt6::SerialPort
   PRIVATE trigrasp_options)
