@@ -1,0 +1,178 @@
+// trigrasp-cli teleop: the hand link session without a window. Measured
+// fingertips go through the scene's GraspTracker, forces go to the hand;
+// every COMMAND and TELEMETRY is logged; SIGINT sends ESTOP first.
+#include "Command.h"
+
+#include "hw/link/Session.h"
+#include "hw/teleop/CsvLog.h"
+#include "hw/teleop/TeleopLoop.h"
+#include "scene/MassProperties.h"
+#include "scene/MeshLoader.h"
+#include "scene/SceneIO.h"
+
+#include <QCoreApplication>
+#include <QTimer>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+
+namespace trigrasp::cli {
+namespace {
+
+const char* kUsage =
+    "Usage: trigrasp-cli teleop --port PATH --scene FILE [--baud B] [--rate HZ] [--duration S]\n"
+    "                           [--log FILE.csv] [--mode follow|drive]\n"
+    "Streams the scene's grasp forces to a hand over a serial line (docs/protocol.md).\n"
+    "--rate is lowered to what the baud rate carries (84-byte frames, 10 bits per byte).\n"
+    "--duration 0 (the default) runs until SIGINT, which sends ESTOP before exiting.\n"
+    "Exit 0 after a run that streamed, 1 when no hand answered or the approach failed,\n"
+    "2 on bad input, 130 after SIGINT.\n";
+
+volatile std::sig_atomic_t gInterrupted = 0;
+void onSigint(int) { gInterrupted = 1; }
+
+int badInput(const QString& message) {
+    std::fprintf(stderr, "trigrasp-cli teleop: %s\n", qPrintable(message));
+    return kBadInput;
+}
+
+struct Options {
+    QString port, scene, log;
+    int baud = 115200, rateHz = 100;
+    double durationS = 0.0;
+    hw::TeleopMode mode = hw::TeleopMode::FollowHand;
+};
+
+bool parseNumber(const QString& flag, const QString& text, double lo, double hi, double& out, QString& error) {
+    bool ok = false;
+    out = text.toDouble(&ok);
+    if (ok && out >= lo && out <= hi) return true;
+    error = QString("%1: expected a number in [%2, %3], got '%4'").arg(flag).arg(lo).arg(hi).arg(text);
+    return false;
+}
+
+bool parseOptions(const QStringList& args, Options& o, QString& error) {
+    for (qsizetype i = 0; i < args.size(); ++i) {
+        const QString& a = args[i];
+        if (i + 1 >= args.size()) {
+            error = QString("%1: expected a value after it, got the end of the arguments").arg(a);
+            return false;
+        }
+        const QString v = args[++i];
+        double x = 0;
+        if (a == "--port") o.port = v;
+        else if (a == "--scene") o.scene = v;
+        else if (a == "--log") o.log = v;
+        else if (a == "--baud") { if (!parseNumber(a, v, 50, 4e6, x, error)) return false; o.baud = int(x); }
+        else if (a == "--rate") { if (!parseNumber(a, v, 1, 65535, x, error)) return false; o.rateHz = int(x); }
+        else if (a == "--duration") { if (!parseNumber(a, v, 0, 1e7, o.durationS, error)) return false; }
+        else if (a == "--mode" && (v == "follow" || v == "drive"))
+            o.mode = v == "follow" ? hw::TeleopMode::FollowHand : hw::TeleopMode::Drive;
+        else {
+            error = QString("unexpected argument '%1 %2'; see --help").arg(a, v);
+            return false;
+        }
+    }
+    if (o.port.isEmpty()) error = "--port: missing; expected the hand's serial device";
+    else if (o.scene.isEmpty()) error = "--scene: missing; expected a *.trigrasp.json file";
+    return error.isEmpty();
+}
+
+/// The scene's grasp and load in the hand frame (the scene's task frame).
+std::unique_ptr<hw::TeleopLoop> makeLoop(const QString& scenePath) {
+    const std::string path = scenePath.toStdString();
+    const scene::Scene s = scene::loadScene(path);
+    const auto mesh = scene::loadMesh(scene::resolveMeshPath(s, path), s.object.unitScale);
+    const scene::MassProperties props = scene::computeMassProperties(*mesh.mesh);
+    const Eigen::Isometry3d& pose = s.object.worldFromObject;
+    grasp::GraspSpec spec;
+    for (int j = 0; j < 3; ++j) {
+        spec.contacts[j].position = pose * s.contacts[j].position;
+        spec.contacts[j].normalInward = pose.linear() * s.contacts[j].normalInward;
+    }
+    spec.friction = s.friction;
+    if (s.fingers[0].maxForceNewton && s.fingers[1].maxForceNewton && s.fingers[2].maxForceNewton)
+        spec.maxForceNewton = std::array<double, 3>{*s.fingers[0].maxForceNewton, *s.fingers[1].maxForceNewton,
+                                                    *s.fingers[2].maxForceNewton};
+    hw::TeleopLoad load;
+    load.massKg = scene::objectMass(s.object, props);
+    load.centerOfMassInitial = pose * scene::objectCenterOfMass(s.object, props);
+    load.gravity = s.environment.gravity;
+    load.userWrench = s.externalWrench;
+    return std::make_unique<hw::TeleopLoop>(spec, load);
+}
+
+void printSummary(const hw::Session& session) {
+    const hw::LinkStats& s = session.stats();
+    std::printf("frames sent %llu (commands %llu, heartbeats %llu, withheld %llu), received %llu "
+                "(telemetry %llu), lost %llu, CRC errors %llu, bad frames %llu, reconnects %llu, "
+                "telemetry-to-command median %.0f us, max %.0f us\n",
+                (unsigned long long)s.framesSent, (unsigned long long)s.commandsSent,
+                (unsigned long long)s.heartbeatsSent, (unsigned long long)s.commandsWithheld,
+                (unsigned long long)s.framesReceived, (unsigned long long)s.telemetryReceived,
+                (unsigned long long)s.lost, (unsigned long long)s.crcErrors, (unsigned long long)s.badFrames,
+                (unsigned long long)s.reconnects, s.processingUs.median(), s.processingUs.max());
+}
+
+int run(const QStringList& args) {
+    if (args.contains("--help") || args.contains("-h")) {
+        std::fputs(kUsage, stdout);
+        return kOk;
+    }
+    Options o;
+    QString error;
+    if (!parseOptions(args, o, error)) return badInput(error);
+    std::unique_ptr<hw::TeleopLoop> loop;
+    try {
+        loop = makeLoop(o.scene);
+    } catch (const std::exception& e) {
+        return badInput(QString("--scene %1: %2").arg(o.scene, e.what()));
+    }
+    if (!loop->tracker().initial().feasible)
+        return badInput(QString("--scene %1: the initial grasp is not feasible: %2")
+                            .arg(o.scene, QString::fromStdString(loop->tracker().initial().reason)));
+    loop->setMode(o.mode);
+    hw::Session session(*loop);
+    hw::CsvLog log;
+    if (!o.log.isEmpty() && !log.open(o.log, error)) return badInput("--log: " + error);
+    log.attach(session);
+    int status = kOk;
+    bool streamed = false;
+    QObject::connect(&session, &hw::Session::notice, [](hw::NoticeLevel, const QString& text) {
+        std::fprintf(stderr, "trigrasp-cli teleop: %s\n", qPrintable(text));
+    });
+    QObject::connect(&session, &hw::Session::stateChanged, [&](hw::SessionState st) {
+        streamed = streamed || st == hw::SessionState::Streaming;
+        if (st == hw::SessionState::Holding && !streamed) status = kFailure;
+    });
+    QObject::connect(&session, &hw::Session::noHandAnswered, [&] {
+        status = kFailure;
+        QCoreApplication::exit(kFailure);
+    });
+    std::signal(SIGINT, onSigint);
+    QTimer interruptPoll;
+    QObject::connect(&interruptPoll, &QTimer::timeout, [&] {
+        if (!gInterrupted) return;
+        session.emergencyStop();  // ESTOP before anything else
+        status = 130;
+        QCoreApplication::exit(130);
+    });
+    interruptPoll.start(5);
+    if (o.durationS > 0) QTimer::singleShot(int(o.durationS * 1000), [] { QCoreApplication::exit(0); });
+    hw::SessionConfig config;
+    config.port = o.port;
+    config.baud = o.baud;
+    config.rateHz = o.rateHz;
+    if (!session.start(config)) return kFailure;
+    QCoreApplication::exec();
+    session.close();  // ESTOP when still commanding
+    log.close();
+    printSummary(session);
+    if (status == kOk && !streamed) status = kFailure;
+    return status;
+}
+
+const CommandRegistration kRegistration{{"teleop", "stream grasp forces to a hand over a serial line", run}};
+
+}  // namespace
+}  // namespace trigrasp::cli
