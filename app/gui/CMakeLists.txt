@@ -4,9 +4,25 @@ if(NOT TARGET trigrasp_panels)
   add_subdirectory(${PROJECT_SOURCE_DIR}/widgets/panels ${CMAKE_BINARY_DIR}/widgets/panels)
 endif()
 
+# The workbench around the viewport, shared by trigrasp and the workbench tests.
+add_library(trigrasp_workbench STATIC
+  MainWindow.h MainWindow.cpp MainMenus.cpp
+  UndoCommands.h UndoCommands.cpp
+  EditController.h EditController.cpp
+  FileController.h FileController.cpp
+  MeshLoadJob.h MeshLoadJob.cpp
+  RecentFiles.h RecentFiles.cpp
+  Autosave.h Autosave.cpp
+  AssetsDir.h AssetsDir.cpp
+)
+target_include_directories(trigrasp_workbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(trigrasp_workbench PRIVATE TRIGRASP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(trigrasp_workbench
+  PUBLIC trigrasp_panels trigrasp_viewport trigrasp_scene Qt6::Widgets
+  PRIVATE trigrasp_options)
+
 add_executable(trigrasp
   main.cpp
   Headless.h Headless.cpp
-  MainWindow.h MainWindow.cpp
 )
-target_link_libraries(trigrasp PRIVATE trigrasp_options trigrasp_viewport trigrasp_scene Qt6::Widgets)
+target_link_libraries(trigrasp PRIVATE trigrasp_options trigrasp_workbench trigrasp_viewport trigrasp_scene Qt6::Widgets)

@@ -1,100 +1,126 @@
 #include "MainWindow.h"
 
+#include "Autosave.h"
+#include "EditController.h"
+#include "FileController.h"
 #include "document/GraspDocument.h"
+#include "panels/ClassroomPanel.h"
+#include "panels/Format.h"
+#include "panels/MatricesView.h"
+#include "panels/ParametersPanel.h"
+#include "panels/PlotsPanel.h"
+#include "panels/ResultsPanel.h"
+#include "panels/SolutionHistory.h"
+#include "scene/RayPicker.h"
 #include "viewport/Viewport.h"
 
-#include <QAction>
-#include <QActionGroup>
-#include <QApplication>
-#include <QFileDialog>
-#include <QKeySequence>
-#include <QLocale>
-#include <QMenuBar>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileInfo>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
 #include <QStatusBar>
-#include <QToolBar>
+#include <QUndoStack>
 #include <Eigen/Geometry>
 
 namespace trigrasp::app {
+namespace {
 
-MainWindow::MainWindow(widgets::GraspDocument* document, QWidget* parent)
-    : QMainWindow(parent), document_(document), viewport_(new widgets::Viewport(this)) {
-    setWindowTitle(tr("TriGrasp"));
+Eigen::Vector3d toEigen(const QVector3D& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+MainWindow::MainWindow(widgets::GraspDocument* document, QWidget* parent, const QString& recoveryFolder)
+    : QMainWindow(parent), document_(document), viewport_(new widgets::Viewport(this)),
+      stack_(new QUndoStack(this)), edits_(new EditController(document, stack_, this)),
+      files_(new FileController(document, stack_, this, this)),
+      autosave_(new Autosave(document, files_, recoveryFolder.isEmpty() ? Autosave::defaultFolder() : recoveryFolder,
+                             this)),
+      history_(new widgets::SolutionHistory(5000, this)) {
     setCentralWidget(viewport_);
+    setAcceptDrops(true);
     viewport_->setViewState(&document_->viewState());
+    buildDocks();
     buildMenus();
+    connectDocument();
     connectViewport();
     resize(1280, 800);
+    restoreSettings();
     viewport_->frameAll();
-    showSolutionInStatus();
+    refreshPanels();
+    refreshTitle();
 }
 
-bool MainWindow::openScene(const QString& path) {
-    QString error;
-    if (!document_->loadScene(path, &error)) {
-        QMessageBox::warning(this, tr("Cannot open scene"),
-                             tr("The scene %1 could not be opened:\n%2").arg(path, error));
-        return false;
-    }
-    viewport_->frameAll();
-    return true;
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+    auto dock = [this](QWidget* w, const QString& title, const char* name, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(QString::fromLatin1(name));
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    parameters_ = new widgets::ParametersPanel;
+    results_ = new widgets::ResultsPanel;
+    matrices_ = new widgets::MatricesView;
+    plots_ = new widgets::PlotsPanel(history_);
+    classroom_ = new widgets::ClassroomPanel;
+    QDockWidget* params = dock(parameters_, tr("Parameters"), "parametersDock", Qt::LeftDockWidgetArea);
+    QDockWidget* results = dock(results_, tr("Results"), "resultsDock", Qt::RightDockWidgetArea);
+    QDockWidget* matrices = dock(matrices_, tr("Matrices"), "matricesDock", Qt::RightDockWidgetArea);
+    QDockWidget* plots = dock(plots_, tr("Plots"), "plotsDock", Qt::BottomDockWidgetArea);
+    classroomDock_ = dock(classroom_, tr("Classroom"), "classroomDock", Qt::BottomDockWidgetArea);
+    tabifyDockWidget(results, matrices);
+    tabifyDockWidget(plots, classroomDock_);
+    results->raise();
+    plots->raise();
+    Q_UNUSED(params);
 }
 
-void MainWindow::buildMenus() {
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* open = file->addAction(tr("&Open Scene..."), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open Scene"), QString(),
-                                                          tr("TriGrasp scenes (*.trigrasp.json)"));
-        if (!path.isEmpty()) openScene(path);
+void MainWindow::connectDocument() {
+    using widgets::GraspDocument;
+    connect(document_, &GraspDocument::viewChanged, viewport_, &widgets::Viewport::stateChanged);
+    connect(document_, &GraspDocument::solutionChanged, this, [this] {
+        if (document_->hasSolution()) history_->append(document_->solution());
+        refreshPanels();
     });
-    open->setShortcut(QKeySequence::Open);
-    file->addSeparator();
-    QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
-    quit->setShortcut(QKeySequence::Quit);
-
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(tr("&Frame All"), viewport_, &widgets::Viewport::frameAll)->setShortcut(Qt::Key_F);
-    QAction* full = view->addAction(tr("F&ull Screen"), this, [this](bool on) {
-        on ? showFullScreen() : showNormal();
+    connect(document_, &GraspDocument::graspRebuilt, this,
+            [this] { parameters_->showScene(document_->scene()); });
+    connect(document_, &GraspDocument::sceneReplaced, this, [this] {
+        picker_.reset();
+        nextContact_ = document_->placedContacts() % 3;
+        history_->clear();
+        parameters_->showScene(document_->scene());
+        viewport_->frameAll();
     });
-    full->setCheckable(true);
-    full->setShortcut(QKeySequence::FullScreen);
-
-    QMenu* grasp = menuBar()->addMenu(tr("&Grasp"));
-    grasp->addAction(tr("&Reset Object Pose"), document_, &widgets::GraspDocument::resetPose)
-        ->setShortcut(Qt::CTRL | Qt::Key_R);
-    grasp->addAction(tr("&Clear Contacts"), this, [this] {
-        document_->clearContacts();
-        nextContact_ = 0;
+    connect(parameters_, &widgets::ParametersPanel::sceneEdited, edits_, &EditController::applyScene);
+    connect(parameters_, &widgets::ParametersPanel::viewOptionsEdited, document_, &GraspDocument::setViewOptions);
+    connect(classroom_, &widgets::ClassroomPanel::highlightRequested, this, [this](const widgets::ViewOptions& o) {
+        widgets::ViewOptions merged = document_->viewState().options;
+        merged.cones = o.cones;
+        merged.manipulationForces = o.manipulationForces;
+        merged.internalForces = o.internalForces;
+        merged.finalForces = o.finalForces;
+        merged.basis = o.basis;
+        merged.screwAxis = o.screwAxis;
+        document_->setViewOptions(merged);
+        parameters_->showViewOptions(merged);
     });
-
-    QToolBar* modes = addToolBar(tr("Interaction"));
-    modes->setObjectName("interactionToolBar");
-    auto* group = new QActionGroup(this);
-    const std::pair<QString, widgets::Viewport::Mode> entries[] = {
-        {tr("Camera"), widgets::Viewport::Mode::Camera},
-        {tr("Move Object"), widgets::Viewport::Mode::MoveObject},
-        {tr("Rotate Object"), widgets::Viewport::Mode::RotateObject},
-        {tr("Place Contacts"), widgets::Viewport::Mode::PlaceContacts}};
-    for (const auto& [label, mode] : entries) {
-        QAction* a = modes->addAction(label, viewport_, [this, m = mode] { viewport_->setMode(m); });
-        a->setCheckable(true);
-        a->setChecked(mode == viewport_->mode());
-        group->addAction(a);
-    }
+    connect(classroom_, &widgets::ClassroomPanel::projectorModeChanged, this, &MainWindow::setProjectorMode);
+    connect(files_, &FileController::fileChanged, this, &MainWindow::refreshTitle);
+    parameters_->showScene(document_->scene());
+    parameters_->showViewOptions(document_->viewState().options);
 }
 
 void MainWindow::connectViewport() {
     using widgets::Viewport;
-    connect(document_, &widgets::GraspDocument::viewChanged, viewport_, &Viewport::stateChanged);
-    connect(document_, &widgets::GraspDocument::solutionChanged, this, &MainWindow::showSolutionInStatus);
     connect(viewport_, &Viewport::resized, document_, &widgets::GraspDocument::setViewSize);
-    connect(viewport_, &Viewport::objectTranslated, this, [this](QVector3D d) {
-        document_->translate(Eigen::Vector3d(d.x(), d.y(), d.z()));
-    });
-    connect(viewport_, &Viewport::objectRotated, this, [this](QVector3D axis, float angle) {
-        document_->rotateAboutCentre(Eigen::Vector3d(axis.x(), axis.y(), axis.z()), angle);
-    });
+    connect(viewport_, &Viewport::objectTranslated, this, [this](QVector3D d) { edits_->translate(toEigen(d)); });
+    connect(viewport_, &Viewport::objectRotated, this,
+            [this](QVector3D axis, float angle) { edits_->rotate(toEigen(axis), angle); });
+    connect(viewport_, &Viewport::dragFinished, edits_, &EditController::dragFinished);
     connect(viewport_, &Viewport::surfaceClicked, this, [this](QVector3D o, QVector3D d) {
         pickContact(o, d, nextContact_);
     });
@@ -105,19 +131,104 @@ void MainWindow::connectViewport() {
     });
 }
 
-void MainWindow::pickContact(const QVector3D&, const QVector3D&, int) {
-    statusBar()->showMessage(tr("Contact picking is not available yet"), 3000);
+void MainWindow::refreshPanels() {
+    results_->showDocument(document_);
+    matrices_->showDocument(document_);
+    classroom_->showDocument(document_);
+    showSolutionInStatus();
+}
+
+void MainWindow::refreshTitle() {
+    const QString name = files_->currentPath().isEmpty() ? tr("Untitled") : QFileInfo(files_->currentPath()).fileName();
+    setWindowTitle(tr("%1[*] \u2014 TriGrasp").arg(name));
+    setWindowModified(files_->isModified());
+}
+
+bool MainWindow::openScene(const QString& path) {
+    QString error;
+    if (!files_->open(path, &error)) {
+        if (!error.isEmpty())
+            QMessageBox::warning(this, tr("Cannot open"), tr("%1 could not be opened:\n%2").arg(path, error));
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::pickContact(const QVector3D& origin, const QVector3D& direction, int finger) {
+    if (!document_->mesh()) return;
+    try {
+        if (!picker_)
+            picker_ = std::make_shared<scene::RayPicker>(std::make_shared<scene::BulletMesh>(document_->mesh()));
+        const Eigen::Isometry3d objectFromWorld = document_->worldFromObject().inverse();
+        const auto hit = picker_->pick(objectFromWorld * toEigen(origin),
+                                       objectFromWorld.linear() * toEigen(direction), scene::NormalMode::Smooth);
+        if (!hit) {
+            statusBar()->showMessage(tr("No surface under the cursor"), 3000);
+            return;
+        }
+        edits_->placeContact(finger, grasp::Contact{hit->position, hit->normalInward});
+        if (finger == nextContact_) nextContact_ = (nextContact_ + 1) % 3;
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(tr("Cannot pick a contact: %1").arg(QString::fromStdString(e.what())), 5000);
+    }
 }
 
 void MainWindow::showSolutionInStatus() {
-    const auto& s = document_->solution();
     if (!document_->hasSolution()) {
         statusBar()->showMessage(document_->graspError());
         return;
     }
-    const QLocale loc;
-    statusBar()->showMessage(s.feasible ? tr("k = %1 N, feasible").arg(loc.toString(s.k, 'f', 3))
-                                        : tr("k = %1 N, not feasible").arg(loc.toString(s.k, 'f', 3)));
+    const auto& s = document_->solution();
+    //: k is the squeeze in newtons
+    statusBar()->showMessage(s.feasible ? tr("k = %1 N, feasible").arg(widgets::formatNumber(s.k))
+                                        : tr("k = %1 N, not feasible: %2")
+                                              .arg(widgets::formatNumber(s.k),
+                                                   widgets::ResultsPanel::failureText(s, document_->scene())));
+}
+
+void MainWindow::setClassroomMode(bool on) {
+    classroomDock_->setVisible(on);
+    if (on) classroomDock_->raise();
+}
+
+void MainWindow::setProjectorMode(bool on) {
+    setStyleSheet(on ? widgets::ClassroomPanel::projectorStyleSheet() : QString());
+    QSettings().setValue("prefs/projectorMode", on);
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    if (!maybeSave()) {
+        e->ignore();
+        return;
+    }
+    saveSettings();
+    autosave_->discard();
+    e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+    if (e->mimeData()->hasUrls() && e->mimeData()->urls().front().isLocalFile()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+    const QList<QUrl> urls = e->mimeData()->urls();
+    if (urls.isEmpty() || !urls.front().isLocalFile()) return;
+    e->acceptProposedAction();
+    if (maybeSave()) openScene(urls.front().toLocalFile());
+}
+
+void MainWindow::restoreSettings() {
+    QSettings s;
+    restoreGeometry(s.value("window/geometry").toByteArray());
+    restoreState(s.value("window/state").toByteArray());
+    autosave_->setIntervalSeconds(s.value("prefs/autosaveSeconds", 30).toInt());
+    if (s.value("prefs/projectorMode", false).toBool()) classroom_->setProjectorMode(true);
+}
+
+void MainWindow::saveSettings() {
+    QSettings s;
+    s.setValue("window/geometry", saveGeometry());
+    s.setValue("window/state", saveState());
 }
 
 }  // namespace trigrasp::app

@@ -1,31 +1,97 @@
-// The main window: the viewport in the middle, menus, tool bar, status bar.
+// The main window: the viewport in the middle, the panels in docks, menus,
+// tool bars and the status bar. It wires parts together and delegates the
+// work: EditController (undo), FileController (files), Autosave, panels.
 #pragma once
 
 #include <QMainWindow>
+#include <memory>
 
+class QUndoStack;
+
+namespace trigrasp::scene {
+class RayPicker;
+}
 namespace trigrasp::widgets {
+class ClassroomPanel;
 class GraspDocument;
+class MatricesView;
+class ParametersPanel;
+class PlotsPanel;
+class ResultsPanel;
+class SolutionHistory;
 class Viewport;
 }  // namespace trigrasp::widgets
 
 namespace trigrasp::app {
 
+class Autosave;
+class EditController;
+class FileController;
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(widgets::GraspDocument* document, QWidget* parent = nullptr);
+    /// RECOVERYFOLDER: where autosave writes (empty: the user's default).
+    explicit MainWindow(widgets::GraspDocument* document, QWidget* parent = nullptr,
+                        const QString& recoveryFolder = QString());
+    ~MainWindow() override;
 
     widgets::Viewport* viewport() const { return viewport_; }
-    bool openScene(const QString& path);
+    bool openScene(const QString& path);  ///< scene or mesh; a message box on failure
+    /// Offers the autosaved work of a crashed session, if there is any.
+    void offerRecovery();
+
+    QUndoStack* undoStack() const { return stack_; }
+    EditController* edits() const { return edits_; }
+    FileController* files() const { return files_; }
+    Autosave* autosave() const { return autosave_; }
+    widgets::ParametersPanel* parameters() const { return parameters_; }
+    widgets::ResultsPanel* results() const { return results_; }
+    widgets::MatricesView* matrices() const { return matrices_; }
+    widgets::PlotsPanel* plots() const { return plots_; }
+    widgets::ClassroomPanel* classroom() const { return classroom_; }
+    widgets::SolutionHistory* history() const { return history_; }
+    void setClassroomMode(bool on);
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+    void dragEnterEvent(QDragEnterEvent* e) override;
+    void dropEvent(QDropEvent* e) override;
 
 private:
+    void buildDocks();
     void buildMenus();
+    void buildFileMenu();
+    void buildExportMenu();
+    void connectDocument();
     void connectViewport();
+    void refreshPanels();
+    void refreshTitle();
     void showSolutionInStatus();
     void pickContact(const QVector3D& origin, const QVector3D& direction, int finger);
+    bool maybeSave();
+    bool saveAs();
+    bool save();
+    void exportText(const QString& title, const QString& filter, const QByteArray& bytes);
+    void exportReport();
+    void restoreSettings();
+    void saveSettings();
+    void setProjectorMode(bool on);
 
     widgets::GraspDocument* document_;
     widgets::Viewport* viewport_;
+    QUndoStack* stack_;
+    EditController* edits_;
+    FileController* files_;
+    Autosave* autosave_;
+    widgets::SolutionHistory* history_;
+    widgets::ParametersPanel* parameters_ = nullptr;
+    widgets::ResultsPanel* results_ = nullptr;
+    widgets::MatricesView* matrices_ = nullptr;
+    widgets::PlotsPanel* plots_ = nullptr;
+    widgets::ClassroomPanel* classroom_ = nullptr;
+    QDockWidget* classroomDock_ = nullptr;
+    std::shared_ptr<scene::RayPicker> picker_;
     int nextContact_ = 0;
 };
 

@@ -1,0 +1,47 @@
+// Autosave: a timer writes the open grasp to a recovery folder (the scene,
+// atomically, plus the current pose and the file it belongs to). A clean
+// exit removes it; after a crash the next start finds it and offers it back.
+#pragma once
+
+#include <QObject>
+#include <QString>
+
+class QTimer;
+class QUndoStack;
+
+namespace trigrasp::widgets {
+class GraspDocument;
+}
+
+namespace trigrasp::app {
+
+class FileController;
+
+class Autosave : public QObject {
+    Q_OBJECT
+public:
+    Autosave(widgets::GraspDocument* doc, FileController* files, QString folder, QObject* parent = nullptr);
+
+    static QString defaultFolder();  ///< under the user's application data folder
+    void setIntervalSeconds(int seconds);  ///< 0 turns autosave off
+    int intervalSeconds() const;
+
+    bool writeNow(QString* error);  ///< whether or not anything changed
+    bool hasRecovery() const;
+    QString recoveredFrom() const;  ///< the file the recovery belongs to (may be empty)
+    /// Loads the recovery into the document and marks it modified. False with a reason.
+    bool recover(QString* error);
+    void discard();  ///< removes the recovery files (clean exit, or the user declined)
+
+private:
+    void tick();
+    QString scenePath() const;
+    QString infoPath() const;
+
+    widgets::GraspDocument* doc_;
+    FileController* files_;
+    QString folder_;
+    QTimer* timer_;
+};
+
+}  // namespace trigrasp::app

@@ -1,0 +1,47 @@
+// Every edit of the open grasp goes through here onto one QUndoStack:
+// parameter and scene settings, contacts, and the pose (a drag is one
+// command, closed by dragFinished()).
+#pragma once
+
+#include "grasp/GraspTypes.h"
+#include "scene/Scene.h"
+
+#include <Eigen/Geometry>
+#include <QObject>
+#include <functional>
+
+class QUndoStack;
+
+namespace trigrasp::widgets {
+class GraspDocument;
+}
+
+namespace trigrasp::app {
+
+class EditController : public QObject {
+    Q_OBJECT
+public:
+    EditController(widgets::GraspDocument* doc, QUndoStack* stack, QObject* parent = nullptr);
+
+    QUndoStack* stack() const { return stack_; }
+    /// Runs EDIT on the document and records it as one undoable command.
+    void record(const QString& text, const std::function<void()>& edit);
+
+public slots:
+    void applyScene(const trigrasp::scene::Scene& scene, const QString& text);
+    void placeContact(int finger, const trigrasp::grasp::Contact& contactObject);
+    void clearContacts();
+    void resetPose();
+    void translate(const Eigen::Vector3d& deltaWorld);
+    void rotate(const Eigen::Vector3d& axisWorld, double angleRad);
+    void dragFinished();
+
+private:
+    void recordPose(const Eigen::Isometry3d& before, const QString& text, int drag);
+
+    widgets::GraspDocument* doc_;
+    QUndoStack* stack_;
+    int drag_ = 0;
+};
+
+}  // namespace trigrasp::app

@@ -1,0 +1,57 @@
+// Opening and saving: scenes (*.trigrasp.json) and bare meshes, the mesh
+// loaded on a worker thread; the current file, the modified state (the undo
+// stack's clean state) and the recent-files list.
+#pragma once
+
+#include "scene/Scene.h"
+
+#include <QObject>
+#include <QString>
+
+class QUndoStack;
+class QWidget;
+
+namespace trigrasp::widgets {
+class GraspDocument;
+}
+
+namespace trigrasp::app {
+
+class RecentFiles;
+
+class FileController : public QObject {
+    Q_OBJECT
+public:
+    FileController(widgets::GraspDocument* doc, QUndoStack* stack, QWidget* dialogParent, QObject* parent = nullptr);
+
+    /// A scene or a mesh, by extension. False with the reason in *error (empty when cancelled).
+    bool open(const QString& path, QString* error);
+    bool save(const QString& path, QString* error);
+    /// The current scene with its mesh path made relative to TARGET's folder (absolute when TARGET is empty).
+    scene::Scene sceneFor(const QString& target) const;
+
+    QString currentPath() const { return currentPath_; }  ///< the scene file, empty when untitled
+    QString meshPath() const { return meshPath_; }        ///< absolute
+    bool isModified() const;
+    /// After a recovery: the document shows unsaved work that belongs to ORIGINAL (may be empty).
+    void markRecovered(const QString& original);
+    RecentFiles* recent() const { return recent_; }
+    static bool isScenePath(const QString& path);
+
+signals:
+    void fileChanged();  ///< current path or modified state changed
+
+private:
+    bool openScene(const QString& path, QString* error);
+    bool openMesh(const QString& path, QString* error);
+
+    widgets::GraspDocument* doc_;
+    QUndoStack* stack_;
+    QWidget* dialogParent_;
+    RecentFiles* recent_;
+    QString currentPath_;
+    QString meshPath_;
+    bool recovered_ = false;
+};
+
+}  // namespace trigrasp::app

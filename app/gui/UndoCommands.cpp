@@ -1,0 +1,53 @@
+#include "UndoCommands.h"
+
+#include "document/GraspDocument.h"
+
+namespace trigrasp::app {
+
+DocumentSnapshot capture(const widgets::GraspDocument& doc) {
+    return {doc.scene(), doc.worldFromObject(), doc.placedContacts()};
+}
+
+void restore(widgets::GraspDocument& doc, const DocumentSnapshot& s) {
+    if (doc.placedContacts() > s.placed) doc.clearContacts();
+    for (int i = doc.placedContacts(); i < s.placed; ++i) doc.setContact(i, s.scene.contacts[i]);
+    doc.setScene(s.scene);  // settings, contacts and the initial pose
+    doc.setPose(s.pose);
+}
+
+SnapshotCommand::SnapshotCommand(widgets::GraspDocument* doc, DocumentSnapshot before, DocumentSnapshot after,
+                                 const QString& text)
+    : QUndoCommand(text), doc_(doc), before_(std::move(before)), after_(std::move(after)) {}
+
+void SnapshotCommand::undo() { restore(*doc_, before_); }
+
+void SnapshotCommand::redo() {
+    if (applied_) {
+        applied_ = false;  // pushed after the edit was made
+        return;
+    }
+    restore(*doc_, after_);
+}
+
+PoseCommand::PoseCommand(widgets::GraspDocument* doc, const Eigen::Isometry3d& before,
+                         const Eigen::Isometry3d& after, int drag, const QString& text)
+    : QUndoCommand(text), doc_(doc), before_(before), after_(after), drag_(drag) {}
+
+void PoseCommand::undo() { doc_->setPose(before_); }
+
+void PoseCommand::redo() {
+    if (applied_) {
+        applied_ = false;
+        return;
+    }
+    doc_->setPose(after_);
+}
+
+bool PoseCommand::mergeWith(const QUndoCommand* other) {
+    const auto* o = static_cast<const PoseCommand*>(other);
+    if (o->drag_ != drag_ || drag_ < 0) return false;
+    after_ = o->after_;
+    return true;
+}
+
+}  // namespace trigrasp::app

@@ -1,0 +1,59 @@
+// Undo for every edit of the open grasp. A command stores the full document
+// state before and after (scene, current pose, placed contacts), so undo puts
+// back exactly what was there; a pose drag is one command, merged while the
+// drag lasts.
+#pragma once
+
+#include "scene/Scene.h"
+
+#include <Eigen/Geometry>
+#include <QUndoCommand>
+
+namespace trigrasp::widgets {
+class GraspDocument;
+}
+
+namespace trigrasp::app {
+
+struct DocumentSnapshot {
+    scene::Scene scene;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    int placed = 3;
+};
+
+DocumentSnapshot capture(const widgets::GraspDocument& doc);
+/// Brings the document to the snapshot through its public slots.
+void restore(widgets::GraspDocument& doc, const DocumentSnapshot& snapshot);
+
+/// Any edit: before and after snapshots. The edit is already applied when pushed.
+class SnapshotCommand : public QUndoCommand {
+public:
+    SnapshotCommand(widgets::GraspDocument* doc, DocumentSnapshot before, DocumentSnapshot after,
+                    const QString& text);
+    void undo() override;
+    void redo() override;
+
+private:
+    widgets::GraspDocument* doc_;
+    DocumentSnapshot before_, after_;
+    bool applied_ = true;
+};
+
+/// A pose change; consecutive commands of the same drag merge into one.
+class PoseCommand : public QUndoCommand {
+public:
+    PoseCommand(widgets::GraspDocument* doc, const Eigen::Isometry3d& before, const Eigen::Isometry3d& after,
+                int drag, const QString& text);
+    void undo() override;
+    void redo() override;
+    int id() const override { return 1; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+private:
+    widgets::GraspDocument* doc_;
+    Eigen::Isometry3d before_, after_;
+    int drag_;
+    bool applied_ = true;
+};
+
+}  // namespace trigrasp::app

@@ -1,0 +1,10 @@
+# Workbench tests: panels without a GL window (offscreen), the main window under xvfb.
+trigrasp_add_test(tst_workbench_panels
+  SOURCES tst_workbench_panels.cpp
+  LIBS trigrasp_panels
+  LABELS unit
+  ENV QT_QPA_PLATFORM=offscreen)
+trigrasp_add_test(tst_workbench_window
+  SOURCES tst_workbench_window.cpp
+  LIBS trigrasp_workbench
+  LABELS gui)

@@ -1,0 +1,136 @@
+// The panels show what the solution holds, in the user's locale; parameter
+// edits change the solution and out-of-range values are refused with a reason.
+#include "document/GraspDocument.h"
+#include "panels/ClassroomPanel.h"
+#include "panels/NumberField.h"
+#include "panels/ParametersPanel.h"
+#include "panels/PipelineSteps.h"
+#include "panels/ResultsPanel.h"
+#include "panels/SolutionExport.h"
+#include "panels/SolutionHistory.h"
+
+#include <QLineEdit>
+#include <QLocale>
+#include <QTableWidget>
+#include <QtTest>
+
+using namespace trigrasp;
+using widgets::GraspDocument;
+
+class WorkbenchPanels : public QObject {
+    Q_OBJECT
+    std::unique_ptr<GraspDocument> doc_;
+
+    static QString num(double v, int d = 3) { return QLocale().toString(v, 'f', d); }
+
+    void commit(widgets::ParametersPanel& p, const QString& key, const QString& text) {
+        QLineEdit* e = p.field(key)->editor();
+        e->setText(text);
+        emit e->editingFinished();
+    }
+
+private slots:
+    void initTestCase() { QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany)); }
+
+    void init() {
+        doc_ = std::make_unique<GraspDocument>();
+        QString error;
+        QVERIFY2(doc_->loadScene(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json", &error),
+                 qPrintable(error));
+        QVERIFY(doc_->hasSolution());
+        // Away from the initial grasp, so displacement and k are not trivial.
+        doc_->translate({0.01, -0.02, 0.03});
+        doc_->rotateAboutCentre({0.3, 1.0, 0.2}, 0.6);
+    }
+
+    void resultsShowTheSolution() {
+        widgets::ResultsPanel panel;
+        panel.showDocument(doc_.get());
+        const grasp::ForceSolution& s = doc_->solution();
+        QVERIFY(s.k != 0.0);
+        QCOMPARE(panel.summaryText("k"), num(s.k));
+        QVERIFY(panel.summaryText("k").contains(','));  // German decimals
+        QCOMPARE(panel.summaryText("angle"), num(s.displacement.angleRad * 180.0 / M_PI, 2));
+        QCOMPARE(panel.summaryText("residual"), num(s.rigidityResidual * 1e3, 4));
+        using R = widgets::ResultsPanel;
+        for (int j = 0; j < 3; ++j) {
+            QCOMPARE(panel.table()->item(R::FinalNorm, j)->text(), num(s.finalForce[j].norm()));
+            QCOMPARE(panel.table()->item(R::ManipulationNorm, j)->text(), num(s.manipulationForce[j].norm()));
+            QCOMPARE(panel.table()->item(R::InternalNorm, j)->text(), num((s.k * s.graspForce[j]).norm()));
+            QCOMPARE(panel.table()->item(R::MarginDegree, j)->text(), num(s.marginsDegree[j], 2));
+            QCOMPARE(panel.table()->item(R::LowerBound, j)->text(), num(s.kLowerBounds[j]));
+            QCOMPARE(panel.table()->item(R::Critical, j)->text() == "yes", s.criticalFinger == j + 1);
+        }
+    }
+
+    void parameterEditsChangeTheSolution() {
+        widgets::ParametersPanel panel;
+        panel.showScene(doc_->scene());
+        connect(&panel, &widgets::ParametersPanel::sceneEdited, doc_.get(),
+                [this](const scene::Scene& s) { doc_->setScene(s); });
+        const double k0 = doc_->solution().k;
+        commit(panel, "mu0", num(0.5));
+        QCOMPARE(doc_->scene().friction.mu0, 0.5);
+        QVERIFY(doc_->solution().k != k0);
+        QVERIFY(panel.field("mu0")->reason().isEmpty());
+
+        commit(panel, "mass", num(1.2));
+        QCOMPARE(doc_->scene().object.massKg.value_or(0), 1.2);
+    }
+
+    void outOfRangeIsRefusedWithTheReason() {
+        widgets::ParametersPanel panel;
+        panel.showScene(doc_->scene());
+        int edits = 0;
+        connect(&panel, &widgets::ParametersPanel::sceneEdited, this, [&] { ++edits; });
+        commit(panel, "sf", num(1.5));
+        QCOMPARE(edits, 0);
+        QVERIFY2(panel.field("sf")->reason().contains(num(1.5)), qPrintable(panel.field("sf")->reason()));
+        commit(panel, "finger1.maxForce", "abc");
+        QCOMPARE(edits, 0);
+        QVERIFY(panel.field("finger1.maxForce")->reason().contains("abc"));
+        commit(panel, "sf", num(0.8));
+        QCOMPARE(edits, 1);
+        QVERIFY(panel.field("sf")->reason().isEmpty());
+    }
+
+    void stepThroughShowsTheSolutionNumbers() {
+        widgets::ClassroomPanel panel;
+        panel.showDocument(doc_.get());
+        QCOMPARE(panel.stepCount(), 7);
+        const grasp::ForceSolution& s = doc_->solution();
+        panel.setCurrentStep(6);
+        QVERIFY2(panel.detailText().contains("k = " + num(s.k)), qPrintable(panel.detailText()));
+        for (int j = 0; j < 3; ++j)
+            QVERIFY(panel.detailText().contains(QString("a%1 = %2").arg(j + 1).arg(num(s.kLowerBounds[j], 4))));
+        panel.setCurrentStep(1);
+        QVERIFY(panel.detailText().contains("eqs 7"));
+        QVERIFY(panel.detailText().contains(num(doc_->tracker()->initial().lambda.x(), 5)));
+    }
+
+    void exportsUseTheCLocale() {
+        const grasp::ForceSolution& s = doc_->solution();
+        const QStringList lines = widgets::forcesCsv(s).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 4);
+        for (int j = 0; j < 3; ++j) {
+            const QStringList f = lines[j + 1].split(',');
+            QCOMPARE(f.size(), 15);
+            QVERIFY(std::abs(f[10].toDouble() - s.finalForce[j].norm()) < 1e-9);
+            QVERIFY(std::abs(f[13].toDouble() - s.kLowerBounds[j]) < 1e-9);
+        }
+        const QJsonObject json = widgets::solutionToJson(s);
+        QCOMPARE(json.value("k").toDouble(), s.k);
+        QCOMPARE(json.value("critical_finger").toInt(), s.criticalFinger);
+
+        widgets::SolutionHistory history(2);
+        for (int i = 0; i < 3; ++i) history.append(s);
+        QCOMPARE(int(history.samples().size()), 2);
+        const QStringList rows = history.toCsv().split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(rows.size(), 3);
+        QVERIFY(rows[1].startsWith("1,"));
+        QVERIFY(std::abs(rows[1].split(',')[1].toDouble() - s.k) < 1e-9);
+    }
+};
+
+QTEST_MAIN(WorkbenchPanels)
+#include "tst_workbench_panels.moc"

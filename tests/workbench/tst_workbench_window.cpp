@@ -1,0 +1,180 @@
+// The main window: undo and redo restore the solution exactly, a scene
+// survives save and load, and autosave brings the work back after a crash.
+#include "Autosave.h"
+#include "EditController.h"
+#include "FileController.h"
+#include "MainWindow.h"
+#include "document/GraspDocument.h"
+#include "panels/ClassroomPanel.h"
+#include "panels/NumberField.h"
+#include "panels/ParametersPanel.h"
+#include "panels/PlotsPanel.h"
+#include "scene/SceneIO.h"
+#include "viewport/OffscreenView.h"
+
+#include <QLineEdit>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+using namespace trigrasp;
+using widgets::GraspDocument;
+
+namespace {
+
+const char* kScene = TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json";
+
+struct Fingerprint {
+    double k;
+    grasp::Triple ff;
+    Eigen::Matrix4d pose;
+    double mu0;
+    int placed;
+    bool operator==(const Fingerprint& o) const {
+        return k == o.k && ff == o.ff && pose == o.pose && mu0 == o.mu0 && placed == o.placed;
+    }
+};
+
+Fingerprint print(const GraspDocument& d) {
+    return {d.solution().k, d.solution().finalForce, d.worldFromObject().matrix(), d.scene().friction.mu0,
+            d.placedContacts()};
+}
+
+}  // namespace
+
+class WorkbenchWindow : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+
+    std::unique_ptr<GraspDocument> loadDefault() {
+        auto doc = std::make_unique<GraspDocument>();
+        QString error;
+        if (!doc->loadScene(kScene, &error)) qFatal("%s", qPrintable(error));
+        return doc;
+    }
+
+    void editMu(app::MainWindow& w, double mu) {
+        QLineEdit* e = w.parameters()->field("mu0")->editor();
+        e->setText(QLocale().toString(mu, 'f', 3));
+        emit e->editingFinished();
+    }
+
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName("TriGraspTest");
+        QVERIFY(tmp_.isValid());
+    }
+
+    void undoRedoRestoreExactly() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("undo"));
+        w.show();
+        const Fingerprint start = print(*doc);
+        // One drag: three moves merged into one command.
+        w.edits()->translate({0.01, 0, 0});
+        w.edits()->translate({0, 0.01, 0});
+        w.edits()->rotate({0, 0, 1}, 0.4);
+        w.edits()->dragFinished();
+        QCOMPARE(w.undoStack()->count(), 1);
+        const Fingerprint dragged = print(*doc);
+        QVERIFY(!(dragged == start));
+        editMu(w, 0.55);
+        QCOMPARE(doc->scene().friction.mu0, 0.55);
+        const Fingerprint edited = print(*doc);
+        w.edits()->clearContacts();
+        QVERIFY(!doc->hasSolution());
+        QCOMPARE(w.undoStack()->count(), 3);
+
+        w.undoStack()->undo();
+        QVERIFY(print(*doc) == edited);
+        w.undoStack()->undo();
+        QVERIFY(print(*doc) == dragged);
+        QCOMPARE(w.parameters()->field("mu0")->value().value_or(0), start.mu0);
+        w.undoStack()->undo();
+        QVERIFY(print(*doc) == start);
+        w.undoStack()->redo();
+        w.undoStack()->redo();
+        QVERIFY(print(*doc) == edited);
+        w.undoStack()->redo();
+        QCOMPARE(doc->placedContacts(), 0);
+        w.undoStack()->setClean();
+    }
+
+    void saveAndLoadRoundTrip() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("save"));
+        editMu(w, 0.7);
+        w.edits()->translate({0.0, 0.0, 0.02});
+        QVERIFY(w.files()->isModified());
+        const QString path = tmp_.filePath("saved/grasp.trigrasp.json");
+        QDir().mkpath(tmp_.filePath("saved"));
+        QString error;
+        QVERIFY2(w.files()->save(path, &error), qPrintable(error));
+        QVERIFY(!w.files()->isModified());
+        const std::string written = scene::serializeScene(scene::loadScene(path.toStdString()));
+        QCOMPARE(written, scene::serializeScene(w.files()->sceneFor(path)));
+
+        GraspDocument reopened;
+        app::MainWindow w2(&reopened, nullptr, tmp_.filePath("save2"));
+        QVERIFY2(w2.files()->open(path, &error), qPrintable(error));
+        QCOMPARE(reopened.scene().friction.mu0, 0.7);
+        QVERIFY(reopened.hasSolution());
+        doc->resetPose();
+        QVERIFY(std::abs(reopened.solution().k - doc->solution().k) < 1e-12);
+        w.undoStack()->setClean();
+    }
+
+    void autosaveRecoversAfterACrash() {
+        const QString folder = tmp_.filePath("recovery");
+        Fingerprint before{};
+        {
+            auto doc = loadDefault();
+            auto* w = new app::MainWindow(doc.get(), nullptr, folder);
+            editMu(*w, 0.65);
+            w->edits()->rotate({1, 0, 0}, 0.3);
+            before = print(*doc);
+            QString error;
+            QVERIFY2(w->autosave()->writeNow(&error), qPrintable(error));
+            delete w;  // a crash: no closeEvent, the recovery files stay
+        }
+        GraspDocument fresh;
+        QString error;
+        QVERIFY(fresh.loadScene(kScene, &error));
+        app::MainWindow w(&fresh, nullptr, folder);
+        QVERIFY(w.autosave()->hasRecovery());
+        QVERIFY(w.autosave()->recoveredFrom().endsWith("default.trigrasp.json"));
+        QVERIFY2(w.autosave()->recover(&error), qPrintable(error));
+        QVERIFY(print(fresh) == before || std::abs(fresh.solution().k - before.k) < 1e-12);
+        QCOMPARE(fresh.scene().friction.mu0, 0.65);
+        QVERIFY(fresh.worldFromObject().matrix().isApprox(before.pose, 1e-15));
+        QVERIFY(w.files()->isModified());
+        w.autosave()->discard();
+        QVERIFY(!w.autosave()->hasRecovery());
+    }
+
+    void classroomAndPlotsFollowTheDrag() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("plots"));
+        w.setClassroomMode(true);
+        w.show();
+        const int before = w.plots()->pointCount();
+        for (int i = 0; i < 5; ++i) w.edits()->rotate({0, 1, 0}, 0.05);
+        QCOMPARE(w.plots()->pointCount(), before + 5);
+        QCOMPARE(w.classroom()->stepCount(), 7);
+        QString error;
+        QVERIFY2(w.plots()->exportCsv(tmp_.filePath("history.csv"), &error), qPrintable(error));
+        QVERIFY2(w.plots()->exportPng(tmp_.filePath("plots.png"), &error), qPrintable(error));
+        QCOMPARE(QImage(tmp_.filePath("plots.png")).isNull(), false);
+        w.undoStack()->setClean();
+    }
+};
+
+int main(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(widgets::defaultSurfaceFormat());
+    QApplication app(argc, argv);
+    WorkbenchWindow t;
+    return QTest::qExec(&t, argc, argv);
+}
+#include "tst_workbench_window.moc"
