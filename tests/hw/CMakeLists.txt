@@ -7,3 +7,7 @@ add_dependencies(test_hw_session trigrasp-handsim)
 trigrasp_add_test(test_hw_handsim SOURCES test_handsim.cpp RawClient.h SimProcess.h
   LIBS trigrasp_hw LABELS hw)
 add_dependencies(test_hw_handsim trigrasp-handsim)
+trigrasp_add_test(test_hw_teleop_alloc SOURCES test_teleop_alloc.cpp BoxGrasp.h LIBS trigrasp_hw LABELS unit hw)
+trigrasp_add_test(test_hw_teleop SOURCES test_teleop.cpp BoxGrasp.h SimProcess.h SessionProbe.h
+  LIBS trigrasp_hw LABELS hw cli)
+add_dependencies(test_hw_teleop trigrasp-handsim trigrasp-cli)

@@ -1,0 +1,130 @@
+// Teleoperation against the simulator: the GraspTracker's forces reach the
+// hand while it moves; a hand too weak for the solution gets none of them;
+// trigrasp-cli teleop logs every frame and sends ESTOP on SIGINT.
+#include "BoxGrasp.h"
+#include "SessionProbe.h"
+#include "SimProcess.h"
+
+#include "hw/codec/ForceLimit.h"
+#include "hw/link/Session.h"
+#include "hw/teleop/CsvLog.h"
+#include "hw/teleop/TeleopLoop.h"
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+#include <csignal>
+#include <cstdlib>
+#include <fcntl.h>
+#include <unistd.h>
+
+using namespace trigrasp::hw;
+
+namespace {
+
+SessionConfig configFor(const QString& port) {
+    SessionConfig c;
+    c.port = port;
+    return c;
+}
+
+QString cli() { return QStringLiteral(TRIGRASP_BINARY_DIR "/bin/trigrasp-cli"); }
+QString boxScene() { return QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/box.trigrasp.json"); }
+
+}  // namespace
+
+class TestTeleop : public QObject {
+    Q_OBJECT
+private slots:
+    void followsTheMovingHand() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty", "--motion", "turn", "--motion-period", "1"});
+        TeleopLoop loop(boxGraspSpec(), boxLoad());
+        Session session(loop);
+        int withForces = 0;
+        double firstF1x = 0, maxChange = 0;
+        connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
+            if (!(c.flags & kFlagFeasible)) return;
+            if (withForces++ == 0) firstF1x = c.forcesN[0];
+            maxChange = std::max(maxChange, std::abs(double(c.forcesN[0]) - firstF1x));
+        });
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        QTest::qWait(800);
+        QVERIFY2(withForces > 40, qPrintable(QString::number(withForces)));
+        QVERIFY(maxChange > 1e-3);  // forces follow the turning object
+        QVERIFY(loop.solution().displacement.angleRad > 0.0);
+        session.close();
+        const auto c = sim.stop();
+        QCOMPARE(c.value("refused"), 0);
+        QCOMPARE(c.value("lost"), 0);
+    }
+
+    void weakHandGetsNoForce() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty", "--max-force", "0.05"});
+        TeleopLoop loop(boxGraspSpec(), boxLoad());
+        Session session(loop);
+        SessionProbe probe(session);
+        int withForces = 0;
+        connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
+            withForces += (c.flags & kFlagFeasible) ? 1 : 0;
+            QVERIFY(firstFingerOverLimit(c.forcesN, {0.05f, 0.05f, 0.05f}) < 0);
+        });
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        QTest::qWait(400);
+        QCOMPARE(withForces, 0);
+        QCOMPARE(session.withheld().reason, Withheld::OverLimit);
+        QVERIFY(probe.said("above its limit"));
+        session.close();
+        const auto c = sim.stop();
+        QCOMPARE(c.value("refused"), 0);
+        QCOMPARE(c.value("watchdog"), 0);
+    }
+
+    void cliLogsAndStopsOnSigint() {
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("run.csv");
+        SimProcess sim;
+        const QString pty = sim.start({"--pty"});
+        QProcess p;
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--log", csv, "--rate", "200"});
+        QVERIFY(p.waitForStarted());
+        QByteArray err;
+        QTRY_VERIFY_WITH_TIMEOUT((err += p.readAllStandardError()).contains("commanding forces"), 4000);
+        QTest::qWait(1000);
+        ::kill(pid_t(p.processId()), SIGINT);
+        QVERIFY(p.waitForFinished(3000));
+        QCOMPARE(p.exitCode(), 130);
+        QVERIFY(p.readAllStandardOutput().contains("telemetry-to-command median"));
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = f.readAll().split('\n');
+        QCOMPARE(lines.first() + '\n', QByteArray(CsvLog::header()));
+        QVERIFY(lines.last().isEmpty());  // the last line is complete
+        int commands = 0, telemetry = 0;
+        for (const QByteArray& l : lines) {
+            commands += l.contains(",COMMAND,") ? 1 : 0;
+            telemetry += l.contains(",TELEMETRY,") ? 1 : 0;
+        }
+        QVERIFY2(commands > 100 && telemetry > 150, qPrintable(QString("%1 %2").arg(commands).arg(telemetry)));
+        const auto c = sim.stop();
+        QCOMPARE(c.value("estops"), 1);
+        QCOMPARE(c.value("commands"), commands);  // every command sent is in the log
+    }
+
+    void cliSaysNoHandAnswered() {
+        const int master = posix_openpt(O_RDWR | O_NOCTTY);
+        QVERIFY(master >= 0 && grantpt(master) == 0 && unlockpt(master) == 0);
+        QProcess p;
+        p.start(cli(), {"teleop", "--port", QString::fromLocal8Bit(ptsname(master)), "--scene", boxScene()});
+        QVERIFY(p.waitForFinished(5000));
+        QCOMPARE(p.exitCode(), 1);
+        QVERIFY(p.readAllStandardError().contains("no hand answered"));
+        ::close(master);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTeleop)
+#include "test_teleop.moc"
