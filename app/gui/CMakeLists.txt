@@ -25,4 +25,8 @@ add_executable(trigrasp
   main.cpp
   Headless.h Headless.cpp
 )
+# The lead's frame benchmark, once its files are there.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/FrameBench.cpp)
+  target_sources(trigrasp PRIVATE FrameBench.h FrameBench.cpp)
+endif()
 target_link_libraries(trigrasp PRIVATE trigrasp_options trigrasp_workbench trigrasp_viewport trigrasp_scene Qt6::Widgets)

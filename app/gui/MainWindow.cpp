@@ -5,6 +5,7 @@
 #include "FileController.h"
 #include "document/GraspDocument.h"
 #include "panels/ClassroomPanel.h"
+#include "panels/ComparisonsView.h"
 #include "panels/Format.h"
 #include "panels/MatricesView.h"
 #include "panels/ParametersPanel.h"
@@ -21,6 +22,7 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QUndoStack>
 #include <Eigen/Geometry>
 
@@ -50,6 +52,8 @@ MainWindow::MainWindow(widgets::GraspDocument* document, QWidget* parent, const 
     viewport_->frameAll();
     refreshPanels();
     refreshTitle();
+    // The application's own recovery folder: offer a crashed session's work once the window is up.
+    if (recoveryFolder.isEmpty() && autosave_->hasRecovery()) QTimer::singleShot(0, this, &MainWindow::offerRecovery);
 }
 
 MainWindow::~MainWindow() = default;
@@ -67,6 +71,8 @@ void MainWindow::buildDocks() {
     matrices_ = new widgets::MatricesView;
     plots_ = new widgets::PlotsPanel(history_);
     classroom_ = new widgets::ClassroomPanel;
+    comparisons_ = new widgets::ComparisonsView;
+    classroom_->addPage(comparisons_, tr("Comparisons"));
     QDockWidget* params = dock(parameters_, tr("Parameters"), "parametersDock", Qt::LeftDockWidgetArea);
     QDockWidget* results = dock(results_, tr("Results"), "resultsDock", Qt::RightDockWidgetArea);
     QDockWidget* matrices = dock(matrices_, tr("Matrices"), "matricesDock", Qt::RightDockWidgetArea);
@@ -135,6 +141,7 @@ void MainWindow::refreshPanels() {
     results_->showDocument(document_);
     matrices_->showDocument(document_);
     classroom_->showDocument(document_);
+    comparisons_->showDocument(document_);
     showSolutionInStatus();
 }
 

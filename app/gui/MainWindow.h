@@ -13,6 +13,7 @@ class RayPicker;
 }
 namespace trigrasp::widgets {
 class ClassroomPanel;
+class ComparisonsView;
 class GraspDocument;
 class MatricesView;
 class ParametersPanel;
@@ -50,6 +51,7 @@ public:
     widgets::MatricesView* matrices() const { return matrices_; }
     widgets::PlotsPanel* plots() const { return plots_; }
     widgets::ClassroomPanel* classroom() const { return classroom_; }
+    widgets::ComparisonsView* comparisons() const { return comparisons_; }
     widgets::SolutionHistory* history() const { return history_; }
     void setClassroomMode(bool on);
 
@@ -90,6 +92,7 @@ private:
     widgets::MatricesView* matrices_ = nullptr;
     widgets::PlotsPanel* plots_ = nullptr;
     widgets::ClassroomPanel* classroom_ = nullptr;
+    widgets::ComparisonsView* comparisons_ = nullptr;
     QDockWidget* classroomDock_ = nullptr;
     std::shared_ptr<scene::RayPicker> picker_;
     int nextContact_ = 0;

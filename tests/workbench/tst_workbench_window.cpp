@@ -114,7 +114,9 @@ private slots:
         QVERIFY2(w.files()->save(path, &error), qPrintable(error));
         QVERIFY(!w.files()->isModified());
         const std::string written = scene::serializeScene(scene::loadScene(path.toStdString()));
-        QCOMPARE(written, scene::serializeScene(w.files()->sceneFor(path)));
+        const std::string expected = scene::serializeScene(w.files()->sceneFor(path));
+        if (written != expected) qWarning("written:\n%s\nexpected:\n%s", written.c_str(), expected.c_str());
+        QCOMPARE(written, expected);
 
         GraspDocument reopened;
         app::MainWindow w2(&reopened, nullptr, tmp_.filePath("save2"));

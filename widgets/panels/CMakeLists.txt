@@ -11,6 +11,7 @@ add_library(trigrasp_panels STATIC
   PlotsPanel.h PlotsPanel.cpp
   PipelineSteps.h PipelineSteps.cpp
   ClassroomPanel.h ClassroomPanel.cpp
+  ComparisonsView.h ComparisonsView.cpp
 )
 target_include_directories(trigrasp_panels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(trigrasp_panels

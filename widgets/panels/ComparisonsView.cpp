@@ -1,0 +1,115 @@
+#include "panels/ComparisonsView.h"
+
+#include "document/GraspDocument.h"
+#include "grasp/FullOptimum.h"
+#include "grasp/OpCount.h"
+#include "grasp/PaperVariants.h"
+#include "panels/Format.h"
+
+#include <QElapsedTimer>
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace trigrasp::widgets {
+namespace {
+
+void setRow(QTableWidget* t, int row, const QStringList& cells) {
+    if (t->rowCount() <= row) t->setRowCount(row + 1);
+    for (int c = 0; c < cells.size(); ++c) t->setItem(row, c, new QTableWidgetItem(cells[c]));
+}
+
+QString counts(const grasp::OpCounts& c) { return QStringLiteral("%1 / %2").arg(c.mul).arg(c.add); }
+
+}  // namespace
+
+ComparisonsView::ComparisonsView(QWidget* parent)
+    : QWidget(parent), variants_(new QTableWidget(0, 4, this)), operations_(new QTableWidget(0, 3, this)) {
+    variants_->setObjectName("variantsTable");
+    operations_->setObjectName("operationsTable");
+    variants_->setHorizontalHeaderLabels({tr("Quantity"), tr("Exact / closed form"), tr("Paper literal / full optimum"), tr("Difference")});
+    //: multiplications / additions, as in the paper's Table 1
+    operations_->setHorizontalHeaderLabels({tr("Stage"), tr("Measured (mul / add)"), tr("Paper Table 1 (mul / add)")});
+    for (QTableWidget* t : {variants_, operations_}) {
+        t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+        t->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+        t->verticalHeader()->hide();
+    }
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(new QLabel(tr("The paper's literal variants and the full optimum, for the current state")));
+    layout->addWidget(variants_, 2);
+    layout->addWidget(new QLabel(tr("Operation counts per frame, measured on a counting scalar")));
+    layout->addWidget(operations_, 1);
+    fillOperationCounts();
+}
+
+void ComparisonsView::fillOperationCounts() {
+    try {
+        const std::vector<grasp::StageCount> rows = grasp::measureOperationCounts();
+        for (std::size_t i = 0; i < rows.size(); ++i)
+            setRow(operations_, int(i),
+                   {QString::fromStdString(rows[i].stage), counts(rows[i].project),
+                    rows[i].paper ? counts(*rows[i].paper) : tr("\u2014")});
+    } catch (const std::exception& e) {
+        setRow(operations_, 0, {tr("unavailable"), QString::fromStdString(e.what()), QString()});
+    }
+}
+
+void ComparisonsView::showDocument(const GraspDocument* doc) {
+    doc_ = doc;
+    if (isVisible()) compute();
+}
+
+void ComparisonsView::showEvent(QShowEvent* e) {
+    QWidget::showEvent(e);
+    compute();
+}
+
+void ComparisonsView::compute() {
+    const GraspDocument* doc = doc_;
+    variants_->setRowCount(0);
+    if (!doc || !doc->hasSolution()) return;
+    const grasp::ForceSolution& s = doc->solution();
+    const grasp::Triple tips = doc->tipsNow();
+    const grasp::Wrench w = doc->requiredWrench();
+    const grasp::Friction& f = doc->tracker()->spec().friction;
+    const double mu = f.mu0 * f.safetyFactor;
+    int row = 0;
+    grasp::Triple reduced;
+    grasp::paperReducedManipulationT<double>(tips, w.head<3>(), w.tail<3>(), reduced);
+    for (int j = 0; j < 3; ++j) {
+        const double exact = s.manipulationForce[j].norm();
+        const double rel = (reduced[j] - s.manipulationForce[j]).norm() / std::max(exact, 1e-12);
+        //: fm: manipulation force; the paper's reduced scheme is eqs 21-24
+        setRow(variants_, row++, {tr("|fm%1| (N), eq 13 vs reduced eqs 21\u201324").arg(j + 1), formatNumber(exact),
+                                  formatNumber(reduced[j].norm()), tr("%1 %").arg(formatNumber(100 * rel, 1))});
+    }
+    const grasp::PaperK literal = grasp::paperLiteralK(s.manipulationForce, s.graspForce, s.normals, mu);
+    for (int j = 0; j < 3; ++j)
+        setRow(variants_, row++, {tr("bound a%1 (N), eqs 39\u201341").arg(j + 1), formatNumber(s.kLowerBounds[j]),
+                                  formatNumber(literal.bounds[j]),
+                                  formatNumber(literal.bounds[j] - s.kLowerBounds[j])});
+    setRow(variants_, row++, {tr("k (N)"), formatNumber(s.k), formatNumber(literal.k),
+                              std::abs(literal.k - s.k) > 1e-9 * std::max(1.0, s.k) ? tr("differ") : tr("agree")});
+
+    QElapsedTimer clock;
+    clock.start();
+    grasp::ForceSolution again;
+    doc->tracker()->update(tips, w, again);
+    const double closedUs = clock.nsecsElapsed() / 1e3;
+    clock.restart();
+    const grasp::FullOptimumResult opt =
+        grasp::fullOptimum(tips, s.manipulationForce, s.normals, mu, s.k * doc->tracker()->initial().lambda);
+    const double optimumUs = clock.nsecsElapsed() / 1e3;
+    //: squeeze: the magnitude of the internal force |N lambda|, newtons
+    setRow(variants_, row++, {tr("squeeze |N\u03bb| (N), closed form vs full optimum"),
+                              formatNumber(opt.startInternalNorm),
+                              opt.converged ? formatNumber(opt.internalNorm) : tr("not converged"),
+                              formatNumber(opt.startInternalNorm - opt.internalNorm)});
+    //: time of one step in microseconds
+    setRow(variants_, row++, {tr("time (\u00b5s), one full step vs the optimum"), formatNumber(closedUs, 1),
+                              formatNumber(optimumUs, 1), tr("\u00d7%1").arg(formatNumber(optimumUs / std::max(closedUs, 1e-3), 1))});
+}
+
+}  // namespace trigrasp::widgets

@@ -1,0 +1,40 @@
+// Classroom comparisons for the current state: the paper's literal variants
+// against the exact method (reduced manipulation force, the k rule for
+// c2 < 0), the closed-form k against the full optimum (squeeze and time),
+// and the operation counts beside the paper's Table 1.
+#pragma once
+
+#include <QWidget>
+
+class QTableWidget;
+
+namespace trigrasp::widgets {
+
+class GraspDocument;
+
+class ComparisonsView : public QWidget {
+    Q_OBJECT
+public:
+    explicit ComparisonsView(QWidget* parent = nullptr);
+
+    QTableWidget* variants() const { return variants_; }
+    QTableWidget* operations() const { return operations_; }
+
+public slots:
+    /// Recomputes at once when visible, else when next shown (the full optimum is not free).
+    void showDocument(const trigrasp::widgets::GraspDocument* document);
+
+protected:
+    void showEvent(QShowEvent* e) override;
+
+private:
+    void fillOperationCounts();
+    void compute();
+
+    const GraspDocument* doc_ = nullptr;
+
+    QTableWidget* variants_;
+    QTableWidget* operations_;
+};
+
+}  // namespace trigrasp::widgets
