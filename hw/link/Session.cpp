@@ -69,6 +69,7 @@ bool Session::start(const SessionConfig& config) {
         return false;
     }
     stats_ = LinkStats{};
+    wantStream_ = config.streamOnConnect;
     service_.start(10);
     commandTimer_.start(std::max<int>(1, static_cast<int>(periodUs_ / 4000)));
     restart();
@@ -89,7 +90,17 @@ void Session::restart() {
     sendHello();
 }
 
+void Session::stream() {
+    wantStream_ = true;
+    if (state_ == SessionState::Holding && !(lastTelemetry_.status & kStatusRelaxed)) {
+        beginApproach(monotonicUs());
+        return;
+    }
+    restart();
+}
+
 void Session::emergencyStop() {
+    wantStream_ = false;
     pendingValid_ = false;
     if (!link_.isOpen()) {
         say(NoticeLevel::Error, tr("emergency stop: the port is not open, no ESTOP could be sent"));

@@ -23,6 +23,7 @@ struct SessionConfig {
     double approachToleranceM = 0.002;
     int approachTimeoutMs = 5000;
     int helloAttempts = 3;              ///< 500 ms apart, then "no hand answered"
+    bool streamOnConnect = true;        ///< approach and stream after HELLO_ACK, else hold until stream()
 };
 
 enum class SessionState {
@@ -30,7 +31,7 @@ enum class SessionState {
     Connecting,        ///< HELLO sent, waiting for HELLO_ACK
     Approaching,       ///< commanding targets with zero forces
     Streaming,         ///< commanding forces while the solution is feasible
-    Holding,           ///< connected, heartbeats only (approach failed)
+    Holding,           ///< connected, heartbeats only (not asked to stream, or the approach failed)
     Stopped,           ///< ESTOP sent; the hand stays relaxed until restart()
     Reconnecting,      ///< lost the hand: HELLO every 500 ms until it answers
     WaitingForDevice,  ///< the port went away: reopening every 500 ms
@@ -56,9 +57,11 @@ public:
 
     /// Opens the port and sends HELLO. False (with a notice) when the port fails.
     bool start(const SessionConfig& config);
-    /// HELLO and a new approach, e.g. after an emergency stop.
+    /// HELLO again (opening the port if needed); approaches when streaming is wanted.
     void restart();
-    /// Sends ESTOP at once; commanding stops until restart().
+    /// Approach and stream: from Holding at once, otherwise after a new HELLO.
+    void stream();
+    /// Sends ESTOP at once; commanding stops until restart() or stream().
     void emergencyStop();
     /// ESTOP first when commanding, then closes the port.
     void close();
@@ -89,6 +92,7 @@ private:
     void onDeviceLost(const QString& reason);
     void serviceTick();
     void commandTick();
+    void beginApproach(qint64 nowUs);
     void checkApproach(const Telemetry& t, qint64 nowUs);
     void reportStatus(std::uint8_t status);
     void computeCommand(const Telemetry& t);
@@ -123,6 +127,7 @@ private:
     qint64 nextReopenUs_ = 0;
     qint64 nextCommandUs_ = 0;
     bool resumeAfterReopen_ = true;
+    bool wantStream_ = true;
     double worstApproachM_ = 0.0;
     int worstApproachFinger_ = 0;
     int estopSeq_ = -1;

@@ -53,20 +53,27 @@ void Session::onHelloAck(const HelloAck& a, qint64 nowUs) {
     lastStatus_ = 0;
     withheld_ = Verdict{};
     lastTelemetryUs_ = nowUs;
+    if (wantStream_)
+        beginApproach(nowUs);
+    else
+        setState(SessionState::Holding);
+    say(NoticeLevel::Info,
+        //: The fingers first move to the planned grasp with zero force.
+        tr("connected to %1 (max force %2, %3, %4 N); %5")
+            .arg(hand_.name.isEmpty() ? tr("an unnamed hand") : hand_.name)
+            .arg(double(a.maxForceN[0]))
+            .arg(double(a.maxForceN[1]))
+            .arg(double(a.maxForceN[2]))
+            .arg(wantStream_ ? tr("approaching the grasp at %1 Hz").arg(rateHz_) : tr("holding until asked to stream")));
+}
+
+void Session::beginApproach(qint64 nowUs) {
     approachStartUs_ = nowUs;
     pending_ = Command{};
     pending_.tipsM = source_.approachTargets();
     pendingValid_ = true;
     nextCommandUs_ = nowUs;
     setState(SessionState::Approaching);
-    say(NoticeLevel::Info,
-        //: The fingers first move to the planned grasp with zero force.
-        tr("connected to %1 (max force %2, %3, %4 N); approaching the grasp at %5 Hz")
-            .arg(hand_.name.isEmpty() ? tr("an unnamed hand") : hand_.name)
-            .arg(double(a.maxForceN[0]))
-            .arg(double(a.maxForceN[1]))
-            .arg(double(a.maxForceN[2]))
-            .arg(rateHz_));
 }
 
 void Session::reportStatus(std::uint8_t status) {

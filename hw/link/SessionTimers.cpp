@@ -5,6 +5,9 @@
 #include "hw/link/Session.h"
 
 namespace trigrasp::hw {
+namespace {
+constexpr qint64 kCatchUpPeriods = 4;
+}
 
 void Session::serviceTick() {
     const qint64 now = monotonicUs();
@@ -52,6 +55,7 @@ void Session::serviceTick() {
         }
         if (state_ == SessionState::Approaching && now - approachStartUs_ >= config_.approachTimeoutMs * 1000LL) {
             pendingValid_ = false;
+            wantStream_ = false;
             setState(SessionState::Holding);
             say(NoticeLevel::Error, tr("approach failed: after %1 s finger %2 is still %3 mm from its target "
                                        "(tolerance %4 mm); not commanding forces")
@@ -90,8 +94,10 @@ void Session::writeCommand(qint64 nowUs) {
     if (link_.send(makeCommand(pending_)) < 0) return;
     lastSentUs_ = lastCommandUs_ = nowUs;
     ++stats_.commandsSent;
+    // Keep the average rate through small delays; after a long one, start over
+    // rather than burst (at most kCatchUpPeriods frames back to back).
     nextCommandUs_ += periodUs_;
-    if (nextCommandUs_ < nowUs - periodUs_) nextCommandUs_ = nowUs;
+    if (nextCommandUs_ < nowUs - kCatchUpPeriods * periodUs_) nextCommandUs_ = nowUs;
     emit commandSent(pending_, nowUs);
 }
 

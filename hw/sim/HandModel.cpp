@@ -116,7 +116,8 @@ void HandModel::tick(std::uint64_t nowUs) {
     servo(dtS);
     if (nowUs < nextTelemetryUs_) return;
     const auto periodUs = static_cast<std::uint64_t>(1e6 / config_.telemetryHz);
-    nextTelemetryUs_ = std::max(nextTelemetryUs_ + periodUs, nowUs + periodUs / 2);
+    nextTelemetryUs_ += periodUs;  // keeps the average rate through small delays
+    if (nextTelemetryUs_ + 4 * periodUs < nowUs) nextTelemetryUs_ = nowUs + periodUs;
     Telemetry t;
     t.tUs = static_cast<std::uint32_t>(nowUs);
     t.tipsM = tips_;

@@ -121,7 +121,7 @@ private slots:
         runFor(300);  // no commands after ESTOP, heartbeats keep the link alive
         QCOMPARE(session.stats().commandsSent, commands);
         QVERIFY(session.stats().heartbeatsSent >= 5);
-        session.restart();  // HELLO re-arms the hand
+        session.stream();  // a new HELLO re-arms the hand, then the approach
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
         QVERIFY(!(session.lastTelemetry().status & kStatusRelaxed));
         session.emergencyStop();
@@ -129,6 +129,26 @@ private slots:
         const auto c = sim.stop();
         QCOMPARE(c.value("estops"), 2);
         QCOMPARE(c.value("hellos"), 2);
+        QCOMPARE(c.value("watchdog"), 0);
+    }
+
+    void connectThenStream() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty"});
+        FixedSource source;
+        Session session(source);
+        SessionConfig config = configFor(pty);
+        config.streamOnConnect = false;
+        QVERIFY(session.start(config));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Holding, 2000);
+        QTest::qWait(300);  // connected and idle: heartbeats only
+        QCOMPARE(session.stats().commandsSent, std::uint64_t(0));
+        QVERIFY(session.stats().heartbeatsSent >= 5);
+        session.stream();
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        session.close();
+        const auto c = sim.stop();
+        QCOMPARE(c.value("hellos"), 1);
         QCOMPARE(c.value("watchdog"), 0);
     }
 
