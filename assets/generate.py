@@ -168,10 +168,12 @@ def box(sx, sy, sz):
 
 
 def torus(major, minor, nu, nv):
+    """Tube angles offset by half a step: the outer equator runs mid-face, so
+    contacts there have horizontal normals."""
     m = Mesh()
-    grid = [[m.vertex(((major + minor * math.cos(2 * math.pi * j / nv)) * math.cos(2 * math.pi * i / nu),
-                       (major + minor * math.cos(2 * math.pi * j / nv)) * math.sin(2 * math.pi * i / nu),
-                       minor + minor * math.sin(2 * math.pi * j / nv)))
+    grid = [[m.vertex(((major + minor * math.cos(2 * math.pi * (j + 0.5) / nv)) * math.cos(2 * math.pi * i / nu),
+                       (major + minor * math.cos(2 * math.pi * (j + 0.5) / nv)) * math.sin(2 * math.pi * i / nu),
+                       minor + minor * math.sin(2 * math.pi * (j + 0.5) / nv)))
              for j in range(nv)] for i in range(nu)]
     for i in range(nu):
         for j in range(nv):
@@ -488,6 +490,8 @@ def main():
     ]
     for name, m, fname, writer, scale, axis, phase, massinfo in objects:
         m.check_closed(name)
+        floor = min(p[2] for p in m.v)
+        m.transform(lambda p, floor=floor: (p[0], p[1], p[2] - floor))  # rest on the table
         writer(m, os.path.join(MESH_DIR, fname), name)
         com, contacts = place_contacts(m, axis, phase)
         write_scene(name, fname, scale, m, contacts, com, **massinfo)

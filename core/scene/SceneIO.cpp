@@ -145,7 +145,8 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
         s.contacts[i].position = vec3(c["position"], f + ".position");
         s.contacts[i].normalInward = vec3(c["normal"], f + ".normal");
         if (s.contacts[i].normalInward.norm() == 0.0) fail(f + ".normal", "expected a non-zero normal");
-        s.contacts[i].normalInward.normalize();
+        // Unit to rounding already: keep the written digits, so a save/load round trip is exact.
+        if (std::abs(s.contacts[i].normalInward.norm() - 1.0) > 1e-12) s.contacts[i].normalInward.normalize();
     }
     const QJsonObject fr = object(root["friction"], "friction");
     s.friction.mu0 = number(fr["mu0"], "friction.mu0");

@@ -1,5 +1,6 @@
 #include "TestMeshes.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
 #include <fstream>

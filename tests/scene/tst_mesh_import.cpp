@@ -61,7 +61,7 @@ private slots:
                                           "box" + std::to_string(size));
         const auto r = loadMesh(path, Units::Auto);
         QCOMPARE(int(r.units), units);
-        QCOMPARE(r.fileExtent, size);
+        QVERIFY(std::abs(r.fileExtent - size) < 1e-6 * size);  // stored as float32
         QVERIFY(std::abs(r.mesh->diagonal() - r.scale * Eigen::Vector3d(size, size / 2, size / 3).norm()) < 1e-6 * size);
         const auto asCm = loadMesh(path, Units::Centimetre);
         QCOMPARE(asCm.units, Units::Centimetre);

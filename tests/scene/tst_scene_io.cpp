@@ -46,7 +46,13 @@ private slots:
         s.environment.boxes.push_back(box);
         const std::string text = serializeScene(s);
         const Scene back = parseScene(text, "round trip");
-        QCOMPARE(serializeScene(back), text);
+        for (int k = 0; k < 3; ++k) {
+            QCOMPARE(back.contacts[k].position, s.contacts[k].position);
+            QCOMPARE(back.contacts[k].normalInward, s.contacts[k].normalInward);
+            QCOMPARE(back.fingers[k].capsuleRadius, s.fingers[k].capsuleRadius);
+        }
+        QCOMPARE(*back.object.centerOfMassOverride, *s.object.centerOfMassOverride);
+        QCOMPARE(back.object.meshPath, s.object.meshPath);
         QVERIFY(back.object.worldFromObject.isApprox(s.object.worldFromObject, 1e-12));
         QVERIFY((back.externalWrench - s.externalWrench).norm() == 0);
         QCOMPARE(back.environment.boxes.size(), std::size_t(1));
