@@ -4,9 +4,12 @@
 #include "hw/link/Clock.h"
 #include "hw/link/Session.h"
 
+#include <algorithm>
+
 namespace trigrasp::hw {
 namespace {
 constexpr qint64 kCatchUpPeriods = 4;
+constexpr qint64 kCatchUpUs = 25'000;  ///< late by more than this (and 4 periods): start over
 }
 
 void Session::serviceTick() {
@@ -95,9 +98,9 @@ void Session::writeCommand(qint64 nowUs) {
     lastSentUs_ = lastCommandUs_ = nowUs;
     ++stats_.commandsSent;
     // Keep the average rate through small delays; after a long one, start over
-    // rather than burst (at most kCatchUpPeriods frames back to back).
+    // rather than burst.
     nextCommandUs_ += periodUs_;
-    if (nextCommandUs_ < nowUs - kCatchUpPeriods * periodUs_) nextCommandUs_ = nowUs;
+    if (nextCommandUs_ < nowUs - std::max(kCatchUpPeriods * periodUs_, kCatchUpUs)) nextCommandUs_ = nowUs;
     emit commandSent(pending_, nowUs);
 }
 
