@@ -29,9 +29,9 @@ inline QString kind(const QJsonValue& v) {
     }
 }
 
-// QJsonDocument turns an overflowing literal (1e999) into an infinite double
-// and rejects NaN/Infinity only with a generic message; a scan of the text
-// outside strings names the problem first.
+// QJsonDocument rejects NaN/Infinity literals and overflowing numbers such
+// as 1e999 only with a generic "illegal value"/"illegal number"; a scan of
+// the text outside strings names the problem first.
 inline void rejectNonFiniteLiterals(const QByteArray& text) {
     bool inString = false;
     for (qsizetype i = 0; i < text.size(); ++i) {
@@ -42,10 +42,19 @@ inline void rejectNonFiniteLiterals(const QByteArray& text) {
             continue;
         }
         if (c == '"') { inString = true; continue; }
-        if (c == 'N' || c == 'I' || c == 'n' || c == 'i') {
-            const QByteArray rest = text.mid(i, 8).toLower();
-            if (rest.startsWith("nan") || rest.startsWith("inf"))
-                fail("document", "expected finite JSON numbers, got a NaN/Infinity literal at byte " + QString::number(i));
+        const QByteArray rest = text.mid(i, 8).toLower();
+        if (rest.startsWith("nan") || rest.startsWith("inf") || rest.startsWith("-inf"))
+            fail("document", "expected finite JSON numbers, got a NaN/Infinity literal at byte " + QString::number(i));
+        if ((c >= '0' && c <= '9') || c == '-') {
+            qsizetype j = i;
+            while (j < text.size() && QByteArrayView("0123456789+-.eE").contains(text[j])) ++j;
+            const QByteArray token = text.mid(i, j - i);
+            bool ok = false;
+            const double v = token.toDouble(&ok);
+            if (!ok && token.size() > 1 && !std::isfinite(v))
+                fail("document", "expected finite JSON numbers, got the overflowing number " + QString(token) +
+                                     " at byte " + QString::number(i));
+            i = j - 1;
         }
     }
 }

@@ -38,9 +38,11 @@ int run(const QStringList& args) {
     QString input, output = "-";
     for (qsizetype i = 0; i < args.size(); ++i) {
         if (args[i] == "--help" || args[i] == "-h") { std::fputs(kUsage, stdout); return kOk; }
-        if ((args[i] == "--input" || args[i] == "--output") && i + 1 < args.size())
-            (args[i] == "--input" ? input : output) = args[++i];
-        else return badInput("unexpected argument '" + args[i] + "'; expected --input FILE|- [--output FILE|-]");
+        const bool isInput = args[i] == "--input";
+        if ((isInput || args[i] == "--output") && i + 1 < args.size()) {
+            (isInput ? input : output) = args[i + 1];
+            ++i;
+        } else return badInput("unexpected argument '" + args[i] + "'; expected --input FILE|- [--output FILE|-]");
     }
     if (input.isEmpty()) return badInput("--input: missing; expected a file name or -");
     QByteArray text;

@@ -1,0 +1,131 @@
+// trigrasp-cli solve on the files under tests/data/grasp: the JSON contract,
+// and every bad input rejected with exit 2, one line naming the field.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+namespace {
+
+const QString kData = QStringLiteral(TRIGRASP_SOURCE_DIR "/tests/data/grasp/");
+const QString kCli = QStringLiteral(TRIGRASP_BINARY_DIR "/bin/trigrasp-cli");
+
+struct Run {
+    int code = -1;
+    QByteArray out, err;
+};
+
+Run solve(const QStringList& args, const QByteArray& stdinData = {}) {
+    QProcess p;
+    p.start(kCli, QStringList{"solve"} + args);
+    if (!stdinData.isEmpty()) p.write(stdinData);
+    p.closeWriteChannel();
+    p.waitForFinished(60000);
+    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
+
+double at(const QJsonValue& v, int i, int j) { return v.toArray()[i].toArray()[j].toDouble(); }
+
+}  // namespace
+
+class TestGraspCli : public QObject {
+    Q_OBJECT
+private slots:
+    void solvesTheDiscProblem_data() {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("computed initial") << "disc.problem.json";
+        QTest::newRow("limits, mu0 > 1") << "disc-limits-high-friction.problem.json";
+        QTest::newRow("given initial force") << "disc-given-force.problem.json";
+    }
+    void solvesTheDiscProblem() {
+        QFETCH(QString, file);
+        const Run r = solve({"--input", kData + file});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.err.isEmpty());
+        const QJsonObject sol = QJsonDocument::fromJson(r.out).object();
+        QFile f(kData + file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject prob = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(sol["format"].toString(), QString("trigrasp.solution/1"));
+        QVERIFY(sol["feasible"].toBool());
+        const QJsonArray steps = sol["steps"].toArray(), in = prob["steps"].toArray();
+        QCOMPARE(steps.size(), in.size());
+        for (qsizetype i = 0; i < steps.size(); ++i) {
+            const QJsonObject s = steps[i].toObject();
+            QVERIFY(s["feasible"].toBool());
+            const QJsonArray w = in[i].toObject()["wrench"].toArray();
+            for (int c = 0; c < 3; ++c) {  // the final forces carry the wrench (forces of ~5 N: 1e-12 N)
+                const double sum = at(s["final_force"], 0, c) + at(s["final_force"], 1, c) + at(s["final_force"], 2, c);
+                QVERIFY(std::abs(sum - w[c].toDouble()) < 1e-12);
+            }
+            const double k = s["k"].toDouble();
+            const QJsonArray a = s["k_lower_bounds"].toArray();
+            const double amax = std::max({a[0].toDouble(), a[1].toDouble(), a[2].toDouble()});
+            if (!prob.contains("max_force")) QVERIFY(std::abs(k - std::max(0.0, amax)) <= 1e-12 * (1 + k));
+            QCOMPARE(s["critical_finger"].isNull(), k == 0);
+            const QString kase = s["displacement"].toObject()["case"].toString();
+            QVERIFY(QStringList({"translation", "general", "axis_in_plane", "axis_along_edge", "triad"}).contains(kase));
+            const double angle = s["displacement"].toObject()["angle"].toDouble();
+            QVERIFY(angle >= 0 && angle <= M_PI);
+        }
+        if (prob.contains("initial_grasp_force"))  // lambda solves N lambda = Fg: lambda_j = 1/3 for -r_j
+            for (int j = 0; j < 3; ++j) QVERIFY(std::abs(sol["initial"].toObject()["lambda"].toArray()[j].toDouble() - 1.0 / 3) < 1e-12);
+    }
+
+    void infeasibleInitialGraspExitsZero() {
+        const Run r = solve({"--input", kData + "infeasible.problem.json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject sol = QJsonDocument::fromJson(r.out).object();
+        QVERIFY(!sol["feasible"].toBool());
+        QVERIFY(sol["reason"].toString().contains("grasp cones"));
+        QVERIFY(sol["steps"].toArray().isEmpty());
+    }
+
+    void stdinAndOutputFile() {
+        QFile f(kData + "disc.problem.json");
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QTemporaryDir dir;
+        const QString out = dir.filePath("out.json");
+        const Run r = solve({"--input", "-", "--output", out}, f.readAll());
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.isEmpty());
+        QFile o(out);
+        QVERIFY(o.open(QIODevice::ReadOnly));
+        QCOMPARE(QJsonDocument::fromJson(o.readAll()).object()["format"].toString(), QString("trigrasp.solution/1"));
+    }
+
+    void rejectsBadInput_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("field");
+        const std::pair<const char*, const char*> cases[] = {
+            {"bad-malformed", "document"},          {"bad-nan-literal", "document"},
+            {"bad-infinity-literal", "document"},   {"bad-overflow", "document"},
+            {"bad-format", "format"},               {"bad-missing-friction", "friction"},
+            {"bad-missing-steps", "steps"},         {"bad-normal-length", "contacts[1].normal"},
+            {"bad-string-number", "contacts[0].position[0]"}, {"bad-zero-normal", "contacts[2].normal"},
+            {"bad-mu0", "friction.mu0"},            {"bad-safety-factor", "friction.safety_factor"},
+            {"bad-collinear", "contacts"},          {"bad-coincident", "contacts"},
+            {"bad-fingertip-count", "steps[1].fingertips"}, {"bad-wrench-length", "steps[0].wrench"},
+            {"bad-initial-unbalanced", "initial_grasp_force"},
+            {"bad-initial-outside-cone", "initial_grasp_force[0]"}, {"bad-max-force", "max_force[1]"},
+            {"does-not-exist", "--input"}};
+        for (const auto& [file, field] : cases) QTest::newRow(file) << QString(file) + ".problem.json" << QString(field);
+    }
+    void rejectsBadInput() {
+        QFETCH(QString, file);
+        QFETCH(QString, field);
+        const Run r = solve({"--input", kData + file});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.out.isEmpty());
+        const QByteArray err = r.err.trimmed();
+        QVERIFY2(!err.contains('\n'), err.constData());
+        QVERIFY2(err.startsWith("trigrasp-cli solve: " + field.toUtf8() + ":"), err.constData());
+        QVERIFY2(err.contains("expected") || err.contains("missing"), err.constData());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestGraspCli)
+#include "tst_grasp_cli.moc"

@@ -1,0 +1,201 @@
+// Grasp model: validation at the door, W and its null space, the initial
+// grasping force (gradients, feasibility, user-given forces).
+#include "GraspTestUtil.h"
+#include "grasp/GraspModel.h"
+#include "grasp/InitialGraspSolver.h"
+
+#include <QtTest>
+#include <limits>
+
+using namespace trigrasp::grasp;
+using namespace trigrasp::grasp::test;
+
+namespace {
+
+GraspSpec disc(double scale = 1.0) {
+    GraspSpec s;
+    for (int j = 0; j < 3; ++j) {
+        const double a = 2 * M_PI * j / 3;
+        const Vec3 p(std::cos(a), std::sin(a), 0);
+        s.contacts[j].position = 0.05 * scale * p;
+        s.contacts[j].normalInward = -p;
+    }
+    return s;
+}
+
+QString errorOf(const GraspSpec& s) {
+    try {
+        GraspTracker t(s);
+    } catch (const InputError& e) {
+        return QString::fromUtf8(e.what());
+    }
+    return {};
+}
+
+}  // namespace
+
+class TestGraspModel : public QObject {
+    Q_OBJECT
+private slots:
+    void rejectsBadSpecsNamingTheField_data() {
+        QTest::addColumn<int>("which");
+        QTest::addColumn<QString>("field");
+        QTest::newRow("zero normal") << 0 << "contacts[1].normal";
+        QTest::newRow("mu0 zero") << 1 << "friction.mu0";
+        QTest::newRow("mu0 negative") << 2 << "friction.mu0";
+        QTest::newRow("sf one") << 3 << "friction.safety_factor";
+        QTest::newRow("sf zero") << 4 << "friction.safety_factor";
+        QTest::newRow("nan position") << 5 << "contacts[0].position";
+        QTest::newRow("inf normal") << 6 << "contacts[2].normal";
+        QTest::newRow("collinear") << 7 << "contacts";
+        QTest::newRow("coincident") << 8 << "contacts";
+        QTest::newRow("bad force limit") << 9 << "max_force[2]";
+    }
+    void rejectsBadSpecsNamingTheField() {
+        QFETCH(int, which);
+        QFETCH(QString, field);
+        GraspSpec s = disc();
+        const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+        switch (which) {
+        case 0: s.contacts[1].normalInward = Vec3::Zero(); break;
+        case 1: s.friction.mu0 = 0; break;
+        case 2: s.friction.mu0 = -0.5; break;
+        case 3: s.friction.safetyFactor = 1; break;
+        case 4: s.friction.safetyFactor = 0; break;
+        case 5: s.contacts[0].position.y() = nan; break;
+        case 6: s.contacts[2].normalInward.x() = inf; break;
+        case 7: s.contacts[2].position = 0.5 * (s.contacts[0].position + s.contacts[1].position); break;
+        case 8: s.contacts[2].position = s.contacts[1].position; break;
+        case 9: s.maxForceNewton = std::array<double, 3>{10, 10, -1}; break;
+        }
+        const QString msg = errorOf(s);
+        QVERIFY2(msg.startsWith(field + ":"), qPrintable(msg));
+        QVERIFY2(msg.contains("expected"), qPrintable(msg));
+    }
+
+    void collinearTestIsScaleFree() {
+        for (double scale : {1e-3, 1.0, 1e3}) {
+            GraspSpec nearly = disc(scale);  // a triangle 1e-7 thin: collinear at every scale
+            nearly.contacts[2].position = 0.5 * (nearly.contacts[0].position + nearly.contacts[1].position) +
+                                          Vec3(0, 0, 1e-7 * 0.05 * scale);
+            QVERIFY(errorOf(nearly).startsWith("contacts:"));
+            QVERIFY(errorOf(disc(scale)).isEmpty());
+        }
+    }
+
+    void nullBasisSpansTheNullSpaceOfW() {
+        std::mt19937 g(1);
+        for (int i = 0; i < 50; ++i) {
+            const GraspSpec s = randomGrasp(g);
+            const Triple p = contactPositions(s);
+            const GraspMatrix w = graspMatrix(p);
+            const NullBasis n = nullBasis(p);
+            double reach = 0;
+            for (const Vec3& r : p) reach = std::max(reach, r.norm());
+            // W N sums three products of size |r| * edge: round-off ~ eps |r| edge.
+            QVERIFY((w * n).norm() <= 16 * std::numeric_limits<double>::epsilon() * reach * reach);
+            Eigen::JacobiSVD<Eigen::MatrixXd> svd(w);
+            QCOMPARE(svd.rank(), 6);  // so the null space is exactly 3-D
+            Eigen::JacobiSVD<Eigen::MatrixXd> svdN(n);
+            QCOMPARE(svdN.rank(), 3);
+        }
+    }
+
+    void gradientsMatchFiniteDifferences() {
+        std::mt19937 g(2);
+        std::uniform_real_distribution<double> u(-1, 1);
+        for (int i = 0; i < 20; ++i) {
+            const GraspSpec s = randomGrasp(g);
+            InitialGraspProblem p{nullBasis(contactPositions(s)), validatedNormals(s), 1.5};
+            const Vec3 l(10 * u(g), 10 * u(g), 10 * u(g));
+            Vec3 grad;
+            p.objective(l, &grad);
+            double c[7], cp[7], cm[7];
+            Eigen::Matrix<double, 7, 3> cg;
+            p.constraints(l, c, &cg);
+            const double h = 1e-5 * l.norm();
+            for (int k = 0; k < 3; ++k) {
+                Vec3 e = Vec3::Zero();
+                e[k] = h;
+                const double fd = (p.objective(l + e, nullptr) - p.objective(l - e, nullptr)) / (2 * h);
+                // central differences: truncation ~h^2 f''' and rounding ~eps f / h, both
+                // below 1e-7 of the gradient scale for these smooth functions.
+                QVERIFY2(std::abs(fd - grad[k]) <= 1e-6 * (1 + grad.norm()), qPrintable(QString::number(fd - grad[k])));
+                p.constraints(l + e, cp, nullptr);
+                p.constraints(l - e, cm, nullptr);
+                for (int r = 0; r < 7; ++r) {
+                    const double fdc = (cp[r] - cm[r]) / (2 * h);
+                    QVERIFY(std::abs(fdc - cg(r, k)) <= 1e-6 * (1 + cg.row(r).norm()));
+                }
+            }
+        }
+    }
+
+    void initialGraspIsFeasibleAndNormalised() {
+        std::mt19937 g(3);
+        int feasible = 0;
+        for (int i = 0; i < 40; ++i) {
+            const GraspSpec s = randomGrasp(g);
+            const GraspTracker t(s);
+            const InitialGrasp& ig = t.initial();
+            QCOMPARE(ig.feasible, ig.maxMargin > 0);
+            if (!ig.feasible) continue;
+            ++feasible;
+            const Triple p = t.tipsInitial();
+            Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+            double total2 = 0;
+            const double muG = s.friction.safetyFactor * s.friction.safetyFactor * s.friction.mu0;
+            for (int j = 0; j < 3; ++j) {
+                f += ig.graspForce[j];
+                m += p[j].cross(ig.graspForce[j]);
+                total2 += ig.graspForce[j].squaredNorm();
+                // SLSQP constraint tolerance 1e-10 on forces of size ~0.6.
+                QVERIFY(inCone(ig.graspForce[j], t.spec().contacts[j].normalInward, muG, 1e-9));
+            }
+            QVERIFY(std::abs(std::sqrt(total2) - 1) < 1e-12);
+            QVERIFY(f.norm() < 1e-14 && m.norm() < 1e-14);  // N lambda is internal by construction
+            const MaxMarginResult mm = maxMargin(p, validatedNormals(s), muG);
+            const Triple start = internalForces(nullBasis(p), mm.lambda);
+            const double start2 = start[0].squaredNorm() + start[1].squaredNorm() + start[2].squaredNorm();
+            // the best feasible start is kept, so SLSQP never ends worse than the max-margin point
+            QVERIFY(ig.objective <= equalityObjective(start) / start2 + 1e-15);
+        }
+        QVERIFY(feasible >= 20);
+    }
+
+    void infeasibleGraspNamesTheWorstContact() {
+        GraspSpec s = disc();
+        s.friction.mu0 = 0.3;
+        s.contacts[1].normalInward += Vec3(0, 0, 2.0);  // 63 degrees out of the contact plane
+        s.contacts[2].normalInward += Vec3(0, 0, 0.5);  // 27 degrees: also outside sf^2 mu0
+        const GraspTracker t(s);
+        QVERIFY(!t.initial().feasible);
+        QCOMPARE(t.initial().worstContact, 2);
+        QVERIFY(QString::fromStdString(t.initial().reason).contains("contact 2"));
+        ForceSolution out;
+        t.update(t.tipsInitial(), Wrench::Zero(), out);
+        QVERIFY(!out.feasible);
+    }
+
+    void userInitialForceIsValidatedAndLambdaRecovered() {
+        std::mt19937 g(4);
+        GraspSpec s = randomGrasp(g);
+        while (!GraspTracker(s).initial().feasible) s = randomGrasp(g);
+        const GraspTracker solved(s);
+        GraspSpec given = s;
+        given.initialGraspForce = solved.initial().graspForce;
+        const GraspTracker adopted(given);
+        // N lambda = Fg solved by normal equations: error ~ eps cond(N)^2 / |N|.
+        QVERIFY((adopted.initial().lambda - solved.initial().lambda).norm() <= 1e-9 * solved.initial().lambda.norm());
+        QVERIFY(std::abs(adopted.initial().objective - solved.initial().objective) < 1e-12);
+        GraspSpec unbalanced = given;
+        (*unbalanced.initialGraspForce)[0] *= 1.01;
+        QVERIFY(errorOf(unbalanced).startsWith("initial_grasp_force:"));
+        GraspSpec outside = given;  // a legal internal force pulling on every finger
+        for (auto& f : *outside.initialGraspForce) f = -f;
+        QVERIFY(errorOf(outside).startsWith("initial_grasp_force[0]:"));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestGraspModel)
+#include "tst_grasp_model.moc"

@@ -1,0 +1,131 @@
+// The paper's own variants (kept for comparison) and where each differs from
+// the exact method; the full optimum against the closed form.
+#include "GraspTestUtil.h"
+#include "grasp/FullOptimum.h"
+#include "grasp/PaperVariants.h"
+
+#include <QtTest>
+#include <algorithm>
+
+using namespace trigrasp::grasp;
+using namespace trigrasp::grasp::test;
+
+namespace {
+
+GraspSpec feasibleGrasp(std::mt19937& g, double radius = 0.05) {
+    for (;;) {
+        GraspSpec s = randomGrasp(g, radius);
+        if (GraspTracker(s).initial().feasible) return s;
+    }
+}
+
+double mu(const GraspTracker& t) { return t.spec().friction.safetyFactor * t.spec().friction.mu0; }
+
+}  // namespace
+
+class TestGraspPaper : public QObject {
+    Q_OBJECT
+private slots:
+    void reducedSchemeIsInEquilibriumButCarriesInternalForce() {
+        std::mt19937 g(21);
+        std::vector<double> rel;
+        for (int i = 0; i < 200; ++i) {
+            const GraspTracker t(feasibleGrasp(g));
+            const Triple tips = moved(t.tipsInitial(), randomRotation(g), Vec3::Zero());
+            const Wrench w = randomWrench(g);
+            ForceSolution s;
+            t.update(tips, w, s);
+            Triple fp;
+            paperReducedManipulationT<double>(tips, w.head<3>(), w.tail<3>(), fp);
+            Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+            double diff = 0, size = 0;
+            for (int j = 0; j < 3; ++j) {
+                f += fp[j];
+                m += tips[j].cross(fp[j]);
+                diff += (fp[j] - s.manipulationForce[j]).squaredNorm();
+                size += s.manipulationForce[j].squaredNorm();
+            }
+            QVERIFY((f - w.head<3>()).norm() < 1e-10 * (1 + w.norm()));   // equilibrium holds
+            QVERIFY((m - w.tail<3>()).norm() < 1e-10 * (1 + w.norm()));
+            rel.push_back(std::sqrt(diff / size));
+        }
+        std::sort(rel.begin(), rel.end());
+        // ALGORITHM.md measured a 21 % median: anything above 1 % is a real difference
+        QVERIFY2(rel[rel.size() / 2] > 0.01, qPrintable(QString::number(rel[rel.size() / 2])));
+    }
+
+    void literalKRuleLeavesAPullingFingerOutsideTheCone() {
+        std::mt19937 g(22);
+        int differs = 0;
+        for (int i = 0; i < 2000; ++i) {
+            const GraspTracker t(feasibleGrasp(g));
+            const Triple tips = moved(t.tipsInitial(), randomRotation(g), Vec3::Zero());
+            ForceSolution s;
+            t.update(tips, randomWrench(g), s);
+            const PaperK pk = paperLiteralK(s.manipulationForce, s.graspForce, s.normals, mu(t));
+            if (std::abs(pk.k - s.k) <= 1e-9 * (1 + s.k)) continue;
+            ++differs;
+            QVERIFY(pk.k < s.k);  // the literal rule only ever under-squeezes
+            double worst = 1e300;
+            for (int j = 0; j < 3; ++j) {
+                const Vec3 f = s.manipulationForce[j] + pk.k * s.graspForce[j];
+                const double fn = f.dot(s.normals[j]);
+                worst = std::min(worst, mu(t) * fn - (f - fn * s.normals[j]).norm());
+            }
+            QVERIFY(worst < 0);  // some final force leaves its safety cone
+        }
+        qInfo("literal k differs in %d of 2000", differs);
+        QVERIFY(differs > 5);
+    }
+
+    void screwFormulasFailAtHalfTurnsAndSmallScales() {
+        std::mt19937 g(23);
+        const GraspTracker t(randomGrasp(g));
+        const Triple& t0 = t.tipsInitial();
+        const Vec3 inPlane = ((t0[2] - t0[1]).normalized() + 0.3 * (t0[0] - t0[1]).normalized()).normalized();
+        const Mat3 half = rotation(inPlane + Vec3(0, 0, 0).cross(inPlane), M_PI);
+        const Triple now = moved(t0, half, Vec3::Zero());
+        const Displacement paper = paperScrewDisplacement(t0, now);
+        ForceSolution s;
+        t.update(now, Wrench::Zero(), s);
+        QVERIFY((s.displacement.rotation - half).cwiseAbs().maxCoeff() < 1e-12);
+        const Mat3 general = rotation(Vec3(0.2, 0.3, 0.9), M_PI);
+        const Triple now2 = moved(t0, general, Vec3::Zero());
+        const double errGeneral = (paperScrewDisplacement(t0, now2).rotation - general).cwiseAbs().maxCoeff();
+        t.update(now2, Wrench::Zero(), s);
+        QVERIFY((s.displacement.rotation - general).cwiseAbs().maxCoeff() < 1e-12);
+        // at a half turn the paper either divides by ~0 or takes the wrong case: one of the two fails
+        const double errPlane = (paper.rotation - half).cwiseAbs().maxCoeff();
+        QVERIFY2(std::max(errPlane, errGeneral) > 1e-3, qPrintable(QString("%1 %2").arg(errPlane).arg(errGeneral)));
+        // millimetre grasp, small general rotation: the absolute epsilon misreads it as in-plane
+        const GraspTracker mm(randomGrasp(g, 0.001));
+        const Mat3 small = rotation(Vec3(0.1, 0.2, 1.0), 2e-5);
+        const Triple mmNow = moved(mm.tipsInitial(), small, Vec3::Zero());
+        const Displacement pmm = paperScrewDisplacement(mm.tipsInitial(), mmNow);
+        mm.update(mmNow, Wrench::Zero(), s);
+        QVERIFY((s.displacement.rotation - small).cwiseAbs().maxCoeff() < 1e-13);
+        QVERIFY(pmm.kind != DisplacementCase::General);
+        QVERIFY((pmm.rotation - small).cwiseAbs().maxCoeff() > 1e-7);  // error of the order of the angle
+    }
+
+    void fullOptimumNeverSqueezesMoreThanTheClosedForm() {
+        std::mt19937 g(24);
+        int strictlyLess = 0;
+        for (int i = 0; i < 50; ++i) {
+            const GraspTracker t(feasibleGrasp(g));
+            const Triple tips = moved(t.tipsInitial(), randomRotation(g), Vec3::Zero());
+            ForceSolution s;
+            t.update(tips, randomWrench(g), s);
+            const FullOptimumResult r =
+                fullOptimum(tips, s.manipulationForce, s.normals, mu(t), s.k * t.initial().lambda);
+            QVERIFY(r.converged);
+            QVERIFY(r.internalNorm <= r.startInternalNorm * (1 + 1e-9) + 1e-12);
+            for (int j = 0; j < 3; ++j) QVERIFY(inCone(r.finalForce[j], s.normals[j], mu(t), 1e-6));
+            if (r.internalNorm < 0.99 * r.startInternalNorm) ++strictlyLess;
+        }
+        QVERIFY(strictlyLess > 5);  // the 3-D null space buys real savings
+    }
+};
+
+QTEST_APPLESS_MAIN(TestGraspPaper)
+#include "tst_grasp_paper.moc"

@@ -1,0 +1,262 @@
+// GraspTracker::update: properties on random grasps, displacement cases,
+// manipulation force against a dense pseudo-inverse, k against a search.
+#include "GraspTestUtil.h"
+#include "grasp/GraspModel.h"
+
+#include <Eigen/QR>
+#include <QtTest>
+
+using namespace trigrasp::grasp;
+using namespace trigrasp::grasp::test;
+
+namespace {
+
+GraspSpec feasibleGrasp(std::mt19937& g, double radius = 0.05, double mu0 = -1) {
+    for (;;) {
+        GraspSpec s = randomGrasp(g, radius, mu0);
+        if (GraspTracker(s).initial().feasible) return s;
+    }
+}
+
+bool allInCones(const GraspTracker& t, const ForceSolution& s, double k, double relTol) {
+    const double mu = t.spec().friction.safetyFactor * t.spec().friction.mu0;
+    for (int j = 0; j < 3; ++j) {
+        const Vec3 f = s.manipulationForce[j] + k * s.graspForce[j];
+        if (!inCone(f, s.normals[j], mu, relTol)) return false;
+        if (t.spec().maxForceNewton && f.norm() > (*t.spec().maxForceNewton)[j] * (1 + relTol)) return false;
+    }
+    return true;
+}
+
+/// Smallest feasible k by a grid scan and bisection, independent of the closed form.
+double searchK(const GraspTracker& t, const ForceSolution& s, double kMax) {
+    const int n = 20000;
+    double prev = 0;
+    for (int i = 0; i <= n; ++i) {
+        const double k = kMax * i / n;
+        if (!allInCones(t, s, k, 0)) { prev = k; continue; }
+        if (i == 0) return 0;
+        double lo = prev, hi = k;
+        for (int it = 0; it < 200; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (allInCones(t, s, mid, 0) ? hi : lo) = mid;
+        }
+        return hi;
+    }
+    return -1;  // none found
+}
+
+double rotationError(const Mat3& a, const Mat3& b) { return (a - b).cwiseAbs().maxCoeff(); }
+
+}  // namespace
+
+class TestGraspTracker : public QObject {
+    Q_OBJECT
+private slots:
+    void randomGraspProperties() {
+        std::mt19937 g(11);
+        int withK = 0;
+        for (int i = 0; i < 200; ++i) {
+            const GraspTracker t(feasibleGrasp(g));
+            const Triple tips = moved(t.tipsInitial(), randomRotation(g), Vec3(0.01, -0.02, 0.03));
+            const Wrench w = randomWrench(g);
+            ForceSolution s;
+            t.update(tips, w, s);
+            QVERIFY(s.feasible);
+            Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+            for (int j = 0; j < 3; ++j) {
+                f += s.finalForce[j];
+                m += tips[j].cross(s.finalForce[j]);
+            }
+            const double scale = w.head<3>().norm() + w.tail<3>().norm() / 0.05 + s.k;
+            // sums of ~10 terms of size scale: round-off well under 1e-13 scale
+            QVERIFY((f - w.head<3>()).norm() <= 1e-13 * scale);
+            QVERIFY((m - w.tail<3>()).norm() <= 1e-13 * scale * 0.3);
+            for (int a = 0; a < 3; ++a) {  // no interaction component (eqs 18-20)
+                const int b = (a + 1) % 3;
+                const double inter = (s.manipulationForce[a] - s.manipulationForce[b]).dot(tips[a] - tips[b]);
+                QVERIFY(std::abs(inter) <= 1e-14 * scale);
+            }
+            QVERIFY(allInCones(t, s, s.k, 1e-12));  // boundary finger sits on the cone to round-off
+            if (s.k > 0) {
+                ++withK;
+                QVERIFY(!allInCones(t, s, s.k * (1 - 1e-7), 0));  // and no smaller k works
+                const double ks = searchK(t, s, 2 * s.k + 1);
+                QVERIFY2(std::abs(ks - s.k) <= 1e-9 * (1 + s.k), qPrintable(QString("%1 vs %2").arg(ks).arg(s.k)));
+            } else {
+                QCOMPARE(s.criticalFinger, 0);
+            }
+        }
+        QVERIFY(withK > 50);
+    }
+
+    void manipulationForceMatchesPseudoInverse() {
+        std::mt19937 g(12);
+        for (int i = 0; i < 100; ++i) {
+            const GraspTracker t(feasibleGrasp(g));
+            const Triple tips = moved(t.tipsInitial(), randomRotation(g), Vec3(0.2, 0.1, -0.3));
+            const Wrench w = randomWrench(g);
+            ForceSolution s;
+            t.update(tips, w, s);
+            const Eigen::MatrixXd W = graspMatrix(tips);
+            const Eigen::VectorXd dense = W.completeOrthogonalDecomposition().pseudoInverse() * w;
+            Eigen::VectorXd fast(9);
+            fast << s.manipulationForce[0], s.manipulationForce[1], s.manipulationForce[2];
+            // both solve a system with cond(W W^T) ~ (reach/edge)^2 ~ 1e2: 1e-12 is ~1e2 x 1e2 eps
+            QVERIFY2((fast - dense).norm() <= 1e-12 * dense.norm(), qPrintable(QString::number((fast - dense).norm())));
+        }
+    }
+
+    void rotationsOfRandomRigidMotions() {
+        std::mt19937 g(13);
+        for (int i = 0; i < 500; ++i) {
+            const GraspTracker t(randomGrasp(g));
+            const Mat3 r = randomRotation(g);
+            ForceSolution s;
+            t.update(moved(t.tipsInitial(), r, Vec3(0.1, 0.2, 0.3)), Wrench::Zero(), s);
+            // moved tips carry round-off ~eps |tip|; R loses at most ~1/delta = 1e3 of it
+            QVERIFY2(rotationError(s.displacement.rotation, r) < 1e-12, qPrintable(QString::number(i)));
+            QVERIFY(!s.slip);
+            const Eigen::AngleAxisd aa(r);
+            QVERIFY(std::abs(s.displacement.angleRad - aa.angle()) < 1e-11);
+        }
+    }
+
+    void namedCasesAndScales_data() {
+        QTest::addColumn<int>("motion");
+        QTest::addColumn<double>("scale");
+        QTest::addColumn<QString>("expected");  // empty: any case, only R checked
+        const char* names[] = {"none", "translation", "in plane", "along edge", "half turn general",
+                               "half turn in plane", "half turn along edge", "tiny 1e-7", "tiny 1e-11", "near plane"};
+        const char* cases[] = {"translation", "translation", "axis_in_plane", "axis_along_edge", "general",
+                               "axis_in_plane", "", "", "", ""};
+        for (double scale : {1e-3, 1.0, 1e3})
+            for (int m = 0; m < 10; ++m)
+                QTest::newRow(qPrintable(QString("%1 x%2").arg(names[m]).arg(scale))) << m << scale << QString(cases[m]);
+    }
+    void namedCasesAndScales() {
+        QFETCH(int, motion);
+        QFETCH(double, scale);
+        QFETCH(QString, expected);
+        std::mt19937 g(14);
+        GraspSpec spec = randomGrasp(g, 0.05 * scale);
+        const GraspTracker t(spec);
+        const Triple& t0 = t.tipsInitial();
+        const Vec3 v = t0[0] - t0[1], u = t0[2] - t0[1], n = v.cross(u).normalized();
+        const Vec3 inPlane = (u.normalized() + 0.4 * v.normalized()).normalized();
+        Mat3 r = Mat3::Identity();
+        switch (motion) {
+        case 2: r = rotation(inPlane, 0.8); break;
+        case 3: r = rotation(v, 0.8); break;
+        case 4: r = rotation(n + 0.5 * inPlane, M_PI); break;
+        case 5: r = rotation(inPlane, M_PI); break;
+        case 6: r = rotation(v, M_PI); break;
+        case 7: r = rotation(n + inPlane, 1e-7); break;
+        case 8: r = rotation(inPlane, 1e-11); break;
+        case 9: r = rotation(inPlane + 1e-5 * n, 0.5); break;
+        }
+        const Vec3 shift = motion == 0 ? Vec3(Vec3::Zero()) : Vec3(Vec3(0.3, -0.2, 0.1) * scale);
+        ForceSolution s;
+        t.update(moved(t0, r, shift), Wrench::Zero(), s);
+        static const char* kNames[] = {"translation", "general", "axis_in_plane", "axis_along_edge", "triad"};
+        const QString taken = kNames[int(s.displacement.kind)];
+        if (!expected.isEmpty()) QCOMPARE(taken, expected);
+        QVERIFY2(rotationError(s.displacement.rotation, r) < 1e-12, qPrintable(taken));
+        const Eigen::AngleAxisd aa(r);
+        QVERIFY(std::abs(s.displacement.angleRad - aa.angle()) < 1e-11);
+        // s and -s give the same half turn; elsewhere the axis is unique
+        const double axisErr = std::min((s.displacement.axis - aa.axis()).norm(),
+                                        M_PI - aa.angle() < 1e-9 ? (s.displacement.axis + aa.axis()).norm() : 1e300);
+        if (aa.angle() > 1e-3) QVERIFY2(axisErr < 1e-10, qPrintable(QString::number(axisErr)));
+        if (motion == 0) QVERIFY(!s.displacement.hasAxis);
+        if (s.displacement.hasAxisPoint) {  // screw: p2 = S + R (p1 - S) + d s
+            const Vec3 sp = s.displacement.axisPoint, ax = s.displacement.axis;
+            const Vec3 p2 = sp + s.displacement.rotation * (t0[0] - sp) + s.displacement.translationAlongAxis * ax;
+            // the axis point of a tiny rotation is ill-conditioned (~eps/angle): checked above 1e-3 rad only
+            if (aa.angle() > 1e-3) QVERIFY((p2 - moved(t0, r, shift)[0]).norm() < 1e-11 * scale);
+        }
+        QVERIFY(!s.slip);
+    }
+
+    void slipAndNonFiniteInputAreInfeasible() {
+        std::mt19937 g(15);
+        const GraspTracker t(feasibleGrasp(g));
+        Triple tips = t.tipsInitial();
+        tips[1] += Vec3(0.003, 0, 0);  // 3 mm on a 9 cm grasp: over the 1 % tolerance
+        ForceSolution s;
+        t.update(tips, Wrench::Zero(), s);
+        QVERIFY(s.slip && !s.feasible);
+        QCOMPARE(s.failure, StepFailure::Slip);
+        QVERIFY(std::abs(s.rigidityResidual - 0.003) < 0.003);
+        tips = t.tipsInitial();
+        tips[2].x() = std::numeric_limits<double>::quiet_NaN();
+        t.update(tips, Wrench::Zero(), s);
+        QVERIFY(!s.feasible);
+    }
+
+    void forceLimitsAgainstSearchIncludingHighFriction() {
+        std::mt19937 g(16);
+        std::uniform_real_distribution<double> lim(3, 30);
+        int agreedFeasible = 0, agreedInfeasible = 0;
+        for (int i = 0; i < 300; ++i) {
+            GraspSpec spec = feasibleGrasp(g, 0.05, i % 2 ? 2.0 : 0.8);  // mu = sf mu0 > 1 on odd i
+            const Wrench w = randomWrench(g);
+            const Triple tips = moved(GraspTracker(spec).tipsInitial(), randomRotation(g, 1.0), Vec3::Zero());
+            ForceSolution free;
+            GraspTracker(spec).update(tips, w, free);
+            spec.maxForceNewton = std::array<double, 3>{lim(g), lim(g), lim(g)};
+            const GraspTracker t(spec);
+            ForceSolution s;
+            t.update(tips, w, s);
+            const double ks = searchK(t, s, 4 * free.k + 20);
+            if (s.feasible) {
+                QVERIFY2(std::abs(ks - s.k) <= 1e-8 * (1 + s.k), qPrintable(QString("%1 vs %2").arg(ks).arg(s.k)));
+                ++agreedFeasible;
+            } else {
+                QCOMPARE(s.failure, StepFailure::OverForceLimit);
+                QVERIFY(ks < 0);
+                ++agreedInfeasible;
+            }
+        }
+        QVERIFY(agreedFeasible > 20 && agreedInfeasible > 20);
+    }
+
+    void forceLimitRaisesKWhenMuAboveOne() {
+        // mu = 1.8: finger 3's normal leans 50 degrees out of the contact plane and
+        // its manipulation force opposes its grasping force while inside its cone,
+        // so its force first falls as k grows; a limit between that minimum and its
+        // force at k* can only be met by a k above k*.
+        GraspSpec spec;
+        spec.friction = {2.0, 0.9};
+        Vec3 dir[3];
+        for (int j = 0; j < 3; ++j) {
+            const double a = 2 * M_PI * j / 3;
+            dir[j] = Vec3(std::cos(a), std::sin(a), 0);
+            spec.contacts[j].position = 0.05 * dir[j];
+            spec.contacts[j].normalInward = -dir[j] + Vec3::UnitZ();  // 45 degrees out of the plane
+        }
+        spec.contacts[2].normalInward = -dir[2] + 1.2 * Vec3::UnitZ();
+        Wrench w = Wrench::Zero();  // fm_j = F/3: 48 degrees from n_3, inside its 61-degree cone
+        w.head<3>() = 3 * (0.15 * dir[2] + Vec3::UnitZ());
+        const Triple tips = GraspTracker(spec).tipsInitial();
+        ForceSolution free;
+        GraspTracker(spec).update(tips, w, free);
+        QVERIFY(free.feasible);
+        const Vec3 fm = free.manipulationForce[2], fg = free.graspForce[2];
+        QVERIFY(fm.dot(fg) < 0);
+        const double kMin = -fm.dot(fg) / fg.squaredNorm();
+        QVERIFY(kMin > free.k);
+        const double atKStar = (fm + free.k * fg).norm(), lowest = (fm + kMin * fg).norm();
+        spec.maxForceNewton = std::array<double, 3>{1e3, 1e3, 0.5 * (atKStar + lowest)};
+        const GraspTracker t(spec);
+        ForceSolution s;
+        t.update(tips, w, s);
+        QVERIFY(s.feasible);
+        QVERIFY(s.k > free.k + 1e-6 * kMin);
+        QVERIFY(std::abs(searchK(t, s, kMin + 1) - s.k) <= 1e-9 * kMin);
+        QVERIFY(std::abs(s.finalForce[2].norm() - (*spec.maxForceNewton)[2]) < 1e-12);  // on the limit
+    }
+};
+
+QTEST_APPLESS_MAIN(TestGraspTracker)
+#include "tst_grasp_tracker.moc"
