@@ -25,23 +25,38 @@ std::uint64_t hashPosition(const Eigen::Vector3d& p) {
     return h ^ (h >> 29);
 }
 
-/// Welds exactly equal positions (open addressing); non-finite ones map to kNone.
+/// Welds exactly equal positions (open addressing, kept at most half full);
+/// non-finite ones map to kNone. The table starts at a quarter of the input,
+/// as files that repeat corners (STL) share each about six times, and grows
+/// when needed: a small table stays in cache.
 std::vector<std::uint32_t> weld(const std::vector<Eigen::Vector3d>& in, std::vector<Eigen::Vector3d>& out) {
-    const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, 2 * in.size()));
+    std::size_t capacity = std::bit_ceil(std::max<std::size_t>(64, in.size() / 4));
     std::vector<std::uint32_t> table(capacity, kNone);
     std::vector<std::uint32_t> remap(in.size(), kNone);
     out.clear();
     out.reserve(in.size());
+    auto grow = [&] {
+        capacity *= 2;
+        table.assign(capacity, kNone);
+        for (std::uint32_t i = 0; i < out.size(); ++i) {
+            std::size_t slot = hashPosition(out[i]) & (capacity - 1);
+            while (table[slot] != kNone) slot = (slot + 1) & (capacity - 1);
+            table[slot] = i;
+        }
+    };
     for (std::size_t i = 0; i < in.size(); ++i) {
         const Eigen::Vector3d& p = in[i];
         if (!p.allFinite()) continue;
         std::size_t slot = hashPosition(p) & (capacity - 1);
         while (table[slot] != kNone && out[table[slot]] != p) slot = (slot + 1) & (capacity - 1);
-        if (table[slot] == kNone) {
-            table[slot] = static_cast<std::uint32_t>(out.size());
+        std::uint32_t index = table[slot];
+        if (index == kNone) {
+            index = static_cast<std::uint32_t>(out.size());
+            table[slot] = index;
             out.push_back(p);
+            if (2 * out.size() > capacity) grow();
         }
-        remap[i] = table[slot];
+        remap[i] = index;
     }
     return remap;
 }
