@@ -2,6 +2,7 @@
 // edits change the solution and out-of-range values are refused with a reason.
 #include "document/GraspDocument.h"
 #include "panels/ClassroomPanel.h"
+#include "panels/ComparisonsView.h"
 #include "panels/NumberField.h"
 #include "panels/ParametersPanel.h"
 #include "panels/PipelineSteps.h"
@@ -106,6 +107,27 @@ private slots:
         panel.setCurrentStep(1);
         QVERIFY(panel.detailText().contains("eqs 7"));
         QVERIFY(panel.detailText().contains(num(doc_->tracker()->initial().lambda.x(), 5)));
+    }
+
+    void comparisonsShowVariantsAndTable1() {
+        widgets::ComparisonsView view;
+        view.show();
+        view.showDocument(doc_.get());
+        const QTableWidget* v = view.variants();
+        QVERIFY(v->rowCount() >= 9);
+        int kRow = -1;
+        for (int r = 0; r < v->rowCount(); ++r)
+            if (v->item(r, 0)->text() == "k (N)") kRow = r;
+        QVERIFY(kRow >= 0);
+        QCOMPARE(v->item(kRow, 1)->text(), num(doc_->solution().k));
+        const QTableWidget* ops = view.operations();
+        bool total = false;
+        for (int r = 0; r < ops->rowCount(); ++r)
+            if (ops->item(r, 0)->text() == "total") {
+                total = true;
+                QCOMPARE(ops->item(r, 2)->text(), QString("232 / 215"));  // the paper's Table 1 total
+            }
+        QVERIFY(total);
     }
 
     void exportsUseTheCLocale() {
