@@ -1,0 +1,130 @@
+// Benchmarks of the fingertip-force pipeline: the closed-form update against
+// the same results through generic dense methods, the full optimum and the
+// initial grasp (issue 3 targets: update <= 150 ns, >= 10x dense, >= 1000x full).
+#include "grasp/FullOptimum.h"
+#include "grasp/GraspModel.h"
+#include "grasp/GraspTracker.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <benchmark/benchmark.h>
+#include <random>
+
+using namespace trigrasp::grasp;
+
+namespace {
+
+GraspSpec benchSpec() {
+    GraspSpec s;
+    const Mat3 tilt = Eigen::AngleAxisd(0.3, Vec3(1, 2, 0.5).normalized()).toRotationMatrix();
+    for (int j = 0; j < 3; ++j) {
+        const double a = 2 * M_PI * j / 3 + 0.2 * j;
+        const Vec3 p(std::cos(a), std::sin(a), 0.05 * j);
+        s.contacts[j].position = tilt * (0.05 * p) + Vec3(0.1, 0.2, 0.3);
+        s.contacts[j].normalInward = tilt * (-p);
+    }
+    return s;
+}
+
+struct Frames {
+    std::vector<Triple> tips;
+    std::vector<Wrench> wrenches;
+};
+
+Frames frames(const GraspTracker& t, int n = 64) {
+    std::mt19937 g(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Frames f;
+    for (int i = 0; i < n; ++i) {
+        const Mat3 r = Eigen::AngleAxisd(2.5 * std::abs(u(g)), Vec3(u(g), u(g), u(g)).normalized()).toRotationMatrix();
+        const Vec3 shift(0.01 * u(g), 0.01 * u(g), 0.01 * u(g));
+        f.tips.push_back({r * t.tipsInitial()[0] + shift, r * t.tipsInitial()[1] + shift, r * t.tipsInitial()[2] + shift});
+        Wrench w;
+        w << 2 * u(g), 2 * u(g), 4.9 + u(g), 0.05 * u(g), 0.05 * u(g), 0.05 * u(g);
+        f.wrenches.push_back(w);
+    }
+    return f;
+}
+
+void BM_TrackerUpdate(benchmark::State& state) {
+    const GraspTracker t(benchSpec());
+    const Frames f = frames(t);
+    ForceSolution out;
+    size_t i = 0;
+    for (auto _ : state) {
+        t.update(f.tips[i], f.wrenches[i], out);
+        benchmark::DoNotOptimize(out);
+        i = (i + 1) % f.tips.size();
+    }
+}
+BENCHMARK(BM_TrackerUpdate);
+
+/// The same step through generic dense methods: SVD pseudo-inverse of W,
+/// SVD rotation fit (Kabsch), and a bisection search for k.
+void denseUpdate(const GraspTracker& t, const Triple& tips, const Wrench& w, Triple& ff, double& kOut) {
+    const Eigen::MatrixXd wm = graspMatrix(tips);
+    const Eigen::VectorXd fm = wm.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(Eigen::VectorXd(w));
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    const Triple& t0 = t.tipsInitial();
+    const Vec3 c0 = (t0[0] + t0[1] + t0[2]) / 3, c1 = (tips[0] + tips[1] + tips[2]) / 3;
+    for (int j = 0; j < 3; ++j) h += (tips[j] - c1) * (t0[j] - c0).transpose();
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Mat3 d = Mat3::Identity();
+    d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;
+    const Mat3 r = svd.matrixU() * d * svd.matrixV().transpose();
+    const Triple fg = internalForces(nullBasis(tips), t.initial().lambda);
+    const double mu = t.spec().friction.safetyFactor * t.spec().friction.mu0;
+    auto ok = [&](double k) {
+        for (int j = 0; j < 3; ++j)
+            if (coneMargin(fm.segment<3>(3 * j) + k * fg[j], r * t.spec().contacts[j].normalInward, mu) < 0) return false;
+        return true;
+    };
+    double lo = 0, hi = 1;
+    while (!ok(hi) && hi < 1e12) hi *= 2;
+    if (ok(0)) hi = 0;
+    for (int it = 0; it < 60 && hi > 0; ++it) (ok(0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
+    for (int j = 0; j < 3; ++j) ff[j] = fm.segment<3>(3 * j) + hi * fg[j];
+    kOut = hi;
+}
+
+void BM_TrackerUpdateDense(benchmark::State& state) {
+    const GraspTracker t(benchSpec());
+    const Frames f = frames(t);
+    Triple ff;
+    double k = 0;
+    size_t i = 0;
+    for (auto _ : state) {
+        denseUpdate(t, f.tips[i], f.wrenches[i], ff, k);
+        benchmark::DoNotOptimize(ff);
+        i = (i + 1) % f.tips.size();
+    }
+}
+BENCHMARK(BM_TrackerUpdateDense);
+
+void BM_FullOptimumNlopt(benchmark::State& state) {
+    const GraspTracker t(benchSpec());
+    const Frames f = frames(t);
+    const double mu = t.spec().friction.safetyFactor * t.spec().friction.mu0;
+    std::vector<ForceSolution> sols(f.tips.size());
+    for (size_t i = 0; i < f.tips.size(); ++i) t.update(f.tips[i], f.wrenches[i], sols[i]);
+    size_t i = 0;
+    for (auto _ : state) {
+        const auto& s = sols[i];
+        auto r = fullOptimum(f.tips[i], s.manipulationForce, s.normals, mu, s.k * t.initial().lambda);
+        benchmark::DoNotOptimize(r);
+        i = (i + 1) % f.tips.size();
+    }
+}
+BENCHMARK(BM_FullOptimumNlopt);
+
+void BM_InitialGrasp(benchmark::State& state) {
+    const GraspSpec spec = benchSpec();
+    for (auto _ : state) {
+        GraspTracker t(spec);
+        benchmark::DoNotOptimize(t.initial());
+    }
+}
+BENCHMARK(BM_InitialGrasp);
+
+}  // namespace
