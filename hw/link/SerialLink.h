@@ -36,7 +36,7 @@ public:
     void flush(int ms);
 
     const DecoderStats& decoderStats() const { return decoder_.stats(); }
-    SeqTracker& rxSeq() { return rxSeq_; }
+    const SeqTracker& rxSeq() const { return rxSeq_; }
     std::uint64_t framesSent() const { return framesSent_; }
 
 signals:

@@ -41,7 +41,7 @@ const LinkStats& Session::stats() const {
     stats_.framesReceived = d.frames;
     stats_.crcErrors = d.badCrc;
     stats_.badFrames = d.badFrames();
-    stats_.lost = const_cast<SerialLink&>(link_).rxSeq().lost();
+    stats_.lost = link_.rxSeq().lost();
     return stats_;
 }
 
