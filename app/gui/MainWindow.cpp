@@ -12,7 +12,6 @@
 #include "panels/PlotsPanel.h"
 #include "panels/ResultsPanel.h"
 #include "panels/SolutionHistory.h"
-#include "scene/RayPicker.h"
 #include "viewport/Viewport.h"
 
 #include <QCloseEvent>
@@ -95,7 +94,6 @@ void MainWindow::connectDocument() {
     connect(document_, &GraspDocument::graspRebuilt, this,
             [this] { parameters_->showScene(document_->scene()); });
     connect(document_, &GraspDocument::sceneReplaced, this, [this] {
-        picker_.reset();
         nextContact_ = document_->placedContacts() % 3;
         history_->clear();
         parameters_->showScene(document_->scene());
@@ -162,22 +160,14 @@ bool MainWindow::openScene(const QString& path) {
 }
 
 void MainWindow::pickContact(const QVector3D& origin, const QVector3D& direction, int finger) {
-    if (!document_->mesh()) return;
-    try {
-        if (!picker_)
-            picker_ = std::make_shared<scene::RayPicker>(std::make_shared<scene::BulletMesh>(document_->mesh()));
-        const Eigen::Isometry3d objectFromWorld = document_->worldFromObject().inverse();
-        const auto hit = picker_->pick(objectFromWorld * toEigen(origin),
-                                       objectFromWorld.linear() * toEigen(direction), scene::NormalMode::Smooth);
-        if (!hit) {
-            statusBar()->showMessage(tr("No surface under the cursor"), 3000);
-            return;
-        }
-        edits_->placeContact(finger, grasp::Contact{hit->position, hit->normalInward});
-        if (finger == nextContact_) nextContact_ = (nextContact_ + 1) % 3;
-    } catch (const std::exception& e) {
-        statusBar()->showMessage(tr("Cannot pick a contact: %1").arg(QString::fromStdString(e.what())), 5000);
+    // The document's picker (Bullet ray test at the current pose); the edit goes through undo.
+    const auto contact = document_->pickSurface(toEigen(origin), toEigen(direction));
+    if (!contact) {
+        statusBar()->showMessage(tr("No surface under the cursor"), 3000);
+        return;
     }
+    edits_->placeContact(finger, *contact);
+    if (finger == nextContact_) nextContact_ = (nextContact_ + 1) % 3;
 }
 
 void MainWindow::showSolutionInStatus() {

@@ -8,9 +8,6 @@
 
 class QUndoStack;
 
-namespace trigrasp::scene {
-class RayPicker;
-}
 namespace trigrasp::widgets {
 class ClassroomPanel;
 class ComparisonsView;
@@ -94,7 +91,6 @@ private:
     widgets::ClassroomPanel* classroom_ = nullptr;
     widgets::ComparisonsView* comparisons_ = nullptr;
     QDockWidget* classroomDock_ = nullptr;
-    std::shared_ptr<scene::RayPicker> picker_;
     int nextContact_ = 0;
 };
 

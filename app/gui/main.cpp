@@ -1,5 +1,6 @@
 // trigrasp: the desktop application, and its headless screenshot and
 // frame-benchmark modes.
+#include "FrameBench.h"
 #include "Headless.h"
 #include "MainWindow.h"
 
@@ -11,6 +12,7 @@
 #include <QDir>
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
+#include <QThread>
 #include <cstdio>
 
 namespace {
@@ -51,6 +53,23 @@ int screenshot(trigrasp::widgets::GraspDocument& doc, const trigrasp::app::Optio
     return 0;
 }
 
+int grabWindow(trigrasp::app::MainWindow& window, const trigrasp::app::Options& o) {
+    window.resize(o.size);
+    // Let the window lay out, the GL view initialise and paint once.
+    for (int i = 0; i < 5; ++i) {
+        QCoreApplication::processEvents();
+        QThread::msleep(20);
+    }
+    window.viewport()->frameAll();
+    QCoreApplication::processEvents();
+    const QImage image = window.grab().toImage();
+    if (image.isNull() || !image.save(o.windowScreenshotPath)) {
+        std::fprintf(stderr, "trigrasp: cannot write '%s'\n", qPrintable(o.windowScreenshotPath));
+        return 1;
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,16 +98,20 @@ int main(int argc, char** argv) {
     if (options.scenePath.isEmpty() && options.meshPath.isEmpty())
         options.scenePath = QDir(QCoreApplication::applicationDirPath())
                                 .filePath("../../assets/scenes/default.trigrasp.json");
-    if (!options.scenePath.isEmpty() && !document.loadScene(options.scenePath, &error)) {
+    const bool loaded = options.scenePath.isEmpty() ? document.loadMesh(options.meshPath, &error)
+                                                    : document.loadScene(options.scenePath, &error);
+    if (!loaded) {
         std::fprintf(stderr, "trigrasp: %s\n", qPrintable(error));
         return 2;
     }
     if (!options.screenshotPath.isEmpty()) return screenshot(document, options);
+    if (options.benchFrames > 0) return app::runFrameBench(document, options);
 
     QOpenGLContext probe;
     if (!probe.create()) return noOpenGl(QStringLiteral("no OpenGL context could be created"));
 
     app::MainWindow window(&document);
     window.show();
+    if (!options.windowScreenshotPath.isEmpty()) return grabWindow(window, options);
     return QApplication::exec();
 }

@@ -34,6 +34,27 @@ private:
         return ok;
     }
 
+    static widgets::ViewOptions only(bool widgets::ViewOptions::*field) {
+        widgets::ViewOptions o;
+        o.cones = o.basis = o.screwAxis = o.fingers = false;
+        o.manipulationForces = o.internalForces = o.finalForces = false;
+        if (field) o.*field = true;
+        return o;
+    }
+    void overlayBaseline(bool widgets::ViewOptions::*field, const char* name, bool rotate) {
+        widgets::GraspDocument doc;
+        QVERIFY(load(doc, "default.trigrasp.json"));
+        if (rotate) {
+            doc.translate(Eigen::Vector3d(0, 0, 0.05));
+            doc.rotateAboutCentre(Eigen::Vector3d(1, 1, 0).normalized(), 0.5);
+        }
+        doc.setViewOptions(only(field));
+        const QImage img = render(doc);
+        QVERIFY(!img.isNull());
+        const QString failure = test::checkBaseline(img, name);
+        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    }
+
 private slots:
     void comparatorDetectsChange() {
         // The comparison itself must be able to fail: a changed square is caught.
@@ -53,6 +74,52 @@ private slots:
         const QImage img = render(doc);
         QVERIFY(!img.isNull());
         const QString failure = test::checkBaseline(img, "default");
+        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    }
+
+    void conesOnly() { overlayBaseline(&widgets::ViewOptions::cones, "cones", false); }
+    void forcesOnly() {
+        widgets::GraspDocument doc;
+        QVERIFY(load(doc, "default.trigrasp.json"));
+        auto o = only(nullptr);
+        o.manipulationForces = o.internalForces = o.finalForces = true;
+        // Lifted clear of the table, then tilted: forces change with the pose.
+        doc.translate(Eigen::Vector3d(0, 0, 0.05));
+        doc.rotateAboutCentre(Eigen::Vector3d(1, 0, 0), 0.4);
+        QVERIFY(doc.collisions().empty());
+        doc.setViewOptions(o);
+        const QString failure = test::checkBaseline(render(doc), "forces");
+        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    }
+    void basisOnly() { overlayBaseline(&widgets::ViewOptions::basis, "basis", false); }
+    void screwAxisOnly() {
+        overlayBaseline(&widgets::ViewOptions::screwAxis, "screw-axis", true);
+    }
+
+    void infeasibleBanner() {
+        // Finger limits far below the weight: the banner names the finger and its limit.
+        widgets::GraspDocument doc;
+        QVERIFY(load(doc, "default.trigrasp.json"));
+        auto s = doc.scene();
+        for (auto& f : s.fingers) f.maxForceNewton = 0.5;
+        doc.setScene(s);
+        QVERIFY(doc.hasSolution());
+        QVERIFY(!doc.solution().feasible);
+        QCOMPARE(doc.solution().failure, grasp::StepFailure::OverForceLimit);
+        const QString failure = test::checkBaseline(render(doc), "infeasible-banner");
+        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    }
+
+    void collisionHighlight() {
+        // Pushed 2 cm into the table: the object and the table collide.
+        widgets::GraspDocument doc;
+        QVERIFY(load(doc, "default.trigrasp.json"));
+        QVERIFY(doc.collisions().empty());
+        doc.translate(Eigen::Vector3d(0, 0, -0.02));
+        QVERIFY(!doc.collisions().empty());
+        QVERIFY(doc.viewState().tableColliding);
+        QVERIFY(!doc.graspOk());
+        const QString failure = test::checkBaseline(render(doc), "collision");
         QVERIFY2(failure.isEmpty(), qPrintable(failure));
     }
 

@@ -1,5 +1,6 @@
 #include "document/GraspDocument.h"
 
+#include "scene/BulletMesh.h"
 #include "scene/MeshLoader.h"
 #include "scene/SceneIO.h"
 
@@ -39,39 +40,69 @@ bool GraspDocument::loadScene(const QString& path, QString* error) {
     }
 }
 
+bool GraspDocument::loadMesh(const QString& path, QString* error) {
+    try {
+        const auto loaded = scene::loadMesh(path.toStdString(), scene::Units::Auto);
+        scene::Scene s;
+        s.object.meshPath = QFileInfo(path).absoluteFilePath().toStdString();
+        s.object.unitScale = loaded.scale;
+        // Resting on the table: the lowest point at z = 0.
+        s.object.worldFromObject.translation() = Eigen::Vector3d(0, 0, -loaded.mesh->boundsMin.z());
+        setScene(s, loaded.mesh, QString());
+        return autoPlaceContacts(error);
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
 void GraspDocument::setScene(const scene::Scene& s, scene::MeshPtr mesh, const QString& path) {
     scene_ = s;
     mesh_ = std::move(mesh);
     path_ = path;
     placed_ = 3;
     worldFromObject_ = scene_.object.worldFromObject;
+    rebuildSceneServices();
     rebuildTracker();
     emit sceneReplaced();
 }
 
+void GraspDocument::rebuildSceneServices() {
+    collisions_ = &noCollisions_;
+    collisionWorld_.reset();
+    picker_.reset();
+    massProperties_ = mesh_ ? scene::computeMassProperties(*mesh_) : scene::MassProperties{};
+    if (!mesh_) return;
+    auto bullet = std::make_shared<const scene::BulletMesh>(mesh_);
+    picker_ = std::make_unique<scene::RayPicker>(bullet);
+    collisionWorld_ = std::make_unique<scene::CollisionWorld>(bullet, scene_.environment, scene_.fingers);
+}
+
 void GraspDocument::setScene(const scene::Scene& s) {
     const bool poseChanged = !s.object.worldFromObject.isApprox(scene_.object.worldFromObject);
+    const bool worldChanged = s.environment.hasTable != scene_.environment.hasTable ||
+                              s.environment.tableHeight != scene_.environment.tableHeight ||
+                              s.environment.boxes.size() != scene_.environment.boxes.size();
+    bool fingersChanged = false;
+    for (int i = 0; i < 3; ++i)
+        fingersChanged |= s.fingers[i].capsuleRadius != scene_.fingers[i].capsuleRadius ||
+                          s.fingers[i].capsuleLength != scene_.fingers[i].capsuleLength;
     scene_ = s;
     if (poseChanged) worldFromObject_ = scene_.object.worldFromObject;
+    if (worldChanged || fingersChanged) rebuildSceneServices();
     rebuildTracker();
 }
 
 Eigen::Vector3d GraspDocument::centreOfMassObject() const {
-    if (scene_.object.centerOfMassOverride) return *scene_.object.centerOfMassOverride;
-    if (!mesh_) return Eigen::Vector3d::Zero();
-    return 0.5 * (mesh_->boundsMin + mesh_->boundsMax);
+    return scene::objectCenterOfMass(scene_.object, massProperties_);
 }
 
-double GraspDocument::massKg() const { return scene_.object.massKg.value_or(0.3); }
+double GraspDocument::massKg() const { return scene::objectMass(scene_.object, massProperties_); }
 
 grasp::Wrench GraspDocument::requiredWrench() const {
-    // The fingers carry the weight: F = -m g + F_user, M = x_c x F_weight + M_user.
-    const Eigen::Vector3d weight = massKg() * scene_.environment.gravity;
-    const Eigen::Vector3d com = worldFromObject_ * centreOfMassObject();
-    grasp::Wrench w = scene_.externalWrench;
-    w.head<3>() -= weight;
-    w.tail<3>() -= com.cross(weight);
-    return w;
+    // The fingers carry the weight at the current centre of mass, plus the external wrench.
+    return scene::weightWrench(massKg(), worldFromObject_ * centreOfMassObject(),
+                               scene_.environment.gravity, scene_.externalWrench);
 }
 
 grasp::Triple GraspDocument::tipsNow() const {
@@ -112,6 +143,9 @@ void GraspDocument::rebuildTracker() {
 void GraspDocument::recompute() {
     if (hasSolution()) tracker_->update(tipsNow(), requiredWrench(), solution_);
     else solution_ = grasp::ForceSolution{};
+    collisions_ = &noCollisions_;
+    if (collisionWorld_ && placed_ == 3)
+        collisions_ = &collisionWorld_->query(worldFromObject_, scene::fingerPoses(scene_, worldFromObject_));
     refreshView();
     emit solutionChanged();
 }
@@ -147,7 +181,42 @@ void GraspDocument::setContact(int finger, const grasp::Contact& c) {
 
 void GraspDocument::clearContacts() {
     placed_ = 0;
+    emit contactsCleared();
     rebuildTracker();
+}
+
+std::optional<grasp::Contact> GraspDocument::pickSurface(const Eigen::Vector3d& o,
+                                                        const Eigen::Vector3d& d) const {
+    if (!picker_ || !(d.norm() > 0) || !o.allFinite() || !d.allFinite()) return std::nullopt;
+    const Eigen::Isometry3d objectFromWorld = worldFromObject_.inverse();
+    const auto hit = picker_->pick(objectFromWorld * o, objectFromWorld.linear() * d,
+                                   scene::NormalMode::Smooth);
+    if (!hit) return std::nullopt;
+    return grasp::Contact{hit->position, hit->normalInward};
+}
+
+bool GraspDocument::placeContact(int finger, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+    if (finger < 0 || finger > 2) return false;
+    const auto contact = pickSurface(o, d);
+    if (!contact) return false;
+    setContact(finger, *contact);
+    return true;
+}
+
+bool GraspDocument::autoPlaceContacts(QString* error) {
+    if (!picker_) return false;
+    try {
+        const Eigen::Vector3d upObject = worldFromObject_.linear().transpose() * Eigen::Vector3d::UnitZ();
+        const auto contacts = scene::autoPlaceContacts(*picker_, centreOfMassObject(), upObject);
+        scene_.contacts = contacts;
+        placed_ = 3;
+        scene_.object.worldFromObject = worldFromObject_;
+        rebuildTracker();
+        return true;
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
 }
 
 void GraspDocument::setFriction(const grasp::Friction& f) {
@@ -157,6 +226,7 @@ void GraspDocument::setFriction(const grasp::Friction& f) {
 
 void GraspDocument::setViewOptions(const ViewOptions& o) {
     view_.options = o;
+    refreshOverlay();
     emit viewChanged();
 }
 
@@ -214,6 +284,22 @@ void GraspDocument::refreshView() {
             f.marginRatio = 1.0f;
         }
     }
+    v.objectColliding = v.tableColliding = false;
+    for (auto& f : v.fingers) f.colliding = false;
+    for (int i = 0; i < v.boxCount; ++i) v.boxes[i].colliding = false;
+    for (const auto& pair : *collisions_)
+        for (const scene::BodyId& b : {pair.a, pair.b}) {
+            switch (b.kind) {
+                case scene::BodyKind::Object: v.objectColliding = true; break;
+                case scene::BodyKind::Table: v.tableColliding = true; break;
+                case scene::BodyKind::Box:
+                    if (b.index >= 1 && b.index <= v.boxCount) v.boxes[b.index - 1].colliding = true;
+                    break;
+                case scene::BodyKind::Finger:
+                    if (b.index >= 1 && b.index <= 3) v.fingers[b.index - 1].colliding = true;
+                    break;
+            }
+        }
     v.hasScrewAxis = solved && solution_.displacement.hasAxisPoint;
     if (v.hasScrewAxis) {
         v.screwPoint = toQt(solution_.displacement.axisPoint);
@@ -221,6 +307,24 @@ void GraspDocument::refreshView() {
     }
     refreshOverlay();
     emit viewChanged();
+}
+
+QString GraspDocument::bodyName(const scene::BodyId& b) {
+    switch (b.kind) {
+        case scene::BodyKind::Object: return tr("the object");
+        case scene::BodyKind::Table: return tr("the table");
+        case scene::BodyKind::Box: return tr("box %1").arg(b.index);
+        case scene::BodyKind::Finger: return tr("finger %1").arg(b.index);
+    }
+    return {};
+}
+
+QString GraspDocument::collisionText(const scene::CollisionPair& c) {
+    const QString a = bodyName(c.a), b = bodyName(c.b);
+    //: %1 and %2 are bodies such as "finger 3" and "the table"; %3 the penetration depth
+    return tr("%1 collides with %2 (%3 mm deep)")
+        .arg(a.left(1).toUpper() + a.mid(1), b)
+        .arg(QLocale().toString(c.depth * 1e3, 'f', 1));
 }
 
 QString GraspDocument::bannerText() const {
@@ -232,6 +336,7 @@ QString GraspDocument::bannerText() const {
     }
     const auto& s = solution_;
     const QLocale loc;
+    if (!collisions_->empty()) return collisionText(collisions_->front());
     switch (s.failure) {
         case grasp::StepFailure::None: return {};
         case grasp::StepFailure::Slip:
@@ -257,12 +362,26 @@ void GraspDocument::refreshOverlay() {
                                  ? tr("critical finger: %1").arg(solution_.criticalFinger)
                                  : (solved ? tr("no finger is critical") : QString());
     const QString banner = bannerText();
-    const double newtonsPerArrow = view_.metresPerNewton > 0 ? view_.objectRadius * 0.3 / view_.metresPerNewton : 0;
-    const QString scale = solved ? tr("scale: %1 N per %2 mm")
-                                       .arg(loc.toString(newtonsPerArrow, 'g', 3))
-                                       .arg(loc.toString(view_.objectRadius * 0.3 * 1e3, 'f', 0))
+    //: length of a force arrow on screen per newton of force
+    const QString scale = solved ? tr("arrow scale: 1 N = %1 mm")
+                                       .arg(loc.toString(view_.metresPerNewton * 1e3, 'g', 3))
                                  : QString();
-    const QString key = kText + '|' + critical + '|' + banner + '|' + scale;
+    const ViewOptions& o = view_.options;
+    QString basis;
+    if (solved && o.basis) {
+        const auto& l = tracker_->initial().lambda;
+        //: lambda are the coefficients of the internal force on the basis N1, N2, N3 (eq 6)
+        basis = tr("internal-force basis N1, N2, N3: \u03bb = (%1, %2, %3)")
+                    .arg(loc.toString(l[0], 'f', 3), loc.toString(l[1], 'f', 3), loc.toString(l[2], 'f', 3));
+    }
+    QString screw;
+    if (solved && o.screwAxis && solution_.displacement.hasAxisPoint)
+        //: screw displacement of the object: rotation angle and translation along the axis (pitch)
+        screw = tr("screw axis: %1\u00b0, %2 mm along the axis")
+                    .arg(loc.toString(solution_.displacement.angleRad * 180.0 / M_PI, 'f', 1),
+                         loc.toString(solution_.displacement.translationAlongAxis * 1e3, 'f', 1));
+    const QString key = kText + '|' + critical + '|' + banner + '|' + scale + '|' + basis + '|' + screw + '|' +
+                        QString::number(int(o.manipulationForces) | int(o.internalForces) << 1 | int(o.finalForces) << 2);
     if (key == overlayKey_ && !view_.overlay.isNull()) return;
     overlayKey_ = key;
 
@@ -277,6 +396,8 @@ void GraspDocument::refreshOverlay() {
     int y = pad;
     auto text = [&](const QString& s, const QColor& c) {
         if (s.isEmpty()) return;
+        const int w = p.fontMetrics().horizontalAdvance(s) + pad;
+        p.fillRect(QRect(pad / 2, y, w, line), QColor(255, 255, 255, 190));
         p.setPen(c);
         p.drawText(QRect(pad, y, viewSize_.width() - 2 * pad, line), Qt::AlignLeft | Qt::AlignVCenter, s);
         y += line;
@@ -284,10 +405,12 @@ void GraspDocument::refreshOverlay() {
     text(kText, QColor(20, 20, 30));
     text(critical, QColor(20, 20, 30));
     if (solved) {
-        text(tr("blue: manipulation force"), QColor(50, 115, 240));
-        text(tr("orange: internal force k\u00b7fg"), QColor(230, 150, 25));
-        text(tr("magenta: final force"), QColor(215, 40, 190));
-        text(scale, QColor(60, 60, 70));
+        if (o.manipulationForces) text(tr("blue: manipulation force"), QColor(50, 115, 240));
+        if (o.internalForces) text(tr("orange: internal force k\u00b7fg"), QColor(230, 150, 25));
+        if (o.finalForces) text(tr("magenta: final force"), QColor(215, 40, 190));
+        if (o.manipulationForces || o.internalForces || o.finalForces) text(scale, QColor(60, 60, 70));
+        text(basis, QColor(10, 110, 100));
+        text(screw, QColor(180, 20, 20));
     }
     if (!banner.isEmpty()) {
         const QRect r(0, viewSize_.height() - 2 * line, viewSize_.width(), 2 * line);

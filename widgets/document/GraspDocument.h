@@ -5,7 +5,10 @@
 #pragma once
 
 #include "grasp/GraspTracker.h"
+#include "scene/CollisionWorld.h"
+#include "scene/MassProperties.h"
 #include "scene/Mesh.h"
+#include "scene/RayPicker.h"
 #include "scene/Scene.h"
 #include "viewport/ViewState.h"
 
@@ -25,6 +28,9 @@ public:
 
     /// Loads a scene file and its mesh synchronously. False with a reason.
     bool loadScene(const QString& path, QString* error);
+    /// Opens a bare mesh: a new scene with the object resting on the table
+    /// (units guessed from its size) and three contacts placed automatically.
+    bool loadMesh(const QString& path, QString* error);
     /// Takes a scene whose mesh is already loaded (worker-thread loads end here).
     void setScene(const scene::Scene& scene, scene::MeshPtr mesh, const QString& path);
 
@@ -47,6 +53,11 @@ public:
     double massKg() const;
 
     int placedContacts() const { return placed_; }
+    const scene::MassProperties& massProperties() const { return massProperties_; }
+    /// Colliding pairs at the current pose (from the last recompute).
+    const std::vector<scene::CollisionPair>& collisions() const { return *collisions_; }
+    /// The grasp as shown: tracker feasible at this pose and nothing collides.
+    bool graspOk() const { return hasSolution() && solution_.feasible && collisions_->empty(); }
 
 public slots:
     void setPose(const Eigen::Isometry3d& worldFromObject);
@@ -56,6 +67,16 @@ public slots:
     /// Replaces contact i (object frame); rebuilds the tracker.
     void setContact(int finger, const grasp::Contact& contactObject);
     void clearContacts();
+    /// Three contacts 120 degrees apart around the centre of mass in the
+    /// horizontal plane (world z) of the current pose. False when a ray misses.
+    bool autoPlaceContacts(QString* error = nullptr);
+    /// Picks the object surface along a world ray and puts contact `finger`
+    /// there (object frame, inward normal). False when the ray misses.
+    bool placeContact(int finger, const Eigen::Vector3d& originWorld, const Eigen::Vector3d& directionWorld);
+    /// The surface point (object frame, inward smoothed normal) along a world
+    /// ray at the current pose, without changing anything.
+    std::optional<grasp::Contact> pickSurface(const Eigen::Vector3d& originWorld,
+                                              const Eigen::Vector3d& directionWorld) const;
     void setFriction(const grasp::Friction& friction);
     void setScene(const scene::Scene& scene);  ///< parameter edits: same mesh, new settings
     void setViewOptions(const ViewOptions& options);
@@ -63,21 +84,35 @@ public slots:
 
 signals:
     void sceneReplaced();
+    void contactsCleared();
     void graspRebuilt();
     void solutionChanged();
     void viewChanged();
 
 private:
     void rebuildTracker();
+    void rebuildSceneServices();
     void recompute();
     void refreshView();
     void refreshOverlay();
     QString bannerText() const;
 
+public:
+    /// Translated names for the view's feedback ("finger 3 collides with the table").
+    static QString bodyName(const scene::BodyId& body);
+    static QString collisionText(const scene::CollisionPair& pair);
+
+private:
+
     scene::Scene scene_;
     scene::MeshPtr mesh_;
     QString path_;
     std::unique_ptr<grasp::GraspTracker> tracker_;
+    scene::MassProperties massProperties_;
+    std::unique_ptr<scene::RayPicker> picker_;
+    std::unique_ptr<scene::CollisionWorld> collisionWorld_;
+    const std::vector<scene::CollisionPair>* collisions_ = &noCollisions_;
+    std::vector<scene::CollisionPair> noCollisions_;
     QString graspError_;
     grasp::ForceSolution solution_;
     Eigen::Isometry3d worldFromObject_ = Eigen::Isometry3d::Identity();

@@ -65,7 +65,7 @@ QImage OffscreenView::render(const ViewState& state, const Camera& camera, bool 
     msaa_->release();
     if (!grab) return {};
     QOpenGLFramebufferObject::blitFramebuffer(resolved_.get(), msaa_.get());
-    return resolved_->toImage(false);
+    return resolved_->toImage(true);
 }
 
 void OffscreenView::finish() {

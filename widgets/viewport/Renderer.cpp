@@ -2,6 +2,7 @@
 
 #include "viewport/Primitives.h"
 
+#include <Eigen/Geometry>
 #include <QtMath>
 #include <cmath>
 
@@ -188,17 +189,27 @@ void Renderer::release() {
 void Renderer::uploadMesh(const scene::MeshPtr& mesh) {
     uploadedMesh_ = mesh.get();
     if (!mesh) return;
+    // Smooth shading with creases: a corner takes the smoothed vertex normal
+    // unless it leaves the face normal by more than 40 degrees (the rim of a
+    // can, the edges of a box), then the face normal.
+    constexpr float kCreaseCos = 0.766f;
     std::vector<float> v;
-    v.reserve(mesh->vertices.size() * 6);
-    for (std::size_t i = 0; i < mesh->vertices.size(); ++i) {
-        const auto& p = mesh->vertices[i];
-        const auto& n = mesh->vertexNormals[i];
-        v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()),
-                           float(n.z())});
+    v.reserve(mesh->triangles.size() * 18);
+    std::vector<unsigned> idx(mesh->triangles.size() * 3);
+    for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
+        const auto& tri = mesh->triangles[t];
+        const Eigen::Vector3d e = (mesh->vertices[tri[1]] - mesh->vertices[tri[0]])
+                                      .cross(mesh->vertices[tri[2]] - mesh->vertices[tri[0]]);
+        const Eigen::Vector3d face = e.norm() > 0 ? Eigen::Vector3d(e.normalized()) : Eigen::Vector3d::UnitZ();
+        for (int c = 0; c < 3; ++c) {
+            const auto& p = mesh->vertices[tri[c]];
+            const Eigen::Vector3d& smooth = mesh->vertexNormals[tri[c]];
+            const Eigen::Vector3d n = smooth.dot(face) >= kCreaseCos ? smooth : face;
+            v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()),
+                               float(n.z())});
+            idx[3 * t + c] = unsigned(3 * t + c);
+        }
     }
-    std::vector<unsigned> idx;
-    idx.reserve(mesh->triangles.size() * 3);
-    for (const auto& t : mesh->triangles) idx.insert(idx.end(), {t[0], t[1], t[2]});
     uploadShape(mesh_, v, idx);
 }
 
@@ -246,7 +257,7 @@ void Renderer::drawArrow(const QVector3D& tip, const QVector3D& vec, float radiu
     drawShape(Cone, alongAxis(tip, -dir, head, radius * 2.4f), color);
 }
 
-void Renderer::drawLines(const QVector3D* points, int count, const QVector4D& color) {
+void Renderer::drawLines(const QVector3D* points, int count, const QVector4D& color, GLenum mode) {
     if (count <= 0) return;
     float buffer[kMaxLinePoints * 6];
     const int n = std::min(count, kMaxLinePoints);
@@ -262,7 +273,7 @@ void Renderer::drawLines(const QVector3D* points, int count, const QVector4D& co
     program_->setUniformValue(uColor_, color);
     program_->setUniformValue(uLit_, 0);
     linesVao_.bind();
-    glDrawArrays(GL_LINES, 0, n);
+    glDrawArrays(mode, 0, n);
 }
 
 void Renderer::drawFingers(const ViewState& s) {
@@ -316,9 +327,15 @@ void Renderer::drawBasis(const ViewState& s) {
     const auto& f = s.fingers;
     if (!(f[0].placed && f[1].placed && f[2].placed)) return;
     if (s.options.basis) {
+        // The lines N1, N2, N3 lie inside the object: drawn through it, over
+        // a translucent contact plane.
+        glDisable(GL_DEPTH_TEST);
+        const QVector3D plane[3] = {f[0].tip, f[1].tip, f[2].tip};
+        drawLines(plane, 3, QVector4D(0.1f, 0.6f, 0.55f, 0.18f), GL_TRIANGLES);
         const QVector3D lines[6] = {f[0].tip, f[1].tip, f[0].tip, f[2].tip, f[1].tip, f[2].tip};
-        glLineWidth(2.0f);
-        drawLines(lines, 6, QVector4D(0.1f, 0.6f, 0.55f, 1));
+        glLineWidth(2.5f);
+        drawLines(lines, 6, QVector4D(0.05f, 0.55f, 0.5f, 1));
+        glEnable(GL_DEPTH_TEST);
     }
     if (s.options.screwAxis && s.hasScrewAxis) {
         const float half = s.objectRadius * 2.5f;
@@ -381,7 +398,7 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
     }
     if (s.options.grid && gridVertexCount_ > 0) {
         QMatrix4x4 g;
-        g.translate(0, 0, s.tableZ);
+        g.translate(0, 0, s.tableZ + 2e-3f * s.objectRadius);
         program_->setUniformValue(uModel_, g);
         program_->setUniformValue(uColor_, QVector4D(0.45f, 0.45f, 0.5f, 0.5f));
         program_->setUniformValue(uLit_, 0);

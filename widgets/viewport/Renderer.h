@@ -46,7 +46,7 @@ private:
     void buildGrid();
     void drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, bool lit = true);
     void drawArrow(const QVector3D& tip, const QVector3D& vec, float radius, const QVector4D& color);
-    void drawLines(const QVector3D* points, int count, const QVector4D& color);
+    void drawLines(const QVector3D* points, int count, const QVector4D& color, GLenum mode = GL_LINES);
     void drawFingers(const ViewState& s);
     void drawCones(const ViewState& s);
     void drawBasis(const ViewState& s);

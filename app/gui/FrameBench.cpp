@@ -1,0 +1,55 @@
+#include "FrameBench.h"
+
+#include "document/GraspDocument.h"
+#include "viewport/OffscreenView.h"
+
+#include <QElapsedTimer>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace trigrasp::app {
+
+int runFrameBench(widgets::GraspDocument& doc, const Options& o) {
+    widgets::OffscreenView view;
+    QString error;
+    if (!view.create(o.size, &error)) {
+        std::fprintf(stderr, "trigrasp: %s; run under xvfb-run\n", qPrintable(error));
+        return 2;
+    }
+    doc.setViewSize(o.size);
+    widgets::Camera camera;
+    camera.frame(doc.viewState().objectCentre, doc.viewState().objectRadius * 1.3f);
+    const Eigen::Isometry3d start = doc.worldFromObject();
+    const Eigen::Vector3d centre = start * doc.centreOfMassObject();
+    const double radius = doc.viewState().objectRadius;
+
+    std::vector<double> ms(std::size_t(o.benchFrames));
+    // Warm-up frame: uploads the mesh and compiles the shaders.
+    view.render(doc.viewState(), camera, false);
+    view.finish();
+    QElapsedTimer timer;
+    for (int i = 0; i < o.benchFrames; ++i) {
+        timer.start();
+        // A drag step: a slow rotation about a tilted axis and a small sway.
+        const double t = double(i) / std::max(o.benchFrames - 1, 1);
+        Eigen::Isometry3d pose = Eigen::Translation3d(centre + Eigen::Vector3d(0.2 * radius * std::sin(6.28 * t), 0, 0)) *
+                                 Eigen::AngleAxisd(1.2 * t, Eigen::Vector3d(0.3, 0.2, 1).normalized()) *
+                                 Eigen::Translation3d(-centre) * start;
+        doc.setPose(pose);  // tracker update and collision query
+        view.render(doc.viewState(), camera, false);
+        view.finish();
+        ms[std::size_t(i)] = double(timer.nsecsElapsed()) * 1e-6;
+    }
+    std::sort(ms.begin(), ms.end());
+    const double median = ms[ms.size() / 2];
+    const double p95 = ms[std::min(ms.size() - 1, std::size_t(std::ceil(0.95 * double(ms.size())) - 1))];
+    const std::size_t triangles = doc.mesh() ? doc.mesh()->triangles.size() : 0;
+    std::printf("{\"frames\": %d, \"triangles\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f}\n",
+                o.benchFrames, triangles, median, p95);
+    return 0;
+}
+
+}  // namespace trigrasp::app

@@ -1,0 +1,1 @@
+trigrasp_add_test(tst_viewport SOURCES tst_viewport.cpp LIBS trigrasp_viewport Qt6::Widgets LABELS gui)
