@@ -20,6 +20,7 @@ BulletMesh::BulletMesh(MeshPtr mesh) : mesh_(std::move(mesh)) {
         static_cast<int>(mesh_->vertices.size()), vertices_.data(), static_cast<int>(3 * sizeof(float)));
     shape_ = std::make_unique<btBvhTriangleMeshShape>(array_.get(), true, true);
     shape_->setMargin(0.0f);  // triangles are exact; capsules carry their radius as margin
+    tree_ = std::make_unique<MeshTree>(*mesh_);
 }
 
 BulletMesh::~BulletMesh() = default;

@@ -1,8 +1,10 @@
 // The object's triangle mesh as a Bullet BVH shape (single precision, object
-// frame), built once per mesh and shared by the picker and the collision world.
+// frame), built once per mesh and shared by the picker and the collision world,
+// with the double-precision box tree the collision world's exact queries use.
 #pragma once
 
 #include "scene/Mesh.h"
+#include "scene/MeshTree.h"
 
 #include <memory>
 #include <vector>
@@ -22,6 +24,7 @@ public:
     const TriangleMesh& mesh() const { return *mesh_; }
     const MeshPtr& meshPtr() const { return mesh_; }
     btBvhTriangleMeshShape* shape() const { return shape_.get(); }
+    const MeshTree& tree() const { return *tree_; }
 
 private:
     MeshPtr mesh_;
@@ -29,6 +32,7 @@ private:
     std::vector<int> indices_;
     std::unique_ptr<btTriangleIndexVertexArray> array_;
     std::unique_ptr<btBvhTriangleMeshShape> shape_;
+    std::unique_ptr<MeshTree> tree_;
 };
 
 using BulletMeshPtr = std::shared_ptr<const BulletMesh>;

@@ -2,6 +2,8 @@
 
 #include <btBulletCollisionCommon.h>
 
+#include "scene/Distance.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -67,6 +69,74 @@ struct CollisionWorld::Impl {
     std::array<btCollisionObject, 3> capsules;
     std::array<Eigen::Vector3d, 3> tipsObject{};
     std::vector<CollisionPair> pairs;
+    bool exact = true;
+    bool bulletNeeded = true;  ///< exact method: only boxes go through Bullet
+
+    /// Core segment of finger I (the capsule without its rounded ends) for a tip and outward direction.
+    void core(int i, const Eigen::Vector3d& tip, const Eigen::Vector3d& outward, Eigen::Vector3d& p0,
+              Eigen::Vector3d& p1) const {
+        const FingerDesc& d = fingerDesc[i];
+        const Eigen::Vector3d out = outward.normalized();
+        p0 = tip + d.capsuleRadius * out;
+        p1 = tip + (d.capsuleLength - d.capsuleRadius) * out;
+    }
+
+    /// Finger I against the object, in the object frame: the deepest triangle
+    /// that is not the finger's own contact; a capsule whose core crosses no
+    /// triangle but lies inside the closed surface is buried (depth: radius
+    /// plus the core's distance to the surface).
+    void fingerObject(int i, const Eigen::Vector3d& tip, const Eigen::Vector3d& outward,
+                      const Eigen::Isometry3d& worldFromObject) {
+        const MeshTree& tree = mesh->tree();
+        const double r = fingerDesc[i].capsuleRadius, tol = settings.touchToleranceM;
+        Eigen::Vector3d p0, p1;
+        core(i, tip, outward, p0, p1);
+        if (geom::segmentBoxDistanceSquared(p0, p1 - p0, tree.lo(), tree.hi()) > r * r) return;
+        double best = 0;
+        Eigen::Vector3d bestPoint = Eigen::Vector3d::Zero();
+        bool crossed = false;
+        tree.forEachNearSegment(p0, p1, r, [&](const MeshTree::Tri& t) {
+            const geom::SegmentTriangle st = geom::segmentTriangle(p0, p1, t.a, t.b, t.c);
+            const bool crossing = st.distance == 0;
+            crossed = crossed || crossing;
+            const double depth = crossing ? r + st.coreDepth : r - st.distance;
+            if (depth <= tol || depth <= best) return;
+            if ((st.onTriangle - tip).norm() < r && depth < 0.5 * r) return;  // its own contact
+            best = depth;
+            bestPoint = st.onTriangle;
+        });
+        if (!crossed && mesh->mesh().watertight && tree.contains(p1)) {
+            Eigen::Vector3d onSegment, onTriangle;
+            const double depth = r + tree.nearestToSegment(p0, p1, onSegment, onTriangle);
+            if (depth > best) best = depth, bestPoint = onTriangle;
+        }
+        if (best > 0)
+            pairs.push_back({{BodyKind::Object, 0}, {BodyKind::Finger, i + 1}, best, worldFromObject * bestPoint});
+    }
+
+    /// Fingers against the table and each other, in the world frame (capsules: exact, analytic).
+    void fingersWorld(const std::array<FingerPose, 3>& fingers) {
+        std::array<Eigen::Vector3d, 3> p0, p1;
+        for (int i = 0; i < 3; ++i) core(i, fingers[i].tip, fingers[i].outward, p0[i], p1[i]);
+        const double tol = settings.touchToleranceM;
+        if (env.hasTable)
+            for (int i = 0; i < 3; ++i) {
+                const Eigen::Vector3d& low = p0[i].z() <= p1[i].z() ? p0[i] : p1[i];
+                const double depth = env.tableHeight - (low.z() - fingerDesc[i].capsuleRadius);
+                if (depth > tol)
+                    pairs.push_back({{BodyKind::Table, 0}, {BodyKind::Finger, i + 1}, depth,
+                                     Eigen::Vector3d(low.x(), low.y(), env.tableHeight)});
+            }
+        for (int i = 0; i < 3; ++i)
+            for (int j = i + 1; j < 3; ++j) {
+                Eigen::Vector3d ci, cj;
+                const double d = std::sqrt(geom::closestSegmentSegment(p0[i], p1[i], p0[j], p1[j], ci, cj));
+                const double ri = fingerDesc[i].capsuleRadius, depth = ri + fingerDesc[j].capsuleRadius - d;
+                if (depth > tol)
+                    pairs.push_back({{BodyKind::Finger, i + 1}, {BodyKind::Finger, j + 1}, depth,
+                                     d > 0 ? Eigen::Vector3d(ci + ri * (cj - ci) / d) : ci});
+            }
+    }
 
     void add(btCollisionObject& o, btCollisionShape* shape, BodyKind kind, int index, int group, int mask) {
         o.setCollisionShape(shape);
@@ -81,16 +151,18 @@ struct CollisionWorld::Impl {
         return (onObject - tipsObject[finger - 1]).norm() < r && p.depth < 0.5 * r;
     }
 
+    /// The lowest vertex against the table plane. The tree finds the same
+    /// vertex a scan of all vertices would, looking only below the height at
+    /// which a vertex could collide (with a margin far above rounding).
     void objectOnTable(const Eigen::Isometry3d& worldFromObject) {
         if (!env.hasTable) return;
         const auto& verts = mesh->mesh().vertices;
         const Eigen::RowVector3d zRow = worldFromObject.linear().row(2);
-        double lowest = INFINITY;
-        std::size_t at = 0;
-        for (std::size_t i = 0; i < verts.size(); ++i) {
-            const double z = zRow.dot(verts[i]);
-            if (z < lowest) lowest = z, at = i;
-        }
+        const double cutoff = env.tableHeight - worldFromObject.translation().z() - settings.touchToleranceM;
+        double lowest = 0;
+        std::uint32_t at = 0;
+        const double slack = 1e-9 * (1.0 + std::abs(cutoff) + mesh->mesh().diagonal());
+        if (!mesh->tree().lowestBelow(zRow, cutoff + slack, lowest, at)) return;
         const double depth = env.tableHeight - (lowest + worldFromObject.translation().z());
         if (depth > settings.touchToleranceM)
             pairs.push_back({{BodyKind::Object, 0}, {BodyKind::Table, 0}, depth, worldFromObject * verts[at]});
@@ -106,8 +178,12 @@ CollisionWorld::CollisionWorld(BulletMeshPtr object, const EnvironmentDesc& envi
     w.settings = settings;
     w.env = environment;
     w.fingerDesc = fingers;
-    w.add(w.object, w.mesh->shape(), BodyKind::Object, 0, kObjectGroup, kEnvGroup | kFingerGroup);
-    if (environment.hasTable) w.add(w.table, &w.tableShape, BodyKind::Table, 0, kEnvGroup, kFingerGroup);
+    w.exact = settings.method == CollisionMethod::Exact;
+    w.bulletNeeded = !w.exact || !environment.boxes.empty();
+    // Exact: Bullet sees the object and the fingers against boxes only.
+    const int fingerMask = w.exact ? kEnvGroup : kObjectGroup | kEnvGroup | kFingerGroup;
+    w.add(w.object, w.mesh->shape(), BodyKind::Object, 0, kObjectGroup, w.exact ? kEnvGroup : kEnvGroup | kFingerGroup);
+    if (environment.hasTable && !w.exact) w.add(w.table, &w.tableShape, BodyKind::Table, 0, kEnvGroup, kFingerGroup);
     for (std::size_t i = 0; i < environment.boxes.size(); ++i) {
         const Eigen::Vector3d h = environment.boxes[i].halfExtents;
         if (!(h.minCoeff() > 0)) throw std::invalid_argument("environment.boxes: expected positive half extents");
@@ -123,8 +199,7 @@ CollisionWorld::CollisionWorld(BulletMeshPtr object, const EnvironmentDesc& envi
             throw std::invalid_argument("fingers[" + std::to_string(i) +
                                         "]: expected capsule_radius > 0 and capsule_length >= 2 * capsule_radius");
         w.capsuleShapes[i] = std::make_unique<btCapsuleShapeZ>(static_cast<btScalar>(r), static_cast<btScalar>(len - 2 * r));
-        w.add(w.capsules[i], w.capsuleShapes[i].get(), BodyKind::Finger, i + 1, kFingerGroup,
-              kObjectGroup | kEnvGroup | kFingerGroup);
+        w.add(w.capsules[i], w.capsuleShapes[i].get(), BodyKind::Finger, i + 1, kFingerGroup, fingerMask);
     }
     const std::size_t bodies = 2 + environment.boxes.size() + 3;
     w.pairs.reserve(bodies * bodies);
@@ -152,10 +227,16 @@ const std::vector<CollisionPair>& CollisionWorld::query(const Eigen::Isometry3d&
         w.tipsObject[i] = local.tip;
         w.capsules[i].setWorldTransform(toBt(capsulePose(local, d.capsuleRadius, d.capsuleLength - 2 * d.capsuleRadius)));
     }
+    w.objectOnTable(worldFromObject);
+    if (w.exact) {
+        for (int i = 0; i < 3; ++i)
+            w.fingerObject(i, w.tipsObject[i], objectFromWorld.linear() * fingers[i].outward, worldFromObject);
+        w.fingersWorld(fingers);
+    }
+    if (!w.bulletNeeded) return w.pairs;
     for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) w.dispatcher.getManifoldByIndexInternal(i)->clearManifold();
     w.world.performDiscreteCollisionDetection();
 
-    w.objectOnTable(worldFromObject);
     for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) {
         const btPersistentManifold* m = w.dispatcher.getManifoldByIndexInternal(i);
         CollisionPair pair{bodyOf(m->getBody0()), bodyOf(m->getBody1()), 0.0, {}};

@@ -2,7 +2,10 @@
 // the table plane and boxes, one capsule per finger. The object moves; the
 // world is evaluated in the object frame (the BVH of the mesh stays fixed, the
 // table, boxes and fingers move by the inverse pose), which is the same
-// geometry as moving the mesh and keeps the query cheap.
+// geometry as moving the mesh and keeps the query cheap. Finger capsules are
+// tested exactly (segment-triangle distance over the mesh's box tree, a ray
+// parity test for a capsule buried inside), object-table by the lowest vertex;
+// Bullet handles the boxes.
 #pragma once
 
 #include "scene/BulletMesh.h"
@@ -38,9 +41,16 @@ struct FingerPose {
     Eigen::Vector3d outward = Eigen::Vector3d::UnitX();  ///< unit, out of the object at the contact
 };
 
+/// How the finger-object, finger-table and finger-finger pairs are computed.
+enum class CollisionMethod {
+    Exact,   ///< double precision over the mesh's box tree (MeshTree), analytic for the table and fingers
+    Bullet,  ///< Bullet's broadphase and narrowphase for every pair but object-table (the reference)
+};
+
 struct CollisionSettings {
     /// Overlaps up to this depth count as touching (a resting object, a finger on its contact).
     double touchToleranceM = 2e-4;
+    CollisionMethod method = CollisionMethod::Exact;
 };
 
 class CollisionWorld {

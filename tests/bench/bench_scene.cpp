@@ -1,5 +1,5 @@
 // Scene benchmarks: a collision query on a 100k-triangle object (target
-// <= 2 ms), and loading a 1M-triangle binary STL against assimp's own
+// <= 2 ms; exact method, and Bullet's narrowphase as the reference), and loading a 1M-triangle binary STL against assimp's own
 // ReadFile of the same file (target ratio <= 1.5).
 #include "scene/CollisionWorld.h"
 #include "scene/MassProperties.h"
@@ -57,6 +57,8 @@ void* countingAlloc(size_t size) {
 }
 void countingFree(void* p) { std::free(p); }
 
+/// CollisionMethod::Exact (the default), or with state.range(0) == 1 the
+/// all-Bullet reference method in the same run.
 void BM_CollisionQuery100k(benchmark::State& state) {
     btAlignedAllocSetCustom(countingAlloc, countingFree);
     CleanupReport report;
@@ -71,7 +73,9 @@ void BM_CollisionQuery100k(benchmark::State& state) {
     BoxDesc box;
     box.worldFromBox.translation() = Eigen::Vector3d(0.2, 0.0, 0.05);
     scene.environment.boxes.push_back(box);
-    CollisionWorld world(bullet, scene.environment, scene.fingers);
+    CollisionSettings settings;
+    settings.method = state.range(0) == 1 ? CollisionMethod::Bullet : CollisionMethod::Exact;
+    CollisionWorld world(bullet, scene.environment, scene.fingers, settings);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     world.query(pose, fingerPoses(scene, pose));  // first query creates Bullet's pair algorithms
     long pairs = 0, step = 0;
@@ -88,7 +92,7 @@ void BM_CollisionQuery100k(benchmark::State& state) {
     state.counters["bullet_allocs_per_query"] =
         static_cast<double>(bulletAllocations.load() - before) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_CollisionQuery100k)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CollisionQuery100k)->ArgName("bullet")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 /// A 1M-triangle binary STL written once into the temporary directory.
 const std::string& millionTriangleStl() {
