@@ -39,6 +39,7 @@ private slots:
         QTest::newRow("computed initial") << "disc.problem.json";
         QTest::newRow("limits, mu0 > 1") << "disc-limits-high-friction.problem.json";
         QTest::newRow("given initial force") << "disc-given-force.problem.json";
+        QTest::newRow("screwdriver scene (was reported infeasible)") << "screwdriver.problem.json";
     }
     void solvesTheDiscProblem() {
         QFETCH(QString, file);

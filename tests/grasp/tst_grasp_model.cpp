@@ -163,6 +163,59 @@ private slots:
         QVERIFY(feasible >= 20);
     }
 
+    // Regression: assets/scenes/screwdriver.trigrasp.json (identity pose, so
+    // object frame = task frame) was declared infeasible ("contact 2 fails
+    // worst, margin -0.20", the margin at y = 0) because NLopt returned an
+    // early iterate: SLSQP's last iterates violate t <= margin_j by ~3e-14,
+    // above the 1e-14 tolerance. lambda = (1, 1, 4) already has grasp-cone
+    // margins +0.070, +0.011, +0.043 N (sum of normal forces 0.385 N).
+    void screwdriverGraspIsFeasible() {
+        const Triple p{Vec3(0.095, 0.004094, 0.015), Vec3(0.033007, 0.014511, 0.015),
+                       Vec3(0.036027, -0.014578, 0.015)};
+        const Triple n{Vec3(-1, 0, 0), Vec3(0.022148, -0.996673, -0.07844).normalized(),
+                       Vec3(0.022148, 0.996673, -0.07844).normalized()};
+        const double muG = 0.9 * 0.9 * 0.8;
+        const Triple hand = internalForces(nullBasis(p), Vec3(1, 1, 4));
+        double sumFn = 0, handWorst = 1e300;
+        for (int j = 0; j < 3; ++j) sumFn += hand[j].dot(n[j]);
+        for (int j = 0; j < 3; ++j) handWorst = std::min(handWorst, coneMargin(hand[j], n[j], muG) / sumFn);
+        QVERIFY(handWorst > 0.028);  // 0.01099 N / 0.3846 N
+        const MaxMarginResult mm = maxMargin(p, n, muG);
+        QVERIFY(mm.margin >= handWorst);
+        QVERIFY(mm.margin > 0.12);  // optimum 0.120736 (all three margins equal there)
+        GraspSpec s;
+        s.friction = {0.8, 0.9};
+        for (int j = 0; j < 3; ++j) s.contacts[j] = {p[j], n[j]};
+        const GraspTracker t(s);
+        QVERIFY2(t.initial().feasible, t.initial().reason.c_str());
+    }
+
+    // The max-margin optimum is at least the best of many random internal
+    // forces (the optimum is global: the problem is concave); a check that
+    // returned an early iterate fails this on some grasps.
+    void maxMarginBeatsRandomSearch() {
+        std::mt19937 g(11);
+        std::normal_distribution<double> nd;
+        for (int i = 0; i < 60; ++i) {
+            GraspSpec s = randomGrasp(g);
+            const Triple p = contactPositions(s), n = validatedNormals(s);
+            const double muG = s.friction.safetyFactor * s.friction.safetyFactor * s.friction.mu0;
+            const NullBasis b = nullBasis(p);
+            double best = -1e300;
+            for (int k = 0; k < 3000; ++k) {
+                const Triple f = internalForces(b, Vec3(nd(g), nd(g), nd(g)));
+                double sumFn = 0, worst = 1e300;
+                for (int j = 0; j < 3; ++j) sumFn += f[j].dot(n[j]);
+                if (!(sumFn > 0)) continue;
+                for (int j = 0; j < 3; ++j) worst = std::min(worst, coneMargin(f[j], n[j], muG) / sumFn);
+                best = std::max(best, worst);
+            }
+            const MaxMarginResult mm = maxMargin(p, n, muG);
+            // margins per unit normal force are O(1); SLSQP stops within 1e-12 of the optimum
+            QVERIFY2(mm.margin >= best - 1e-12, qPrintable(QString("grasp %1: %2 < %3").arg(i).arg(mm.margin).arg(best)));
+        }
+    }
+
     void infeasibleGraspNamesTheWorstContact() {
         GraspSpec s = disc();
         s.friction.mu0 = 0.3;
