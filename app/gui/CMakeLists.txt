@@ -7,6 +7,7 @@ endif()
 # The workbench around the viewport, shared by trigrasp and the workbench tests.
 add_library(trigrasp_workbench STATIC
   MainWindow.h MainWindow.cpp MainMenus.cpp
+  Language.h Language.cpp
   UndoCommands.h UndoCommands.cpp
   EditController.h EditController.cpp
   FileController.h FileController.cpp

@@ -5,9 +5,11 @@
 #include "Autosave.h"
 #include "EditController.h"
 #include "FileController.h"
+#include "Language.h"
 #include "RecentFiles.h"
 #include "document/GraspDocument.h"
 #include "panels/ClassroomPanel.h"
+#include "panels/ComparisonsView.h"
 #include "panels/PlotsPanel.h"
 #include "panels/SolutionExport.h"
 #include "panels/SolutionHistory.h"
@@ -25,25 +27,87 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QTabWidget>
 #include <QToolBar>
 #include <QUndoStack>
+#include <functional>
+#include <vector>
 
 namespace trigrasp::app {
+namespace {
+
+// Texts that are set once when the menus are built and again on every
+// QEvent::LanguageChange the window receives (see Language).
+class Retranslator : public QObject {
+public:
+    explicit Retranslator(QWidget* window) : QObject(window) { window->installEventFilter(this); }
+    void add(std::function<void()> apply) {
+        apply();
+        texts_.push_back(std::move(apply));
+    }
+    bool eventFilter(QObject* watched, QEvent* e) override {
+        if (watched == parent() && e->type() == QEvent::LanguageChange)
+            for (const auto& apply : texts_) apply();
+        return QObject::eventFilter(watched, e);
+    }
+
+private:
+    std::vector<std::function<void()>> texts_;
+};
+
+Retranslator* retranslator(QWidget* window) {
+    auto* r = window->findChild<Retranslator*>(QString(), Qt::FindDirectChildrenOnly);
+    return r ? r : new Retranslator(window);
+}
+
+template <class F>
+QAction* named(QWidget* window, QAction* a, F text) {
+    retranslator(window)->add([a, text] { a->setText(text()); });
+    return a;
+}
+
+template <class F>
+QMenu* named(QWidget* window, QMenu* m, F text) {
+    retranslator(window)->add([m, text] { m->setTitle(text()); });
+    return m;
+}
+
+}  // namespace
 
 void MainWindow::buildMenus() {
+    Language::instance().restore();
     buildFileMenu();
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = stack_->createUndoAction(this, tr("&Undo"));
+    QMenu* edit = named(this, menuBar()->addMenu(QString()), [] { return tr("&Edit"); });
+    edit->setObjectName("editMenu");
+    // Plain actions rather than QUndoStack's, whose prefix cannot be retranslated.
+    auto* undo = new QAction(this);
+    auto* redo = new QAction(this);
     undo->setShortcut(QKeySequence::Undo);
-    QAction* redo = stack_->createRedoAction(this, tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
+    connect(undo, &QAction::triggered, stack_, &QUndoStack::undo);
+    connect(redo, &QAction::triggered, stack_, &QUndoStack::redo);
+    connect(stack_, &QUndoStack::canUndoChanged, undo, &QAction::setEnabled);
+    connect(stack_, &QUndoStack::canRedoChanged, redo, &QAction::setEnabled);
+    undo->setEnabled(stack_->canUndo());
+    redo->setEnabled(stack_->canRedo());
+    //: %1 names the edit to undo ("Move the object"); it may be empty
+    const auto undoText = [this] { return stack_->undoText().isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(stack_->undoText()); };
+    //: %1 names the edit to redo; it may be empty
+    const auto redoText = [this] { return stack_->redoText().isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(stack_->redoText()); };
+    named(this, undo, undoText);
+    named(this, redo, redoText);
+    connect(stack_, &QUndoStack::indexChanged, undo, [undo, undoText] { undo->setText(undoText()); });
+    connect(stack_, &QUndoStack::indexChanged, redo, [redo, redoText] { redo->setText(redoText()); });
+    connect(stack_, &QUndoStack::cleanChanged, undo, [undo, undoText] { undo->setText(undoText()); });
+    connect(stack_, &QUndoStack::cleanChanged, redo, [redo, redoText] { redo->setText(redoText()); });
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
-    edit->addAction(tr("&Clear Contacts"), edits_, &EditController::clearContacts);
-    edit->addAction(tr("&Reset Object Pose"), edits_, &EditController::resetPose)->setShortcut(Qt::CTRL | Qt::Key_R);
+    named(this, edit->addAction(QString(), edits_, &EditController::clearContacts), [] { return tr("&Clear Contacts"); });
+    named(this, edit->addAction(QString(), edits_, &EditController::resetPose), [] { return tr("&Reset Object Pose"); })
+        ->setShortcut(Qt::CTRL | Qt::Key_R);
     edit->addSeparator();
-    edit->addAction(tr("&Autosave Interval\u2026"), this, [this] {
+    named(this, edit->addAction(QString(), this, [this] {
         bool ok = false;
         //: seconds between two autosaves; 0 turns autosave off
         const int s = QInputDialog::getInt(this, tr("Autosave"), tr("Seconds between autosaves (0: off):"),
@@ -51,84 +115,108 @@ void MainWindow::buildMenus() {
         if (!ok) return;
         autosave_->setIntervalSeconds(s);
         QSettings().setValue("prefs/autosaveSeconds", s);
-    });
+    }), [] { return tr("&Autosave Interval\u2026"); });
 
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(tr("&Frame All"), viewport_, &widgets::Viewport::frameAll)->setShortcut(Qt::Key_F);
-    QAction* full = view->addAction(tr("F&ull Screen"), this, [this](bool on) { on ? showFullScreen() : showNormal(); });
+    QMenu* view = named(this, menuBar()->addMenu(QString()), [] { return tr("&View"); });
+    view->setObjectName("viewMenu");
+    named(this, view->addAction(QString(), viewport_, &widgets::Viewport::frameAll), [] { return tr("&Frame All"); })
+        ->setShortcut(Qt::Key_F);
+    QAction* full = named(this, view->addAction(QString(), this, [this](bool on) { on ? showFullScreen() : showNormal(); }),
+                          [] { return tr("F&ull Screen"); });
     full->setCheckable(true);
     full->setShortcut(QKeySequence::FullScreen);
-    QAction* projector = view->addAction(tr("&Projector Mode"), classroom_, &widgets::ClassroomPanel::setProjectorMode);
+    QAction* projector = named(this, view->addAction(QString(), classroom_, &widgets::ClassroomPanel::setProjectorMode),
+                               [] { return tr("&Projector Mode"); });
     projector->setCheckable(true);
     connect(classroom_, &widgets::ClassroomPanel::projectorModeChanged, projector, &QAction::setChecked);
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+    menuBar()->addMenu(Language::instance().createMenu(this));
 
-    QToolBar* files = addToolBar(tr("File"));
+    QToolBar* files = addToolBar(QString());
     files->setObjectName("fileToolBar");
     files->addAction(undo);
     files->addAction(redo);
-    QToolBar* modes = addToolBar(tr("Interaction"));
+    QToolBar* modes = addToolBar(QString());
     modes->setObjectName("interactionToolBar");
     auto* group = new QActionGroup(this);
-    const std::pair<QString, widgets::Viewport::Mode> entries[] = {
-        {tr("Camera"), widgets::Viewport::Mode::Camera},
-        {tr("Move Object"), widgets::Viewport::Mode::MoveObject},
-        {tr("Rotate Object"), widgets::Viewport::Mode::RotateObject},
-        {tr("Place Contacts"), widgets::Viewport::Mode::PlaceContacts}};
+    using TextFn = QString (*)();
+    const std::pair<TextFn, widgets::Viewport::Mode> entries[] = {
+        {[] { return tr("Camera"); }, widgets::Viewport::Mode::Camera},
+        {[] { return tr("Move Object"); }, widgets::Viewport::Mode::MoveObject},
+        {[] { return tr("Rotate Object"); }, widgets::Viewport::Mode::RotateObject},
+        {[] { return tr("Place Contacts"); }, widgets::Viewport::Mode::PlaceContacts}};
     for (const auto& [label, mode] : entries) {
-        QAction* a = modes->addAction(label, viewport_, [this, m = mode] { viewport_->setMode(m); });
+        QAction* a = named(this, modes->addAction(QString(), viewport_, [this, m = mode] { viewport_->setMode(m); }), label);
         a->setCheckable(true);
         a->setChecked(mode == viewport_->mode());
         group->addAction(a);
     }
+    // What MainWindow itself shows: dock and tool bar titles, the window title, the status line.
+    retranslator(this)->add([this, files, modes] {
+        files->setWindowTitle(tr("File"));
+        modes->setWindowTitle(tr("Interaction"));
+        const std::pair<const char*, QString> docks[] = {
+            {"parametersDock", tr("Parameters")}, {"resultsDock", tr("Results")}, {"matricesDock", tr("Matrices")},
+            {"plotsDock", tr("Plots")},           {"classroomDock", tr("Classroom")}, {"handDock", tr("Hand")}};
+        for (const auto& [name, title] : docks)
+            if (auto* d = findChild<QDockWidget*>(QString::fromLatin1(name))) d->setWindowTitle(title);
+        if (auto* tabs = classroom_->findChild<QTabWidget*>())
+            if (const int i = tabs->indexOf(comparisons_); i >= 0) tabs->setTabText(i, tr("Comparisons"));
+        refreshTitle();
+        refreshPanels();
+    });
 }
 
 void MainWindow::buildFileMenu() {
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Open\u2026"), this, [this] {
+    QMenu* file = named(this, menuBar()->addMenu(QString()), [] { return tr("&File"); });
+    file->setObjectName("fileMenu");
+    named(this, file->addAction(QString(), this, [this] {
         if (!maybeSave()) return;
         const QString path = QFileDialog::getOpenFileName(
             this, tr("Open a Scene or a Mesh"), QString(),
             tr("TriGrasp scenes (*.trigrasp.json);;Meshes (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;All files (*)"));
         if (!path.isEmpty()) openScene(path);
-    })->setShortcut(QKeySequence::Open);
-    QMenu* examples = file->addMenu(tr("&Examples"));
+    }), [] { return tr("&Open\u2026"); })->setShortcut(QKeySequence::Open);
+    QMenu* examples = named(this, file->addMenu(QString()), [] { return tr("&Examples"); });
     for (const QString& path : exampleScenes())
         examples->addAction(QFileInfo(path).fileName().section('.', 0, 0), this, [this, path] {
             if (maybeSave()) openScene(path);
         });
-    if (examples->isEmpty()) examples->addAction(tr("No example scenes found"))->setEnabled(false);
-    QMenu* recent = file->addMenu(tr("Open &Recent"));
+    if (examples->isEmpty())
+        named(this, examples->addAction(QString()), [] { return tr("No example scenes found"); })->setEnabled(false);
+    QMenu* recent = named(this, file->addMenu(QString()), [] { return tr("Open &Recent"); });
     connect(recent, &QMenu::aboutToShow, this, [this, recent] { files_->recent()->fill(recent); });
     connect(files_->recent(), &RecentFiles::openRequested, this, [this](const QString& path) {
         if (maybeSave()) openScene(path);
     });
     file->addSeparator();
-    file->addAction(tr("&Save"), this, &MainWindow::save)->setShortcut(QKeySequence::Save);
-    file->addAction(tr("Save &As\u2026"), this, &MainWindow::saveAs)->setShortcut(QKeySequence::SaveAs);
+    named(this, file->addAction(QString(), this, &MainWindow::save), [] { return tr("&Save"); })
+        ->setShortcut(QKeySequence::Save);
+    named(this, file->addAction(QString(), this, &MainWindow::saveAs), [] { return tr("Save &As\u2026"); })
+        ->setShortcut(QKeySequence::SaveAs);
     buildExportMenu();
     file->addMenu(findChild<QMenu*>("exportMenu"));
     file->addSeparator();
-    file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+    named(this, file->addAction(QString(), this, &QWidget::close), [] { return tr("&Quit"); })
+        ->setShortcut(QKeySequence::Quit);
 }
 
 void MainWindow::buildExportMenu() {
-    auto* menu = new QMenu(tr("&Export"), this);
+    auto* menu = named(this, new QMenu(this), [] { return tr("&Export"); });
     menu->setObjectName("exportMenu");
-    const QString csv = tr("CSV files (*.csv)");
-    menu->addAction(tr("&Forces as CSV\u2026"), this, [this, csv] {
-        exportText(tr("Export Forces"), csv, widgets::forcesCsv(document_->solution()).toUtf8());
-    });
-    menu->addAction(tr("&History as CSV\u2026"), this, [this, csv] {
-        exportText(tr("Export History"), csv, history_->toCsv().toUtf8());
-    });
-    menu->addAction(tr("&Plots as PNG\u2026"), this, [this] {
+    named(this, menu->addAction(QString(), this, [this] {
+        exportText(tr("Export Forces"), tr("CSV files (*.csv)"), widgets::forcesCsv(document_->solution()).toUtf8());
+    }), [] { return tr("&Forces as CSV\u2026"); });
+    named(this, menu->addAction(QString(), this, [this] {
+        exportText(tr("Export History"), tr("CSV files (*.csv)"), history_->toCsv().toUtf8());
+    }), [] { return tr("&History as CSV\u2026"); });
+    named(this, menu->addAction(QString(), this, [this] {
         const QString path = QFileDialog::getSaveFileName(this, tr("Export Plots"), "plots.png", tr("PNG images (*.png)"));
         QString error;
         if (!path.isEmpty() && !plots_->exportPng(path, &error)) QMessageBox::warning(this, tr("Export"), error);
-    });
-    menu->addAction(tr("&Report\u2026"), this, &MainWindow::exportReport);
+    }), [] { return tr("&Plots as PNG\u2026"); });
+    named(this, menu->addAction(QString(), this, &MainWindow::exportReport), [] { return tr("&Report\u2026"); });
 }
 
 void MainWindow::exportText(const QString& title, const QString& filter, const QByteArray& bytes) {

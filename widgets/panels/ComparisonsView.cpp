@@ -82,12 +82,12 @@ void ComparisonsView::compute() {
         const double exact = s.manipulationForce[j].norm();
         const double rel = (reduced[j] - s.manipulationForce[j]).norm() / std::max(exact, 1e-12);
         //: fm: manipulation force; the paper's reduced scheme is eqs 21-24
-        setRow(variants_, row++, {tr("|fm%1| (N), eq 13 vs reduced eqs 21\u201324").arg(j + 1), formatNumber(exact),
+        setRow(variants_, row++, {tr("|fm%1| (N), eq 13 vs reduced eqs 21–24").arg(j + 1), formatNumber(exact),
                                   formatNumber(reduced[j].norm()), tr("%1 %").arg(formatNumber(100 * rel, 1))});
     }
     const grasp::PaperK literal = grasp::paperLiteralK(s.manipulationForce, s.graspForce, s.normals, mu);
     for (int j = 0; j < 3; ++j)
-        setRow(variants_, row++, {tr("bound a%1 (N), eqs 39\u201341").arg(j + 1), formatNumber(s.kLowerBounds[j]),
+        setRow(variants_, row++, {tr("bound a%1 (N), eqs 39–41").arg(j + 1), formatNumber(s.kLowerBounds[j]),
                                   formatNumber(literal.bounds[j]),
                                   formatNumber(literal.bounds[j] - s.kLowerBounds[j])});
     setRow(variants_, row++, {tr("k (N)"), formatNumber(s.k), formatNumber(literal.k),

@@ -58,9 +58,9 @@ void MatricesView::showDocument(const GraspDocument* doc) {
     const grasp::Triple tips = doc->tipsNow();
     QString out;
     //: W: the grasp matrix of eq 1, fingertip positions in metres
-    out += tr("W, grasp matrix (eq 1), 6\u00d79:") + '\n' + formatMatrix(graspMatrix(tips), 4) + '\n';
+    out += tr("W, grasp matrix (eq 1), 6×9:") + '\n' + formatMatrix(graspMatrix(tips), 4) + '\n';
     //: N: the internal-force basis of eq 5
-    out += tr("N = [N1 N2 N3], internal-force basis (eq 5), 9\u00d73 (m):") + '\n' +
+    out += tr("N = [N1 N2 N3], internal-force basis (eq 5), 9×3 (m):") + '\n' +
            formatMatrix(internalBasis(tips), 4) + '\n';
     if (doc->hasSolution()) {
         out += tr("\u03bb, internal-force coefficients (eq 6, |N\u03bb| = 1 at the initial grasp):") + '\n' +

@@ -44,7 +44,7 @@ static PipelineStep basisStep(const PipelineState& st) {
 static PipelineStep initialStep(const PipelineState& st) {
     const grasp::InitialGrasp& g = st.tracker->initial();
     const grasp::Friction& f = st.tracker->spec().friction;
-    return {tr("2. Initial grasping force"), tr("eqs 7\u201311"),
+    return {tr("2. Initial grasping force"), tr("eqs 7–11"),
             tr("minimise (|fg1|\u2212|fg2|)\u00b2 + (|fg1|\u2212|fg3|)\u00b2 with fg = N\u03bb in the grasp cones "
                "(sf\u00b2\u00b7\u03bc\u2080) and \u03bb\u1d40N\u1d40N\u03bb = 1"),
             {tr("\u03bc\u2080 = %1, sf = %2, grasp cone sf\u00b2\u03bc\u2080 = %3")
@@ -69,7 +69,7 @@ static PipelineStep manipulationStep(const PipelineState& st) {
 static PipelineStep displacementStep(const PipelineState& st) {
     const grasp::ForceSolution& s = *st.solution;
     const grasp::Displacement& d = s.displacement;
-    return {tr("4. Object displacement from the fingertips"), tr("eqs 25\u201335"),
+    return {tr("4. Object displacement from the fingertips"), tr("eqs 25–35"),
             tr("b = tan(\u03c6/2) s from x2 \u2212 x1 = b \u00d7 (x2 + x1); \u03c6 = 2 atan|b|; d = s\u00b7(p2\u2212p1); "
                "S = \u00bd[(p2+p1) \u2212 (s\u00b7(p2+p1)) s + s \u00d7 (p2\u2212p1) / tan(\u03c6/2)]"),
             {perFinger(QStringLiteral("tip"), st.tipsNow), perFinger(QStringLiteral("tip\u2080"), st.tracker->tipsInitial())},
@@ -94,9 +94,9 @@ static PipelineStep boundsStep(const PipelineState& st) {
     const grasp::ForceSolution& s = *st.solution;
     const grasp::Friction& f = st.tracker->spec().friction;
     const double mu = f.mu0 * f.safetyFactor;
-    return {tr("6. Per-finger bounds on k"), tr("eqs 37, 39\u201341"),
-            tr("c0 = |fg|\u00b2 \u2212 m(fg\u00b7n)\u00b2, c1 = fg\u00b7fm \u2212 m(fg\u00b7n)(fm\u00b7n), "
-               "c2 = |fm|\u00b2 \u2212 m(fm\u00b7n)\u00b2, a\u2c7c = (c1 + \u221a(c1\u00b2 \u2212 c0c2)) / (\u2212c0)"),
+    return {tr("6. Per-finger bounds on k"), tr("eqs 37, 39–41"),
+            tr("c0 = |fg|\u00b2 \u2212 m(fg\u00b7n)\u00b2, c1 = fg·fm \u2212 m(fg\u00b7n)(fm\u00b7n), "
+               "c2 = |fm|\u00b2 \u2212 m(fm\u00b7n)\u00b2, a\u2c7c = (c1 + \u221a(c1\u00b2 \u2212 c0c2)) / (−c0)"),
             {tr("m = 1 + \u03bc\u00b2 = %1 (\u03bc = sf\u00b7\u03bc\u2080 = %2)").arg(formatNumber(1 + mu * mu, 4), formatNumber(mu, 4))},
             {perFinger(QStringLiteral("c0_"), s.c0, 5), perFinger(QStringLiteral("c1_"), s.c1, 5),
              perFinger(QStringLiteral("c2_"), s.c2, 5), perFinger(QStringLiteral("a"), s.kLowerBounds)},

@@ -32,7 +32,7 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     table_->setVerticalHeaderLabels({
         tr("Manipulation force fm (N)"), tr("|fm| (N)"),
         //: the internal (grasping) force k·fg at this finger
-        tr("Grasping force k\u00b7fg (N)"), tr("|k\u00b7fg| (N)"),
+        tr("Grasping force k·fg (N)"), tr("|k·fg| (N)"),
         tr("Final force ff (N)"), tr("|ff| (N)"),
         //: distance of the final force from the safety cone's surface
         tr("Cone margin (N)"), tr("Cone margin (\u00b0)"),
@@ -69,8 +69,8 @@ QString ResultsPanel::caseName(grasp::DisplacementCase c) {
     switch (c) {
         case grasp::DisplacementCase::Translation: return tr("translation or none (eq 29)");
         case grasp::DisplacementCase::General: return tr("general (eq 26)");
-        case grasp::DisplacementCase::AxisInPlane: return tr("axis in the contact plane (eqs 30\u201333)");
-        case grasp::DisplacementCase::AxisAlongEdge: return tr("axis along an edge (eqs 34\u201335)");
+        case grasp::DisplacementCase::AxisInPlane: return tr("axis in the contact plane (eqs 30–33)");
+        case grasp::DisplacementCase::AxisAlongEdge: return tr("axis along an edge (eqs 34–35)");
         case grasp::DisplacementCase::Triad: return tr("orthonormal triads (robust fallback)");
     }
     return {};

@@ -1,0 +1,1451 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>PipelineSteps</name>
+    <message>
+        <source>1. Grasp matrix and internal-force basis</source>
+        <translation>1. Greifmatrix und Basis der inneren Kräfte</translation>
+    </message>
+    <message>
+        <source>eqs 1, 2, 5</source>
+        <translation>Gl. 1, 2, 5</translation>
+    </message>
+    <message>
+        <source>W = [I I I; [r1]× [r2]× [r3]×],  N1 = [r2−r1; r1−r2; 0], N2 = [r3−r1; 0; r1−r3], N3 = [0; r3−r2; r2−r3]</source>
+        <translation>W = [I I I; [r1]× [r2]× [r3]×],  N1 = [r2−r1; r1−r2; 0], N2 = [r3−r1; 0; r1−r3], N3 = [0; r3−r2; r2−r3]</translation>
+    </message>
+    <message>
+        <source>W N = 0: the three pairs push along the lines joining the contacts</source>
+        <translation>W N = 0: die drei Paare drücken entlang der Verbindungslinien der Kontakte</translation>
+    </message>
+    <message>
+        <source>2. Initial grasping force</source>
+        <translation>2. Anfängliche Greifkraft</translation>
+    </message>
+    <message>
+        <source>minimise (|fg1|−|fg2|)² + (|fg1|−|fg3|)² with fg = Nλ in the grasp cones (sf²·μ₀) and λᵀNᵀNλ = 1</source>
+        <translation>minimiere (|fg1|−|fg2|)² + (|fg1|−|fg3|)² mit fg = Nλ in den Greifkegeln (sf²·μ₀) und λᵀNᵀNλ = 1</translation>
+    </message>
+    <message>
+        <source>μ₀ = %1, sf = %2, grasp cone sf²μ₀ = %3</source>
+        <translation>μ₀ = %1, sf = %2, Greifkegel sf²μ₀ = %3</translation>
+    </message>
+    <message>
+        <source>λ = %1</source>
+        <translation>λ = %1</translation>
+    </message>
+    <message>
+        <source>objective (eq 8) = %1</source>
+        <translation>Zielfunktion (Gl. 8) = %1</translation>
+    </message>
+    <message>
+        <source>largest smallest grasp-cone margin = %1</source>
+        <translation>größter kleinster Greifkegel-Abstand = %1</translation>
+    </message>
+    <message>
+        <source>3. Manipulation force</source>
+        <translation>3. Manipulationskraft</translation>
+    </message>
+    <message>
+        <source>eqs 12, 13</source>
+        <translation>Gl. 12, 13</translation>
+    </message>
+    <message>
+        <source>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</source>
+        <translation>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</translation>
+    </message>
+    <message>
+        <source>Fe: F = %1 N</source>
+        <translation>Fe: F = %1 N</translation>
+    </message>
+    <message>
+        <source>Fe: M = %1 N·m</source>
+        <translation>Fe: M = %1 N·m</translation>
+    </message>
+    <message>
+        <source>4. Object displacement from the fingertips</source>
+        <translation>4. Objektverschiebung aus den Fingerspitzen</translation>
+    </message>
+    <message>
+        <source>b = tan(φ/2) s from x2 − x1 = b × (x2 + x1); φ = 2 atan|b|; d = s·(p2−p1); S = ½[(p2+p1) − (s·(p2+p1)) s + s × (p2−p1) / tan(φ/2)]</source>
+        <translation>b = tan(φ/2) s aus x2 − x1 = b × (x2 + x1); φ = 2 atan|b|; d = s·(p2−p1); S = ½[(p2+p1) − (s·(p2+p1)) s + s × (p2−p1) / tan(φ/2)]</translation>
+    </message>
+    <message>
+        <source>case: %1</source>
+        <translation>Fall: %1</translation>
+    </message>
+    <message>
+        <source>φ = %1°</source>
+        <translation>φ = %1°</translation>
+    </message>
+    <message>
+        <source>s = %1</source>
+        <translation>s = %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>d = %1 mm</source>
+        <translation>d = %1 mm</translation>
+    </message>
+    <message>
+        <source>rigidity residual = %1 mm</source>
+        <translation>Starrheitsresiduum = %1 mm</translation>
+    </message>
+    <message>
+        <source>5. Current grasping force and normals</source>
+        <translation>5. Aktuelle Greifkraft und Normalen</translation>
+    </message>
+    <message>
+        <source>eqs 36, 38</source>
+        <translation>Gl. 36, 38</translation>
+    </message>
+    <message>
+        <source>Fg = N(tips now) λ,  nⱼ = R nⱼ,initial</source>
+        <translation>Fg = N(Spitzen jetzt) λ,  nⱼ = R nⱼ,anfänglich</translation>
+    </message>
+    <message>
+        <source>6. Per-finger bounds on k</source>
+        <translation>6. Schranken für k je Finger</translation>
+    </message>
+    <message>
+        <source>m = 1 + μ² = %1 (μ = sf·μ₀ = %2)</source>
+        <translation>m = 1 + μ² = %1 (μ = sf·μ₀ = %2)</translation>
+    </message>
+    <message>
+        <source>k = %1 N</source>
+        <translation>k = %1 N</translation>
+    </message>
+    <message>
+        <source>critical finger: %1</source>
+        <translation>kritischer Finger: %1</translation>
+    </message>
+    <message>
+        <source>no finger is critical</source>
+        <translation>kein Finger ist kritisch</translation>
+    </message>
+    <message>
+        <source>feasible</source>
+        <translation>zulässig</translation>
+    </message>
+    <message>
+        <source>not feasible</source>
+        <translation>nicht zulässig</translation>
+    </message>
+    <message>
+        <source>7. Optimal squeeze and final forces</source>
+        <translation>7. Optimale Klemmkraft und Endkräfte</translation>
+    </message>
+    <message>
+        <source>eqs 37, 41</source>
+        <translation>Gl. 37, 41</translation>
+    </message>
+    <message>
+        <source>k* = max(0, a1, a2, a3),  ffⱼ = fmⱼ + k* fgⱼ</source>
+        <translation>k* = max(0, a1, a2, a3),  ffⱼ = fmⱼ + k* fgⱼ</translation>
+    </message>
+    <message>
+        <source>eqs 7–11</source>
+        <translation>Gl. 7–11</translation>
+    </message>
+    <message>
+        <source>eqs 25–35</source>
+        <translation>Gl. 25–35</translation>
+    </message>
+    <message>
+        <source>eqs 37, 39–41</source>
+        <translation>Gl. 37, 39–41</translation>
+    </message>
+    <message>
+        <source>c0 = |fg|² − m(fg·n)², c1 = fg·fm − m(fg·n)(fm·n), c2 = |fm|² − m(fm·n)², aⱼ = (c1 + √(c1² − c0c2)) / (−c0)</source>
+        <translation>c0 = |fg|² − m(fg·n)², c1 = fg·fm − m(fg·n)(fm·n), c2 = |fm|² − m(fm·n)², aⱼ = (c1 + √(c1² − c0c2)) / (−c0)</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>Loading %1…</source>
+        <translation>Lade %1…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>loading %1 was cancelled</source>
+        <translation>das Laden von %1 wurde abgebrochen</translation>
+    </message>
+    <message>
+        <source>(%1; %2; %3)</source>
+        <extracomment>a 3-vector as shown in the panels; %1, %2, %3 are the x, y, z components</extracomment>
+        <translation>(%1; %2; %3)</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>kann %1 nicht schreiben: %2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::Autosave</name>
+    <message>
+        <source>cannot create the recovery folder %1</source>
+        <translation>kann den Wiederherstellungsordner %1 nicht anlegen</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>kann %1 nicht lesen</translation>
+    </message>
+    <message>
+        <source>%1: expected a trigrasp.recovery/1 object with a 16-number pose</source>
+        <translation>%1: erwartet wurde ein trigrasp.recovery/1-Objekt mit einer Pose aus 16 Zahlen</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::EditController</name>
+    <message>
+        <source>Place contact %1</source>
+        <translation>Kontakt %1 setzen</translation>
+    </message>
+    <message>
+        <source>Clear contacts</source>
+        <translation>Kontakte entfernen</translation>
+    </message>
+    <message>
+        <source>Reset object pose</source>
+        <translation>Objektpose zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Move object</source>
+        <translation>Objekt verschieben</translation>
+    </message>
+    <message>
+        <source>Rotate object</source>
+        <translation>Objekt drehen</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::Language</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::MainWindow</name>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <extracomment>%1 names the edit to undo (&quot;Move the object&quot;); it may be empty</extracomment>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <extracomment>%1 names the edit to redo; it may be empty</extracomment>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Contacts</source>
+        <translation>Kontakte &amp;entfernen</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Object Pose</source>
+        <translation>Objektpose &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <source>&amp;Autosave Interval…</source>
+        <translation>&amp;Intervall der automatischen Sicherung…</translation>
+    </message>
+    <message>
+        <source>Autosave</source>
+        <extracomment>seconds between two autosaves; 0 turns autosave off</extracomment>
+        <translation>Automatische Sicherung</translation>
+    </message>
+    <message>
+        <source>Seconds between autosaves (0: off):</source>
+        <translation>Sekunden zwischen automatischen Sicherungen (0: aus):</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Frame All</source>
+        <translation>&amp;Alles einpassen</translation>
+    </message>
+    <message>
+        <source>F&amp;ull Screen</source>
+        <translation>&amp;Vollbild</translation>
+    </message>
+    <message>
+        <source>&amp;Projector Mode</source>
+        <translation>&amp;Projektormodus</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <source>Interaction</source>
+        <translation>Interaktion</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Kamera</translation>
+    </message>
+    <message>
+        <source>Move Object</source>
+        <translation>Objekt verschieben</translation>
+    </message>
+    <message>
+        <source>Rotate Object</source>
+        <translation>Objekt drehen</translation>
+    </message>
+    <message>
+        <source>Place Contacts</source>
+        <translation>Kontakte setzen</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>Ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Open a Scene or a Mesh</source>
+        <translation>Szene oder Netz öffnen</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;All files (*)</source>
+        <translation>TriGrasp-Szenen (*.trigrasp.json);;Netze (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Examples</source>
+        <translation>&amp;Beispiele</translation>
+    </message>
+    <message>
+        <source>No example scenes found</source>
+        <translation>Keine Beispielszenen gefunden</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportieren</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV-Dateien (*.csv)</translation>
+    </message>
+    <message>
+        <source>&amp;Forces as CSV…</source>
+        <translation>&amp;Kräfte als CSV…</translation>
+    </message>
+    <message>
+        <source>Export Forces</source>
+        <translation>Kräfte exportieren</translation>
+    </message>
+    <message>
+        <source>&amp;History as CSV…</source>
+        <translation>&amp;Verlauf als CSV…</translation>
+    </message>
+    <message>
+        <source>Export History</source>
+        <translation>Verlauf exportieren</translation>
+    </message>
+    <message>
+        <source>&amp;Plots as PNG…</source>
+        <translation>&amp;Diagramme als PNG…</translation>
+    </message>
+    <message>
+        <source>Export Plots</source>
+        <translation>Diagramme exportieren</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exportieren</translation>
+    </message>
+    <message>
+        <source>&amp;Report…</source>
+        <translation>&amp;Bericht…</translation>
+    </message>
+    <message>
+        <source>Export Report</source>
+        <translation>Bericht exportieren</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>cannot write the screenshot %1</source>
+        <translation>kann das Bildschirmfoto %1 nicht schreiben</translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation>Speichern nicht möglich</translation>
+    </message>
+    <message>
+        <source>Save Scene</source>
+        <translation>Szene speichern</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json)</source>
+        <translation>TriGrasp-Szenen (*.trigrasp.json)</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>The grasp has unsaved changes. Save them?</source>
+        <translation>Der Griff hat ungespeicherte Änderungen. Speichern?</translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation>Ungespeicherte Arbeit wiederherstellen</translation>
+    </message>
+    <message>
+        <source>TriGrasp did not exit cleanly. Recover the unsaved work%1?</source>
+        <translation>TriGrasp wurde nicht ordnungsgemäß beendet. Die ungespeicherte Arbeit%1 wiederherstellen?</translation>
+    </message>
+    <message>
+        <source> on %1</source>
+        <translation> an %1</translation>
+    </message>
+    <message>
+        <source>Recovery failed</source>
+        <translation>Wiederherstellung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Comparisons</source>
+        <translation>Vergleiche</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Ergebnisse</translation>
+    </message>
+    <message>
+        <source>Matrices</source>
+        <translation>Matrizen</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Diagramme</translation>
+    </message>
+    <message>
+        <source>Classroom</source>
+        <translation>Unterricht</translation>
+    </message>
+    <message>
+        <source>Hand</source>
+        <translation>Hand</translation>
+    </message>
+    <message>
+        <source>OpenGL</source>
+        <translation>OpenGL</translation>
+    </message>
+    <message>
+        <source>The 3D view cannot start: %1</source>
+        <translation>Die 3D-Ansicht kann nicht starten: %1</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <source>%1[*] — TriGrasp</source>
+        <translation>%1[*] — TriGrasp</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>Öffnen nicht möglich</translation>
+    </message>
+    <message>
+        <source>%1 could not be opened:
+%2</source>
+        <translation>%1 konnte nicht geöffnet werden:
+%2</translation>
+    </message>
+    <message>
+        <source>No surface under the cursor</source>
+        <translation>Keine Oberfläche unter dem Mauszeiger</translation>
+    </message>
+    <message>
+        <source>k = %1 N, feasible</source>
+        <extracomment>k is the squeeze in newtons</extracomment>
+        <translation>k = %1 N, zulässig</translation>
+    </message>
+    <message>
+        <source>k = %1 N, not feasible: %2</source>
+        <translation>k = %1 N, nicht zulässig: %2</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Rückgängig: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Wiederholen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::RecentFiles</name>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>No recent files</source>
+        <translation>Keine zuletzt geöffneten Dateien</translation>
+    </message>
+    <message>
+        <source>Clear the list</source>
+        <translation>Liste leeren</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::CommandSource</name>
+    <message>
+        <source>no feasible force solution</source>
+        <translation>keine zulässige Kraftlösung</translation>
+    </message>
+    <message>
+        <source>finger %1 would need %2 N, above its limit of %3 N</source>
+        <extracomment>The force (in newtons) a finger would have to apply exceeds the hand&apos;s limit for it.</extracomment>
+        <translation>Finger %1 bräuchte %2 N, mehr als seine Grenze von %3 N</translation>
+    </message>
+    <message>
+        <source>the force solution is not finite</source>
+        <translation>die Kraftlösung ist nicht endlich</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::CsvLog</name>
+    <message>
+        <source>cannot write the log %1: %2</source>
+        <translation>kann das Protokoll %1 nicht schreiben: %2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::SerialLink</name>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>kann %1 nicht öffnen: %2</translation>
+    </message>
+    <message>
+        <source>cannot set %1 to %2 baud 8N1: %3</source>
+        <translation>kann %1 nicht auf %2 Baud 8N1 einstellen: %3</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::Session</name>
+    <message>
+        <source>closed</source>
+        <translation>geschlossen</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>verbinde</translation>
+    </message>
+    <message>
+        <source>approaching</source>
+        <extracomment>Fingers moving to the planned grasp before any force is commanded.</extracomment>
+        <translation>Annäherung</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>sendet</translation>
+    </message>
+    <message>
+        <source>holding</source>
+        <translation>hält</translation>
+    </message>
+    <message>
+        <source>emergency stopped</source>
+        <translation>Not-Halt</translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation>verbinde erneut</translation>
+    </message>
+    <message>
+        <source>waiting for the port</source>
+        <translation>warte auf den Port</translation>
+    </message>
+    <message>
+        <source>rate must be a positive number of commands per second, got %1</source>
+        <translation>die Rate muss eine positive Zahl von Befehlen pro Sekunde sein, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>rate lowered from %1 Hz to %2 Hz: at %3 baud one direction carries at most %2 frames of 84 bytes per second (10 bits per byte)</source>
+        <extracomment>Frames of the hand link; &quot;baud&quot; is the serial line speed in bits per second.</extracomment>
+        <translation>Rate von %1 Hz auf %2 Hz gesenkt: bei %3 Baud trägt eine Richtung höchstens %2 Rahmen zu 84 Byte pro Sekunde (10 Bit pro Byte)</translation>
+    </message>
+    <message>
+        <source>emergency stop: the port is not open, no ESTOP could be sent</source>
+        <translation>Not-Halt: der Port ist nicht offen, es konnte kein ESTOP gesendet werden</translation>
+    </message>
+    <message>
+        <source>emergency stop sent: the hand relaxes and stays relaxed until the next HELLO</source>
+        <translation>Not-Halt gesendet: die Hand entspannt sich und bleibt bis zum nächsten HELLO entspannt</translation>
+    </message>
+    <message>
+        <source>lost the port %1 (%2): stopped commanding; reopening it every %3 ms</source>
+        <translation>Port %1 verloren (%2): keine Befehle mehr; er wird alle %3 ms neu geöffnet</translation>
+    </message>
+    <message>
+        <source>the hand acknowledged the emergency stop</source>
+        <translation>die Hand hat den Not-Halt bestätigt</translation>
+    </message>
+    <message>
+        <source>the hand reports error %1: %2</source>
+        <translation>die Hand meldet Fehler %1: %2</translation>
+    </message>
+    <message>
+        <source>the hand speaks protocol version %1, expected %2</source>
+        <translation>die Hand spricht Protokollversion %1, erwartet %2</translation>
+    </message>
+    <message>
+        <source>the hand reports %1 fingers, expected 3</source>
+        <translation>die Hand meldet %1 Finger, erwartet 3</translation>
+    </message>
+    <message>
+        <source>the hand reports max_force %1 N for finger %2, expected a positive number</source>
+        <extracomment>max_force is the largest force (newtons) a finger may be commanded to apply.</extracomment>
+        <translation>die Hand meldet max_force %1 N für Finger %2, erwartet eine positive Zahl</translation>
+    </message>
+    <message>
+        <source>connected to %1 (max force %2, %3, %4 N); %5</source>
+        <extracomment>The fingers first move to the planned grasp with zero force.</extracomment>
+        <translation>verbunden mit %1 (Maximalkraft %2, %3, %4 N); %5</translation>
+    </message>
+    <message>
+        <source>an unnamed hand</source>
+        <translation>eine unbenannte Hand</translation>
+    </message>
+    <message>
+        <source>approaching the grasp at %1 Hz</source>
+        <translation>Annäherung an den Griff mit %1 Hz</translation>
+    </message>
+    <message>
+        <source>holding until asked to stream</source>
+        <translation>hält, bis Senden angefordert wird</translation>
+    </message>
+    <message>
+        <source>the hand&apos;s watchdog tripped: it got no frame for 100 ms and relaxed</source>
+        <translation>der Watchdog der Hand hat ausgelöst: 100 ms lang kam kein Rahmen, sie hat sich entspannt</translation>
+    </message>
+    <message>
+        <source>the hand refused a command above its force limit</source>
+        <translation>die Hand hat einen Befehl über ihrer Kraftgrenze abgelehnt</translation>
+    </message>
+    <message>
+        <source>the hand relaxed on its own (status 0x%1): re-arming it with HELLO and a new approach</source>
+        <translation>die Hand hat sich von selbst entspannt (Status 0x%1): erneutes Scharfschalten mit HELLO und neuer Annäherung</translation>
+    </message>
+    <message>
+        <source>approach done: every fingertip within %1 mm of its target; commanding forces</source>
+        <translation>Annäherung abgeschlossen: jede Fingerspitze liegt innerhalb %1 mm ihres Ziels; Kräfte werden befohlen</translation>
+    </message>
+    <message>
+        <source>force solution feasible again: commanding forces</source>
+        <translation>Kraftlösung wieder zulässig: Kräfte werden befohlen</translation>
+    </message>
+    <message>
+        <source>not sending forces, staying on HEARTBEAT: %1</source>
+        <translation>keine Kräfte gesendet, bleibe bei HEARTBEAT: %1</translation>
+    </message>
+    <message>
+        <source>the port %1 is back</source>
+        <translation>der Port %1 ist wieder da</translation>
+    </message>
+    <message>
+        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK; still trying</source>
+        <translation>keine Hand antwortet: %1 HELLO-Rahmen im Abstand von %2 ms auf %3 erhielten kein HELLO_ACK; weiterer Versuch</translation>
+    </message>
+    <message>
+        <source>no TELEMETRY for %1 ms: stopped commanding; reconnecting with HELLO and a new approach</source>
+        <translation>seit %1 ms keine TELEMETRY: keine Befehle mehr; neue Verbindung mit HELLO und neuer Annäherung</translation>
+    </message>
+    <message>
+        <source>approach failed: after %1 s finger %2 is still %3 mm from its target (tolerance %4 mm); not commanding forces</source>
+        <translation>Annäherung fehlgeschlagen: nach %1 s ist Finger %2 noch %3 mm von seinem Ziel entfernt (Toleranz %4 mm); keine Kräfte befohlen</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::TeleopLoop</name>
+    <message>
+        <source>the fingertips slip: they no longer move rigidly with the object</source>
+        <extracomment>Slip: the fingertips no longer move as one rigid body with the object.</extracomment>
+        <translation>die Fingerspitzen rutschen: sie bewegen sich nicht mehr starr mit dem Objekt</translation>
+    </message>
+    <message>
+        <source>no squeeze k keeps the force of finger %1 inside its friction cone</source>
+        <extracomment>k is the squeeze (internal force scale); the friction cone bounds a fingertip force.</extracomment>
+        <translation>keine Klemmkraft k hält die Kraft von Finger %1 in seinem Reibkegel</translation>
+    </message>
+    <message>
+        <source>finger %1 would need %2 N, above its force limit</source>
+        <translation>Finger %1 bräuchte %2 N, mehr als seine Kraftgrenze</translation>
+    </message>
+    <message>
+        <source>the initial grasp is not feasible</source>
+        <translation>der anfängliche Griff ist nicht zulässig</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ClassroomPanel</name>
+    <message>
+        <source>Inputs</source>
+        <translation>Eingaben</translation>
+    </message>
+    <message>
+        <source>Numbers</source>
+        <translation>Zahlen</translation>
+    </message>
+    <message>
+        <source>◀ Previous</source>
+        <translation>◀ Zurück</translation>
+    </message>
+    <message>
+        <source>Next ▶</source>
+        <translation>Weiter ▶</translation>
+    </message>
+    <message>
+        <source>Projector mode</source>
+        <translation>Projektormodus</translation>
+    </message>
+    <message>
+        <source>Step through</source>
+        <translation>Schrittweise</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ComparisonsView</name>
+    <message>
+        <source>Quantity</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Exact / closed form</source>
+        <translation>Exakt / geschlossene Form</translation>
+    </message>
+    <message>
+        <source>Paper literal / full optimum</source>
+        <translation>Wörtlich nach dem Artikel / volles Optimum</translation>
+    </message>
+    <message>
+        <source>Difference</source>
+        <translation>Unterschied</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <extracomment>multiplications / additions, as in the paper&apos;s Table 1</extracomment>
+        <translation>Stufe</translation>
+    </message>
+    <message>
+        <source>Measured (mul / add)</source>
+        <translation>Gemessen (Mul. / Add.)</translation>
+    </message>
+    <message>
+        <source>Paper Table 1 (mul / add)</source>
+        <translation>Artikel, Tabelle 1 (Mul. / Add.)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s literal variants and the full optimum, for the current state</source>
+        <translation>Die wörtlichen Varianten des Artikels und das volle Optimum, für den aktuellen Zustand</translation>
+    </message>
+    <message>
+        <source>Operation counts per frame, measured on a counting scalar</source>
+        <translation>Operationen pro Bild, gemessen mit einem zählenden Skalar</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>unavailable</source>
+        <translation>nicht verfügbar</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>k (N)</source>
+        <translation>k (N)</translation>
+    </message>
+    <message>
+        <source>differ</source>
+        <translation>verschieden</translation>
+    </message>
+    <message>
+        <source>agree</source>
+        <translation>gleich</translation>
+    </message>
+    <message>
+        <source>squeeze |Nλ| (N), closed form vs full optimum</source>
+        <extracomment>squeeze: the magnitude of the internal force |N lambda|, newtons</extracomment>
+        <translation>Klemmkraft |Nλ| (N), geschlossene Form gegen volles Optimum</translation>
+    </message>
+    <message>
+        <source>not converged</source>
+        <translation>nicht konvergiert</translation>
+    </message>
+    <message>
+        <source>time (µs), one full step vs the optimum</source>
+        <extracomment>time of one step in microseconds</extracomment>
+        <translation>Zeit (µs), ein voller Schritt gegen das Optimum</translation>
+    </message>
+    <message>
+        <source>×%1</source>
+        <translation>×%1</translation>
+    </message>
+    <message>
+        <source>|fm%1| (N), eq 13 vs reduced eqs 21–24</source>
+        <extracomment>fm: manipulation force; the paper&apos;s reduced scheme is eqs 21-24</extracomment>
+        <translation>|fm%1| (N), Gl. 13 gegen reduzierte Gl. 21–24</translation>
+    </message>
+    <message>
+        <source>bound a%1 (N), eqs 39–41</source>
+        <translation>Schranke a%1 (N), Gl. 39–41</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::GraspDocument</name>
+    <message numerus="yes">
+        <source>Place %n more contact(s) on the object</source>
+        <translation>
+            <numerusform>Setzen Sie noch %n Kontakt auf das Objekt</numerusform>
+            <numerusform>Setzen Sie noch %n Kontakte auf das Objekt</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the object</source>
+        <translation>das Objekt</translation>
+    </message>
+    <message>
+        <source>the table</source>
+        <translation>der Tisch</translation>
+    </message>
+    <message>
+        <source>box %1</source>
+        <translation>Quader %1</translation>
+    </message>
+    <message>
+        <source>finger %1</source>
+        <translation>Finger %1</translation>
+    </message>
+    <message>
+        <source>%1 collides with %2 (%3 mm deep)</source>
+        <extracomment>%1 and %2 are bodies such as &quot;finger 3&quot; and &quot;the table&quot;; %3 the penetration depth</extracomment>
+        <translation>%1 kollidiert mit %2 (%3 mm tief)</translation>
+    </message>
+    <message>
+        <source>Invalid grasp: %1</source>
+        <translation>Ungültiger Griff: %1</translation>
+    </message>
+    <message>
+        <source>No feasible initial grasp: no internal force lies inside all three grasp cones (worst at finger %1)</source>
+        <translation>Kein zulässiger Anfangsgriff: keine innere Kraft liegt in allen drei Greifkegeln (am schlechtesten bei Finger %1)</translation>
+    </message>
+    <message>
+        <source>Fingertips slip: distances changed by %1 mm</source>
+        <translation>Fingerspitzen rutschen: Abstände um %1 mm verändert</translation>
+    </message>
+    <message>
+        <source>Slips at finger %1</source>
+        <translation>Rutscht an Finger %1</translation>
+    </message>
+    <message>
+        <source>Finger %1 needs %2 N, its limit is %3 N</source>
+        <translation>Finger %1 braucht %2 N, seine Grenze ist %3 N</translation>
+    </message>
+    <message>
+        <source>k = %1 N</source>
+        <translation>k = %1 N</translation>
+    </message>
+    <message>
+        <source>critical finger: %1</source>
+        <translation>kritischer Finger: %1</translation>
+    </message>
+    <message>
+        <source>no finger is critical</source>
+        <translation>kein Finger ist kritisch</translation>
+    </message>
+    <message>
+        <source>arrow scale: 1 N = %1 mm</source>
+        <extracomment>length of a force arrow on screen per newton of force</extracomment>
+        <translation>Pfeilmaßstab: 1 N = %1 mm</translation>
+    </message>
+    <message>
+        <source>internal-force basis N1, N2, N3: λ = (%1, %2, %3)</source>
+        <extracomment>lambda are the coefficients of the internal force on the basis N1, N2, N3 (eq 6)</extracomment>
+        <translation>Basis der inneren Kräfte N1, N2, N3: λ = (%1, %2, %3)</translation>
+    </message>
+    <message>
+        <source>screw axis: %1°, %2 mm along the axis</source>
+        <extracomment>screw displacement of the object: rotation angle and translation along the axis (pitch)</extracomment>
+        <translation>Schraubenachse: %1°, %2 mm entlang der Achse</translation>
+    </message>
+    <message>
+        <source>blue: manipulation force</source>
+        <translation>blau: Manipulationskraft</translation>
+    </message>
+    <message>
+        <source>magenta: final force</source>
+        <translation>magenta: Endkraft</translation>
+    </message>
+    <message>
+        <source>orange: internal force k·fg</source>
+        <translation>orange: innere Kraft k·fg</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::HandPanel</name>
+    <message>
+        <source>Serial port of the hand, or a path such as /dev/pts/3</source>
+        <translation>Serieller Port der Hand oder ein Pfad wie /dev/pts/3</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <extracomment>Hz: commands per second sent to the hand.</extracomment>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source>Follow hand</source>
+        <extracomment>Follow hand: the object&apos;s pose is computed from the hand&apos;s measured fingertips.</extracomment>
+        <translation>Hand folgen</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <extracomment>Drive: the object dragged in the viewport sets the fingertip targets.</extracomment>
+        <translation>Steuern</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>Stream</source>
+        <translation>Senden</translation>
+    </message>
+    <message>
+        <source>Approach the planned grasp, then stream fingertip forces</source>
+        <translation>Den geplanten Griff anfahren, dann Fingerspitzenkräfte senden</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Esc)</source>
+        <translation>NOT-HALT (Esc)</translation>
+    </message>
+    <message>
+        <source>Sends ESTOP: the hand relaxes every finger at once</source>
+        <translation>Sendet ESTOP: die Hand entspannt sofort alle Finger</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>Baud</translation>
+    </message>
+    <message>
+        <source>Rate</source>
+        <translation>Rate</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <source>At %1 baud the line carries at most %2 commands/s (84-byte frames, 10 bits per byte): %3 Hz will be lowered to %2 Hz.</source>
+        <translation>Bei %1 Baud trägt die Leitung höchstens %2 Befehle/s (84-Byte-Rahmen, 10 Bit pro Byte): %3 Hz werden auf %2 Hz gesenkt.</translation>
+    </message>
+    <message>
+        <source>At %1 baud the line carries up to %2 commands/s.</source>
+        <translation>Bei %1 Baud trägt die Leitung bis zu %2 Befehle/s.</translation>
+    </message>
+    <message>
+        <source>emergency stop: not connected, nothing was sent</source>
+        <translation>Not-Halt: nicht verbunden, nichts gesendet</translation>
+    </message>
+    <message>
+        <source>Error: </source>
+        <translation>Fehler: </translation>
+    </message>
+    <message>
+        <source>Warning: </source>
+        <translation>Warnung: </translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Trennen</translation>
+    </message>
+    <message>
+        <source>Not connected.</source>
+        <translation>Nicht verbunden.</translation>
+    </message>
+    <message>
+        <source>No grasp to teleoperate.</source>
+        <translation>Kein Griff zum Fernsteuern.</translation>
+    </message>
+    <message>
+        <source>State: %1</source>
+        <translation>Zustand: %1</translation>
+    </message>
+    <message>
+        <source> — forces withheld: %1</source>
+        <extracomment>Forces are not sent while the solution is infeasible; only HEARTBEAT frames keep the link alive.</extracomment>
+        <translation> — Kräfte zurückgehalten: %1</translation>
+    </message>
+    <message>
+        <source>relaxed</source>
+        <translation>entspannt</translation>
+    </message>
+    <message>
+        <source>watchdog tripped</source>
+        <extracomment>The hand&apos;s own watchdog: it relaxes after 100 ms without a valid frame.</extracomment>
+        <translation>Watchdog ausgelöst</translation>
+    </message>
+    <message>
+        <source>refused an over-force command</source>
+        <translation>Befehl über der Kraftgrenze abgelehnt</translation>
+    </message>
+    <message>
+        <source>Hand: %1, max force %2 / %3 / %4 N; status: %5</source>
+        <translation>Hand: %1, Maximalkraft %2 / %3 / %4 N; Status: %5</translation>
+    </message>
+    <message>
+        <source>(none yet)</source>
+        <translation>(noch keine)</translation>
+    </message>
+    <message>
+        <source>armed</source>
+        <translation>scharf</translation>
+    </message>
+    <message>
+        <source>finger %1: no sensor</source>
+        <extracomment>Magnitude of the force a finger measures, in newtons; &quot;no sensor&quot; when the hand reports NaN.</extracomment>
+        <translation>Finger %1: kein Sensor</translation>
+    </message>
+    <message>
+        <source>finger %1: %2 N</source>
+        <translation>Finger %1: %2 N</translation>
+    </message>
+    <message>
+        <source>Measured forces: %1</source>
+        <translation>Gemessene Kräfte: %1</translation>
+    </message>
+    <message>
+        <source>Link at %1 Hz: sent %2 (commands %3, heartbeats %4, withheld %5); received %6 (telemetry %7); lost %8; CRC errors %9; bad frames %10; reconnects %11; telemetry to command %12 µs median, %13 µs max</source>
+        <translation>Verbindung mit %1 Hz: gesendet %2 (Befehle %3, Heartbeats %4, zurückgehalten %5); empfangen %6 (Telemetrie %7); verloren %8; CRC-Fehler %9; fehlerhafte Rahmen %10; Neuverbindungen %11; Telemetrie bis Befehl %12 µs Median, %13 µs maximal</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::MatricesView</name>
+    <message>
+        <source>Place three contacts to see the matrices.</source>
+        <translation>Setzen Sie drei Kontakte, um die Matrizen zu sehen.</translation>
+    </message>
+    <message>
+        <source>λ, internal-force coefficients (eq 6, |Nλ| = 1 at the initial grasp):</source>
+        <translation>λ, Koeffizienten der inneren Kraft (Gl. 6, |Nλ| = 1 beim Anfangsgriff):</translation>
+    </message>
+    <message>
+        <source>R, rotation since the initial grasp (Appendix B):</source>
+        <translation>R, Drehung seit dem Anfangsgriff (Anhang B):</translation>
+    </message>
+    <message>
+        <source>W, grasp matrix (eq 1), 6×9:</source>
+        <extracomment>W: the grasp matrix of eq 1, fingertip positions in metres</extracomment>
+        <translation>W, Greifmatrix (Gl. 1), 6×9:</translation>
+    </message>
+    <message>
+        <source>N = [N1 N2 N3], internal-force basis (eq 5), 9×3 (m):</source>
+        <extracomment>N: the internal-force basis of eq 5</extracomment>
+        <translation>N = [N1 N2 N3], Basis der inneren Kräfte (Gl. 5), 9×3 (m):</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::NumberField</name>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>a number is needed here</source>
+        <translation>hier wird eine Zahl benötigt</translation>
+    </message>
+    <message>
+        <source>expected a number, got “%1”</source>
+        <translation>Zahl erwartet, erhalten: „%1“</translation>
+    </message>
+    <message>
+        <source>must be greater than 0, got %1</source>
+        <translation>muss größer als 0 sein, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>must lie strictly between %1 and %2, got %3</source>
+        <translation>muss echt zwischen %1 und %2 liegen, erhalten: %3</translation>
+    </message>
+    <message>
+        <source>must be at least %1, got %2</source>
+        <translation>muss mindestens %1 sein, erhalten: %2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ParametersPanel</name>
+    <message>
+        <source>Change %1</source>
+        <translation>%1 ändern</translation>
+    </message>
+    <message>
+        <source>Friction</source>
+        <translation>Reibung</translation>
+    </message>
+    <message>
+        <source>μ₀</source>
+        <extracomment>mu0: the assumed friction coefficient of the paper (dimensionless)</extracomment>
+        <translation>μ₀</translation>
+    </message>
+    <message>
+        <source>Safety factor sf</source>
+        <extracomment>sf: the safety factor, strictly between 0 and 1</extracomment>
+        <translation>Sicherheitsfaktor sf</translation>
+    </message>
+    <message>
+        <source>Object</source>
+        <translation>Objekt</translation>
+    </message>
+    <message>
+        <source>Mass (kg)</source>
+        <extracomment>mass of the object in kilograms; empty uses the density</extracomment>
+        <translation>Masse (kg)</translation>
+    </message>
+    <message>
+        <source>Density (kg/m³)</source>
+        <extracomment>density in kilograms per cubic metre, used when no mass is given</extracomment>
+        <translation>Dichte (kg/m³)</translation>
+    </message>
+    <message>
+        <source>Override the centre of mass</source>
+        <translation>Schwerpunkt vorgeben</translation>
+    </message>
+    <message>
+        <source>Change the centre of mass</source>
+        <translation>Schwerpunkt ändern</translation>
+    </message>
+    <message>
+        <source>Centre of mass %1 (m)</source>
+        <extracomment>a coordinate of the centre of mass in the object frame, metres</extracomment>
+        <translation>Schwerpunkt %1 (m)</translation>
+    </message>
+    <message>
+        <source>External wrench (added to the weight)</source>
+        <translation>Äußere Dyname (zum Gewicht addiert)</translation>
+    </message>
+    <message>
+        <source>Fx (N)</source>
+        <extracomment>components of the external force (N) and moment (N·m) in the world frame</extracomment>
+        <translation>Fx (N)</translation>
+    </message>
+    <message>
+        <source>Fy (N)</source>
+        <translation>Fy (N)</translation>
+    </message>
+    <message>
+        <source>Fz (N)</source>
+        <translation>Fz (N)</translation>
+    </message>
+    <message>
+        <source>Mx (N·m)</source>
+        <translation>Mx (N·m)</translation>
+    </message>
+    <message>
+        <source>My (N·m)</source>
+        <translation>My (N·m)</translation>
+    </message>
+    <message>
+        <source>Mz (N·m)</source>
+        <translation>Mz (N·m)</translation>
+    </message>
+    <message>
+        <source>Fingers</source>
+        <translation>Finger</translation>
+    </message>
+    <message>
+        <source>Finger %1 force limit (N)</source>
+        <extracomment>largest force the finger can apply, newtons; empty means unlimited</extracomment>
+        <translation>Kraftgrenze Finger %1 (N)</translation>
+    </message>
+    <message>
+        <source>Finger %1 capsule radius (m)</source>
+        <translation>Kapselradius Finger %1 (m)</translation>
+    </message>
+    <message>
+        <source>Finger %1 capsule length (m)</source>
+        <translation>Kapsellänge Finger %1 (m)</translation>
+    </message>
+    <message>
+        <source>Display</source>
+        <translation>Anzeige</translation>
+    </message>
+    <message>
+        <source>Friction cones</source>
+        <translation>Reibkegel</translation>
+    </message>
+    <message>
+        <source>Manipulation forces</source>
+        <translation>Manipulationskräfte</translation>
+    </message>
+    <message>
+        <source>Internal forces</source>
+        <translation>Innere Kräfte</translation>
+    </message>
+    <message>
+        <source>Final forces</source>
+        <translation>Endkräfte</translation>
+    </message>
+    <message>
+        <source>Internal-force basis</source>
+        <translation>Basis der inneren Kräfte</translation>
+    </message>
+    <message>
+        <source>Screw axis</source>
+        <translation>Schraubenachse</translation>
+    </message>
+    <message>
+        <source>Ground grid</source>
+        <translation>Bodenraster</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Achsen</translation>
+    </message>
+    <message>
+        <source>Finger capsules</source>
+        <translation>Fingerkapseln</translation>
+    </message>
+    <message>
+        <source>Rotation gizmo</source>
+        <translation>Drehgriff</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::PlotsPanel</name>
+    <message>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <source>|ff%1|</source>
+        <translation>|ff%1|</translation>
+    </message>
+    <message>
+        <source>finger %1</source>
+        <translation>Finger %1</translation>
+    </message>
+    <message>
+        <source>Squeeze and final forces over the drag</source>
+        <extracomment>vertical axis of the force plot: newtons</extracomment>
+        <translation>Klemmkraft und Endkräfte während des Ziehens</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>Cone margins</source>
+        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
+        <translation>Kegelabstände</translation>
+    </message>
+    <message>
+        <source>degrees</source>
+        <translation>Grad</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>cannot write the image %1</source>
+        <translation>kann das Bild %1 nicht schreiben</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ResultsPanel</name>
+    <message>
+        <source>Squeeze k (N)</source>
+        <extracomment>k: the squeeze, the magnitude of the optimal internal force, newtons</extracomment>
+        <translation>Klemmkraft k (N)</translation>
+    </message>
+    <message>
+        <source>Feasible</source>
+        <translation>Zulässig</translation>
+    </message>
+    <message>
+        <source>Displacement case</source>
+        <translation>Verschiebungsfall</translation>
+    </message>
+    <message>
+        <source>Rotation angle (°)</source>
+        <translation>Drehwinkel (°)</translation>
+    </message>
+    <message>
+        <source>Screw axis</source>
+        <translation>Schraubenachse</translation>
+    </message>
+    <message>
+        <source>Pitch (mm)</source>
+        <extracomment>pitch: translation along the screw axis (eq 28), millimetres</extracomment>
+        <translation>Steigung (mm)</translation>
+    </message>
+    <message>
+        <source>Rigidity residual (mm)</source>
+        <extracomment>largest change of a fingertip distance since the initial grasp, millimetres</extracomment>
+        <translation>Starrheitsresiduum (mm)</translation>
+    </message>
+    <message>
+        <source>Finger 1</source>
+        <translation>Finger 1</translation>
+    </message>
+    <message>
+        <source>Finger 2</source>
+        <translation>Finger 2</translation>
+    </message>
+    <message>
+        <source>Finger 3</source>
+        <translation>Finger 3</translation>
+    </message>
+    <message>
+        <source>Manipulation force fm (N)</source>
+        <translation>Manipulationskraft fm (N)</translation>
+    </message>
+    <message>
+        <source>|fm| (N)</source>
+        <translation>|fm| (N)</translation>
+    </message>
+    <message>
+        <source>Final force ff (N)</source>
+        <translation>Endkraft ff (N)</translation>
+    </message>
+    <message>
+        <source>|ff| (N)</source>
+        <translation>|ff| (N)</translation>
+    </message>
+    <message>
+        <source>Cone margin (N)</source>
+        <extracomment>distance of the final force from the safety cone&apos;s surface</extracomment>
+        <translation>Kegelabstand (N)</translation>
+    </message>
+    <message>
+        <source>Cone margin (°)</source>
+        <translation>Kegelabstand (°)</translation>
+    </message>
+    <message>
+        <source>Lower bound aⱼ (N)</source>
+        <extracomment>a_j: the smallest k that puts this finger&apos;s force in its safety cone</extracomment>
+        <translation>Untere Schranke aⱼ (N)</translation>
+    </message>
+    <message>
+        <source>Critical</source>
+        <translation>Kritisch</translation>
+    </message>
+    <message>
+        <source>translation or none (eq 29)</source>
+        <translation>Translation oder keine (Gl. 29)</translation>
+    </message>
+    <message>
+        <source>general (eq 26)</source>
+        <translation>allgemein (Gl. 26)</translation>
+    </message>
+    <message>
+        <source>orthonormal triads (robust fallback)</source>
+        <translation>Orthonormale Dreibeine (robuster Ersatz)</translation>
+    </message>
+    <message>
+        <source>the fingertips slip: their distances changed by %1 mm</source>
+        <translation>die Fingerspitzen rutschen: ihre Abstände änderten sich um %1 mm</translation>
+    </message>
+    <message>
+        <source>slips at finger %1: no squeeze puts its force in the safety cone</source>
+        <translation>rutscht an Finger %1: keine Klemmkraft bringt seine Kraft in den Sicherheitskegel</translation>
+    </message>
+    <message>
+        <source>finger %1 needs %2 N, its limit is %3 N</source>
+        <translation>Finger %1 braucht %2 N, seine Grenze ist %3 N</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>no: %1</source>
+        <translation>nein: %1</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+    <message>
+        <source>none (stationary)</source>
+        <translation>keine (ruhend)</translation>
+    </message>
+    <message>
+        <source>Grasping force k·fg (N)</source>
+        <extracomment>the internal (grasping) force k·fg at this finger</extracomment>
+        <translation>Greifkraft k·fg (N)</translation>
+    </message>
+    <message>
+        <source>|k·fg| (N)</source>
+        <translation>|k·fg| (N)</translation>
+    </message>
+    <message>
+        <source>axis in the contact plane (eqs 30–33)</source>
+        <translation>Achse in der Kontaktebene (Gl. 30–33)</translation>
+    </message>
+    <message>
+        <source>axis along an edge (eqs 34–35)</source>
+        <translation>Achse entlang einer Kante (Gl. 34–35)</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,1451 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="es_ES">
+<context>
+    <name>PipelineSteps</name>
+    <message>
+        <source>1. Grasp matrix and internal-force basis</source>
+        <translation>1. Matriz de agarre y base de fuerzas internas</translation>
+    </message>
+    <message>
+        <source>eqs 1, 2, 5</source>
+        <translation>ecs. 1, 2, 5</translation>
+    </message>
+    <message>
+        <source>W = [I I I; [r1]× [r2]× [r3]×],  N1 = [r2−r1; r1−r2; 0], N2 = [r3−r1; 0; r1−r3], N3 = [0; r3−r2; r2−r3]</source>
+        <translation>W = [I I I; [r1]× [r2]× [r3]×],  N1 = [r2−r1; r1−r2; 0], N2 = [r3−r1; 0; r1−r3], N3 = [0; r3−r2; r2−r3]</translation>
+    </message>
+    <message>
+        <source>W N = 0: the three pairs push along the lines joining the contacts</source>
+        <translation>W N = 0: los tres pares empujan a lo largo de las rectas que unen los contactos</translation>
+    </message>
+    <message>
+        <source>2. Initial grasping force</source>
+        <translation>2. Fuerza de agarre inicial</translation>
+    </message>
+    <message>
+        <source>minimise (|fg1|−|fg2|)² + (|fg1|−|fg3|)² with fg = Nλ in the grasp cones (sf²·μ₀) and λᵀNᵀNλ = 1</source>
+        <translation>minimizar (|fg1|−|fg2|)² + (|fg1|−|fg3|)² con fg = Nλ en los conos de agarre (sf²·μ₀) y λᵀNᵀNλ = 1</translation>
+    </message>
+    <message>
+        <source>μ₀ = %1, sf = %2, grasp cone sf²μ₀ = %3</source>
+        <translation>μ₀ = %1, sf = %2, cono de agarre sf²μ₀ = %3</translation>
+    </message>
+    <message>
+        <source>λ = %1</source>
+        <translation>λ = %1</translation>
+    </message>
+    <message>
+        <source>objective (eq 8) = %1</source>
+        <translation>función objetivo (ec. 8) = %1</translation>
+    </message>
+    <message>
+        <source>largest smallest grasp-cone margin = %1</source>
+        <translation>mayor margen mínimo al cono de agarre = %1</translation>
+    </message>
+    <message>
+        <source>3. Manipulation force</source>
+        <translation>3. Fuerza de manipulación</translation>
+    </message>
+    <message>
+        <source>eqs 12, 13</source>
+        <translation>ecs. 12, 13</translation>
+    </message>
+    <message>
+        <source>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</source>
+        <translation>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</translation>
+    </message>
+    <message>
+        <source>Fe: F = %1 N</source>
+        <translation>Fe: F = %1 N</translation>
+    </message>
+    <message>
+        <source>Fe: M = %1 N·m</source>
+        <translation>Fe: M = %1 N·m</translation>
+    </message>
+    <message>
+        <source>4. Object displacement from the fingertips</source>
+        <translation>4. Desplazamiento del objeto a partir de las yemas</translation>
+    </message>
+    <message>
+        <source>b = tan(φ/2) s from x2 − x1 = b × (x2 + x1); φ = 2 atan|b|; d = s·(p2−p1); S = ½[(p2+p1) − (s·(p2+p1)) s + s × (p2−p1) / tan(φ/2)]</source>
+        <translation>b = tan(φ/2) s a partir de x2 − x1 = b × (x2 + x1); φ = 2 atan|b|; d = s·(p2−p1); S = ½[(p2+p1) − (s·(p2+p1)) s + s × (p2−p1) / tan(φ/2)]</translation>
+    </message>
+    <message>
+        <source>case: %1</source>
+        <translation>caso: %1</translation>
+    </message>
+    <message>
+        <source>φ = %1°</source>
+        <translation>φ = %1°</translation>
+    </message>
+    <message>
+        <source>s = %1</source>
+        <translation>s = %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>ninguno</translation>
+    </message>
+    <message>
+        <source>d = %1 mm</source>
+        <translation>d = %1 mm</translation>
+    </message>
+    <message>
+        <source>rigidity residual = %1 mm</source>
+        <translation>residuo de rigidez = %1 mm</translation>
+    </message>
+    <message>
+        <source>5. Current grasping force and normals</source>
+        <translation>5. Fuerza de agarre actual y normales</translation>
+    </message>
+    <message>
+        <source>eqs 36, 38</source>
+        <translation>ecs. 36, 38</translation>
+    </message>
+    <message>
+        <source>Fg = N(tips now) λ,  nⱼ = R nⱼ,initial</source>
+        <translation>Fg = N(yemas ahora) λ,  nⱼ = R nⱼ,inicial</translation>
+    </message>
+    <message>
+        <source>6. Per-finger bounds on k</source>
+        <translation>6. Cotas de k por dedo</translation>
+    </message>
+    <message>
+        <source>m = 1 + μ² = %1 (μ = sf·μ₀ = %2)</source>
+        <translation>m = 1 + μ² = %1 (μ = sf·μ₀ = %2)</translation>
+    </message>
+    <message>
+        <source>k = %1 N</source>
+        <translation>k = %1 N</translation>
+    </message>
+    <message>
+        <source>critical finger: %1</source>
+        <translation>dedo crítico: %1</translation>
+    </message>
+    <message>
+        <source>no finger is critical</source>
+        <translation>ningún dedo es crítico</translation>
+    </message>
+    <message>
+        <source>feasible</source>
+        <translation>factible</translation>
+    </message>
+    <message>
+        <source>not feasible</source>
+        <translation>no factible</translation>
+    </message>
+    <message>
+        <source>7. Optimal squeeze and final forces</source>
+        <translation>7. Apriete óptimo y fuerzas finales</translation>
+    </message>
+    <message>
+        <source>eqs 37, 41</source>
+        <translation>ecs. 37, 41</translation>
+    </message>
+    <message>
+        <source>k* = max(0, a1, a2, a3),  ffⱼ = fmⱼ + k* fgⱼ</source>
+        <translation>k* = max(0, a1, a2, a3),  ffⱼ = fmⱼ + k* fgⱼ</translation>
+    </message>
+    <message>
+        <source>eqs 7–11</source>
+        <translation>ecs. 7–11</translation>
+    </message>
+    <message>
+        <source>eqs 25–35</source>
+        <translation>ecs. 25–35</translation>
+    </message>
+    <message>
+        <source>eqs 37, 39–41</source>
+        <translation>ecs. 37, 39–41</translation>
+    </message>
+    <message>
+        <source>c0 = |fg|² − m(fg·n)², c1 = fg·fm − m(fg·n)(fm·n), c2 = |fm|² − m(fm·n)², aⱼ = (c1 + √(c1² − c0c2)) / (−c0)</source>
+        <translation>c0 = |fg|² − m(fg·n)², c1 = fg·fm − m(fg·n)(fm·n), c2 = |fm|² − m(fm·n)², aⱼ = (c1 + √(c1² − c0c2)) / (−c0)</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>Loading %1…</source>
+        <translation>Cargando %1…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>loading %1 was cancelled</source>
+        <translation>se canceló la carga de %1</translation>
+    </message>
+    <message>
+        <source>(%1; %2; %3)</source>
+        <extracomment>a 3-vector as shown in the panels; %1, %2, %3 are the x, y, z components</extracomment>
+        <translation>(%1; %2; %3)</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>no se puede escribir %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::Autosave</name>
+    <message>
+        <source>cannot create the recovery folder %1</source>
+        <translation>no se puede crear la carpeta de recuperación %1</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>no se puede leer %1</translation>
+    </message>
+    <message>
+        <source>%1: expected a trigrasp.recovery/1 object with a 16-number pose</source>
+        <translation>%1: se esperaba un objeto trigrasp.recovery/1 con una pose de 16 números</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::EditController</name>
+    <message>
+        <source>Place contact %1</source>
+        <translation>Colocar el contacto %1</translation>
+    </message>
+    <message>
+        <source>Clear contacts</source>
+        <translation>Quitar los contactos</translation>
+    </message>
+    <message>
+        <source>Reset object pose</source>
+        <translation>Restablecer la pose del objeto</translation>
+    </message>
+    <message>
+        <source>Move object</source>
+        <translation>Mover el objeto</translation>
+    </message>
+    <message>
+        <source>Rotate object</source>
+        <translation>Girar el objeto</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::Language</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Idioma</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::MainWindow</name>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Editar</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <extracomment>%1 names the edit to undo (&quot;Move the object&quot;); it may be empty</extracomment>
+        <translation>&amp;Deshacer</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <extracomment>%1 names the edit to redo; it may be empty</extracomment>
+        <translation>&amp;Rehacer</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Contacts</source>
+        <translation>&amp;Quitar contactos</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Object Pose</source>
+        <translation>&amp;Restablecer pose del objeto</translation>
+    </message>
+    <message>
+        <source>&amp;Autosave Interval…</source>
+        <translation>Intervalo de guardado &amp;automático…</translation>
+    </message>
+    <message>
+        <source>Autosave</source>
+        <extracomment>seconds between two autosaves; 0 turns autosave off</extracomment>
+        <translation>Guardado automático</translation>
+    </message>
+    <message>
+        <source>Seconds between autosaves (0: off):</source>
+        <translation>Segundos entre guardados automáticos (0: desactivado):</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ver</translation>
+    </message>
+    <message>
+        <source>&amp;Frame All</source>
+        <translation>&amp;Encuadrar todo</translation>
+    </message>
+    <message>
+        <source>F&amp;ull Screen</source>
+        <translation>&amp;Pantalla completa</translation>
+    </message>
+    <message>
+        <source>&amp;Projector Mode</source>
+        <translation>Modo &amp;proyector</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Archivo</translation>
+    </message>
+    <message>
+        <source>Interaction</source>
+        <translation>Interacción</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Cámara</translation>
+    </message>
+    <message>
+        <source>Move Object</source>
+        <translation>Mover objeto</translation>
+    </message>
+    <message>
+        <source>Rotate Object</source>
+        <translation>Girar objeto</translation>
+    </message>
+    <message>
+        <source>Place Contacts</source>
+        <translation>Colocar contactos</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Archivo</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Abrir…</translation>
+    </message>
+    <message>
+        <source>Open a Scene or a Mesh</source>
+        <translation>Abrir una escena o una malla</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;All files (*)</source>
+        <translation>Escenas de TriGrasp (*.trigrasp.json);;Mallas (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Examples</source>
+        <translation>&amp;Ejemplos</translation>
+    </message>
+    <message>
+        <source>No example scenes found</source>
+        <translation>No se encontraron escenas de ejemplo</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Abrir &amp;reciente</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Guardar</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Guardar &amp;como…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Salir</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportar</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Archivos CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>&amp;Forces as CSV…</source>
+        <translation>&amp;Fuerzas como CSV…</translation>
+    </message>
+    <message>
+        <source>Export Forces</source>
+        <translation>Exportar fuerzas</translation>
+    </message>
+    <message>
+        <source>&amp;History as CSV…</source>
+        <translation>&amp;Historial como CSV…</translation>
+    </message>
+    <message>
+        <source>Export History</source>
+        <translation>Exportar historial</translation>
+    </message>
+    <message>
+        <source>&amp;Plots as PNG…</source>
+        <translation>&amp;Gráficas como PNG…</translation>
+    </message>
+    <message>
+        <source>Export Plots</source>
+        <translation>Exportar gráficas</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Imágenes PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exportar</translation>
+    </message>
+    <message>
+        <source>&amp;Report…</source>
+        <translation>&amp;Informe…</translation>
+    </message>
+    <message>
+        <source>Export Report</source>
+        <translation>Exportar informe</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>cannot write the screenshot %1</source>
+        <translation>no se puede escribir la captura %1</translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation>No se puede guardar</translation>
+    </message>
+    <message>
+        <source>Save Scene</source>
+        <translation>Guardar escena</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json)</source>
+        <translation>Escenas de TriGrasp (*.trigrasp.json)</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Cambios sin guardar</translation>
+    </message>
+    <message>
+        <source>The grasp has unsaved changes. Save them?</source>
+        <translation>El agarre tiene cambios sin guardar. ¿Guardarlos?</translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation>Recuperar el trabajo sin guardar</translation>
+    </message>
+    <message>
+        <source>TriGrasp did not exit cleanly. Recover the unsaved work%1?</source>
+        <translation>TriGrasp no se cerró correctamente. ¿Recuperar el trabajo sin guardar%1?</translation>
+    </message>
+    <message>
+        <source> on %1</source>
+        <translation> en %1</translation>
+    </message>
+    <message>
+        <source>Recovery failed</source>
+        <translation>La recuperación falló</translation>
+    </message>
+    <message>
+        <source>Comparisons</source>
+        <translation>Comparaciones</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parámetros</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Resultados</translation>
+    </message>
+    <message>
+        <source>Matrices</source>
+        <translation>Matrices</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Gráficas</translation>
+    </message>
+    <message>
+        <source>Classroom</source>
+        <translation>Aula</translation>
+    </message>
+    <message>
+        <source>Hand</source>
+        <translation>Mano</translation>
+    </message>
+    <message>
+        <source>OpenGL</source>
+        <translation>OpenGL</translation>
+    </message>
+    <message>
+        <source>The 3D view cannot start: %1</source>
+        <translation>La vista 3D no puede iniciarse: %1</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Sin título</translation>
+    </message>
+    <message>
+        <source>%1[*] — TriGrasp</source>
+        <translation>%1[*] — TriGrasp</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>No se puede abrir</translation>
+    </message>
+    <message>
+        <source>%1 could not be opened:
+%2</source>
+        <translation>No se pudo abrir %1:
+%2</translation>
+    </message>
+    <message>
+        <source>No surface under the cursor</source>
+        <translation>No hay ninguna superficie bajo el cursor</translation>
+    </message>
+    <message>
+        <source>k = %1 N, feasible</source>
+        <extracomment>k is the squeeze in newtons</extracomment>
+        <translation>k = %1 N, factible</translation>
+    </message>
+    <message>
+        <source>k = %1 N, not feasible: %2</source>
+        <translation>k = %1 N, no factible: %2</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Deshacer %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Rehacer %1</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::RecentFiles</name>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>No recent files</source>
+        <translation>No hay archivos recientes</translation>
+    </message>
+    <message>
+        <source>Clear the list</source>
+        <translation>Vaciar la lista</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::CommandSource</name>
+    <message>
+        <source>no feasible force solution</source>
+        <translation>no hay solución de fuerzas factible</translation>
+    </message>
+    <message>
+        <source>finger %1 would need %2 N, above its limit of %3 N</source>
+        <extracomment>The force (in newtons) a finger would have to apply exceeds the hand&apos;s limit for it.</extracomment>
+        <translation>el dedo %1 necesitaría %2 N, por encima de su límite de %3 N</translation>
+    </message>
+    <message>
+        <source>the force solution is not finite</source>
+        <translation>la solución de fuerzas no es finita</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::CsvLog</name>
+    <message>
+        <source>cannot write the log %1: %2</source>
+        <translation>no se puede escribir el registro %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::SerialLink</name>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>no se puede abrir %1: %2</translation>
+    </message>
+    <message>
+        <source>cannot set %1 to %2 baud 8N1: %3</source>
+        <translation>no se puede configurar %1 a %2 baudios 8N1: %3</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::Session</name>
+    <message>
+        <source>closed</source>
+        <translation>cerrada</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>conectando</translation>
+    </message>
+    <message>
+        <source>approaching</source>
+        <extracomment>Fingers moving to the planned grasp before any force is commanded.</extracomment>
+        <translation>aproximando</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>transmitiendo</translation>
+    </message>
+    <message>
+        <source>holding</source>
+        <translation>en espera</translation>
+    </message>
+    <message>
+        <source>emergency stopped</source>
+        <translation>parada de emergencia</translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation>reconectando</translation>
+    </message>
+    <message>
+        <source>waiting for the port</source>
+        <translation>esperando el puerto</translation>
+    </message>
+    <message>
+        <source>rate must be a positive number of commands per second, got %1</source>
+        <translation>la frecuencia debe ser un número positivo de órdenes por segundo; se recibió %1</translation>
+    </message>
+    <message>
+        <source>rate lowered from %1 Hz to %2 Hz: at %3 baud one direction carries at most %2 frames of 84 bytes per second (10 bits per byte)</source>
+        <extracomment>Frames of the hand link; &quot;baud&quot; is the serial line speed in bits per second.</extracomment>
+        <translation>frecuencia reducida de %1 Hz a %2 Hz: a %3 baudios una dirección transporta como máximo %2 tramas de 84 bytes por segundo (10 bits por byte)</translation>
+    </message>
+    <message>
+        <source>emergency stop: the port is not open, no ESTOP could be sent</source>
+        <translation>parada de emergencia: el puerto no está abierto, no se pudo enviar ESTOP</translation>
+    </message>
+    <message>
+        <source>emergency stop sent: the hand relaxes and stays relaxed until the next HELLO</source>
+        <translation>parada de emergencia enviada: la mano se relaja y sigue relajada hasta el próximo HELLO</translation>
+    </message>
+    <message>
+        <source>lost the port %1 (%2): stopped commanding; reopening it every %3 ms</source>
+        <translation>se perdió el puerto %1 (%2): órdenes detenidas; se reabre cada %3 ms</translation>
+    </message>
+    <message>
+        <source>the hand acknowledged the emergency stop</source>
+        <translation>la mano confirmó la parada de emergencia</translation>
+    </message>
+    <message>
+        <source>the hand reports error %1: %2</source>
+        <translation>la mano informa del error %1: %2</translation>
+    </message>
+    <message>
+        <source>the hand speaks protocol version %1, expected %2</source>
+        <translation>la mano usa la versión de protocolo %1; se esperaba %2</translation>
+    </message>
+    <message>
+        <source>the hand reports %1 fingers, expected 3</source>
+        <translation>la mano informa de %1 dedos; se esperaban 3</translation>
+    </message>
+    <message>
+        <source>the hand reports max_force %1 N for finger %2, expected a positive number</source>
+        <extracomment>max_force is the largest force (newtons) a finger may be commanded to apply.</extracomment>
+        <translation>la mano informa max_force %1 N para el dedo %2; se esperaba un número positivo</translation>
+    </message>
+    <message>
+        <source>connected to %1 (max force %2, %3, %4 N); %5</source>
+        <extracomment>The fingers first move to the planned grasp with zero force.</extracomment>
+        <translation>conectado a %1 (fuerza máxima %2, %3, %4 N); %5</translation>
+    </message>
+    <message>
+        <source>an unnamed hand</source>
+        <translation>una mano sin nombre</translation>
+    </message>
+    <message>
+        <source>approaching the grasp at %1 Hz</source>
+        <translation>aproximando el agarre a %1 Hz</translation>
+    </message>
+    <message>
+        <source>holding until asked to stream</source>
+        <translation>en espera hasta que se pida transmitir</translation>
+    </message>
+    <message>
+        <source>the hand&apos;s watchdog tripped: it got no frame for 100 ms and relaxed</source>
+        <translation>saltó el watchdog de la mano: no recibió ninguna trama durante 100 ms y se relajó</translation>
+    </message>
+    <message>
+        <source>the hand refused a command above its force limit</source>
+        <translation>la mano rechazó una orden por encima de su límite de fuerza</translation>
+    </message>
+    <message>
+        <source>the hand relaxed on its own (status 0x%1): re-arming it with HELLO and a new approach</source>
+        <translation>la mano se relajó por sí sola (estado 0x%1): se rearma con HELLO y una nueva aproximación</translation>
+    </message>
+    <message>
+        <source>approach done: every fingertip within %1 mm of its target; commanding forces</source>
+        <translation>aproximación terminada: cada yema está a menos de %1 mm de su objetivo; se ordenan fuerzas</translation>
+    </message>
+    <message>
+        <source>force solution feasible again: commanding forces</source>
+        <translation>la solución de fuerzas vuelve a ser factible: se ordenan fuerzas</translation>
+    </message>
+    <message>
+        <source>not sending forces, staying on HEARTBEAT: %1</source>
+        <translation>no se envían fuerzas, se mantiene HEARTBEAT: %1</translation>
+    </message>
+    <message>
+        <source>the port %1 is back</source>
+        <translation>el puerto %1 ha vuelto</translation>
+    </message>
+    <message>
+        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK; still trying</source>
+        <translation>ninguna mano respondió: %1 tramas HELLO separadas %2 ms en %3 no recibieron HELLO_ACK; se sigue intentando</translation>
+    </message>
+    <message>
+        <source>no TELEMETRY for %1 ms: stopped commanding; reconnecting with HELLO and a new approach</source>
+        <translation>sin TELEMETRY durante %1 ms: órdenes detenidas; reconectando con HELLO y una nueva aproximación</translation>
+    </message>
+    <message>
+        <source>approach failed: after %1 s finger %2 is still %3 mm from its target (tolerance %4 mm); not commanding forces</source>
+        <translation>la aproximación falló: tras %1 s el dedo %2 sigue a %3 mm de su objetivo (tolerancia %4 mm); no se ordenan fuerzas</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::TeleopLoop</name>
+    <message>
+        <source>the fingertips slip: they no longer move rigidly with the object</source>
+        <extracomment>Slip: the fingertips no longer move as one rigid body with the object.</extracomment>
+        <translation>las yemas deslizan: ya no se mueven rígidamente con el objeto</translation>
+    </message>
+    <message>
+        <source>no squeeze k keeps the force of finger %1 inside its friction cone</source>
+        <extracomment>k is the squeeze (internal force scale); the friction cone bounds a fingertip force.</extracomment>
+        <translation>ningún apriete k mantiene la fuerza del dedo %1 dentro de su cono de fricción</translation>
+    </message>
+    <message>
+        <source>finger %1 would need %2 N, above its force limit</source>
+        <translation>el dedo %1 necesitaría %2 N, por encima de su límite de fuerza</translation>
+    </message>
+    <message>
+        <source>the initial grasp is not feasible</source>
+        <translation>el agarre inicial no es factible</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ClassroomPanel</name>
+    <message>
+        <source>Inputs</source>
+        <translation>Entradas</translation>
+    </message>
+    <message>
+        <source>Numbers</source>
+        <translation>Valores</translation>
+    </message>
+    <message>
+        <source>◀ Previous</source>
+        <translation>◀ Anterior</translation>
+    </message>
+    <message>
+        <source>Next ▶</source>
+        <translation>Siguiente ▶</translation>
+    </message>
+    <message>
+        <source>Projector mode</source>
+        <translation>Modo proyector</translation>
+    </message>
+    <message>
+        <source>Step through</source>
+        <translation>Paso a paso</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ComparisonsView</name>
+    <message>
+        <source>Quantity</source>
+        <translation>Magnitud</translation>
+    </message>
+    <message>
+        <source>Exact / closed form</source>
+        <translation>Exacta / forma cerrada</translation>
+    </message>
+    <message>
+        <source>Paper literal / full optimum</source>
+        <translation>Literal del artículo / óptimo completo</translation>
+    </message>
+    <message>
+        <source>Difference</source>
+        <translation>Diferencia</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <extracomment>multiplications / additions, as in the paper&apos;s Table 1</extracomment>
+        <translation>Etapa</translation>
+    </message>
+    <message>
+        <source>Measured (mul / add)</source>
+        <translation>Medido (mult. / sum.)</translation>
+    </message>
+    <message>
+        <source>Paper Table 1 (mul / add)</source>
+        <translation>Tabla 1 del artículo (mult. / sum.)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s literal variants and the full optimum, for the current state</source>
+        <translation>Las variantes literales del artículo y el óptimo completo, para el estado actual</translation>
+    </message>
+    <message>
+        <source>Operation counts per frame, measured on a counting scalar</source>
+        <translation>Operaciones por fotograma, medidas con un escalar contador</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>unavailable</source>
+        <translation>no disponible</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>k (N)</source>
+        <translation>k (N)</translation>
+    </message>
+    <message>
+        <source>differ</source>
+        <translation>difieren</translation>
+    </message>
+    <message>
+        <source>agree</source>
+        <translation>coinciden</translation>
+    </message>
+    <message>
+        <source>squeeze |Nλ| (N), closed form vs full optimum</source>
+        <extracomment>squeeze: the magnitude of the internal force |N lambda|, newtons</extracomment>
+        <translation>apriete |Nλ| (N), forma cerrada frente a óptimo completo</translation>
+    </message>
+    <message>
+        <source>not converged</source>
+        <translation>no convergió</translation>
+    </message>
+    <message>
+        <source>time (µs), one full step vs the optimum</source>
+        <extracomment>time of one step in microseconds</extracomment>
+        <translation>tiempo (µs), un paso completo frente al óptimo</translation>
+    </message>
+    <message>
+        <source>×%1</source>
+        <translation>×%1</translation>
+    </message>
+    <message>
+        <source>|fm%1| (N), eq 13 vs reduced eqs 21–24</source>
+        <extracomment>fm: manipulation force; the paper&apos;s reduced scheme is eqs 21-24</extracomment>
+        <translation>|fm%1| (N), ec. 13 frente a ecs. reducidas 21–24</translation>
+    </message>
+    <message>
+        <source>bound a%1 (N), eqs 39–41</source>
+        <translation>cota a%1 (N), ecs. 39–41</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::GraspDocument</name>
+    <message numerus="yes">
+        <source>Place %n more contact(s) on the object</source>
+        <translation>
+            <numerusform>Coloque %n contacto más en el objeto</numerusform>
+            <numerusform>Coloque %n contactos más en el objeto</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the object</source>
+        <translation>el objeto</translation>
+    </message>
+    <message>
+        <source>the table</source>
+        <translation>la mesa</translation>
+    </message>
+    <message>
+        <source>box %1</source>
+        <translation>caja %1</translation>
+    </message>
+    <message>
+        <source>finger %1</source>
+        <translation>dedo %1</translation>
+    </message>
+    <message>
+        <source>%1 collides with %2 (%3 mm deep)</source>
+        <extracomment>%1 and %2 are bodies such as &quot;finger 3&quot; and &quot;the table&quot;; %3 the penetration depth</extracomment>
+        <translation>%1 colisiona con %2 (%3 mm de profundidad)</translation>
+    </message>
+    <message>
+        <source>Invalid grasp: %1</source>
+        <translation>Agarre no válido: %1</translation>
+    </message>
+    <message>
+        <source>No feasible initial grasp: no internal force lies inside all three grasp cones (worst at finger %1)</source>
+        <translation>No hay agarre inicial factible: ninguna fuerza interna queda dentro de los tres conos de agarre (el peor, el dedo %1)</translation>
+    </message>
+    <message>
+        <source>Fingertips slip: distances changed by %1 mm</source>
+        <translation>Las yemas deslizan: las distancias cambiaron %1 mm</translation>
+    </message>
+    <message>
+        <source>Slips at finger %1</source>
+        <translation>Desliza en el dedo %1</translation>
+    </message>
+    <message>
+        <source>Finger %1 needs %2 N, its limit is %3 N</source>
+        <translation>El dedo %1 necesita %2 N, su límite es %3 N</translation>
+    </message>
+    <message>
+        <source>k = %1 N</source>
+        <translation>k = %1 N</translation>
+    </message>
+    <message>
+        <source>critical finger: %1</source>
+        <translation>dedo crítico: %1</translation>
+    </message>
+    <message>
+        <source>no finger is critical</source>
+        <translation>ningún dedo es crítico</translation>
+    </message>
+    <message>
+        <source>arrow scale: 1 N = %1 mm</source>
+        <extracomment>length of a force arrow on screen per newton of force</extracomment>
+        <translation>escala de flechas: 1 N = %1 mm</translation>
+    </message>
+    <message>
+        <source>internal-force basis N1, N2, N3: λ = (%1, %2, %3)</source>
+        <extracomment>lambda are the coefficients of the internal force on the basis N1, N2, N3 (eq 6)</extracomment>
+        <translation>base de fuerzas internas N1, N2, N3: λ = (%1, %2, %3)</translation>
+    </message>
+    <message>
+        <source>screw axis: %1°, %2 mm along the axis</source>
+        <extracomment>screw displacement of the object: rotation angle and translation along the axis (pitch)</extracomment>
+        <translation>eje helicoidal: %1°, %2 mm a lo largo del eje</translation>
+    </message>
+    <message>
+        <source>blue: manipulation force</source>
+        <translation>azul: fuerza de manipulación</translation>
+    </message>
+    <message>
+        <source>magenta: final force</source>
+        <translation>magenta: fuerza final</translation>
+    </message>
+    <message>
+        <source>orange: internal force k·fg</source>
+        <translation>naranja: fuerza interna k·fg</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::HandPanel</name>
+    <message>
+        <source>Serial port of the hand, or a path such as /dev/pts/3</source>
+        <translation>Puerto serie de la mano, o una ruta como /dev/pts/3</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Actualizar</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <extracomment>Hz: commands per second sent to the hand.</extracomment>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source>Follow hand</source>
+        <extracomment>Follow hand: the object&apos;s pose is computed from the hand&apos;s measured fingertips.</extracomment>
+        <translation>Seguir la mano</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <extracomment>Drive: the object dragged in the viewport sets the fingertip targets.</extracomment>
+        <translation>Conducir</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Conectar</translation>
+    </message>
+    <message>
+        <source>Stream</source>
+        <translation>Transmitir</translation>
+    </message>
+    <message>
+        <source>Approach the planned grasp, then stream fingertip forces</source>
+        <translation>Aproximar el agarre planificado y luego transmitir las fuerzas en las yemas</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Esc)</source>
+        <translation>PARADA DE EMERGENCIA (Esc)</translation>
+    </message>
+    <message>
+        <source>Sends ESTOP: the hand relaxes every finger at once</source>
+        <translation>Envía ESTOP: la mano relaja todos los dedos a la vez</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Puerto</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>Baudios</translation>
+    </message>
+    <message>
+        <source>Rate</source>
+        <translation>Frecuencia</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modo</translation>
+    </message>
+    <message>
+        <source>At %1 baud the line carries at most %2 commands/s (84-byte frames, 10 bits per byte): %3 Hz will be lowered to %2 Hz.</source>
+        <translation>A %1 baudios la línea transporta como máximo %2 órdenes/s (tramas de 84 bytes, 10 bits por byte): %3 Hz se reducirán a %2 Hz.</translation>
+    </message>
+    <message>
+        <source>At %1 baud the line carries up to %2 commands/s.</source>
+        <translation>A %1 baudios la línea transporta hasta %2 órdenes/s.</translation>
+    </message>
+    <message>
+        <source>emergency stop: not connected, nothing was sent</source>
+        <translation>parada de emergencia: sin conexión, no se envió nada</translation>
+    </message>
+    <message>
+        <source>Error: </source>
+        <translation>Error: </translation>
+    </message>
+    <message>
+        <source>Warning: </source>
+        <translation>Aviso: </translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Desconectar</translation>
+    </message>
+    <message>
+        <source>Not connected.</source>
+        <translation>Sin conexión.</translation>
+    </message>
+    <message>
+        <source>No grasp to teleoperate.</source>
+        <translation>No hay agarre que teleoperar.</translation>
+    </message>
+    <message>
+        <source>State: %1</source>
+        <translation>Estado: %1</translation>
+    </message>
+    <message>
+        <source> — forces withheld: %1</source>
+        <extracomment>Forces are not sent while the solution is infeasible; only HEARTBEAT frames keep the link alive.</extracomment>
+        <translation> — fuerzas retenidas: %1</translation>
+    </message>
+    <message>
+        <source>relaxed</source>
+        <translation>relajada</translation>
+    </message>
+    <message>
+        <source>watchdog tripped</source>
+        <extracomment>The hand&apos;s own watchdog: it relaxes after 100 ms without a valid frame.</extracomment>
+        <translation>watchdog disparado</translation>
+    </message>
+    <message>
+        <source>refused an over-force command</source>
+        <translation>rechazó una orden con exceso de fuerza</translation>
+    </message>
+    <message>
+        <source>Hand: %1, max force %2 / %3 / %4 N; status: %5</source>
+        <translation>Mano: %1, fuerza máxima %2 / %3 / %4 N; estado: %5</translation>
+    </message>
+    <message>
+        <source>(none yet)</source>
+        <translation>(ninguna aún)</translation>
+    </message>
+    <message>
+        <source>armed</source>
+        <translation>armada</translation>
+    </message>
+    <message>
+        <source>finger %1: no sensor</source>
+        <extracomment>Magnitude of the force a finger measures, in newtons; &quot;no sensor&quot; when the hand reports NaN.</extracomment>
+        <translation>dedo %1: sin sensor</translation>
+    </message>
+    <message>
+        <source>finger %1: %2 N</source>
+        <translation>dedo %1: %2 N</translation>
+    </message>
+    <message>
+        <source>Measured forces: %1</source>
+        <translation>Fuerzas medidas: %1</translation>
+    </message>
+    <message>
+        <source>Link at %1 Hz: sent %2 (commands %3, heartbeats %4, withheld %5); received %6 (telemetry %7); lost %8; CRC errors %9; bad frames %10; reconnects %11; telemetry to command %12 µs median, %13 µs max</source>
+        <translation>Enlace a %1 Hz: enviadas %2 (órdenes %3, latidos %4, retenidas %5); recibidas %6 (telemetría %7); perdidas %8; errores CRC %9; tramas erróneas %10; reconexiones %11; de telemetría a orden %12 µs mediana, %13 µs máximo</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::MatricesView</name>
+    <message>
+        <source>Place three contacts to see the matrices.</source>
+        <translation>Coloque tres contactos para ver las matrices.</translation>
+    </message>
+    <message>
+        <source>λ, internal-force coefficients (eq 6, |Nλ| = 1 at the initial grasp):</source>
+        <translation>λ, coeficientes de la fuerza interna (ec. 6, |Nλ| = 1 en el agarre inicial):</translation>
+    </message>
+    <message>
+        <source>R, rotation since the initial grasp (Appendix B):</source>
+        <translation>R, rotación desde el agarre inicial (apéndice B):</translation>
+    </message>
+    <message>
+        <source>W, grasp matrix (eq 1), 6×9:</source>
+        <extracomment>W: the grasp matrix of eq 1, fingertip positions in metres</extracomment>
+        <translation>W, matriz de agarre (ec. 1), 6×9:</translation>
+    </message>
+    <message>
+        <source>N = [N1 N2 N3], internal-force basis (eq 5), 9×3 (m):</source>
+        <extracomment>N: the internal-force basis of eq 5</extracomment>
+        <translation>N = [N1 N2 N3], base de fuerzas internas (ec. 5), 9×3 (m):</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::NumberField</name>
+    <message>
+        <source>none</source>
+        <translation>ninguno</translation>
+    </message>
+    <message>
+        <source>a number is needed here</source>
+        <translation>aquí se necesita un número</translation>
+    </message>
+    <message>
+        <source>expected a number, got “%1”</source>
+        <translation>se esperaba un número; se recibió «%1»</translation>
+    </message>
+    <message>
+        <source>must be greater than 0, got %1</source>
+        <translation>debe ser mayor que 0; se recibió %1</translation>
+    </message>
+    <message>
+        <source>must lie strictly between %1 and %2, got %3</source>
+        <translation>debe estar estrictamente entre %1 y %2; se recibió %3</translation>
+    </message>
+    <message>
+        <source>must be at least %1, got %2</source>
+        <translation>debe ser al menos %1; se recibió %2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ParametersPanel</name>
+    <message>
+        <source>Change %1</source>
+        <translation>Cambiar %1</translation>
+    </message>
+    <message>
+        <source>Friction</source>
+        <translation>Fricción</translation>
+    </message>
+    <message>
+        <source>μ₀</source>
+        <extracomment>mu0: the assumed friction coefficient of the paper (dimensionless)</extracomment>
+        <translation>μ₀</translation>
+    </message>
+    <message>
+        <source>Safety factor sf</source>
+        <extracomment>sf: the safety factor, strictly between 0 and 1</extracomment>
+        <translation>Factor de seguridad sf</translation>
+    </message>
+    <message>
+        <source>Object</source>
+        <translation>Objeto</translation>
+    </message>
+    <message>
+        <source>Mass (kg)</source>
+        <extracomment>mass of the object in kilograms; empty uses the density</extracomment>
+        <translation>Masa (kg)</translation>
+    </message>
+    <message>
+        <source>Density (kg/m³)</source>
+        <extracomment>density in kilograms per cubic metre, used when no mass is given</extracomment>
+        <translation>Densidad (kg/m³)</translation>
+    </message>
+    <message>
+        <source>Override the centre of mass</source>
+        <translation>Fijar el centro de masas</translation>
+    </message>
+    <message>
+        <source>Change the centre of mass</source>
+        <translation>Cambiar el centro de masas</translation>
+    </message>
+    <message>
+        <source>Centre of mass %1 (m)</source>
+        <extracomment>a coordinate of the centre of mass in the object frame, metres</extracomment>
+        <translation>Centro de masas %1 (m)</translation>
+    </message>
+    <message>
+        <source>External wrench (added to the weight)</source>
+        <translation>Torsor externo (sumado al peso)</translation>
+    </message>
+    <message>
+        <source>Fx (N)</source>
+        <extracomment>components of the external force (N) and moment (N·m) in the world frame</extracomment>
+        <translation>Fx (N)</translation>
+    </message>
+    <message>
+        <source>Fy (N)</source>
+        <translation>Fy (N)</translation>
+    </message>
+    <message>
+        <source>Fz (N)</source>
+        <translation>Fz (N)</translation>
+    </message>
+    <message>
+        <source>Mx (N·m)</source>
+        <translation>Mx (N·m)</translation>
+    </message>
+    <message>
+        <source>My (N·m)</source>
+        <translation>My (N·m)</translation>
+    </message>
+    <message>
+        <source>Mz (N·m)</source>
+        <translation>Mz (N·m)</translation>
+    </message>
+    <message>
+        <source>Fingers</source>
+        <translation>Dedos</translation>
+    </message>
+    <message>
+        <source>Finger %1 force limit (N)</source>
+        <extracomment>largest force the finger can apply, newtons; empty means unlimited</extracomment>
+        <translation>Límite de fuerza del dedo %1 (N)</translation>
+    </message>
+    <message>
+        <source>Finger %1 capsule radius (m)</source>
+        <translation>Radio de la cápsula del dedo %1 (m)</translation>
+    </message>
+    <message>
+        <source>Finger %1 capsule length (m)</source>
+        <translation>Longitud de la cápsula del dedo %1 (m)</translation>
+    </message>
+    <message>
+        <source>Display</source>
+        <translation>Visualización</translation>
+    </message>
+    <message>
+        <source>Friction cones</source>
+        <translation>Conos de fricción</translation>
+    </message>
+    <message>
+        <source>Manipulation forces</source>
+        <translation>Fuerzas de manipulación</translation>
+    </message>
+    <message>
+        <source>Internal forces</source>
+        <translation>Fuerzas internas</translation>
+    </message>
+    <message>
+        <source>Final forces</source>
+        <translation>Fuerzas finales</translation>
+    </message>
+    <message>
+        <source>Internal-force basis</source>
+        <translation>Base de fuerzas internas</translation>
+    </message>
+    <message>
+        <source>Screw axis</source>
+        <translation>Eje helicoidal</translation>
+    </message>
+    <message>
+        <source>Ground grid</source>
+        <translation>Rejilla del suelo</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Ejes</translation>
+    </message>
+    <message>
+        <source>Finger capsules</source>
+        <translation>Cápsulas de los dedos</translation>
+    </message>
+    <message>
+        <source>Rotation gizmo</source>
+        <translation>Control de rotación</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::PlotsPanel</name>
+    <message>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <source>|ff%1|</source>
+        <translation>|ff%1|</translation>
+    </message>
+    <message>
+        <source>finger %1</source>
+        <translation>dedo %1</translation>
+    </message>
+    <message>
+        <source>Squeeze and final forces over the drag</source>
+        <extracomment>vertical axis of the force plot: newtons</extracomment>
+        <translation>Apriete y fuerzas finales durante el arrastre</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>Cone margins</source>
+        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
+        <translation>Márgenes al cono</translation>
+    </message>
+    <message>
+        <source>degrees</source>
+        <translation>grados</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>paso</translation>
+    </message>
+    <message>
+        <source>cannot write the image %1</source>
+        <translation>no se puede escribir la imagen %1</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ResultsPanel</name>
+    <message>
+        <source>Squeeze k (N)</source>
+        <extracomment>k: the squeeze, the magnitude of the optimal internal force, newtons</extracomment>
+        <translation>Apriete k (N)</translation>
+    </message>
+    <message>
+        <source>Feasible</source>
+        <translation>Factible</translation>
+    </message>
+    <message>
+        <source>Displacement case</source>
+        <translation>Caso de desplazamiento</translation>
+    </message>
+    <message>
+        <source>Rotation angle (°)</source>
+        <translation>Ángulo de rotación (°)</translation>
+    </message>
+    <message>
+        <source>Screw axis</source>
+        <translation>Eje helicoidal</translation>
+    </message>
+    <message>
+        <source>Pitch (mm)</source>
+        <extracomment>pitch: translation along the screw axis (eq 28), millimetres</extracomment>
+        <translation>Paso (mm)</translation>
+    </message>
+    <message>
+        <source>Rigidity residual (mm)</source>
+        <extracomment>largest change of a fingertip distance since the initial grasp, millimetres</extracomment>
+        <translation>Residuo de rigidez (mm)</translation>
+    </message>
+    <message>
+        <source>Finger 1</source>
+        <translation>Dedo 1</translation>
+    </message>
+    <message>
+        <source>Finger 2</source>
+        <translation>Dedo 2</translation>
+    </message>
+    <message>
+        <source>Finger 3</source>
+        <translation>Dedo 3</translation>
+    </message>
+    <message>
+        <source>Manipulation force fm (N)</source>
+        <translation>Fuerza de manipulación fm (N)</translation>
+    </message>
+    <message>
+        <source>|fm| (N)</source>
+        <translation>|fm| (N)</translation>
+    </message>
+    <message>
+        <source>Final force ff (N)</source>
+        <translation>Fuerza final ff (N)</translation>
+    </message>
+    <message>
+        <source>|ff| (N)</source>
+        <translation>|ff| (N)</translation>
+    </message>
+    <message>
+        <source>Cone margin (N)</source>
+        <extracomment>distance of the final force from the safety cone&apos;s surface</extracomment>
+        <translation>Margen al cono (N)</translation>
+    </message>
+    <message>
+        <source>Cone margin (°)</source>
+        <translation>Margen al cono (°)</translation>
+    </message>
+    <message>
+        <source>Lower bound aⱼ (N)</source>
+        <extracomment>a_j: the smallest k that puts this finger&apos;s force in its safety cone</extracomment>
+        <translation>Cota inferior aⱼ (N)</translation>
+    </message>
+    <message>
+        <source>Critical</source>
+        <translation>Crítico</translation>
+    </message>
+    <message>
+        <source>translation or none (eq 29)</source>
+        <translation>traslación o ninguno (ec. 29)</translation>
+    </message>
+    <message>
+        <source>general (eq 26)</source>
+        <translation>general (ec. 26)</translation>
+    </message>
+    <message>
+        <source>orthonormal triads (robust fallback)</source>
+        <translation>triedros ortonormales (alternativa robusta)</translation>
+    </message>
+    <message>
+        <source>the fingertips slip: their distances changed by %1 mm</source>
+        <translation>las yemas deslizan: sus distancias cambiaron %1 mm</translation>
+    </message>
+    <message>
+        <source>slips at finger %1: no squeeze puts its force in the safety cone</source>
+        <translation>desliza en el dedo %1: ningún apriete lleva su fuerza al cono de seguridad</translation>
+    </message>
+    <message>
+        <source>finger %1 needs %2 N, its limit is %3 N</source>
+        <translation>el dedo %1 necesita %2 N, su límite es %3 N</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>no: %1</source>
+        <translation>no: %1</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>sí</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <source>none (stationary)</source>
+        <translation>ninguno (en reposo)</translation>
+    </message>
+    <message>
+        <source>Grasping force k·fg (N)</source>
+        <extracomment>the internal (grasping) force k·fg at this finger</extracomment>
+        <translation>Fuerza de agarre k·fg (N)</translation>
+    </message>
+    <message>
+        <source>|k·fg| (N)</source>
+        <translation>|k·fg| (N)</translation>
+    </message>
+    <message>
+        <source>axis in the contact plane (eqs 30–33)</source>
+        <translation>eje en el plano de contacto (ecs. 30–33)</translation>
+    </message>
+    <message>
+        <source>axis along an edge (eqs 34–35)</source>
+        <translation>eje a lo largo de una arista (ecs. 34–35)</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,1451 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="fr_FR">
+<context>
+    <name>PipelineSteps</name>
+    <message>
+        <source>1. Grasp matrix and internal-force basis</source>
+        <translation>1. Matrice de préhension et base des forces internes</translation>
+    </message>
+    <message>
+        <source>eqs 1, 2, 5</source>
+        <translation>éq. 1, 2, 5</translation>
+    </message>
+    <message>
+        <source>W = [I I I; [r1]× [r2]× [r3]×],  N1 = [r2−r1; r1−r2; 0], N2 = [r3−r1; 0; r1−r3], N3 = [0; r3−r2; r2−r3]</source>
+        <translation>W = [I I I; [r1]× [r2]× [r3]×],  N1 = [r2−r1; r1−r2; 0], N2 = [r3−r1; 0; r1−r3], N3 = [0; r3−r2; r2−r3]</translation>
+    </message>
+    <message>
+        <source>W N = 0: the three pairs push along the lines joining the contacts</source>
+        <translation>W N = 0 : les trois paires poussent le long des droites joignant les contacts</translation>
+    </message>
+    <message>
+        <source>2. Initial grasping force</source>
+        <translation>2. Force de serrage initiale</translation>
+    </message>
+    <message>
+        <source>minimise (|fg1|−|fg2|)² + (|fg1|−|fg3|)² with fg = Nλ in the grasp cones (sf²·μ₀) and λᵀNᵀNλ = 1</source>
+        <translation>minimiser (|fg1|−|fg2|)² + (|fg1|−|fg3|)² avec fg = Nλ dans les cônes de préhension (sf²·μ₀) et λᵀNᵀNλ = 1</translation>
+    </message>
+    <message>
+        <source>μ₀ = %1, sf = %2, grasp cone sf²μ₀ = %3</source>
+        <translation>μ₀ = %1, sf = %2, cône de préhension sf²μ₀ = %3</translation>
+    </message>
+    <message>
+        <source>λ = %1</source>
+        <translation>λ = %1</translation>
+    </message>
+    <message>
+        <source>objective (eq 8) = %1</source>
+        <translation>objectif (éq. 8) = %1</translation>
+    </message>
+    <message>
+        <source>largest smallest grasp-cone margin = %1</source>
+        <translation>plus grande marge minimale au cône de préhension = %1</translation>
+    </message>
+    <message>
+        <source>3. Manipulation force</source>
+        <translation>3. Force de manipulation</translation>
+    </message>
+    <message>
+        <source>eqs 12, 13</source>
+        <translation>éq. 12, 13</translation>
+    </message>
+    <message>
+        <source>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</source>
+        <translation>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</translation>
+    </message>
+    <message>
+        <source>Fe: F = %1 N</source>
+        <translation>Fe: F = %1 N</translation>
+    </message>
+    <message>
+        <source>Fe: M = %1 N·m</source>
+        <translation>Fe: M = %1 N·m</translation>
+    </message>
+    <message>
+        <source>4. Object displacement from the fingertips</source>
+        <translation>4. Déplacement de l’objet d’après les bouts des doigts</translation>
+    </message>
+    <message>
+        <source>b = tan(φ/2) s from x2 − x1 = b × (x2 + x1); φ = 2 atan|b|; d = s·(p2−p1); S = ½[(p2+p1) − (s·(p2+p1)) s + s × (p2−p1) / tan(φ/2)]</source>
+        <translation>b = tan(φ/2) s d’après x2 − x1 = b × (x2 + x1) ; φ = 2 atan|b| ; d = s·(p2−p1) ; S = ½[(p2+p1) − (s·(p2+p1)) s + s × (p2−p1) / tan(φ/2)]</translation>
+    </message>
+    <message>
+        <source>case: %1</source>
+        <translation>cas : %1</translation>
+    </message>
+    <message>
+        <source>φ = %1°</source>
+        <translation>φ = %1°</translation>
+    </message>
+    <message>
+        <source>s = %1</source>
+        <translation>s = %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>aucun</translation>
+    </message>
+    <message>
+        <source>d = %1 mm</source>
+        <translation>d = %1 mm</translation>
+    </message>
+    <message>
+        <source>rigidity residual = %1 mm</source>
+        <translation>résidu de rigidité = %1 mm</translation>
+    </message>
+    <message>
+        <source>5. Current grasping force and normals</source>
+        <translation>5. Force de serrage actuelle et normales</translation>
+    </message>
+    <message>
+        <source>eqs 36, 38</source>
+        <translation>éq. 36, 38</translation>
+    </message>
+    <message>
+        <source>Fg = N(tips now) λ,  nⱼ = R nⱼ,initial</source>
+        <translation>Fg = N(bouts actuels) λ,  nⱼ = R nⱼ,initial</translation>
+    </message>
+    <message>
+        <source>6. Per-finger bounds on k</source>
+        <translation>6. Bornes de k par doigt</translation>
+    </message>
+    <message>
+        <source>m = 1 + μ² = %1 (μ = sf·μ₀ = %2)</source>
+        <translation>m = 1 + μ² = %1 (μ = sf·μ₀ = %2)</translation>
+    </message>
+    <message>
+        <source>k = %1 N</source>
+        <translation>k = %1 N</translation>
+    </message>
+    <message>
+        <source>critical finger: %1</source>
+        <translation>doigt critique : %1</translation>
+    </message>
+    <message>
+        <source>no finger is critical</source>
+        <translation>aucun doigt n’est critique</translation>
+    </message>
+    <message>
+        <source>feasible</source>
+        <translation>réalisable</translation>
+    </message>
+    <message>
+        <source>not feasible</source>
+        <translation>non réalisable</translation>
+    </message>
+    <message>
+        <source>7. Optimal squeeze and final forces</source>
+        <translation>7. Serrage optimal et forces finales</translation>
+    </message>
+    <message>
+        <source>eqs 37, 41</source>
+        <translation>éq. 37, 41</translation>
+    </message>
+    <message>
+        <source>k* = max(0, a1, a2, a3),  ffⱼ = fmⱼ + k* fgⱼ</source>
+        <translation>k* = max(0, a1, a2, a3),  ffⱼ = fmⱼ + k* fgⱼ</translation>
+    </message>
+    <message>
+        <source>eqs 7–11</source>
+        <translation>éq. 7–11</translation>
+    </message>
+    <message>
+        <source>eqs 25–35</source>
+        <translation>éq. 25–35</translation>
+    </message>
+    <message>
+        <source>eqs 37, 39–41</source>
+        <translation>éq. 37, 39–41</translation>
+    </message>
+    <message>
+        <source>c0 = |fg|² − m(fg·n)², c1 = fg·fm − m(fg·n)(fm·n), c2 = |fm|² − m(fm·n)², aⱼ = (c1 + √(c1² − c0c2)) / (−c0)</source>
+        <translation>c0 = |fg|² − m(fg·n)², c1 = fg·fm − m(fg·n)(fm·n), c2 = |fm|² − m(fm·n)², aⱼ = (c1 + √(c1² − c0c2)) / (−c0)</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>Loading %1…</source>
+        <translation>Chargement de %1…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>loading %1 was cancelled</source>
+        <translation>le chargement de %1 a été annulé</translation>
+    </message>
+    <message>
+        <source>(%1; %2; %3)</source>
+        <extracomment>a 3-vector as shown in the panels; %1, %2, %3 are the x, y, z components</extracomment>
+        <translation>(%1; %2; %3)</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>impossible d’écrire %1 : %2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::Autosave</name>
+    <message>
+        <source>cannot create the recovery folder %1</source>
+        <translation>impossible de créer le dossier de récupération %1</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>impossible de lire %1</translation>
+    </message>
+    <message>
+        <source>%1: expected a trigrasp.recovery/1 object with a 16-number pose</source>
+        <translation>%1 : objet trigrasp.recovery/1 attendu, avec une pose de 16 nombres</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::EditController</name>
+    <message>
+        <source>Place contact %1</source>
+        <translation>Placer le contact %1</translation>
+    </message>
+    <message>
+        <source>Clear contacts</source>
+        <translation>Effacer les contacts</translation>
+    </message>
+    <message>
+        <source>Reset object pose</source>
+        <translation>Réinitialiser la pose de l’objet</translation>
+    </message>
+    <message>
+        <source>Move object</source>
+        <translation>Déplacer l’objet</translation>
+    </message>
+    <message>
+        <source>Rotate object</source>
+        <translation>Tourner l’objet</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::Language</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Langue</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::MainWindow</name>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>É&amp;dition</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <extracomment>%1 names the edit to undo (&quot;Move the object&quot;); it may be empty</extracomment>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <extracomment>%1 names the edit to redo; it may be empty</extracomment>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Contacts</source>
+        <translation>&amp;Effacer les contacts</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Object Pose</source>
+        <translation>&amp;Réinitialiser la pose de l’objet</translation>
+    </message>
+    <message>
+        <source>&amp;Autosave Interval…</source>
+        <translation>Intervalle de sauvegarde &amp;automatique…</translation>
+    </message>
+    <message>
+        <source>Autosave</source>
+        <extracomment>seconds between two autosaves; 0 turns autosave off</extracomment>
+        <translation>Sauvegarde automatique</translation>
+    </message>
+    <message>
+        <source>Seconds between autosaves (0: off):</source>
+        <translation>Secondes entre deux sauvegardes automatiques (0 : désactivé) :</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Affichage</translation>
+    </message>
+    <message>
+        <source>&amp;Frame All</source>
+        <translation>&amp;Tout cadrer</translation>
+    </message>
+    <message>
+        <source>F&amp;ull Screen</source>
+        <translation>&amp;Plein écran</translation>
+    </message>
+    <message>
+        <source>&amp;Projector Mode</source>
+        <translation>Mode &amp;projecteur</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Fichier</translation>
+    </message>
+    <message>
+        <source>Interaction</source>
+        <translation>Interaction</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Caméra</translation>
+    </message>
+    <message>
+        <source>Move Object</source>
+        <translation>Déplacer l’objet</translation>
+    </message>
+    <message>
+        <source>Rotate Object</source>
+        <translation>Tourner l’objet</translation>
+    </message>
+    <message>
+        <source>Place Contacts</source>
+        <translation>Placer les contacts</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Ouvrir…</translation>
+    </message>
+    <message>
+        <source>Open a Scene or a Mesh</source>
+        <translation>Ouvrir une scène ou un maillage</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;All files (*)</source>
+        <translation>Scènes TriGrasp (*.trigrasp.json);;Maillages (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Examples</source>
+        <translation>&amp;Exemples</translation>
+    </message>
+    <message>
+        <source>No example scenes found</source>
+        <translation>Aucune scène d’exemple trouvée</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Ouvrir un fichier &amp;récent</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Enregistrer &amp;sous…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>E&amp;xporter</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Fichiers CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>&amp;Forces as CSV…</source>
+        <translation>&amp;Forces en CSV…</translation>
+    </message>
+    <message>
+        <source>Export Forces</source>
+        <translation>Exporter les forces</translation>
+    </message>
+    <message>
+        <source>&amp;History as CSV…</source>
+        <translation>&amp;Historique en CSV…</translation>
+    </message>
+    <message>
+        <source>Export History</source>
+        <translation>Exporter l’historique</translation>
+    </message>
+    <message>
+        <source>&amp;Plots as PNG…</source>
+        <translation>&amp;Graphiques en PNG…</translation>
+    </message>
+    <message>
+        <source>Export Plots</source>
+        <translation>Exporter les graphiques</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Images PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exporter</translation>
+    </message>
+    <message>
+        <source>&amp;Report…</source>
+        <translation>&amp;Rapport…</translation>
+    </message>
+    <message>
+        <source>Export Report</source>
+        <translation>Exporter le rapport</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>cannot write the screenshot %1</source>
+        <translation>impossible d’écrire la capture d’écran %1</translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation>Enregistrement impossible</translation>
+    </message>
+    <message>
+        <source>Save Scene</source>
+        <translation>Enregistrer la scène</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json)</source>
+        <translation>Scènes TriGrasp (*.trigrasp.json)</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Modifications non enregistrées</translation>
+    </message>
+    <message>
+        <source>The grasp has unsaved changes. Save them?</source>
+        <translation>La prise comporte des modifications non enregistrées. Les enregistrer ?</translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation>Récupérer le travail non enregistré</translation>
+    </message>
+    <message>
+        <source>TriGrasp did not exit cleanly. Recover the unsaved work%1?</source>
+        <translation>TriGrasp ne s’est pas fermé correctement. Récupérer le travail non enregistré%1 ?</translation>
+    </message>
+    <message>
+        <source> on %1</source>
+        <translation> sur %1</translation>
+    </message>
+    <message>
+        <source>Recovery failed</source>
+        <translation>Échec de la récupération</translation>
+    </message>
+    <message>
+        <source>Comparisons</source>
+        <translation>Comparaisons</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Paramètres</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Résultats</translation>
+    </message>
+    <message>
+        <source>Matrices</source>
+        <translation>Matrices</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Graphiques</translation>
+    </message>
+    <message>
+        <source>Classroom</source>
+        <translation>Salle de classe</translation>
+    </message>
+    <message>
+        <source>Hand</source>
+        <translation>Main</translation>
+    </message>
+    <message>
+        <source>OpenGL</source>
+        <translation>OpenGL</translation>
+    </message>
+    <message>
+        <source>The 3D view cannot start: %1</source>
+        <translation>La vue 3D ne peut pas démarrer : %1</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Sans titre</translation>
+    </message>
+    <message>
+        <source>%1[*] — TriGrasp</source>
+        <translation>%1[*] — TriGrasp</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>Ouverture impossible</translation>
+    </message>
+    <message>
+        <source>%1 could not be opened:
+%2</source>
+        <translation>Impossible d’ouvrir %1 :
+%2</translation>
+    </message>
+    <message>
+        <source>No surface under the cursor</source>
+        <translation>Aucune surface sous le curseur</translation>
+    </message>
+    <message>
+        <source>k = %1 N, feasible</source>
+        <extracomment>k is the squeeze in newtons</extracomment>
+        <translation>k = %1 N, réalisable</translation>
+    </message>
+    <message>
+        <source>k = %1 N, not feasible: %2</source>
+        <translation>k = %1 N, non réalisable : %2</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Annuler %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Rétablir %1</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::RecentFiles</name>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>No recent files</source>
+        <translation>Aucun fichier récent</translation>
+    </message>
+    <message>
+        <source>Clear the list</source>
+        <translation>Vider la liste</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::CommandSource</name>
+    <message>
+        <source>no feasible force solution</source>
+        <translation>aucune solution de forces réalisable</translation>
+    </message>
+    <message>
+        <source>finger %1 would need %2 N, above its limit of %3 N</source>
+        <extracomment>The force (in newtons) a finger would have to apply exceeds the hand&apos;s limit for it.</extracomment>
+        <translation>le doigt %1 aurait besoin de %2 N, au-delà de sa limite de %3 N</translation>
+    </message>
+    <message>
+        <source>the force solution is not finite</source>
+        <translation>la solution de forces n’est pas finie</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::CsvLog</name>
+    <message>
+        <source>cannot write the log %1: %2</source>
+        <translation>impossible d’écrire le journal %1 : %2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::SerialLink</name>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>impossible d’ouvrir %1 : %2</translation>
+    </message>
+    <message>
+        <source>cannot set %1 to %2 baud 8N1: %3</source>
+        <translation>impossible de régler %1 sur %2 bauds 8N1 : %3</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::Session</name>
+    <message>
+        <source>closed</source>
+        <translation>fermée</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>connexion</translation>
+    </message>
+    <message>
+        <source>approaching</source>
+        <extracomment>Fingers moving to the planned grasp before any force is commanded.</extracomment>
+        <translation>approche</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>diffusion</translation>
+    </message>
+    <message>
+        <source>holding</source>
+        <translation>maintien</translation>
+    </message>
+    <message>
+        <source>emergency stopped</source>
+        <translation>arrêt d’urgence</translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation>reconnexion</translation>
+    </message>
+    <message>
+        <source>waiting for the port</source>
+        <translation>attente du port</translation>
+    </message>
+    <message>
+        <source>rate must be a positive number of commands per second, got %1</source>
+        <translation>la fréquence doit être un nombre positif de commandes par seconde, reçu %1</translation>
+    </message>
+    <message>
+        <source>rate lowered from %1 Hz to %2 Hz: at %3 baud one direction carries at most %2 frames of 84 bytes per second (10 bits per byte)</source>
+        <extracomment>Frames of the hand link; &quot;baud&quot; is the serial line speed in bits per second.</extracomment>
+        <translation>fréquence abaissée de %1 Hz à %2 Hz : à %3 bauds, un sens transporte au plus %2 trames de 84 octets par seconde (10 bits par octet)</translation>
+    </message>
+    <message>
+        <source>emergency stop: the port is not open, no ESTOP could be sent</source>
+        <translation>arrêt d’urgence : le port n’est pas ouvert, aucun ESTOP n’a pu être envoyé</translation>
+    </message>
+    <message>
+        <source>emergency stop sent: the hand relaxes and stays relaxed until the next HELLO</source>
+        <translation>arrêt d’urgence envoyé : la main se relâche et reste relâchée jusqu’au prochain HELLO</translation>
+    </message>
+    <message>
+        <source>lost the port %1 (%2): stopped commanding; reopening it every %3 ms</source>
+        <translation>port %1 perdu (%2) : commandes arrêtées ; réouverture toutes les %3 ms</translation>
+    </message>
+    <message>
+        <source>the hand acknowledged the emergency stop</source>
+        <translation>la main a confirmé l’arrêt d’urgence</translation>
+    </message>
+    <message>
+        <source>the hand reports error %1: %2</source>
+        <translation>la main signale l’erreur %1 : %2</translation>
+    </message>
+    <message>
+        <source>the hand speaks protocol version %1, expected %2</source>
+        <translation>la main parle la version de protocole %1, %2 attendue</translation>
+    </message>
+    <message>
+        <source>the hand reports %1 fingers, expected 3</source>
+        <translation>la main signale %1 doigts, 3 attendus</translation>
+    </message>
+    <message>
+        <source>the hand reports max_force %1 N for finger %2, expected a positive number</source>
+        <extracomment>max_force is the largest force (newtons) a finger may be commanded to apply.</extracomment>
+        <translation>la main signale max_force %1 N pour le doigt %2, nombre positif attendu</translation>
+    </message>
+    <message>
+        <source>connected to %1 (max force %2, %3, %4 N); %5</source>
+        <extracomment>The fingers first move to the planned grasp with zero force.</extracomment>
+        <translation>connecté à %1 (force max. %2, %3, %4 N) ; %5</translation>
+    </message>
+    <message>
+        <source>an unnamed hand</source>
+        <translation>une main sans nom</translation>
+    </message>
+    <message>
+        <source>approaching the grasp at %1 Hz</source>
+        <translation>approche de la prise à %1 Hz</translation>
+    </message>
+    <message>
+        <source>holding until asked to stream</source>
+        <translation>maintien jusqu’à la demande de diffusion</translation>
+    </message>
+    <message>
+        <source>the hand&apos;s watchdog tripped: it got no frame for 100 ms and relaxed</source>
+        <translation>le chien de garde de la main s’est déclenché : aucune trame pendant 100 ms, elle s’est relâchée</translation>
+    </message>
+    <message>
+        <source>the hand refused a command above its force limit</source>
+        <translation>la main a refusé une commande au-delà de sa limite de force</translation>
+    </message>
+    <message>
+        <source>the hand relaxed on its own (status 0x%1): re-arming it with HELLO and a new approach</source>
+        <translation>la main s’est relâchée d’elle-même (état 0x%1) : réarmement avec HELLO et une nouvelle approche</translation>
+    </message>
+    <message>
+        <source>approach done: every fingertip within %1 mm of its target; commanding forces</source>
+        <translation>approche terminée : chaque bout de doigt est à moins de %1 mm de sa cible ; envoi des forces</translation>
+    </message>
+    <message>
+        <source>force solution feasible again: commanding forces</source>
+        <translation>solution de forces à nouveau réalisable : envoi des forces</translation>
+    </message>
+    <message>
+        <source>not sending forces, staying on HEARTBEAT: %1</source>
+        <translation>aucune force envoyée, maintien de HEARTBEAT : %1</translation>
+    </message>
+    <message>
+        <source>the port %1 is back</source>
+        <translation>le port %1 est de retour</translation>
+    </message>
+    <message>
+        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK; still trying</source>
+        <translation>aucune main n’a répondu : %1 trames HELLO espacées de %2 ms sur %3 sans HELLO_ACK ; nouvel essai</translation>
+    </message>
+    <message>
+        <source>no TELEMETRY for %1 ms: stopped commanding; reconnecting with HELLO and a new approach</source>
+        <translation>aucune TELEMETRY depuis %1 ms : commandes arrêtées ; reconnexion avec HELLO et une nouvelle approche</translation>
+    </message>
+    <message>
+        <source>approach failed: after %1 s finger %2 is still %3 mm from its target (tolerance %4 mm); not commanding forces</source>
+        <translation>échec de l’approche : après %1 s, le doigt %2 est encore à %3 mm de sa cible (tolérance %4 mm) ; aucune force envoyée</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::TeleopLoop</name>
+    <message>
+        <source>the fingertips slip: they no longer move rigidly with the object</source>
+        <extracomment>Slip: the fingertips no longer move as one rigid body with the object.</extracomment>
+        <translation>les bouts des doigts glissent : ils ne bougent plus rigidement avec l’objet</translation>
+    </message>
+    <message>
+        <source>no squeeze k keeps the force of finger %1 inside its friction cone</source>
+        <extracomment>k is the squeeze (internal force scale); the friction cone bounds a fingertip force.</extracomment>
+        <translation>aucun serrage k ne maintient la force du doigt %1 dans son cône de frottement</translation>
+    </message>
+    <message>
+        <source>finger %1 would need %2 N, above its force limit</source>
+        <translation>le doigt %1 aurait besoin de %2 N, au-delà de sa limite de force</translation>
+    </message>
+    <message>
+        <source>the initial grasp is not feasible</source>
+        <translation>la prise initiale n’est pas réalisable</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ClassroomPanel</name>
+    <message>
+        <source>Inputs</source>
+        <translation>Entrées</translation>
+    </message>
+    <message>
+        <source>Numbers</source>
+        <translation>Valeurs</translation>
+    </message>
+    <message>
+        <source>◀ Previous</source>
+        <translation>◀ Précédent</translation>
+    </message>
+    <message>
+        <source>Next ▶</source>
+        <translation>Suivant ▶</translation>
+    </message>
+    <message>
+        <source>Projector mode</source>
+        <translation>Mode projecteur</translation>
+    </message>
+    <message>
+        <source>Step through</source>
+        <translation>Pas à pas</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ComparisonsView</name>
+    <message>
+        <source>Quantity</source>
+        <translation>Grandeur</translation>
+    </message>
+    <message>
+        <source>Exact / closed form</source>
+        <translation>Exacte / forme close</translation>
+    </message>
+    <message>
+        <source>Paper literal / full optimum</source>
+        <translation>Littéral de l’article / optimum complet</translation>
+    </message>
+    <message>
+        <source>Difference</source>
+        <translation>Différence</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <extracomment>multiplications / additions, as in the paper&apos;s Table 1</extracomment>
+        <translation>Étape</translation>
+    </message>
+    <message>
+        <source>Measured (mul / add)</source>
+        <translation>Mesuré (mult. / add.)</translation>
+    </message>
+    <message>
+        <source>Paper Table 1 (mul / add)</source>
+        <translation>Tableau 1 de l’article (mult. / add.)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s literal variants and the full optimum, for the current state</source>
+        <translation>Les variantes littérales de l’article et l’optimum complet, pour l’état actuel</translation>
+    </message>
+    <message>
+        <source>Operation counts per frame, measured on a counting scalar</source>
+        <translation>Nombre d’opérations par image, mesuré avec un scalaire compteur</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>unavailable</source>
+        <translation>indisponible</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>k (N)</source>
+        <translation>k (N)</translation>
+    </message>
+    <message>
+        <source>differ</source>
+        <translation>diffèrent</translation>
+    </message>
+    <message>
+        <source>agree</source>
+        <translation>concordent</translation>
+    </message>
+    <message>
+        <source>squeeze |Nλ| (N), closed form vs full optimum</source>
+        <extracomment>squeeze: the magnitude of the internal force |N lambda|, newtons</extracomment>
+        <translation>serrage |Nλ| (N), forme close contre optimum complet</translation>
+    </message>
+    <message>
+        <source>not converged</source>
+        <translation>non convergé</translation>
+    </message>
+    <message>
+        <source>time (µs), one full step vs the optimum</source>
+        <extracomment>time of one step in microseconds</extracomment>
+        <translation>temps (µs), un pas complet contre l’optimum</translation>
+    </message>
+    <message>
+        <source>×%1</source>
+        <translation>×%1</translation>
+    </message>
+    <message>
+        <source>|fm%1| (N), eq 13 vs reduced eqs 21–24</source>
+        <extracomment>fm: manipulation force; the paper&apos;s reduced scheme is eqs 21-24</extracomment>
+        <translation>|fm%1| (N), éq. 13 contre éq. réduites 21–24</translation>
+    </message>
+    <message>
+        <source>bound a%1 (N), eqs 39–41</source>
+        <translation>borne a%1 (N), éq. 39–41</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::GraspDocument</name>
+    <message numerus="yes">
+        <source>Place %n more contact(s) on the object</source>
+        <translation>
+            <numerusform>Placez encore %n contact sur l’objet</numerusform>
+            <numerusform>Placez encore %n contacts sur l’objet</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the object</source>
+        <translation>l’objet</translation>
+    </message>
+    <message>
+        <source>the table</source>
+        <translation>la table</translation>
+    </message>
+    <message>
+        <source>box %1</source>
+        <translation>boîte %1</translation>
+    </message>
+    <message>
+        <source>finger %1</source>
+        <translation>doigt %1</translation>
+    </message>
+    <message>
+        <source>%1 collides with %2 (%3 mm deep)</source>
+        <extracomment>%1 and %2 are bodies such as &quot;finger 3&quot; and &quot;the table&quot;; %3 the penetration depth</extracomment>
+        <translation>%1 entre en collision avec %2 (%3 mm de profondeur)</translation>
+    </message>
+    <message>
+        <source>Invalid grasp: %1</source>
+        <translation>Prise non valide : %1</translation>
+    </message>
+    <message>
+        <source>No feasible initial grasp: no internal force lies inside all three grasp cones (worst at finger %1)</source>
+        <translation>Aucune prise initiale réalisable : aucune force interne ne se trouve dans les trois cônes de préhension (le pire au doigt %1)</translation>
+    </message>
+    <message>
+        <source>Fingertips slip: distances changed by %1 mm</source>
+        <translation>Les bouts des doigts glissent : distances modifiées de %1 mm</translation>
+    </message>
+    <message>
+        <source>Slips at finger %1</source>
+        <translation>Glisse au doigt %1</translation>
+    </message>
+    <message>
+        <source>Finger %1 needs %2 N, its limit is %3 N</source>
+        <translation>Le doigt %1 a besoin de %2 N, sa limite est %3 N</translation>
+    </message>
+    <message>
+        <source>k = %1 N</source>
+        <translation>k = %1 N</translation>
+    </message>
+    <message>
+        <source>critical finger: %1</source>
+        <translation>doigt critique : %1</translation>
+    </message>
+    <message>
+        <source>no finger is critical</source>
+        <translation>aucun doigt n’est critique</translation>
+    </message>
+    <message>
+        <source>arrow scale: 1 N = %1 mm</source>
+        <extracomment>length of a force arrow on screen per newton of force</extracomment>
+        <translation>échelle des flèches : 1 N = %1 mm</translation>
+    </message>
+    <message>
+        <source>internal-force basis N1, N2, N3: λ = (%1, %2, %3)</source>
+        <extracomment>lambda are the coefficients of the internal force on the basis N1, N2, N3 (eq 6)</extracomment>
+        <translation>base des forces internes N1, N2, N3 : λ = (%1, %2, %3)</translation>
+    </message>
+    <message>
+        <source>screw axis: %1°, %2 mm along the axis</source>
+        <extracomment>screw displacement of the object: rotation angle and translation along the axis (pitch)</extracomment>
+        <translation>axe de vissage : %1°, %2 mm le long de l’axe</translation>
+    </message>
+    <message>
+        <source>blue: manipulation force</source>
+        <translation>bleu : force de manipulation</translation>
+    </message>
+    <message>
+        <source>magenta: final force</source>
+        <translation>magenta : force finale</translation>
+    </message>
+    <message>
+        <source>orange: internal force k·fg</source>
+        <translation>orange : force interne k·fg</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::HandPanel</name>
+    <message>
+        <source>Serial port of the hand, or a path such as /dev/pts/3</source>
+        <translation>Port série de la main, ou un chemin tel que /dev/pts/3</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Actualiser</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <extracomment>Hz: commands per second sent to the hand.</extracomment>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source>Follow hand</source>
+        <extracomment>Follow hand: the object&apos;s pose is computed from the hand&apos;s measured fingertips.</extracomment>
+        <translation>Suivre la main</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <extracomment>Drive: the object dragged in the viewport sets the fingertip targets.</extracomment>
+        <translation>Piloter</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Connecter</translation>
+    </message>
+    <message>
+        <source>Stream</source>
+        <translation>Diffuser</translation>
+    </message>
+    <message>
+        <source>Approach the planned grasp, then stream fingertip forces</source>
+        <translation>Approcher la prise planifiée, puis diffuser les forces aux bouts des doigts</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Esc)</source>
+        <translation>ARRÊT D’URGENCE (Échap)</translation>
+    </message>
+    <message>
+        <source>Sends ESTOP: the hand relaxes every finger at once</source>
+        <translation>Envoie ESTOP : la main relâche tous les doigts d’un coup</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>Bauds</translation>
+    </message>
+    <message>
+        <source>Rate</source>
+        <translation>Fréquence</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Mode</translation>
+    </message>
+    <message>
+        <source>At %1 baud the line carries at most %2 commands/s (84-byte frames, 10 bits per byte): %3 Hz will be lowered to %2 Hz.</source>
+        <translation>À %1 bauds, la ligne transporte au plus %2 commandes/s (trames de 84 octets, 10 bits par octet) : %3 Hz seront abaissés à %2 Hz.</translation>
+    </message>
+    <message>
+        <source>At %1 baud the line carries up to %2 commands/s.</source>
+        <translation>À %1 bauds, la ligne transporte jusqu’à %2 commandes/s.</translation>
+    </message>
+    <message>
+        <source>emergency stop: not connected, nothing was sent</source>
+        <translation>arrêt d’urgence : non connecté, rien n’a été envoyé</translation>
+    </message>
+    <message>
+        <source>Error: </source>
+        <translation>Erreur : </translation>
+    </message>
+    <message>
+        <source>Warning: </source>
+        <translation>Avertissement : </translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Déconnecter</translation>
+    </message>
+    <message>
+        <source>Not connected.</source>
+        <translation>Non connecté.</translation>
+    </message>
+    <message>
+        <source>No grasp to teleoperate.</source>
+        <translation>Aucune prise à téléopérer.</translation>
+    </message>
+    <message>
+        <source>State: %1</source>
+        <translation>État : %1</translation>
+    </message>
+    <message>
+        <source> — forces withheld: %1</source>
+        <extracomment>Forces are not sent while the solution is infeasible; only HEARTBEAT frames keep the link alive.</extracomment>
+        <translation> — forces retenues : %1</translation>
+    </message>
+    <message>
+        <source>relaxed</source>
+        <translation>relâchée</translation>
+    </message>
+    <message>
+        <source>watchdog tripped</source>
+        <extracomment>The hand&apos;s own watchdog: it relaxes after 100 ms without a valid frame.</extracomment>
+        <translation>chien de garde déclenché</translation>
+    </message>
+    <message>
+        <source>refused an over-force command</source>
+        <translation>commande de force excessive refusée</translation>
+    </message>
+    <message>
+        <source>Hand: %1, max force %2 / %3 / %4 N; status: %5</source>
+        <translation>Main : %1, force max. %2 / %3 / %4 N ; état : %5</translation>
+    </message>
+    <message>
+        <source>(none yet)</source>
+        <translation>(aucune pour l’instant)</translation>
+    </message>
+    <message>
+        <source>armed</source>
+        <translation>armée</translation>
+    </message>
+    <message>
+        <source>finger %1: no sensor</source>
+        <extracomment>Magnitude of the force a finger measures, in newtons; &quot;no sensor&quot; when the hand reports NaN.</extracomment>
+        <translation>doigt %1 : pas de capteur</translation>
+    </message>
+    <message>
+        <source>finger %1: %2 N</source>
+        <translation>doigt %1 : %2 N</translation>
+    </message>
+    <message>
+        <source>Measured forces: %1</source>
+        <translation>Forces mesurées : %1</translation>
+    </message>
+    <message>
+        <source>Link at %1 Hz: sent %2 (commands %3, heartbeats %4, withheld %5); received %6 (telemetry %7); lost %8; CRC errors %9; bad frames %10; reconnects %11; telemetry to command %12 µs median, %13 µs max</source>
+        <translation>Liaison à %1 Hz : envoyées %2 (commandes %3, battements %4, retenues %5) ; reçues %6 (télémétrie %7) ; perdues %8 ; erreurs CRC %9 ; trames invalides %10 ; reconnexions %11 ; de la télémétrie à la commande %12 µs en médiane, %13 µs au maximum</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::MatricesView</name>
+    <message>
+        <source>Place three contacts to see the matrices.</source>
+        <translation>Placez trois contacts pour voir les matrices.</translation>
+    </message>
+    <message>
+        <source>λ, internal-force coefficients (eq 6, |Nλ| = 1 at the initial grasp):</source>
+        <translation>λ, coefficients de la force interne (éq. 6, |Nλ| = 1 à la prise initiale) :</translation>
+    </message>
+    <message>
+        <source>R, rotation since the initial grasp (Appendix B):</source>
+        <translation>R, rotation depuis la prise initiale (annexe B) :</translation>
+    </message>
+    <message>
+        <source>W, grasp matrix (eq 1), 6×9:</source>
+        <extracomment>W: the grasp matrix of eq 1, fingertip positions in metres</extracomment>
+        <translation>W, matrice de préhension (éq. 1), 6×9 :</translation>
+    </message>
+    <message>
+        <source>N = [N1 N2 N3], internal-force basis (eq 5), 9×3 (m):</source>
+        <extracomment>N: the internal-force basis of eq 5</extracomment>
+        <translation>N = [N1 N2 N3], base des forces internes (éq. 5), 9×3 (m) :</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::NumberField</name>
+    <message>
+        <source>none</source>
+        <translation>aucun</translation>
+    </message>
+    <message>
+        <source>a number is needed here</source>
+        <translation>un nombre est requis ici</translation>
+    </message>
+    <message>
+        <source>expected a number, got “%1”</source>
+        <translation>nombre attendu, reçu « %1 »</translation>
+    </message>
+    <message>
+        <source>must be greater than 0, got %1</source>
+        <translation>doit être supérieur à 0, reçu %1</translation>
+    </message>
+    <message>
+        <source>must lie strictly between %1 and %2, got %3</source>
+        <translation>doit être strictement compris entre %1 et %2, reçu %3</translation>
+    </message>
+    <message>
+        <source>must be at least %1, got %2</source>
+        <translation>doit valoir au moins %1, reçu %2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ParametersPanel</name>
+    <message>
+        <source>Change %1</source>
+        <translation>Modifier %1</translation>
+    </message>
+    <message>
+        <source>Friction</source>
+        <translation>Frottement</translation>
+    </message>
+    <message>
+        <source>μ₀</source>
+        <extracomment>mu0: the assumed friction coefficient of the paper (dimensionless)</extracomment>
+        <translation>μ₀</translation>
+    </message>
+    <message>
+        <source>Safety factor sf</source>
+        <extracomment>sf: the safety factor, strictly between 0 and 1</extracomment>
+        <translation>Facteur de sécurité sf</translation>
+    </message>
+    <message>
+        <source>Object</source>
+        <translation>Objet</translation>
+    </message>
+    <message>
+        <source>Mass (kg)</source>
+        <extracomment>mass of the object in kilograms; empty uses the density</extracomment>
+        <translation>Masse (kg)</translation>
+    </message>
+    <message>
+        <source>Density (kg/m³)</source>
+        <extracomment>density in kilograms per cubic metre, used when no mass is given</extracomment>
+        <translation>Masse volumique (kg/m³)</translation>
+    </message>
+    <message>
+        <source>Override the centre of mass</source>
+        <translation>Imposer le centre de masse</translation>
+    </message>
+    <message>
+        <source>Change the centre of mass</source>
+        <translation>Modifier le centre de masse</translation>
+    </message>
+    <message>
+        <source>Centre of mass %1 (m)</source>
+        <extracomment>a coordinate of the centre of mass in the object frame, metres</extracomment>
+        <translation>Centre de masse %1 (m)</translation>
+    </message>
+    <message>
+        <source>External wrench (added to the weight)</source>
+        <translation>Torseur extérieur (ajouté au poids)</translation>
+    </message>
+    <message>
+        <source>Fx (N)</source>
+        <extracomment>components of the external force (N) and moment (N·m) in the world frame</extracomment>
+        <translation>Fx (N)</translation>
+    </message>
+    <message>
+        <source>Fy (N)</source>
+        <translation>Fy (N)</translation>
+    </message>
+    <message>
+        <source>Fz (N)</source>
+        <translation>Fz (N)</translation>
+    </message>
+    <message>
+        <source>Mx (N·m)</source>
+        <translation>Mx (N·m)</translation>
+    </message>
+    <message>
+        <source>My (N·m)</source>
+        <translation>My (N·m)</translation>
+    </message>
+    <message>
+        <source>Mz (N·m)</source>
+        <translation>Mz (N·m)</translation>
+    </message>
+    <message>
+        <source>Fingers</source>
+        <translation>Doigts</translation>
+    </message>
+    <message>
+        <source>Finger %1 force limit (N)</source>
+        <extracomment>largest force the finger can apply, newtons; empty means unlimited</extracomment>
+        <translation>Limite de force du doigt %1 (N)</translation>
+    </message>
+    <message>
+        <source>Finger %1 capsule radius (m)</source>
+        <translation>Rayon de la capsule du doigt %1 (m)</translation>
+    </message>
+    <message>
+        <source>Finger %1 capsule length (m)</source>
+        <translation>Longueur de la capsule du doigt %1 (m)</translation>
+    </message>
+    <message>
+        <source>Display</source>
+        <translation>Affichage</translation>
+    </message>
+    <message>
+        <source>Friction cones</source>
+        <translation>Cônes de frottement</translation>
+    </message>
+    <message>
+        <source>Manipulation forces</source>
+        <translation>Forces de manipulation</translation>
+    </message>
+    <message>
+        <source>Internal forces</source>
+        <translation>Forces internes</translation>
+    </message>
+    <message>
+        <source>Final forces</source>
+        <translation>Forces finales</translation>
+    </message>
+    <message>
+        <source>Internal-force basis</source>
+        <translation>Base des forces internes</translation>
+    </message>
+    <message>
+        <source>Screw axis</source>
+        <translation>Axe de vissage</translation>
+    </message>
+    <message>
+        <source>Ground grid</source>
+        <translation>Grille au sol</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Axes</translation>
+    </message>
+    <message>
+        <source>Finger capsules</source>
+        <translation>Capsules des doigts</translation>
+    </message>
+    <message>
+        <source>Rotation gizmo</source>
+        <translation>Poignée de rotation</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::PlotsPanel</name>
+    <message>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <source>|ff%1|</source>
+        <translation>|ff%1|</translation>
+    </message>
+    <message>
+        <source>finger %1</source>
+        <translation>doigt %1</translation>
+    </message>
+    <message>
+        <source>Squeeze and final forces over the drag</source>
+        <extracomment>vertical axis of the force plot: newtons</extracomment>
+        <translation>Serrage et forces finales pendant le glissement</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>Cone margins</source>
+        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
+        <translation>Marges au cône</translation>
+    </message>
+    <message>
+        <source>degrees</source>
+        <translation>degrés</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>pas</translation>
+    </message>
+    <message>
+        <source>cannot write the image %1</source>
+        <translation>impossible d’écrire l’image %1</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ResultsPanel</name>
+    <message>
+        <source>Squeeze k (N)</source>
+        <extracomment>k: the squeeze, the magnitude of the optimal internal force, newtons</extracomment>
+        <translation>Serrage k (N)</translation>
+    </message>
+    <message>
+        <source>Feasible</source>
+        <translation>Réalisable</translation>
+    </message>
+    <message>
+        <source>Displacement case</source>
+        <translation>Cas de déplacement</translation>
+    </message>
+    <message>
+        <source>Rotation angle (°)</source>
+        <translation>Angle de rotation (°)</translation>
+    </message>
+    <message>
+        <source>Screw axis</source>
+        <translation>Axe de vissage</translation>
+    </message>
+    <message>
+        <source>Pitch (mm)</source>
+        <extracomment>pitch: translation along the screw axis (eq 28), millimetres</extracomment>
+        <translation>Pas (mm)</translation>
+    </message>
+    <message>
+        <source>Rigidity residual (mm)</source>
+        <extracomment>largest change of a fingertip distance since the initial grasp, millimetres</extracomment>
+        <translation>Résidu de rigidité (mm)</translation>
+    </message>
+    <message>
+        <source>Finger 1</source>
+        <translation>Doigt 1</translation>
+    </message>
+    <message>
+        <source>Finger 2</source>
+        <translation>Doigt 2</translation>
+    </message>
+    <message>
+        <source>Finger 3</source>
+        <translation>Doigt 3</translation>
+    </message>
+    <message>
+        <source>Manipulation force fm (N)</source>
+        <translation>Force de manipulation fm (N)</translation>
+    </message>
+    <message>
+        <source>|fm| (N)</source>
+        <translation>|fm| (N)</translation>
+    </message>
+    <message>
+        <source>Final force ff (N)</source>
+        <translation>Force finale ff (N)</translation>
+    </message>
+    <message>
+        <source>|ff| (N)</source>
+        <translation>|ff| (N)</translation>
+    </message>
+    <message>
+        <source>Cone margin (N)</source>
+        <extracomment>distance of the final force from the safety cone&apos;s surface</extracomment>
+        <translation>Marge au cône (N)</translation>
+    </message>
+    <message>
+        <source>Cone margin (°)</source>
+        <translation>Marge au cône (°)</translation>
+    </message>
+    <message>
+        <source>Lower bound aⱼ (N)</source>
+        <extracomment>a_j: the smallest k that puts this finger&apos;s force in its safety cone</extracomment>
+        <translation>Borne inférieure aⱼ (N)</translation>
+    </message>
+    <message>
+        <source>Critical</source>
+        <translation>Critique</translation>
+    </message>
+    <message>
+        <source>translation or none (eq 29)</source>
+        <translation>translation ou aucun (éq. 29)</translation>
+    </message>
+    <message>
+        <source>general (eq 26)</source>
+        <translation>général (éq. 26)</translation>
+    </message>
+    <message>
+        <source>orthonormal triads (robust fallback)</source>
+        <translation>trièdres orthonormés (repli robuste)</translation>
+    </message>
+    <message>
+        <source>the fingertips slip: their distances changed by %1 mm</source>
+        <translation>les bouts des doigts glissent : leurs distances ont changé de %1 mm</translation>
+    </message>
+    <message>
+        <source>slips at finger %1: no squeeze puts its force in the safety cone</source>
+        <translation>glisse au doigt %1 : aucun serrage ne place sa force dans le cône de sécurité</translation>
+    </message>
+    <message>
+        <source>finger %1 needs %2 N, its limit is %3 N</source>
+        <translation>le doigt %1 a besoin de %2 N, sa limite est %3 N</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>no: %1</source>
+        <translation>non : %1</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>oui</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>non</translation>
+    </message>
+    <message>
+        <source>none (stationary)</source>
+        <translation>aucun (immobile)</translation>
+    </message>
+    <message>
+        <source>Grasping force k·fg (N)</source>
+        <extracomment>the internal (grasping) force k·fg at this finger</extracomment>
+        <translation>Force de serrage k·fg (N)</translation>
+    </message>
+    <message>
+        <source>|k·fg| (N)</source>
+        <translation>|k·fg| (N)</translation>
+    </message>
+    <message>
+        <source>axis in the contact plane (eqs 30–33)</source>
+        <translation>axe dans le plan des contacts (éq. 30–33)</translation>
+    </message>
+    <message>
+        <source>axis along an edge (eqs 34–35)</source>
+        <translation>axe le long d’une arête (éq. 34–35)</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,1450 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>PipelineSteps</name>
+    <message>
+        <source>1. Grasp matrix and internal-force basis</source>
+        <translation>1. 抓取矩阵与内力基</translation>
+    </message>
+    <message>
+        <source>eqs 1, 2, 5</source>
+        <translation>式 1、2、5</translation>
+    </message>
+    <message>
+        <source>W = [I I I; [r1]× [r2]× [r3]×],  N1 = [r2−r1; r1−r2; 0], N2 = [r3−r1; 0; r1−r3], N3 = [0; r3−r2; r2−r3]</source>
+        <translation>W = [I I I; [r1]× [r2]× [r3]×],  N1 = [r2−r1; r1−r2; 0], N2 = [r3−r1; 0; r1−r3], N3 = [0; r3−r2; r2−r3]</translation>
+    </message>
+    <message>
+        <source>W N = 0: the three pairs push along the lines joining the contacts</source>
+        <translation>W N = 0：三对力沿接触点连线作用</translation>
+    </message>
+    <message>
+        <source>2. Initial grasping force</source>
+        <translation>2. 初始抓持力</translation>
+    </message>
+    <message>
+        <source>minimise (|fg1|−|fg2|)² + (|fg1|−|fg3|)² with fg = Nλ in the grasp cones (sf²·μ₀) and λᵀNᵀNλ = 1</source>
+        <translation>最小化 (|fg1|−|fg2|)² + (|fg1|−|fg3|)²，约束 fg = Nλ 位于抓取锥内 (sf²·μ₀) 且 λᵀNᵀNλ = 1</translation>
+    </message>
+    <message>
+        <source>μ₀ = %1, sf = %2, grasp cone sf²μ₀ = %3</source>
+        <translation>μ₀ = %1，sf = %2，抓取锥 sf²μ₀ = %3</translation>
+    </message>
+    <message>
+        <source>λ = %1</source>
+        <translation>λ = %1</translation>
+    </message>
+    <message>
+        <source>objective (eq 8) = %1</source>
+        <translation>目标函数（式 8）= %1</translation>
+    </message>
+    <message>
+        <source>largest smallest grasp-cone margin = %1</source>
+        <translation>最大的最小抓取锥裕度 = %1</translation>
+    </message>
+    <message>
+        <source>3. Manipulation force</source>
+        <translation>3. 操作力</translation>
+    </message>
+    <message>
+        <source>eqs 12, 13</source>
+        <translation>式 12、13</translation>
+    </message>
+    <message>
+        <source>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</source>
+        <translation>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</translation>
+    </message>
+    <message>
+        <source>Fe: F = %1 N</source>
+        <translation>Fe: F = %1 N</translation>
+    </message>
+    <message>
+        <source>Fe: M = %1 N·m</source>
+        <translation>Fe: M = %1 N·m</translation>
+    </message>
+    <message>
+        <source>4. Object displacement from the fingertips</source>
+        <translation>4. 由指尖求物体位移</translation>
+    </message>
+    <message>
+        <source>b = tan(φ/2) s from x2 − x1 = b × (x2 + x1); φ = 2 atan|b|; d = s·(p2−p1); S = ½[(p2+p1) − (s·(p2+p1)) s + s × (p2−p1) / tan(φ/2)]</source>
+        <translation>b = tan(φ/2) s，由 x2 − x1 = b × (x2 + x1) 求得；φ = 2 atan|b|；d = s·(p2−p1)；S = ½[(p2+p1) − (s·(p2+p1)) s + s × (p2−p1) / tan(φ/2)]</translation>
+    </message>
+    <message>
+        <source>case: %1</source>
+        <translation>情形：%1</translation>
+    </message>
+    <message>
+        <source>φ = %1°</source>
+        <translation>φ = %1°</translation>
+    </message>
+    <message>
+        <source>s = %1</source>
+        <translation>s = %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>d = %1 mm</source>
+        <translation>d = %1 mm</translation>
+    </message>
+    <message>
+        <source>rigidity residual = %1 mm</source>
+        <translation>刚性残差 = %1 mm</translation>
+    </message>
+    <message>
+        <source>5. Current grasping force and normals</source>
+        <translation>5. 当前抓持力与法向</translation>
+    </message>
+    <message>
+        <source>eqs 36, 38</source>
+        <translation>式 36、38</translation>
+    </message>
+    <message>
+        <source>Fg = N(tips now) λ,  nⱼ = R nⱼ,initial</source>
+        <translation>Fg = N(当前指尖) λ，  nⱼ = R nⱼ,初始</translation>
+    </message>
+    <message>
+        <source>6. Per-finger bounds on k</source>
+        <translation>6. 各手指对 k 的下界</translation>
+    </message>
+    <message>
+        <source>m = 1 + μ² = %1 (μ = sf·μ₀ = %2)</source>
+        <translation>m = 1 + μ² = %1（μ = sf·μ₀ = %2）</translation>
+    </message>
+    <message>
+        <source>k = %1 N</source>
+        <translation>k = %1 N</translation>
+    </message>
+    <message>
+        <source>critical finger: %1</source>
+        <translation>临界手指：%1</translation>
+    </message>
+    <message>
+        <source>no finger is critical</source>
+        <translation>没有临界手指</translation>
+    </message>
+    <message>
+        <source>feasible</source>
+        <translation>可行</translation>
+    </message>
+    <message>
+        <source>not feasible</source>
+        <translation>不可行</translation>
+    </message>
+    <message>
+        <source>7. Optimal squeeze and final forces</source>
+        <translation>7. 最优夹紧量与最终力</translation>
+    </message>
+    <message>
+        <source>eqs 37, 41</source>
+        <translation>式 37、41</translation>
+    </message>
+    <message>
+        <source>k* = max(0, a1, a2, a3),  ffⱼ = fmⱼ + k* fgⱼ</source>
+        <translation>k* = max(0, a1, a2, a3),  ffⱼ = fmⱼ + k* fgⱼ</translation>
+    </message>
+    <message>
+        <source>eqs 7–11</source>
+        <translation>式 7–11</translation>
+    </message>
+    <message>
+        <source>eqs 25–35</source>
+        <translation>式 25–35</translation>
+    </message>
+    <message>
+        <source>eqs 37, 39–41</source>
+        <translation>式 37、39–41</translation>
+    </message>
+    <message>
+        <source>c0 = |fg|² − m(fg·n)², c1 = fg·fm − m(fg·n)(fm·n), c2 = |fm|² − m(fm·n)², aⱼ = (c1 + √(c1² − c0c2)) / (−c0)</source>
+        <translation>c0 = |fg|² − m(fg·n)², c1 = fg·fm − m(fg·n)(fm·n), c2 = |fm|² − m(fm·n)², aⱼ = (c1 + √(c1² − c0c2)) / (−c0)</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>Loading %1…</source>
+        <translation>正在加载 %1…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>loading %1 was cancelled</source>
+        <translation>已取消加载 %1</translation>
+    </message>
+    <message>
+        <source>(%1; %2; %3)</source>
+        <extracomment>a 3-vector as shown in the panels; %1, %2, %3 are the x, y, z components</extracomment>
+        <translation>(%1; %2; %3)</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::Autosave</name>
+    <message>
+        <source>cannot create the recovery folder %1</source>
+        <translation>无法创建恢复文件夹 %1</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>无法读取 %1</translation>
+    </message>
+    <message>
+        <source>%1: expected a trigrasp.recovery/1 object with a 16-number pose</source>
+        <translation>%1：应为带有 16 个数字位姿的 trigrasp.recovery/1 对象</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::EditController</name>
+    <message>
+        <source>Place contact %1</source>
+        <translation>放置接触点 %1</translation>
+    </message>
+    <message>
+        <source>Clear contacts</source>
+        <translation>清除接触点</translation>
+    </message>
+    <message>
+        <source>Reset object pose</source>
+        <translation>重置物体位姿</translation>
+    </message>
+    <message>
+        <source>Move object</source>
+        <translation>移动物体</translation>
+    </message>
+    <message>
+        <source>Rotate object</source>
+        <translation>旋转物体</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::Language</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>语言(&amp;L)</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::MainWindow</name>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <extracomment>%1 names the edit to undo (&quot;Move the object&quot;); it may be empty</extracomment>
+        <translation>撤销(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <extracomment>%1 names the edit to redo; it may be empty</extracomment>
+        <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Contacts</source>
+        <translation>清除接触点(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Object Pose</source>
+        <translation>重置物体位姿(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Autosave Interval…</source>
+        <translation>自动保存间隔(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>Autosave</source>
+        <extracomment>seconds between two autosaves; 0 turns autosave off</extracomment>
+        <translation>自动保存</translation>
+    </message>
+    <message>
+        <source>Seconds between autosaves (0: off):</source>
+        <translation>自动保存间隔秒数（0：关闭）：</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Frame All</source>
+        <translation>全部显示(&amp;F)</translation>
+    </message>
+    <message>
+        <source>F&amp;ull Screen</source>
+        <translation>全屏(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Projector Mode</source>
+        <translation>投影模式(&amp;P)</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>文件</translation>
+    </message>
+    <message>
+        <source>Interaction</source>
+        <translation>交互</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>相机</translation>
+    </message>
+    <message>
+        <source>Move Object</source>
+        <translation>移动物体</translation>
+    </message>
+    <message>
+        <source>Rotate Object</source>
+        <translation>旋转物体</translation>
+    </message>
+    <message>
+        <source>Place Contacts</source>
+        <translation>放置接触点</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>打开(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Open a Scene or a Mesh</source>
+        <translation>打开场景或网格</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;All files (*)</source>
+        <translation>TriGrasp 场景 (*.trigrasp.json);;网格 (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Examples</source>
+        <translation>示例(&amp;E)</translation>
+    </message>
+    <message>
+        <source>No example scenes found</source>
+        <translation>未找到示例场景</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>保存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>导出(&amp;E)</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 文件 (*.csv)</translation>
+    </message>
+    <message>
+        <source>&amp;Forces as CSV…</source>
+        <translation>力导出为 CSV(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>Export Forces</source>
+        <translation>导出力</translation>
+    </message>
+    <message>
+        <source>&amp;History as CSV…</source>
+        <translation>历史导出为 CSV(&amp;H)…</translation>
+    </message>
+    <message>
+        <source>Export History</source>
+        <translation>导出历史</translation>
+    </message>
+    <message>
+        <source>&amp;Plots as PNG…</source>
+        <translation>图表导出为 PNG(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Export Plots</source>
+        <translation>导出图表</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG 图像 (*.png)</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <source>&amp;Report…</source>
+        <translation>报告(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>Export Report</source>
+        <translation>导出报告</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>cannot write the screenshot %1</source>
+        <translation>无法写入截图 %1</translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation>无法保存</translation>
+    </message>
+    <message>
+        <source>Save Scene</source>
+        <translation>保存场景</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json)</source>
+        <translation>TriGrasp 场景 (*.trigrasp.json)</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未保存的更改</translation>
+    </message>
+    <message>
+        <source>The grasp has unsaved changes. Save them?</source>
+        <translation>抓取有未保存的更改。是否保存？</translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation>恢复未保存的工作</translation>
+    </message>
+    <message>
+        <source>TriGrasp did not exit cleanly. Recover the unsaved work%1?</source>
+        <translation>TriGrasp 未正常退出。是否恢复未保存的工作%1？</translation>
+    </message>
+    <message>
+        <source> on %1</source>
+        <translation>（%1）</translation>
+    </message>
+    <message>
+        <source>Recovery failed</source>
+        <translation>恢复失败</translation>
+    </message>
+    <message>
+        <source>Comparisons</source>
+        <translation>比较</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Matrices</source>
+        <translation>矩阵</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>图表</translation>
+    </message>
+    <message>
+        <source>Classroom</source>
+        <translation>课堂</translation>
+    </message>
+    <message>
+        <source>Hand</source>
+        <translation>机械手</translation>
+    </message>
+    <message>
+        <source>OpenGL</source>
+        <translation>OpenGL</translation>
+    </message>
+    <message>
+        <source>The 3D view cannot start: %1</source>
+        <translation>三维视图无法启动：%1</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>未命名</translation>
+    </message>
+    <message>
+        <source>%1[*] — TriGrasp</source>
+        <translation>%1[*] — TriGrasp</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>无法打开</translation>
+    </message>
+    <message>
+        <source>%1 could not be opened:
+%2</source>
+        <translation>无法打开 %1：
+%2</translation>
+    </message>
+    <message>
+        <source>No surface under the cursor</source>
+        <translation>光标下没有表面</translation>
+    </message>
+    <message>
+        <source>k = %1 N, feasible</source>
+        <extracomment>k is the squeeze in newtons</extracomment>
+        <translation>k = %1 N，可行</translation>
+    </message>
+    <message>
+        <source>k = %1 N, not feasible: %2</source>
+        <translation>k = %1 N，不可行：%2</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>撤销(&amp;U) %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>重做(&amp;R) %1</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::app::RecentFiles</name>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>No recent files</source>
+        <translation>没有最近的文件</translation>
+    </message>
+    <message>
+        <source>Clear the list</source>
+        <translation>清空列表</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::CommandSource</name>
+    <message>
+        <source>no feasible force solution</source>
+        <translation>没有可行的力解</translation>
+    </message>
+    <message>
+        <source>finger %1 would need %2 N, above its limit of %3 N</source>
+        <extracomment>The force (in newtons) a finger would have to apply exceeds the hand&apos;s limit for it.</extracomment>
+        <translation>手指 %1 需要 %2 N，超过其上限 %3 N</translation>
+    </message>
+    <message>
+        <source>the force solution is not finite</source>
+        <translation>力解不是有限值</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::CsvLog</name>
+    <message>
+        <source>cannot write the log %1: %2</source>
+        <translation>无法写入日志 %1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::SerialLink</name>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>无法打开 %1：%2</translation>
+    </message>
+    <message>
+        <source>cannot set %1 to %2 baud 8N1: %3</source>
+        <translation>无法将 %1 设为 %2 波特 8N1：%3</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::Session</name>
+    <message>
+        <source>closed</source>
+        <translation>已关闭</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>正在连接</translation>
+    </message>
+    <message>
+        <source>approaching</source>
+        <extracomment>Fingers moving to the planned grasp before any force is commanded.</extracomment>
+        <translation>正在接近</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>正在传输</translation>
+    </message>
+    <message>
+        <source>holding</source>
+        <translation>保持中</translation>
+    </message>
+    <message>
+        <source>emergency stopped</source>
+        <translation>已急停</translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation>正在重新连接</translation>
+    </message>
+    <message>
+        <source>waiting for the port</source>
+        <translation>正在等待端口</translation>
+    </message>
+    <message>
+        <source>rate must be a positive number of commands per second, got %1</source>
+        <translation>速率必须是每秒命令数的正数，实际为 %1</translation>
+    </message>
+    <message>
+        <source>rate lowered from %1 Hz to %2 Hz: at %3 baud one direction carries at most %2 frames of 84 bytes per second (10 bits per byte)</source>
+        <extracomment>Frames of the hand link; &quot;baud&quot; is the serial line speed in bits per second.</extracomment>
+        <translation>速率从 %1 Hz 降至 %2 Hz：在 %3 波特下单向每秒最多传输 %2 个 84 字节的帧（每字节 10 位）</translation>
+    </message>
+    <message>
+        <source>emergency stop: the port is not open, no ESTOP could be sent</source>
+        <translation>急停：端口未打开，无法发送 ESTOP</translation>
+    </message>
+    <message>
+        <source>emergency stop sent: the hand relaxes and stays relaxed until the next HELLO</source>
+        <translation>已发送急停：机械手放松，并保持放松直到下一个 HELLO</translation>
+    </message>
+    <message>
+        <source>lost the port %1 (%2): stopped commanding; reopening it every %3 ms</source>
+        <translation>丢失端口 %1（%2）：已停止发送命令；每 %3 ms 重新打开一次</translation>
+    </message>
+    <message>
+        <source>the hand acknowledged the emergency stop</source>
+        <translation>机械手已确认急停</translation>
+    </message>
+    <message>
+        <source>the hand reports error %1: %2</source>
+        <translation>机械手报告错误 %1：%2</translation>
+    </message>
+    <message>
+        <source>the hand speaks protocol version %1, expected %2</source>
+        <translation>机械手使用协议版本 %1，应为 %2</translation>
+    </message>
+    <message>
+        <source>the hand reports %1 fingers, expected 3</source>
+        <translation>机械手报告有 %1 根手指，应为 3 根</translation>
+    </message>
+    <message>
+        <source>the hand reports max_force %1 N for finger %2, expected a positive number</source>
+        <extracomment>max_force is the largest force (newtons) a finger may be commanded to apply.</extracomment>
+        <translation>机械手报告手指 %2 的 max_force 为 %1 N，应为正数</translation>
+    </message>
+    <message>
+        <source>connected to %1 (max force %2, %3, %4 N); %5</source>
+        <extracomment>The fingers first move to the planned grasp with zero force.</extracomment>
+        <translation>已连接到 %1（最大力 %2、%3、%4 N）；%5</translation>
+    </message>
+    <message>
+        <source>an unnamed hand</source>
+        <translation>未命名的机械手</translation>
+    </message>
+    <message>
+        <source>approaching the grasp at %1 Hz</source>
+        <translation>以 %1 Hz 接近抓取位置</translation>
+    </message>
+    <message>
+        <source>holding until asked to stream</source>
+        <translation>保持，直到收到传输请求</translation>
+    </message>
+    <message>
+        <source>the hand&apos;s watchdog tripped: it got no frame for 100 ms and relaxed</source>
+        <translation>机械手看门狗触发：100 ms 内未收到帧，已放松</translation>
+    </message>
+    <message>
+        <source>the hand refused a command above its force limit</source>
+        <translation>机械手拒绝了超过其力上限的命令</translation>
+    </message>
+    <message>
+        <source>the hand relaxed on its own (status 0x%1): re-arming it with HELLO and a new approach</source>
+        <translation>机械手自行放松（状态 0x%1）：以 HELLO 和新的接近过程重新使能</translation>
+    </message>
+    <message>
+        <source>approach done: every fingertip within %1 mm of its target; commanding forces</source>
+        <translation>接近完成：每个指尖距目标不超过 %1 mm；开始发送力命令</translation>
+    </message>
+    <message>
+        <source>force solution feasible again: commanding forces</source>
+        <translation>力解再次可行：开始发送力命令</translation>
+    </message>
+    <message>
+        <source>not sending forces, staying on HEARTBEAT: %1</source>
+        <translation>不发送力，保持 HEARTBEAT：%1</translation>
+    </message>
+    <message>
+        <source>the port %1 is back</source>
+        <translation>端口 %1 已恢复</translation>
+    </message>
+    <message>
+        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK; still trying</source>
+        <translation>没有机械手应答：在 %3 上以 %2 ms 间隔发送的 %1 个 HELLO 帧均未收到 HELLO_ACK；仍在重试</translation>
+    </message>
+    <message>
+        <source>no TELEMETRY for %1 ms: stopped commanding; reconnecting with HELLO and a new approach</source>
+        <translation>%1 ms 内没有 TELEMETRY：已停止发送命令；以 HELLO 和新的接近过程重新连接</translation>
+    </message>
+    <message>
+        <source>approach failed: after %1 s finger %2 is still %3 mm from its target (tolerance %4 mm); not commanding forces</source>
+        <translation>接近失败：%1 s 后手指 %2 距目标仍有 %3 mm（容差 %4 mm）；不发送力命令</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::TeleopLoop</name>
+    <message>
+        <source>the fingertips slip: they no longer move rigidly with the object</source>
+        <extracomment>Slip: the fingertips no longer move as one rigid body with the object.</extracomment>
+        <translation>指尖打滑：不再与物体刚性地一起运动</translation>
+    </message>
+    <message>
+        <source>no squeeze k keeps the force of finger %1 inside its friction cone</source>
+        <extracomment>k is the squeeze (internal force scale); the friction cone bounds a fingertip force.</extracomment>
+        <translation>没有夹紧量 k 能使手指 %1 的力保持在其摩擦锥内</translation>
+    </message>
+    <message>
+        <source>finger %1 would need %2 N, above its force limit</source>
+        <translation>手指 %1 需要 %2 N，超过其力上限</translation>
+    </message>
+    <message>
+        <source>the initial grasp is not feasible</source>
+        <translation>初始抓取不可行</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ClassroomPanel</name>
+    <message>
+        <source>Inputs</source>
+        <translation>输入</translation>
+    </message>
+    <message>
+        <source>Numbers</source>
+        <translation>数值</translation>
+    </message>
+    <message>
+        <source>◀ Previous</source>
+        <translation>◀ 上一步</translation>
+    </message>
+    <message>
+        <source>Next ▶</source>
+        <translation>下一步 ▶</translation>
+    </message>
+    <message>
+        <source>Projector mode</source>
+        <translation>投影模式</translation>
+    </message>
+    <message>
+        <source>Step through</source>
+        <translation>逐步讲解</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ComparisonsView</name>
+    <message>
+        <source>Quantity</source>
+        <translation>量</translation>
+    </message>
+    <message>
+        <source>Exact / closed form</source>
+        <translation>精确 / 闭式</translation>
+    </message>
+    <message>
+        <source>Paper literal / full optimum</source>
+        <translation>论文原式 / 完全最优</translation>
+    </message>
+    <message>
+        <source>Difference</source>
+        <translation>差异</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <extracomment>multiplications / additions, as in the paper&apos;s Table 1</extracomment>
+        <translation>阶段</translation>
+    </message>
+    <message>
+        <source>Measured (mul / add)</source>
+        <translation>实测（乘 / 加）</translation>
+    </message>
+    <message>
+        <source>Paper Table 1 (mul / add)</source>
+        <translation>论文表 1（乘 / 加）</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s literal variants and the full optimum, for the current state</source>
+        <translation>论文原式的各变体与完全最优解（当前状态）</translation>
+    </message>
+    <message>
+        <source>Operation counts per frame, measured on a counting scalar</source>
+        <translation>每帧运算次数（用计数标量测得）</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>unavailable</source>
+        <translation>不可用</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>k (N)</source>
+        <translation>k (N)</translation>
+    </message>
+    <message>
+        <source>differ</source>
+        <translation>不同</translation>
+    </message>
+    <message>
+        <source>agree</source>
+        <translation>一致</translation>
+    </message>
+    <message>
+        <source>squeeze |Nλ| (N), closed form vs full optimum</source>
+        <extracomment>squeeze: the magnitude of the internal force |N lambda|, newtons</extracomment>
+        <translation>夹紧量 |Nλ| (N)，闭式解与完全最优解对比</translation>
+    </message>
+    <message>
+        <source>not converged</source>
+        <translation>未收敛</translation>
+    </message>
+    <message>
+        <source>time (µs), one full step vs the optimum</source>
+        <extracomment>time of one step in microseconds</extracomment>
+        <translation>时间 (µs)，完整一步与最优解对比</translation>
+    </message>
+    <message>
+        <source>×%1</source>
+        <translation>×%1</translation>
+    </message>
+    <message>
+        <source>|fm%1| (N), eq 13 vs reduced eqs 21–24</source>
+        <extracomment>fm: manipulation force; the paper&apos;s reduced scheme is eqs 21-24</extracomment>
+        <translation>|fm%1| (N)，式 13 与简化式 21–24 对比</translation>
+    </message>
+    <message>
+        <source>bound a%1 (N), eqs 39–41</source>
+        <translation>下界 a%1 (N)，式 39–41</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::GraspDocument</name>
+    <message numerus="yes">
+        <source>Place %n more contact(s) on the object</source>
+        <translation>
+            <numerusform>再在物体上放置 %n 个接触点</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the object</source>
+        <translation>物体</translation>
+    </message>
+    <message>
+        <source>the table</source>
+        <translation>桌面</translation>
+    </message>
+    <message>
+        <source>box %1</source>
+        <translation>方块 %1</translation>
+    </message>
+    <message>
+        <source>finger %1</source>
+        <translation>手指 %1</translation>
+    </message>
+    <message>
+        <source>%1 collides with %2 (%3 mm deep)</source>
+        <extracomment>%1 and %2 are bodies such as &quot;finger 3&quot; and &quot;the table&quot;; %3 the penetration depth</extracomment>
+        <translation>%1 与 %2 碰撞（深 %3 mm）</translation>
+    </message>
+    <message>
+        <source>Invalid grasp: %1</source>
+        <translation>无效抓取：%1</translation>
+    </message>
+    <message>
+        <source>No feasible initial grasp: no internal force lies inside all three grasp cones (worst at finger %1)</source>
+        <translation>没有可行的初始抓取：没有内力同时位于三个抓取锥内（手指 %1 最差）</translation>
+    </message>
+    <message>
+        <source>Fingertips slip: distances changed by %1 mm</source>
+        <translation>指尖打滑：距离变化 %1 mm</translation>
+    </message>
+    <message>
+        <source>Slips at finger %1</source>
+        <translation>手指 %1 处打滑</translation>
+    </message>
+    <message>
+        <source>Finger %1 needs %2 N, its limit is %3 N</source>
+        <translation>手指 %1 需要 %2 N，其上限为 %3 N</translation>
+    </message>
+    <message>
+        <source>k = %1 N</source>
+        <translation>k = %1 N</translation>
+    </message>
+    <message>
+        <source>critical finger: %1</source>
+        <translation>临界手指：%1</translation>
+    </message>
+    <message>
+        <source>no finger is critical</source>
+        <translation>没有临界手指</translation>
+    </message>
+    <message>
+        <source>arrow scale: 1 N = %1 mm</source>
+        <extracomment>length of a force arrow on screen per newton of force</extracomment>
+        <translation>箭头比例：1 N = %1 mm</translation>
+    </message>
+    <message>
+        <source>internal-force basis N1, N2, N3: λ = (%1, %2, %3)</source>
+        <extracomment>lambda are the coefficients of the internal force on the basis N1, N2, N3 (eq 6)</extracomment>
+        <translation>内力基 N1、N2、N3：λ = (%1, %2, %3)</translation>
+    </message>
+    <message>
+        <source>screw axis: %1°, %2 mm along the axis</source>
+        <extracomment>screw displacement of the object: rotation angle and translation along the axis (pitch)</extracomment>
+        <translation>螺旋轴：%1°，沿轴 %2 mm</translation>
+    </message>
+    <message>
+        <source>blue: manipulation force</source>
+        <translation>蓝色：操作力</translation>
+    </message>
+    <message>
+        <source>magenta: final force</source>
+        <translation>品红：最终力</translation>
+    </message>
+    <message>
+        <source>orange: internal force k·fg</source>
+        <translation>橙色：内力 k·fg</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::HandPanel</name>
+    <message>
+        <source>Serial port of the hand, or a path such as /dev/pts/3</source>
+        <translation>机械手的串口，或 /dev/pts/3 这样的路径</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>刷新</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <extracomment>Hz: commands per second sent to the hand.</extracomment>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source>Follow hand</source>
+        <extracomment>Follow hand: the object&apos;s pose is computed from the hand&apos;s measured fingertips.</extracomment>
+        <translation>跟随机械手</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <extracomment>Drive: the object dragged in the viewport sets the fingertip targets.</extracomment>
+        <translation>驱动</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>连接</translation>
+    </message>
+    <message>
+        <source>Stream</source>
+        <translation>传输</translation>
+    </message>
+    <message>
+        <source>Approach the planned grasp, then stream fingertip forces</source>
+        <translation>接近规划的抓取位置，然后传输指尖力</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Esc)</source>
+        <translation>急停 (Esc)</translation>
+    </message>
+    <message>
+        <source>Sends ESTOP: the hand relaxes every finger at once</source>
+        <translation>发送 ESTOP：机械手立即放松所有手指</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>端口</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>波特率</translation>
+    </message>
+    <message>
+        <source>Rate</source>
+        <translation>速率</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>模式</translation>
+    </message>
+    <message>
+        <source>At %1 baud the line carries at most %2 commands/s (84-byte frames, 10 bits per byte): %3 Hz will be lowered to %2 Hz.</source>
+        <translation>在 %1 波特下线路每秒最多传输 %2 条命令（84 字节帧，每字节 10 位）：%3 Hz 将降至 %2 Hz。</translation>
+    </message>
+    <message>
+        <source>At %1 baud the line carries up to %2 commands/s.</source>
+        <translation>在 %1 波特下线路每秒最多传输 %2 条命令。</translation>
+    </message>
+    <message>
+        <source>emergency stop: not connected, nothing was sent</source>
+        <translation>急停：未连接，未发送任何内容</translation>
+    </message>
+    <message>
+        <source>Error: </source>
+        <translation>错误：</translation>
+    </message>
+    <message>
+        <source>Warning: </source>
+        <translation>警告：</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>断开</translation>
+    </message>
+    <message>
+        <source>Not connected.</source>
+        <translation>未连接。</translation>
+    </message>
+    <message>
+        <source>No grasp to teleoperate.</source>
+        <translation>没有可遥操作的抓取。</translation>
+    </message>
+    <message>
+        <source>State: %1</source>
+        <translation>状态：%1</translation>
+    </message>
+    <message>
+        <source> — forces withheld: %1</source>
+        <extracomment>Forces are not sent while the solution is infeasible; only HEARTBEAT frames keep the link alive.</extracomment>
+        <translation> — 力被暂缓：%1</translation>
+    </message>
+    <message>
+        <source>relaxed</source>
+        <translation>已放松</translation>
+    </message>
+    <message>
+        <source>watchdog tripped</source>
+        <extracomment>The hand&apos;s own watchdog: it relaxes after 100 ms without a valid frame.</extracomment>
+        <translation>看门狗已触发</translation>
+    </message>
+    <message>
+        <source>refused an over-force command</source>
+        <translation>拒绝了超力命令</translation>
+    </message>
+    <message>
+        <source>Hand: %1, max force %2 / %3 / %4 N; status: %5</source>
+        <translation>机械手：%1，最大力 %2 / %3 / %4 N；状态：%5</translation>
+    </message>
+    <message>
+        <source>(none yet)</source>
+        <translation>（尚无）</translation>
+    </message>
+    <message>
+        <source>armed</source>
+        <translation>已使能</translation>
+    </message>
+    <message>
+        <source>finger %1: no sensor</source>
+        <extracomment>Magnitude of the force a finger measures, in newtons; &quot;no sensor&quot; when the hand reports NaN.</extracomment>
+        <translation>手指 %1：无传感器</translation>
+    </message>
+    <message>
+        <source>finger %1: %2 N</source>
+        <translation>手指 %1：%2 N</translation>
+    </message>
+    <message>
+        <source>Measured forces: %1</source>
+        <translation>实测力：%1</translation>
+    </message>
+    <message>
+        <source>Link at %1 Hz: sent %2 (commands %3, heartbeats %4, withheld %5); received %6 (telemetry %7); lost %8; CRC errors %9; bad frames %10; reconnects %11; telemetry to command %12 µs median, %13 µs max</source>
+        <translation>链路 %1 Hz：已发送 %2（命令 %3，心跳 %4，暂缓 %5）；已接收 %6（遥测 %7）；丢失 %8；CRC 错误 %9；错误帧 %10；重连 %11；遥测到命令中位数 %12 µs，最大 %13 µs</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::MatricesView</name>
+    <message>
+        <source>Place three contacts to see the matrices.</source>
+        <translation>放置三个接触点以查看矩阵。</translation>
+    </message>
+    <message>
+        <source>λ, internal-force coefficients (eq 6, |Nλ| = 1 at the initial grasp):</source>
+        <translation>λ，内力系数（式 6，初始抓取时 |Nλ| = 1）：</translation>
+    </message>
+    <message>
+        <source>R, rotation since the initial grasp (Appendix B):</source>
+        <translation>R，自初始抓取以来的旋转（附录 B）：</translation>
+    </message>
+    <message>
+        <source>W, grasp matrix (eq 1), 6×9:</source>
+        <extracomment>W: the grasp matrix of eq 1, fingertip positions in metres</extracomment>
+        <translation>W，抓取矩阵（式 1），6×9：</translation>
+    </message>
+    <message>
+        <source>N = [N1 N2 N3], internal-force basis (eq 5), 9×3 (m):</source>
+        <extracomment>N: the internal-force basis of eq 5</extracomment>
+        <translation>N = [N1 N2 N3]，内力基（式 5），9×3 (m)：</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::NumberField</name>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>a number is needed here</source>
+        <translation>此处需要一个数字</translation>
+    </message>
+    <message>
+        <source>expected a number, got “%1”</source>
+        <translation>应为数字，实际为“%1”</translation>
+    </message>
+    <message>
+        <source>must be greater than 0, got %1</source>
+        <translation>必须大于 0，实际为 %1</translation>
+    </message>
+    <message>
+        <source>must lie strictly between %1 and %2, got %3</source>
+        <translation>必须严格介于 %1 和 %2 之间，实际为 %3</translation>
+    </message>
+    <message>
+        <source>must be at least %1, got %2</source>
+        <translation>必须至少为 %1，实际为 %2</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ParametersPanel</name>
+    <message>
+        <source>Change %1</source>
+        <translation>修改 %1</translation>
+    </message>
+    <message>
+        <source>Friction</source>
+        <translation>摩擦</translation>
+    </message>
+    <message>
+        <source>μ₀</source>
+        <extracomment>mu0: the assumed friction coefficient of the paper (dimensionless)</extracomment>
+        <translation>μ₀</translation>
+    </message>
+    <message>
+        <source>Safety factor sf</source>
+        <extracomment>sf: the safety factor, strictly between 0 and 1</extracomment>
+        <translation>安全系数 sf</translation>
+    </message>
+    <message>
+        <source>Object</source>
+        <translation>物体</translation>
+    </message>
+    <message>
+        <source>Mass (kg)</source>
+        <extracomment>mass of the object in kilograms; empty uses the density</extracomment>
+        <translation>质量 (kg)</translation>
+    </message>
+    <message>
+        <source>Density (kg/m³)</source>
+        <extracomment>density in kilograms per cubic metre, used when no mass is given</extracomment>
+        <translation>密度 (kg/m³)</translation>
+    </message>
+    <message>
+        <source>Override the centre of mass</source>
+        <translation>手动指定质心</translation>
+    </message>
+    <message>
+        <source>Change the centre of mass</source>
+        <translation>修改质心</translation>
+    </message>
+    <message>
+        <source>Centre of mass %1 (m)</source>
+        <extracomment>a coordinate of the centre of mass in the object frame, metres</extracomment>
+        <translation>质心 %1 (m)</translation>
+    </message>
+    <message>
+        <source>External wrench (added to the weight)</source>
+        <translation>外部力旋量（叠加到重力上）</translation>
+    </message>
+    <message>
+        <source>Fx (N)</source>
+        <extracomment>components of the external force (N) and moment (N·m) in the world frame</extracomment>
+        <translation>Fx (N)</translation>
+    </message>
+    <message>
+        <source>Fy (N)</source>
+        <translation>Fy (N)</translation>
+    </message>
+    <message>
+        <source>Fz (N)</source>
+        <translation>Fz (N)</translation>
+    </message>
+    <message>
+        <source>Mx (N·m)</source>
+        <translation>Mx (N·m)</translation>
+    </message>
+    <message>
+        <source>My (N·m)</source>
+        <translation>My (N·m)</translation>
+    </message>
+    <message>
+        <source>Mz (N·m)</source>
+        <translation>Mz (N·m)</translation>
+    </message>
+    <message>
+        <source>Fingers</source>
+        <translation>手指</translation>
+    </message>
+    <message>
+        <source>Finger %1 force limit (N)</source>
+        <extracomment>largest force the finger can apply, newtons; empty means unlimited</extracomment>
+        <translation>手指 %1 力上限 (N)</translation>
+    </message>
+    <message>
+        <source>Finger %1 capsule radius (m)</source>
+        <translation>手指 %1 胶囊半径 (m)</translation>
+    </message>
+    <message>
+        <source>Finger %1 capsule length (m)</source>
+        <translation>手指 %1 胶囊长度 (m)</translation>
+    </message>
+    <message>
+        <source>Display</source>
+        <translation>显示</translation>
+    </message>
+    <message>
+        <source>Friction cones</source>
+        <translation>摩擦锥</translation>
+    </message>
+    <message>
+        <source>Manipulation forces</source>
+        <translation>操作力</translation>
+    </message>
+    <message>
+        <source>Internal forces</source>
+        <translation>内力</translation>
+    </message>
+    <message>
+        <source>Final forces</source>
+        <translation>最终力</translation>
+    </message>
+    <message>
+        <source>Internal-force basis</source>
+        <translation>内力基</translation>
+    </message>
+    <message>
+        <source>Screw axis</source>
+        <translation>螺旋轴</translation>
+    </message>
+    <message>
+        <source>Ground grid</source>
+        <translation>地面网格</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>坐标轴</translation>
+    </message>
+    <message>
+        <source>Finger capsules</source>
+        <translation>手指胶囊</translation>
+    </message>
+    <message>
+        <source>Rotation gizmo</source>
+        <translation>旋转控件</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::PlotsPanel</name>
+    <message>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <source>|ff%1|</source>
+        <translation>|ff%1|</translation>
+    </message>
+    <message>
+        <source>finger %1</source>
+        <translation>手指 %1</translation>
+    </message>
+    <message>
+        <source>Squeeze and final forces over the drag</source>
+        <extracomment>vertical axis of the force plot: newtons</extracomment>
+        <translation>拖动过程中的夹紧量与最终力</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>Cone margins</source>
+        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
+        <translation>摩擦锥裕度</translation>
+    </message>
+    <message>
+        <source>degrees</source>
+        <translation>度</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>步</translation>
+    </message>
+    <message>
+        <source>cannot write the image %1</source>
+        <translation>无法写入图像 %1</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::ResultsPanel</name>
+    <message>
+        <source>Squeeze k (N)</source>
+        <extracomment>k: the squeeze, the magnitude of the optimal internal force, newtons</extracomment>
+        <translation>夹紧量 k (N)</translation>
+    </message>
+    <message>
+        <source>Feasible</source>
+        <translation>可行</translation>
+    </message>
+    <message>
+        <source>Displacement case</source>
+        <translation>位移情形</translation>
+    </message>
+    <message>
+        <source>Rotation angle (°)</source>
+        <translation>旋转角 (°)</translation>
+    </message>
+    <message>
+        <source>Screw axis</source>
+        <translation>螺旋轴</translation>
+    </message>
+    <message>
+        <source>Pitch (mm)</source>
+        <extracomment>pitch: translation along the screw axis (eq 28), millimetres</extracomment>
+        <translation>螺距 (mm)</translation>
+    </message>
+    <message>
+        <source>Rigidity residual (mm)</source>
+        <extracomment>largest change of a fingertip distance since the initial grasp, millimetres</extracomment>
+        <translation>刚性残差 (mm)</translation>
+    </message>
+    <message>
+        <source>Finger 1</source>
+        <translation>手指 1</translation>
+    </message>
+    <message>
+        <source>Finger 2</source>
+        <translation>手指 2</translation>
+    </message>
+    <message>
+        <source>Finger 3</source>
+        <translation>手指 3</translation>
+    </message>
+    <message>
+        <source>Manipulation force fm (N)</source>
+        <translation>操作力 fm (N)</translation>
+    </message>
+    <message>
+        <source>|fm| (N)</source>
+        <translation>|fm| (N)</translation>
+    </message>
+    <message>
+        <source>Final force ff (N)</source>
+        <translation>最终力 ff (N)</translation>
+    </message>
+    <message>
+        <source>|ff| (N)</source>
+        <translation>|ff| (N)</translation>
+    </message>
+    <message>
+        <source>Cone margin (N)</source>
+        <extracomment>distance of the final force from the safety cone&apos;s surface</extracomment>
+        <translation>摩擦锥裕度 (N)</translation>
+    </message>
+    <message>
+        <source>Cone margin (°)</source>
+        <translation>摩擦锥裕度 (°)</translation>
+    </message>
+    <message>
+        <source>Lower bound aⱼ (N)</source>
+        <extracomment>a_j: the smallest k that puts this finger&apos;s force in its safety cone</extracomment>
+        <translation>下界 aⱼ (N)</translation>
+    </message>
+    <message>
+        <source>Critical</source>
+        <translation>临界</translation>
+    </message>
+    <message>
+        <source>translation or none (eq 29)</source>
+        <translation>平移或无位移（式 29）</translation>
+    </message>
+    <message>
+        <source>general (eq 26)</source>
+        <translation>一般情形（式 26）</translation>
+    </message>
+    <message>
+        <source>orthonormal triads (robust fallback)</source>
+        <translation>正交标架（稳健备选）</translation>
+    </message>
+    <message>
+        <source>the fingertips slip: their distances changed by %1 mm</source>
+        <translation>指尖打滑：其间距变化了 %1 mm</translation>
+    </message>
+    <message>
+        <source>slips at finger %1: no squeeze puts its force in the safety cone</source>
+        <translation>手指 %1 处打滑：任何夹紧量都无法使其力落入安全锥</translation>
+    </message>
+    <message>
+        <source>finger %1 needs %2 N, its limit is %3 N</source>
+        <translation>手指 %1 需要 %2 N，其上限为 %3 N</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>no: %1</source>
+        <translation>否：%1</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <source>none (stationary)</source>
+        <translation>无（静止）</translation>
+    </message>
+    <message>
+        <source>Grasping force k·fg (N)</source>
+        <extracomment>the internal (grasping) force k·fg at this finger</extracomment>
+        <translation>抓持力 k·fg (N)</translation>
+    </message>
+    <message>
+        <source>|k·fg| (N)</source>
+        <translation>|k·fg| (N)</translation>
+    </message>
+    <message>
+        <source>axis in the contact plane (eqs 30–33)</source>
+        <translation>轴位于接触平面内（式 30–33）</translation>
+    </message>
+    <message>
+        <source>axis along an edge (eqs 34–35)</source>
+        <translation>轴沿一条边（式 34–35）</translation>
+    </message>
+</context>
+</TS>
