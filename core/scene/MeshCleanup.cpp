@@ -25,42 +25,6 @@ std::uint64_t hashPosition(const Eigen::Vector3d& p) {
     return h ^ (h >> 29);
 }
 
-/// Welds exactly equal positions (open addressing, kept at most half full);
-/// non-finite ones map to kNone. The table starts at a quarter of the input,
-/// as files that repeat corners (STL) share each about six times, and grows
-/// when needed: a small table stays in cache.
-std::vector<std::uint32_t> weld(const std::vector<Eigen::Vector3d>& in, std::vector<Eigen::Vector3d>& out) {
-    std::size_t capacity = std::bit_ceil(std::max<std::size_t>(64, in.size() / 4));
-    std::vector<std::uint32_t> table(capacity, kNone);
-    std::vector<std::uint32_t> remap(in.size(), kNone);
-    out.clear();
-    out.reserve(in.size());
-    auto grow = [&] {
-        capacity *= 2;
-        table.assign(capacity, kNone);
-        for (std::uint32_t i = 0; i < out.size(); ++i) {
-            std::size_t slot = hashPosition(out[i]) & (capacity - 1);
-            while (table[slot] != kNone) slot = (slot + 1) & (capacity - 1);
-            table[slot] = i;
-        }
-    };
-    for (std::size_t i = 0; i < in.size(); ++i) {
-        const Eigen::Vector3d& p = in[i];
-        if (!p.allFinite()) continue;
-        std::size_t slot = hashPosition(p) & (capacity - 1);
-        while (table[slot] != kNone && out[table[slot]] != p) slot = (slot + 1) & (capacity - 1);
-        std::uint32_t index = table[slot];
-        if (index == kNone) {
-            index = static_cast<std::uint32_t>(out.size());
-            table[slot] = index;
-            out.push_back(p);
-            if (2 * out.size() > capacity) grow();
-        }
-        remap[i] = index;
-    }
-    return remap;
-}
-
 bool degenerate(const std::array<std::uint32_t, 3>& t, const std::vector<Eigen::Vector3d>& v) {
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
     const Eigen::Vector3d e1 = v[t[1]] - v[t[0]], e2 = v[t[2]] - v[t[0]], e3 = v[t[2]] - v[t[1]];
@@ -182,6 +146,47 @@ void orient(std::vector<std::array<std::uint32_t, 3>>& tris, const std::vector<E
 
 }  // namespace
 
+// Open addressing, kept at most half full. The table starts at a quarter of
+// the expected input, as files that repeat corners (STL) share each about six
+// times, and grows when needed: a small table stays in cache.
+PositionWelder::PositionWelder(std::vector<Eigen::Vector3d>& out, std::size_t expectedInput) : out_(out) {
+    table_.assign(std::bit_ceil(std::max<std::size_t>(64, expectedInput / 4)), kNone);
+    mask_ = table_.size() - 1;
+    for (std::uint32_t i = 0; i < out_.size(); ++i) {
+        std::size_t slot = hashPosition(out_[i]) & mask_;
+        while (table_[slot] != kNone) slot = (slot + 1) & mask_;
+        table_[slot] = i;
+    }
+}
+
+void PositionWelder::grow() {
+    table_.assign(2 * table_.size(), kNone);
+    mask_ = table_.size() - 1;
+    for (std::uint32_t i = 0; i < out_.size(); ++i) {
+        if (!out_[i].allFinite()) continue;
+        std::size_t slot = hashPosition(out_[i]) & mask_;
+        while (table_[slot] != kNone) slot = (slot + 1) & mask_;
+        table_[slot] = i;
+    }
+}
+
+std::uint32_t PositionWelder::add(const Eigen::Vector3d& p) {
+    const auto next = static_cast<std::uint32_t>(out_.size());
+    if (!p.allFinite()) {
+        out_.push_back(p);
+        return next;
+    }
+    std::size_t slot = hashPosition(p) & mask_;
+    while (table_[slot] != kNone) {
+        if (out_[table_[slot]] == p) return table_[slot];
+        slot = (slot + 1) & mask_;
+    }
+    table_[slot] = next;
+    out_.push_back(p);
+    if (2 * out_.size() > table_.size()) grow();
+    return next;
+}
+
 std::vector<std::string> CleanupReport::warnings() const {
     std::vector<std::string> w;
     if (nonFiniteTriangles)
@@ -206,7 +211,17 @@ TriangleMesh cleanupMesh(RawMesh raw, CleanupReport& report) {
     report = CleanupReport{};
     report.inputTriangles = raw.triangles.size();
     std::vector<Eigen::Vector3d> welded;
-    const std::vector<std::uint32_t> remap = weld(raw.positions, welded);
+    std::vector<std::uint32_t> remap(raw.positions.size(), kNone);
+    if (raw.welded) {
+        welded = std::move(raw.positions);
+        for (std::uint32_t i = 0; i < welded.size(); ++i)
+            if (welded[i].allFinite()) remap[i] = i;
+    } else {
+        welded.reserve(raw.positions.size());
+        PositionWelder welder(welded, raw.positions.size());
+        for (std::size_t i = 0; i < raw.positions.size(); ++i)
+            if (raw.positions[i].allFinite()) remap[i] = welder.add(raw.positions[i]);
+    }
     raw.positions = {};
 
     std::vector<std::array<std::uint32_t, 3>> kept;
@@ -225,6 +240,7 @@ TriangleMesh cleanupMesh(RawMesh raw, CleanupReport& report) {
     raw.triangles = {};
 
     TriangleMesh mesh;
+    mesh.vertices.reserve(welded.size());
     std::vector<std::uint32_t> compact(welded.size(), kNone);
     for (auto& t : kept)
         for (auto& i : t) {

@@ -15,6 +15,23 @@ namespace trigrasp::scene {
 struct RawMesh {
     std::vector<Eigen::Vector3d> positions;
     std::vector<std::array<std::uint32_t, 3>> triangles;  ///< indices into positions
+    /// Every finite position appears once already (the loader welds while it
+    /// collects): cleanupMesh skips its own weld.
+    bool welded = false;
+};
+
+/// Welds exactly equal positions as they are added (-0 and 0 weld); a
+/// non-finite position is kept apart so the triangles using it are dropped.
+class PositionWelder {
+public:
+    explicit PositionWelder(std::vector<Eigen::Vector3d>& out, std::size_t expectedInput = 0);
+    std::uint32_t add(const Eigen::Vector3d& p);
+
+private:
+    void grow();
+    std::vector<Eigen::Vector3d>& out_;
+    std::vector<std::uint32_t> table_;
+    std::size_t mask_ = 0;
 };
 
 struct CleanupReport {

@@ -115,7 +115,13 @@ MeshLoadResult MeshLoader::loadScaled(const std::string& path, Units units, doub
     importer.SetProgressHandler(new Handler(progress_, *this));  // owned by the importer
     const aiScene* s = nullptr;
     try {
-        s = importer.ReadFile(path, aiProcess_Triangulate);
+        // No post-processing unless the file needs it: polygons are triangulated
+        // afterwards, a triangle-only file (STL, most others) is used as read.
+        s = importer.ReadFile(path, 0);
+        bool polygons = false;
+        for (unsigned m = 0; s && m < s->mNumMeshes; ++m)
+            polygons = polygons || (s->mMeshes[m] && (s->mMeshes[m]->mPrimitiveTypes & aiPrimitiveType_POLYGON));
+        if (polygons) s = importer.ApplyPostProcessing(aiProcess_Triangulate);
     } catch (const std::exception& e) {
         throw MeshLoadError("cannot read mesh '" + path + "': " + e.what());
     }
