@@ -224,19 +224,22 @@ TriangleMesh cleanupMesh(RawMesh raw, CleanupReport& report) {
     }
     raw.positions = {};
 
-    std::vector<std::array<std::uint32_t, 3>> kept;
-    kept.reserve(raw.triangles.size());
-    for (const auto& t : raw.triangles) {
+    // Filtered in place: the kept triangles reuse the input's storage.
+    std::vector<std::array<std::uint32_t, 3>> kept = std::move(raw.triangles);
+    std::size_t keep = 0;
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+        const auto t = kept[k];
         std::array<std::uint32_t, 3> m{};
         bool finite = true;
-        for (int k = 0; k < 3; ++k) {
-            m[k] = t[k] < remap.size() ? remap[t[k]] : kNone;
-            finite = finite && m[k] != kNone;
+        for (int c = 0; c < 3; ++c) {
+            m[c] = t[c] < remap.size() ? remap[t[c]] : kNone;
+            finite = finite && m[c] != kNone;
         }
         if (!finite) ++report.nonFiniteTriangles;
         else if (degenerate(m, welded)) ++report.degenerateTriangles;
-        else kept.push_back(m);
+        else kept[keep++] = m;
     }
+    kept.resize(keep);
     raw.triangles = {};
 
     TriangleMesh mesh;
