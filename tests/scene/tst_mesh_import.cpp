@@ -127,7 +127,7 @@ private slots:
     void assetsLoadClosed_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<int>("units");
-        for (const char* f : {"can.obj", "box.stl", "sphere.ply", "torus.stl"}) QTest::newRow(f) << f << int(Units::Millimetre);
+        for (const char* f : {"can.obj", "box.stl", "sphere.ply", "torus.stl", "bracket.off"}) QTest::newRow(f) << f << int(Units::Millimetre);
         for (const char* f : {"mug.gltf", "screwdriver.glb"}) QTest::newRow(f) << f << int(Units::Metre);
     }
     void assetsLoadClosed() {
