@@ -15,67 +15,86 @@ template <class S>
 struct DisplacementT {
     DisplacementCase kind = DisplacementCase::Translation;
     M3<S> rotation = M3<S>::Identity();
-    S qw = 1;                       ///< quaternion (qw, qv), unnormalised, qw >= 0
+    S qw = 1;                       ///< quaternion (qw, qv), unnormalised; qw >= 0 after axisAngleT
     V3<S> qv = V3<S>::Zero();
+    S qn2 = 0;                      ///< |qv|^2
+    S qnorm = 0;                    ///< |qv|, set by axisAngleT (display)
     bool hasAxis = false;
     V3<S> axis = V3<S>::Zero();
     S angle = 0;
 };
 
-/// R = I + 2 (w [x]x + [x]x^2) / (w^2 + |x|^2), angle 2 atan2(|x|, w), axis x/|x|.
+/// R = I + 2 (w [x]x + [x]x^2) / (w^2 + |x|^2) from the homogeneous pair,
+/// with k = w^2 + |x|^2 and n2 = |x|^2 already computed by the case test.
+/// (w, x) and (-w, -x) give the same R, so no sign fix is needed here.
+/// With a = (2/k) x: R = I + w [a]x + [a]x [x]x, i.e. 12 products.
 template <class S>
-void rotationFromQuaternion(S w, V3<S> x, DisplacementT<S>& d) {
-    if (w < S(0)) {
-        w = -w;
-        x = -x;
-    }
-    const S xx = x.x() * x.x(), yy = x.y() * x.y(), zz = x.z() * x.z();
-    const S n2 = xx + yy + zz;
-    const S f = S(2) / (n2 + w * w);
-    const S xy = x.x() * x.y(), xz = x.x() * x.z(), yz = x.y() * x.z();
-    const S wx = w * x.x(), wy = w * x.y(), wz = w * x.z();
+void rotationFromQuaternion(S w, const V3<S>& x, S k, S n2, DisplacementT<S>& d) {
+    const S f = S(2) / k;
+    const S ax = f * x.x(), ay = f * x.y(), az = f * x.z();
+    const S xx = ax * x.x(), yy = ay * x.y(), zz = az * x.z();
+    const S xy = ax * x.y(), xz = ax * x.z(), yz = ay * x.z();
+    const S wx = w * ax, wy = w * ay, wz = w * az;
     M3<S>& r = d.rotation;
-    r(0, 0) = S(1) - f * (yy + zz);
-    r(1, 1) = S(1) - f * (xx + zz);
-    r(2, 2) = S(1) - f * (xx + yy);
-    r(0, 1) = f * (xy - wz);
-    r(1, 0) = f * (xy + wz);
-    r(0, 2) = f * (xz + wy);
-    r(2, 0) = f * (xz - wy);
-    r(1, 2) = f * (yz - wx);
-    r(2, 1) = f * (yz + wx);
+    r(0, 0) = S(1) - (yy + zz);
+    r(1, 1) = S(1) - (xx + zz);
+    r(2, 2) = S(1) - (xx + yy);
+    r(0, 1) = xy - wz;
+    r(1, 0) = xy + wz;
+    r(0, 2) = xz + wy;
+    r(2, 0) = xz - wy;
+    r(1, 2) = yz - wx;
+    r(2, 1) = yz + wx;
     d.qw = w;
     d.qv = x;
-    const S norm = sqrt(n2);
-    d.angle = S(2) * atan2(norm, w);
-    d.hasAxis = norm > S(0);
-    if (d.hasAxis) d.axis = x * (S(1) / norm);
+    d.qn2 = n2;
+}
+
+/// Angle 2 atan2(|x|, w) in [0, pi] and unit axis x/|x| of the quaternion
+/// cases (display only: R does not need them). The triad fit and the
+/// translation case set their own.
+template <class S>
+void axisAngleT(DisplacementT<S>& d) {
+    if (d.kind == DisplacementCase::Translation || d.kind == DisplacementCase::Triad) return;
+    if (d.qw < S(0)) {
+        d.qw = -d.qw;
+        d.qv = -d.qv;
+    }
+    d.qnorm = sqrt(d.qn2);
+    d.angle = S(2) * atan2(d.qnorm, d.qw);
+    d.hasAxis = d.qnorm > S(0);
+    if (d.hasAxis) d.axis = d.qv * (S(1) / d.qnorm);
 }
 
 /// Special cases 2 and 3 (eqs 30-35) in homogeneous form: (n.sv, n x dv)
-/// from v, or, when that is ill-conditioned (axis along v = p - q), the same
-/// from w = p - r; accepted only when the u equation du = b x su holds to
-/// round-off (the formulas assume the axis lies exactly in the plane).
+/// from v, or, when v is ill-conditioned (axis along v = p - q), the same
+/// from w = p - r. For an axis in the plane |n x dv|^2 + (n.sv)^2 =
+/// |n|^2 |dv|^2, so v is judged by |dv|^2 against |du|^2 + |dv|^2 (the
+/// test of the old two-candidate dispatch, without forming the v candidate
+/// first). Accepted only when the u equation du = b x su holds to round-off
+/// (the formulas assume the axis lies exactly in the plane).
 template <class S>
 bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& du, const V3<S>& dv, const V3<S>& sv,
-                      const V3<S>& u2, S dd2, DisplacementT<S>& d) {
+                      const V3<S>& u2, S dv2, S dd2, DisplacementT<S>& d) {
     const V3<S> su = u2 + m.u0;
-    const S need = m.planeCond * dd2;
-    V3<S> nc = m.plane0.cross(dv);
-    S dc = m.plane0.dot(sv);
-    S kc = nc.squaredNorm() + dc * dc;
-    d.kind = DisplacementCase::AxisInPlane;
-    if (!(kc >= need)) {
+    V3<S> nc;
+    S dc;
+    if (dv2 >= m.edgeSelect * dd2) {
+        nc = m.plane0.cross(dv);
+        dc = m.plane0.dot(sv);
+        d.kind = DisplacementCase::AxisInPlane;
+    } else {
         const V3<S> dw = dv - du, sw = sv - su;
         nc = m.plane0.cross(dw);
         dc = m.plane0.dot(sw);
-        kc = nc.squaredNorm() + dc * dc;
         d.kind = DisplacementCase::AxisAlongEdge;
-        if (!(kc >= need)) return false;
     }
+    const S nc2 = nc.squaredNorm();
+    const S kc = nc2 + dc * dc;
+    if (!(kc >= m.planeCond * dd2)) return false;
     const V3<S> ru = du * dc - nc.cross(su);
     if (!(ru.squaredNorm() <= m.planeResidualTol * kc)) return false;
-    rotationFromQuaternion(dc, nc, d);
+    rotationFromQuaternion(dc, nc, kc, nc2, d);
     return true;
 }
 
@@ -111,19 +130,23 @@ void triadFit(const FrameModelT<S>& m, const V3<S>& u2, const V3<S>& v2, Displac
     d.hasAxis = sn2 > S(0);
     if (d.hasAxis) d.axis = s * (S(1) / sn2);
     d.qw = cos(d.angle / S(2));
-    d.qv = d.axis * sin(d.angle / S(2));
+    d.qnorm = sin(d.angle / S(2));
+    d.qv = d.axis * d.qnorm;
+    d.qn2 = d.qnorm * d.qnorm;
 }
 
 template <class S>
 void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d) {
     const V3<S> u2 = tips[2] - tips[1], v2 = tips[0] - tips[1];
     const V3<S> du = u2 - m.u0, dv = v2 - m.v0;
-    const S dd2 = du.squaredNorm() + dv.squaredNorm();
+    const S dv2 = dv.squaredNorm();
+    const S dd2 = du.squaredNorm() + dv2;
     if (dd2 <= m.translationTol2Base + m.translationTol2Factor * tips[1].squaredNorm()) {
         d.kind = DisplacementCase::Translation;  // eq 29: body vectors unchanged to round-off
         d.rotation.setIdentity();
         d.qw = 1;
         d.qv.setZero();
+        d.qn2 = 0;
         d.angle = 0;
         d.hasAxis = false;
         return;
@@ -131,12 +154,14 @@ void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>
     const V3<S> sv = v2 + m.v0;
     const V3<S> nb = du.cross(dv);  // eq 26 numerator
     const S den = du.dot(sv);       // eq 26 denominator
-    if (nb.squaredNorm() + den * den >= m.generalCond * dd2) {
+    const S nb2 = nb.squaredNorm();
+    const S k = nb2 + den * den;
+    if (k >= m.generalCond * dd2) {
         d.kind = DisplacementCase::General;
-        rotationFromQuaternion(den, nb, d);
+        rotationFromQuaternion(den, nb, k, nb2, d);
         return;
     }
-    if (inPlaneCandidate(m, du, dv, sv, u2, dd2, d)) return;
+    if (inPlaneCandidate(m, du, dv, sv, u2, dv2, dd2, d)) return;
     triadFit(m, u2, v2, d);
 }
 

@@ -10,10 +10,13 @@ namespace trigrasp::grasp {
 
 template <class S>
 void graspForceT(const FrameModelT<S>& m, const Tri<S>& tips, const M3<S>& rot, Tri<S>& fg, Tri<S>& n) {
-    const V3<S> e12 = tips[1] - tips[0], e13 = tips[2] - tips[0], e23 = tips[2] - tips[1];
-    fg[0] = e12 * m.lambda[0] + e13 * m.lambda[1];
-    fg[1] = e23 * m.lambda[2] - e12 * m.lambda[0];
-    fg[2] = -fg[0] - fg[1];  // internal forces sum to zero
+    // fg_1 = l1 e12 + l2 e13, fg_2 = -l1 e12 + l3 e23, fg_3 = -l2 e13 - l3 e23:
+    // three products, each used by two fingers, and no negations.
+    const V3<S> e12 = tips[1] - tips[0], e31 = tips[0] - tips[2], e23 = tips[2] - tips[1];
+    const V3<S> p = e12 * m.lambda[0], q = e31 * m.lambda[1], r = e23 * m.lambda[2];
+    fg[0] = p - q;
+    fg[1] = r - p;
+    fg[2] = q - r;
     for (int j = 0; j < 3; ++j) n[j] = rot * m.normals0[j];
 }
 

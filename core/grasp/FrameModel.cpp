@@ -52,6 +52,7 @@ FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& normals,
     m.translationTol2Factor = kTranslationTol2;
     m.generalCond = kDelta2 * 4 * (u2 + v2);
     m.planeCond = kDelta2 * m.plane0.squaredNorm();
+    m.edgeSelect = kDelta2;
     m.planeResidualTol = kTau2 * 16 * u2;
     m.hasLimits = spec.maxForceNewton.has_value();
     for (int j = 0; j < 3; ++j) m.maxForce2[j] = m.hasLimits ? (*spec.maxForceNewton)[j] * (*spec.maxForceNewton)[j] : 0;

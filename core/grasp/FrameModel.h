@@ -31,6 +31,7 @@ struct FrameModelT {
     S translationTol2Factor = 0; ///< (c eps)^2, times |q_now|^2
     S generalCond = 0;           ///< delta^2 * 4 (|u0|^2 + |v0|^2)
     S planeCond = 0;             ///< delta^2 * |plane0|^2
+    S edgeSelect = 0;            ///< delta^2: in-plane formula from v when |dv|^2 >= delta^2 (|du|^2 + |dv|^2)
     S planeResidualTol = 0;      ///< tau^2 * 8 |u0|^2
     bool hasLimits = false;
     S maxForce2[3] = {0, 0, 0};  ///< f_max^2 per finger
@@ -59,6 +60,7 @@ FrameModelT<S> castFrameModel(const FrameModelT<double>& m) {
     r.translationTol2Factor = m.translationTol2Factor;
     r.generalCond = m.generalCond;
     r.planeCond = m.planeCond;
+    r.edgeSelect = m.edgeSelect;
     r.planeResidualTol = m.planeResidualTol;
     r.hasLimits = m.hasLimits;
     r.slipTol = m.slipTol;

@@ -1,5 +1,6 @@
 // Screw parameters shown to the user (eqs 27, 28): translation, pitch d and
-// the foot of the axis S_n. Display only; not needed for the forces.
+// the foot of the axis S_n, and the rotation axis and angle. Display only;
+// not needed for the forces.
 #pragma once
 
 #include "grasp/DisplacementT.h"
@@ -16,6 +17,7 @@ struct ScrewT {
 
 template <class S>
 void screwParametersT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d, ScrewT<S>& sc) {
+    axisAngleT(d);
     const V3<S>& p1 = m.tips0[0];
     const V3<S>& p2 = tips[0];
     const V3<S> dp = p2 - p1;
@@ -33,7 +35,7 @@ void screwParametersT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT
     const V3<S>& s = d.axis;
     sc.pitch = s.dot(dp);
     const V3<S> sp = p2 + p1;
-    const S cotHalf = d.qw / d.qv.norm();
+    const S cotHalf = d.qw / d.qnorm;
     sc.axisPoint = (sp - s * s.dot(sp) + s.cross(dp) * cotHalf) * S(0.5);
 }
 
