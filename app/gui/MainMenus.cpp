@@ -40,7 +40,11 @@ namespace {
 // QEvent::LanguageChange the window receives (see Language).
 class Retranslator : public QObject {
 public:
-    explicit Retranslator(QWidget* window) : QObject(window) { window->installEventFilter(this); }
+    static constexpr auto kName = "trigraspRetranslator";
+    explicit Retranslator(QWidget* window) : QObject(window) {
+        setObjectName(QLatin1String(kName));
+        window->installEventFilter(this);
+    }
     void add(std::function<void()> apply) {
         apply();
         texts_.push_back(std::move(apply));
@@ -56,8 +60,9 @@ private:
 };
 
 Retranslator* retranslator(QWidget* window) {
-    auto* r = window->findChild<Retranslator*>(QString(), Qt::FindDirectChildrenOnly);
-    return r ? r : new Retranslator(window);
+    // No Q_OBJECT here, so find it by name: findChild<Retranslator*> would match any QObject.
+    auto* r = window->findChild<QObject*>(QLatin1String(Retranslator::kName), Qt::FindDirectChildrenOnly);
+    return r ? static_cast<Retranslator*>(r) : new Retranslator(window);
 }
 
 template <class F>

@@ -1,0 +1,164 @@
+// The main window in German and in Chinese: menu titles, dock titles and the
+// panels' labels are translated, Qt's own strings too, numbers use the
+// language's locale, and switching at run time retranslates the open window.
+#include "Language.h"
+#include "MainWindow.h"
+#include "document/GraspDocument.h"
+#include "panels/Format.h"
+#include "panels/NumberField.h"
+#include "panels/ParametersPanel.h"
+#include "panels/ResultsPanel.h"
+#include "viewport/OffscreenView.h"
+
+#include <QCheckBox>
+#include <QDockWidget>
+#include <QGroupBox>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+using namespace trigrasp;
+using app::Language;
+
+namespace {
+
+const char* kScene = TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json";
+
+QStringList menuTitles(const QMainWindow& w) {
+    QStringList out;
+    for (QAction* a : w.menuBar()->actions()) out << a->text();
+    return out;
+}
+
+QStringList groupTitles(const QWidget* panel) {
+    QStringList out;
+    for (const QGroupBox* g : panel->findChildren<QGroupBox*>()) out << g->title();
+    return out;
+}
+
+QString dockTitle(const QMainWindow& w, const char* name) {
+    const auto* d = w.findChild<QDockWidget*>(QString::fromLatin1(name));
+    return d ? d->windowTitle() : QStringLiteral("<no dock %1>").arg(QString::fromLatin1(name));
+}
+
+QString rowHeader(const widgets::ResultsPanel* p, int row) {
+    const QTableWidgetItem* item = p->table()->verticalHeaderItem(row);
+    return item ? item->text() : QString();
+}
+
+void settle() {
+    for (int i = 0; i < 3; ++i) QCoreApplication::processEvents();
+}
+
+}  // namespace
+
+class I18nWindow : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+
+    std::unique_ptr<widgets::GraspDocument> loadDefault() {
+        auto doc = std::make_unique<widgets::GraspDocument>();
+        QString error;
+        if (!doc->loadScene(kScene, &error)) qFatal("%s", qPrintable(error));
+        return doc;
+    }
+
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName("TriGraspI18nTest");
+        QSettings().clear();
+    }
+
+    void systemLocalePicksTheLanguage() {
+        QCOMPARE(Language::pick(QLocale(QLocale::German, QLocale::Austria)), QStringLiteral("de"));
+        QCOMPARE(Language::pick(QLocale(QLocale::French, QLocale::Canada)), QStringLiteral("fr"));
+        QCOMPARE(Language::pick(QLocale(QLocale::Spanish, QLocale::Mexico)), QStringLiteral("es"));
+        QCOMPARE(Language::pick(QLocale(QLocale::Chinese, QLocale::SimplifiedHanScript, QLocale::China)),
+                 QStringLiteral("zh_CN"));
+        QCOMPARE(Language::pick(QLocale(QLocale::Chinese, QLocale::TraditionalHanScript, QLocale::Taiwan)),
+                 QStringLiteral("en"));
+        QCOMPARE(Language::pick(QLocale(QLocale::Japanese, QLocale::Japan)), QStringLiteral("en"));
+        QVERIFY(!Language::instance().apply(QStringLiteral("xx")));
+    }
+
+    void german() {
+        QVERIFY(Language::instance().choose(QStringLiteral("de")));
+        QCOMPARE(QSettings().value("prefs/language").toString(), QStringLiteral("de"));
+        QCOMPARE(Language::instance().saved(), QStringLiteral("de"));
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-de"));
+        w.show();
+        settle();
+        const QStringList menus = menuTitles(w);
+        for (const char* t : {"&Datei", "&Bearbeiten", "&Ansicht", "&Sprache"})
+            QVERIFY2(menus.contains(QString::fromUtf8(t)), qPrintable(menus.join(", ")));
+        QCOMPARE(dockTitle(w, "parametersDock"), QStringLiteral("Parameter"));
+        QCOMPARE(dockTitle(w, "resultsDock"), QStringLiteral("Ergebnisse"));
+        QVERIFY2(groupTitles(w.parameters()).contains(QStringLiteral("Reibung")),
+                 qPrintable(groupTitles(w.parameters()).join(", ")));
+        QCOMPARE(w.parameters()->toggle("cones")->text(), QStringLiteral("Reibkegel"));
+        QCOMPARE(w.parameters()->toggle("screwAxis")->text(), QStringLiteral("Schraubenachse"));
+        QCOMPARE(rowHeader(w.results(), 0), QStringLiteral("Manipulationskraft fm (N)"));
+        QCOMPARE(rowHeader(w.results(), 2), QString::fromUtf8("Greifkraft k·fg (N)"));
+        // Qt's own translations are loaded too.
+        QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QStringLiteral("Abbrechen"));
+        // Numbers: decimal comma on screen, and the fields take it.
+        QCOMPARE(widgets::formatNumber(1.5, 2), QStringLiteral("1,50"));
+        QLineEdit* mu = w.parameters()->field("mu0")->editor();
+        QVERIFY(mu->text().contains(QLatin1Char(',')));
+        mu->setText(QStringLiteral("0,45"));
+        emit mu->editingFinished();
+        QCOMPARE(doc->scene().friction.mu0, 0.45);
+
+        // Switch at run time: the open window follows.
+        QVERIFY(Language::instance().choose(QStringLiteral("zh_CN")));
+        settle();
+        const QStringList zh = menuTitles(w);
+        for (const char* t : {"文件(&F)", "编辑(&E)", "视图(&V)", "语言(&L)"})
+            QVERIFY2(zh.contains(QString::fromUtf8(t)), qPrintable(zh.join(", ")));
+        QCOMPARE(dockTitle(w, "parametersDock"), QString::fromUtf8("参数"));
+        QCOMPARE(dockTitle(w, "matricesDock"), QString::fromUtf8("矩阵"));
+        QCOMPARE(widgets::formatNumber(1.5, 2), QStringLiteral("1.50"));
+        w.undoStack()->setClean();
+    }
+
+    void chinese() {
+        QVERIFY(Language::instance().choose(QStringLiteral("zh_CN")));
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-zh"));
+        w.show();
+        settle();
+        const QStringList menus = menuTitles(w);
+        for (const char* t : {"文件(&F)", "编辑(&E)", "视图(&V)", "语言(&L)"})
+            QVERIFY2(menus.contains(QString::fromUtf8(t)), qPrintable(menus.join(", ")));
+        QCOMPARE(dockTitle(w, "plotsDock"), QString::fromUtf8("图表"));
+        QVERIFY2(groupTitles(w.parameters()).contains(QString::fromUtf8("摩擦")),
+                 qPrintable(groupTitles(w.parameters()).join(", ")));
+        QCOMPARE(w.parameters()->toggle("cones")->text(), QString::fromUtf8("摩擦锥"));
+        QCOMPARE(w.parameters()->toggle("internalForces")->text(), QString::fromUtf8("内力"));
+        QCOMPARE(rowHeader(w.results(), 0), QString::fromUtf8("操作力 fm (N)"));
+        QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QString::fromUtf8("取消"));
+
+        // Back to English: the source texts return.
+        QVERIFY(Language::instance().choose(QStringLiteral("en")));
+        settle();
+        QVERIFY2(menuTitles(w).contains(QStringLiteral("&File")), qPrintable(menuTitles(w).join(", ")));
+        QCOMPARE(dockTitle(w, "parametersDock"), QStringLiteral("Parameters"));
+        QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QStringLiteral("Cancel"));
+        w.undoStack()->setClean();
+    }
+};
+
+int main(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(widgets::defaultSurfaceFormat());
+    QApplication app(argc, argv);
+    I18nWindow t;
+    return QTest::qExec(&t, argc, argv);
+}
+#include "tst_i18n_window.moc"
