@@ -1,6 +1,7 @@
 // Benchmarks of the fingertip-force pipeline: the closed-form update against
 // the same results through generic dense methods, the full optimum and the
-// initial grasp (issue 3 targets: update <= 150 ns, >= 10x dense, >= 1000x full).
+// initial grasp (issue 3 targets: update <= 150 ns, >= 10x dense, >= 1000x full,
+// the full optimum started without the closed-form answer).
 #include "grasp/FullOptimum.h"
 #include "grasp/GraspModel.h"
 #include "grasp/GraspTracker.h"
@@ -9,6 +10,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <benchmark/benchmark.h>
+#include <algorithm>
 #include <random>
 
 using namespace trigrasp::grasp;
@@ -102,19 +104,37 @@ void BM_TrackerUpdateDense(benchmark::State& state) {
 }
 BENCHMARK(BM_TrackerUpdateDense);
 
+// The full optimum as a user of it runs it: without the closed-form answer.
+// The start is the initial grasp's lambda direction scaled so that the
+// internal force is as large as the largest manipulation force (|N lambda0|
+// = 1), a guess that needs no k; SLSQP starts from it whether or not it is
+// feasible. The closed-form update is used only to get fm and the normals
+// (outside the timed loop). Counters: how many solves converged and the
+// mean number of NLopt evaluations.
 void BM_FullOptimumNlopt(benchmark::State& state) {
     const GraspTracker t(benchSpec());
     const Frames f = frames(t);
     const double mu = t.spec().friction.safetyFactor * t.spec().friction.mu0;
     std::vector<ForceSolution> sols(f.tips.size());
-    for (size_t i = 0; i < f.tips.size(); ++i) t.update(f.tips[i], f.wrenches[i], sols[i]);
+    std::vector<Vec3> starts(f.tips.size());
+    for (size_t i = 0; i < f.tips.size(); ++i) {
+        t.update(f.tips[i], f.wrenches[i], sols[i]);
+        double scale = 0;
+        for (const Vec3& fm : sols[i].manipulationForce) scale = std::max(scale, fm.norm());
+        starts[i] = scale * t.initial().lambda;
+    }
     size_t i = 0;
+    double converged = 0, evaluations = 0;
     for (auto _ : state) {
         const auto& s = sols[i];
-        auto r = fullOptimum(f.tips[i], s.manipulationForce, s.normals, mu, s.k * t.initial().lambda);
+        auto r = fullOptimum(f.tips[i], s.manipulationForce, s.normals, mu, starts[i]);
         benchmark::DoNotOptimize(r);
+        converged += r.converged;
+        evaluations += r.evaluations;
         i = (i + 1) % f.tips.size();
     }
+    state.counters["converged"] = benchmark::Counter(converged, benchmark::Counter::kAvgIterations);
+    state.counters["evals"] = benchmark::Counter(evaluations, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_FullOptimumNlopt);
 
