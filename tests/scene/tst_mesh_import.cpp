@@ -124,6 +124,35 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(MeshLoadCancelled, before.load(path));
     }
 
+    void collectorWeldMatchesCleanupWeld() {
+        // The same soup welded by PositionWelder up front (RawMesh::welded) or by cleanupMesh.
+        const auto box = t::box({0.02, 0.03, 0.04});
+        RawMesh corners;
+        for (const auto& tri : box.t) {
+            const auto base = static_cast<std::uint32_t>(corners.positions.size());
+            for (auto i : tri) corners.positions.push_back(box.v[i]);
+            corners.triangles.push_back({base, base + 1, base + 2});
+        }
+        corners.positions.push_back({NAN, 0, 0});  // a non-finite corner drops its triangle either way
+        corners.triangles.push_back({0, 1, static_cast<std::uint32_t>(corners.positions.size() - 1)});
+        RawMesh welded;
+        welded.welded = true;
+        {
+            PositionWelder w(welded.positions, corners.positions.size());
+            std::vector<std::uint32_t> map;
+            for (const auto& p : corners.positions) map.push_back(w.add(p));
+            for (const auto& tri : corners.triangles) welded.triangles.push_back({map[tri[0]], map[tri[1]], map[tri[2]]});
+        }
+        QCOMPARE(welded.positions.size(), std::size_t(9));  // 8 corners and the NaN kept apart
+        CleanupReport ra, rb;
+        const TriangleMesh a = cleanupMesh(corners, ra), b = cleanupMesh(welded, rb);
+        QCOMPARE(a.vertices, b.vertices);
+        QCOMPARE(a.triangles, b.triangles);
+        QCOMPARE(ra.nonFiniteTriangles, std::size_t(1));
+        QCOMPARE(rb.nonFiniteTriangles, std::size_t(1));
+        QVERIFY(a.watertight && b.watertight);
+    }
+
     void assetsLoadClosed_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<int>("units");
