@@ -26,7 +26,7 @@ int runFrameBench(widgets::GraspDocument& doc, const Options& o) {
     const Eigen::Vector3d centre = start * doc.centreOfMassObject();
     const double radius = doc.viewState().objectRadius;
 
-    std::vector<double> ms(std::size_t(o.benchFrames));
+    std::vector<double> ms(std::size_t(o.benchFrames)), updateMs(ms.size());
     // Warm-up frame: uploads the mesh and compiles the shaders.
     view.render(doc.viewState(), camera, false);
     view.finish();
@@ -39,16 +39,20 @@ int runFrameBench(widgets::GraspDocument& doc, const Options& o) {
                                  Eigen::AngleAxisd(1.2 * t, Eigen::Vector3d(0.3, 0.2, 1).normalized()) *
                                  Eigen::Translation3d(-centre) * start;
         doc.setPose(pose);  // tracker update and collision query
+        updateMs[std::size_t(i)] = double(timer.nsecsElapsed()) * 1e-6;
         view.render(doc.viewState(), camera, false);
         view.finish();
         ms[std::size_t(i)] = double(timer.nsecsElapsed()) * 1e-6;
     }
     std::sort(ms.begin(), ms.end());
+    std::sort(updateMs.begin(), updateMs.end());
     const double median = ms[ms.size() / 2];
     const double p95 = ms[std::min(ms.size() - 1, std::size_t(std::ceil(0.95 * double(ms.size())) - 1))];
     const std::size_t triangles = doc.mesh() ? doc.mesh()->triangles.size() : 0;
-    std::printf("{\"frames\": %d, \"triangles\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f}\n",
-                o.benchFrames, triangles, median, p95);
+    // update_median_ms: the document part of a frame (tracker, collision query, view state).
+    std::printf("{\"frames\": %d, \"triangles\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, "
+                "\"update_median_ms\": %.3f}\n",
+                o.benchFrames, triangles, median, p95, updateMs[updateMs.size() / 2]);
     return 0;
 }
 

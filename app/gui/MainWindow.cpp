@@ -1,5 +1,8 @@
 #include "MainWindow.h"
 
+#include "HandLink.h"
+#include "hand/HandPanel.h"
+
 #include "Autosave.h"
 #include "EditController.h"
 #include "FileController.h"
@@ -77,7 +80,11 @@ void MainWindow::buildDocks() {
     QDockWidget* matrices = dock(matrices_, tr("Matrices"), "matricesDock", Qt::RightDockWidgetArea);
     QDockWidget* plots = dock(plots_, tr("Plots"), "plotsDock", Qt::BottomDockWidgetArea);
     classroomDock_ = dock(classroom_, tr("Classroom"), "classroomDock", Qt::BottomDockWidgetArea);
+    hand_ = new widgets::HandPanel;
+    QDockWidget* hand = dock(hand_, tr("Hand"), "handDock", Qt::RightDockWidgetArea);
+    handLink_ = new HandLink(document_, hand_, this);
     tabifyDockWidget(results, matrices);
+    tabifyDockWidget(matrices, hand);
     tabifyDockWidget(plots, classroomDock_);
     results->raise();
     plots->raise();

@@ -11,6 +11,7 @@ class QUndoStack;
 namespace trigrasp::widgets {
 class ClassroomPanel;
 class ComparisonsView;
+class HandPanel;
 class GraspDocument;
 class MatricesView;
 class ParametersPanel;
@@ -23,6 +24,7 @@ class Viewport;
 namespace trigrasp::app {
 
 class Autosave;
+class HandLink;
 class EditController;
 class FileController;
 
@@ -89,6 +91,8 @@ private:
     widgets::MatricesView* matrices_ = nullptr;
     widgets::PlotsPanel* plots_ = nullptr;
     widgets::ClassroomPanel* classroom_ = nullptr;
+    widgets::HandPanel* hand_ = nullptr;
+    HandLink* handLink_ = nullptr;
     widgets::ComparisonsView* comparisons_ = nullptr;
     QDockWidget* classroomDock_ = nullptr;
     int nextContact_ = 0;

@@ -2,6 +2,7 @@
 // frame-benchmark modes.
 #include "FrameBench.h"
 #include "Headless.h"
+#include "Language.h"
 #include "MainWindow.h"
 
 #include "document/GraspDocument.h"
@@ -93,6 +94,8 @@ int main(int argc, char** argv) {
     QApplication application(argc, argv);
     QApplication::setApplicationName("TriGrasp");
     QApplication::setOrganizationName("TriGrasp");
+    // The saved (or the system's) language, before any window or text exists.
+    app::Language::instance().restore();
 
     widgets::GraspDocument document;
     if (options.scenePath.isEmpty() && options.meshPath.isEmpty())

@@ -6,6 +6,7 @@
 
 #include <QFileInfo>
 #include <QLocale>
+#include <QFontMetrics>
 #include <QPainter>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -382,48 +383,64 @@ void GraspDocument::refreshOverlay() {
                          loc.toString(solution_.displacement.translationAlongAxis * 1e3, 'f', 1));
     const QString key = kText + '|' + critical + '|' + banner + '|' + scale + '|' + basis + '|' + screw + '|' +
                         QString::number(int(o.manipulationForces) | int(o.internalForces) << 1 | int(o.finalForces) << 2);
-    if (key == overlayKey_ && !view_.overlay.isNull()) return;
+    if (key == overlayKey_) return;
     overlayKey_ = key;
 
-    QImage img(viewSize_, QImage::Format_RGBA8888);
-    img.fill(Qt::transparent);
-    QPainter p(&img);
-    p.setRenderHint(QPainter::Antialiasing);
-    QFont font = p.font();
-    font.setPixelSize(std::max(12, viewSize_.height() / 40));
-    p.setFont(font);
-    const int pad = font.pixelSize() / 2, line = font.pixelSize() + pad;
-    int y = pad;
-    auto text = [&](const QString& s, const QColor& c) {
-        if (s.isEmpty()) return;
-        const int w = p.fontMetrics().horizontalAdvance(s) + pad;
-        p.fillRect(QRect(pad / 2, y, w, line), QColor(255, 255, 255, 190));
-        p.setPen(c);
-        p.drawText(QRect(pad, y, viewSize_.width() - 2 * pad, line), Qt::AlignLeft | Qt::AlignVCenter, s);
-        y += line;
+    // The legend: only as large as its lines, so that a frame repaints and
+    // uploads a small image when k changes.
+    std::vector<std::pair<QString, QColor>> lines;
+    auto add = [&](const QString& t, const QColor& c) {
+        if (!t.isEmpty()) lines.emplace_back(t, c);
     };
-    text(kText, QColor(20, 20, 30));
-    text(critical, QColor(20, 20, 30));
+    add(kText, QColor(20, 20, 30));
+    add(critical, QColor(20, 20, 30));
     if (solved) {
-        if (o.manipulationForces) text(tr("blue: manipulation force"), QColor(50, 115, 240));
-        if (o.internalForces) text(tr("orange: internal force k\u00b7fg"), QColor(230, 150, 25));
-        if (o.finalForces) text(tr("magenta: final force"), QColor(215, 40, 190));
-        if (o.manipulationForces || o.internalForces || o.finalForces) text(scale, QColor(60, 60, 70));
-        text(basis, QColor(10, 110, 100));
-        text(screw, QColor(180, 20, 20));
+        if (o.manipulationForces) add(tr("blue: manipulation force"), QColor(50, 115, 240));
+        if (o.internalForces) add(tr("orange: internal force k·fg"), QColor(230, 150, 25));
+        if (o.finalForces) add(tr("magenta: final force"), QColor(215, 40, 190));
+        if (o.manipulationForces || o.internalForces || o.finalForces) add(scale, QColor(60, 60, 70));
+        add(basis, QColor(10, 110, 100));
+        add(screw, QColor(180, 20, 20));
     }
+    QFont font;
+    font.setPixelSize(std::max(12, viewSize_.height() / 40));
+    const QFontMetrics metrics(font);
+    const int pad = font.pixelSize() / 2, line = font.pixelSize() + pad;
+    int width = 0;
+    for (const auto& l : lines) width = std::max(width, metrics.horizontalAdvance(l.first) + 2 * pad);
+    view_.legend.image = QImage();
+    if (!lines.empty()) {
+        QImage img(std::min(width + pad, viewSize_.width()), int(lines.size()) * line + pad,
+                   QImage::Format_RGBA8888);
+        img.fill(Qt::transparent);
+        QPainter p(&img);
+        p.setFont(font);
+        int y = pad;
+        for (const auto& [t, c] : lines) {
+            p.fillRect(QRect(pad / 2, y, metrics.horizontalAdvance(t) + pad, line), QColor(255, 255, 255, 190));
+            p.setPen(c);
+            p.drawText(QRect(pad, y, img.width() - pad, line), Qt::AlignLeft | Qt::AlignVCenter, t);
+            y += line;
+        }
+        p.end();
+        view_.legend.image = img;
+    }
+    ++view_.legend.version;
+
+    view_.banner.image = QImage();
     if (!banner.isEmpty()) {
-        const QRect r(0, viewSize_.height() - 2 * line, viewSize_.width(), 2 * line);
-        p.fillRect(r, QColor(200, 30, 30, 220));
-        p.setPen(Qt::white);
+        QImage img(viewSize_.width(), 2 * line, QImage::Format_RGBA8888);
+        img.fill(QColor(200, 30, 30, 220));
+        QPainter p(&img);
         QFont bold = font;
         bold.setBold(true);
         p.setFont(bold);
-        p.drawText(r, Qt::AlignCenter, banner);
+        p.setPen(Qt::white);
+        p.drawText(img.rect(), Qt::AlignCenter, banner);
+        p.end();
+        view_.banner.image = img;
     }
-    p.end();
-    view_.overlay = img;
-    ++view_.overlayVersion;
+    ++view_.banner.version;
 }
 
 }  // namespace trigrasp::widgets

@@ -4,15 +4,23 @@
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
+#include <algorithm>
 
 namespace trigrasp::widgets {
+
+int antialiasingSamples() {
+    // TRIGRASP_MSAA=0 turns multisampling off (slow software renderers).
+    bool ok = false;
+    const int n = qEnvironmentVariableIntValue("TRIGRASP_MSAA", &ok);
+    return ok ? std::clamp(n, 0, 16) : 4;
+}
 
 QSurfaceFormat defaultSurfaceFormat() {
     QSurfaceFormat f;
     f.setVersion(3, 3);
     f.setProfile(QSurfaceFormat::CoreProfile);
     f.setDepthBufferSize(24);
-    f.setSamples(4);
+    f.setSamples(antialiasingSamples());
     return f;
 }
 
@@ -48,7 +56,7 @@ bool OffscreenView::create(QSize size, QString* error) {
     }
     QOpenGLFramebufferObjectFormat msaa;
     msaa.setAttachment(QOpenGLFramebufferObject::Depth);
-    msaa.setSamples(4);
+    msaa.setSamples(antialiasingSamples());
     msaa_ = std::make_unique<QOpenGLFramebufferObject>(size, msaa);
     resolved_ = std::make_unique<QOpenGLFramebufferObject>(size);
     if (!msaa_->isValid() || !resolved_->isValid()) {

@@ -36,6 +36,8 @@ private:
     QSize size_;
 };
 
+/// Multisample count: 4 unless TRIGRASP_MSAA says otherwise.
+int antialiasingSamples();
 /// The surface format every GL path of the application uses (3.3 core, 4x MSAA).
 QSurfaceFormat defaultSurfaceFormat();
 

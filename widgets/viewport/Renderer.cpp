@@ -46,8 +46,13 @@ void main() {
 
 const char* kOverlayVertex = R"(#version 330 core
 layout(location = 0) in vec2 position;
+uniform vec4 rect;  // x0 y0 x1 y1 in normalised device coordinates
 out vec2 uv;
-void main() { uv = vec2(position.x * 0.5 + 0.5, 0.5 - position.y * 0.5); gl_Position = vec4(position, 0.0, 1.0); })";
+void main() {
+    vec2 t = position * 0.5 + 0.5;
+    uv = vec2(t.x, 1.0 - t.y);
+    gl_Position = vec4(mix(rect.xy, rect.zw, t), 0.0, 1.0);
+})";
 
 const char* kOverlayFragment = R"(#version 330 core
 in vec2 uv;
@@ -157,7 +162,10 @@ bool Renderer::initialize(QString* error) {
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
     overlayVao_.release();
-    overlayTexture_ = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
+    uOverlayRect_ = overlayProgram_->uniformLocation("rect");
+    uOverlayImage_ = overlayProgram_->uniformLocation("image");
+    legendTexture_.texture = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
+    bannerTexture_.texture = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
     initialized_ = true;
     return true;
 }
@@ -178,11 +186,11 @@ void Renderer::release() {
     linesVbo_.destroy();
     overlayVao_.destroy();
     overlayVbo_.destroy();
-    overlayTexture_.reset();
+    legendTexture_ = {};
+    bannerTexture_ = {};
     program_.reset();
     overlayProgram_.reset();
     uploadedMesh_ = nullptr;
-    overlayVersion_ = -1;
     initialized_ = false;
 }
 
@@ -347,24 +355,27 @@ void Renderer::drawBasis(const ViewState& s) {
     glLineWidth(1.0f);
 }
 
-void Renderer::drawOverlay(const ViewState& s, int w, int h) {
-    if (s.overlay.isNull()) return;
-    if (overlayVersion_ != s.overlayVersion) {
-        overlayTexture_->destroy();
-        overlayTexture_->create();
-        overlayTexture_->bind();
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, s.overlay.width(), s.overlay.height(), 0, GL_RGBA,
-                     GL_UNSIGNED_BYTE, s.overlay.constBits());
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        overlayVersion_ = s.overlayVersion;
+void Renderer::drawOverlay(const ViewState::Overlay& o, OverlayTexture& t, bool top, int w, int h) {
+    if (o.image.isNull()) return;
+    if (t.version != o.version) {
+        t.texture->destroy();
+        t.texture->create();
+        t.texture->bind();
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, o.image.width(), o.image.height(), 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, o.image.constBits());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        t.version = o.version;
     }
-    (void)w;
-    (void)h;
+    // Pixel-exact placement: the image keeps its size in framebuffer pixels.
+    const float x1 = -1.0f + 2.0f * float(o.image.width()) / float(w);
+    const float hy = 2.0f * float(o.image.height()) / float(h);
+    const QVector4D rect = top ? QVector4D(-1.0f, 1.0f - hy, x1, 1.0f) : QVector4D(-1.0f, -1.0f, x1, -1.0f + hy);
     glDisable(GL_DEPTH_TEST);
     overlayProgram_->bind();
-    overlayTexture_->bind(0);
-    overlayProgram_->setUniformValue("image", 0);
+    t.texture->bind(0);
+    overlayProgram_->setUniformValue(uOverlayImage_, 0);
+    overlayProgram_->setUniformValue(uOverlayRect_, rect);
     overlayVao_.bind();
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     glEnable(GL_DEPTH_TEST);
@@ -376,7 +387,9 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Colour blends by source alpha; destination alpha stays 1 so that the
+    // widget's framebuffer composites as an opaque image.
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
     if (s.mesh.get() != uploadedMesh_) uploadMesh(s.mesh);
     const float spacing = std::pow(10.0f, std::floor(std::log10(std::max(s.objectRadius, 1e-4f))));
@@ -390,11 +403,29 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
     program_->setUniformValue(uViewProj_, viewProj_);
     program_->setUniformValue(uEye_, camera.eye());
 
+    for (int i = 0; i < s.boxCount; ++i) {
+        QMatrix4x4 m = s.boxes[i].worldFromBox;
+        m.scale(s.boxes[i].halfExtents);
+        drawShape(Box, m, s.boxes[i].colliding ? kCollidingColor : QVector4D(0.6f, 0.55f, 0.5f, 1));
+    }
+    if (s.mesh && mesh_.indexCount > 0) {
+        program_->setUniformValue(uModel_, s.worldFromObject);
+        program_->setUniformValue(uNormal_, s.worldFromObject.normalMatrix());
+        program_->setUniformValue(uColor_, s.objectColliding ? kCollidingColor : kObjectColor);
+        program_->setUniformValue(uLit_, 1);
+        mesh_.vao.bind();
+        glDrawElements(GL_TRIANGLES, mesh_.indexCount, GL_UNSIGNED_INT, nullptr);
+    }
+    drawFingers(s);
+    // Opaque geometry in front first, so that depth testing discards the
+    // table's hidden pixels before shading.
     if (s.hasTable) {
         QMatrix4x4 table;
         table.translate(s.objectCentre.x(), s.objectCentre.y(), s.tableZ - 1e-4f * s.objectRadius);
         table.scale(s.objectRadius * 6.0f);
-        drawShape(Disc, table, s.tableColliding ? kCollidingColor : QVector4D(0.82f, 0.76f, 0.66f, 1));
+        // Flat colour: the table covers most of the frame, and its pixels are
+        // the bulk of a software renderer's work.
+        drawShape(Disc, table, s.tableColliding ? kCollidingColor : QVector4D(0.80f, 0.75f, 0.66f, 1), false);
     }
     if (s.options.grid && gridVertexCount_ > 0) {
         QMatrix4x4 g;
@@ -416,20 +447,6 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
         drawLines(z, 2, QVector4D(0.1f, 0.2f, 0.9f, 1));
         glLineWidth(1.0f);
     }
-    for (int i = 0; i < s.boxCount; ++i) {
-        QMatrix4x4 m = s.boxes[i].worldFromBox;
-        m.scale(s.boxes[i].halfExtents);
-        drawShape(Box, m, s.boxes[i].colliding ? kCollidingColor : QVector4D(0.6f, 0.55f, 0.5f, 1));
-    }
-    if (s.mesh && mesh_.indexCount > 0) {
-        program_->setUniformValue(uModel_, s.worldFromObject);
-        program_->setUniformValue(uNormal_, s.worldFromObject.normalMatrix());
-        program_->setUniformValue(uColor_, s.objectColliding ? kCollidingColor : kObjectColor);
-        program_->setUniformValue(uLit_, 1);
-        mesh_.vao.bind();
-        glDrawElements(GL_TRIANGLES, mesh_.indexCount, GL_UNSIGNED_INT, nullptr);
-    }
-    drawFingers(s);
     drawBasis(s);
     if (s.options.gizmo) {
         glDepthMask(GL_FALSE);
@@ -440,7 +457,8 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
         glDepthMask(GL_TRUE);
     }
     drawCones(s);
-    drawOverlay(s, w, h);
+    drawOverlay(s.legend, legendTexture_, true, w, h);
+    drawOverlay(s.banner, bannerTexture_, false, w, h);
     glBindVertexArray(0);
 }
 

@@ -50,7 +50,11 @@ private:
     void drawFingers(const ViewState& s);
     void drawCones(const ViewState& s);
     void drawBasis(const ViewState& s);
-    void drawOverlay(const ViewState& s, int w, int h);
+    struct OverlayTexture {
+        std::unique_ptr<QOpenGLTexture> texture;
+        int version = -1;
+    };
+    void drawOverlay(const ViewState::Overlay& o, OverlayTexture& t, bool top, int w, int h);
 
     bool initialized_ = false;
     std::unique_ptr<QOpenGLShaderProgram> program_, overlayProgram_;
@@ -66,8 +70,8 @@ private:
     static constexpr int kMaxLinePoints = 64;
     QOpenGLVertexArrayObject overlayVao_;
     QOpenGLBuffer overlayVbo_{QOpenGLBuffer::VertexBuffer};
-    std::unique_ptr<QOpenGLTexture> overlayTexture_;
-    int overlayVersion_ = -1;
+    OverlayTexture legendTexture_, bannerTexture_;
+    int uOverlayRect_ = -1, uOverlayImage_ = -1;
     QMatrix4x4 viewProj_;
 };
 

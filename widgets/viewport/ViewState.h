@@ -69,9 +69,14 @@ struct ViewState {
     QVector3D screwPoint, screwDirection;
 
     ViewOptions options;
-    /// Text and legend drawn over the 3D view (made outside the paint path).
-    QImage overlay;
-    int overlayVersion = 0;
+    /// Text drawn over the 3D view, painted into images outside the paint
+    /// path: the legend at the top left, the failure banner along the bottom.
+    struct Overlay {
+        QImage image;  ///< Format_RGBA8888, straight alpha; null when empty
+        int version = 0;
+    };
+    Overlay legend;
+    Overlay banner;
 };
 
 }  // namespace trigrasp::widgets

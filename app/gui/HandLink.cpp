@@ -1,0 +1,49 @@
+#include "HandLink.h"
+
+#include "document/GraspDocument.h"
+#include "hand/HandPanel.h"
+#include "hw/teleop/TeleopLoop.h"
+
+namespace trigrasp::app {
+
+HandLink::HandLink(widgets::GraspDocument* document, widgets::HandPanel* panel, QObject* parent)
+    : QObject(parent), document_(document), panel_(panel) {
+    connect(document_, &widgets::GraspDocument::graspRebuilt, this, &HandLink::rebuildLoop);
+    connect(document_, &widgets::GraspDocument::solutionChanged, this, &HandLink::sendDrivenPose);
+    connect(panel_, &widgets::HandPanel::objectDisplacementFromHand, this,
+            [this](const Eigen::Isometry3d& displacement) {
+                if (panel_->mode() != hw::TeleopMode::FollowHand) return;
+                applyingHandPose_ = true;
+                document_->setPose(displacement * document_->scene().object.worldFromObject);
+                applyingHandPose_ = false;
+            });
+    rebuildLoop();
+}
+
+HandLink::~HandLink() {
+    if (panel_) panel_->setTeleopLoop(nullptr);
+}
+
+void HandLink::rebuildLoop() {
+    // The panel closes a running session (ESTOP when commanding) before the loop goes.
+    if (!panel_) return;
+    panel_->setTeleopLoop(nullptr);
+    loop_.reset();
+    const grasp::GraspTracker* tracker = document_->tracker();
+    if (!tracker || !tracker->initial().feasible) return;
+    hw::TeleopLoad load;
+    load.massKg = document_->massKg();
+    load.centerOfMassInitial = document_->scene().object.worldFromObject * document_->centreOfMassObject();
+    load.gravity = document_->scene().environment.gravity;
+    load.userWrench = document_->scene().externalWrench;
+    loop_ = std::make_unique<hw::TeleopLoop>(tracker->spec(), load);
+    panel_->setTeleopLoop(loop_.get());
+}
+
+void HandLink::sendDrivenPose() {
+    if (applyingHandPose_ || !loop_ || !panel_ || panel_->mode() != hw::TeleopMode::Drive) return;
+    panel_->setDrivenDisplacement(document_->worldFromObject() *
+                                  document_->scene().object.worldFromObject.inverse());
+}
+
+}  // namespace trigrasp::app
