@@ -2,25 +2,16 @@
 // in this test binary and counted around the calls.
 #include "GraspTestUtil.h"
 
+#include "../support/AllocationCounter.h"
+
 #include <QtTest>
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
 namespace {
-std::atomic<long> gAllocations{0};
+std::atomic<long>& gAllocations = trigrasp::test::allocations;
 }
-
-void* operator new(std::size_t n) {
-    ++gAllocations;
-    if (void* p = std::malloc(n ? n : 1)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace trigrasp::grasp;
 using namespace trigrasp::grasp::test;

@@ -7,6 +7,8 @@
 #include "hw/codec/FrameDecoder.h"
 #include "hw/teleop/TeleopLoop.h"
 
+#include "../support/AllocationCounter.h"
+
 #include <QTest>
 #include <atomic>
 #include <cmath>
@@ -14,19 +16,8 @@
 #include <new>
 
 namespace {
-std::atomic<long> gAllocations{0};
+std::atomic<long>& gAllocations = trigrasp::test::allocations;
 }
-
-void* operator new(std::size_t n) {
-    ++gAllocations;
-    if (void* p = std::malloc(n ? n : 1)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace trigrasp::hw;
 

@@ -1,5 +1,6 @@
 // Baseline-image tests of the offscreen renderer (run under Xvfb).
 #include "ImageCompare.h"
+#include "../support/AllocationCounter.h"
 
 #include "document/GraspDocument.h"
 #include "viewport/OffscreenView.h"
@@ -121,6 +122,34 @@ private slots:
         QVERIFY(!doc.graspOk());
         const QString failure = test::checkBaseline(render(doc), "collision");
         QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    }
+
+    void paintingAllocatesNothing() {
+        // Renderer::render for a state that changes pose, forces and text
+        // between frames: after the first frame (mesh upload, overlay
+        // textures) a frame allocates nothing.
+        widgets::GraspDocument doc;
+        QVERIFY(load(doc, "default.trigrasp.json"));
+        widgets::OffscreenView view;
+        QString error;
+        QVERIFY2(view.create(QSize(320, 240), &error), qPrintable(error));
+        doc.setViewSize(QSize(320, 240));
+        widgets::Camera camera;
+        camera.frame(doc.viewState().objectCentre, doc.viewState().objectRadius);
+        view.render(doc.viewState(), camera, false);
+        long during = 0;
+        for (int i = 0; i < 10; ++i) {
+            doc.rotateAboutCentre(Eigen::Vector3d(1, 0, 0), 0.01);  // outside the paint path
+            view.render(doc.viewState(), camera, false);  // uploads the new legend once
+            const long before = test::allocations.load();
+            view.render(doc.viewState(), camera, false);
+            during += test::allocations.load() - before;
+        }
+        QCOMPARE(during, 0L);
+        // The counter does see allocations.
+        const long before = test::allocations.load();
+        doc.rotateAboutCentre(Eigen::Vector3d(1, 0, 0), 0.01);
+        QVERIFY(test::allocations.load() > before);
     }
 
     void objectIsVisible() {
