@@ -21,6 +21,7 @@ bool parseOptions(const QStringList& args, Options& out, QString& error) {
         else if (a == "--mesh") { if (!value(out.meshPath)) return false; }
         else if (a == "--screenshot") { if (!value(out.screenshotPath)) return false; }
         else if (a == "--screenshot-window") { if (!value(out.windowScreenshotPath)) return false; }
+        else if (a == "--classroom") out.classroom = true;
         else if (a == "--size") {
             QString s;
             if (!value(s)) return false;

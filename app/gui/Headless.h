@@ -13,6 +13,7 @@ struct Options {
     QString windowScreenshotPath;
     QSize size{1280, 720};
     int benchFrames = 0;
+    bool classroom = false;  ///< open with the classroom step-through shown
 };
 
 /// Exit status 2 with a message on stderr when the arguments are unusable.

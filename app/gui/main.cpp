@@ -6,6 +6,7 @@
 #include "MainWindow.h"
 
 #include "document/GraspDocument.h"
+#include "panels/ClassroomPanel.h"
 #include "viewport/OffscreenView.h"
 #include "viewport/Viewport.h"
 
@@ -21,7 +22,7 @@ namespace {
 constexpr const char* kUsage =
     "Usage: trigrasp [--scene FILE.trigrasp.json] [--mesh FILE]\n"
     "                [--screenshot OUT.png] [--screenshot-window OUT.png] [--size WxH]\n"
-    "                [--bench-frames N]\n";
+    "                [--bench-frames N] [--classroom]\n";
 
 QStringList argumentList(int argc, char** argv) {
     QStringList out;
@@ -115,6 +116,10 @@ int main(int argc, char** argv) {
 
     app::MainWindow window(&document);
     window.show();
+    if (options.classroom) {
+        window.setClassroomMode(true);
+        window.classroom()->setCurrentStep(2);
+    }
     if (!options.windowScreenshotPath.isEmpty()) return grabWindow(window, options);
     return QApplication::exec();
 }

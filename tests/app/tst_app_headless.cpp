@@ -1,4 +1,6 @@
 // The trigrasp executable's headless behaviour, run as a separate process.
+#include "../render/ImageCompare.h"
+
 #include <QImage>
 #include <QProcess>
 #include <QSet>
@@ -56,6 +58,27 @@ private slots:
         for (int y = 0; y < img.height(); y += 2)
             for (int x = 0; x < img.width(); x += 2) colours.insert(img.pixel(x, y));
         QVERIFY2(colours.size() > 50, "screenshot is blank or flat");
+    }
+
+    void classroomWindowBaseline() {
+        // The whole window with its panels, classroom step-through shown,
+        // from fresh settings so that no saved layout or recovery file leaks in.
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
+        QTemporaryDir home;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("HOME", home.path());
+        env.insert("XDG_CONFIG_HOME", home.filePath("config"));
+        env.insert("XDG_DATA_HOME", home.filePath("data"));
+        env.insert("XDG_CACHE_HOME", home.filePath("cache"));
+        env.insert("LANG", "C.UTF-8");
+        env.insert("LC_ALL", "C.UTF-8");
+        const QString out = home.filePath("window.png");
+        QByteArray err;
+        QCOMPARE(run({"--scene", scene, "--classroom", "--screenshot-window", out, "--size", "1280x800"}, env, &err), 0);
+        const QImage img(out);
+        QVERIFY2(!img.isNull(), err.constData());
+        const QString failure = trigrasp::test::checkBaseline(img, "window-classroom");
+        QVERIFY2(failure.isEmpty(), qPrintable(failure));
     }
 };
 
