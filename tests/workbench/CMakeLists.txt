@@ -8,3 +8,9 @@ trigrasp_add_test(tst_workbench_window
   SOURCES tst_workbench_window.cpp
   LIBS trigrasp_workbench
   LABELS gui)
+trigrasp_add_test(tst_step_vs_cli
+  SOURCES tst_step_vs_cli.cpp
+  LIBS trigrasp_panels
+  LABELS cli
+  ENV QT_QPA_PLATFORM=offscreen)
+add_dependencies(tst_step_vs_cli trigrasp-cli)
