@@ -517,6 +517,18 @@
         <source>&amp;Redo %1</source>
         <translation>&amp;Wiederholen: %1</translation>
     </message>
+    <message>
+        <source>Place contacts automatically</source>
+        <translation>Kontakte automatisch platzieren</translation>
+    </message>
+    <message>
+        <source>Automatic placement failed: %1</source>
+        <translation>Automatische Platzierung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Place Contacts &amp;Automatically</source>
+        <translation>Kontakte &amp;automatisch platzieren</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -1282,20 +1294,20 @@
     </message>
     <message>
         <source>Squeeze and final forces over the drag</source>
-        <extracomment>vertical axis of the force plot: newtons</extracomment>
         <translation>Klemmkraft und Endkräfte während des Ziehens</translation>
     </message>
     <message>
         <source>N</source>
+        <extracomment>vertical axis of the force plot: newtons</extracomment>
         <translation>N</translation>
     </message>
     <message>
         <source>Cone margins</source>
-        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
         <translation>Kegelabstände</translation>
     </message>
     <message>
         <source>degrees</source>
+        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
         <translation>Grad</translation>
     </message>
     <message>

@@ -517,6 +517,18 @@
         <source>&amp;Redo %1</source>
         <translation>&amp;Rehacer %1</translation>
     </message>
+    <message>
+        <source>Place contacts automatically</source>
+        <translation>Colocar los contactos automáticamente</translation>
+    </message>
+    <message>
+        <source>Automatic placement failed: %1</source>
+        <translation>Falló la colocación automática: %1</translation>
+    </message>
+    <message>
+        <source>Place Contacts &amp;Automatically</source>
+        <translation>&amp;Colocar contactos automáticamente</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -1282,20 +1294,20 @@
     </message>
     <message>
         <source>Squeeze and final forces over the drag</source>
-        <extracomment>vertical axis of the force plot: newtons</extracomment>
         <translation>Apriete y fuerzas finales durante el arrastre</translation>
     </message>
     <message>
         <source>N</source>
+        <extracomment>vertical axis of the force plot: newtons</extracomment>
         <translation>N</translation>
     </message>
     <message>
         <source>Cone margins</source>
-        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
         <translation>Márgenes al cono</translation>
     </message>
     <message>
         <source>degrees</source>
+        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
         <translation>grados</translation>
     </message>
     <message>

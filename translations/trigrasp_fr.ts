@@ -517,6 +517,18 @@
         <source>&amp;Redo %1</source>
         <translation>&amp;Rétablir %1</translation>
     </message>
+    <message>
+        <source>Place contacts automatically</source>
+        <translation>Placer les contacts automatiquement</translation>
+    </message>
+    <message>
+        <source>Automatic placement failed: %1</source>
+        <translation>Échec du placement automatique : %1</translation>
+    </message>
+    <message>
+        <source>Place Contacts &amp;Automatically</source>
+        <translation>&amp;Placer les contacts automatiquement</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -1282,20 +1294,20 @@
     </message>
     <message>
         <source>Squeeze and final forces over the drag</source>
-        <extracomment>vertical axis of the force plot: newtons</extracomment>
         <translation>Serrage et forces finales pendant le glissement</translation>
     </message>
     <message>
         <source>N</source>
+        <extracomment>vertical axis of the force plot: newtons</extracomment>
         <translation>N</translation>
     </message>
     <message>
         <source>Cone margins</source>
-        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
         <translation>Marges au cône</translation>
     </message>
     <message>
         <source>degrees</source>
+        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
         <translation>degrés</translation>
     </message>
     <message>

@@ -517,6 +517,18 @@
         <source>&amp;Redo %1</source>
         <translation>重做(&amp;R) %1</translation>
     </message>
+    <message>
+        <source>Place contacts automatically</source>
+        <translation>自动放置接触点</translation>
+    </message>
+    <message>
+        <source>Automatic placement failed: %1</source>
+        <translation>自动放置失败：%1</translation>
+    </message>
+    <message>
+        <source>Place Contacts &amp;Automatically</source>
+        <translation>自动放置接触点(&amp;A)</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -1281,20 +1293,20 @@
     </message>
     <message>
         <source>Squeeze and final forces over the drag</source>
-        <extracomment>vertical axis of the force plot: newtons</extracomment>
         <translation>拖动过程中的夹紧量与最终力</translation>
     </message>
     <message>
         <source>N</source>
+        <extracomment>vertical axis of the force plot: newtons</extracomment>
         <translation>N</translation>
     </message>
     <message>
         <source>Cone margins</source>
-        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
         <translation>摩擦锥裕度</translation>
     </message>
     <message>
         <source>degrees</source>
+        <extracomment>vertical axis of the margin plot: degrees to the safety cone&apos;s surface</extracomment>
         <translation>度</translation>
     </message>
     <message>

@@ -27,6 +27,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTabWidget>
 #include <QToolBar>
 #include <QUndoStack>
@@ -109,6 +110,13 @@ void MainWindow::buildMenus() {
     edit->addAction(redo);
     edit->addSeparator();
     named(this, edit->addAction(QString(), edits_, &EditController::clearContacts), [] { return tr("&Clear Contacts"); });
+    named(this, edit->addAction(QString(), this, [this] {
+        bool ok = false;
+        QString error;
+        edits_->record(tr("Place contacts automatically"), [&] { ok = document_->autoPlaceContacts(&error); });
+        if (!ok) statusBar()->showMessage(tr("Automatic placement failed: %1").arg(error));
+    }), [] { return tr("Place Contacts &Automatically"); })
+        ->setShortcut(Qt::CTRL | Qt::Key_K);
     named(this, edit->addAction(QString(), edits_, &EditController::resetPose), [] { return tr("&Reset Object Pose"); })
         ->setShortcut(Qt::CTRL | Qt::Key_R);
     edit->addSeparator();

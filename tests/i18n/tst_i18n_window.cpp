@@ -4,6 +4,7 @@
 #include "Language.h"
 #include "MainWindow.h"
 #include "document/GraspDocument.h"
+#include "hand/HandPanel.h"
 #include "panels/Format.h"
 #include "panels/NumberField.h"
 #include "panels/ParametersPanel.h"
@@ -12,9 +13,13 @@
 
 #include <QCheckBox>
 #include <QDockWidget>
+#include <QFormLayout>
 #include <QGroupBox>
+#include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QSurfaceFormat>
 #include <QTableWidget>
@@ -49,6 +54,38 @@ QString dockTitle(const QMainWindow& w, const char* name) {
 QString rowHeader(const widgets::ResultsPanel* p, int row) {
     const QTableWidgetItem* item = p->table()->verticalHeaderItem(row);
     return item ? item->text() : QString();
+}
+
+QString columnHeader(const widgets::ResultsPanel* p, int column) {
+    const QTableWidgetItem* item = p->table()->horizontalHeaderItem(column);
+    return item ? item->text() : QString();
+}
+
+// The caption of a parameter field: the label of its row in the group's form.
+QString fieldCaption(const widgets::ParametersPanel* p, const QString& key) {
+    QWidget* field = p->field(key);
+    const auto* form = qobject_cast<QFormLayout*>(field->parentWidget()->layout());
+    const auto* label = form ? qobject_cast<QLabel*>(form->labelForField(field)) : nullptr;
+    return label ? label->text() : QStringLiteral("<no caption for %1>").arg(key);
+}
+
+QStringList texts(const QList<QLabel*>& labels) {
+    QStringList out;
+    for (const QLabel* l : labels) out << l->text();
+    return out;
+}
+
+QStringList buttonTexts(const QWidget* panel) {
+    QStringList out;
+    for (const QPushButton* b : panel->findChildren<QPushButton*>()) out << b->text();
+    return out;
+}
+
+QStringList actionTexts(const QMainWindow& w, const char* menu) {
+    QStringList out;
+    if (const auto* m = w.findChild<QMenu*>(QString::fromLatin1(menu)))
+        for (const QAction* a : m->actions()) out << a->text();
+    return out;
 }
 
 void settle() {
@@ -151,6 +188,52 @@ private slots:
         QVERIFY2(menuTitles(w).contains(QStringLiteral("&File")), qPrintable(menuTitles(w).join(", ")));
         QCOMPARE(dockTitle(w, "parametersDock"), QStringLiteral("Parameters"));
         QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QStringLiteral("Cancel"));
+        w.undoStack()->setClean();
+    }
+
+    // A window built in English follows a run-time switch to German: the
+    // panels' own texts set at construction, not only menus and docks.
+    void panelsFollowARunTimeSwitch() {
+        QVERIFY(Language::instance().choose(QStringLiteral("en")));
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-switch"));
+        w.show();
+        settle();
+        const auto* hand = w.findChild<widgets::HandPanel*>();
+        QVERIFY(hand);
+        QCOMPARE(fieldCaption(w.parameters(), "mass"), QStringLiteral("Mass (kg)"));
+        QCOMPARE(rowHeader(w.results(), 0), QStringLiteral("Manipulation force fm (N)"));
+        QVERIFY2(buttonTexts(hand).contains(QStringLiteral("Stream")), qPrintable(buttonTexts(hand).join(", ")));
+        QVERIFY2(actionTexts(w, "editMenu").contains(QStringLiteral("Place Contacts &Automatically")),
+                 qPrintable(actionTexts(w, "editMenu").join(", ")));
+
+        QVERIFY(Language::instance().choose(QStringLiteral("de")));
+        settle();
+        // Parameters: group title, field caption, check boxes.
+        QVERIFY2(groupTitles(w.parameters()).contains(QStringLiteral("Reibung")),
+                 qPrintable(groupTitles(w.parameters()).join(", ")));
+        QCOMPARE(fieldCaption(w.parameters(), "mass"), QStringLiteral("Masse (kg)"));
+        QCOMPARE(w.parameters()->findChild<QCheckBox*>("comOverride")->text(), QStringLiteral("Schwerpunkt vorgeben"));
+        QCOMPARE(w.parameters()->toggle("cones")->text(), QStringLiteral("Reibkegel"));
+        QCOMPARE(w.parameters()->field("mass")->editor()->placeholderText(), QStringLiteral("keine"));
+        // Results: table headers and the summary captions.
+        QCOMPARE(rowHeader(w.results(), 0), QStringLiteral("Manipulationskraft fm (N)"));
+        QCOMPARE(rowHeader(w.results(), 2), QString::fromUtf8("Greifkraft k·fg (N)"));
+        QCOMPARE(columnHeader(w.results(), 0), QStringLiteral("Finger 1"));
+        const QStringList captions = texts(w.results()->findChildren<QLabel*>());
+        QVERIFY2(captions.contains(QStringLiteral("Klemmkraft k (N)")), qPrintable(captions.join(", ")));
+        // Hand panel: buttons, including the one whose text follows the connection state.
+        const QStringList buttons = buttonTexts(hand);
+        for (const char* t : {"Senden", "Verbinden", "NOT-HALT (Esc)", "Aktualisieren"})
+            QVERIFY2(buttons.contains(QString::fromUtf8(t)), qPrintable(buttons.join(", ")));
+        // The Edit menu's automatic placement.
+        QVERIFY2(actionTexts(w, "editMenu").contains(QStringLiteral("Kontakte &automatisch platzieren")),
+                 qPrintable(actionTexts(w, "editMenu").join(", ")));
+
+        QVERIFY(Language::instance().choose(QStringLiteral("en")));
+        settle();
+        QCOMPARE(fieldCaption(w.parameters(), "mass"), QStringLiteral("Mass (kg)"));
+        QVERIFY2(buttonTexts(hand).contains(QStringLiteral("Stream")), qPrintable(buttonTexts(hand).join(", ")));
         w.undoStack()->setClean();
     }
 };

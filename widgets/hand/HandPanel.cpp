@@ -4,6 +4,7 @@
 #include "hw/link/Clock.h"
 
 #include <QComboBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -20,8 +21,33 @@ namespace trigrasp::widgets {
 HandPanel::HandPanel(QWidget* parent) : QWidget(parent) {
     buildUi();
     refreshPorts();
+    retranslate();
+}
+
+void HandPanel::changeEvent(QEvent* e) {
+    if (e->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(e);
+}
+
+void HandPanel::retranslate() {
+    port_->setToolTip(tr("Serial port of the hand, or a path such as /dev/pts/3"));
+    refresh_->setText(tr("Refresh"));
+    //: Hz: commands per second sent to the hand.
+    rate_->setSuffix(tr(" Hz"));
+    //: Follow hand: the object's pose is computed from the hand's measured fingertips.
+    mode_->setItemText(mode_->findData(int(hw::TeleopMode::FollowHand)), tr("Follow hand"));
+    //: Drive: the object dragged in the viewport sets the fingertip targets.
+    mode_->setItemText(mode_->findData(int(hw::TeleopMode::Drive)), tr("Drive"));
+    stream_->setText(tr("Stream"));
+    stream_->setToolTip(tr("Approach the planned grasp, then stream fingertip forces"));
+    estop_->setText(tr("EMERGENCY STOP (Esc)"));
+    estop_->setToolTip(tr("Sends ESTOP: the hand relaxes every finger at once"));
+    portLabel_->setText(tr("Port"));
+    baudLabel_->setText(tr("Baud"));
+    rateLabel_->setText(tr("Rate"));
+    modeLabel_->setText(tr("Mode"));
     updateRateLimit();
-    updateButtons();
+    updateButtons();  // the connect button's text
     updateStatus();
 }
 
@@ -30,8 +56,7 @@ HandPanel::~HandPanel() { session_.reset(); }  // ESTOP when still commanding
 void HandPanel::buildUi() {
     port_ = new QComboBox(this);
     port_->setEditable(true);  // a pseudo-terminal path can be typed in
-    port_->setToolTip(tr("Serial port of the hand, or a path such as /dev/pts/3"));
-    refresh_ = new QPushButton(tr("Refresh"), this);
+    refresh_ = new QPushButton(this);
     connect(refresh_, &QPushButton::clicked, this, &HandPanel::refreshPorts);
     auto* portRow = new QHBoxLayout;
     portRow->addWidget(port_, 1);
@@ -45,34 +70,28 @@ void HandPanel::buildUi() {
     rate_ = new QSpinBox(this);
     rate_->setRange(1, 5000);
     rate_->setValue(100);
-    //: Hz: commands per second sent to the hand.
-    rate_->setSuffix(tr(" Hz"));
     connect(rate_, &QSpinBox::valueChanged, this, &HandPanel::updateRateLimit);
     rateLimit_ = new QLabel(this);
 
     mode_ = new QComboBox(this);
-    //: Follow hand: the object's pose is computed from the hand's measured fingertips.
-    mode_->addItem(tr("Follow hand"), int(hw::TeleopMode::FollowHand));
-    //: Drive: the object dragged in the viewport sets the fingertip targets.
-    mode_->addItem(tr("Drive"), int(hw::TeleopMode::Drive));
+    mode_->addItem(QString(), int(hw::TeleopMode::FollowHand));
+    mode_->addItem(QString(), int(hw::TeleopMode::Drive));
     connect(mode_, &QComboBox::currentIndexChanged, this, [this] {
         if (loop_) loop_->setMode(mode());
         emit modeChanged(mode());
     });
 
-    connect_ = new QPushButton(tr("Connect"), this);
+    connect_ = new QPushButton(this);
     connect(connect_, &QPushButton::clicked, this, &HandPanel::toggleConnect);
-    stream_ = new QPushButton(tr("Stream"), this);
-    stream_->setToolTip(tr("Approach the planned grasp, then stream fingertip forces"));
+    stream_ = new QPushButton(this);
     connect(stream_, &QPushButton::clicked, this, &HandPanel::startStreaming);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(connect_);
     buttons->addWidget(stream_);
 
-    estop_ = new QPushButton(tr("EMERGENCY STOP (Esc)"), this);
+    estop_ = new QPushButton(this);
     estop_->setMinimumHeight(72);
     estop_->setStyleSheet("QPushButton { background: #c62828; color: white; font-size: 20px; font-weight: bold; }");
-    estop_->setToolTip(tr("Sends ESTOP: the hand relaxes every finger at once"));
     connect(estop_, &QPushButton::clicked, this, &HandPanel::emergencyStop);
     auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
     esc->setContext(Qt::ApplicationShortcut);
@@ -91,11 +110,19 @@ void HandPanel::buildUi() {
     log_->setMaximumBlockCount(300);
 
     auto* form = new QFormLayout;
-    form->addRow(tr("Port"), portRow);
-    form->addRow(tr("Baud"), baud_);
-    form->addRow(tr("Rate"), rate_);
+    portLabel_ = new QLabel(this);
+    baudLabel_ = new QLabel(this);
+    rateLabel_ = new QLabel(this);
+    modeLabel_ = new QLabel(this);
+    portLabel_->setBuddy(port_);
+    baudLabel_->setBuddy(baud_);
+    rateLabel_->setBuddy(rate_);
+    modeLabel_->setBuddy(mode_);
+    form->addRow(portLabel_, portRow);
+    form->addRow(baudLabel_, baud_);
+    form->addRow(rateLabel_, rate_);
     form->addRow(QString(), rateLimit_);
-    form->addRow(tr("Mode"), mode_);
+    form->addRow(modeLabel_, mode_);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addLayout(buttons);

@@ -51,8 +51,12 @@ signals:
     /// Every TELEMETRY frame, for plots.
     void telemetryReceived(const trigrasp::hw::Telemetry& t);
 
+protected:
+    void changeEvent(QEvent* e) override;
+
 private:
     void buildUi();
+    void retranslate();
     void toggleConnect();
     void startStreaming();
     void onTelemetry(const hw::Telemetry& t, qint64 receivedUs);
@@ -64,6 +68,10 @@ private:
 
     hw::TeleopLoop* loop_ = nullptr;
     std::unique_ptr<hw::Session> session_;
+    QLabel* portLabel_ = nullptr;
+    QLabel* baudLabel_ = nullptr;
+    QLabel* rateLabel_ = nullptr;
+    QLabel* modeLabel_ = nullptr;
     QComboBox* port_ = nullptr;
     QComboBox* baud_ = nullptr;
     QSpinBox* rate_ = nullptr;

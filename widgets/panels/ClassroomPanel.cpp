@@ -3,6 +3,7 @@
 #include "document/GraspDocument.h"
 
 #include <QCheckBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QListWidget>
 #include <QPushButton>
@@ -29,8 +30,7 @@ QString stepHtml(const PipelineStep& s) {
 
 ClassroomPanel::ClassroomPanel(QWidget* parent)
     : QWidget(parent), tabs_(new QTabWidget(this)), list_(new QListWidget), detail_(new QTextBrowser),
-      prev_(new QPushButton(tr("\u25c0 Previous"))), next_(new QPushButton(tr("Next \u25b6"))),
-      projector_(new QCheckBox(tr("Projector mode"))) {
+      prev_(new QPushButton), next_(new QPushButton), projector_(new QCheckBox) {
     list_->setObjectName("classroomSteps");
     detail_->setObjectName("classroomDetail");
     projector_->setObjectName("projectorMode");
@@ -47,7 +47,7 @@ ClassroomPanel::ClassroomPanel(QWidget* parent)
     buttons->addStretch(1);
     buttons->addWidget(projector_);
     column->addLayout(buttons);
-    tabs_->addTab(stepsPage, tr("Step through"));
+    tabs_->addTab(stepsPage, QString());
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(tabs_);
@@ -55,6 +55,19 @@ ClassroomPanel::ClassroomPanel(QWidget* parent)
     connect(next_, &QPushButton::clicked, this, &ClassroomPanel::next);
     connect(list_, &QListWidget::currentRowChanged, this, &ClassroomPanel::setCurrentStep);
     connect(projector_, &QCheckBox::toggled, this, &ClassroomPanel::setProjectorMode);
+    retranslate();
+}
+
+void ClassroomPanel::changeEvent(QEvent* e) {
+    if (e->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(e);
+}
+
+void ClassroomPanel::retranslate() {
+    prev_->setText(tr("\u25c0 Previous"));
+    next_->setText(tr("Next \u25b6"));
+    projector_->setText(tr("Projector mode"));
+    tabs_->setTabText(0, tr("Step through"));  // the first page; addPage() appends after it
 }
 
 void ClassroomPanel::addPage(QWidget* page, const QString& title) { tabs_->addTab(page, title); }

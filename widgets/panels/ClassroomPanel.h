@@ -45,7 +45,11 @@ signals:
     void highlightRequested(const trigrasp::widgets::ViewOptions& options);
     void projectorModeChanged(bool on);
 
+protected:
+    void changeEvent(QEvent* e) override;
+
 private:
+    void retranslate();
     void showCurrent();
 
     std::vector<PipelineStep> steps_;

@@ -7,6 +7,7 @@
 #include "panels/Format.h"
 
 #include <QElapsedTimer>
+#include <QEvent>
 #include <QHeaderView>
 #include <QLabel>
 #include <QTableWidget>
@@ -25,22 +26,37 @@ QString counts(const grasp::OpCounts& c) { return QStringLiteral("%1 / %2").arg(
 }  // namespace
 
 ComparisonsView::ComparisonsView(QWidget* parent)
-    : QWidget(parent), variants_(new QTableWidget(0, 4, this)), operations_(new QTableWidget(0, 3, this)) {
+    : QWidget(parent), variants_(new QTableWidget(0, 4, this)), operations_(new QTableWidget(0, 3, this)),
+      variantsTitle_(new QLabel(this)), operationsTitle_(new QLabel(this)) {
     variants_->setObjectName("variantsTable");
     operations_->setObjectName("operationsTable");
-    variants_->setHorizontalHeaderLabels({tr("Quantity"), tr("Exact / closed form"), tr("Paper literal / full optimum"), tr("Difference")});
-    //: multiplications / additions, as in the paper's Table 1
-    operations_->setHorizontalHeaderLabels({tr("Stage"), tr("Measured (mul / add)"), tr("Paper Table 1 (mul / add)")});
     for (QTableWidget* t : {variants_, operations_}) {
         t->setEditTriggers(QAbstractItemView::NoEditTriggers);
         t->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
         t->verticalHeader()->hide();
     }
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(new QLabel(tr("The paper's literal variants and the full optimum, for the current state")));
+    layout->addWidget(variantsTitle_);
     layout->addWidget(variants_, 2);
-    layout->addWidget(new QLabel(tr("Operation counts per frame, measured on a counting scalar")));
+    layout->addWidget(operationsTitle_);
     layout->addWidget(operations_, 1);
+    retranslate();
+}
+
+void ComparisonsView::changeEvent(QEvent* e) {
+    if (e->type() == QEvent::LanguageChange) {
+        retranslate();
+        if (isVisible()) compute();
+    }
+    QWidget::changeEvent(e);
+}
+
+void ComparisonsView::retranslate() {
+    variants_->setHorizontalHeaderLabels({tr("Quantity"), tr("Exact / closed form"), tr("Paper literal / full optimum"), tr("Difference")});
+    //: multiplications / additions, as in the paper's Table 1
+    operations_->setHorizontalHeaderLabels({tr("Stage"), tr("Measured (mul / add)"), tr("Paper Table 1 (mul / add)")});
+    variantsTitle_->setText(tr("The paper's literal variants and the full optimum, for the current state"));
+    operationsTitle_->setText(tr("Operation counts per frame, measured on a counting scalar"));
     fillOperationCounts();
 }
 

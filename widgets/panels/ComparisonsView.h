@@ -6,6 +6,7 @@
 
 #include <QWidget>
 
+class QLabel;
 class QTableWidget;
 
 namespace trigrasp::widgets {
@@ -26,8 +27,10 @@ public slots:
 
 protected:
     void showEvent(QShowEvent* e) override;
+    void changeEvent(QEvent* e) override;
 
 private:
+    void retranslate();
     void fillOperationCounts();
     void compute();
 
@@ -35,6 +38,8 @@ private:
 
     QTableWidget* variants_;
     QTableWidget* operations_;
+    QLabel* variantsTitle_;
+    QLabel* operationsTitle_;
 };
 
 }  // namespace trigrasp::widgets

@@ -2,6 +2,7 @@
 
 #include "panels/Format.h"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -20,8 +21,17 @@ NumberField::NumberField(Rule rule, int decimals, bool optional, QWidget* parent
     reason_->setStyleSheet(QStringLiteral("color: #b00020;"));
     reason_->setWordWrap(true);
     reason_->hide();
-    if (optional_) edit_->setPlaceholderText(tr("none"));
     connect(edit_, &QLineEdit::editingFinished, this, &NumberField::commit);
+    retranslate();
+}
+
+void NumberField::changeEvent(QEvent* e) {
+    if (e->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(e);
+}
+
+void NumberField::retranslate() {
+    if (optional_) edit_->setPlaceholderText(tr("none"));
 }
 
 void NumberField::setValue(std::optional<double> value) {

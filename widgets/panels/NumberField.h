@@ -34,7 +34,11 @@ public:
 signals:
     void committed(std::optional<double> value);
 
+protected:
+    void changeEvent(QEvent* e) override;
+
 private:
+    void retranslate();
     void commit();
 
     Rule rule_;

@@ -3,8 +3,11 @@
 #include "panels/NumberField.h"
 
 #include <QCheckBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
 #include <QScrollArea>
 #include <QVBoxLayout>
 
@@ -25,48 +28,99 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(0, 0, 0, 0);
     outer->addWidget(scroll);
+    retranslate();
 }
 
-NumberField* ParametersPanel::bind(QFormLayout* form, const QString& key, const QString& label,
-                                   NumberField* f, Get get, Set set) {
+void ParametersPanel::changeEvent(QEvent* e) {
+    if (e->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(e);
+}
+
+void ParametersPanel::retranslate() {
+    friction_->setTitle(tr("Friction"));
+    //: mu0: the assumed friction coefficient of the paper (dimensionless)
+    setCaption("mu0", tr("\u03bc\u2080"));
+    //: sf: the safety factor, strictly between 0 and 1
+    setCaption("sf", tr("Safety factor sf"));
+
+    object_->setTitle(tr("Object"));
+    //: mass of the object in kilograms; empty uses the density
+    setCaption("mass", tr("Mass (kg)"));
+    //: density in kilograms per cubic metre, used when no mass is given
+    setCaption("density", tr("Density (kg/m\u00b3)"));
+    comOverride_->setText(tr("Override the centre of mass"));
+    for (const char* axis : {"x", "y", "z"})
+        //: a coordinate of the centre of mass in the object frame, metres
+        setCaption(QStringLiteral("com.%1").arg(axis), tr("Centre of mass %1 (m)").arg(axis));
+
+    wrench_->setTitle(tr("External wrench (added to the weight)"));
+    //: components of the external force (N) and moment (N·m) in the world frame
+    const QString labels[] = {tr("Fx (N)"), tr("Fy (N)"), tr("Fz (N)"),
+                              tr("Mx (N\u00b7m)"), tr("My (N\u00b7m)"), tr("Mz (N\u00b7m)")};
+    for (int i = 0; i < 6; ++i) setCaption(QStringLiteral("wrench.%1").arg(i), labels[i]);
+
+    fingers_->setTitle(tr("Fingers"));
+    for (int j = 0; j < 3; ++j) {
+        const QString k = QStringLiteral("finger%1.").arg(j + 1);
+        //: largest force the finger can apply, newtons; empty means unlimited
+        setCaption(k + "maxForce", tr("Finger %1 force limit (N)").arg(j + 1));
+        setCaption(k + "radius", tr("Finger %1 capsule radius (m)").arg(j + 1));
+        setCaption(k + "length", tr("Finger %1 capsule length (m)").arg(j + 1));
+    }
+
+    display_->setTitle(tr("Display"));
+    const std::pair<const char*, QString> entries[] = {
+        {"cones", tr("Friction cones")},          {"manipulationForces", tr("Manipulation forces")},
+        {"internalForces", tr("Internal forces")}, {"finalForces", tr("Final forces")},
+        {"basis", tr("Internal-force basis")},     {"screwAxis", tr("Screw axis")},
+        {"grid", tr("Ground grid")},               {"axes", tr("Axes")},
+        {"fingers", tr("Finger capsules")},        {"gizmo", tr("Rotation gizmo")}};
+    for (const auto& [key, label] : entries)
+        if (QCheckBox* c = toggle(QString::fromLatin1(key))) c->setText(label);
+}
+
+void ParametersPanel::setCaption(const QString& key, const QString& text) {
+    for (const Binding& b : bindings_)
+        if (b.key == key) b.caption->setText(text);
+}
+
+NumberField* ParametersPanel::bind(QFormLayout* form, const QString& key, NumberField* f, Get get, Set set) {
     f->setObjectName(key);
-    form->addRow(label, f);
-    bindings_.push_back({key, f, get});
-    connect(f, &NumberField::committed, this, [this, set, label](std::optional<double> v) {
+    auto* caption = new QLabel;
+    caption->setBuddy(f->editor());
+    form->addRow(caption, f);
+    bindings_.push_back({key, f, caption, get});
+    connect(f, &NumberField::committed, this, [this, set, caption](std::optional<double> v) {
         scene::Scene next = scene_;
         set(next, v);
         scene_ = next;
-        emit sceneEdited(next, tr("Change %1").arg(label));
+        emit sceneEdited(next, tr("Change %1").arg(caption->text()));
     });
     return f;
 }
 
 QWidget* ParametersPanel::frictionGroup() {
-    auto* box = new QGroupBox(tr("Friction"));
-    auto* form = new QFormLayout(box);
-    //: mu0: the assumed friction coefficient of the paper (dimensionless)
-    bind(form, "mu0", tr("\u03bc\u2080"), new NumberField(NumberField::range(0.0, 10.0), 3, false),
+    friction_ = new QGroupBox;
+    auto* form = new QFormLayout(friction_);
+    bind(form, "mu0", new NumberField(NumberField::range(0.0, 10.0), 3, false),
          [](const scene::Scene& s) { return std::optional(s.friction.mu0); },
          [](scene::Scene& s, std::optional<double> v) { s.friction.mu0 = *v; });
-    //: sf: the safety factor, strictly between 0 and 1
-    bind(form, "sf", tr("Safety factor sf"), new NumberField(NumberField::range(0.0, 1.0), 3, false),
+    bind(form, "sf", new NumberField(NumberField::range(0.0, 1.0), 3, false),
          [](const scene::Scene& s) { return std::optional(s.friction.safetyFactor); },
          [](scene::Scene& s, std::optional<double> v) { s.friction.safetyFactor = *v; });
-    return box;
+    return friction_;
 }
 
 QWidget* ParametersPanel::objectGroup() {
-    auto* box = new QGroupBox(tr("Object"));
-    auto* form = new QFormLayout(box);
-    //: mass of the object in kilograms; empty uses the density
-    bind(form, "mass", tr("Mass (kg)"), new NumberField(NumberField::positive(), 4, true),
+    object_ = new QGroupBox;
+    auto* form = new QFormLayout(object_);
+    bind(form, "mass", new NumberField(NumberField::positive(), 4, true),
          [](const scene::Scene& s) { return s.object.massKg; },
          [](scene::Scene& s, std::optional<double> v) { s.object.massKg = v; });
-    //: density in kilograms per cubic metre, used when no mass is given
-    bind(form, "density", tr("Density (kg/m\u00b3)"), new NumberField(NumberField::positive(), 1, true),
+    bind(form, "density", new NumberField(NumberField::positive(), 1, true),
          [](const scene::Scene& s) { return s.object.densityKgPerM3; },
          [](scene::Scene& s, std::optional<double> v) { s.object.densityKgPerM3 = v; });
-    comOverride_ = new QCheckBox(tr("Override the centre of mass"));
+    comOverride_ = new QCheckBox;
     comOverride_->setObjectName("comOverride");
     form->addRow(comOverride_);
     connect(comOverride_, &QCheckBox::toggled, this, [this](bool on) {
@@ -79,9 +133,7 @@ QWidget* ParametersPanel::objectGroup() {
     });
     const char* axes[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {
-        //: a coordinate of the centre of mass in the object frame, metres
-        bind(form, QStringLiteral("com.%1").arg(axes[i]), tr("Centre of mass %1 (m)").arg(axes[i]),
-             new NumberField(NumberField::any(), 4, false),
+        bind(form, QStringLiteral("com.%1").arg(axes[i]), new NumberField(NumberField::any(), 4, false),
              [i](const scene::Scene& s) {
                  return s.object.centerOfMassOverride ? std::optional((*s.object.centerOfMassOverride)[i])
                                                       : std::optional(0.0);
@@ -91,55 +143,45 @@ QWidget* ParametersPanel::objectGroup() {
                  (*s.object.centerOfMassOverride)[i] = *v;
              });
     }
-    return box;
+    return object_;
 }
 
 QWidget* ParametersPanel::wrenchGroup() {
-    auto* box = new QGroupBox(tr("External wrench (added to the weight)"));
-    auto* form = new QFormLayout(box);
-    //: components of the external force (N) and moment (N·m) in the world frame
-    const QString labels[] = {tr("Fx (N)"), tr("Fy (N)"), tr("Fz (N)"),
-                              tr("Mx (N\u00b7m)"), tr("My (N\u00b7m)"), tr("Mz (N\u00b7m)")};
+    wrench_ = new QGroupBox;
+    auto* form = new QFormLayout(wrench_);
     for (int i = 0; i < 6; ++i)
-        bind(form, QStringLiteral("wrench.%1").arg(i), labels[i], new NumberField(NumberField::any(), 3, false),
+        bind(form, QStringLiteral("wrench.%1").arg(i), new NumberField(NumberField::any(), 3, false),
              [i](const scene::Scene& s) { return std::optional(s.externalWrench[i]); },
              [i](scene::Scene& s, std::optional<double> v) { s.externalWrench[i] = *v; });
-    return box;
+    return wrench_;
 }
 
 QWidget* ParametersPanel::fingersGroup() {
-    auto* box = new QGroupBox(tr("Fingers"));
-    auto* form = new QFormLayout(box);
+    fingers_ = new QGroupBox;
+    auto* form = new QFormLayout(fingers_);
     for (int j = 0; j < 3; ++j) {
         const QString k = QStringLiteral("finger%1.").arg(j + 1);
-        //: largest force the finger can apply, newtons; empty means unlimited
-        bind(form, k + "maxForce", tr("Finger %1 force limit (N)").arg(j + 1),
-             new NumberField(NumberField::positive(), 2, true),
+        bind(form, k + "maxForce", new NumberField(NumberField::positive(), 2, true),
              [j](const scene::Scene& s) { return s.fingers[j].maxForceNewton; },
              [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].maxForceNewton = v; });
-        bind(form, k + "radius", tr("Finger %1 capsule radius (m)").arg(j + 1),
-             new NumberField(NumberField::positive(), 4, false),
+        bind(form, k + "radius", new NumberField(NumberField::positive(), 4, false),
              [j](const scene::Scene& s) { return std::optional(s.fingers[j].capsuleRadius); },
              [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].capsuleRadius = *v; });
-        bind(form, k + "length", tr("Finger %1 capsule length (m)").arg(j + 1),
-             new NumberField(NumberField::positive(), 4, false),
+        bind(form, k + "length", new NumberField(NumberField::positive(), 4, false),
              [j](const scene::Scene& s) { return std::optional(s.fingers[j].capsuleLength); },
              [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].capsuleLength = *v; });
     }
-    return box;
+    return fingers_;
 }
 
 QWidget* ParametersPanel::displayGroup() {
-    auto* box = new QGroupBox(tr("Display"));
-    auto* column = new QVBoxLayout(box);
-    const std::pair<const char*, QString> entries[] = {
-        {"cones", tr("Friction cones")},          {"manipulationForces", tr("Manipulation forces")},
-        {"internalForces", tr("Internal forces")}, {"finalForces", tr("Final forces")},
-        {"basis", tr("Internal-force basis")},     {"screwAxis", tr("Screw axis")},
-        {"grid", tr("Ground grid")},               {"axes", tr("Axes")},
-        {"fingers", tr("Finger capsules")},        {"gizmo", tr("Rotation gizmo")}};
-    for (const auto& [key, label] : entries) {
-        auto* c = new QCheckBox(label);
+    display_ = new QGroupBox;
+    auto* column = new QVBoxLayout(display_);
+    // The order of ViewOptions' flags below; the texts are set in retranslate().
+    const char* keys[] = {"cones", "manipulationForces", "internalForces", "finalForces", "basis",
+                          "screwAxis", "grid", "axes", "fingers", "gizmo"};
+    for (const char* key : keys) {
+        auto* c = new QCheckBox;
         c->setObjectName(QString::fromLatin1(key));
         column->addWidget(c);
         toggles_.emplace_back(QString::fromLatin1(key), c);
@@ -152,7 +194,7 @@ QWidget* ParametersPanel::displayGroup() {
             emit viewOptionsEdited(o);
         });
     }
-    return box;
+    return display_;
 }
 
 void ParametersPanel::showScene(const scene::Scene& s) {

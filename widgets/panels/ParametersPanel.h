@@ -14,6 +14,8 @@
 
 class QCheckBox;
 class QFormLayout;
+class QGroupBox;
+class QLabel;
 
 namespace trigrasp::widgets {
 
@@ -30,6 +32,9 @@ public:
     NumberField* field(const QString& key) const;
     QCheckBox* toggle(const QString& key) const;
 
+protected:
+    void changeEvent(QEvent* e) override;
+
 signals:
     void sceneEdited(const trigrasp::scene::Scene& scene, const QString& description);
     void viewOptionsEdited(const trigrasp::widgets::ViewOptions& options);
@@ -40,10 +45,12 @@ private:
     struct Binding {
         QString key;
         NumberField* field;
+        QLabel* caption;
         Get get;
     };
-    NumberField* bind(QFormLayout* form, const QString& key, const QString& label, NumberField* field,
-                      Get get, Set set);
+    NumberField* bind(QFormLayout* form, const QString& key, NumberField* field, Get get, Set set);
+    void retranslate();
+    void setCaption(const QString& key, const QString& text);
     QWidget* frictionGroup();
     QWidget* objectGroup();
     QWidget* wrenchGroup();
@@ -53,6 +60,11 @@ private:
     scene::Scene scene_;
     ViewOptions options_;
     std::vector<Binding> bindings_;
+    QGroupBox* friction_ = nullptr;
+    QGroupBox* object_ = nullptr;
+    QGroupBox* wrench_ = nullptr;
+    QGroupBox* fingers_ = nullptr;
+    QGroupBox* display_ = nullptr;
     QCheckBox* comOverride_ = nullptr;
     std::vector<std::pair<QString, QCheckBox*>> toggles_;
 };

@@ -5,6 +5,7 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QEvent>
 #include <QLineSeries>
 #include <QPainter>
 #include <QValueAxis>
@@ -16,35 +17,48 @@ namespace trigrasp::widgets {
 PlotsPanel::PlotsPanel(SolutionHistory* history, QWidget* parent)
     : QWidget(parent), history_(history), k_(new QLineSeries) {
     auto* forces = new QChart;
-    k_->setName(tr("k"));
     forces->addSeries(k_);
     auto* margins = new QChart;
     for (int j = 0; j < 3; ++j) {
         final_[j] = new QLineSeries;
-        final_[j]->setName(tr("|ff%1|").arg(j + 1));
         forces->addSeries(final_[j]);
         margins_[j] = new QLineSeries;
-        margins_[j]->setName(tr("finger %1").arg(j + 1));
         margins->addSeries(margins_[j]);
     }
-    //: vertical axis of the force plot: newtons
-    forcesView_ = makeView(forces, tr("Squeeze and final forces over the drag"), tr("N"));
-    //: vertical axis of the margin plot: degrees to the safety cone's surface
-    marginsView_ = makeView(margins, tr("Cone margins"), tr("degrees"));
+    forcesView_ = makeView(forces);
+    marginsView_ = makeView(margins);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(forcesView_);
     layout->addWidget(marginsView_);
     connect(history_, &SolutionHistory::changed, this, &PlotsPanel::refresh);
+    retranslate();
     refresh();
 }
 
-QChartView* PlotsPanel::makeView(QChart* chart, const QString& title, const QString& yTitle) {
-    chart->setTitle(title);
+void PlotsPanel::changeEvent(QEvent* e) {
+    if (e->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(e);
+}
+
+void PlotsPanel::retranslate() {
+    k_->setName(tr("k"));
+    for (int j = 0; j < 3; ++j) {
+        final_[j]->setName(tr("|ff%1|").arg(j + 1));
+        margins_[j]->setName(tr("finger %1").arg(j + 1));
+    }
+    forcesView_->chart()->setTitle(tr("Squeeze and final forces over the drag"));
+    //: vertical axis of the force plot: newtons
+    forcesView_->chart()->axes(Qt::Vertical).front()->setTitleText(tr("N"));
+    marginsView_->chart()->setTitle(tr("Cone margins"));
+    //: vertical axis of the margin plot: degrees to the safety cone's surface
+    marginsView_->chart()->axes(Qt::Vertical).front()->setTitleText(tr("degrees"));
+    for (QChartView* v : {forcesView_, marginsView_}) v->chart()->axes(Qt::Horizontal).front()->setTitleText(tr("step"));
+}
+
+QChartView* PlotsPanel::makeView(QChart* chart) {
     auto* x = new QValueAxis;
-    x->setTitleText(tr("step"));
     x->setLabelFormat("%d");
     auto* y = new QValueAxis;
-    y->setTitleText(yTitle);
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);
     for (auto* s : chart->series()) {

@@ -25,8 +25,12 @@ public:
 public slots:
     void refresh();
 
+protected:
+    void changeEvent(QEvent* e) override;
+
 private:
-    QChartView* makeView(QChart* chart, const QString& title, const QString& yTitle);
+    QChartView* makeView(QChart* chart);
+    void retranslate();
 
     SolutionHistory* history_;
     QLineSeries* k_;

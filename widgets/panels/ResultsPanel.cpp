@@ -3,6 +3,7 @@
 #include "document/GraspDocument.h"
 #include "panels/Format.h"
 
+#include <QEvent>
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -15,19 +16,39 @@ namespace trigrasp::widgets {
 ResultsPanel::ResultsPanel(QWidget* parent)
     : QWidget(parent), table_(new QTableWidget(RowCount, 3, this)), summaryBox_(new QWidget(this)) {
     auto* form = new QFormLayout(summaryBox_);
-    //: k: the squeeze, the magnitude of the optimal internal force, newtons
-    summary("k", tr("Squeeze k (N)"));
-    summary("feasible", tr("Feasible"));
-    summary("case", tr("Displacement case"));
-    summary("angle", tr("Rotation angle (\u00b0)"));
-    summary("axis", tr("Screw axis"));
-    //: pitch: translation along the screw axis (eq 28), millimetres
-    summary("pitch", tr("Pitch (mm)"));
-    //: largest change of a fingertip distance since the initial grasp, millimetres
-    summary("residual", tr("Rigidity residual (mm)"));
-    for (const auto& [key, label] : summary_) form->addRow(label->property("caption").toString(), label);
+    for (const char* key : {"k", "feasible", "case", "angle", "axis", "pitch", "residual"})
+        summary(form, QString::fromLatin1(key));
 
     table_->setObjectName("resultsTable");
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    for (int r = 0; r < RowCount; ++r)
+        for (int c = 0; c < 3; ++c) table_->setItem(r, c, new QTableWidgetItem);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(summaryBox_);
+    layout->addWidget(table_, 1);
+    retranslate();
+    clear(QString());
+}
+
+void ResultsPanel::changeEvent(QEvent* e) {
+    if (e->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(e);
+}
+
+void ResultsPanel::retranslate() {
+    //: k: the squeeze, the magnitude of the optimal internal force, newtons
+    setCaption("k", tr("Squeeze k (N)"));
+    setCaption("feasible", tr("Feasible"));
+    setCaption("case", tr("Displacement case"));
+    setCaption("angle", tr("Rotation angle (\u00b0)"));
+    setCaption("axis", tr("Screw axis"));
+    //: pitch: translation along the screw axis (eq 28), millimetres
+    setCaption("pitch", tr("Pitch (mm)"));
+    //: largest change of a fingertip distance since the initial grasp, millimetres
+    setCaption("residual", tr("Rigidity residual (mm)"));
+
     table_->setHorizontalHeaderLabels({tr("Finger 1"), tr("Finger 2"), tr("Finger 3")});
     table_->setVerticalHeaderLabels({
         tr("Manipulation force fm (N)"), tr("|fm| (N)"),
@@ -38,25 +59,23 @@ ResultsPanel::ResultsPanel(QWidget* parent)
         tr("Cone margin (N)"), tr("Cone margin (\u00b0)"),
         //: a_j: the smallest k that puts this finger's force in its safety cone
         tr("Lower bound a\u2c7c (N)"), tr("Critical")});
-    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    for (int r = 0; r < RowCount; ++r)
-        for (int c = 0; c < 3; ++c) table_->setItem(r, c, new QTableWidgetItem);
-
-    auto* layout = new QVBoxLayout(this);
-    layout->addWidget(summaryBox_);
-    layout->addWidget(table_, 1);
-    clear(QString());
 }
 
-QLabel* ResultsPanel::summary(const QString& key, const QString& caption) {
+QLabel* ResultsPanel::summary(QFormLayout* form, const QString& key) {
+    auto* caption = new QLabel(summaryBox_);
     auto* label = new QLabel(summaryBox_);
     label->setObjectName(key);
-    label->setProperty("caption", caption);
     label->setTextInteractionFlags(Qt::TextSelectableByMouse);
     label->setWordWrap(true);
+    form->addRow(caption, label);
+    captions_.emplace_back(key, caption);
     summary_.emplace_back(key, label);
     return label;
+}
+
+void ResultsPanel::setCaption(const QString& key, const QString& text) {
+    for (const auto& [k, caption] : captions_)
+        if (k == key) caption->setText(text);
 }
 
 QString ResultsPanel::summaryText(const QString& key) const {

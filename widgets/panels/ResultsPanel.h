@@ -8,6 +8,7 @@
 
 #include <QWidget>
 
+class QFormLayout;
 class QLabel;
 class QTableWidget;
 
@@ -35,13 +36,19 @@ public:
 public slots:
     void showDocument(const trigrasp::widgets::GraspDocument* document);
 
+protected:
+    void changeEvent(QEvent* e) override;
+
 private:
+    void retranslate();
     void clear(const QString& reason);
-    QLabel* summary(const QString& key, const QString& label);
+    QLabel* summary(QFormLayout* form, const QString& key);
+    void setCaption(const QString& key, const QString& text);
 
     QTableWidget* table_;
     QWidget* summaryBox_;
     std::vector<std::pair<QString, QLabel*>> summary_;
+    std::vector<std::pair<QString, QLabel*>> captions_;
 };
 
 }  // namespace trigrasp::widgets
