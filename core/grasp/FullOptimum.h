@@ -10,8 +10,8 @@ namespace trigrasp::grasp {
 struct FullOptimumResult {
     bool converged = false;         ///< a feasible point was found (else the start is returned)
     Vec3 lambda = Vec3::Zero();
-    Triple internalForce{};
-    Triple finalForce{};
+    Triple internalForce = zeroTriple();
+    Triple finalForce = zeroTriple();
     double internalNorm = 0;        ///< |N lambda|
     double startInternalNorm = 0;   ///< |N lambda_start|, e.g. the closed form k |Fg|
     int evaluations = 0;

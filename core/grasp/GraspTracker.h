@@ -28,8 +28,8 @@ public:
 private:
     GraspSpec spec_;
     InitialGrasp initial_;
-    Triple tipsInitial_{};
-    Triple normalsInitial_{};
+    Triple tipsInitial_ = zeroTriple();
+    Triple normalsInitial_ = zeroTriple();
     double slipTolerance_ = 0.0;
     FrameModelT<double> frame_;  ///< constants the per-frame stages read
 };

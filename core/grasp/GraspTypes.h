@@ -17,6 +17,9 @@ using Mat3 = Eigen::Matrix3d;
 using Wrench = Eigen::Matrix<double, 6, 1>;  ///< [F; M], moment about the task-frame origin
 using Triple = std::array<Vec3, 3>;          ///< one vector per finger, finger 1 first
 
+/// Three zero vectors (Eigen's default constructor leaves storage uninitialised).
+inline Triple zeroTriple() { return {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}; }
+
 /// Thrown by every public entry on bad input; the message names the field,
 /// what was expected and what came.
 class InputError : public std::invalid_argument {
@@ -49,7 +52,7 @@ struct InitialGrasp {
     std::string reason;           ///< why not, when !feasible (English; for logs and the CLI)
     int worstContact = 0;         ///< 1..3 when infeasible, 0 otherwise
     Vec3 lambda = Vec3::Zero();   ///< Fg = N lambda, |Fg| = 1
-    Triple graspForce{};          ///< fg_j at the initial grasp
+    Triple graspForce = zeroTriple();          ///< fg_j at the initial grasp
     double objective = 0.0;       ///< eq 8 at lambda
     double maxMargin = 0.0;       ///< optimum of the convex max-margin problem
 };
@@ -86,14 +89,14 @@ struct ForceSolution {
     Displacement displacement;
     double rigidityResidual = 0.0;  ///< largest change of a pairwise tip distance, metres
     bool slip = false;
-    Triple graspForce{};          ///< N(tips) lambda
-    Triple normals{};             ///< R n_initial
-    Triple manipulationForce{};   ///< exact interaction-free Fm (eq 13)
+    Triple graspForce = zeroTriple();          ///< N(tips) lambda
+    Triple normals = zeroTriple();             ///< R n_initial
+    Triple manipulationForce = zeroTriple();   ///< exact interaction-free Fm (eq 13)
     std::array<double, 3> c0{}, c1{}, c2{};
     std::array<double, 3> kLowerBounds{};  ///< raw a_j
     double k = 0.0;
     int criticalFinger = 0;       ///< 1..3, 0 when k = 0
-    Triple finalForce{};
+    Triple finalForce = zeroTriple();
     std::array<double, 3> marginsNewton{};
     std::array<double, 3> marginsDegree{};
     bool feasible = false;
