@@ -8,6 +8,7 @@
 #include "hw/teleop/TeleopLoop.h"
 #include "scene/MassProperties.h"
 #include "scene/MeshLoader.h"
+#include "scene/SceneGrasp.h"
 #include "scene/SceneIO.h"
 
 #include <QCoreApplication>
@@ -85,15 +86,7 @@ std::unique_ptr<hw::TeleopLoop> makeLoop(const QString& scenePath) {
     const auto mesh = scene::loadMesh(scene::resolveMeshPath(s, path), s.object.unitScale);
     const scene::MassProperties props = scene::computeMassProperties(*mesh.mesh);
     const Eigen::Isometry3d& pose = s.object.worldFromObject;
-    grasp::GraspSpec spec;
-    for (int j = 0; j < 3; ++j) {
-        spec.contacts[j].position = pose * s.contacts[j].position;
-        spec.contacts[j].normalInward = pose.linear() * s.contacts[j].normalInward;
-    }
-    spec.friction = s.friction;
-    if (s.fingers[0].maxForceNewton && s.fingers[1].maxForceNewton && s.fingers[2].maxForceNewton)
-        spec.maxForceNewton = std::array<double, 3>{*s.fingers[0].maxForceNewton, *s.fingers[1].maxForceNewton,
-                                                    *s.fingers[2].maxForceNewton};
+    const grasp::GraspSpec spec = scene::graspSpec(s);
     hw::TeleopLoad load;
     load.massKg = scene::objectMass(s.object, props);
     load.centerOfMassInitial = pose * scene::objectCenterOfMass(s.object, props);

@@ -2,6 +2,7 @@
 
 #include "scene/BulletMesh.h"
 #include "scene/MeshLoader.h"
+#include "scene/SceneGrasp.h"
 #include "scene/SceneIO.h"
 
 #include <QFileInfo>
@@ -116,17 +117,7 @@ void GraspDocument::rebuildTracker() {
     tracker_.reset();
     graspError_.clear();
     if (placed_ == 3) {
-        grasp::GraspSpec spec;
-        const Eigen::Isometry3d& initial = scene_.object.worldFromObject;
-        for (int i = 0; i < 3; ++i) {
-            spec.contacts[i].position = initial * scene_.contacts[i].position;
-            spec.contacts[i].normalInward = initial.linear() * scene_.contacts[i].normalInward;
-        }
-        spec.friction = scene_.friction;
-        const auto& f = scene_.fingers;
-        if (f[0].maxForceNewton && f[1].maxForceNewton && f[2].maxForceNewton)
-            spec.maxForceNewton = std::array<double, 3>{*f[0].maxForceNewton, *f[1].maxForceNewton,
-                                                        *f[2].maxForceNewton};
+        const grasp::GraspSpec spec = scene::graspSpec(scene_);
         try {
             tracker_ = std::make_unique<grasp::GraspTracker>(spec);
             if (!tracker_->initial().feasible)
