@@ -2,8 +2,10 @@
 // Every screw formula is evaluated in homogeneous (quaternion) form: the
 // Rodrigues vector b = x / w is never formed, so half turns (w = 0) need no
 // special case. The formula is chosen by dimensionless conditioning tests
-// and, for the in-plane formulas, by the rigidity-equation residual; the
-// orthonormal-triad fit is the fallback. See docs/algorithm.md.
+// and, for the in-plane formulas, by a round-off-level test that the axis
+// lies in the contact plane; the orthonormal-triad fit is the fallback. The
+// current body vectors u, v, w are kept for the force stages, which need the
+// same fingertip differences. See docs/algorithm.md.
 #pragma once
 
 #include "grasp/FrameModel.h"
@@ -11,9 +13,21 @@
 
 namespace trigrasp::grasp {
 
+/// max(|x|, |y|, |z|)
+template <class S>
+S maxAbs(const V3<S>& a) {
+    using std::abs;
+    S r = abs(a.x());
+    const S y = abs(a.y()), z = abs(a.z());
+    if (y > r) r = y;
+    if (z > r) r = z;
+    return r;
+}
+
 template <class S>
 struct DisplacementT {
     DisplacementCase kind = DisplacementCase::Translation;
+    Tri<S> body{};                  ///< current u = r-q, v = p-q, w = p-r (shared with the force stages)
     M3<S> rotation = M3<S>::Identity();
     S qw = 1;                       ///< quaternion (qw, qv), unnormalised; qw >= 0 after axisAngleT
     V3<S> qv = V3<S>::Zero();
@@ -71,12 +85,10 @@ void axisAngleT(DisplacementT<S>& d) {
 /// from w = p - r. For an axis in the plane |n x dv|^2 + (n.sv)^2 =
 /// |n|^2 |dv|^2, so v is judged by |dv|^2 against |du|^2 + |dv|^2 (the
 /// test of the old two-candidate dispatch, without forming the v candidate
-/// first). Accepted only when the u equation du = b x su holds to round-off
-/// (the formulas assume the axis lies exactly in the plane).
+/// first). Called only once the caller has shown the axis to lie in the
+/// plane to round-off (the formulas are exact only then).
 template <class S>
-bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& du, const V3<S>& dv, const V3<S>& sv,
-                      const V3<S>& u2, S dv2, S dd2, DisplacementT<S>& d) {
-    const V3<S> su = u2 + m.u0;
+bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& dv, const V3<S>& sv, S dv2, S dd2, DisplacementT<S>& d) {
     V3<S> nc;
     S dc;
     if (dv2 >= m.edgeSelect * dd2) {
@@ -84,7 +96,7 @@ bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& du, const V3<S>& dv,
         dc = m.plane0.dot(sv);
         d.kind = DisplacementCase::AxisInPlane;
     } else {
-        const V3<S> dw = dv - du, sw = sv - su;
+        const V3<S> dw = d.body[2] - m.w0, sw = d.body[2] + m.w0;
         nc = m.plane0.cross(dw);
         dc = m.plane0.dot(sw);
         d.kind = DisplacementCase::AxisAlongEdge;
@@ -92,15 +104,15 @@ bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& du, const V3<S>& dv,
     const S nc2 = nc.squaredNorm();
     const S kc = nc2 + dc * dc;
     if (!(kc >= m.planeCond * dd2)) return false;
-    const V3<S> ru = du * dc - nc.cross(su);
-    if (!(ru.squaredNorm() <= m.planeResidualTol * kc)) return false;
     rotationFromQuaternion(dc, nc, kc, nc2, d);
     return true;
 }
 
 /// Robust fallback: R = T_now T_initial^T from orthonormal triads.
 template <class S>
-void triadFit(const FrameModelT<S>& m, const V3<S>& u2, const V3<S>& v2, DisplacementT<S>& d) {
+void triadFit(const FrameModelT<S>& m, DisplacementT<S>& d) {
+    const V3<S>& u2 = d.body[0];
+    const V3<S>& v2 = d.body[1];
     const V3<S> e1 = v2 * (S(1) / v2.norm());
     const V3<S> n = v2.cross(u2);
     const V3<S> e3 = n * (S(1) / n.norm());
@@ -135,13 +147,28 @@ void triadFit(const FrameModelT<S>& m, const V3<S>& u2, const V3<S>& v2, Displac
     d.qn2 = d.qnorm * d.qnorm;
 }
 
+/// For a rigid motion the homogeneous eq 26 pair (du.sv, du x dv) is
+/// (b.(su x sv)) (1, b), and k = |du x dv|^2 + (du.sv)^2 satisfies
+/// k / dd2 = 4 (s.P)^2 / (|u_perp|^2 + |v_perp|^2) for any angle, with
+/// P = v0 x u0 and u_perp, v_perp the parts of u0, v0 normal to the axis s:
+/// a dimensionless measure of how far the axis leaves the contact plane.
+/// Above generalCond eq 26 is well conditioned; at or below planeTol the
+/// axis lies in the plane to round-off and the in-plane formulas are exact;
+/// in between (or for a candidate that fails its conditioning test) the
+/// triad fit is used.
 template <class S>
 void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d) {
-    const V3<S> u2 = tips[2] - tips[1], v2 = tips[0] - tips[1];
+    d.body[0] = tips[2] - tips[1];
+    d.body[1] = tips[0] - tips[1];
+    d.body[2] = tips[0] - tips[2];
+    const V3<S>& u2 = d.body[0];
+    const V3<S>& v2 = d.body[1];
     const V3<S> du = u2 - m.u0, dv = v2 - m.v0;
     const S dv2 = dv.squaredNorm();
     const S dd2 = du.squaredNorm() + dv2;
-    if (dd2 <= m.translationTol2Base + m.translationTol2Factor * tips[1].squaredNorm()) {
+    // Round-off of the coordinates scales with their largest magnitude.
+    const S q = maxAbs(tips[1]);
+    if (dd2 <= m.translationTol2Base + m.translationTol2Factor * (q * q)) {
         d.kind = DisplacementCase::Translation;  // eq 29: body vectors unchanged to round-off
         d.rotation.setIdentity();
         d.qw = 1;
@@ -161,8 +188,8 @@ void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>
         rotationFromQuaternion(den, nb, k, nb2, d);
         return;
     }
-    if (inPlaneCandidate(m, du, dv, sv, u2, dv2, dd2, d)) return;
-    triadFit(m, u2, v2, d);
+    if (k <= m.planeTol * dd2 && inPlaneCandidate(m, dv, sv, dv2, dd2, d)) return;
+    triadFit(m, d);
 }
 
 }  // namespace trigrasp::grasp

@@ -8,12 +8,14 @@
 
 namespace trigrasp::grasp {
 
+/// body: the current body vectors u = r3-r2, v = r1-r2, w = r1-r3 of the
+/// displacement stage (the differences N(tips) is made of).
 template <class S>
-void graspForceT(const FrameModelT<S>& m, const Tri<S>& tips, const M3<S>& rot, Tri<S>& fg, Tri<S>& n) {
-    // fg_1 = l1 e12 + l2 e13, fg_2 = -l1 e12 + l3 e23, fg_3 = -l2 e13 - l3 e23:
-    // three products, each used by two fingers, and no negations.
-    const V3<S> e12 = tips[1] - tips[0], e31 = tips[0] - tips[2], e23 = tips[2] - tips[1];
-    const V3<S> p = e12 * m.lambda[0], q = e31 * m.lambda[1], r = e23 * m.lambda[2];
+void graspForceT(const FrameModelT<S>& m, const Tri<S>& body, const M3<S>& rot, Tri<S>& fg, Tri<S>& n) {
+    // fg_1 = l1 e12 + l2 e13, fg_2 = -l1 e12 + l3 e23, fg_3 = -l2 e13 - l3 e23
+    // with e12 = -v, e13 = -w, e23 = u: three products, each used by two
+    // fingers, the sign of l1 folded into the model, and no negations.
+    const V3<S> p = body[1] * m.lambdaSigned[0], q = body[2] * m.lambdaSigned[1], r = body[0] * m.lambdaSigned[2];
     fg[0] = p - q;
     fg[1] = r - p;
     fg[2] = q - r;
@@ -34,10 +36,11 @@ struct InternalT {
 /// a_j = (c1 + sqrt(c1^2 - c0 c2)) / (-c0), evaluated without cancellation.
 template <class S>
 S lowerBoundK(S c0, S c1, S c2) {
+    using std::abs;
     S disc = c1 * c1 - c0 * c2;
     if (disc < S(0)) disc = S(0);  // >= 0 exactly; clamp round-off
     const S sq = sqrt(disc);
-    return c1 >= S(0) ? (c1 + sq) / (-c0) : c2 / (sq - c1);
+    return c1 >= S(0) ? (c1 + sq) / abs(c0) : c2 / (sq - c1);  // c0 < 0: |c0| = -c0
 }
 
 /// Force limits: |fm + k fg|^2 <= fmax^2 per finger, intersected with [k, inf).
@@ -102,10 +105,11 @@ void coneMarginsT(const FrameModelT<S>& m, const Tri<S>& ff, const Tri<S>& n, S 
     }
 }
 
-/// Largest change of a pairwise fingertip distance (metres).
+/// Largest change of a pairwise fingertip distance (metres), from the
+/// current body vectors u, v, w.
 template <class S>
-S rigidityResidualT(const FrameModelT<S>& m, const Tri<S>& tips) {
-    const V3<S> e[3] = {tips[2] - tips[1], tips[0] - tips[1], tips[0] - tips[2]};
+S rigidityResidualT(const FrameModelT<S>& m, const Tri<S>& e) {
+    using std::abs;
     S worst = S(0);
     for (int i = 0; i < 3; ++i) {
         const S d = abs(e[i].norm() - m.edge0[i]);

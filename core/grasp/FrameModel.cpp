@@ -13,9 +13,12 @@ constexpr double kTranslationTol2 = (16 * kEps) * (16 * kEps);
 // Eq 26 in homogeneous form loses about 1/delta digits; delta = 1e-3 keeps
 // R within ~1e3 eps. Below it the axis lies within ~1e-3 of the contact plane.
 constexpr double kDelta2 = 1e-6;
-// In-plane formulas are exact only for an axis exactly in the plane: their
-// u-equation residual must be below 1e-12 relative (round-off is ~1e-15).
-constexpr double kTau2 = 1e-24;
+// In-plane formulas are exact only for an axis exactly in the plane; for an
+// axis eta out of it their R is off by ~2 eta. The eq 26 pair must vanish to
+// tau = 1e-13 relative (measured round-off for rotations above 0.3 rad at
+// 1e-3 to 1e3 m: 4e-15), which keeps R within ~2e-13, as in the general case;
+// anything between tau and delta takes the triad fit.
+constexpr double kTau2 = 1e-26;
 // Slip: a pairwise fingertip distance changed by more than 1 % of the grasp.
 constexpr double kSlipFraction = 1e-2;
 
@@ -41,6 +44,7 @@ FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& normals,
     m.plane0 = m.v0.cross(m.u0);
     m.triad0 = triad(m.v0, m.u0);
     m.lambda = initial.lambda;
+    m.lambdaSigned = Vec3(-initial.lambda.x(), initial.lambda.y(), initial.lambda.z());
     m.coneMu = spec.friction.safetyFactor * spec.friction.mu0;
     m.coneM = 1 + m.coneMu * m.coneMu;
     m.coneAngleDeg = std::atan(m.coneMu) * 180.0 / M_PI;
@@ -49,11 +53,11 @@ FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& normals,
     m.edge0[2] = m.w0.norm();
     const double u2 = m.u0.squaredNorm(), v2 = m.v0.squaredNorm();
     m.translationTol2Base = kTranslationTol2 * (m.tips0[1].squaredNorm() + u2 + v2);
-    m.translationTol2Factor = kTranslationTol2;
+    m.translationTol2Factor = 3 * kTranslationTol2;  // |q|^2 <= 3 max|q_i|^2
     m.generalCond = kDelta2 * 4 * (u2 + v2);
     m.planeCond = kDelta2 * m.plane0.squaredNorm();
     m.edgeSelect = kDelta2;
-    m.planeResidualTol = kTau2 * 16 * u2;
+    m.planeTol = kTau2 * 4 * (u2 + v2);
     m.hasLimits = spec.maxForceNewton.has_value();
     for (int j = 0; j < 3; ++j) m.maxForce2[j] = m.hasLimits ? (*spec.maxForceNewton)[j] * (*spec.maxForceNewton)[j] : 0;
     m.slipTol = kSlipFraction * std::max({m.edge0[0], m.edge0[1], m.edge0[2]});

@@ -22,17 +22,18 @@ struct FrameModelT {
     V3<S> plane0;       ///< v0 x u0, normal of the initial contact plane
     M3<S> triad0;       ///< columns e1, e2, e3 of the initial orthonormal triad
     V3<S> lambda;       ///< Fg = N lambda
+    V3<S> lambdaSigned; ///< (-l1, l2, l3): Fg from the body vectors v, w, u without negations
     S coneM = 0;        ///< 1 + mu^2, mu = sf * mu0 (safety cone)
     S coneMu = 0;       ///< mu
     S coneAngleDeg = 0; ///< atan(mu) in degrees
     S edge0[3] = {0, 0, 0};  ///< |u0|, |v0|, |w0|
     // Dimensionless dispatch tests, scaled once by the grasp size:
     S translationTol2Base = 0;   ///< (c eps)^2 (|q0|^2 + |u0|^2 + |v0|^2)
-    S translationTol2Factor = 0; ///< (c eps)^2, times |q_now|^2
+    S translationTol2Factor = 0; ///< 3 (c eps)^2, times max|q_now coordinate|^2
     S generalCond = 0;           ///< delta^2 * 4 (|u0|^2 + |v0|^2)
     S planeCond = 0;             ///< delta^2 * |plane0|^2
     S edgeSelect = 0;            ///< delta^2: in-plane formula from v when |dv|^2 >= delta^2 (|du|^2 + |dv|^2)
-    S planeResidualTol = 0;      ///< tau^2 * 8 |u0|^2
+    S planeTol = 0;              ///< tau^2 * 4 (|u0|^2 + |v0|^2): axis in the plane to round-off when k <= planeTol dd2
     bool hasLimits = false;
     S maxForce2[3] = {0, 0, 0};  ///< f_max^2 per finger
     S slipTol = 0;               ///< metres
@@ -53,6 +54,7 @@ FrameModelT<S> castFrameModel(const FrameModelT<double>& m) {
     r.plane0 = m.plane0.template cast<S>();
     r.triad0 = m.triad0.template cast<S>();
     r.lambda = m.lambda.template cast<S>();
+    r.lambdaSigned = m.lambdaSigned.template cast<S>();
     r.coneM = m.coneM;
     r.coneMu = m.coneMu;
     r.coneAngleDeg = m.coneAngleDeg;
@@ -61,7 +63,7 @@ FrameModelT<S> castFrameModel(const FrameModelT<double>& m) {
     r.generalCond = m.generalCond;
     r.planeCond = m.planeCond;
     r.edgeSelect = m.edgeSelect;
-    r.planeResidualTol = m.planeResidualTol;
+    r.planeTol = m.planeTol;
     r.hasLimits = m.hasLimits;
     r.slipTol = m.slipTol;
     return r;

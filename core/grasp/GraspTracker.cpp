@@ -68,10 +68,10 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     ScrewT<double> screw;
     screwParametersT(frame_, tipsNow, d, screw);
     copyDisplacement(d, screw, out.displacement);
-    out.rigidityResidual = rigidityResidualT(frame_, tipsNow);
+    out.rigidityResidual = rigidityResidualT(frame_, d.body);
     out.slip = !(out.rigidityResidual <= slipTolerance_);
-    graspForceT(frame_, tipsNow, d.rotation, out.graspForce, out.normals);
-    manipulationForceT<double>(tipsNow, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
+    graspForceT(frame_, d.body, d.rotation, out.graspForce, out.normals);
+    manipulationForceT<double>(tipsNow, d.body, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
     InternalT<double> in;
     internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, in);
     copyInternal(in, out);

@@ -5,6 +5,7 @@
 #include "grasp/Pipeline.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <stdexcept>
 
 namespace trigrasp::grasp {
@@ -70,15 +71,18 @@ std::vector<StageCount> measureOperationCounts() {
     const Vec3 plane = (t0[0] - t0[1]).cross(t0[2] - t0[1]).normalized();
     const Vec3 edge = (t0[0] - t0[1]).normalized(), inPlane = (t0[2] - t0[1]).normalized();
     const Tri<C> general = moved(tracker, Vec3(0.3, -0.5, 0.8), 0.7, Vec3(0.01, 0.02, -0.01));
-    Tri<C> noisy = moved(tracker, inPlane, 0.3, Vec3::Zero());
-    noisy[0] += V3<C>(C(1e-6), C(-2e-6), C(1.5e-6));
+    // An axis 1e-5 out of the plane: eq 26 is ill-conditioned and the in-plane
+    // formulas are not exact, so the triad fit is taken.
+    const Tri<C> nearPlane = moved(tracker, inPlane + 1e-5 * plane, 0.5, Vec3::Zero());
     std::vector<StageCount> rows;
     const Wrench w = (Wrench() << 0.3, -0.2, 4.9, 0.01, 0.02, -0.03).finished();
     const V3<C> f = w.head<3>().cast<C>(), mo = w.tail<3>().cast<C>();
     Tri<C> fm, fg, n;
     DisplacementT<C> d;
     displacementT(m, general, d);
-    rows.push_back({"manipulation_force", count([&] { manipulationForceT(general, f, mo, fm); }), {}});
+    // The force stages reuse the body vectors u, v, w the displacement formed
+    // (counted in every rotation row).
+    rows.push_back({"manipulation_force", count([&] { manipulationForceT(general, d.body, f, mo, fm); }), {}});
     rows.push_back({"rotation_general", rotationCount(m, general, DisplacementCase::General), {}});
     rows.push_back({"rotation_translation",
                     rotationCount(m, moved(tracker, plane, 0, Vec3(0.01, 0.02, 0.03)), DisplacementCase::Translation), {}});
@@ -86,20 +90,26 @@ std::vector<StageCount> measureOperationCounts() {
                     rotationCount(m, moved(tracker, inPlane + 0.3 * edge, 0.6, Vec3::Zero()), DisplacementCase::AxisInPlane), {}});
     rows.push_back({"rotation_axis_along_edge",
                     rotationCount(m, moved(tracker, edge, 0.6, Vec3(0, 0.01, 0)), DisplacementCase::AxisAlongEdge), {}});
-    rows.push_back({"grasping_force", count([&] { graspForceT(m, general, d.rotation, fg, n); }), {}});
+    rows.push_back({"grasping_force", count([&] { graspForceT(m, d.body, d.rotation, fg, n); }), {}});
     InternalT<C> in;
     rows.push_back({"internal_force", count([&] { internalForceT(m, fm, fg, n, in); }), {}});
+    // Each figure of the costliest rotation case, taken separately over the
+    // four cases (a bound for every path, not one lucky case).
     OpCounts worstRotation = rows[1].project;
-    for (int i = 2; i <= 4; ++i)
-        if (rows[i].project.mul > worstRotation.mul) worstRotation = rows[i].project;
+    for (int i = 2; i <= 4; ++i) {
+        const OpCounts& r = rows[i].project;
+        worstRotation = {std::max(worstRotation.mul, r.mul), std::max(worstRotation.add, r.add),
+                         std::max(worstRotation.sqrt, r.sqrt), std::max(worstRotation.trig, r.trig),
+                         std::max(worstRotation.cmp, r.cmp)};
+    }
     rows.push_back({"total", rows[0].project + worstRotation + rows[5].project + rows[6].project, {}});
-    rows.push_back({"rotation_triad", rotationCount(m, noisy, DisplacementCase::Triad), {}});
+    rows.push_back({"rotation_triad", rotationCount(m, nearPlane, DisplacementCase::Triad), {}});
     rows.push_back({"diagnostics", count([&] {
                         ScrewT<C> sc;
                         screwParametersT(m, general, d, sc);
                         C mn[3], md[3];
                         coneMarginsT(m, in.ff, n, mn, md);
-                        (void)rigidityResidualT(m, general);
+                        (void)rigidityResidualT(m, d.body);
                     }), {}});
     Tri<C> fmPaper;
     rows.push_back({"paper_reduced_manipulation_force",

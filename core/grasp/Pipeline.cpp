@@ -2,7 +2,7 @@
 
 namespace trigrasp::grasp {
 
-template void manipulationForceT<double>(const Tri<double>&, const V3<double>&, const V3<double>&, Tri<double>&);
+template void manipulationForceT<double>(const Tri<double>&, const Tri<double>&, const V3<double>&, const V3<double>&, Tri<double>&);
 template void displacementT<double>(const FrameModelT<double>&, const Tri<double>&, DisplacementT<double>&);
 template void screwParametersT<double>(const FrameModelT<double>&, const Tri<double>&, DisplacementT<double>&,
                                        ScrewT<double>&);

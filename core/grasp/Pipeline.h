@@ -9,7 +9,7 @@
 
 namespace trigrasp::grasp {
 
-extern template void manipulationForceT<double>(const Tri<double>&, const V3<double>&, const V3<double>&,
+extern template void manipulationForceT<double>(const Tri<double>&, const Tri<double>&, const V3<double>&, const V3<double>&,
                                                 Tri<double>&);
 extern template void displacementT<double>(const FrameModelT<double>&, const Tri<double>&, DisplacementT<double>&);
 extern template void screwParametersT<double>(const FrameModelT<double>&, const Tri<double>&, DisplacementT<double>&,

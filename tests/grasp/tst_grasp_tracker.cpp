@@ -127,11 +127,14 @@ private slots:
         QTest::addColumn<double>("scale");
         QTest::addColumn<QString>("expected");  // empty: any case, only R checked
         const char* names[] = {"none", "translation", "in plane", "along edge", "half turn general",
-                               "half turn in plane", "half turn along edge", "tiny 1e-7", "tiny 1e-11", "near plane"};
+                               "half turn in plane", "half turn along edge", "tiny 1e-7", "tiny 1e-11", "near plane",
+                               "1e-9 off plane", "1e-9 off edge"};
+        // an axis 1e-9 out of the plane is far above round-off: the in-plane formulas
+        // (off by ~2e-9 there) must not be taken
         const char* cases[] = {"translation", "translation", "axis_in_plane", "axis_along_edge", "general",
-                               "axis_in_plane", "", "", "", ""};
+                               "axis_in_plane", "", "", "", "", "triad", "triad"};
         for (double scale : {1e-3, 1.0, 1e3})
-            for (int m = 0; m < 10; ++m)
+            for (int m = 0; m < 12; ++m)
                 QTest::newRow(qPrintable(QString("%1 x%2").arg(names[m]).arg(scale))) << m << scale << QString(cases[m]);
     }
     void namedCasesAndScales() {
@@ -154,6 +157,8 @@ private slots:
         case 7: r = rotation(n + inPlane, 1e-7); break;
         case 8: r = rotation(inPlane, 1e-11); break;
         case 9: r = rotation(inPlane + 1e-5 * n, 0.5); break;
+        case 10: r = rotation(inPlane + 1e-9 * n, 0.8); break;
+        case 11: r = rotation(v.normalized() + 1e-9 * n, 0.8); break;
         }
         const Vec3 shift = motion == 0 ? Vec3(Vec3::Zero()) : Vec3(Vec3(0.3, -0.2, 0.1) * scale);
         ForceSolution s;
