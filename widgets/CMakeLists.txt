@@ -2,6 +2,7 @@
 add_library(trigrasp_viewport STATIC
   viewport/Camera.h viewport/Camera.cpp
   viewport/Primitives.h viewport/Primitives.cpp
+  viewport/MeshClusters.h viewport/MeshClusters.cpp
   viewport/ViewState.h
   viewport/Renderer.h viewport/Renderer.cpp
   viewport/OffscreenView.h viewport/OffscreenView.cpp

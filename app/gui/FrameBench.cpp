@@ -27,8 +27,9 @@ int runFrameBench(widgets::GraspDocument& doc, const Options& o) {
     const double radius = doc.viewState().objectRadius;
 
     std::vector<double> ms(std::size_t(o.benchFrames)), updateMs(ms.size());
-    // Warm-up frame: uploads the mesh and compiles the shaders.
-    view.render(doc.viewState(), camera, false);
+    // Warm-up frames: upload the mesh, compile the shaders, create both targets.
+    view.render(doc.viewState(), camera, false, widgets::FrameQuality::Still);
+    view.render(doc.viewState(), camera, false, widgets::FrameQuality::Drag);
     view.finish();
     QElapsedTimer timer;
     for (int i = 0; i < o.benchFrames; ++i) {
@@ -40,19 +41,33 @@ int runFrameBench(widgets::GraspDocument& doc, const Options& o) {
                                  Eigen::Translation3d(-centre) * start;
         doc.setPose(pose);  // tracker update and collision query
         updateMs[std::size_t(i)] = double(timer.nsecsElapsed()) * 1e-6;
-        view.render(doc.viewState(), camera, false);
+        view.render(doc.viewState(), camera, false, widgets::FrameQuality::Drag);
         view.finish();
         ms[std::size_t(i)] = double(timer.nsecsElapsed()) * 1e-6;
     }
+    // The frame at rest after the drag, anti-aliased like a screenshot.
+    std::vector<double> stillMs(std::size_t(std::clamp(o.benchFrames / 6, 1, 10)));
+    for (double& t : stillMs) {
+        timer.start();
+        view.render(doc.viewState(), camera, false, widgets::FrameQuality::Still);
+        view.finish();
+        t = double(timer.nsecsElapsed()) * 1e-6;
+    }
+    std::sort(stillMs.begin(), stillMs.end());
     std::sort(ms.begin(), ms.end());
     std::sort(updateMs.begin(), updateMs.end());
     const double median = ms[ms.size() / 2];
     const double p95 = ms[std::min(ms.size() - 1, std::size_t(std::ceil(0.95 * double(ms.size())) - 1))];
     const std::size_t triangles = doc.mesh() ? doc.mesh()->triangles.size() : 0;
-    // update_median_ms: the document part of a frame (tracker, collision query, view state).
+    // update_median_ms: the document part of a drag frame (tracker, collision
+    // query, view state); drag_samples: the multisampling of drag frames;
+    // still_median_ms, still_samples: the anti-aliased frame drawn at rest.
     std::printf("{\"frames\": %d, \"triangles\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, "
-                "\"update_median_ms\": %.3f}\n",
-                o.benchFrames, triangles, median, p95, updateMs[updateMs.size() / 2]);
+                "\"update_median_ms\": %.3f, \"drag_samples\": %d, \"still_median_ms\": %.3f, "
+                "\"still_samples\": %d, \"renderer\": \"%s\"}\n",
+                o.benchFrames, triangles, median, p95, updateMs[updateMs.size() / 2],
+                view.samples(widgets::FrameQuality::Drag), stillMs[stillMs.size() / 2],
+                view.samples(widgets::FrameQuality::Still), qPrintable(view.rendererName()));
     return 0;
 }
 

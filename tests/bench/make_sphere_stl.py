@@ -17,7 +17,11 @@ def main():
     r = 40.0
 
     def point(i, j):
-        phi, th = math.pi * i / stacks, 2 * math.pi * j / slices
+        # The seam and the poles repeat exactly, so that the loader welds
+        # them and the sphere is closed (watertight), as a real scan would be.
+        if i == 0 or i == stacks:
+            return (0.0, 0.0, r if i == 0 else -r)
+        phi, th = math.pi * i / stacks, 2 * math.pi * (j % slices) / slices
         return (r * math.sin(phi) * math.cos(th), r * math.sin(phi) * math.sin(th), r * math.cos(phi))
 
     tris = []

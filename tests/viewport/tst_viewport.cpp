@@ -107,6 +107,36 @@ private slots:
         QVERIFY(std::abs(f.final.x() - float(expected.finalForce[0].x())) < 1e-5f);
     }
 
+    void dragFramesAtDragQualityStillFrameAntialiased() {
+        // On llvmpipe (the test machine) a drag frame is single-sampled and
+        // the frame after the release multisampled; on a GPU both are.
+        const bool software = widgets::isSoftwareRenderer(
+            (view->makeCurrent(), widgets::currentRendererName()));
+        view->doneCurrent();
+        QVERIFY2(software, "the tests run under Mesa llvmpipe");
+        view->setMode(widgets::Viewport::Mode::MoveObject);
+        const QPointF a(400, 300), b(430, 310);
+        sendMouse(view.get(), QEvent::MouseButtonPress, a, Qt::LeftButton);
+        sendMouse(view.get(), QEvent::MouseMove, b, Qt::LeftButton);
+        QVERIFY(view->interacting());
+        view->grabFramebuffer();  // paints now
+        QCOMPARE(view->lastFrameSamples(), widgets::dragSamples(software));
+        QCOMPARE(view->lastFrameSamples(), 0);
+        sendMouse(view.get(), QEvent::MouseButtonRelease, b, Qt::NoButton);
+        QVERIFY(!view->interacting());
+        const QImage still = view->grabFramebuffer();
+        QCOMPARE(view->lastFrameSamples(), widgets::antialiasingSamples());
+        QVERIFY(view->lastFrameSamples() > 0);
+        QVERIFY(!still.isNull());
+        // A wheel zoom is a short interaction that ends by itself.
+        QWheelEvent wheel(QPointF(400, 300), view->mapToGlobal(QPointF(400, 300)), QPoint(), QPoint(0, 120),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(view.get(), &wheel);
+        QVERIFY(view->interacting());
+        QTRY_VERIFY_WITH_TIMEOUT(!view->interacting(), 2000);
+        doc.resetPose();
+    }
+
     void translateInViewPlane() {
         view->setMode(widgets::Viewport::Mode::MoveObject);
         const Eigen::Vector3d before = doc.worldFromObject().translation();

@@ -8,11 +8,30 @@
 
 namespace trigrasp::widgets {
 
-int antialiasingSamples() {
-    // TRIGRASP_MSAA=0 turns multisampling off (slow software renderers).
+namespace {
+int samplesFromEnvironment(const char* name, int fallback) {
     bool ok = false;
-    const int n = qEnvironmentVariableIntValue("TRIGRASP_MSAA", &ok);
-    return ok ? std::clamp(n, 0, 16) : 4;
+    const int n = qEnvironmentVariableIntValue(name, &ok);
+    return ok ? std::clamp(n, 0, 16) : fallback;
+}
+}  // namespace
+
+int antialiasingSamples() { return samplesFromEnvironment("TRIGRASP_MSAA", 4); }
+
+bool isSoftwareRenderer(const QString& r) {
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "SwiftShader"})
+        if (r.contains(QLatin1String(name), Qt::CaseInsensitive)) return true;
+    return false;
+}
+
+int dragSamples(bool softwareRenderer) {
+    return samplesFromEnvironment("TRIGRASP_DRAG_MSAA", softwareRenderer ? 0 : antialiasingSamples());
+}
+
+QString currentRendererName() {
+    QOpenGLContext* c = QOpenGLContext::currentContext();
+    if (!c) return {};
+    return QString::fromLatin1(reinterpret_cast<const char*>(c->functions()->glGetString(GL_RENDERER)));
 }
 
 QSurfaceFormat defaultSurfaceFormat() {
@@ -20,7 +39,7 @@ QSurfaceFormat defaultSurfaceFormat() {
     f.setVersion(3, 3);
     f.setProfile(QSurfaceFormat::CoreProfile);
     f.setDepthBufferSize(24);
-    f.setSamples(antialiasingSamples());
+    f.setSamples(0);
     return f;
 }
 
@@ -30,7 +49,7 @@ OffscreenView::~OffscreenView() {
     if (context_ && surface_ && context_->makeCurrent(surface_.get())) {
         renderer_.release();
         msaa_.reset();
-        resolved_.reset();
+        single_.reset();
         context_->doneCurrent();
     }
 }
@@ -54,26 +73,36 @@ bool OffscreenView::create(QSize size, QString* error) {
                          .arg(got.minorVersion());
         return false;
     }
-    QOpenGLFramebufferObjectFormat msaa;
-    msaa.setAttachment(QOpenGLFramebufferObject::Depth);
-    msaa.setSamples(antialiasingSamples());
-    msaa_ = std::make_unique<QOpenGLFramebufferObject>(size, msaa);
-    resolved_ = std::make_unique<QOpenGLFramebufferObject>(size);
-    if (!msaa_->isValid() || !resolved_->isValid()) {
+    rendererName_ = currentRendererName();
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::Depth);
+    single_ = std::make_unique<QOpenGLFramebufferObject>(size, format);
+    if (antialiasingSamples() > 0) {
+        format.setSamples(antialiasingSamples());
+        msaa_ = std::make_unique<QOpenGLFramebufferObject>(size, format);
+    }
+    if (!single_->isValid() || (msaa_ && !msaa_->isValid())) {
         if (error) *error = QStringLiteral("cannot create a %1x%2 framebuffer").arg(size.width()).arg(size.height());
         return false;
     }
     return renderer_.initialize(error);
 }
 
-QImage OffscreenView::render(const ViewState& state, const Camera& camera, bool grab) {
+int OffscreenView::samples(FrameQuality quality) const {
+    return quality == FrameQuality::Drag ? dragSamples(isSoftwareRenderer(rendererName_)) : antialiasingSamples();
+}
+
+QImage OffscreenView::render(const ViewState& state, const Camera& camera, bool grab, FrameQuality quality) {
     context_->makeCurrent(surface_.get());
-    msaa_->bind();
+    // The multisampled target exists for still frames; a drag frame on a
+    // GPU (dragSamples() > 0) uses it too.
+    QOpenGLFramebufferObject* target = samples(quality) > 0 && msaa_ ? msaa_.get() : single_.get();
+    target->bind();
     renderer_.render(state, camera, size_.width(), size_.height());
-    msaa_->release();
+    target->release();
     if (!grab) return {};
-    QOpenGLFramebufferObject::blitFramebuffer(resolved_.get(), msaa_.get());
-    return resolved_->toImage(true);
+    if (target != single_.get()) QOpenGLFramebufferObject::blitFramebuffer(single_.get(), target);
+    return single_->toImage(true);
 }
 
 void OffscreenView::finish() {

@@ -1,5 +1,6 @@
 #include "viewport/Renderer.h"
 
+#include "viewport/MeshClusters.h"
 #include "viewport/Primitives.h"
 
 #include <Eigen/Geometry>
@@ -39,7 +40,13 @@ void main() {
     vec3 key = normalize(v + vec3(0.3, 0.2, 0.6));
     vec3 fill = normalize(vec3(-0.5, -0.3, 0.4));
     float diffuse = 0.65 * max(dot(n, key), 0.0) + 0.25 * max(dot(n, fill), 0.0);
-    float spec = pow(max(dot(n, normalize(key + v)), 0.0), 40.0) * 0.35;
+    // x^40 by squaring: exact like pow(), without pow's exp2/log2 per fragment.
+    float h = max(dot(n, normalize(key + v)), 0.0);
+    float h5 = h * h;
+    h5 = h5 * h5 * h;
+    h5 *= h5;
+    h5 *= h5;
+    float spec = h5 * h5 * 0.35;
     vec3 c = color.rgb * (0.22 + diffuse) + vec3(spec);
     fragColor = vec4(c, color.a);
 })";
@@ -196,29 +203,78 @@ void Renderer::release() {
 
 void Renderer::uploadMesh(const scene::MeshPtr& mesh) {
     uploadedMesh_ = mesh.get();
+    meshCulled_ = mesh && mesh->watertight;
     if (!mesh) return;
     // Smooth shading with creases: a corner takes the smoothed vertex normal
     // unless it leaves the face normal by more than 40 degrees (the rim of a
-    // can, the edges of a box), then the face normal.
+    // can, the edges of a box), then the face normal. Smooth corners share
+    // the mesh vertex, so the vertex shader runs about once per vertex, not
+    // three times per triangle; creased corners get a vertex of their own.
     constexpr float kCreaseCos = 0.766f;
+    constexpr unsigned kUnused = ~0u;
     std::vector<float> v;
-    v.reserve(mesh->triangles.size() * 18);
+    v.reserve(mesh->vertices.size() * 6 + mesh->triangles.size() * 3);
+    std::vector<unsigned> shared(mesh->vertices.size(), kUnused);
     std::vector<unsigned> idx(mesh->triangles.size() * 3);
+    const auto push = [&v](const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+        v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()), float(n.z())});
+        return unsigned(v.size() / 6 - 1);
+    };
     for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
         const auto& tri = mesh->triangles[t];
         const Eigen::Vector3d e = (mesh->vertices[tri[1]] - mesh->vertices[tri[0]])
                                       .cross(mesh->vertices[tri[2]] - mesh->vertices[tri[0]]);
         const Eigen::Vector3d face = e.norm() > 0 ? Eigen::Vector3d(e.normalized()) : Eigen::Vector3d::UnitZ();
         for (int c = 0; c < 3; ++c) {
-            const auto& p = mesh->vertices[tri[c]];
-            const Eigen::Vector3d& smooth = mesh->vertexNormals[tri[c]];
-            const Eigen::Vector3d n = smooth.dot(face) >= kCreaseCos ? smooth : face;
-            v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()),
-                               float(n.z())});
-            idx[3 * t + c] = unsigned(3 * t + c);
+            const std::uint32_t vi = tri[c];
+            const Eigen::Vector3d& smooth = mesh->vertexNormals[vi];
+            if (smooth.dot(face) >= kCreaseCos) {
+                if (shared[vi] == kUnused) shared[vi] = push(mesh->vertices[vi], smooth);
+                idx[3 * t + c] = shared[vi];
+            } else {
+                idx[3 * t + c] = push(mesh->vertices[vi], face);
+            }
         }
     }
-    uploadShape(mesh_, v, idx);
+    std::vector<Eigen::Vector3f> positions(v.size() / 6);
+    for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = {v[6 * i], v[6 * i + 1], v[6 * i + 2]};
+    ClusteredMesh clustered = clusterTriangles(positions, idx);
+    clusters_ = std::move(clustered.clusters);
+    drawCounts_.assign(clusters_.size(), 0);
+    drawOffsets_.assign(clusters_.size(), nullptr);
+    uploadShape(mesh_, v, clustered.indices);
+}
+
+void Renderer::drawMesh(const ViewState& s, const QVector3D& eyeWorld) {
+    mesh_.vao.bind();
+    // A rigid pose keeps facing; a mirroring or degenerate one would not.
+    const bool cull = meshCulled_ && s.worldFromObject.determinant() > 0.0;
+    if (!cull) {
+        glDrawElements(GL_TRIANGLES, mesh_.indexCount, GL_UNSIGNED_INT, nullptr);
+        return;
+    }
+    // A closed, consistently wound mesh never shows a back face. GL culling
+    // drops back faces after the front end has processed them; clusters that
+    // face away entirely are not submitted at all. Runs of neighbouring
+    // clusters become one range of the multi-draw.
+    const QVector3D e = s.worldFromObject.inverted().map(eyeWorld);
+    const Eigen::Vector3f eye(e.x(), e.y(), e.z());
+    GLsizei runs = 0;
+    std::uint32_t runEnd = ~0u;
+    for (const MeshCluster& c : clusters_) {
+        if (clusterFacesAway(c, eye)) continue;
+        if (c.firstIndex == runEnd) {
+            drawCounts_[std::size_t(runs - 1)] += GLsizei(c.indexCount);
+        } else {
+            drawCounts_[std::size_t(runs)] = GLsizei(c.indexCount);
+            drawOffsets_[std::size_t(runs)] = reinterpret_cast<const void*>(std::uintptr_t(c.firstIndex) * sizeof(unsigned));
+            ++runs;
+        }
+        runEnd = c.firstIndex + c.indexCount;
+    }
+    glEnable(GL_CULL_FACE);
+    glMultiDrawElements(GL_TRIANGLES, drawCounts_.data(), GL_UNSIGNED_INT, drawOffsets_.data(), runs);
+    glDisable(GL_CULL_FACE);
 }
 
 void Renderer::buildGrid() {
@@ -413,8 +469,7 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
         program_->setUniformValue(uNormal_, s.worldFromObject.normalMatrix());
         program_->setUniformValue(uColor_, s.objectColliding ? kCollidingColor : kObjectColor);
         program_->setUniformValue(uLit_, 1);
-        mesh_.vao.bind();
-        glDrawElements(GL_TRIANGLES, mesh_.indexCount, GL_UNSIGNED_INT, nullptr);
+        drawMesh(s, camera.eye());
     }
     drawFingers(s);
     // Opaque geometry in front first, so that depth testing discards the

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "viewport/Camera.h"
+#include "viewport/MeshClusters.h"
 #include "viewport/ViewState.h"
 
 #include <QOpenGLBuffer>
@@ -43,6 +44,7 @@ private:
 
     void uploadShape(Shape& shape, const std::vector<float>& v, const std::vector<unsigned>& i);
     void uploadMesh(const scene::MeshPtr& mesh);
+    void drawMesh(const ViewState& s, const QVector3D& eyeWorld);
     void buildGrid();
     void drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, bool lit = true);
     void drawArrow(const QVector3D& tip, const QVector3D& vec, float radius, const QVector4D& color);
@@ -62,6 +64,10 @@ private:
     std::array<Shape, ShapeCount> shapes_;
     Shape mesh_;
     const scene::TriangleMesh* uploadedMesh_ = nullptr;
+    bool meshCulled_ = false;
+    std::vector<MeshCluster> clusters_;
+    std::vector<GLsizei> drawCounts_;        ///< per-frame multi-draw ranges, sized at upload
+    std::vector<const void*> drawOffsets_;
     Shape grid_;
     int gridVertexCount_ = 0;
     float gridSpacing_ = 0.0f;

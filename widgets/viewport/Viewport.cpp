@@ -1,8 +1,12 @@
 #include "viewport/Viewport.h"
 
+#include "viewport/OffscreenView.h"
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
+#include <QOpenGLFramebufferObject>
 #include <QWheelEvent>
 #include <QtMath>
 #include <cmath>
@@ -12,6 +16,27 @@ namespace trigrasp::widgets {
 Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
+    // The widget's own framebuffer is single-sampled; still frames are
+    // multisampled in msaa_ and resolved into it.
+    QSurfaceFormat f = format();
+    f.setSamples(0);
+    setFormat(f);
+    stillTimer_.setSingleShot(true);
+    stillTimer_.setInterval(250);
+    connect(&stillTimer_, &QTimer::timeout, this, &Viewport::endInteraction);
+}
+
+void Viewport::beginInteraction(bool untilRelease) {
+    interacting_ = true;
+    if (untilRelease) stillTimer_.stop();
+    else if (dragButton_ == Qt::NoButton) stillTimer_.start();
+}
+
+void Viewport::endInteraction() {
+    stillTimer_.stop();
+    if (!interacting_) return;
+    interacting_ = false;
+    update();  // the frame at rest, anti-aliased
 }
 
 Viewport::~Viewport() {
@@ -50,11 +75,13 @@ void Viewport::initializeGL() {
     connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::releaseGL,
             Qt::UniqueConnection);
     if (!renderer_.initialize(&glError_)) emit glInitFailed(glError_);
+    softwareRenderer_ = isSoftwareRenderer(currentRendererName());
 }
 
 void Viewport::releaseGL() {
     makeCurrent();
     renderer_.release();
+    msaa_.reset();
     doneCurrent();
 }
 
@@ -63,7 +90,28 @@ void Viewport::resizeGL(int w, int h) { emit resized(QSize(w, h)); }
 void Viewport::paintGL() {
     if (!renderer_.isInitialized() || !state_) return;
     const qreal dpr = devicePixelRatioF();
-    renderer_.render(*state_, camera_, int(width() * dpr), int(height() * dpr));
+    const QSize px(int(width() * dpr), int(height() * dpr));
+    const int samples = interacting_ ? dragSamples(softwareRenderer_) : antialiasingSamples();
+    if (samples > 0 && (!msaa_ || msaa_->size() != px || msaa_->format().samples() != samples)) {
+        QOpenGLFramebufferObjectFormat format;
+        format.setAttachment(QOpenGLFramebufferObject::Depth);
+        format.setSamples(samples);
+        msaa_ = std::make_unique<QOpenGLFramebufferObject>(px, format);
+    }
+    if (samples == 0 || !msaa_->isValid()) {
+        renderer_.render(*state_, camera_, px.width(), px.height());
+        lastFrameSamples_ = 0;
+        return;
+    }
+    msaa_->bind();
+    renderer_.render(*state_, camera_, px.width(), px.height());
+    QOpenGLExtraFunctions* gl = context()->extraFunctions();
+    gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_->handle());
+    gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+    gl->glBlitFramebuffer(0, 0, px.width(), px.height(), 0, 0, px.width(), px.height(), GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+    gl->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+    lastFrameSamples_ = samples;
 }
 
 void Viewport::rayThrough(const QPointF& pixel, QVector3D& origin, QVector3D& direction) const {
@@ -102,6 +150,7 @@ QVector3D Viewport::trackballPoint(const QPointF& p) const {
 }
 
 void Viewport::mousePressEvent(QMouseEvent* e) {
+    beginInteraction(true);
     lastPos_ = e->position();
     dragButton_ = e->button();
     draggedFinger_ = -1;
@@ -159,9 +208,11 @@ void Viewport::mouseReleaseEvent(QMouseEvent*) {
     dragButton_ = Qt::NoButton;
     draggedFinger_ = -1;
     objectDrag_ = false;
+    endInteraction();
 }
 
 void Viewport::wheelEvent(QWheelEvent* e) {
+    beginInteraction(false);
     camera_.zoom(float(e->angleDelta().y()) / 120.0f);
     update();
 }
@@ -170,6 +221,9 @@ void Viewport::keyPressEvent(QKeyEvent* e) {
     const float step = state_ ? state_->objectRadius * 0.02f : 0.002f;
     const bool fine = e->modifiers() & Qt::ShiftModifier;
     const float s = fine ? step * 0.1f : step;
+    if (e->key() == Qt::Key_Left || e->key() == Qt::Key_Right || e->key() == Qt::Key_Up || e->key() == Qt::Key_Down ||
+        e->key() == Qt::Key_PageUp || e->key() == Qt::Key_PageDown)
+        beginInteraction(false);  // held arrow keys repeat: a drag by keyboard
     switch (e->key()) {
         case Qt::Key_F: frameAll(); return;
         case Qt::Key_1: setStandardView(Camera::View::Front); return;

@@ -8,6 +8,10 @@
 
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QTimer>
+#include <memory>
+
+class QOpenGLFramebufferObject;
 
 namespace trigrasp::widgets {
 
@@ -25,6 +29,10 @@ public:
     const Camera& camera() const { return camera_; }
     Mode mode() const { return mode_; }
     QString glError() const { return glError_; }
+    /// Multisample count of the last frame painted: dragSamples() while the
+    /// user drags or zooms, antialiasingSamples() for a frame at rest.
+    int lastFrameSamples() const { return lastFrameSamples_; }
+    bool interacting() const { return interacting_; }
 
     /// World-space ray through a widget pixel.
     void rayThrough(const QPointF& pixel, QVector3D& origin, QVector3D& direction) const;
@@ -60,6 +68,10 @@ protected:
 
 private:
     void releaseGL();
+    /// A drag, zoom or nudge is under way: frames go at drag quality until
+    /// the mouse is released or, for wheel and keys, a moment has passed.
+    void beginInteraction(bool untilRelease);
+    void endInteraction();
     int fingerNear(const QPointF& pixel) const;
     QVector3D trackballPoint(const QPointF& pixel) const;
 
@@ -72,6 +84,11 @@ private:
     int draggedFinger_ = -1;
     bool objectDrag_ = false;
     QString glError_;
+    bool interacting_ = false;
+    bool softwareRenderer_ = false;
+    int lastFrameSamples_ = -1;
+    QTimer stillTimer_;
+    std::unique_ptr<QOpenGLFramebufferObject> msaa_;  ///< still frames, resolved into the widget's framebuffer
 };
 
 }  // namespace trigrasp::widgets
