@@ -4,13 +4,18 @@ add_library(trigrasp_grasp STATIC
   GraspModel.h GraspModel.cpp
   InitialGraspSolver.h InitialGraspProblem.cpp MaxMargin.cpp InitialGraspSolver.cpp
   FrameModel.h FrameModel.cpp
-  ManipulationForceT.h DisplacementT.h ScrewT.h ForceStagesT.h
+  ManipulationForceT.h DisplacementT.h ScrewT.h ForceStagesT.h FastAtan.h
   CountingScalar.h OpCount.h OpCount.cpp
   PaperVariants.h PaperVariants.cpp
   FullOptimum.h FullOptimum.cpp
   Pipeline.h Pipeline.cpp PaperReducedT.h
 )
 target_include_directories(trigrasp_grasp PUBLIC ${PROJECT_SOURCE_DIR}/core)
+# Nothing here reads errno: sqrt compiles to one instruction, without the
+# library call that would set errno for a negative argument.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(trigrasp_grasp PRIVATE -fno-math-errno)
+endif()
 target_link_libraries(trigrasp_grasp PUBLIC Eigen3::Eigen PRIVATE trigrasp_options)
 if(TARGET NLopt::nlopt_cxx)
   target_link_libraries(trigrasp_grasp PRIVATE NLopt::nlopt_cxx)

@@ -54,6 +54,8 @@ public:
     friend Counted cos(Counted a) { ++opCounter().trig; return std::cos(a.v_); }
     friend Counted atan(Counted a) { ++opCounter().trig; return std::atan(a.v_); }
     friend Counted atan2(Counted a, Counted b) { ++opCounter().trig; return std::atan2(a.v_, b.v_); }
+    /// The per-frame atan2 (grasp/FastAtan.h for double); one trig call here.
+    friend Counted fastAtan2(Counted a, Counted b) { ++opCounter().trig; return std::atan2(a.v_, b.v_); }
 
 private:
     double v_ = 0.0;

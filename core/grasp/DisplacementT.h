@@ -8,6 +8,7 @@
 // same fingertip differences. See docs/algorithm.md.
 #pragma once
 
+#include "grasp/FastAtan.h"
 #include "grasp/FrameModel.h"
 #include "grasp/GraspTypes.h"
 
@@ -43,7 +44,7 @@ struct DisplacementT {
 /// (w, x) and (-w, -x) give the same R, so no sign fix is needed here.
 /// With a = (2/k) x: R = I + w [a]x + [a]x [x]x, i.e. 12 products.
 template <class S>
-void rotationFromQuaternion(S w, const V3<S>& x, S k, S n2, DisplacementT<S>& d) {
+TRIGRASP_STAGE void rotationFromQuaternion(S w, const V3<S>& x, S k, S n2, DisplacementT<S>& d) {
     const S f = S(2) / k;
     const S ax = f * x.x(), ay = f * x.y(), az = f * x.z();
     const S xx = ax * x.x(), yy = ay * x.y(), zz = az * x.z();
@@ -68,14 +69,14 @@ void rotationFromQuaternion(S w, const V3<S>& x, S k, S n2, DisplacementT<S>& d)
 /// cases (display only: R does not need them). The triad fit and the
 /// translation case set their own.
 template <class S>
-void axisAngleT(DisplacementT<S>& d) {
+TRIGRASP_STAGE void axisAngleT(DisplacementT<S>& d) {
     if (d.kind == DisplacementCase::Translation || d.kind == DisplacementCase::Triad) return;
     if (d.qw < S(0)) {
         d.qw = -d.qw;
         d.qv = -d.qv;
     }
     d.qnorm = sqrt(d.qn2);
-    d.angle = S(2) * atan2(d.qnorm, d.qw);
+    d.angle = S(2) * fastAtan2(d.qnorm, d.qw);
     d.hasAxis = d.qnorm > S(0);
     if (d.hasAxis) d.axis = d.qv * (S(1) / d.qnorm);
 }
@@ -88,7 +89,7 @@ void axisAngleT(DisplacementT<S>& d) {
 /// first). Called only once the caller has shown the axis to lie in the
 /// plane to round-off (the formulas are exact only then).
 template <class S>
-bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& dv, const V3<S>& sv, S dv2, S dd2, DisplacementT<S>& d) {
+TRIGRASP_STAGE bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& dv, const V3<S>& sv, S dv2, S dd2, DisplacementT<S>& d) {
     V3<S> nc;
     S dc;
     if (dv2 >= m.edgeSelect * dd2) {
@@ -157,7 +158,7 @@ void triadFit(const FrameModelT<S>& m, DisplacementT<S>& d) {
 /// in between (or for a candidate that fails its conditioning test) the
 /// triad fit is used.
 template <class S>
-void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d) {
+TRIGRASP_STAGE void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d) {
     d.body[0] = tips[2] - tips[1];
     d.body[1] = tips[0] - tips[1];
     d.body[2] = tips[0] - tips[2];

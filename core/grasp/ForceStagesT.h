@@ -3,15 +3,18 @@
 // (with force-limit intervals), and the final forces. Templated on the scalar.
 #pragma once
 
+#include "grasp/FastAtan.h"
 #include "grasp/FrameModel.h"
 #include "grasp/GraspTypes.h"
+
+#include <algorithm>
 
 namespace trigrasp::grasp {
 
 /// body: the current body vectors u = r3-r2, v = r1-r2, w = r1-r3 of the
 /// displacement stage (the differences N(tips) is made of).
 template <class S>
-void graspForceT(const FrameModelT<S>& m, const Tri<S>& body, const M3<S>& rot, Tri<S>& fg, Tri<S>& n) {
+TRIGRASP_STAGE void graspForceT(const FrameModelT<S>& m, const Tri<S>& body, const M3<S>& rot, Tri<S>& fg, Tri<S>& n) {
     // fg_1 = l1 e12 + l2 e13, fg_2 = -l1 e12 + l3 e23, fg_3 = -l2 e13 - l3 e23
     // with e12 = -v, e13 = -w, e23 = u: three products, each used by two
     // fingers, the sign of l1 folded into the model, and no negations.
@@ -35,12 +38,13 @@ struct InternalT {
 
 /// a_j = (c1 + sqrt(c1^2 - c0 c2)) / (-c0), evaluated without cancellation.
 template <class S>
-S lowerBoundK(S c0, S c1, S c2) {
+TRIGRASP_STAGE S lowerBoundK(S c0, S c1, S c2) {
     using std::abs;
     S disc = c1 * c1 - c0 * c2;
     if (disc < S(0)) disc = S(0);  // >= 0 exactly; clamp round-off
     const S sq = sqrt(disc);
-    return c1 >= S(0) ? (c1 + sq) / abs(c0) : c2 / (sq - c1);  // c0 < 0: |c0| = -c0
+    // c0 < 0, so -c0 = |c0|; for c1 < 0 the same value without cancellation
+    return c1 >= S(0) ? (c1 + sq) / abs(c0) : c2 / (sq - c1);
 }
 
 /// Force limits: |fm + k fg|^2 <= fmax^2 per finger, intersected with [k, inf).
@@ -68,7 +72,7 @@ void applyForceLimits(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& f
 }
 
 template <class S>
-void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, const Tri<S>& n, InternalT<S>& o) {
+TRIGRASP_STAGE void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, const Tri<S>& n, InternalT<S>& o) {
     o.failure = StepFailure::None;
     o.failingFinger = 0;
     o.k = S(0);
@@ -84,7 +88,9 @@ void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg,
             continue;
         }
         o.a[j] = lowerBoundK(o.c0[j], o.c1[j], o.c2[j]);
-        if (o.a[j] > o.k) { o.k = o.a[j]; o.critical = j + 1; }
+        const bool raise = o.a[j] > o.k;
+        o.k = std::max(o.k, o.a[j]);  // maxsd, not a branch: which finger is critical is random
+        o.critical = raise ? j + 1 : o.critical;
     }
     if (o.failure == StepFailure::None && m.hasLimits) applyForceLimits(m, fm, fg, o);
     for (int j = 0; j < 3; ++j) o.ff[j] = fm[j] + fg[j] * o.k;
@@ -92,7 +98,7 @@ void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg,
 
 /// Diagnostics shown to the user: cone margins (N and degrees) against the safety cone.
 template <class S>
-void coneMarginsT(const FrameModelT<S>& m, const Tri<S>& ff, const Tri<S>& n, S marginN[3], S marginDeg[3]) {
+TRIGRASP_STAGE void coneMarginsT(const FrameModelT<S>& m, const Tri<S>& ff, const Tri<S>& n, S marginN[3], S marginDeg[3]) {
     const S degPerRad = S(57.295779513082320876798154814105);
     for (int j = 0; j < 3; ++j) {
         const S fn = ff[j].dot(n[j]);
@@ -101,14 +107,14 @@ void coneMarginsT(const FrameModelT<S>& m, const Tri<S>& ff, const Tri<S>& n, S 
         const S ft = sqrt(t2);
         marginN[j] = m.coneMu * fn - ft;
         // atan(mu) - angle(f, n) = arg((1 + i mu)(fn - i ft))
-        marginDeg[j] = atan2(marginN[j], fn + m.coneMu * ft) * degPerRad;
+        marginDeg[j] = fastAtan2(marginN[j], fn + m.coneMu * ft) * degPerRad;
     }
 }
 
 /// Largest change of a pairwise fingertip distance (metres), from the
 /// current body vectors u, v, w.
 template <class S>
-S rigidityResidualT(const FrameModelT<S>& m, const Tri<S>& e) {
+TRIGRASP_STAGE S rigidityResidualT(const FrameModelT<S>& m, const Tri<S>& e) {
     using std::abs;
     S worst = S(0);
     for (int i = 0; i < 3; ++i) {

@@ -2,7 +2,12 @@
 
 #include "grasp/GraspModel.h"
 #include "grasp/InitialGraspSolver.h"
-#include "grasp/Pipeline.h"
+// The stage templates themselves (not Pipeline.h's extern instantiations), so
+// that update() inlines them and schedules across stage boundaries.
+#include "grasp/DisplacementT.h"
+#include "grasp/ForceStagesT.h"
+#include "grasp/ManipulationForceT.h"
+#include "grasp/ScrewT.h"
 
 #include <sstream>
 

@@ -1,0 +1,62 @@
+// The inline atan2 of the per-frame diagnostics (grasp/FastAtan.h) against
+// std::atan2: at most 2 ulp apart over every quadrant and scale, the same
+// signed zeros and axes, NaN propagated.
+#include "grasp/FastAtan.h"
+
+#include <QtTest>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+
+using namespace trigrasp::grasp;
+
+namespace {
+
+int64_t ordered(double d) {  // doubles as integers in the order of their values
+    int64_t i;
+    std::memcpy(&i, &d, sizeof i);
+    return i < 0 ? std::numeric_limits<int64_t>::min() - i : i;
+}
+
+int64_t ulps(double a, double b) { return std::abs(ordered(a) - ordered(b)); }
+
+}  // namespace
+
+class TestGraspAtan : public QObject {
+    Q_OBJECT
+private slots:
+    void withinTwoUlpOfStdAtan2() {
+        std::mt19937 g(31);
+        std::uniform_real_distribution<double> u(-1, 1), e(-30, 30);
+        int64_t worst = 0;
+        for (int i = 0; i < 2000000; ++i) {
+            double y = u(g) * std::pow(10.0, e(g)), x = u(g) * std::pow(10.0, e(g));
+            if (i % 4 == 1) x = y * (1 + 1e-3 * u(g));  // near the diagonals and octant edges
+            if (i % 4 == 2) y = x * (0.125 * int(9 * std::abs(u(g))) + 1e-9 * u(g));  // near the table points
+            const int64_t d = ulps(fastAtan2(y, x), std::atan2(y, x));
+            worst = std::max(worst, d);
+            if (d > 2) QFAIL(qPrintable(QString("atan2(%1, %2): %3 ulp").arg(y, 0, 'g', 17).arg(x, 0, 'g', 17).arg(d)));
+        }
+        qInfo("largest difference to std::atan2: %lld ulp", static_cast<long long>(worst));
+    }
+
+    void tableIsCorrectlyRounded() {
+        for (int k = 0; k <= 8; ++k) QCOMPARE(fastAtan2(k, 8), std::atan2(double(k), 8.0));
+    }
+
+    void axesZerosAndNaN() {
+        const double z = 0.0, nz = -0.0, nan = std::numeric_limits<double>::quiet_NaN();
+        for (double y : {z, nz, 1.0, -1.0, 1e-300, -1e300})
+            for (double x : {z, nz, 1.0, -1.0, 1e-300, -1e300}) {
+                const double a = fastAtan2(y, x), b = std::atan2(y, x);
+                QVERIFY2(ulps(a, b) <= 2 && std::signbit(a) == std::signbit(b),
+                         qPrintable(QString("atan2(%1, %2) = %3, std %4").arg(y).arg(x).arg(a).arg(b)));
+            }
+        QVERIFY(std::isnan(fastAtan2(nan, 1.0)));
+        QVERIFY(std::isnan(fastAtan2(1.0, nan)));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestGraspAtan)
+#include "tst_grasp_atan.moc"
