@@ -125,6 +125,32 @@ private slots:
         }
         QVERIFY(strictlyLess > 5);  // the 3-D null space buys real savings
     }
+
+    // The start the benchmark times: the initial lambda direction scaled to the
+    // largest manipulation force, which knows nothing of the closed form. The
+    // problem is convex with a strictly convex objective (N has full column
+    // rank), so SLSQP must reach the same optimum as from the closed form, to
+    // 1e-8 of the force scale (xtol_rel is 1e-10 on lambda).
+    void fullOptimumFromAStartWithoutTheClosedForm() {
+        std::mt19937 g(25);
+        for (int i = 0; i < 200; ++i) {
+            const GraspTracker t(feasibleGrasp(g));
+            const Triple tips = moved(t.tipsInitial(), randomRotation(g), Vec3::Zero());
+            ForceSolution s;
+            t.update(tips, randomWrench(g), s);
+            double scale = 0;
+            for (const Vec3& f : s.manipulationForce) scale = std::max(scale, f.norm());
+            const FullOptimumResult fair = fullOptimum(tips, s.manipulationForce, s.normals, mu(t), scale * t.initial().lambda);
+            const FullOptimumResult ref =
+                fullOptimum(tips, s.manipulationForce, s.normals, mu(t), s.k * t.initial().lambda);
+            if (!(fair.converged && ref.converged)) qInfo("grasp %d: fair %d (%d evals, %g) ref %d", i, fair.converged, fair.evaluations, fair.internalNorm, ref.converged);
+            QVERIFY(fair.converged && ref.converged);
+            QVERIFY2(std::abs(fair.internalNorm - ref.internalNorm) <= 1e-8 * (ref.internalNorm + scale),
+                     qPrintable(QString("%1 vs %2").arg(fair.internalNorm).arg(ref.internalNorm)));
+            QVERIFY(fair.internalNorm <= ref.startInternalNorm * (1 + 1e-9) + 1e-9 * scale);  // never above k |Fg|
+            for (int j = 0; j < 3; ++j) QVERIFY(inCone(fair.finalForce[j], s.normals[j], mu(t), 1e-6));
+        }
+    }
 };
 
 QTEST_APPLESS_MAIN(TestGraspPaper)
