@@ -240,6 +240,8 @@ void GraspDocument::refreshView() {
                                                      : Eigen::Vector3d::Zero()));
     v.hasTable = scene_.environment.hasTable;
     v.tableZ = float(scene_.environment.tableHeight);
+    v.tableCentre = toQt(scene_.object.worldFromObject *
+                         (mesh_ ? Eigen::Vector3d(0.5 * (mesh_->boundsMin + mesh_->boundsMax)) : Eigen::Vector3d::Zero()));
     v.boxCount = int(std::min<std::size_t>(scene_.environment.boxes.size(), v.boxes.size()));
     for (int i = 0; i < v.boxCount; ++i) {
         v.boxes[i].worldFromBox = toQt(scene_.environment.boxes[i].worldFromBox);

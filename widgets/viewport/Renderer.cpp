@@ -29,11 +29,9 @@ const char* kFragmentShader = R"(#version 330 core
 in vec3 worldPos;
 in vec3 worldNormal;
 uniform vec4 color;
-uniform int lit;
 uniform vec3 eye;
 out vec4 fragColor;
 void main() {
-    if (lit == 0) { fragColor = color; return; }
     vec3 n = normalize(worldNormal);
     vec3 v = normalize(eye - worldPos);
     if (dot(n, v) < 0.0) n = -n;  // two-sided: open meshes and translucent cones
@@ -50,6 +48,18 @@ void main() {
     vec3 c = color.rgb * (0.22 + diffuse) + vec3(spec);
     fragColor = vec4(c, color.a);
 })";
+
+// Unlit geometry (table, grid, lines) has no varyings to interpolate: on a
+// software rasteriser the table's many pixels cost a fraction of lit ones.
+const char* kFlatVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 modelViewProj;
+void main() { gl_Position = modelViewProj * vec4(position, 1.0); })";
+
+const char* kFlatFragment = R"(#version 330 core
+uniform vec4 color;
+out vec4 fragColor;
+void main() { fragColor = color; })";
 
 const char* kOverlayVertex = R"(#version 330 core
 layout(location = 0) in vec2 position;
@@ -131,8 +141,17 @@ bool Renderer::initialize(QString* error) {
     uViewProj_ = program_->uniformLocation("viewProj");
     uNormal_ = program_->uniformLocation("normalMatrix");
     uColor_ = program_->uniformLocation("color");
-    uLit_ = program_->uniformLocation("lit");
     uEye_ = program_->uniformLocation("eye");
+
+    flatProgram_ = std::make_unique<QOpenGLShaderProgram>();
+    if (!flatProgram_->addShaderFromSourceCode(QOpenGLShader::Vertex, kFlatVertex) ||
+        !flatProgram_->addShaderFromSourceCode(QOpenGLShader::Fragment, kFlatFragment) ||
+        !flatProgram_->link()) {
+        if (error) *error = flatProgram_->log();
+        return false;
+    }
+    uFlatMvp_ = flatProgram_->uniformLocation("modelViewProj");
+    uFlatColor_ = flatProgram_->uniformLocation("color");
 
     overlayProgram_ = std::make_unique<QOpenGLShaderProgram>();
     if (!overlayProgram_->addShaderFromSourceCode(QOpenGLShader::Vertex, kOverlayVertex) ||
@@ -196,7 +215,9 @@ void Renderer::release() {
     legendTexture_ = {};
     bannerTexture_ = {};
     program_.reset();
+    flatProgram_.reset();
     overlayProgram_.reset();
+    current_ = nullptr;
     uploadedMesh_ = nullptr;
     initialized_ = false;
 }
@@ -299,14 +320,35 @@ void Renderer::buildGrid() {
     gridVertexCount_ = static_cast<int>(v.size() / 6);
 }
 
-void Renderer::drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, bool lit) {
+void Renderer::use(QOpenGLShaderProgram* program) {
+    if (current_ == program) return;
+    program->bind();
+    current_ = program;
+}
+
+void Renderer::setLit(const QMatrix4x4& model, const QVector4D& color) {
+    use(program_.get());
     program_->setUniformValue(uModel_, model);
     program_->setUniformValue(uNormal_, model.normalMatrix());
     program_->setUniformValue(uColor_, color);
-    program_->setUniformValue(uLit_, lit ? 1 : 0);
+}
+
+void Renderer::setFlat(const QMatrix4x4& model, const QVector4D& color) {
+    use(flatProgram_.get());
+    flatProgram_->setUniformValue(uFlatMvp_, viewProj_ * model);
+    flatProgram_->setUniformValue(uFlatColor_, color);
+}
+
+void Renderer::drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, Surface surface) {
+    if (surface == Surface::Flat) setFlat(model, color);
+    else setLit(model, color);
+    // Opaque closed shapes hide their back faces: not rasterising them
+    // halves the pixels a sphere or capsule costs.
+    if (surface == Surface::LitClosed) glEnable(GL_CULL_FACE);
     Shape& s = shapes_[id];
     s.vao.bind();
     glDrawElements(GL_TRIANGLES, s.indexCount, GL_UNSIGNED_INT, nullptr);
+    if (surface == Surface::LitClosed) glDisable(GL_CULL_FACE);
 }
 
 void Renderer::drawArrow(const QVector3D& tip, const QVector3D& vec, float radius,
@@ -316,9 +358,9 @@ void Renderer::drawArrow(const QVector3D& tip, const QVector3D& vec, float radiu
     const QVector3D dir = vec / length;
     const float head = std::min(length * 0.35f, radius * 5.0f);
     const QVector3D tail = tip - vec;
-    drawShape(Cylinder, alongAxis(tail, dir, length - head, radius), color);
+    drawShape(Cylinder, alongAxis(tail, dir, length - head, radius), color, Surface::LitClosed);
     // Cone apex at the tip: the unit cone opens along +z from its apex.
-    drawShape(Cone, alongAxis(tip, -dir, head, radius * 2.4f), color);
+    drawShape(Cone, alongAxis(tip, -dir, head, radius * 2.4f), color, Surface::LitClosed);
 }
 
 void Renderer::drawLines(const QVector3D* points, int count, const QVector4D& color, GLenum mode) {
@@ -332,10 +374,7 @@ void Renderer::drawLines(const QVector3D* points, int count, const QVector4D& co
     }
     linesVbo_.bind();
     linesVbo_.write(0, buffer, n * 6 * static_cast<int>(sizeof(float)));
-    program_->setUniformValue(uModel_, QMatrix4x4());
-    program_->setUniformValue(uNormal_, QMatrix3x3());
-    program_->setUniformValue(uColor_, color);
-    program_->setUniformValue(uLit_, 0);
+    setFlat(QMatrix4x4(), color);
     linesVao_.bind();
     glDrawArrays(mode, 0, n);
 }
@@ -350,16 +389,16 @@ void Renderer::drawFingers(const ViewState& s) {
         QMatrix4x4 tip;
         tip.translate(f.tip);
         tip.scale(f.capsuleRadius * 0.6f);
-        drawShape(Sphere, tip, tipColor);
+        drawShape(Sphere, tip, tipColor, Surface::LitClosed);
         if (s.options.fingers) {
             const QVector4D c = f.colliding ? kCollidingColor : QVector4D(0.45f, 0.5f, 0.58f, 1);
             const QVector3D a = f.tip + outward * f.capsuleRadius * 1.6f;
             const float len = std::max(f.capsuleLength - f.capsuleRadius * 1.6f, 0.0f);
-            drawShape(Cylinder, alongAxis(a, outward, len, f.capsuleRadius), c);
+            drawShape(Cylinder, alongAxis(a, outward, len, f.capsuleRadius), c, Surface::LitClosed);
             QMatrix4x4 end;
             end.translate(a + outward * len);
             end.scale(f.capsuleRadius);
-            drawShape(Sphere, end, c);
+            drawShape(Sphere, end, c, Surface::LitClosed);
         }
         if (!f.hasForces) continue;
         const float scale = s.metresPerNewton;
@@ -428,7 +467,7 @@ void Renderer::drawOverlay(const ViewState::Overlay& o, OverlayTexture& t, bool 
     const float hy = 2.0f * float(o.image.height()) / float(h);
     const QVector4D rect = top ? QVector4D(-1.0f, 1.0f - hy, x1, 1.0f) : QVector4D(-1.0f, -1.0f, x1, -1.0f + hy);
     glDisable(GL_DEPTH_TEST);
-    overlayProgram_->bind();
+    use(overlayProgram_.get());
     t.texture->bind(0);
     overlayProgram_->setUniformValue(uOverlayImage_, 0);
     overlayProgram_->setUniformValue(uOverlayRect_, rect);
@@ -455,20 +494,18 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
     }
 
     viewProj_ = camera.projection(float(w) / float(std::max(h, 1))) * camera.view();
-    program_->bind();
+    current_ = nullptr;
+    use(program_.get());
     program_->setUniformValue(uViewProj_, viewProj_);
     program_->setUniformValue(uEye_, camera.eye());
 
     for (int i = 0; i < s.boxCount; ++i) {
         QMatrix4x4 m = s.boxes[i].worldFromBox;
         m.scale(s.boxes[i].halfExtents);
-        drawShape(Box, m, s.boxes[i].colliding ? kCollidingColor : QVector4D(0.6f, 0.55f, 0.5f, 1));
+        drawShape(Box, m, s.boxes[i].colliding ? kCollidingColor : QVector4D(0.6f, 0.55f, 0.5f, 1), Surface::LitClosed);
     }
     if (s.mesh && mesh_.indexCount > 0) {
-        program_->setUniformValue(uModel_, s.worldFromObject);
-        program_->setUniformValue(uNormal_, s.worldFromObject.normalMatrix());
-        program_->setUniformValue(uColor_, s.objectColliding ? kCollidingColor : kObjectColor);
-        program_->setUniformValue(uLit_, 1);
+        setLit(s.worldFromObject, s.objectColliding ? kCollidingColor : kObjectColor);
         drawMesh(s, camera.eye());
     }
     drawFingers(s);
@@ -476,18 +513,16 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
     // table's hidden pixels before shading.
     if (s.hasTable) {
         QMatrix4x4 table;
-        table.translate(s.objectCentre.x(), s.objectCentre.y(), s.tableZ - 1e-4f * s.objectRadius);
+        table.translate(s.tableCentre.x(), s.tableCentre.y(), s.tableZ - 1e-4f * s.objectRadius);
         table.scale(s.objectRadius * 6.0f);
         // Flat colour: the table covers most of the frame, and its pixels are
         // the bulk of a software renderer's work.
-        drawShape(Disc, table, s.tableColliding ? kCollidingColor : QVector4D(0.80f, 0.75f, 0.66f, 1), false);
+        drawShape(Disc, table, s.tableColliding ? kCollidingColor : QVector4D(0.80f, 0.75f, 0.66f, 1), Surface::Flat);
     }
     if (s.options.grid && gridVertexCount_ > 0) {
         QMatrix4x4 g;
         g.translate(0, 0, s.tableZ + 2e-3f * s.objectRadius);
-        program_->setUniformValue(uModel_, g);
-        program_->setUniformValue(uColor_, QVector4D(0.45f, 0.45f, 0.5f, 0.5f));
-        program_->setUniformValue(uLit_, 0);
+        setFlat(g, QVector4D(0.45f, 0.45f, 0.5f, 0.5f));
         grid_.vao.bind();
         glDrawArrays(GL_LINES, 0, gridVertexCount_);
     }

@@ -46,7 +46,13 @@ private:
     void uploadMesh(const scene::MeshPtr& mesh);
     void drawMesh(const ViewState& s, const QVector3D& eyeWorld);
     void buildGrid();
-    void drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, bool lit = true);
+    /// Lit: two-sided shading (open or translucent shapes); LitClosed: an
+    /// opaque closed shape, back faces culled; Flat: one colour, no lighting.
+    enum class Surface { Lit, LitClosed, Flat };
+    void use(QOpenGLShaderProgram* program);
+    void setLit(const QMatrix4x4& model, const QVector4D& color);
+    void setFlat(const QMatrix4x4& model, const QVector4D& color);
+    void drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, Surface surface = Surface::Lit);
     void drawArrow(const QVector3D& tip, const QVector3D& vec, float radius, const QVector4D& color);
     void drawLines(const QVector3D* points, int count, const QVector4D& color, GLenum mode = GL_LINES);
     void drawFingers(const ViewState& s);
@@ -59,8 +65,10 @@ private:
     void drawOverlay(const ViewState::Overlay& o, OverlayTexture& t, bool top, int w, int h);
 
     bool initialized_ = false;
-    std::unique_ptr<QOpenGLShaderProgram> program_, overlayProgram_;
-    int uModel_ = -1, uViewProj_ = -1, uNormal_ = -1, uColor_ = -1, uLit_ = -1, uEye_ = -1;
+    std::unique_ptr<QOpenGLShaderProgram> program_, flatProgram_, overlayProgram_;
+    QOpenGLShaderProgram* current_ = nullptr;  ///< bound program, to skip redundant binds
+    int uModel_ = -1, uViewProj_ = -1, uNormal_ = -1, uColor_ = -1, uEye_ = -1;
+    int uFlatMvp_ = -1, uFlatColor_ = -1;
     std::array<Shape, ShapeCount> shapes_;
     Shape mesh_;
     const scene::TriangleMesh* uploadedMesh_ = nullptr;

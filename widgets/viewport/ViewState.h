@@ -55,6 +55,7 @@ struct ViewState {
 
     bool hasTable = true;
     float tableZ = 0.0f;
+    QVector3D tableCentre;    ///< under the object at its starting pose; the table stays put during a drag
     bool tableColliding = false;
     std::array<BoxItem, 8> boxes{};
     int boxCount = 0;
