@@ -44,7 +44,7 @@ struct DisplacementT {
 /// (w, x) and (-w, -x) give the same R, so no sign fix is needed here.
 /// With a = (2/k) x: R = I + w [a]x + [a]x [x]x, i.e. 12 products.
 template <class S>
-TRIGRASP_STAGE void rotationFromQuaternion(S w, const V3<S>& x, S k, S n2, DisplacementT<S>& d) {
+void rotationFromQuaternion(S w, const V3<S>& x, S k, S n2, DisplacementT<S>& d) {
     const S f = S(2) / k;
     const S ax = f * x.x(), ay = f * x.y(), az = f * x.z();
     const S xx = ax * x.x(), yy = ay * x.y(), zz = az * x.z();
@@ -69,7 +69,7 @@ TRIGRASP_STAGE void rotationFromQuaternion(S w, const V3<S>& x, S k, S n2, Displ
 /// cases (display only: R does not need them). The triad fit and the
 /// translation case set their own.
 template <class S>
-TRIGRASP_STAGE void axisAngleT(DisplacementT<S>& d) {
+void axisAngleT(DisplacementT<S>& d) {
     if (d.kind == DisplacementCase::Translation || d.kind == DisplacementCase::Triad) return;
     if (d.qw < S(0)) {
         d.qw = -d.qw;
@@ -89,7 +89,7 @@ TRIGRASP_STAGE void axisAngleT(DisplacementT<S>& d) {
 /// first). Called only once the caller has shown the axis to lie in the
 /// plane to round-off (the formulas are exact only then).
 template <class S>
-TRIGRASP_STAGE bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& dv, const V3<S>& sv, S dv2, S dd2, DisplacementT<S>& d) {
+bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& dv, const V3<S>& sv, S dv2, S dd2, DisplacementT<S>& d) {
     V3<S> nc;
     S dc;
     if (dv2 >= m.edgeSelect * dd2) {
@@ -158,7 +158,7 @@ void triadFit(const FrameModelT<S>& m, DisplacementT<S>& d) {
 /// in between (or for a candidate that fails its conditioning test) the
 /// triad fit is used.
 template <class S>
-TRIGRASP_STAGE void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d) {
+void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d) {
     d.body[0] = tips[2] - tips[1];
     d.body[1] = tips[0] - tips[1];
     d.body[2] = tips[0] - tips[2];

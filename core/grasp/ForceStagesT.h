@@ -14,7 +14,7 @@ namespace trigrasp::grasp {
 /// body: the current body vectors u = r3-r2, v = r1-r2, w = r1-r3 of the
 /// displacement stage (the differences N(tips) is made of).
 template <class S>
-TRIGRASP_STAGE void graspForceT(const FrameModelT<S>& m, const Tri<S>& body, const M3<S>& rot, Tri<S>& fg, Tri<S>& n) {
+void graspForceT(const FrameModelT<S>& m, const Tri<S>& body, const M3<S>& rot, Tri<S>& fg, Tri<S>& n) {
     // fg_1 = l1 e12 + l2 e13, fg_2 = -l1 e12 + l3 e23, fg_3 = -l2 e13 - l3 e23
     // with e12 = -v, e13 = -w, e23 = u: three products, each used by two
     // fingers, the sign of l1 folded into the model, and no negations.
@@ -38,7 +38,7 @@ struct InternalT {
 
 /// a_j = (c1 + sqrt(c1^2 - c0 c2)) / (-c0), evaluated without cancellation.
 template <class S>
-TRIGRASP_STAGE S lowerBoundK(S c0, S c1, S c2) {
+S lowerBoundK(S c0, S c1, S c2) {
     using std::abs;
     S disc = c1 * c1 - c0 * c2;
     if (disc < S(0)) disc = S(0);  // >= 0 exactly; clamp round-off
@@ -72,7 +72,7 @@ void applyForceLimits(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& f
 }
 
 template <class S>
-TRIGRASP_STAGE void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, const Tri<S>& n, InternalT<S>& o) {
+void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, const Tri<S>& n, InternalT<S>& o) {
     o.failure = StepFailure::None;
     o.failingFinger = 0;
     o.k = S(0);
@@ -98,7 +98,7 @@ TRIGRASP_STAGE void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, co
 
 /// Diagnostics shown to the user: cone margins (N and degrees) against the safety cone.
 template <class S>
-TRIGRASP_STAGE void coneMarginsT(const FrameModelT<S>& m, const Tri<S>& ff, const Tri<S>& n, S marginN[3], S marginDeg[3]) {
+void coneMarginsT(const FrameModelT<S>& m, const Tri<S>& ff, const Tri<S>& n, S marginN[3], S marginDeg[3]) {
     const S degPerRad = S(57.295779513082320876798154814105);
     for (int j = 0; j < 3; ++j) {
         const S fn = ff[j].dot(n[j]);
@@ -114,7 +114,7 @@ TRIGRASP_STAGE void coneMarginsT(const FrameModelT<S>& m, const Tri<S>& ff, cons
 /// Largest change of a pairwise fingertip distance (metres), from the
 /// current body vectors u, v, w.
 template <class S>
-TRIGRASP_STAGE S rigidityResidualT(const FrameModelT<S>& m, const Tri<S>& e) {
+S rigidityResidualT(const FrameModelT<S>& m, const Tri<S>& e) {
     using std::abs;
     S worst = S(0);
     for (int i = 0; i < 3; ++i) {

@@ -10,14 +10,6 @@
 
 namespace trigrasp::grasp {
 
-/// Per-frame stages are inlined into GraspTracker::update, which then
-/// schedules them as one body (they are called once per frame each).
-#if defined(__GNUC__)
-#define TRIGRASP_STAGE [[gnu::always_inline]] inline
-#else
-#define TRIGRASP_STAGE inline
-#endif
-
 template <class S> using V3 = Eigen::Matrix<S, 3, 1>;
 template <class S> using M3 = Eigen::Matrix<S, 3, 3>;
 template <class S> using Tri = std::array<V3<S>, 3>;

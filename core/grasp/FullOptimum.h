@@ -1,6 +1,7 @@
 // Beyond the paper (ALGORITHM.md section 7): the minimum internal force over
 // the whole 3-D null space, min |N lambda| with fm_j + (N lambda)_j in each
-// safety cone, by NLopt SLSQP. The reference the closed form is compared to.
+// safety cone (convex form |f| - sqrt(1 + mu^2) f.n <= 0), by NLopt SLSQP.
+// The reference the closed form is compared to.
 #pragma once
 
 #include "grasp/GraspTypes.h"
@@ -17,7 +18,9 @@ struct FullOptimumResult {
     int evaluations = 0;
 };
 
-/// lambdaStart must be feasible (the closed form k * lambda_initial is).
+/// lambdaStart need not be feasible (the benchmark starts from lambda_initial
+/// scaled by the largest manipulation force; the closed form k * lambda_initial
+/// is feasible). converged is false when SLSQP ends outside a cone.
 FullOptimumResult fullOptimum(const Triple& tips, const Triple& manipulationForce, const Triple& normals, double mu,
                               const Vec3& lambdaStart);
 

@@ -30,7 +30,10 @@ GraspTracker::GraspTracker(const GraspSpec& spec) : spec_(spec) {
 namespace {
 
 bool allFinite(const Triple& tips, const Wrench& wrench) {
-    return wrench.allFinite() && tips[0].allFinite() && tips[1].allFinite() && tips[2].allFinite();
+    // 0 x is 0 for every finite x and NaN for an infinity or a NaN, and never
+    // overflows: one test for all 15 numbers instead of 15 branches.
+    const Vec3 s = 0.0 * tips[0] + 0.0 * tips[1] + 0.0 * tips[2] + 0.0 * wrench.head<3>() + 0.0 * wrench.tail<3>();
+    return s.x() + s.y() + s.z() == 0.0;
 }
 
 void copyDisplacement(const DisplacementT<double>& d, const ScrewT<double>& sc, Displacement& out) {

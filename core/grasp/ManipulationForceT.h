@@ -12,7 +12,7 @@
 namespace trigrasp::grasp {
 
 template <class S>
-TRIGRASP_STAGE void manipulationForceT(const Tri<S>& tips, const Tri<S>& body, const V3<S>& force, const V3<S>& moment, Tri<S>& fm) {
+void manipulationForceT(const Tri<S>& tips, const Tri<S>& body, const V3<S>& force, const V3<S>& moment, Tri<S>& fm) {
     const V3<S>& u = body[0];
     const V3<S>& v = body[1];
     const V3<S>& w = body[2];

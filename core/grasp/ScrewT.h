@@ -16,7 +16,7 @@ struct ScrewT {
 };
 
 template <class S>
-TRIGRASP_STAGE void screwParametersT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d, ScrewT<S>& sc) {
+void screwParametersT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d, ScrewT<S>& sc) {
     axisAngleT(d);
     const V3<S>& p1 = m.tips0[0];
     const V3<S>& p2 = tips[0];
