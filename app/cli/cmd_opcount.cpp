@@ -32,7 +32,9 @@ void printTable(const std::vector<grasp::StageCount>& rows) {
         else std::printf("   %5s\n", "-");
     }
     std::printf("\nDivisions count as mul, subtractions/negations as add, abs as cmp; trig = sin, cos, atan.\n"
-                "total = manipulation + costliest rotation case + grasping + internal (the paper's worst path).\n");
+                "total = manipulation + rotation (each figure the largest of the four cases) + grasping + internal\n"
+                "(the paper's worst path, bounded figure by figure). The force stages reuse the body vectors\n"
+                "u, v, w that every rotation row counts.\n");
 }
 
 int run(const QStringList& args) {
