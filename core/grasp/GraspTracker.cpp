@@ -73,17 +73,21 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     }
     DisplacementT<double> d;
     displacementT(frame_, tipsNow, d);
+    // The forces first, then the display-only screw parameters and rigidity
+    // residual, which do not depend on them: the processor works on those
+    // while the margins' square roots and atan2 (the end of the forces'
+    // dependency chain) are still in flight.
+    manipulationForceT<double>(tipsNow, d.body, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
+    graspForceT(frame_, d.body, d.rotation, out.graspForce, out.normals);
+    InternalT<double> in;
+    internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, in);
+    copyInternal(in, out);
+    coneMarginsT(frame_, out.finalForce, out.normals, out.marginsNewton.data(), out.marginsDegree.data());
     ScrewT<double> screw;
     screwParametersT(frame_, tipsNow, d, screw);
     copyDisplacement(d, screw, out.displacement);
     out.rigidityResidual = rigidityResidualT(frame_, d.body);
     out.slip = !(out.rigidityResidual <= slipTolerance_);
-    graspForceT(frame_, d.body, d.rotation, out.graspForce, out.normals);
-    manipulationForceT<double>(tipsNow, d.body, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
-    InternalT<double> in;
-    internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, in);
-    copyInternal(in, out);
-    coneMarginsT(frame_, out.finalForce, out.normals, out.marginsNewton.data(), out.marginsDegree.data());
     if (!initial_.feasible) {
         out.failure = StepFailure::NoFiniteK;  // no initial grasping force to scale
         out.failingFinger = initial_.worstContact;
