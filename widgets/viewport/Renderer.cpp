@@ -326,8 +326,16 @@ void Renderer::use(QOpenGLShaderProgram* program) {
     current_ = program;
 }
 
+void Renderer::setBlending(bool on) {
+    if (on == blending_) return;
+    if (on) glEnable(GL_BLEND);
+    else glDisable(GL_BLEND);
+    blending_ = on;
+}
+
 void Renderer::setLit(const QMatrix4x4& model, const QVector4D& color) {
     use(program_.get());
+    setBlending(color.w() < 1.0f);
     program_->setUniformValue(uModel_, model);
     program_->setUniformValue(uNormal_, model.normalMatrix());
     program_->setUniformValue(uColor_, color);
@@ -335,6 +343,7 @@ void Renderer::setLit(const QMatrix4x4& model, const QVector4D& color) {
 
 void Renderer::setFlat(const QMatrix4x4& model, const QVector4D& color) {
     use(flatProgram_.get());
+    setBlending(color.w() < 1.0f);
     flatProgram_->setUniformValue(uFlatMvp_, viewProj_ * model);
     flatProgram_->setUniformValue(uFlatColor_, color);
 }
@@ -468,6 +477,7 @@ void Renderer::drawOverlay(const ViewState::Overlay& o, OverlayTexture& t, bool 
     const QVector4D rect = top ? QVector4D(-1.0f, 1.0f - hy, x1, 1.0f) : QVector4D(-1.0f, -1.0f, x1, -1.0f + hy);
     glDisable(GL_DEPTH_TEST);
     use(overlayProgram_.get());
+    setBlending(true);
     t.texture->bind(0);
     overlayProgram_->setUniformValue(uOverlayImage_, 0);
     overlayProgram_->setUniformValue(uOverlayRect_, rect);
@@ -481,9 +491,13 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
     glClearColor(0.93f, 0.94f, 0.96f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND);
     // Colour blends by source alpha; destination alpha stays 1 so that the
-    // widget's framebuffer composites as an opaque image.
+    // widget's framebuffer composites as an opaque image. Opaque colours
+    // draw with blending off: the same pixels (alpha 1 blends to the source)
+    // without reading the framebuffer back, which a software rasteriser
+    // pays for on every pixel.
+    glEnable(GL_BLEND);
+    blending_ = true;
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
     if (s.mesh.get() != uploadedMesh_) uploadMesh(s.mesh);

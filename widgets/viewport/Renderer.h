@@ -50,6 +50,7 @@ private:
     /// opaque closed shape, back faces culled; Flat: one colour, no lighting.
     enum class Surface { Lit, LitClosed, Flat };
     void use(QOpenGLShaderProgram* program);
+    void setBlending(bool on);
     void setLit(const QMatrix4x4& model, const QVector4D& color);
     void setFlat(const QMatrix4x4& model, const QVector4D& color);
     void drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, Surface surface = Surface::Lit);
@@ -67,6 +68,7 @@ private:
     bool initialized_ = false;
     std::unique_ptr<QOpenGLShaderProgram> program_, flatProgram_, overlayProgram_;
     QOpenGLShaderProgram* current_ = nullptr;  ///< bound program, to skip redundant binds
+    bool blending_ = true;
     int uModel_ = -1, uViewProj_ = -1, uNormal_ = -1, uColor_ = -1, uEye_ = -1;
     int uFlatMvp_ = -1, uFlatColor_ = -1;
     std::array<Shape, ShapeCount> shapes_;
