@@ -9,6 +9,7 @@
 #include "grasp/ManipulationForceT.h"
 #include "grasp/ScrewT.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace trigrasp::grasp {
@@ -30,10 +31,13 @@ GraspTracker::GraspTracker(const GraspSpec& spec) : spec_(spec) {
 namespace {
 
 bool allFinite(const Triple& tips, const Wrench& wrench) {
-    // 0 x is 0 for every finite x and NaN for an infinity or a NaN, and never
-    // overflows: one test for all 15 numbers instead of 15 branches.
-    const Vec3 s = 0.0 * tips[0] + 0.0 * tips[1] + 0.0 * tips[2] + 0.0 * wrench.head<3>() + 0.0 * wrench.tail<3>();
-    return s.x() + s.y() + s.z() == 0.0;
+    // A classification of each number (no arithmetic), combined with & rather
+    // than &&: one test at the end instead of 15 branches.
+    bool ok = true;
+    for (const Vec3& t : tips)
+        for (int i = 0; i < 3; ++i) ok &= std::isfinite(t[i]);
+    for (int i = 0; i < 6; ++i) ok &= std::isfinite(wrench[i]);
+    return ok;
 }
 
 void copyDisplacement(const DisplacementT<double>& d, const ScrewT<double>& sc, Displacement& out) {
