@@ -139,10 +139,13 @@ private slots:
         view.render(doc.viewState(), camera, false);
         long during = 0;
         for (int i = 0; i < 10; ++i) {
+            // Still and drag frames alike (the drag frame takes the
+            // single-sampled target and the cluster culling path).
+            const auto quality = i % 2 ? widgets::FrameQuality::Drag : widgets::FrameQuality::Still;
             doc.rotateAboutCentre(Eigen::Vector3d(1, 0, 0), 0.01);  // outside the paint path
-            view.render(doc.viewState(), camera, false);  // uploads the new legend once
+            view.render(doc.viewState(), camera, false, quality);  // uploads the new legend once
             const long before = test::allocations.load();
-            view.render(doc.viewState(), camera, false);
+            view.render(doc.viewState(), camera, false, quality);
             during += test::allocations.load() - before;
         }
         QCOMPARE(during, 0L);
