@@ -1,6 +1,7 @@
 #include "viewport/Renderer.h"
 
 #include "viewport/MeshClusters.h"
+#include "viewport/OffscreenView.h"
 #include "viewport/Primitives.h"
 
 #include <Eigen/Geometry>
@@ -190,6 +191,7 @@ bool Renderer::initialize(QString* error) {
     overlayVao_.release();
     uOverlayRect_ = overlayProgram_->uniformLocation("rect");
     uOverlayImage_ = overlayProgram_->uniformLocation("image");
+    flushBeforeObject_ = isSoftwareRenderer(currentRendererName());
     legendTexture_.texture = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
     bannerTexture_.texture = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
     initialized_ = true;
@@ -462,13 +464,20 @@ void Renderer::drawBasis(const ViewState& s) {
 void Renderer::drawOverlay(const ViewState::Overlay& o, OverlayTexture& t, bool top, int w, int h) {
     if (o.image.isNull()) return;
     if (t.version != o.version) {
-        t.texture->destroy();
-        t.texture->create();
+        // The legend changes text on most drag frames: its pixels are
+        // replaced in place, storage is made anew only when the size changes.
+        if (!t.texture->isCreated()) t.texture->create();
         t.texture->bind();
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, o.image.width(), o.image.height(), 0, GL_RGBA,
-                     GL_UNSIGNED_BYTE, o.image.constBits());
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        if (t.size != o.image.size()) {
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, o.image.width(), o.image.height(), 0, GL_RGBA,
+                         GL_UNSIGNED_BYTE, o.image.constBits());
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            t.size = o.image.size();
+        } else {
+            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, o.image.width(), o.image.height(), GL_RGBA, GL_UNSIGNED_BYTE,
+                            o.image.constBits());
+        }
         t.version = o.version;
     }
     // Pixel-exact placement: the image keeps its size in framebuffer pixels.
@@ -513,24 +522,20 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
     program_->setUniformValue(uViewProj_, viewProj_);
     program_->setUniformValue(uEye_, camera.eye());
 
+    // The static surroundings and the fingers first, then a flush: a
+    // software rasteriser fills those pixels on its worker threads while
+    // this thread runs the object's triangles through the front end, which
+    // is the longest part of a frame with a large mesh and runs on one core.
     for (int i = 0; i < s.boxCount; ++i) {
         QMatrix4x4 m = s.boxes[i].worldFromBox;
         m.scale(s.boxes[i].halfExtents);
         drawShape(Box, m, s.boxes[i].colliding ? kCollidingColor : QVector4D(0.6f, 0.55f, 0.5f, 1), Surface::LitClosed);
     }
-    if (s.mesh && mesh_.indexCount > 0) {
-        setLit(s.worldFromObject, s.objectColliding ? kCollidingColor : kObjectColor);
-        drawMesh(s, camera.eye());
-    }
-    drawFingers(s);
-    // Opaque geometry in front first, so that depth testing discards the
-    // table's hidden pixels before shading.
     if (s.hasTable) {
         QMatrix4x4 table;
         table.translate(s.tableCentre.x(), s.tableCentre.y(), s.tableZ - 1e-4f * s.objectRadius);
         table.scale(s.objectRadius * 6.0f);
-        // Flat colour: the table covers most of the frame, and its pixels are
-        // the bulk of a software renderer's work.
+        // Flat colour: the table covers most of the frame.
         drawShape(Disc, table, s.tableColliding ? kCollidingColor : QVector4D(0.80f, 0.75f, 0.66f, 1), Surface::Flat);
     }
     if (s.options.grid && gridVertexCount_ > 0) {
@@ -550,6 +555,12 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
         drawLines(y, 2, QVector4D(0.1f, 0.7f, 0.1f, 1));
         drawLines(z, 2, QVector4D(0.1f, 0.2f, 0.9f, 1));
         glLineWidth(1.0f);
+    }
+    drawFingers(s);
+    if (flushBeforeObject_) glFlush();
+    if (s.mesh && mesh_.indexCount > 0) {
+        setLit(s.worldFromObject, s.objectColliding ? kCollidingColor : kObjectColor);
+        drawMesh(s, camera.eye());
     }
     drawBasis(s);
     if (s.options.gizmo) {

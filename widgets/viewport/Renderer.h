@@ -62,6 +62,7 @@ private:
     struct OverlayTexture {
         std::unique_ptr<QOpenGLTexture> texture;
         int version = -1;
+        QSize size;
     };
     void drawOverlay(const ViewState::Overlay& o, OverlayTexture& t, bool top, int w, int h);
 
@@ -69,6 +70,7 @@ private:
     std::unique_ptr<QOpenGLShaderProgram> program_, flatProgram_, overlayProgram_;
     QOpenGLShaderProgram* current_ = nullptr;  ///< bound program, to skip redundant binds
     bool blending_ = true;
+    bool flushBeforeObject_ = false;  ///< software rasteriser: overlap the surroundings' pixels with the object's front end
     int uModel_ = -1, uViewProj_ = -1, uNormal_ = -1, uColor_ = -1, uEye_ = -1;
     int uFlatMvp_ = -1, uFlatColor_ = -1;
     std::array<Shape, ShapeCount> shapes_;
