@@ -162,9 +162,12 @@ bool Renderer::initialize(QString* error) {
         return false;
     }
 
+    // Small things get fewer triangles: on a software rasteriser every
+    // triangle costs front-end time whatever its size on screen.
     const primitives::Geometry geoms[ShapeCount] = {
         primitives::sphere(24, 16), primitives::cylinder(24), primitives::cone(48),
-        primitives::box(), primitives::disc(64)};
+        primitives::box(), primitives::disc(64), primitives::sphere(16, 10),
+        primitives::cylinder(12), primitives::cone(16)};
     for (int s = 0; s < ShapeCount; ++s) uploadShape(shapes_[s], geoms[s].vertices, geoms[s].indices);
 
     linesVao_.create();
@@ -369,9 +372,9 @@ void Renderer::drawArrow(const QVector3D& tip, const QVector3D& vec, float radiu
     const QVector3D dir = vec / length;
     const float head = std::min(length * 0.35f, radius * 5.0f);
     const QVector3D tail = tip - vec;
-    drawShape(Cylinder, alongAxis(tail, dir, length - head, radius), color, Surface::LitClosed);
+    drawShape(ArrowShaft, alongAxis(tail, dir, length - head, radius), color, Surface::LitClosed);
     // Cone apex at the tip: the unit cone opens along +z from its apex.
-    drawShape(Cone, alongAxis(tip, -dir, head, radius * 2.4f), color, Surface::LitClosed);
+    drawShape(ArrowHead, alongAxis(tip, -dir, head, radius * 2.4f), color, Surface::LitClosed);
 }
 
 void Renderer::drawLines(const QVector3D* points, int count, const QVector4D& color, GLenum mode) {
@@ -400,7 +403,7 @@ void Renderer::drawFingers(const ViewState& s) {
         QMatrix4x4 tip;
         tip.translate(f.tip);
         tip.scale(f.capsuleRadius * 0.6f);
-        drawShape(Sphere, tip, tipColor, Surface::LitClosed);
+        drawShape(SmallSphere, tip, tipColor, Surface::LitClosed);
         if (s.options.fingers) {
             const QVector4D c = f.colliding ? kCollidingColor : QVector4D(0.45f, 0.5f, 0.58f, 1);
             const QVector3D a = f.tip + outward * f.capsuleRadius * 1.6f;

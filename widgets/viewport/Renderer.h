@@ -40,7 +40,7 @@ private:
         QOpenGLBuffer ibo{QOpenGLBuffer::IndexBuffer};
         int indexCount = 0;
     };
-    enum ShapeId { Sphere, Cylinder, Cone, Box, Disc, ShapeCount };
+    enum ShapeId { Sphere, Cylinder, Cone, Box, Disc, SmallSphere, ArrowShaft, ArrowHead, ShapeCount };
 
     void uploadShape(Shape& shape, const std::vector<float>& v, const std::vector<unsigned>& i);
     void uploadMesh(const scene::MeshPtr& mesh);
