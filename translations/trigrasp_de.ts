@@ -254,11 +254,11 @@
         <translation>Kontakte &amp;entfernen</translation>
     </message>
     <message>
-        <source>&amp;Reset Object Pose</source>
+        <source>Reset Object &amp;Pose</source>
         <translation>Objektpose &amp;zurücksetzen</translation>
     </message>
     <message>
-        <source>&amp;Autosave Interval…</source>
+        <source>Auto&amp;save Interval…</source>
         <translation>&amp;Intervall der automatischen Sicherung…</translation>
     </message>
     <message>
@@ -327,8 +327,8 @@
         <translation>TriGrasp-Szenen (*.trigrasp.json);;Netze (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <source>&amp;Examples</source>
-        <translation>&amp;Beispiele</translation>
+        <source>E&amp;xamples</source>
+        <translation>Beis&amp;piele</translation>
     </message>
     <message>
         <source>No example scenes found</source>

@@ -254,11 +254,11 @@
         <translation>&amp;Quitar contactos</translation>
     </message>
     <message>
-        <source>&amp;Reset Object Pose</source>
-        <translation>&amp;Restablecer pose del objeto</translation>
+        <source>Reset Object &amp;Pose</source>
+        <translation>Restablecer &amp;pose del objeto</translation>
     </message>
     <message>
-        <source>&amp;Autosave Interval…</source>
+        <source>Auto&amp;save Interval…</source>
         <translation>Intervalo de guardado &amp;automático…</translation>
     </message>
     <message>
@@ -280,7 +280,7 @@
     </message>
     <message>
         <source>F&amp;ull Screen</source>
-        <translation>&amp;Pantalla completa</translation>
+        <translation>Pantalla &amp;completa</translation>
     </message>
     <message>
         <source>&amp;Projector Mode</source>
@@ -327,8 +327,8 @@
         <translation>Escenas de TriGrasp (*.trigrasp.json);;Mallas (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <source>&amp;Examples</source>
-        <translation>&amp;Ejemplos</translation>
+        <source>E&amp;xamples</source>
+        <translation>E&amp;jemplos</translation>
     </message>
     <message>
         <source>No example scenes found</source>

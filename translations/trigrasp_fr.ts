@@ -254,12 +254,12 @@
         <translation>&amp;Effacer les contacts</translation>
     </message>
     <message>
-        <source>&amp;Reset Object Pose</source>
-        <translation>&amp;Réinitialiser la pose de l’objet</translation>
+        <source>Reset Object &amp;Pose</source>
+        <translation>Réinitialiser la pose de l’&amp;objet</translation>
     </message>
     <message>
-        <source>&amp;Autosave Interval…</source>
-        <translation>Intervalle de sauvegarde &amp;automatique…</translation>
+        <source>Auto&amp;save Interval…</source>
+        <translation>Intervalle de &amp;sauvegarde automatique…</translation>
     </message>
     <message>
         <source>Autosave</source>
@@ -280,7 +280,7 @@
     </message>
     <message>
         <source>F&amp;ull Screen</source>
-        <translation>&amp;Plein écran</translation>
+        <translation>Plein é&amp;cran</translation>
     </message>
     <message>
         <source>&amp;Projector Mode</source>
@@ -327,8 +327,8 @@
         <translation>Scènes TriGrasp (*.trigrasp.json);;Maillages (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <source>&amp;Examples</source>
-        <translation>&amp;Exemples</translation>
+        <source>E&amp;xamples</source>
+        <translation>Exe&amp;mples</translation>
     </message>
     <message>
         <source>No example scenes found</source>

@@ -254,12 +254,12 @@
         <translation>清除接触点(&amp;C)</translation>
     </message>
     <message>
-        <source>&amp;Reset Object Pose</source>
-        <translation>重置物体位姿(&amp;R)</translation>
+        <source>Reset Object &amp;Pose</source>
+        <translation>重置物体位姿(&amp;P)</translation>
     </message>
     <message>
-        <source>&amp;Autosave Interval…</source>
-        <translation>自动保存间隔(&amp;A)…</translation>
+        <source>Auto&amp;save Interval…</source>
+        <translation>自动保存间隔(&amp;S)…</translation>
     </message>
     <message>
         <source>Autosave</source>
@@ -327,8 +327,8 @@
         <translation>TriGrasp 场景 (*.trigrasp.json);;网格 (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;所有文件 (*)</translation>
     </message>
     <message>
-        <source>&amp;Examples</source>
-        <translation>示例(&amp;E)</translation>
+        <source>E&amp;xamples</source>
+        <translation>示例(&amp;X)</translation>
     </message>
     <message>
         <source>No example scenes found</source>

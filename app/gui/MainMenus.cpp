@@ -117,7 +117,7 @@ void MainWindow::buildMenus() {
         if (!ok) statusBar()->showMessage(tr("Automatic placement failed: %1").arg(error));
     }), [] { return tr("Place Contacts &Automatically"); })
         ->setShortcut(Qt::CTRL | Qt::Key_K);
-    named(this, edit->addAction(QString(), edits_, &EditController::resetPose), [] { return tr("&Reset Object Pose"); })
+    named(this, edit->addAction(QString(), edits_, &EditController::resetPose), [] { return tr("Reset Object &Pose"); })
         ->setShortcut(Qt::CTRL | Qt::Key_R);
     edit->addSeparator();
     named(this, edit->addAction(QString(), this, [this] {
@@ -128,7 +128,7 @@ void MainWindow::buildMenus() {
         if (!ok) return;
         autosave_->setIntervalSeconds(s);
         QSettings().setValue("prefs/autosaveSeconds", s);
-    }), [] { return tr("&Autosave Interval\u2026"); });
+    }), [] { return tr("Auto&save Interval\u2026"); });
 
     QMenu* view = named(this, menuBar()->addMenu(QString()), [] { return tr("&View"); });
     view->setObjectName("viewMenu");
@@ -191,7 +191,7 @@ void MainWindow::buildFileMenu() {
             tr("TriGrasp scenes (*.trigrasp.json);;Meshes (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;All files (*)"));
         if (!path.isEmpty()) openScene(path);
     }), [] { return tr("&Open\u2026"); })->setShortcut(QKeySequence::Open);
-    QMenu* examples = named(this, file->addMenu(QString()), [] { return tr("&Examples"); });
+    QMenu* examples = named(this, file->addMenu(QString()), [] { return tr("E&xamples"); });
     for (const QString& path : exampleScenes())
         examples->addAction(QFileInfo(path).fileName().section('.', 0, 0), this, [this, path] {
             if (maybeSave()) openScene(path);

@@ -88,6 +88,32 @@ QStringList actionTexts(const QMainWindow& w, const char* menu) {
     return out;
 }
 
+/// The accelerator letter of a menu text ("&File" -> 'f', "Zoom (&Z)" -> 'z'), or 0.
+QChar accelerator(const QString& text) {
+    for (int i = 0; i + 1 < text.size(); ++i) {
+        if (text[i] != QLatin1Char('&')) continue;
+        if (text[i + 1] == QLatin1Char('&')) { ++i; continue; }
+        return text[i + 1].toLower();
+    }
+    return QChar();
+}
+
+/// "menu: letter used by A and B" for every clash inside one menu (sub-menus too).
+QStringList acceleratorClashes(const QMenu* menu) {
+    QStringList out;
+    QHash<QChar, QString> seen;
+    for (const QAction* a : menu->actions()) {
+        if (a->isSeparator() || !a->isVisible()) continue;
+        const QChar c = accelerator(a->text());
+        if (!c.isNull()) {
+            if (seen.contains(c)) out << QStringLiteral("%1: '%2' used by %3 and %4").arg(menu->title(), c, seen[c], a->text());
+            else seen.insert(c, a->text());
+        }
+        if (a->menu()) out << acceleratorClashes(a->menu());
+    }
+    return out;
+}
+
 void settle() {
     for (int i = 0; i < 3; ++i) QCoreApplication::processEvents();
 }
@@ -193,6 +219,30 @@ private slots:
 
     // A window built in English follows a run-time switch to German: the
     // panels' own texts set at construction, not only menus and docks.
+    void acceleratorsAreUniqueInEveryMenu_data() {
+        QTest::addColumn<QString>("language");
+        for (const char* l : {"en", "de", "es", "fr", "zh_CN"}) QTest::newRow(l) << QString::fromLatin1(l);
+    }
+    void acceleratorsAreUniqueInEveryMenu() {
+        QFETCH(QString, language);
+        QVERIFY(Language::instance().choose(language));
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-acc-" + language));
+        w.show();
+        settle();
+        QStringList clashes, bar;
+        QHash<QChar, QString> titles;
+        for (const QAction* a : w.menuBar()->actions()) {
+            const QChar c = accelerator(a->text());
+            if (!c.isNull() && titles.contains(c)) bar << a->text();
+            if (!c.isNull()) titles.insert(c, a->text());
+            if (a->menu()) clashes << acceleratorClashes(a->menu());
+        }
+        QVERIFY2(bar.isEmpty(), qPrintable(bar.join(", ")));
+        QVERIFY2(clashes.isEmpty(), qPrintable(clashes.join("; ")));
+        QVERIFY(Language::instance().choose(QStringLiteral("en")));
+    }
+
     void panelsFollowARunTimeSwitch() {
         QVERIFY(Language::instance().choose(QStringLiteral("en")));
         auto doc = loadDefault();
