@@ -74,11 +74,13 @@ bool OffscreenView::create(QSize size, QString* error) {
         return false;
     }
     rendererName_ = currentRendererName();
+    stillSamples_ = antialiasingSamples();
+    dragSamples_ = dragSamples(isSoftwareRenderer(rendererName_));
     QOpenGLFramebufferObjectFormat format;
     format.setAttachment(QOpenGLFramebufferObject::Depth);
     single_ = std::make_unique<QOpenGLFramebufferObject>(size, format);
-    if (antialiasingSamples() > 0) {
-        format.setSamples(antialiasingSamples());
+    if (std::max(stillSamples_, dragSamples_) > 0) {
+        format.setSamples(std::max(stillSamples_, dragSamples_));
         msaa_ = std::make_unique<QOpenGLFramebufferObject>(size, format);
     }
     if (!single_->isValid() || (msaa_ && !msaa_->isValid())) {
@@ -89,7 +91,7 @@ bool OffscreenView::create(QSize size, QString* error) {
 }
 
 int OffscreenView::samples(FrameQuality quality) const {
-    return quality == FrameQuality::Drag ? dragSamples(isSoftwareRenderer(rendererName_)) : antialiasingSamples();
+    return quality == FrameQuality::Drag ? dragSamples_ : stillSamples_;
 }
 
 QImage OffscreenView::render(const ViewState& state, const Camera& camera, bool grab, FrameQuality quality) {

@@ -46,6 +46,7 @@ private:
     Renderer renderer_;
     QSize size_;
     QString rendererName_;
+    int stillSamples_ = 0, dragSamples_ = 0;
 };
 
 /// Multisample count of still frames: 4 unless TRIGRASP_MSAA says otherwise.

@@ -75,7 +75,10 @@ void Viewport::initializeGL() {
     connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::releaseGL,
             Qt::UniqueConnection);
     if (!renderer_.initialize(&glError_)) emit glInitFailed(glError_);
-    softwareRenderer_ = isSoftwareRenderer(currentRendererName());
+    // Read once: the paint path looks at two integers, not the environment.
+    const bool software = isSoftwareRenderer(currentRendererName());
+    stillSamples_ = antialiasingSamples();
+    dragSamples_ = dragSamples(software);
 }
 
 void Viewport::releaseGL() {
@@ -91,7 +94,7 @@ void Viewport::paintGL() {
     if (!renderer_.isInitialized() || !state_) return;
     const qreal dpr = devicePixelRatioF();
     const QSize px(int(width() * dpr), int(height() * dpr));
-    const int samples = interacting_ ? dragSamples(softwareRenderer_) : antialiasingSamples();
+    const int samples = interacting_ ? dragSamples_ : stillSamples_;
     if (samples > 0 && (!msaa_ || msaa_->size() != px || msaa_->format().samples() != samples)) {
         QOpenGLFramebufferObjectFormat format;
         format.setAttachment(QOpenGLFramebufferObject::Depth);

@@ -85,7 +85,7 @@ private:
     bool objectDrag_ = false;
     QString glError_;
     bool interacting_ = false;
-    bool softwareRenderer_ = false;
+    int stillSamples_ = 0, dragSamples_ = 0;  ///< from the context and the environment, at initializeGL
     int lastFrameSamples_ = -1;
     QTimer stillTimer_;
     std::unique_ptr<QOpenGLFramebufferObject> msaa_;  ///< still frames, resolved into the widget's framebuffer
