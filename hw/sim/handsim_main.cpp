@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
     HandModel hand(opts->hand, sink);
     FrameDecoder decoder;
     std::uint64_t firstHelloUs = 0;
-    bool stalled = false, disconnected = false;
+    bool stalled = false, disconnected = false, wasStalling = false;
     std::uint8_t in[4096];
     while (!gStop) {
         const std::uint64_t now = nowUs();
@@ -128,6 +128,11 @@ int main(int argc, char** argv) {
         ::poll(&p, 1, 1);
         const ssize_t got = ::read(port.fd(), in, sizeof in);
         const std::uint64_t at = nowUs();
+        // Coming out of a stall the hand's own clock runs first: its
+        // watchdog sees the silence before it reads what queued up
+        // meanwhile (the host's HELLOs would otherwise re-arm it unseen).
+        if (wasStalling && !stalling) hand.tick(at);
+        wasStalling = stalling;
         if (got > 0 && !stalling) {
             const std::uint8_t* q = in;
             std::size_t left = static_cast<std::size_t>(got);
