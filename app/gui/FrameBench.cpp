@@ -67,7 +67,9 @@ int runFrameBench(widgets::GraspDocument& doc, const Options& o) {
                 "\"still_samples\": %d, \"renderer\": \"%s\"}\n",
                 o.benchFrames, triangles, median, p95, updateMs[updateMs.size() / 2],
                 view.samples(widgets::FrameQuality::Drag), stillMs[stillMs.size() / 2],
-                view.samples(widgets::FrameQuality::Still), qPrintable(view.rendererName()));
+                view.samples(widgets::FrameQuality::Still), qPrintable(QString(view.rendererName())
+                                                 .replace(QLatin1Char('\\'), QLatin1String("\\\\"))
+                                                 .replace(QLatin1Char('"'), QLatin1String("\\\""))));
     return 0;
 }
 

@@ -102,6 +102,16 @@ const QVector4D kManipulationColor(0.2f, 0.45f, 0.95f, 1.0f);
 const QVector4D kInternalColor(0.95f, 0.6f, 0.1f, 1.0f);
 const QVector4D kFinalColor(0.85f, 0.15f, 0.75f, 1.0f);
 
+/// Compiles and links one program; null with the log in *error on failure.
+std::unique_ptr<QOpenGLShaderProgram> buildProgram(const char* vertex, const char* fragment, QString* error) {
+    auto p = std::make_unique<QOpenGLShaderProgram>();
+    if (p->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) &&
+        p->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && p->link())
+        return p;
+    if (error) *error = p->log();
+    return nullptr;
+}
+
 }  // namespace
 
 Renderer::~Renderer() { release(); }
@@ -131,36 +141,21 @@ bool Renderer::initialize(QString* error) {
         if (error) *error = QStringLiteral("OpenGL 3.3 core functions are not available");
         return false;
     }
-    program_ = std::make_unique<QOpenGLShaderProgram>();
-    if (!program_->addShaderFromSourceCode(QOpenGLShader::Vertex, kVertexShader) ||
-        !program_->addShaderFromSourceCode(QOpenGLShader::Fragment, kFragmentShader) ||
-        !program_->link()) {
-        if (error) *error = program_->log();
-        return false;
-    }
+    program_ = buildProgram(kVertexShader, kFragmentShader, error);
+    if (!program_) return false;
     uModel_ = program_->uniformLocation("model");
     uViewProj_ = program_->uniformLocation("viewProj");
     uNormal_ = program_->uniformLocation("normalMatrix");
     uColor_ = program_->uniformLocation("color");
     uEye_ = program_->uniformLocation("eye");
 
-    flatProgram_ = std::make_unique<QOpenGLShaderProgram>();
-    if (!flatProgram_->addShaderFromSourceCode(QOpenGLShader::Vertex, kFlatVertex) ||
-        !flatProgram_->addShaderFromSourceCode(QOpenGLShader::Fragment, kFlatFragment) ||
-        !flatProgram_->link()) {
-        if (error) *error = flatProgram_->log();
-        return false;
-    }
+    flatProgram_ = buildProgram(kFlatVertex, kFlatFragment, error);
+    if (!flatProgram_) return false;
     uFlatMvp_ = flatProgram_->uniformLocation("modelViewProj");
     uFlatColor_ = flatProgram_->uniformLocation("color");
 
-    overlayProgram_ = std::make_unique<QOpenGLShaderProgram>();
-    if (!overlayProgram_->addShaderFromSourceCode(QOpenGLShader::Vertex, kOverlayVertex) ||
-        !overlayProgram_->addShaderFromSourceCode(QOpenGLShader::Fragment, kOverlayFragment) ||
-        !overlayProgram_->link()) {
-        if (error) *error = overlayProgram_->log();
-        return false;
-    }
+    overlayProgram_ = buildProgram(kOverlayVertex, kOverlayFragment, error);
+    if (!overlayProgram_) return false;
 
     // Small things get fewer triangles: on a software rasteriser every
     // triangle costs front-end time whatever its size on screen.
