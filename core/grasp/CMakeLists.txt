@@ -4,11 +4,11 @@ add_library(trigrasp_grasp STATIC
   GraspModel.h GraspModel.cpp
   InitialGraspSolver.h InitialGraspProblem.cpp MaxMargin.cpp InitialGraspSolver.cpp
   FrameModel.h FrameModel.cpp
-  ManipulationForceT.h DisplacementT.h ScrewT.h ForceStagesT.h FastAtan.h
+  ManipulationForceT.h DisplacementT.h ScrewT.h ForceStagesT.h DiagnosticsT.h FastAtan.h
   CountingScalar.h OpCount.h OpCount.cpp
   PaperVariants.h PaperVariants.cpp
   FullOptimum.h FullOptimum.cpp
-  Pipeline.h Pipeline.cpp PaperReducedT.h
+  PaperReducedT.h
 )
 target_include_directories(trigrasp_grasp PUBLIC ${PROJECT_SOURCE_DIR}/core)
 # Nothing here reads errno: sqrt compiles to one instruction, without the

@@ -30,10 +30,10 @@ struct DisplacementT {
     DisplacementCase kind = DisplacementCase::Translation;
     Tri<S> body{};                  ///< current u = r-q, v = p-q, w = p-r (shared with the force stages)
     M3<S> rotation = M3<S>::Identity();
-    S qw = 1;                       ///< quaternion (qw, qv), unnormalised; qw >= 0 after axisAngleT
+    S qw = 1;                       ///< quaternion (qw, qv), unnormalised; qw >= 0 after rotationAxisT
     V3<S> qv = V3<S>::Zero();
     S qn2 = 0;                      ///< |qv|^2
-    S qnorm = 0;                    ///< |qv|, set by axisAngleT (display)
+    S qnorm = 0;                    ///< |qv|, set by rotationAxisT (display)
     bool hasAxis = false;
     V3<S> axis = V3<S>::Zero();
     S angle = 0;
@@ -65,18 +65,18 @@ void rotationFromQuaternion(S w, const V3<S>& x, S k, S n2, DisplacementT<S>& d)
     d.qn2 = n2;
 }
 
-/// Angle 2 atan2(|x|, w) in [0, pi] and unit axis x/|x| of the quaternion
-/// cases (display only: R does not need them). The triad fit and the
-/// translation case set their own.
+/// Unit axis x/|x| of the quaternion cases, with w made >= 0 (display only:
+/// R does not need it). The angle 2 atan2(|x|, w) is the fourth lane of the
+/// frame's atan2 (diagnosticsT). The triad fit and the translation case set
+/// their own axis and angle.
 template <class S>
-void axisAngleT(DisplacementT<S>& d) {
+void rotationAxisT(DisplacementT<S>& d) {
     if (d.kind == DisplacementCase::Translation || d.kind == DisplacementCase::Triad) return;
     if (d.qw < S(0)) {
         d.qw = -d.qw;
         d.qv = -d.qv;
     }
     d.qnorm = sqrt(d.qn2);
-    d.angle = S(2) * fastAtan2(d.qnorm, d.qw);
     d.hasAxis = d.qnorm > S(0);
     if (d.hasAxis) d.axis = d.qv * (S(1) / d.qnorm);
 }

@@ -3,11 +3,14 @@
 // (with force-limit intervals), and the final forces. Templated on the scalar.
 #pragma once
 
-#include "grasp/FastAtan.h"
 #include "grasp/FrameModel.h"
 #include "grasp/GraspTypes.h"
 
 #include <algorithm>
+#include <array>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace trigrasp::grasp {
 
@@ -25,15 +28,18 @@ void graspForceT(const FrameModelT<S>& m, const Tri<S>& body, const M3<S>& rot, 
     for (int j = 0; j < 3; ++j) n[j] = rot * m.normals0[j];
 }
 
+/// What internalForceT computes, with ForceSolution's field names: the
+/// tracker passes its ForceSolution itself (no copy), the operation counter
+/// this struct on the counting scalar.
 template <class S>
 struct InternalT {
-    S c0[3], c1[3], c2[3], a[3];
+    std::array<S, 3> c0, c1, c2, kLowerBounds;  ///< kLowerBounds: the raw a_j
     S k = 0;
-    int critical = 0;
-    Tri<S> ff;
+    int criticalFinger = 0;
+    Tri<S> finalForce;
     StepFailure failure = StepFailure::None;
     int failingFinger = 0;
-    S failingForce = 0;
+    S failingForceNewton = 0;
 };
 
 /// a_j = (c1 + sqrt(c1^2 - c0 c2)) / (-c0), evaluated without cancellation.
@@ -47,9 +53,42 @@ S lowerBoundK(S c0, S c1, S c2) {
     return c1 >= S(0) ? (c1 + sq) / abs(c0) : c2 / (sq - c1);
 }
 
-/// Force limits: |fm + k fg|^2 <= fmax^2 per finger, intersected with [k, inf).
+/// a_j of the three fingers, lowerBoundK lane by lane.
 template <class S>
-void applyForceLimits(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, InternalT<S>& o) {
+void lowerBoundsK(const S c0[3], const S c1[3], const S c2[3], S a[3]) {
+    for (int j = 0; j < 3; ++j) a[j] = lowerBoundK(c0[j], c1[j], c2[j]);
+}
+
+#if defined(__SSE2__)
+namespace lanes {
+/// lowerBoundK on the two lanes of an SSE2 register: the same operations,
+/// the branch on the sign of c1 made a select.
+inline __m128d lowerBoundPair(__m128d c0, __m128d c1, __m128d c2) {
+    const __m128d zero = _mm_setzero_pd();
+    const __m128d disc = _mm_max_pd(zero, _mm_sub_pd(_mm_mul_pd(c1, c1), _mm_mul_pd(c0, c2)));  // NaN stays NaN
+    const __m128d sq = _mm_sqrt_pd(disc);
+    const __m128d pos = _mm_cmpge_pd(c1, zero);
+    const __m128d absC0 = _mm_andnot_pd(_mm_set1_pd(-0.0), c0);
+    const __m128d num = _mm_or_pd(_mm_and_pd(pos, _mm_add_pd(c1, sq)), _mm_andnot_pd(pos, c2));
+    const __m128d den = _mm_or_pd(_mm_and_pd(pos, absC0), _mm_andnot_pd(pos, _mm_sub_pd(sq, c1)));
+    return _mm_div_pd(num, den);
+}
+}  // namespace lanes
+
+/// Two SSE2 registers of lowerBoundK (the fourth lane idle); the same values
+/// bit for bit (tested).
+inline void lowerBoundsK(const double c0[3], const double c1[3], const double c2[3], double a[3]) {
+    const __m128d lo = lanes::lowerBoundPair(_mm_set_pd(c0[1], c0[0]), _mm_set_pd(c1[1], c1[0]), _mm_set_pd(c2[1], c2[0]));
+    const __m128d hi = lanes::lowerBoundPair(_mm_set_pd(-1.0, c0[2]), _mm_set_sd(c1[2]), _mm_set_sd(c2[2]));
+    a[0] = _mm_cvtsd_f64(lo);
+    a[1] = _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo));
+    a[2] = _mm_cvtsd_f64(hi);
+}
+#endif
+
+/// Force limits: |fm + k fg|^2 <= fmax^2 per finger, intersected with [k, inf).
+template <class S, class Out>
+void applyForceLimits(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, Out& o) {
     S lo = o.k, hi = S(0);
     bool bounded = false, empty = false;
     for (int j = 0; j < 3; ++j) {
@@ -67,48 +106,45 @@ void applyForceLimits(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& f
     S worst = S(-1);  // the finger most over its limit at the smallest cone-feasible k
     for (int j = 0; j < 3; ++j) {
         const S f2 = (fm[j] + fg[j] * o.k).squaredNorm(), over = f2 - m.maxForce2[j];
-        if (over > worst) { worst = over; o.failingFinger = j + 1; o.failingForce = sqrt(f2); }
+        if (over > worst) { worst = over; o.failingFinger = j + 1; o.failingForceNewton = sqrt(f2); }
     }
 }
 
-template <class S>
-void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, const Tri<S>& n, InternalT<S>& o) {
+/// Out: InternalT<S>, or ForceSolution for S = double.
+template <class S, class Out>
+void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, const Tri<S>& n, Out& o) {
     o.failure = StepFailure::None;
     o.failingFinger = 0;
     o.k = S(0);
-    o.critical = 0;
+    o.criticalFinger = 0;
+    S c0[3], c1[3], c2[3], a[3];
+    bool inside[3];
     for (int j = 0; j < 3; ++j) {
         const S fgn = fg[j].dot(n[j]), fmn = fm[j].dot(n[j]), mfgn = m.coneM * fgn;
-        o.c0[j] = fg[j].squaredNorm() - mfgn * fgn;
-        o.c1[j] = fg[j].dot(fm[j]) - mfgn * fmn;
-        o.c2[j] = fm[j].squaredNorm() - m.coneM * fmn * fmn;
-        if (!(o.c0[j] < S(0)) || !(fgn > S(0))) {  // fg not strictly inside the safety cone
-            o.a[j] = S(0);
+        c0[j] = fg[j].squaredNorm() - mfgn * fgn;
+        c1[j] = fg[j].dot(fm[j]) - mfgn * fmn;
+        c2[j] = fm[j].squaredNorm() - m.coneM * fmn * fmn;
+        inside[j] = c0[j] < S(0) && fgn > S(0);  // fg strictly inside the safety cone
+    }
+    // All three at once; a finger outside its cone has no a_j, and its lane
+    // (whatever it holds) is not read.
+    lowerBoundsK(c0, c1, c2, a);
+    for (int j = 0; j < 3; ++j) {
+        o.c0[j] = c0[j];
+        o.c1[j] = c1[j];
+        o.c2[j] = c2[j];
+        if (!inside[j]) {
+            o.kLowerBounds[j] = S(0);
             if (o.failure == StepFailure::None) { o.failure = StepFailure::NoFiniteK; o.failingFinger = j + 1; }
             continue;
         }
-        o.a[j] = lowerBoundK(o.c0[j], o.c1[j], o.c2[j]);
-        const bool raise = o.a[j] > o.k;
-        o.k = std::max(o.k, o.a[j]);  // maxsd, not a branch: which finger is critical is random
-        o.critical = raise ? j + 1 : o.critical;
+        o.kLowerBounds[j] = a[j];
+        const bool raise = a[j] > o.k;
+        o.k = std::max(o.k, a[j]);  // maxsd, not a branch: which finger is critical is random
+        o.criticalFinger = raise ? j + 1 : o.criticalFinger;
     }
     if (o.failure == StepFailure::None && m.hasLimits) applyForceLimits(m, fm, fg, o);
-    for (int j = 0; j < 3; ++j) o.ff[j] = fm[j] + fg[j] * o.k;
-}
-
-/// Diagnostics shown to the user: cone margins (N and degrees) against the safety cone.
-template <class S>
-void coneMarginsT(const FrameModelT<S>& m, const Tri<S>& ff, const Tri<S>& n, S marginN[3], S marginDeg[3]) {
-    const S degPerRad = S(57.295779513082320876798154814105);
-    for (int j = 0; j < 3; ++j) {
-        const S fn = ff[j].dot(n[j]);
-        S t2 = ff[j].squaredNorm() - fn * fn;
-        if (t2 < S(0)) t2 = S(0);
-        const S ft = sqrt(t2);
-        marginN[j] = m.coneMu * fn - ft;
-        // atan(mu) - angle(f, n) = arg((1 + i mu)(fn - i ft))
-        marginDeg[j] = fastAtan2(marginN[j], fn + m.coneMu * ft) * degPerRad;
-    }
+    for (int j = 0; j < 3; ++j) o.finalForce[j] = fm[j] + fg[j] * o.k;
 }
 
 /// Largest change of a pairwise fingertip distance (metres), from the

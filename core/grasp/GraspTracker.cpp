@@ -2,8 +2,9 @@
 
 #include "grasp/GraspModel.h"
 #include "grasp/InitialGraspSolver.h"
-// The stage templates themselves (not Pipeline.h's extern instantiations), so
-// that update() inlines them and schedules across stage boundaries.
+// The stage templates, compiled here so that update() inlines them and
+// schedules across stage boundaries.
+#include "grasp/DiagnosticsT.h"
 #include "grasp/DisplacementT.h"
 #include "grasp/ForceStagesT.h"
 #include "grasp/ManipulationForceT.h"
@@ -30,14 +31,16 @@ GraspTracker::GraspTracker(const GraspSpec& spec) : spec_(spec) {
 
 namespace {
 
+static_assert(sizeof(Triple) == 9 * sizeof(double), "the three tips are 9 contiguous doubles");
+
 bool allFinite(const Triple& tips, const Wrench& wrench) {
-    // A classification of each number (no arithmetic), combined with & rather
-    // than &&: one test at the end instead of 15 branches.
-    bool ok = true;
-    for (const Vec3& t : tips)
-        for (int i = 0; i < 3; ++i) ok &= std::isfinite(t[i]);
-    for (int i = 0; i < 6; ++i) ok &= std::isfinite(wrench[i]);
-    return ok;
+    // x - x is 0 for a finite x and NaN for an infinite or NaN one, so the
+    // sum of those is 0 exactly when all 15 inputs are finite: packed
+    // subtractions and one test, where a classification per number took 90
+    // instructions. (The three tips are 9 contiguous doubles.)
+    const Eigen::Map<const Eigen::Array<double, 9, 1>> t(tips[0].data());
+    const auto w = wrench.array();
+    return (t - t).sum() + (w - w).sum() == 0.0;
 }
 
 void copyDisplacement(const DisplacementT<double>& d, const ScrewT<double>& sc, Displacement& out) {
@@ -50,21 +53,6 @@ void copyDisplacement(const DisplacementT<double>& d, const ScrewT<double>& sc, 
     out.translationAlongAxis = sc.pitch;
     out.hasAxisPoint = sc.hasAxisPoint;
     out.axisPoint = sc.hasAxisPoint ? sc.axisPoint : Vec3::Zero();
-}
-
-void copyInternal(const InternalT<double>& in, ForceSolution& out) {
-    for (int j = 0; j < 3; ++j) {
-        out.c0[j] = in.c0[j];
-        out.c1[j] = in.c1[j];
-        out.c2[j] = in.c2[j];
-        out.kLowerBounds[j] = in.a[j];
-    }
-    out.k = in.k;
-    out.criticalFinger = in.critical;
-    out.finalForce = in.ff;
-    out.failure = in.failure;
-    out.failingFinger = in.failingFinger;
-    out.failingForceNewton = in.failingForce;
 }
 
 }  // namespace
@@ -83,10 +71,9 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     // dependency chain) are still in flight.
     manipulationForceT<double>(tipsNow, d.body, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
     graspForceT(frame_, d.body, d.rotation, out.graspForce, out.normals);
-    InternalT<double> in;
-    internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, in);
-    copyInternal(in, out);
-    coneMarginsT(frame_, out.finalForce, out.normals, out.marginsNewton.data(), out.marginsDegree.data());
+    internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, out);
+    rotationAxisT(d);
+    diagnosticsT(frame_, out.finalForce, out.normals, d, out.marginsNewton.data(), out.marginsDegree.data());
     ScrewT<double> screw;
     screwParametersT(frame_, tipsNow, d, screw);
     copyDisplacement(d, screw, out.displacement);

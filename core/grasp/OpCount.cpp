@@ -2,7 +2,11 @@
 
 #include "grasp/GraspTracker.h"
 #include "grasp/PaperReducedT.h"
-#include "grasp/Pipeline.h"
+#include "grasp/DiagnosticsT.h"
+#include "grasp/DisplacementT.h"
+#include "grasp/ForceStagesT.h"
+#include "grasp/ManipulationForceT.h"
+#include "grasp/ScrewT.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -105,10 +109,11 @@ std::vector<StageCount> measureOperationCounts() {
     rows.push_back({"total", rows[0].project + worstRotation + rows[5].project + rows[6].project, {}});
     rows.push_back({"rotation_triad", rotationCount(m, nearPlane, DisplacementCase::Triad), {}});
     rows.push_back({"diagnostics", count([&] {
+                        rotationAxisT(d);
+                        C mn[3], md[3];
+                        diagnosticsT(m, in.finalForce, n, d, mn, md);
                         ScrewT<C> sc;
                         screwParametersT(m, general, d, sc);
-                        C mn[3], md[3];
-                        coneMarginsT(m, in.ff, n, mn, md);
                         (void)rigidityResidualT(m, d.body);
                     }), {}});
     Tri<C> fmPaper;

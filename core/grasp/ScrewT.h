@@ -15,9 +15,9 @@ struct ScrewT {
     V3<S> axisPoint = V3<S>::Zero();
 };
 
+/// Needs rotationAxisT(d) first.
 template <class S>
 void screwParametersT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d, ScrewT<S>& sc) {
-    axisAngleT(d);
     const V3<S>& p1 = m.tips0[0];
     const V3<S>& p2 = tips[0];
     const V3<S> dp = p2 - p1;

@@ -4,6 +4,7 @@ trigrasp_add_test(tst_grasp_paper SOURCES tst_grasp_paper.cpp LIBS trigrasp_gras
 trigrasp_add_test(tst_grasp_alloc SOURCES tst_grasp_alloc.cpp LIBS trigrasp_grasp LABELS unit)
 trigrasp_add_test(tst_grasp_opcount SOURCES tst_grasp_opcount.cpp LIBS trigrasp_grasp LABELS unit)
 trigrasp_add_test(tst_grasp_atan SOURCES tst_grasp_atan.cpp LIBS trigrasp_grasp LABELS unit)
+trigrasp_add_test(tst_grasp_lanes SOURCES tst_grasp_lanes.cpp LIBS trigrasp_grasp LABELS unit)
 trigrasp_add_test(tst_grasp_cli SOURCES tst_grasp_cli.cpp LABELS cli)
 if(TARGET trigrasp-cli)
   add_dependencies(tst_grasp_cli trigrasp-cli)

@@ -193,10 +193,21 @@ private slots:
         QVERIFY(s.slip && !s.feasible);
         QCOMPARE(s.failure, StepFailure::Slip);
         QVERIFY(std::abs(s.rigidityResidual - 0.003) < 0.003);
-        tips = t.tipsInitial();
-        tips[2].x() = std::numeric_limits<double>::quiet_NaN();
-        t.update(tips, Wrench::Zero(), s);
-        QVERIFY(!s.feasible);
+        // Every one of the 15 input numbers, NaN or infinite, is refused as
+        // such; the same place holding a huge finite number is not.
+        const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < 15; ++i)
+            for (double bad : {nan, inf, -inf, 1e300}) {
+                tips = t.tipsInitial();
+                Wrench w = Wrench::Zero();
+                (i < 9 ? tips[i / 3][i % 3] : w[i - 9]) = bad;
+                t.update(tips, w, s);
+                const bool refusedAsNonFinite = s.failure == StepFailure::NoFiniteK && s.failingFinger == 0;
+                QVERIFY2(refusedAsNonFinite == !std::isfinite(bad),
+                         qPrintable(QString("input %1 = %2: failure %3, finger %4")
+                                        .arg(i).arg(bad).arg(int(s.failure)).arg(s.failingFinger)));
+                if (!std::isfinite(bad)) QVERIFY(!s.feasible);
+            }
     }
 
     void forceLimitsAgainstSearchIncludingHighFriction() {
