@@ -16,16 +16,18 @@ template <class S>
 void diagnosticsT(const FrameModelT<S>& m, const Tri<S>& ff, const Tri<S>& n, DisplacementT<S>& d, S marginN[3],
                   S marginDeg[3]) {
     const S degPerRad = S(57.295779513082320876798154814105);
+    const Lanes3<S> f[3] = {component(ff, 0), component(ff, 1), component(ff, 2)};
+    const Lanes3<S> nn[3] = {component(n, 0), component(n, 1), component(n, 2)};
+    const Lanes3<S> fn = dots(f, nn);
+    const Lanes3<S> ft = (dots(f, f) - fn * fn).max(S(0)).sqrt();  // >= 0 exactly; clamp round-off
+    const Lanes3<S> mn = m.coneMu * fn - ft;
+    // atan(mu) - angle(f, n) = arg((1 + i mu)(fn - i ft))
+    const Lanes3<S> xs = fn + m.coneMu * ft;
     S y[4], x[4], r[4];
     for (int j = 0; j < 3; ++j) {
-        const S fn = ff[j].dot(n[j]);
-        S t2 = ff[j].squaredNorm() - fn * fn;
-        if (t2 < S(0)) t2 = S(0);
-        const S ft = sqrt(t2);
-        marginN[j] = m.coneMu * fn - ft;
-        // atan(mu) - angle(f, n) = arg((1 + i mu)(fn - i ft))
-        y[j] = marginN[j];
-        x[j] = fn + m.coneMu * ft;
+        marginN[j] = mn[j];
+        y[j] = mn[j];
+        x[j] = xs[j];
     }
     const bool quaternion = d.kind != DisplacementCase::Translation && d.kind != DisplacementCase::Triad;
     y[3] = quaternion ? d.qnorm : S(0);

@@ -117,23 +117,24 @@ void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg,
     o.failingFinger = 0;
     o.k = S(0);
     o.criticalFinger = 0;
-    S c0[3], c1[3], c2[3], a[3];
-    bool inside[3];
-    for (int j = 0; j < 3; ++j) {
-        const S fgn = fg[j].dot(n[j]), fmn = fm[j].dot(n[j]), mfgn = m.coneM * fgn;
-        c0[j] = fg[j].squaredNorm() - mfgn * fgn;
-        c1[j] = fg[j].dot(fm[j]) - mfgn * fmn;
-        c2[j] = fm[j].squaredNorm() - m.coneM * fmn * fmn;
-        inside[j] = c0[j] < S(0) && fgn > S(0);  // fg strictly inside the safety cone
-    }
-    // All three at once; a finger outside its cone has no a_j, and its lane
+    // The fingers as lanes: five dot products per finger from three triples,
+    // each one packed across the fingers.
+    const Lanes3<S> g[3] = {component(fg, 0), component(fg, 1), component(fg, 2)};
+    const Lanes3<S> f[3] = {component(fm, 0), component(fm, 1), component(fm, 2)};
+    const Lanes3<S> nn[3] = {component(n, 0), component(n, 1), component(n, 2)};
+    const Lanes3<S> fgn = dots(g, nn), fmn = dots(f, nn), mfgn = m.coneM * fgn;
+    const Lanes3<S> c0 = dots(g, g) - mfgn * fgn;
+    const Lanes3<S> c1 = dots(g, f) - mfgn * fmn;
+    const Lanes3<S> c2 = dots(f, f) - m.coneM * fmn * fmn;
+    // All three a_j at once; a finger outside its cone has none, and its lane
     // (whatever it holds) is not read.
-    lowerBoundsK(c0, c1, c2, a);
+    S a[3];
+    lowerBoundsK(c0.data(), c1.data(), c2.data(), a);
     for (int j = 0; j < 3; ++j) {
         o.c0[j] = c0[j];
         o.c1[j] = c1[j];
         o.c2[j] = c2[j];
-        if (!inside[j]) {
+        if (!(c0[j] < S(0) && fgn[j] > S(0))) {  // fg not strictly inside the safety cone
             o.kLowerBounds[j] = S(0);
             if (o.failure == StepFailure::None) { o.failure = StepFailure::NoFiniteK; o.failingFinger = j + 1; }
             continue;

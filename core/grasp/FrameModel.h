@@ -13,6 +13,21 @@ namespace trigrasp::grasp {
 template <class S> using V3 = Eigen::Matrix<S, 3, 1>;
 template <class S> using M3 = Eigen::Matrix<S, 3, 3>;
 template <class S> using Tri = std::array<V3<S>, 3>;
+/// One number per finger, the fingers as lanes: coefficient-wise arithmetic
+/// (packed for double), counted per coefficient on the counting scalar.
+template <class S> using Lanes3 = Eigen::Array<S, 3, 1>;
+
+/// Component i of the three vectors of a triple, as lanes.
+template <class S>
+Lanes3<S> component(const Tri<S>& t, int i) {
+    return Lanes3<S>(t[0][i], t[1][i], t[2][i]);
+}
+
+/// Per-finger dot products a_j . b_j from the components of two triples.
+template <class S>
+Lanes3<S> dots(const Lanes3<S> (&a)[3], const Lanes3<S> (&b)[3]) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 template <class S>
 struct FrameModelT {
