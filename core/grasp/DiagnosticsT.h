@@ -10,16 +10,28 @@
 
 namespace trigrasp::grasp {
 
+/// Margins of the final forces ff_j = fm_j + k fg_j, taken from their parts:
+/// fn = fm.n + k fg.n and the tangential force ft = |fm x n + k fg x n|. The
+/// cross product keeps ft exact to round-off of the force scale when the force
+/// is nearly normal, where sqrt(|ff|^2 - fn^2) loses half the digits (a
+/// tangential 1e-9 of the normal force vanishes in |ff|^2); the parts can be
+/// formed before k is known, which leaves 2 operations per component after it.
 /// Needs rotationAxisT(d) first (w >= 0 and |x|); sets d.angle in the
 /// quaternion cases.
 template <class S>
-void diagnosticsT(const FrameModelT<S>& m, const Tri<S>& ff, const Tri<S>& n, DisplacementT<S>& d, S marginN[3],
-                  S marginDeg[3]) {
+void diagnosticsT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, S k, const Tri<S>& n,
+                  DisplacementT<S>& d, S marginN[3], S marginDeg[3]) {
     const S degPerRad = S(57.295779513082320876798154814105);
-    const Lanes3<S> f[3] = {component(ff, 0), component(ff, 1), component(ff, 2)};
+    const Lanes3<S> f[3] = {component(fm, 0), component(fm, 1), component(fm, 2)};
+    const Lanes3<S> g[3] = {component(fg, 0), component(fg, 1), component(fg, 2)};
     const Lanes3<S> nn[3] = {component(n, 0), component(n, 1), component(n, 2)};
-    const Lanes3<S> fn = dots(f, nn);
-    const Lanes3<S> ft = (dots(f, f) - fn * fn).max(S(0)).sqrt();  // >= 0 exactly; clamp round-off
+    const Lanes3<S> fn = dots(f, nn) + k * dots(g, nn);
+    Lanes3<S> t[3];
+    for (int i = 0; i < 3; ++i) {
+        const int a = (i + 1) % 3, b = (i + 2) % 3;
+        t[i] = (f[a] * nn[b] - f[b] * nn[a]) + k * (g[a] * nn[b] - g[b] * nn[a]);  // (ff x n)_i
+    }
+    const Lanes3<S> ft = dots(t, t).sqrt();
     const Lanes3<S> mn = m.coneMu * fn - ft;
     // atan(mu) - angle(f, n) = arg((1 + i mu)(fn - i ft))
     const Lanes3<S> xs = fn + m.coneMu * ft;

@@ -73,7 +73,8 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     graspForceT(frame_, d.body, d.rotation, out.graspForce, out.normals);
     internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, out);
     rotationAxisT(d);
-    diagnosticsT(frame_, out.finalForce, out.normals, d, out.marginsNewton.data(), out.marginsDegree.data());
+    diagnosticsT(frame_, out.manipulationForce, out.graspForce, out.k, out.normals, d, out.marginsNewton.data(),
+                 out.marginsDegree.data());
     ScrewT<double> screw;
     screwParametersT(frame_, tipsNow, d, screw);
     copyDisplacement(d, screw, out.displacement);

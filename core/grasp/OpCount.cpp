@@ -111,7 +111,7 @@ std::vector<StageCount> measureOperationCounts() {
     rows.push_back({"diagnostics", count([&] {
                         rotationAxisT(d);
                         C mn[3], md[3];
-                        diagnosticsT(m, in.finalForce, n, d, mn, md);
+                        diagnosticsT(m, fm, fg, in.k, n, d, mn, md);
                         ScrewT<C> sc;
                         screwParametersT(m, general, d, sc);
                         (void)rigidityResidualT(m, d.body);

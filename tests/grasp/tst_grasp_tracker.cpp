@@ -1,6 +1,7 @@
 // GraspTracker::update: properties on random grasps, displacement cases,
 // manipulation force against a dense pseudo-inverse, k against a search.
 #include "GraspTestUtil.h"
+#include "grasp/DiagnosticsT.h"
 #include "grasp/GraspModel.h"
 
 #include <Eigen/QR>
@@ -208,6 +209,39 @@ private slots:
                                         .arg(i).arg(bad).arg(int(s.failure)).arg(s.failingFinger)));
                 if (!std::isfinite(bad)) QVERIFY(!s.feasible);
             }
+    }
+
+    void marginsExactForNearlyNormalForces() {
+        // A final force whose tangential part is 1e-9 of its normal part, in
+        // pieces fm + k fg, at three scales and in a tilted frame: the margin
+        // in newtons is mu fn - ft to round-off of the force (sqrt(|f|^2 -
+        // fn^2) gives ft = 0 here, an error of 1e-9 |f|), the margin in
+        // degrees atan(mu) - atan(ft / fn).
+        FrameModelT<double> m;
+        m.coneMu = 0.54;
+        DisplacementT<double> d;  // a translation: no angle lane
+        const Mat3 tilt = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+        for (double scale : {1e-3, 1.0, 1e4}) {
+            Triple fm, fg, n;
+            const double tangential[3] = {1e-9, 3e-12, 0.0};
+            for (int j = 0; j < 3; ++j) {
+                n[j] = tilt * Vec3(0, 0, 1);
+                fm[j] = tilt * Vec3(tangential[j] * scale + 0.25 * scale, 0, 0.5 * scale);
+                fg[j] = tilt * Vec3(-0.125 * scale, 0, 0.25 * scale);
+            }
+            const double k = 2.0;  // ff_j = (tangential_j, 0, 1) * scale
+            double mn[3], md[3];
+            diagnosticsT(m, fm, fg, k, n, d, mn, md);
+            for (int j = 0; j < 3; ++j) {
+                const double ft = tangential[j] * scale, fn = scale;
+                QVERIFY2(std::abs(mn[j] - (m.coneMu * fn - ft)) <= 4e-16 * scale,
+                         qPrintable(QString("scale %1 finger %2: margin %3 N, exact %4")
+                                        .arg(scale).arg(j).arg(mn[j], 0, 'g', 17).arg(m.coneMu * fn - ft, 0, 'g', 17)));
+                const double deg = (std::atan(m.coneMu) - std::atan(ft / fn)) * 180 / M_PI;
+                QVERIFY2(std::abs(md[j] - deg) <= 1e-13,
+                         qPrintable(QString("finger %1: %2 deg, exact %3").arg(j).arg(md[j], 0, 'g', 17).arg(deg, 0, 'g', 17)));
+            }
+        }
     }
 
     void forceLimitsAgainstSearchIncludingHighFriction() {
