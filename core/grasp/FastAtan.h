@@ -6,12 +6,16 @@
 // against std::atan2); NaN in, NaN out. Infinite arguments are not
 // supported (the tracker rejects non-finite input before any stage runs).
 //
-// Method: reduce to the octant, t = min(|y|, |x|) / max(|y|, |x|) in
-// [0, 1]; c = k/8 nearest to t; atan t = atan c + atan u with
-// u = (t - c) / (1 + t c), |u| <= 1/16, whose odd Taylor series to u^13 is
+// Method: reduce to the octant, num = min(|y|, |x|), den = max(|y|, |x|),
+// t = num / den in [0, 1]; c = k/8 nearest to t, found by comparing num with
+// den (2i - 1)/16 for i = 1..8 (no division: the index is off the longest
+// dependency chain); atan t = atan c + atan u with u = (num - c den) /
+// (den + c num), |u| <= 1/16, one division; its odd Taylor series to u^13 is
 // exact to 1e-18 relative (evaluated in Estrin's scheme, short dependency
 // chains); then off + sign atan t for the octant, with pi/2 and pi held as
-// two doubles. Selects by table and min/max, so no data-dependent branch.
+// two doubles. num and den below 2^-600 are scaled by 2^600 (exactly) first,
+// so subnormal arguments keep their precision. Selects by table, comparisons
+// and min/max, so no data-dependent branch.
 // fastAtan2x4 evaluates four of them (the tracker's three degree margins and
 // rotation angle) in two SSE2 registers, with the same operations and so the
 // same values (tested bit for bit in tst_grasp_lanes).
@@ -40,6 +44,9 @@ inline constexpr double kAtan[9] = {0.0,
                                     0.7853981633974483};
 inline constexpr double kPi = 3.141592653589793, kPiLo = 1.2246467991473532e-16;
 inline constexpr double kHalfPi = 1.5707963267948966, kHalfPiLo = 6.123233995736766e-17;
+/// (2i - 1)/16: t above it rounds to k >= i
+inline constexpr double kThreshold[8] = {1.0 / 16, 3.0 / 16, 5.0 / 16, 7.0 / 16, 9.0 / 16, 11.0 / 16, 13.0 / 16, 15.0 / 16};
+inline constexpr double kTiny = 0x1p-600, kUnTiny = 0x1p600;
 }  // namespace fastatan
 
 inline double fastAtan2(double y, double x) {
@@ -51,12 +58,15 @@ inline double fastAtan2(double y, double x) {
     const double ax = std::fabs(x), ay = std::fabs(y);
     const int o = 2 * int(ay > ax) + int(std::signbit(x));
     // std::min (std::max) keeps its first argument when the second is NaN:
-    // num carries a NaN in y, den one in x, so t is NaN if either is
+    // num carries a NaN in y, den one in x, so u is NaN if either is
     const double num = std::min(ay, ax), den = std::max(ax, ay);
-    const double t = num / std::max(den, std::numeric_limits<double>::min());  // both zero: t = 0
-    const int k = int(std::min(1.0, t) * 8 + 0.5);  // a NaN t picks k = 8; u stays NaN
+    const double scale = den < kTiny ? kUnTiny : 1.0;
+    const double ns = num * scale, ds = den * scale;
+    int k = 0;  // round(8 t); 0 for a NaN (no comparison holds) or both zero
+    for (int i = 1; i <= 8; ++i) k += int(ns > ds * kThreshold[i - 1]);
     const double c = k * 0.125;
-    const double u = (t - c) / (1 + t * c);
+    // both zero: 0 / DBL_MIN = 0
+    const double u = (ns - c * ds) / std::max(ds + c * ns, std::numeric_limits<double>::min());
     const double z = u * u, z2 = z * z, z4 = z2 * z2;
     const double p = (-1.0 / 3 + z * (1.0 / 5)) + z2 * (-1.0 / 7 + z * (1.0 / 9)) + z4 * (-1.0 / 11 + z * (1.0 / 13));
     const double a = kAtan[k] + (u + (u * z) * p);
@@ -85,11 +95,18 @@ inline __m128d atan2Pair(__m128d y, __m128d x) {
         _mm_shuffle_epi32(_mm_srai_epi32(_mm_castpd_si128(x), 31), _MM_SHUFFLE(3, 3, 1, 1)));
     const __m128d num = _mm_min_pd(ax, ay);  // std::min(ay, ax)
     const __m128d den = _mm_max_pd(ay, ax);  // std::max(ax, ay)
-    const __m128d t = _mm_div_pd(num, _mm_max_pd(_mm_set1_pd(std::numeric_limits<double>::min()), den));
-    const __m128i k = _mm_cvttpd_epi32(
-        _mm_add_pd(_mm_mul_pd(_mm_min_pd(t, one), _mm_set1_pd(8.0)), _mm_set1_pd(0.5)));  // std::min(1.0, t)
-    const __m128d c = _mm_mul_pd(_mm_cvtepi32_pd(k), _mm_set1_pd(0.125));
-    const __m128d u = _mm_div_pd(_mm_sub_pd(t, c), _mm_add_pd(one, _mm_mul_pd(t, c)));
+    const __m128d tiny = _mm_cmplt_pd(den, _mm_set1_pd(kTiny));
+    const __m128d scale = _mm_or_pd(_mm_and_pd(tiny, _mm_set1_pd(kUnTiny)), _mm_andnot_pd(tiny, one));
+    const __m128d ns = _mm_mul_pd(num, scale), ds = _mm_mul_pd(den, scale);
+    // c = k/8 as the sum of 1/8 for every threshold the ratio passes
+    __m128d c = _mm_setzero_pd();
+    for (int i = 0; i < 8; ++i)
+        c = _mm_add_pd(c, _mm_and_pd(_mm_cmpgt_pd(ns, _mm_mul_pd(ds, _mm_set1_pd(kThreshold[i]))),
+                                     _mm_set1_pd(0.125)));
+    const __m128i k = _mm_cvttpd_epi32(_mm_mul_pd(c, _mm_set1_pd(8.0)));
+    const __m128d u = _mm_div_pd(_mm_sub_pd(ns, _mm_mul_pd(c, ds)),
+                                 _mm_max_pd(_mm_set1_pd(std::numeric_limits<double>::min()),
+                                            _mm_add_pd(ds, _mm_mul_pd(c, ns))));
     const __m128d z = _mm_mul_pd(u, u), z2 = _mm_mul_pd(z, z), z4 = _mm_mul_pd(z2, z2);
     auto lin = [&](double a, double b) { return _mm_add_pd(_mm_set1_pd(a), _mm_mul_pd(z, _mm_set1_pd(b))); };
     const __m128d p = _mm_add_pd(_mm_add_pd(lin(-1.0 / 3, 1.0 / 5), _mm_mul_pd(z2, lin(-1.0 / 7, 1.0 / 9))),

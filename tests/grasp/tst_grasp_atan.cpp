@@ -41,6 +41,20 @@ private slots:
         qInfo("largest difference to std::atan2: %lld ulp", static_cast<long long>(worst));
     }
 
+    void subnormalArgumentsKeepTheirPrecision() {
+        // Below 2^-600 the octant ratio is formed from arguments scaled by
+        // 2^600; a floor at DBL_MIN would turn atan2(1e-310, 2e-310) into
+        // atan(0.0045).
+        std::mt19937 g(5);
+        std::uniform_real_distribution<double> u(-1, 1), e(-323, -290);
+        for (int i = 0; i < 200000; ++i) {
+            const double y = u(g) * std::pow(10.0, e(g)), x = (i % 3 == 0 ? u(g) : u(g) * std::pow(10.0, e(g)));
+            const int64_t d = ulps(fastAtan2(y, x), std::atan2(y, x));
+            if (d > 2) QFAIL(qPrintable(QString("atan2(%1, %2): %3 ulp").arg(y, 0, 'g', 17).arg(x, 0, 'g', 17).arg(d)));
+        }
+        QCOMPARE(fastAtan2(1e-310, 2e-310), std::atan2(1e-310, 2e-310));
+    }
+
     void tableIsCorrectlyRounded() {
         for (int k = 0; k <= 8; ++k) QCOMPARE(fastAtan2(k, 8), std::atan2(double(k), 8.0));
     }
