@@ -6,16 +6,17 @@
 // against std::atan2); NaN in, NaN out. Infinite arguments are not
 // supported (the tracker rejects non-finite input before any stage runs).
 //
-// Method: reduce to the octant, num = min(|y|, |x|), den = max(|y|, |x|),
-// t = num / den in [0, 1]; c = k/8 nearest to t, found by comparing num with
-// den (2i - 1)/16 for i = 1..8 (no division: the index is off the longest
-// dependency chain); atan t = atan c + atan u with u = (num - c den) /
-// (den + c num), |u| <= 1/16, one division; its odd Taylor series to u^13 is
+// Method: reduce to the octant, t = min(|y|, |x|) / max(|y|, |x|) in
+// [0, 1]; c = k/8 nearest to t; atan t = atan c + atan u with
+// u = (t - c) / (1 + t c), |u| <= 1/16, whose odd Taylor series to u^13 is
 // exact to 1e-18 relative (evaluated in Estrin's scheme, short dependency
 // chains); then off + sign atan t for the octant, with pi/2 and pi held as
-// two doubles. num and den below 2^-600 are scaled by 2^600 (exactly) first,
-// so subnormal arguments keep their precision. Selects by table, comparisons
-// and min/max, so no data-dependent branch.
+// two doubles. Both magnitudes are scaled by 2^600 (exactly) when the larger
+// is below 2^-600, so that subnormal arguments keep their ratio (a floor at
+// DBL_MIN made atan2(1e-310, 2e-310) atan(0.0045)). Selects by table and
+// min/max, so no data-dependent branch. (Finding k by comparing min with
+// max (2i - 1)/16, without the first division, measured no faster and took
+// 100 more instructions per update.)
 // fastAtan2x4 evaluates four of them (the tracker's three degree margins and
 // rotation angle) in two SSE2 registers, with the same operations and so the
 // same values (tested bit for bit in tst_grasp_lanes).
@@ -44,8 +45,6 @@ inline constexpr double kAtan[9] = {0.0,
                                     0.7853981633974483};
 inline constexpr double kPi = 3.141592653589793, kPiLo = 1.2246467991473532e-16;
 inline constexpr double kHalfPi = 1.5707963267948966, kHalfPiLo = 6.123233995736766e-17;
-/// (2i - 1)/16: t above it rounds to k >= i
-inline constexpr double kThreshold[8] = {1.0 / 16, 3.0 / 16, 5.0 / 16, 7.0 / 16, 9.0 / 16, 11.0 / 16, 13.0 / 16, 15.0 / 16};
 inline constexpr double kTiny = 0x1p-600, kUnTiny = 0x1p600;
 }  // namespace fastatan
 
@@ -62,11 +61,10 @@ inline double fastAtan2(double y, double x) {
     const double num = std::min(ay, ax), den = std::max(ax, ay);
     const double scale = den < kTiny ? kUnTiny : 1.0;
     const double ns = num * scale, ds = den * scale;
-    int k = 0;  // round(8 t); 0 for a NaN (no comparison holds) or both zero
-    for (int i = 1; i <= 8; ++i) k += int(ns > ds * kThreshold[i - 1]);
+    const double t = ns / std::max(ds, std::numeric_limits<double>::min());  // both zero: t = 0
+    const int k = int(std::min(1.0, t) * 8 + 0.5);  // a NaN t picks k = 8; u stays NaN
     const double c = k * 0.125;
-    // both zero: 0 / DBL_MIN = 0
-    const double u = (ns - c * ds) / std::max(ds + c * ns, std::numeric_limits<double>::min());
+    const double u = (t - c) / (1 + t * c);
     const double z = u * u, z2 = z * z, z4 = z2 * z2;
     const double p = (-1.0 / 3 + z * (1.0 / 5)) + z2 * (-1.0 / 7 + z * (1.0 / 9)) + z4 * (-1.0 / 11 + z * (1.0 / 13));
     const double a = kAtan[k] + (u + (u * z) * p);
@@ -98,15 +96,11 @@ inline __m128d atan2Pair(__m128d y, __m128d x) {
     const __m128d tiny = _mm_cmplt_pd(den, _mm_set1_pd(kTiny));
     const __m128d scale = _mm_or_pd(_mm_and_pd(tiny, _mm_set1_pd(kUnTiny)), _mm_andnot_pd(tiny, one));
     const __m128d ns = _mm_mul_pd(num, scale), ds = _mm_mul_pd(den, scale);
-    // c = k/8 as the sum of 1/8 for every threshold the ratio passes
-    __m128d c = _mm_setzero_pd();
-    for (int i = 0; i < 8; ++i)
-        c = _mm_add_pd(c, _mm_and_pd(_mm_cmpgt_pd(ns, _mm_mul_pd(ds, _mm_set1_pd(kThreshold[i]))),
-                                     _mm_set1_pd(0.125)));
-    const __m128i k = _mm_cvttpd_epi32(_mm_mul_pd(c, _mm_set1_pd(8.0)));
-    const __m128d u = _mm_div_pd(_mm_sub_pd(ns, _mm_mul_pd(c, ds)),
-                                 _mm_max_pd(_mm_set1_pd(std::numeric_limits<double>::min()),
-                                            _mm_add_pd(ds, _mm_mul_pd(c, ns))));
+    const __m128d t = _mm_div_pd(ns, _mm_max_pd(_mm_set1_pd(std::numeric_limits<double>::min()), ds));
+    const __m128i k = _mm_cvttpd_epi32(
+        _mm_add_pd(_mm_mul_pd(_mm_min_pd(t, one), _mm_set1_pd(8.0)), _mm_set1_pd(0.5)));  // std::min(1.0, t)
+    const __m128d c = _mm_mul_pd(_mm_cvtepi32_pd(k), _mm_set1_pd(0.125));
+    const __m128d u = _mm_div_pd(_mm_sub_pd(t, c), _mm_add_pd(one, _mm_mul_pd(t, c)));
     const __m128d z = _mm_mul_pd(u, u), z2 = _mm_mul_pd(z, z), z4 = _mm_mul_pd(z2, z2);
     auto lin = [&](double a, double b) { return _mm_add_pd(_mm_set1_pd(a), _mm_mul_pd(z, _mm_set1_pd(b))); };
     const __m128d p = _mm_add_pd(_mm_add_pd(lin(-1.0 / 3, 1.0 / 5), _mm_mul_pd(z2, lin(-1.0 / 7, 1.0 / 9))),
