@@ -1,6 +1,7 @@
 // The inline atan2 of the per-frame diagnostics (grasp/FastAtan.h) against
 // std::atan2: at most 2 ulp apart over every quadrant and scale, the same
 // signed zeros and axes, NaN propagated.
+#include "UlpUtil.h"
 #include "grasp/FastAtan.h"
 
 #include <QtTest>
@@ -10,18 +11,7 @@
 #include <random>
 
 using namespace trigrasp::grasp;
-
-namespace {
-
-int64_t ordered(double d) {  // doubles as integers in the order of their values
-    int64_t i;
-    std::memcpy(&i, &d, sizeof i);
-    return i < 0 ? std::numeric_limits<int64_t>::min() - i : i;
-}
-
-int64_t ulps(double a, double b) { return std::abs(ordered(a) - ordered(b)); }
-
-}  // namespace
+using trigrasp::grasp::test::ulps;
 
 class TestGraspAtan : public QObject {
     Q_OBJECT

@@ -4,6 +4,7 @@
 // lowerBoundK, bit for bit, in every lane, with signed zeros and NaN. (With
 // contracted multiply-adds the packed and scalar code may round differently;
 // then the atan2 lanes are held to 2 ulp of std::atan2 instead.)
+#include "UlpUtil.h"
 #include "grasp/FastAtan.h"
 #include "grasp/ForceStagesT.h"
 
@@ -15,14 +16,9 @@
 #include <vector>
 
 using namespace trigrasp::grasp;
+using trigrasp::grasp::test::ulps;
 
 namespace {
-
-int64_t ordered(double d) {  // doubles as integers in the order of their values
-    int64_t i;
-    std::memcpy(&i, &d, sizeof i);
-    return i < 0 ? std::numeric_limits<int64_t>::min() - i : i;
-}
 
 /// Same bits, or both NaN.
 bool same(double a, double b) {
@@ -67,7 +63,7 @@ private slots:
                 const double want = kBitExact ? fastAtan2(y[l], x[l]) : std::atan2(y[l], x[l]);
                 const bool ok = kBitExact ? same(r[l], want)
                                           : (std::isnan(want) ? std::isnan(r[l])
-                                                              : std::abs(ordered(r[l]) - ordered(want)) <= 2);
+                                                              : ulps(r[l], want) <= 2);
                 if (!ok)
                     QFAIL(qPrintable(QString("lane %1: atan2(%2, %3) = %4, scalar %5")
                                          .arg(l).arg(show(y[l]), show(x[l]), show(r[l]), show(want))));
