@@ -41,7 +41,8 @@ void diagnosticsT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, S
         y[j] = mn[j];
         x[j] = xs[j];
     }
-    const bool quaternion = d.kind != DisplacementCase::Translation && d.kind != DisplacementCase::Triad;
+    const bool quaternion =
+        d.kind != DisplacementCase::Translation && d.kind != DisplacementCase::Triad;
     y[3] = quaternion ? d.qnorm : S(0);
     x[3] = quaternion ? d.qw : S(1);
     fastAtan2x4(y, x, r);

@@ -4,16 +4,16 @@
 // lowerBoundK, bit for bit, in every lane, with signed zeros and NaN. (With
 // contracted multiply-adds the packed and scalar code may round differently;
 // then the atan2 lanes are held to 2 ulp of std::atan2 instead.)
-#include "UlpUtil.h"
-#include "grasp/FastAtan.h"
-#include "grasp/ForceStagesT.h"
-
 #include <QtTest>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
+
+#include "UlpUtil.h"
+#include "grasp/FastAtan.h"
+#include "grasp/ForceStagesT.h"
 
 using namespace trigrasp::grasp;
 using trigrasp::grasp::test::ulps;
@@ -44,8 +44,10 @@ private slots:
         std::uniform_real_distribution<double> u(-1, 1), e(-30, 30);
         const double nan = std::numeric_limits<double>::quiet_NaN();
         // special values first, then random ones, near octant edges and table points too
-        std::vector<double> ys = {0.0, -0.0, 1.0, -1.0, 0.0, -0.0, 1e-300, -1e300, nan, 1.0, 3.0, -3.0, 1e-310, -3e-320};
-        std::vector<double> xs = {0.0, 0.0, -0.0, -0.0, 1.0, -1.0, -1e-300, 1e300, 1.0, nan, 3.0, -3.0, 2e-310, -2e-320};
+        std::vector<double> ys = {0.0,    -0.0, 1.0, -1.0, 0.0,  -0.0,   1e-300,
+                                  -1e300, nan,  1.0, 3.0,  -3.0, 1e-310, -3e-320};
+        std::vector<double> xs = {0.0,   0.0, -0.0, -0.0, 1.0,  -1.0,   -1e-300,
+                                  1e300, 1.0, nan,  3.0,  -3.0, 2e-310, -2e-320};
         for (int i = 0; i < 400000; ++i) {
             double y = u(g) * std::pow(10.0, e(g)), x = u(g) * std::pow(10.0, e(g));
             if (i % 4 == 1) x = y * (1 + 1e-3 * u(g));
@@ -61,12 +63,13 @@ private slots:
             fastAtan2x4(y, x, r);
             for (int l = 0; l < 4; ++l) {
                 const double want = kBitExact ? fastAtan2(y[l], x[l]) : std::atan2(y[l], x[l]);
-                const bool ok = kBitExact ? same(r[l], want)
-                                          : (std::isnan(want) ? std::isnan(r[l])
-                                                              : ulps(r[l], want) <= 2);
+                const bool ok = kBitExact
+                                    ? same(r[l], want)
+                                    : (std::isnan(want) ? std::isnan(r[l]) : ulps(r[l], want) <= 2);
                 if (!ok)
                     QFAIL(qPrintable(QString("lane %1: atan2(%2, %3) = %4, scalar %5")
-                                         .arg(l).arg(show(y[l]), show(x[l]), show(r[l]), show(want))));
+                                         .arg(l)
+                                         .arg(show(y[l]), show(x[l]), show(r[l]), show(want))));
             }
         }
     }
@@ -75,11 +78,14 @@ private slots:
         std::mt19937 g(11);
         std::uniform_real_distribution<double> u(-1, 1), e(-12, 12);
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        struct C { double c0, c1, c2; };
+        struct C {
+            double c0, c1, c2;
+        };
         // c0 < 0 always (fg inside its cone); c1 of both signs and both zeros;
         // c2 of both signs; discriminants rounding below zero; NaN
-        std::vector<C> cs = {{-1, 0.0, 0}, {-1, -0.0, 0}, {-1, 0.0, 2}, {-1, -0.0, -2}, {-2, 3, 4.5},
-                             {-1, nan, 1}, {-1, 1, nan}, {nan, 1, 1},   {-1e-300, 1e-300, -1e-300}};
+        std::vector<C> cs = {{-1, 0.0, 0},   {-1, -0.0, 0}, {-1, 0.0, 2},
+                             {-1, -0.0, -2}, {-2, 3, 4.5},  {-1, nan, 1},
+                             {-1, 1, nan},   {nan, 1, 1},   {-1e-300, 1e-300, -1e-300}};
         for (int i = 0; i < 300000; ++i) {
             const double s = std::pow(10.0, e(g));
             const double c0 = -std::abs(u(g)) * s, c1 = u(g) * s, c2 = u(g) * s;
@@ -95,12 +101,14 @@ private slots:
             for (int l = 0; l < 3; ++l) {
                 const double want = lowerBoundK(c0[l], c1[l], c2[l]);
                 const bool ok = kBitExact ? same(a[l], want)
-                                          : (std::isnan(want) ? std::isnan(a[l])
-                                                              : std::abs(a[l] - want) <= 1e-14 * std::abs(want));
+                                          : (std::isnan(want)
+                                                 ? std::isnan(a[l])
+                                                 : std::abs(a[l] - want) <= 1e-14 * std::abs(want));
                 if (!ok)
-                    QFAIL(qPrintable(QString("lane %1: a(%2, %3, %4) = %5, scalar %6")
-                                         .arg(l)
-                                         .arg(show(c0[l]), show(c1[l]), show(c2[l]), show(a[l]), show(want))));
+                    QFAIL(qPrintable(
+                        QString("lane %1: a(%2, %3, %4) = %5, scalar %6")
+                            .arg(l)
+                            .arg(show(c0[l]), show(c1[l]), show(c2[l]), show(a[l]), show(want))));
             }
         }
     }
