@@ -11,11 +11,12 @@
 // u = (t - c) / (1 + t c), |u| <= 1/16, whose odd Taylor series to u^13 is
 // exact to 1e-18 relative (evaluated in Estrin's scheme, short dependency
 // chains); then off + sign atan t for the octant, with pi/2 and pi held as
-// two doubles. Both magnitudes are scaled by 2^600 (exactly) when the larger
-// is below 2^-600, so that subnormal arguments keep their ratio (a floor at
-// DBL_MIN made atan2(1e-310, 2e-310) atan(0.0045)). Selects by table and
-// min/max, so no data-dependent branch. (Finding k by comparing min with
-// max (2i - 1)/16, without the first division, measured no faster and took
+// two doubles. c is found by rounding 8t with the 2^52 trick and u is
+// formed from 8t, which keeps int conversions and a scaling off the longest
+// dependency chain. Selects by table and min/max, so no data-dependent
+// branch. (t used to be num / max(den, DBL_MIN), which turned
+// atan2(1e-310, 2e-310) into atan(0.0045); finding k by comparing num with
+// den (2i - 1)/16, without the first division, measured no faster and took
 // 100 more instructions per update.)
 // fastAtan2x4 evaluates four of them (the tracker's three degree margins and
 // rotation angle) in two SSE2 registers, with the same operations and so the
@@ -45,7 +46,7 @@ inline constexpr double kAtan[9] = {0.0,
                                     0.7853981633974483};
 inline constexpr double kPi = 3.141592653589793, kPiLo = 1.2246467991473532e-16;
 inline constexpr double kHalfPi = 1.5707963267948966, kHalfPiLo = 6.123233995736766e-17;
-inline constexpr double kTiny = 0x1p-600, kUnTiny = 0x1p600;
+inline constexpr double kRound = 0x1p52;  ///< (x + 2^52) - 2^52 is x rounded to an integer, 0 <= x < 2^52
 }  // namespace fastatan
 
 inline double fastAtan2(double y, double x) {
@@ -59,12 +60,17 @@ inline double fastAtan2(double y, double x) {
     // std::min (std::max) keeps its first argument when the second is NaN:
     // num carries a NaN in y, den one in x, so u is NaN if either is
     const double num = std::min(ay, ax), den = std::max(ax, ay);
-    const double scale = den < kTiny ? kUnTiny : 1.0;
-    const double ns = num * scale, ds = den * scale;
-    const double t = ns / std::max(ds, std::numeric_limits<double>::min());  // both zero: t = 0
-    const int k = int(std::min(1.0, t) * 8 + 0.5);  // a NaN t picks k = 8; u stays NaN
-    const double c = k * 0.125;
-    const double u = (t - c) / (1 + t * c);
+    // IEEE division is correctly rounded for subnormal arguments too; both
+    // zero (0/0) gives t = 0, a NaN beside a zero stays NaN
+    const double q = num / den;
+    const double t = (num == 0.0) & (den == 0.0) ? 0.0 : q;
+    // c = k/8 nearest to t, kept as c8 = 8c = round(8t) (adding and taking
+    // away 2^52 rounds to an integer): u = (t - c)/(1 + t c) =
+    // (8t - c8)/(8 + t c8), the same value, as the factor 8 is exact
+    const double t8 = t * 8;
+    const double c8 = (t8 + kRound) - kRound;
+    const int k = int(std::min(8.0, c8));  // a NaN t picks k = 8; u stays NaN
+    const double u = (t8 - c8) / (8 + t * c8);
     const double z = u * u, z2 = z * z, z4 = z2 * z2;
     const double p = (-1.0 / 3 + z * (1.0 / 5)) + z2 * (-1.0 / 7 + z * (1.0 / 9)) + z4 * (-1.0 / 11 + z * (1.0 / 13));
     const double a = kAtan[k] + (u + (u * z) * p);
@@ -85,7 +91,7 @@ namespace fastatan {
 /// of tables. minpd/maxpd return their second operand when either is NaN,
 /// so the operands are ordered to keep std::min/std::max's NaN behaviour.
 inline __m128d atan2Pair(__m128d y, __m128d x) {
-    const __m128d signBit = _mm_set1_pd(-0.0), one = _mm_set1_pd(1.0);
+    const __m128d signBit = _mm_set1_pd(-0.0);
     const __m128d ax = _mm_andnot_pd(signBit, x), ay = _mm_andnot_pd(signBit, y);
     const __m128d steep = _mm_cmpgt_pd(ay, ax);  // |y| > |x|
     // x's sign bit spread over its lane: the high dword's sign, shifted and copied
@@ -93,14 +99,14 @@ inline __m128d atan2Pair(__m128d y, __m128d x) {
         _mm_shuffle_epi32(_mm_srai_epi32(_mm_castpd_si128(x), 31), _MM_SHUFFLE(3, 3, 1, 1)));
     const __m128d num = _mm_min_pd(ax, ay);  // std::min(ay, ax)
     const __m128d den = _mm_max_pd(ay, ax);  // std::max(ax, ay)
-    const __m128d tiny = _mm_cmplt_pd(den, _mm_set1_pd(kTiny));
-    const __m128d scale = _mm_or_pd(_mm_and_pd(tiny, _mm_set1_pd(kUnTiny)), _mm_andnot_pd(tiny, one));
-    const __m128d ns = _mm_mul_pd(num, scale), ds = _mm_mul_pd(den, scale);
-    const __m128d t = _mm_div_pd(ns, _mm_max_pd(_mm_set1_pd(std::numeric_limits<double>::min()), ds));
-    const __m128i k = _mm_cvttpd_epi32(
-        _mm_add_pd(_mm_mul_pd(_mm_min_pd(t, one), _mm_set1_pd(8.0)), _mm_set1_pd(0.5)));  // std::min(1.0, t)
-    const __m128d c = _mm_mul_pd(_mm_cvtepi32_pd(k), _mm_set1_pd(0.125));
-    const __m128d u = _mm_div_pd(_mm_sub_pd(t, c), _mm_add_pd(one, _mm_mul_pd(t, c)));
+    const __m128d eight = _mm_set1_pd(8.0), round = _mm_set1_pd(kRound);
+    const __m128d zero = _mm_setzero_pd();
+    const __m128d bothZero = _mm_and_pd(_mm_cmpeq_pd(num, zero), _mm_cmpeq_pd(den, zero));
+    const __m128d t = _mm_andnot_pd(bothZero, _mm_div_pd(num, den));  // 0/0: 0
+    const __m128d t8 = _mm_mul_pd(t, eight);
+    const __m128d c8 = _mm_sub_pd(_mm_add_pd(t8, round), round);
+    const __m128i k = _mm_cvttpd_epi32(_mm_min_pd(c8, eight));  // std::min(8.0, c8)
+    const __m128d u = _mm_div_pd(_mm_sub_pd(t8, c8), _mm_add_pd(eight, _mm_mul_pd(t, c8)));
     const __m128d z = _mm_mul_pd(u, u), z2 = _mm_mul_pd(z, z), z4 = _mm_mul_pd(z2, z2);
     auto lin = [&](double a, double b) { return _mm_add_pd(_mm_set1_pd(a), _mm_mul_pd(z, _mm_set1_pd(b))); };
     const __m128d p = _mm_add_pd(_mm_add_pd(lin(-1.0 / 3, 1.0 / 5), _mm_mul_pd(z2, lin(-1.0 / 7, 1.0 / 9))),

@@ -57,8 +57,10 @@ private slots:
                 QVERIFY2(ulps(a, b) <= 2 && std::signbit(a) == std::signbit(b),
                          qPrintable(QString("atan2(%1, %2) = %3, std %4").arg(y).arg(x).arg(a).arg(b)));
             }
-        QVERIFY(std::isnan(fastAtan2(nan, 1.0)));
-        QVERIFY(std::isnan(fastAtan2(1.0, nan)));
+        for (double other : {1.0, 0.0, -0.0, -1e-310}) {
+            QVERIFY(std::isnan(fastAtan2(nan, other)));
+            QVERIFY(std::isnan(fastAtan2(other, nan)));
+        }
     }
 };
 
