@@ -1,14 +1,11 @@
 // trigrasp-cli collide --scene FILE: the colliding pairs of a scene (object
 // at its pose, fingers on their contacts) as JSON.
-#include "Command.h"
+#include "CliJson.h"
 
 #include "scene/CollisionWorld.h"
 #include "scene/MeshLoader.h"
 #include "scene/SceneIO.h"
 
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <cstdio>
 
 namespace {
@@ -17,7 +14,7 @@ using namespace trigrasp;
 
 constexpr const char* kUsage = "Usage: trigrasp-cli collide --scene FILE\n";
 
-QJsonArray vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+using cli::jsonVector;
 
 int run(const QStringList& args) {
     if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
@@ -40,13 +37,11 @@ int run(const QStringList& args) {
             list.append(QJsonObject{{"a", QString::fromStdString(scene::describe(p.a))},
                                     {"b", QString::fromStdString(scene::describe(p.b))},
                                     {"depth", p.depth},
-                                    {"point", vec(p.pointWorld)}});
+                                    {"point", jsonVector(p.pointWorld)}});
         const QJsonObject out{{"colliding", !pairs.empty()}, {"pairs", list}};
-        std::printf("%s", QJsonDocument(out).toJson(QJsonDocument::Indented).constData());
-        return cli::kOk;
+        return cli::printJson(out);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "trigrasp-cli collide: %s\n", e.what());
-        return cli::kBadInput;
+        return cli::reportError("collide", e);
     }
 }
 

@@ -1,21 +1,18 @@
 // trigrasp-cli mesh FILE [--units auto|mm|cm|m]: size, topology and mass
 // properties of a mesh as JSON (SI units after scaling; inertia about the
 // centre of mass for density 1 kg/m^3).
-#include "Command.h"
+#include "CliJson.h"
 
 #include "scene/MassProperties.h"
 #include "scene/MeshLoader.h"
 
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <cstdio>
 
 namespace {
 
 using namespace trigrasp;
 
-QJsonArray vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+using cli::jsonVector;
 
 int usage(const char* why) {
     std::fprintf(stderr, "trigrasp-cli mesh: %s\nUsage: trigrasp-cli mesh FILE [--units auto|mm|cm|m]\n", why);
@@ -48,7 +45,7 @@ int run(const QStringList& args) {
         const scene::MeshLoadResult r = scene::loadMesh(file.toStdString(), units);
         const scene::MassProperties p = scene::computeMassProperties(*r.mesh);
         QJsonArray inertia, warnings;
-        for (int row = 0; row < 3; ++row) inertia.append(vec(p.inertiaUnitDensity.row(row).transpose()));
+        for (int row = 0; row < 3; ++row) inertia.append(jsonVector(p.inertiaUnitDensity.row(row).transpose()));
         for (const auto& w : r.warnings) warnings.append(QString::fromStdString(w));
         for (const auto& w : p.warnings)
             if (!r.report.watertight() || w.find("not closed") == std::string::npos) warnings.append(QString::fromStdString(w));
@@ -56,20 +53,18 @@ int run(const QStringList& args) {
             {"file", file},
             {"triangles", static_cast<qint64>(r.mesh->triangles.size())},
             {"vertices", static_cast<qint64>(r.mesh->vertices.size())},
-            {"bounds", QJsonObject{{"min", vec(r.mesh->boundsMin)}, {"max", vec(r.mesh->boundsMax)}}},
+            {"bounds", QJsonObject{{"min", jsonVector(r.mesh->boundsMin)}, {"max", jsonVector(r.mesh->boundsMax)}}},
             {"watertight", r.mesh->watertight},
             {"volume", p.volume},
-            {"center_of_mass", vec(p.centerOfMass)},
+            {"center_of_mass", jsonVector(p.centerOfMass)},
             {"inertia", inertia},
             {"units", QString::fromStdString(r.units == scene::Units::Auto ? "custom" : scene::unitName(r.units))},
             {"units_guessed", r.unitsGuessed},
             {"scale", r.scale},
             {"warnings", warnings}};
-        std::printf("%s", QJsonDocument(out).toJson(QJsonDocument::Indented).constData());
-        return cli::kOk;
+        return cli::printJson(out);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "trigrasp-cli mesh: %s\n", e.what());
-        return cli::kBadInput;
+        return cli::reportError("mesh", e);
     }
 }
 

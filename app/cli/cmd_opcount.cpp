@@ -1,6 +1,6 @@
 // trigrasp-cli opcount: operation counts of the per-frame pipeline measured
 // on the counting scalar, beside the paper's Table 1.
-#include "Command.h"
+#include "CliJson.h"
 
 #include "grasp/OpCount.h"
 
@@ -48,8 +48,7 @@ int run(const QStringList& args) {
     try {
         rows = grasp::measureOperationCounts();
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "trigrasp-cli opcount: %s\n", e.what());
-        return kFailure;
+        return reportError("opcount", e, kFailure);
     }
     if (!json) { printTable(rows); return kOk; }
     QJsonObject project, paper;
@@ -60,8 +59,7 @@ int run(const QStringList& args) {
     QJsonObject root;
     root["project"] = project;
     root["paper"] = paper;
-    std::fputs(QJsonDocument(root).toJson(QJsonDocument::Indented).constData(), stdout);
-    return kOk;
+    return printJson(root);
 }
 
 const CommandRegistration kRegistration{{"opcount", "operation counts per stage vs the paper's Table 1", run}};

@@ -1,14 +1,11 @@
 // trigrasp-cli pick --mesh FILE [--units auto|mm|cm|m] --origin X Y Z
 //                   --direction X Y Z [--smooth]: the first surface point along
 // a ray (object frame, metres) with the inward normal, as JSON.
-#include "Command.h"
+#include "CliJson.h"
 
 #include "scene/MeshLoader.h"
 #include "scene/RayPicker.h"
 
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -20,7 +17,7 @@ using namespace trigrasp;
 constexpr const char* kUsage =
     "Usage: trigrasp-cli pick --mesh FILE [--units auto|mm|cm|m] --origin X Y Z --direction X Y Z [--smooth]\n";
 
-QJsonArray vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+using cli::jsonVector;
 
 struct BadInput {
     std::string why;
@@ -70,17 +67,16 @@ int run(const QStringList& args) {
         const auto hit = picker.pick(*origin, *direction, mode);
         QJsonObject out{{"hit", hit.has_value()}};
         if (hit) {
-            out["position"] = vec(hit->position);
-            out["normal"] = vec(hit->normalInward);
+            out["position"] = jsonVector(hit->position);
+            out["normal"] = jsonVector(hit->normalInward);
             out["triangle"] = static_cast<qint64>(hit->triangle);
             out["distance"] = hit->distance;
         }
-        std::printf("%s", QJsonDocument(out).toJson(QJsonDocument::Indented).constData());
-        return cli::kOk;
+        return cli::printJson(out);
     } catch (const BadInput& e) {
         std::fprintf(stderr, "trigrasp-cli pick: %s\n%s", e.why.c_str(), kUsage);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "trigrasp-cli pick: %s\n", e.what());
+        return cli::reportError("pick", e);
     }
     return cli::kBadInput;
 }
