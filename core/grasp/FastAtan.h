@@ -7,12 +7,12 @@
 // supported (the tracker rejects non-finite input before any stage runs).
 //
 // Method: reduce to the octant, t = min(|y|, |x|) / max(|y|, |x|) in
-// [0, 1]; c = k/8 nearest to t; atan t = atan c + atan u with
-// u = (t - c) / (1 + t c), |u| <= 1/16, whose odd Taylor series to u^13 is
+// [0, 1]; c = k/32 nearest to t; atan t = atan c + atan u with
+// u = (t - c) / (1 + t c), |u| <= 1/64, whose odd Taylor series to u^9 is
 // exact to 1e-18 relative (evaluated in Estrin's scheme, short dependency
 // chains); then off + sign atan t for the octant, with pi/2 and pi held as
-// two doubles. c is found by rounding 8t with the 2^52 trick and u is
-// formed from 8t, which keeps int conversions and a scaling off the longest
+// two doubles. c is found by rounding 32t with the 2^52 trick and u is
+// formed from 32t, which keeps int conversions and a scaling off the longest
 // dependency chain. Selects by table and min/max, so no data-dependent
 // branch. (t used to be num / max(den, DBL_MIN), which turned
 // atan2(1e-310, 2e-310) into atan(0.0045); finding k by comparing num with
@@ -34,16 +34,17 @@
 namespace trigrasp::grasp {
 
 namespace fastatan {
-// atan(k/8), k = 0..8, correctly rounded (checked against std::atan in the tests)
-inline constexpr double kAtan[9] = {0.0,
-                                    0.12435499454676144,
-                                    0.24497866312686414,
-                                    0.35877067027057225,
-                                    0.4636476090008061,
-                                    0.5585993153435624,
-                                    0.6435011087932844,
-                                    0.7188299996216245,
-                                    0.7853981633974483};
+// atan(k/32), k = 0..32, correctly rounded (checked against std::atan in the tests)
+inline constexpr double kAtan[33] = {
+    0.0, 0.031239833430268277, 0.06241880999595735, 0.09347678115858947,
+    0.12435499454676144, 0.15499674192394097, 0.18534794999569476, 0.21535769969773805,
+    0.24497866312686414, 0.2741674511196588, 0.3028848683749714, 0.3310960767041321,
+    0.35877067027057225, 0.38588266939807375, 0.4124104415973873, 0.43833655985795783,
+    0.4636476090008061, 0.48833395105640554, 0.5123894603107377, 0.5358112379604637,
+    0.5585993153435624, 0.5807563535676704, 0.6022873461349642, 0.6231993299340659,
+    0.6435011087932844, 0.6632029927060933, 0.6823165548747481, 0.7008544078844502,
+    0.7188299996216245, 0.7362574289814281, 0.7531512809621944, 0.7695264804056583,
+    0.7853981633974483};
 inline constexpr double kPi = 3.141592653589793, kPiLo = 1.2246467991473532e-16;
 inline constexpr double kHalfPi = 1.5707963267948966, kHalfPiLo = 6.123233995736766e-17;
 inline constexpr double kRound = 0x1p52;  ///< (x + 2^52) - 2^52 is x rounded to an integer, 0 <= x < 2^52
@@ -64,15 +65,15 @@ inline double fastAtan2(double y, double x) {
     // zero (0/0) gives t = 0, a NaN beside a zero stays NaN
     const double q = num / den;
     const double t = (num == 0.0) & (den == 0.0) ? 0.0 : q;
-    // c = k/8 nearest to t, kept as c8 = 8c = round(8t) (adding and taking
-    // away 2^52 rounds to an integer): u = (t - c)/(1 + t c) =
-    // (8t - c8)/(8 + t c8), the same value, as the factor 8 is exact
-    const double t8 = t * 8;
-    const double c8 = (t8 + kRound) - kRound;
-    const int k = int(std::min(8.0, c8));  // a NaN t picks k = 8; u stays NaN
-    const double u = (t8 - c8) / (8 + t * c8);
-    const double z = u * u, z2 = z * z, z4 = z2 * z2;
-    const double p = (-1.0 / 3 + z * (1.0 / 5)) + z2 * (-1.0 / 7 + z * (1.0 / 9)) + z4 * (-1.0 / 11 + z * (1.0 / 13));
+    // c = k/32 nearest to t, kept as c32 = 32c = round(32t) (adding and
+    // taking away 2^52 rounds to an integer): u = (t - c)/(1 + t c) =
+    // (32t - c32)/(32 + t c32), the same value, as the factor 32 is exact
+    const double t32 = t * 32;
+    const double c32 = (t32 + kRound) - kRound;
+    const int k = int(std::min(32.0, c32));  // a NaN t picks k = 32; u stays NaN
+    const double u = (t32 - c32) / (32 + t * c32);
+    const double z = u * u, z2 = z * z;
+    const double p = (-1.0 / 3 + z * (1.0 / 5)) + z2 * (-1.0 / 7 + z * (1.0 / 9));
     const double a = kAtan[k] + (u + (u * z) * p);
     return std::copysign((kOffHi[o] + kSign[o] * a) + kOffLo[o], y);
 }
@@ -99,18 +100,17 @@ inline __m128d atan2Pair(__m128d y, __m128d x) {
         _mm_shuffle_epi32(_mm_srai_epi32(_mm_castpd_si128(x), 31), _MM_SHUFFLE(3, 3, 1, 1)));
     const __m128d num = _mm_min_pd(ax, ay);  // std::min(ay, ax)
     const __m128d den = _mm_max_pd(ay, ax);  // std::max(ax, ay)
-    const __m128d eight = _mm_set1_pd(8.0), round = _mm_set1_pd(kRound);
+    const __m128d n32 = _mm_set1_pd(32.0), round = _mm_set1_pd(kRound);
     const __m128d zero = _mm_setzero_pd();
     const __m128d bothZero = _mm_and_pd(_mm_cmpeq_pd(num, zero), _mm_cmpeq_pd(den, zero));
     const __m128d t = _mm_andnot_pd(bothZero, _mm_div_pd(num, den));  // 0/0: 0
-    const __m128d t8 = _mm_mul_pd(t, eight);
-    const __m128d c8 = _mm_sub_pd(_mm_add_pd(t8, round), round);
-    const __m128i k = _mm_cvttpd_epi32(_mm_min_pd(c8, eight));  // std::min(8.0, c8)
-    const __m128d u = _mm_div_pd(_mm_sub_pd(t8, c8), _mm_add_pd(eight, _mm_mul_pd(t, c8)));
-    const __m128d z = _mm_mul_pd(u, u), z2 = _mm_mul_pd(z, z), z4 = _mm_mul_pd(z2, z2);
+    const __m128d t32 = _mm_mul_pd(t, n32);
+    const __m128d c32 = _mm_sub_pd(_mm_add_pd(t32, round), round);
+    const __m128i k = _mm_cvttpd_epi32(_mm_min_pd(c32, n32));  // std::min(32.0, c32)
+    const __m128d u = _mm_div_pd(_mm_sub_pd(t32, c32), _mm_add_pd(n32, _mm_mul_pd(t, c32)));
+    const __m128d z = _mm_mul_pd(u, u), z2 = _mm_mul_pd(z, z);
     auto lin = [&](double a, double b) { return _mm_add_pd(_mm_set1_pd(a), _mm_mul_pd(z, _mm_set1_pd(b))); };
-    const __m128d p = _mm_add_pd(_mm_add_pd(lin(-1.0 / 3, 1.0 / 5), _mm_mul_pd(z2, lin(-1.0 / 7, 1.0 / 9))),
-                                 _mm_mul_pd(z4, lin(-1.0 / 11, 1.0 / 13)));
+    const __m128d p = _mm_add_pd(lin(-1.0 / 3, 1.0 / 5), _mm_mul_pd(z2, lin(-1.0 / 7, 1.0 / 9)));
     const __m128d table = _mm_loadh_pd(_mm_load_sd(&kAtan[_mm_cvtsi128_si32(k)]),
                                        &kAtan[_mm_cvtsi128_si32(_mm_shuffle_epi32(k, 1))]);
     const __m128d a = _mm_add_pd(table, _mm_add_pd(u, _mm_mul_pd(_mm_mul_pd(u, z), p)));

@@ -23,7 +23,7 @@ private slots:
         for (int i = 0; i < 2000000; ++i) {
             double y = u(g) * std::pow(10.0, e(g)), x = u(g) * std::pow(10.0, e(g));
             if (i % 4 == 1) x = y * (1 + 1e-3 * u(g));  // near the diagonals and octant edges
-            if (i % 4 == 2) y = x * (0.125 * int(9 * std::abs(u(g))) + 1e-9 * u(g));  // near the table points
+            if (i % 4 == 2) y = x * (0.03125 * int(33 * std::abs(u(g))) + 1e-9 * u(g));  // near the table points
             const int64_t d = ulps(fastAtan2(y, x), std::atan2(y, x));
             worst = std::max(worst, d);
             if (d > 2) QFAIL(qPrintable(QString("atan2(%1, %2): %3 ulp").arg(y, 0, 'g', 17).arg(x, 0, 'g', 17).arg(d)));
@@ -46,7 +46,7 @@ private slots:
     }
 
     void tableIsCorrectlyRounded() {
-        for (int k = 0; k <= 8; ++k) QCOMPARE(fastAtan2(k, 8), std::atan2(double(k), 8.0));
+        for (int k = 0; k <= 32; ++k) QCOMPARE(fastAtan2(k, 32), std::atan2(double(k), 32.0));
     }
 
     void axesZerosAndNaN() {

@@ -51,7 +51,7 @@ private slots:
         for (int i = 0; i < 400000; ++i) {
             double y = u(g) * std::pow(10.0, e(g)), x = u(g) * std::pow(10.0, e(g));
             if (i % 4 == 1) x = y * (1 + 1e-3 * u(g));
-            if (i % 4 == 2) y = x * (0.125 * int(9 * std::abs(u(g))) + 1e-9 * u(g));
+            if (i % 4 == 2) y = x * (0.03125 * int(33 * std::abs(u(g))) + 1e-9 * u(g));
             ys.push_back(y);
             xs.push_back(x);
         }
