@@ -65,10 +65,12 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     }
     DisplacementT<double> d;
     displacementT(frame_, tipsNow, d);
-    // The forces first, then the display-only screw parameters and rigidity
-    // residual, which do not depend on them: the processor works on those
-    // while the margins' square roots and atan2 (the end of the forces'
-    // dependency chain) are still in flight.
+    // The forces and their margins first, then the display-only screw
+    // parameters and rigidity residual, which do not depend on them: the
+    // processor works on those while the margins' square roots and atan2
+    // (the end of the forces' dependency chain) are still in flight. The
+    // rotation axis comes before the margins, as the angle is the fourth lane
+    // of their atan2.
     manipulationForceT<double>(tipsNow, d.body, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
     graspForceT(frame_, d.body, d.rotation, out.graspForce, out.normals);
     internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, out);
