@@ -31,16 +31,16 @@ GraspTracker::GraspTracker(const GraspSpec& spec) : spec_(spec) {
 
 namespace {
 
-static_assert(sizeof(Triple) == 9 * sizeof(double), "the three tips are 9 contiguous doubles");
-
 bool allFinite(const Triple& tips, const Wrench& wrench) {
-    // x - x is 0 for a finite x and NaN for an infinite or NaN one, so the
-    // sum of those is 0 exactly when all 15 inputs are finite: packed
-    // subtractions and one test, where a classification per number took 90
-    // instructions. (The three tips are 9 contiguous doubles.)
-    const Eigen::Map<const Eigen::Array<double, 9, 1>> t(tips[0].data());
-    const auto w = wrench.array();
-    return (t - t).sum() + (w - w).sum() == 0.0;
+    // A classification of each number, combined with & rather than &&: one
+    // test at the end instead of 15 branches. No arithmetic, so the per-frame
+    // path does no floating-point work the operation counter cannot see
+    // (x - x sums took 60 fewer instructions but were uncounted).
+    bool ok = true;
+    for (const Vec3& t : tips)
+        for (int i = 0; i < 3; ++i) ok &= std::isfinite(t[i]);
+    for (int i = 0; i < 6; ++i) ok &= std::isfinite(wrench[i]);
+    return ok;
 }
 
 void copyDisplacement(const DisplacementT<double>& d, const ScrewT<double>& sc, Displacement& out) {
