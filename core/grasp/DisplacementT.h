@@ -8,7 +8,6 @@
 // same fingertip differences. See docs/algorithm.md.
 #pragma once
 
-#include "grasp/FastAtan.h"
 #include "grasp/FrameModel.h"
 #include "grasp/GraspTypes.h"
 

@@ -1,7 +1,7 @@
 // The inline atan2 of the per-frame diagnostics (grasp/FastAtan.h) against
 // std::atan2: at most 2 ulp apart over every quadrant and scale, the same
 // signed zeros and axes, NaN propagated.
-#include "UlpUtil.h"
+#include "AtanTestUtil.h"
 #include "grasp/FastAtan.h"
 
 #include <QtTest>
@@ -11,6 +11,7 @@
 #include <random>
 
 using namespace trigrasp::grasp;
+using trigrasp::grasp::test::atan2Arguments;
 using trigrasp::grasp::test::ulps;
 
 class TestGraspAtan : public QObject {
@@ -18,12 +19,9 @@ class TestGraspAtan : public QObject {
 private slots:
     void withinTwoUlpOfStdAtan2() {
         std::mt19937 g(31);
-        std::uniform_real_distribution<double> u(-1, 1), e(-30, 30);
         int64_t worst = 0;
         for (int i = 0; i < 2000000; ++i) {
-            double y = u(g) * std::pow(10.0, e(g)), x = u(g) * std::pow(10.0, e(g));
-            if (i % 4 == 1) x = y * (1 + 1e-3 * u(g));  // near the diagonals and octant edges
-            if (i % 4 == 2) y = x * (0.03125 * int(33 * std::abs(u(g))) + 1e-9 * u(g));  // near the table points
+            const auto [y, x] = atan2Arguments(g, i);
             const int64_t d = ulps(fastAtan2(y, x), std::atan2(y, x));
             worst = std::max(worst, d);
             if (d > 2) QFAIL(qPrintable(QString("atan2(%1, %2): %3 ulp").arg(y, 0, 'g', 17).arg(x, 0, 'g', 17).arg(d)));

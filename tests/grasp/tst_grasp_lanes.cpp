@@ -11,11 +11,12 @@
 #include <random>
 #include <vector>
 
-#include "UlpUtil.h"
+#include "AtanTestUtil.h"
 #include "grasp/FastAtan.h"
 #include "grasp/ForceStagesT.h"
 
 using namespace trigrasp::grasp;
+using trigrasp::grasp::test::atan2Arguments;
 using trigrasp::grasp::test::ulps;
 
 namespace {
@@ -41,7 +42,6 @@ class TestGraspLanes : public QObject {
 private slots:
     void atan2LanesMatchTheScalarFunction() {
         std::mt19937 g(7);
-        std::uniform_real_distribution<double> u(-1, 1), e(-30, 30);
         const double nan = std::numeric_limits<double>::quiet_NaN();
         // special values first, then random ones, near octant edges and table points too
         std::vector<double> ys = {0.0,    -0.0, 1.0, -1.0, 0.0,  -0.0,   1e-300,
@@ -49,9 +49,7 @@ private slots:
         std::vector<double> xs = {0.0,   0.0, -0.0, -0.0, 1.0,  -1.0,   -1e-300,
                                   1e300, 1.0, nan,  3.0,  -3.0, 2e-310, -2e-320, 0.0, nan, -0.0, nan};
         for (int i = 0; i < 400000; ++i) {
-            double y = u(g) * std::pow(10.0, e(g)), x = u(g) * std::pow(10.0, e(g));
-            if (i % 4 == 1) x = y * (1 + 1e-3 * u(g));
-            if (i % 4 == 2) y = x * (0.03125 * int(33 * std::abs(u(g))) + 1e-9 * u(g));
+            const auto [y, x] = atan2Arguments(g, i);
             ys.push_back(y);
             xs.push_back(x);
         }
