@@ -6,6 +6,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonParseError>
+#include <charconv>
+#include <algorithm>
 #include <cmath>
 
 namespace trigrasp::cli {
@@ -29,34 +31,160 @@ inline QString kind(const QJsonValue& v) {
     }
 }
 
-// QJsonDocument rejects NaN/Infinity literals and overflowing numbers such
-// as 1e999 only with a generic "illegal value"/"illegal number"; a scan of
-// the text outside strings names the problem first.
-inline void rejectNonFiniteLiterals(const QByteArray& text) {
-    bool inString = false;
-    for (qsizetype i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (inString) {
-            if (c == '\\') ++i;
-            else if (c == '"') inString = false;
-            continue;
+// A key as a one-line message shows it: control characters escaped, and cut
+// at 40 characters (a broken string can run on for pages).
+inline QString printable(const QString& key) {
+    QString out;
+    for (const QChar c : key.left(40)) {
+        if (c == '\n') out += "\\n";
+        else if (c.unicode() < 0x20 || c.unicode() == 0x7f)
+            out += QString("\\u%1").arg(c.unicode(), 4, 16, QChar('0'));
+        else out += c;
+    }
+    return key.size() > 40 ? out + "..." : out;
+}
+
+// A walk over the JSON text that knows, at each byte, the path of the value
+// there ("friction.mu0", "contacts[1].normal[2]"). QJsonDocument reports NaN
+// and Infinity literals and overflowing numbers such as 1e999 only as an
+// "illegal value" at an offset, and keeps one of two equal keys silently;
+// the walk names the field of each. It is trusted only where the text is
+// JSON: over a whole document QJsonDocument accepted (repeated keys), or up
+// to the offset where QJsonDocument stopped (literals, and the path of a
+// syntax error).
+class JsonWalk {
+public:
+    explicit JsonWalk(const QByteArray& text) : text_(text) {}
+
+    /// On a document QJsonDocument accepted: throws InputError for a key
+    /// given twice in one object.
+    void checkKeys() { walk(text_.size(), true); }
+
+    /// Where QJsonDocument stopped at `offset`: throws InputError if the
+    /// token there is a NaN or Infinity literal or a number out of a double's
+    /// range, else returns the path of the value at the offset ("document"
+    /// at the top).
+    QString pathAt(qsizetype offset) {
+        walk(offset + 1, false);
+        return path();
+    }
+
+private:
+    struct Level {
+        bool object = false;
+        QString key;          // object: the current key
+        qsizetype index = 0;  // array: the current index
+        QList<QString> keys;  // object: the keys seen so far
+        bool haveValue = false;
+    };
+
+    QString path() const {
+        QString p;
+        for (const Level& l : levels_) {
+            if (!l.haveValue) break;
+            if (l.object) p += (p.isEmpty() ? "" : ".") + printable(l.key);
+            else p += "[" + QString::number(l.index) + "]";
         }
-        if (c == '"') { inString = true; continue; }
-        const QByteArray rest = text.mid(i, 8).toLower();
-        if (rest.startsWith("nan") || rest.startsWith("inf") || rest.startsWith("-inf"))
-            fail("document", "expected finite JSON numbers, got a NaN/Infinity literal at byte " + QString::number(i));
-        if ((c >= '0' && c <= '9') || c == '-') {
-            qsizetype j = i;
-            while (j < text.size() && QByteArrayView("0123456789+-.eE").contains(text[j])) ++j;
-            const QByteArray token = text.mid(i, j - i);
-            bool ok = false;
-            const double v = token.toDouble(&ok);
-            if (!ok && token.size() > 1 && !std::isfinite(v))
-                fail("document", "expected finite JSON numbers, got the overflowing number " + QString(token) +
-                                     " at byte " + QString::number(i));
-            i = j - 1;
+        return p.isEmpty() ? QStringLiteral("document") : p;
+    }
+
+    // Reads a string starting at the opening quote; returns its raw text
+    // (escapes kept) and leaves i on the closing quote.
+    QString readString(qsizetype& i) const {
+        const qsizetype begin = ++i;
+        while (i < text_.size() && text_[i] != '"') i += text_[i] == '\\' ? 2 : 1;
+        return QString::fromUtf8(text_.mid(begin, i - begin));
+    }
+
+    void checkToken(const QByteArray& token) const {
+        const QByteArray lower = token.toLower();
+        const QByteArray bare = lower.startsWith('-') || lower.startsWith('+') ? lower.mid(1) : lower;
+        if (bare.startsWith("nan") || bare.startsWith("inf"))
+            fail(path(), "expected a finite number, got the literal " + QString(token));
+        if (token.isEmpty() || !(QByteArrayView("-0123456789").contains(token[0]))) return;
+        double v = 0;
+        const char* end = token.constData() + token.size();
+        const auto r = std::from_chars(token.constData(), end, v);
+        if (r.ec != std::errc::result_out_of_range) return;
+        if (overflows(token))
+            fail(path(), "expected a finite number, got " + QString(token) + ", beyond the largest double");
+        fail(path(), "expected a number a double can hold, got " + QString(token) + ", nearer to zero than the smallest double");
+    }
+
+    // Called when from_chars finds a number out of range: true for an
+    // overflow, false for an underflow (which reads as zero, as in
+    // QJsonDocument). Compares the power of ten of the leading digit with 0.
+    static bool overflows(const QByteArray& t) {
+        const qsizetype e = std::max(t.indexOf('e'), t.indexOf('E'));
+        const QByteArray mantissa = e < 0 ? t : t.left(e), exponent = e < 0 ? QByteArray() : t.mid(e + 1);
+        qsizetype point = mantissa.indexOf('.');
+        if (point < 0) point = mantissa.size();
+        for (qsizetype i = 0; i < mantissa.size(); ++i) {
+            if (mantissa[i] < '1' || mantissa[i] > '9') continue;
+            const qsizetype lead = i < point ? point - i - 1 : point - i;
+            bool ok = exponent.isEmpty();
+            const qlonglong x = ok ? 0 : exponent.toLongLong(&ok);
+            if (!ok) return !exponent.startsWith('-');  // an exponent beyond 64 bits
+            return lead + x > 0;
+        }
+        return false;  // all digits zero
+    }
+
+    static bool isTokenChar(char c) {
+        return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '+' || c == '-' ||
+               c == '.';
+    }
+
+    void walk(qsizetype stop, bool keys) {
+        levels_.clear();
+        for (qsizetype i = 0; i < text_.size() && i < stop; ++i) {
+            const char c = text_[i];
+            Level* top = levels_.isEmpty() ? nullptr : &levels_.last();
+            switch (c) {
+            case ' ': case '\t': case '\n': case '\r': break;
+            case '{': levels_.append(Level()); levels_.last().object = true; break;
+            case '[': levels_.append(Level()); levels_.last().haveValue = true; break;
+            case '}': case ']': if (top) levels_.removeLast(); break;
+            case ',':
+                if (top && top->object) top->haveValue = false;
+                else if (top) ++top->index;
+                break;
+            case ':': break;
+            case '"': {
+                const QString s = readString(i);
+                if (top && top->object && !top->haveValue) {
+                    top->key = s;
+                    top->haveValue = true;
+                    if (keys && top->keys.contains(s))
+                        fail(path(), "expected each key once in an object, got it twice");
+                    if (keys) top->keys.append(s);
+                }
+                break;
+            }
+            default: {
+                qsizetype j = i;
+                while (j < text_.size() && isTokenChar(text_[j]))
+                    ++j;
+                if (j == i) break;
+                checkToken(text_.mid(i, j - i));
+                i = j - 1;
+            }
+            }
         }
     }
+
+    const QByteArray& text_;
+    QList<Level> levels_;
+};
+
+// Line and column (from 1) of a byte offset, for syntax errors.
+inline QString lineColumn(const QByteArray& text, qsizetype offset) {
+    qsizetype line = 1, column = 1;
+    for (qsizetype i = 0; i < std::min(offset, text.size()); ++i) {
+        if (text[i] == '\n') { ++line; column = 1; }
+        else ++column;
+    }
+    return "line " + QString::number(line) + ", column " + QString::number(column);
 }
 
 inline double number(const QJsonValue& v, const QString& field) {
@@ -94,8 +222,18 @@ inline QJsonObject object(const QJsonValue& v, const QString& field) {
     return v.toObject();
 }
 
+// An unknown key is most often a misspelt one ("max_forces"): taken
+// silently, it would drop what the user meant to set.
+inline void onlyKeys(const QJsonObject& o, const QString& field, const QStringList& known) {
+    for (auto it = o.begin(); it != o.end(); ++it)
+        if (!known.contains(it.key()))
+            fail((field.isEmpty() ? "" : field + ".") + printable(it.key()),
+                 "expected one of the keys " + known.join(", ") + ", got an unknown key");
+}
+
 inline ProblemStep step(const QJsonValue& v, const QString& field) {
     const QJsonObject o = object(v, field);
+    onlyKeys(o, field, {"fingertips", "wrench"});
     ProblemStep s;
     s.fingertips = triple(o["fingertips"], field + ".fingertips", "3 fingertip positions [x,y,z]");
     const QJsonArray w = array(o["wrench"], field + ".wrench", 6, "an array of 6 numbers [Fx,Fy,Fz,Mx,My,Mz]");
@@ -107,18 +245,24 @@ inline ProblemStep step(const QJsonValue& v, const QString& field) {
 
 inline Problem parseProblem(const QByteArray& text) {
     using namespace detail_parse;
-    rejectNonFiniteLiterals(text);
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(text, &err);
-    if (err.error != QJsonParseError::NoError)
-        fail("document", "expected valid JSON, got " + err.errorString() + " at byte " + QString::number(err.offset));
+    if (err.error != QJsonParseError::NoError) {
+        const QString near = JsonWalk(text).pathAt(err.offset);
+        fail("document", "expected valid JSON, got " + err.errorString() + " at " + lineColumn(text, err.offset) +
+                             (near == "document" ? QString() : " (in " + near + ")"));
+    }
     if (!doc.isObject()) fail("document", "expected a JSON object");
+    JsonWalk(text).checkKeys();
     const QJsonObject root = doc.object();
     if (root["format"].toString() != "trigrasp.problem/1")
         fail("format", "expected \"trigrasp.problem/1\", got " +
-                           (root["format"].isString() ? "\"" + root["format"].toString() + "\"" : kind(root["format"])));
+                           (root["format"].isString() ? "\"" + printable(root["format"].toString()) + "\""
+                                                       : kind(root["format"])));
+    onlyKeys(root, "", {"format", "friction", "max_force", "contacts", "initial_grasp_force", "steps"});
     Problem p;
     const QJsonObject friction = object(root["friction"], "friction");
+    onlyKeys(friction, "friction", {"mu0", "safety_factor"});
     p.spec.friction.mu0 = number(friction["mu0"], "friction.mu0");
     p.spec.friction.safetyFactor = number(friction["safety_factor"], "friction.safety_factor");
     if (root.contains("max_force")) {
@@ -130,6 +274,7 @@ inline Problem parseProblem(const QByteArray& text) {
     for (int j = 0; j < 3; ++j) {
         const QString f = "contacts[" + QString::number(j) + "]";
         const QJsonObject c = object(contacts[j], f);
+        onlyKeys(c, f, {"position", "normal"});
         p.spec.contacts[j].position = vec3(c["position"], f + ".position");
         p.spec.contacts[j].normalInward = vec3(c["normal"], f + ".normal");
     }

@@ -1,6 +1,7 @@
 #include "grasp/GraspModel.h"
 
 #include <Eigen/Geometry>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -13,10 +14,7 @@ namespace {
 constexpr double kMinTriangleShape = 1e-6;
 
 std::string fmt(const Vec3& v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
-    return s.str();
+    return "[" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + "]";
 }
 
 void requireFinite(const Vec3& v, const std::string& field) {
@@ -33,6 +31,12 @@ Vec3 unitNormal(const Vec3& n, const std::string& field) {
 }
 
 }  // namespace
+
+std::string formatNumber(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
 
 double triangleShape(const Triple& p) {
     const Vec3 a = p[1] - p[0], b = p[2] - p[0], c = p[2] - p[1];
@@ -54,15 +58,15 @@ void checkNonCollinear(const Triple& p, const char* field) {
 Triple validatedNormals(const GraspSpec& spec) {
     const double mu0 = spec.friction.mu0, sf = spec.friction.safetyFactor;
     if (!std::isfinite(mu0) || !(mu0 > 0.0))
-        throw InputError("friction.mu0: expected a finite number > 0, got " + std::to_string(mu0));
+        throw InputError("friction.mu0: expected a finite number > 0, got " + formatNumber(mu0));
     if (!std::isfinite(sf) || !(sf > 0.0 && sf < 1.0))
-        throw InputError("friction.safety_factor: expected a number in (0, 1), got " + std::to_string(sf));
+        throw InputError("friction.safety_factor: expected a number in (0, 1), got " + formatNumber(sf));
     if (spec.maxForceNewton)
         for (int j = 0; j < 3; ++j) {
             const double f = (*spec.maxForceNewton)[j];
             if (!std::isfinite(f) || !(f > 0.0))
                 throw InputError("max_force[" + std::to_string(j) + "]: expected a finite force > 0 N, got " +
-                                 std::to_string(f));
+                                 formatNumber(f));
         }
     Triple normals;
     for (int j = 0; j < 3; ++j) {

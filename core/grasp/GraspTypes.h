@@ -27,6 +27,11 @@ public:
     using std::invalid_argument::invalid_argument;
 };
 
+/// A number as an error message shows it: the shortest text that reads back
+/// to the same double ("1e-09", "1.0000001", "-0", "inf", "nan"), so that a
+/// rejected value is shown as it came and not rounded to six decimals.
+std::string formatNumber(double v);
+
 struct Friction {
     double mu0 = 0.6;           ///< assumed friction coefficient, > 0
     double safetyFactor = 0.9;  ///< sf in (0, 1); safety cone sf*mu0, grasp cone sf^2*mu0

@@ -27,6 +27,19 @@ Run solve(const QStringList& args, const QByteArray& stdinData = {}) {
     return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
 }
 
+QByteArray discProblem() {
+    QFile f(kData + "disc.problem.json");
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+/// The disc problem with the first `from` replaced by `to` (empty when
+/// `from` is not in it).
+QByteArray editedDisc(const QByteArray& from, const QByteArray& to) {
+    QByteArray text = discProblem();
+    const qsizetype at = text.indexOf(from);
+    return at < 0 ? QByteArray() : text.replace(at, from.size(), to);
+}
+
 double at(const QJsonValue& v, int i, int j) { return v.toArray()[i].toArray()[j].toDouble(); }
 
 }  // namespace
@@ -86,11 +99,11 @@ private slots:
     }
 
     void stdinAndOutputFile() {
-        QFile f(kData + "disc.problem.json");
-        QVERIFY(f.open(QIODevice::ReadOnly));
         QTemporaryDir dir;
         const QString out = dir.filePath("out.json");
-        const Run r = solve({"--input", "-", "--output", out}, f.readAll());
+        const QByteArray problem = discProblem();
+        QVERIFY(!problem.isEmpty());
+        const Run r = solve({"--input", "-", "--output", out}, problem);
         QCOMPARE(r.code, 0);
         QVERIFY(r.out.isEmpty());
         QFile o(out);
@@ -102,8 +115,10 @@ private slots:
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("field");
         const std::pair<const char*, const char*> cases[] = {
-            {"bad-malformed", "document"},          {"bad-nan-literal", "document"},
-            {"bad-infinity-literal", "document"},   {"bad-overflow", "document"},
+            {"bad-malformed", "document"},          {"bad-nan-literal", "friction.mu0"},
+            {"bad-infinity-literal", "friction.safety_factor"}, {"bad-overflow", "friction.mu0"},
+            {"bad-overflow-in-step", "steps[2].fingertips[1][2]"}, {"bad-underflow", "friction.mu0"},
+            {"bad-duplicate-key", "friction.mu0"},
             {"bad-format", "format"},               {"bad-missing-friction", "friction"},
             {"bad-missing-steps", "steps"},         {"bad-normal-length", "contacts[1].normal"},
             {"bad-string-number", "contacts[0].position[0]"}, {"bad-zero-normal", "contacts[2].normal"},
@@ -126,6 +141,72 @@ private slots:
         QVERIFY2(err.startsWith("trigrasp-cli solve: " + field.toUtf8() + ":"), err.constData());
         QVERIFY2(err.contains("expected") || err.contains("missing"), err.constData());
     }
+
+    // What came is shown as it came: the literal text of a number the parser
+    // cannot hold, the shortest round-trip form of one the model rejects
+    // (not six decimals: 1.0000001 must not read as 1.000000), and the line
+    // and column of a syntax error.
+    void errorsShowWhatCame_data() {
+        QTest::addColumn<QByteArray>("from");
+        QTest::addColumn<QByteArray>("to");
+        QTest::addColumn<QByteArray>("shown");
+        struct Row {
+            const char *name, *from, *to, *shown;
+        };
+        const Row rows[] = {
+            {"overflow", "\"mu0\": 0.6", "\"mu0\": -2.5E+400", "friction.mu0: expected a finite number, got -2.5E+400"},
+            {"underflow", "\"mu0\": 0.6", "\"mu0\": 0.0001e-320", "friction.mu0: expected a number a double can hold, "
+                                                                  "got 0.0001e-320"},
+            {"safety factor just above 1", "\"safety_factor\": 0.9", "\"safety_factor\": 1.0000001",
+             "friction.safety_factor: expected a number in (0, 1), got 1.0000001"},
+            {"tiny negative mu0", "\"mu0\": 0.6", "\"mu0\": -1e-9", "friction.mu0: expected a finite number > 0, got -1e-09"},
+            {"missing comma", "\"mu0\": 0.6,", "\"mu0\": 0.6", "document: expected valid JSON, got "},
+            {"missing comma, where", "\"mu0\": 0.6,", "\"mu0\": 0.6", " at line 5, column "},
+            {"missing comma, field", "\"mu0\": 0.6,", "\"mu0\": 0.6", "(in friction.mu0)"},
+            // A misspelt key is an error, not a setting silently dropped.
+            {"unknown key, top", "\"steps\"", "\"max_forces\": [1, 1, 1], \"steps\"", "solve: max_forces: expected one of"},
+            {"unknown key, friction", "\"mu0\"", "\"mu\": 0.5, \"mu0\"", "solve: friction.mu: expected one of the keys"},
+            {"unknown key, contact", "\"normal\"", "\"normals\": 1, \"normal\"", "solve: contacts[0].normals: expected one"},
+            {"unknown key, step", "\"wrench\"", "\"torque\": 1, \"wrench\"", "solve: steps[0].torque: expected one of"},
+            {"repeated key", "\"safety_factor\": 0.9", "\"safety_factor\": 0.9, \"safety_factor\": 0.9",
+             "friction.safety_factor: expected each key once"},
+        };
+        for (const Row& r : rows) QTest::newRow(r.name) << QByteArray(r.from) << QByteArray(r.to) << QByteArray(r.shown);
+    }
+    void errorsShowWhatCame() {
+        QFETCH(QByteArray, from);
+        QFETCH(QByteArray, to);
+        QFETCH(QByteArray, shown);
+        const QByteArray text = editedDisc(from, to);
+        QVERIFY(!text.isEmpty());
+        const Run r = solve({"--input", "-"}, text);
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.out.isEmpty());
+        QVERIFY2(r.err.startsWith("trigrasp-cli solve: "), r.err.constData());
+        QVERIFY2(r.err.contains(shown), r.err.constData());
+    }
+
+    // The walk that names fields skips strings (escaped quotes, braces and
+    // NaN inside one are text) and reads exponents in every form: a problem
+    // written that way solves to the same answer as the plain one, and a
+    // string holding "NaN, 1e999" is reported for what it is.
+    void walkReadsValidJson() {
+        const QByteArray plain = discProblem();
+        QByteArray odd = plain;
+        odd.replace("\"mu0\": 0.6", "\"mu0\" : 6E-1");
+        odd.replace("\"safety_factor\": 0.9", "\"safety_factor\":0.09e+1");
+        QVERIFY(odd != plain);
+        const Run a = solve({"--input", "-"}, plain), b = solve({"--input", "-"}, odd);
+        QCOMPARE(a.code, 0);
+        QVERIFY2(b.code == 0, b.err.constData());
+        QCOMPARE(b.out, a.out);
+
+        const Run c = solve({"--input", "-"},
+                            editedDisc("\"trigrasp.problem/1\"", "\"a \\\"quoted\\\" {brace} [x] NaN, 1e999\""));
+        QCOMPARE(c.code, 2);
+        QVERIFY2(c.err.contains("format: expected \"trigrasp.problem/1\""), c.err.constData());
+    }
+
 };
 
 QTEST_GUILESS_MAIN(TestGraspCli)

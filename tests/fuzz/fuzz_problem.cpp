@@ -1,0 +1,48 @@
+// libFuzzer target: any byte string through the trigrasp.problem/1 reader.
+// Every input either parses or is rejected with one InputError whose message
+// is one line naming a field ("field: ..."); a parsed problem's grasp is
+// either built and its steps solved with finite or flagged results, or
+// rejected the same way. Nothing else may escape, crash or hang.
+#include "SolveJsonParse.h"
+#include "grasp/GraspTracker.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+
+using namespace trigrasp;
+
+namespace {
+
+void checkMessage(const grasp::InputError& e) {
+    const std::string m = e.what();
+    const std::size_t colon = m.find(": ");
+    if (colon == std::string::npos || colon == 0 || m.find('\n') != std::string::npos) std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    cli::Problem p;
+    try {
+        p = cli::parseProblem(QByteArray(reinterpret_cast<const char*>(data), qsizetype(size)));
+    } catch (const grasp::InputError& e) {
+        checkMessage(e);
+        return 0;
+    }
+    try {
+        const grasp::GraspTracker t(p.spec);
+        grasp::ForceSolution s;
+        for (const cli::ProblemStep& step : p.steps) {
+            t.update(step.fingertips, step.wrench, s);
+            // A feasible step has a finite, non-negative k and finite forces.
+            if (s.feasible && !(std::isfinite(s.k) && s.k >= 0)) std::abort();
+            if (s.feasible)
+                for (const grasp::Vec3& f : s.finalForce)
+                    if (!f.allFinite()) std::abort();
+        }
+    } catch (const grasp::InputError& e) {
+        checkMessage(e);
+    }
+    return 0;
+}
