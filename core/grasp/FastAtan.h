@@ -64,7 +64,7 @@ inline double fastAtan2(double y, double x) {
     // IEEE division is correctly rounded for subnormal arguments too; both
     // zero (0/0) gives t = 0, a NaN beside a zero stays NaN
     const double q = num / den;
-    const double t = (num == 0.0) & (den == 0.0) ? 0.0 : q;
+    const double t = ((num == 0.0) & (den == 0.0)) ? 0.0 : q;
     // c = k/32 nearest to t, kept as c32 = 32c = round(32t) (adding and
     // taking away 2^52 rounds to an integer): u = (t - c)/(1 + t c) =
     // (32t - c32)/(32 + t c32), the same value, as the factor 32 is exact

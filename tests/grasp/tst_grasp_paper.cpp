@@ -2,6 +2,7 @@
 // the exact method; the full optimum against the closed form.
 #include "GraspTestUtil.h"
 #include "grasp/FullOptimum.h"
+#include "grasp/GraspModel.h"
 #include "grasp/PaperVariants.h"
 
 #include <QtTest>
@@ -124,6 +125,44 @@ private slots:
             if (r.internalNorm < 0.99 * r.startInternalNorm) ++strictlyLess;
         }
         QVERIFY(strictlyLess > 5);  // the 3-D null space buys real savings
+    }
+
+    // An independent check that the reference is the optimum. The problem is
+    // convex, so a point is optimal exactly when no feasible point near it
+    // has a smaller |N lambda|. Around the returned lambda, no probe (600
+    // random directions at each of three radii, 1e-2, 1e-4 and 1e-7 of |lambda|) is
+    // both inside every safety cone and lower by more than 1e-9 relative.
+    // That bound is round-off plus SLSQP's xtol_rel of 1e-10.
+    void fullOptimumHasNoFeasibleDescent() {
+        std::mt19937 g(26);
+        std::normal_distribution<double> normal;
+        int feasibleProbes = 0;
+        for (int i = 0; i < 30; ++i) {
+            const GraspTracker t(feasibleGrasp(g));
+            const Triple tips = moved(t.tipsInitial(), randomRotation(g), Vec3::Zero());
+            ForceSolution s;
+            t.update(tips, randomWrench(g), s);
+            const FullOptimumResult r =
+                fullOptimum(tips, s.manipulationForce, s.normals, mu(t), s.k * t.initial().lambda);
+            QVERIFY(r.converged);
+            const NullBasis nb = nullBasis(tips);
+            const double size = std::max(r.lambda.norm(), 1e-9);
+            for (const double radius : {1e-2, 1e-4, 1e-7})
+                for (int p = 0; p < 600; ++p) {
+                    Vec3 d(normal(g), normal(g), normal(g));
+                    const Vec3 l = r.lambda + d * (radius * size / d.norm());
+                    const Triple fi = internalForces(nb, l);
+                    bool feasible = true;
+                    for (int j = 0; j < 3; ++j)
+                        feasible &= coneMargin(s.manipulationForce[j] + fi[j], s.normals[j], mu(t)) >= 0;
+                    if (!feasible) continue;
+                    ++feasibleProbes;
+                    QVERIFY2((nb * l).norm() >= r.internalNorm * (1 - 1e-9),
+                             qPrintable(QString("grasp %1: probe %2 below the optimum %3")
+                                            .arg(i).arg((nb * l).norm(), 0, 'g', 17).arg(r.internalNorm, 0, 'g', 17)));
+                }
+        }
+        QVERIFY2(feasibleProbes > 4500, qPrintable(QString::number(feasibleProbes)));  // the probes test something
     }
 
     // The start the benchmark times: the initial lambda direction scaled to the
