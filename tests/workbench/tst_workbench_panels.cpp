@@ -3,6 +3,7 @@
 #include "document/GraspDocument.h"
 #include "panels/ClassroomPanel.h"
 #include "panels/ComparisonsView.h"
+#include "panels/Format.h"
 #include "panels/NumberField.h"
 #include "panels/ParametersPanel.h"
 #include "panels/PipelineSteps.h"
@@ -22,7 +23,8 @@ class WorkbenchPanels : public QObject {
     Q_OBJECT
     std::unique_ptr<GraspDocument> doc_;
 
-    static QString num(double v, int d = 3) { return QLocale().toString(v, 'f', d); }
+    // The panels' formatting (tested on its own in numbersThatRoundToZeroHaveNoSign).
+    static QString num(double v, int d = 3) { return widgets::formatNumber(v, d); }
 
     void commit(widgets::ParametersPanel& p, const QString& key, const QString& text) {
         QLineEdit* e = p.field(key)->editor();
@@ -62,6 +64,17 @@ private slots:
             QCOMPARE(panel.table()->item(R::LowerBound, j)->text(), num(s.kLowerBounds[j]));
             QCOMPARE(panel.table()->item(R::Critical, j)->text() == "yes", s.criticalFinger == j + 1);
         }
+    }
+
+    // A round-off residue is shown as 0, not -0,000; a small value that
+    // survives the rounding keeps its sign.
+    void numbersThatRoundToZeroHaveNoSign() {
+        QCOMPARE(widgets::formatNumber(-3e-17), QString("0,000"));
+        QCOMPARE(widgets::formatNumber(-0.0004), QString("0,000"));
+        QCOMPARE(widgets::formatNumber(-0.0006), QString("-0,001"));
+        QCOMPARE(widgets::formatNumber(-0.004, 2), QString("0,00"));
+        QCOMPARE(widgets::formatNumber(-0.006, 2), QString("-0,01"));
+        QCOMPARE(widgets::formatVector({-1e-18, 0.8, -2.0}), QString("(0,000; 0,800; -2,000)"));
     }
 
     void parameterEditsChangeTheSolution() {

@@ -8,6 +8,9 @@ namespace trigrasp::widgets {
 
 QString formatNumber(double value, int decimals) {
     if (!std::isfinite(value)) return QStringLiteral("\u2014");
+    // A value that rounds to zero is shown as 0, not -0.000: the sign of a
+    // round-off residue (-3e-17 N) is noise, not information.
+    if (std::abs(value) < 0.5 * std::pow(10.0, -decimals)) value = 0.0;
     return QLocale().toString(value, 'f', decimals);
 }
 

@@ -9,8 +9,10 @@
 #include <QLineSeries>
 #include <QPainter>
 #include <QValueAxis>
-#include <QVBoxLayout>
+#include <QGraphicsLayout>
+#include <QHBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 namespace trigrasp::widgets {
 
@@ -27,7 +29,11 @@ PlotsPanel::PlotsPanel(SolutionHistory* history, QWidget* parent)
     }
     forcesView_ = makeView(forces);
     marginsView_ = makeView(margins);
-    auto* layout = new QVBoxLayout(this);
+    // Side by side: the panel docks at the bottom, wide and short, and two
+    // stacked charts left each too little height for its axis labels (Qt
+    // Charts elides them to "...").
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(forcesView_);
     layout->addWidget(marginsView_);
     connect(history_, &SolutionHistory::changed, this, &PlotsPanel::refresh);
@@ -65,9 +71,15 @@ QChartView* PlotsPanel::makeView(QChart* chart) {
         s->attachAxis(x);
         s->attachAxis(y);
     }
+    // Thin margins and the legend beside the plot: the height goes to the plot
+    // and its labels rather than to frames.
+    chart->setMargins(QMargins(2, 2, 2, 2));
+    chart->layout()->setContentsMargins(0, 0, 0, 0);
+    chart->setBackgroundRoundness(0);
+    chart->legend()->setAlignment(Qt::AlignRight);
     auto* view = new QChartView(chart, this);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumHeight(160);
+    view->setMinimumSize(320, 200);
     return view;
 }
 
@@ -96,9 +108,27 @@ void PlotsPanel::refresh() {
         final_[j]->replace(ff[j]);
         margins_[j]->replace(mg[j]);
     }
-    for (QChartView* v : {forcesView_, marginsView_}) v->chart()->axes(Qt::Horizontal).front()->setRange(x0, x1);
-    forcesView_->chart()->axes(Qt::Vertical).front()->setRange(lo, hi * 1.05);
-    marginsView_->chart()->axes(Qt::Vertical).front()->setRange(mlo, mhi * 1.05);
+    // Steps are integers: ticks at whole steps, 1, 2 or 5 times a power of
+    // ten apart, at most about six of them (a fixed tick count put labels
+    // such as 0, 0, 0, 1 under a range of one step).
+    const double raw = (x1 - x0) / 5, decade = std::pow(10.0, std::floor(std::log10(std::max(raw, 1.0))));
+    const double stepTick = raw <= decade ? decade : raw <= 2 * decade ? 2 * decade : raw <= 5 * decade ? 5 * decade
+                                                                                                       : 10 * decade;
+    for (QChartView* v : {forcesView_, marginsView_}) {
+        auto* x = static_cast<QValueAxis*>(v->chart()->axes(Qt::Horizontal).front());
+        x->setRange(x0, x1);
+        x->setTickType(QValueAxis::TicksDynamic);
+        x->setTickAnchor(0);
+        x->setTickInterval(stepTick);
+    }
+    // Round tick values on the force and margin axes.
+    const std::pair<QChartView*, std::pair<double, double>> vertical[] = {{forcesView_, {lo, hi}},
+                                                                          {marginsView_, {mlo, mhi}}};
+    for (const auto& [v, range] : vertical) {
+        auto* y = static_cast<QValueAxis*>(v->chart()->axes(Qt::Vertical).front());
+        y->setRange(range.first, range.second * 1.05);
+        y->applyNiceNumbers();
+    }
 }
 
 int PlotsPanel::pointCount() const { return int(k_->count()); }

@@ -22,6 +22,10 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     table_->setObjectName("resultsTable");
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    // A vector cell wraps at its "; " and the row grows to show all three
+    // components (fixed rows cut them to "(0.800; -1.386...").
+    table_->setWordWrap(true);
+    table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     for (int r = 0; r < RowCount; ++r)
         for (int c = 0; c < 3; ++c) table_->setItem(r, c, new QTableWidgetItem);
 
