@@ -103,6 +103,9 @@ void PlotsPanel::refresh() {
             mhi = std::max(mhi, h.marginDegree[j]);
         }
     }
+    // The critical finger sits on its cone's surface, at a margin of +-1e-15
+    // degrees: round-off, which would otherwise stretch the axis to -10.
+    if (mlo > -1e-9 * mhi) mlo = 0;
     k_->replace(k);
     for (int j = 0; j < 3; ++j) {
         final_[j]->replace(ff[j]);
