@@ -6,6 +6,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonParseError>
+#include <QSet>
 #include <charconv>
 #include <algorithm>
 #include <cmath>
@@ -74,7 +75,7 @@ private:
         bool object = false;
         QString key;          // object: the current key
         qsizetype index = 0;  // array: the current index
-        QList<QString> keys;  // object: the keys seen so far
+        QSet<QString> keys;   // object: the keys seen so far
         bool haveValue = false;
     };
 
@@ -105,7 +106,9 @@ private:
         double v = 0;
         const char* end = token.constData() + token.size();
         const auto r = std::from_chars(token.constData(), end, v);
-        if (r.ec != std::errc::result_out_of_range) return;
+        // Only a whole token that is a number out of range ("1e999x" is a
+        // syntax error, which QJsonDocument reports)
+        if (r.ec != std::errc::result_out_of_range || r.ptr != end) return;
         if (overflows(token))
             fail(path(), "expected a finite number, got " + QString(token) + ", beyond the largest double");
         fail(path(), "expected a number a double can hold, got " + QString(token) + ", nearer to zero than the smallest double");
@@ -157,7 +160,7 @@ private:
                     top->haveValue = true;
                     if (keys && top->keys.contains(s))
                         fail(path(), "expected each key once in an object, got it twice");
-                    if (keys) top->keys.append(s);
+                    if (keys) top->keys.insert(s);
                 }
                 break;
             }
