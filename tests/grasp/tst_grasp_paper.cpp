@@ -22,6 +22,23 @@ GraspSpec feasibleGrasp(std::mt19937& g, double radius = 0.05) {
 
 double mu(const GraspTracker& t) { return t.spec().friction.safetyFactor * t.spec().friction.mu0; }
 
+/// n random grasps, each moved by a random rotation under a random wrench,
+/// and the full optimum of the step started from the closed form:
+/// check(tracker, tips, step, optimum) for each (the optimum converged).
+template <class F>
+void forEachReferenceOptimum(std::mt19937& g, int n, F&& check) {
+    for (int i = 0; i < n; ++i) {
+        const GraspTracker t(feasibleGrasp(g));
+        const Triple tips = moved(t.tipsInitial(), randomRotation(g), Vec3::Zero());
+        ForceSolution s;
+        t.update(tips, randomWrench(g), s);
+        const FullOptimumResult r = fullOptimum(tips, s.manipulationForce, s.normals, mu(t), s.k * t.initial().lambda);
+        QVERIFY(r.converged);
+        check(t, tips, s, r);
+        if (QTest::currentTestFailed()) return;
+    }
+}
+
 }  // namespace
 
 class TestGraspPaper : public QObject {
@@ -112,18 +129,12 @@ private slots:
     void fullOptimumNeverSqueezesMoreThanTheClosedForm() {
         std::mt19937 g(24);
         int strictlyLess = 0;
-        for (int i = 0; i < 50; ++i) {
-            const GraspTracker t(feasibleGrasp(g));
-            const Triple tips = moved(t.tipsInitial(), randomRotation(g), Vec3::Zero());
-            ForceSolution s;
-            t.update(tips, randomWrench(g), s);
-            const FullOptimumResult r =
-                fullOptimum(tips, s.manipulationForce, s.normals, mu(t), s.k * t.initial().lambda);
-            QVERIFY(r.converged);
+        forEachReferenceOptimum(g, 50, [&](const GraspTracker& t, const Triple&, const ForceSolution& s,
+                                           const FullOptimumResult& r) {
             QVERIFY(r.internalNorm <= r.startInternalNorm * (1 + 1e-9) + 1e-12);
             for (int j = 0; j < 3; ++j) QVERIFY(inCone(r.finalForce[j], s.normals[j], mu(t), 1e-6));
             if (r.internalNorm < 0.99 * r.startInternalNorm) ++strictlyLess;
-        }
+        });
         QVERIFY(strictlyLess > 5);  // the 3-D null space buys real savings
     }
 
@@ -137,14 +148,8 @@ private slots:
         std::mt19937 g(26);
         std::normal_distribution<double> normal;
         int feasibleProbes = 0;
-        for (int i = 0; i < 30; ++i) {
-            const GraspTracker t(feasibleGrasp(g));
-            const Triple tips = moved(t.tipsInitial(), randomRotation(g), Vec3::Zero());
-            ForceSolution s;
-            t.update(tips, randomWrench(g), s);
-            const FullOptimumResult r =
-                fullOptimum(tips, s.manipulationForce, s.normals, mu(t), s.k * t.initial().lambda);
-            QVERIFY(r.converged);
+        forEachReferenceOptimum(g, 30, [&](const GraspTracker& t, const Triple& tips, const ForceSolution& s,
+                                           const FullOptimumResult& r) {
             const NullBasis nb = nullBasis(tips);
             const double size = std::max(r.lambda.norm(), 1e-9);
             for (const double radius : {1e-2, 1e-4, 1e-7})
@@ -158,10 +163,10 @@ private slots:
                     if (!feasible) continue;
                     ++feasibleProbes;
                     QVERIFY2((nb * l).norm() >= r.internalNorm * (1 - 1e-9),
-                             qPrintable(QString("grasp %1: probe %2 below the optimum %3")
-                                            .arg(i).arg((nb * l).norm(), 0, 'g', 17).arg(r.internalNorm, 0, 'g', 17)));
+                             qPrintable(QString("probe %1 below the optimum %2")
+                                            .arg((nb * l).norm(), 0, 'g', 17).arg(r.internalNorm, 0, 'g', 17)));
                 }
-        }
+        });
         QVERIFY2(feasibleProbes > 4500, qPrintable(QString::number(feasibleProbes)));  // the probes test something
     }
 
