@@ -6,6 +6,7 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QListWidget>
+#include <QScrollBar>
 #include <QPushButton>
 #include <QSplitter>
 #include <QTabWidget>
@@ -84,6 +85,11 @@ void ClassroomPanel::showDocument(const GraspDocument* doc) {
     const QSignalBlocker block(list_);
     list_->clear();
     for (const PipelineStep& s : steps_) list_->addItem(s.title);
+    // The list as wide as its longest title (in the current font, so also in
+    // projector mode): a cut "4. Object displacement from the fingertip..."
+    // with a horizontal scroll bar helps no one.
+    list_->setMinimumWidth(list_->sizeHintForColumn(0) + 2 * list_->frameWidth() +
+                           list_->verticalScrollBar()->sizeHint().width());
     current_ = std::clamp(current_, 0, int(steps_.size()) - 1);
     list_->setCurrentRow(current_);
     detail_->setHtml(stepHtml(steps_[current_]));
