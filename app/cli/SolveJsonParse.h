@@ -76,7 +76,8 @@ private:
         QString key;          // object: the current key
         qsizetype index = 0;  // array: the current index
         QSet<QString> keys;   // object: the keys seen so far
-        bool haveValue = false;
+        bool haveValue = false;  // object: a key was read; array: always
+        bool colon = false;      // object: and its ':' (what follows is a value)
     };
 
     QString path() const {
@@ -100,7 +101,7 @@ private:
     void checkToken(const QByteArray& token) const {
         const QByteArray lower = token.toLower();
         const QByteArray bare = lower.startsWith('-') || lower.startsWith('+') ? lower.mid(1) : lower;
-        if (bare.startsWith("nan") || bare.startsWith("inf"))
+        if (bare == "nan" || bare == "inf" || bare == "infinity")
             fail(path(), "expected a finite number, got the literal " + QString(token));
         if (token.isEmpty() || !(QByteArrayView("-0123456789").contains(token[0]))) return;
         double v = 0;
@@ -149,10 +150,12 @@ private:
             case '[': levels_.append(Level()); levels_.last().haveValue = true; break;
             case '}': case ']': if (top) levels_.removeLast(); break;
             case ',':
-                if (top && top->object) top->haveValue = false;
+                if (top && top->object) top->haveValue = top->colon = false;
                 else if (top) ++top->index;
                 break;
-            case ':': break;
+            case ':':
+                if (top && top->object) top->colon = top->haveValue;
+                break;
             case '"': {
                 const QString s = readString(i);
                 if (top && top->object && !top->haveValue) {
@@ -169,7 +172,7 @@ private:
                 while (j < text_.size() && isTokenChar(text_[j]))
                     ++j;
                 if (j == i) break;
-                checkToken(text_.mid(i, j - i));
+                if (!top || !top->object || top->colon) checkToken(text_.mid(i, j - i));  // a value, not a stray word
                 i = j - 1;
             }
             }

@@ -1,6 +1,6 @@
 // libFuzzer target: any byte string through the trigrasp.problem/1 reader.
 // Every input either parses or is rejected with one InputError whose message
-// is one line naming a field ("field: ..."); a parsed problem's grasp is
+// is one line naming a field and what was expected; a parsed problem's grasp is
 // either built and its steps solved with finite or flagged results, or
 // rejected the same way. Nothing else may escape, crash or hang.
 #include "SolveJsonParse.h"
@@ -14,10 +14,12 @@ using namespace trigrasp;
 
 namespace {
 
+// One line, "FIELD: expected ..." or "FIELD: missing ..." (a FIELD may be an
+// odd key of the input, escaped, even one that holds ": ").
 void checkMessage(const grasp::InputError& e) {
     const std::string m = e.what();
-    const std::size_t colon = m.find(": ");
-    if (colon == std::string::npos || colon == 0 || m.find('\n') != std::string::npos) std::abort();
+    if (m.empty() || m.find('\n') != std::string::npos) std::abort();
+    if (m.find(": expected") == std::string::npos && m.find(": missing") == std::string::npos) std::abort();
 }
 
 }  // namespace

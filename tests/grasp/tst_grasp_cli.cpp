@@ -161,6 +161,8 @@ private slots:
              "friction.safety_factor: expected a number in (0, 1), got 1.0000001"},
             {"tiny negative mu0", "\"mu0\": 0.6", "\"mu0\": -1e-9", "friction.mu0: expected a finite number > 0, got -1e-09"},
             {"missing comma", "\"mu0\": 0.6,", "\"mu0\": 0.6", "document: expected valid JSON, got "},
+            // a word that starts like a literal is a syntax error, not NaN
+            {"not a literal", "\"mu0\": 0.6", "\"mu0\": nanmat", "document: expected valid JSON, got "},
             {"missing comma, where", "\"mu0\": 0.6,", "\"mu0\": 0.6", " at line 5, column "},
             {"missing comma, field", "\"mu0\": 0.6,", "\"mu0\": 0.6", "(in friction.mu0)"},
             // A misspelt key is an error, not a setting silently dropped.
