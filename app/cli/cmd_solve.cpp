@@ -12,7 +12,9 @@ namespace {
 const char* kUsage =
     "Usage: trigrasp-cli solve --input FILE|- [--output FILE|-]\n"
     "Reads a trigrasp.problem/1 document and writes its trigrasp.solution/1.\n"
-    "Exit 0 on success (an infeasible grasp included), 2 on bad input.\n";
+    "Exit 0 on success (an infeasible grasp included), 2 on bad input: one line\n"
+    "on stderr naming the field (unknown or repeated keys, NaN/Infinity and\n"
+    "numbers beyond a double's range are bad input too; see docs/cli.md).\n";
 
 int badInput(const QString& message) {
     std::fprintf(stderr, "trigrasp-cli solve: %s\n", qPrintable(QString(message).replace('\n', ' ')));
