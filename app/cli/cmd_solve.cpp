@@ -3,6 +3,7 @@
 #include "SolveJson.h"
 
 #include <QFile>
+#include <QSaveFile>
 #include <QJsonDocument>
 #include <cstdio>
 
@@ -29,11 +30,16 @@ bool readAll(const QString& path, QByteArray& out) {
     return true;
 }
 
+// A file is replaced whole or not at all (QSaveFile writes beside it and
+// renames on commit): a full disk leaves the previous solution, not half of
+// a new one.
 bool writeAll(const QString& path, const QByteArray& data) {
-    QFile f;
-    const bool ok =
-        path == "-" ? f.open(stdout, QIODevice::WriteOnly) : (f.setFileName(path), f.open(QIODevice::WriteOnly));
-    return ok && f.write(data) == data.size();
+    if (path == "-") {
+        QFile f;
+        return f.open(stdout, QIODevice::WriteOnly) && f.write(data) == data.size() && f.flush();
+    }
+    QSaveFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(data) == data.size() && f.commit();
 }
 
 int run(const QStringList& args) {

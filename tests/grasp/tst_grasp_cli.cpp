@@ -111,6 +111,22 @@ private slots:
         QCOMPARE(QJsonDocument::fromJson(o.readAll()).object()["format"].toString(), QString("trigrasp.solution/1"));
     }
 
+    // Bad input writes nothing: an existing output file keeps its contents.
+    void badInputLeavesTheOutputFile() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("out.json");
+        QFile before(out);
+        QVERIFY(before.open(QIODevice::WriteOnly));
+        before.write("previous solution\n");
+        before.close();
+        const Run r = solve({"--input", kData + "bad-mu0.problem.json", "--output", out});
+        QCOMPARE(r.code, 2);
+        QFile after(out);
+        QVERIFY(after.open(QIODevice::ReadOnly));
+        QCOMPARE(after.readAll(), QByteArray("previous solution\n"));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"out.json"});  // no temporary left
+    }
+
     void rejectsBadInput_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("field");
