@@ -187,6 +187,10 @@
         <source>cannot write %1: %2</source>
         <translation>kann %1 nicht schreiben: %2</translation>
     </message>
+    <message>
+        <source>the image is empty</source>
+        <translation>das Bild ist leer</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::Autosave</name>
@@ -401,10 +405,6 @@
     <message>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
-    </message>
-    <message>
-        <source>cannot write the screenshot %1</source>
-        <translation>kann das Bildschirmfoto %1 nicht schreiben</translation>
     </message>
     <message>
         <source>Cannot save</source>
@@ -1313,10 +1313,6 @@
     <message>
         <source>step</source>
         <translation>Schritt</translation>
-    </message>
-    <message>
-        <source>cannot write the image %1</source>
-        <translation>kann das Bild %1 nicht schreiben</translation>
     </message>
 </context>
 <context>

@@ -187,6 +187,10 @@
         <source>cannot write %1: %2</source>
         <translation>impossible d’écrire %1 : %2</translation>
     </message>
+    <message>
+        <source>the image is empty</source>
+        <translation>l&apos;image est vide</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::Autosave</name>
@@ -401,10 +405,6 @@
     <message>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
-    </message>
-    <message>
-        <source>cannot write the screenshot %1</source>
-        <translation>impossible d’écrire la capture d’écran %1</translation>
     </message>
     <message>
         <source>Cannot save</source>
@@ -1313,10 +1313,6 @@
     <message>
         <source>step</source>
         <translation>pas</translation>
-    </message>
-    <message>
-        <source>cannot write the image %1</source>
-        <translation>impossible d’écrire l’image %1</translation>
     </message>
 </context>
 <context>

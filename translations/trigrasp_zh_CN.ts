@@ -187,6 +187,10 @@
         <source>cannot write %1: %2</source>
         <translation>无法写入 %1：%2</translation>
     </message>
+    <message>
+        <source>the image is empty</source>
+        <translation>图像为空</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::Autosave</name>
@@ -401,10 +405,6 @@
     <message>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
-    </message>
-    <message>
-        <source>cannot write the screenshot %1</source>
-        <translation>无法写入截图 %1</translation>
     </message>
     <message>
         <source>Cannot save</source>
@@ -1312,10 +1312,6 @@
     <message>
         <source>step</source>
         <translation>步</translation>
-    </message>
-    <message>
-        <source>cannot write the image %1</source>
-        <translation>无法写入图像 %1</translation>
     </message>
 </context>
 <context>

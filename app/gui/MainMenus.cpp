@@ -243,7 +243,7 @@ void MainWindow::exportReport() {
     if (path.isEmpty()) return;
     const QString image = QFileInfo(path).absoluteDir().filePath(QFileInfo(path).completeBaseName() + ".png");
     QString error;
-    if (!viewport_->grabFramebuffer().save(image)) error = tr("cannot write the screenshot %1").arg(image);
+    widgets::writeImageFile(viewport_->grabFramebuffer(), image, &error);
     const QJsonObject report{
         {"format", "trigrasp.report/1"},
         {"screenshot", QFileInfo(image).fileName()},

@@ -7,6 +7,7 @@
 
 #include "document/GraspDocument.h"
 #include "panels/ClassroomPanel.h"
+#include "panels/SolutionExport.h"
 #include "viewport/OffscreenView.h"
 #include "viewport/Viewport.h"
 
@@ -48,8 +49,8 @@ int screenshot(trigrasp::widgets::GraspDocument& doc, const trigrasp::app::Optio
     camera.pitchDeg = float(doc.scene().camera.pitchDeg);
     camera.frame(doc.viewState().objectCentre, doc.viewState().objectRadius * 1.3f);
     const QImage image = view.render(doc.viewState(), camera);
-    if (!image.save(o.screenshotPath)) {
-        std::fprintf(stderr, "trigrasp: cannot write '%s'\n", qPrintable(o.screenshotPath));
+    if (!trigrasp::widgets::writeImageFile(image, o.screenshotPath, &error)) {
+        std::fprintf(stderr, "trigrasp: %s\n", qPrintable(error));
         return 1;
     }
     return 0;
@@ -65,8 +66,9 @@ int grabWindow(trigrasp::app::MainWindow& window, const trigrasp::app::Options& 
     window.viewport()->frameAll();
     QCoreApplication::processEvents();
     const QImage image = window.grab().toImage();
-    if (image.isNull() || !image.save(o.windowScreenshotPath)) {
-        std::fprintf(stderr, "trigrasp: cannot write '%s'\n", qPrintable(o.windowScreenshotPath));
+    QString error;
+    if (!trigrasp::widgets::writeImageFile(image, o.windowScreenshotPath, &error)) {
+        std::fprintf(stderr, "trigrasp: %s\n", qPrintable(error));
         return 1;
     }
     return 0;

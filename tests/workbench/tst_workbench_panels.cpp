@@ -11,6 +11,7 @@
 #include "panels/SolutionExport.h"
 #include "panels/SolutionHistory.h"
 
+#include <QImageReader>
 #include <QLineEdit>
 #include <QLocale>
 #include <QTableWidget>
@@ -75,6 +76,31 @@ private slots:
         QCOMPARE(widgets::formatNumber(-0.004, 2), QString("0,00"));
         QCOMPARE(widgets::formatNumber(-0.006, 2), QString("-0,01"));
         QCOMPARE(widgets::formatVector({-1e-18, 0.8, -2.0}), QString("(0,000; 0,800; -2,000)"));
+    }
+
+    // Images are written like the text exports: whole or not at all, the
+    // format from the suffix, and a failure names the file and the reason.
+    void imageFilesAreReplacedWholeOrNotAtAll() {
+        QTemporaryDir dir;
+        const QString png = dir.filePath("shot.png"), jpg = dir.filePath("shot.jpg");
+        QImage image(40, 30, QImage::Format_RGB32);
+        image.fill(QColor(10, 200, 30));
+        QString error;
+        QVERIFY2(widgets::writeImageFile(image, png, &error), qPrintable(error));
+        QVERIFY2(widgets::writeImageFile(image, jpg, &error), qPrintable(error));
+        QCOMPARE(QImageReader(png).format(), QByteArray("png"));
+        QCOMPARE(QImageReader(jpg).format(), QByteArray("jpeg"));
+        QCOMPARE(QImage(png).pixelColor(5, 5), QColor(10, 200, 30));
+        // A failed write leaves the previous file as it was, and no temporary.
+        const QByteArray before = [&] { QFile f(png); return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray(); }();
+        QVERIFY(!widgets::writeImageFile(QImage(), png, &error));
+        QVERIFY2(error.contains("shot.png"), qPrintable(error));
+        QFile after(png);
+        QVERIFY(after.open(QIODevice::ReadOnly));
+        QCOMPARE(after.readAll(), before);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), (QStringList{"shot.jpg", "shot.png"}));
+        QVERIFY(!widgets::writeImageFile(image, dir.filePath("missing/shot.png"), &error));
+        QVERIFY2(error.contains("missing/shot.png"), qPrintable(error));
     }
 
     void parameterEditsChangeTheSolution() {

@@ -144,11 +144,7 @@ bool PlotsPanel::exportPng(const QString& path, QString* error) const {
     p.drawImage(0, 0, a);
     p.drawImage(0, a.height(), b);
     p.end();
-    if (!out.save(path, "PNG")) {
-        if (error) *error = tr("cannot write the image %1").arg(path);
-        return false;
-    }
-    return true;
+    return writeImageFile(out, path, error);
 }
 
 bool PlotsPanel::exportCsv(const QString& path, QString* error) const {

@@ -2,6 +2,9 @@
 
 #include <QFile>
 #include <QJsonArray>
+#include <QFileInfo>
+#include <QImage>
+#include <QImageWriter>
 #include <QSaveFile>
 
 namespace trigrasp::widgets {
@@ -88,6 +91,22 @@ bool writeTextFile(const QString& path, const QByteArray& bytes, QString* error)
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
         if (error) *error = QObject::tr("cannot write %1: %2").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+bool writeImageFile(const QImage& image, const QString& path, QString* error) {
+    QSaveFile file(path);
+    const QByteArray suffix = QFileInfo(path).suffix().toLower().toLatin1();
+    QImageWriter writer(&file, suffix.isEmpty() ? QByteArray("png") : suffix);
+    const bool opened = file.open(QIODevice::WriteOnly);
+    if (!opened || image.isNull() || !writer.write(image) || !file.commit()) {
+        const QString why = !opened ? file.errorString()
+                            : image.isNull() ? QObject::tr("the image is empty")
+                                             : writer.error() != QImageWriter::UnknownError ? writer.errorString()
+                                                                                            : file.errorString();
+        if (error) *error = QObject::tr("cannot write %1: %2").arg(path, why);
         return false;
     }
     return true;

@@ -5,6 +5,7 @@
 #include "grasp/GraspTypes.h"
 
 #include <QJsonObject>
+#include <QImage>
 #include <QString>
 
 namespace trigrasp::widgets {
@@ -14,5 +15,8 @@ QJsonObject solutionToJson(const grasp::ForceSolution& s);
 QString forcesCsv(const grasp::ForceSolution& s);
 /// Writes text to path; false with a reason naming the file.
 bool writeTextFile(const QString& path, const QByteArray& bytes, QString* error);
+/// An image file, its format from the suffix (PNG when there is none), replaced
+/// whole or not at all like writeTextFile.
+bool writeImageFile(const QImage& image, const QString& path, QString* error);
 
 }  // namespace trigrasp::widgets
