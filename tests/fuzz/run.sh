@@ -5,8 +5,12 @@
 # (seeds in tests/fuzz/corpus) and the trigrasp.problem/1 reader (seeds: the
 # problem files in tests/data/grasp, and in tests/fuzz/corpus-problem the
 # inputs that once failed it).
+# The seed is fixed (TRIGRASP_FUZZ_SEED, default 1) so that a CI run can be
+# repeated exactly; TRIGRASP_FUZZ_SEED=0 lets libFuzzer pick one, for
+# exploring beyond what CI covers.
 set -euo pipefail
 SECONDS_TO_RUN=${1:-60}
+SEED=${TRIGRASP_FUZZ_SEED:-1}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${TRIGRASP_FUZZ_BUILD:-$ROOT/build-fuzz}
 cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -18,8 +22,9 @@ run() {  # target, max input length, seed directories
   shift 2
   mkdir -p "$corpus"
   for seeds in "$@"; do cp -n "$seeds"/* "$corpus"/ 2>/dev/null || true; done
-  echo "== $target for $SECONDS_TO_RUN s"
-  "$BUILD/fuzz/$target" -max_total_time="$SECONDS_TO_RUN" -max_len="$maxlen" -print_final_stats=1 "$corpus"
+  echo "== $target for $SECONDS_TO_RUN s, seed $SEED"
+  "$BUILD/fuzz/$target" -seed="$SEED" -max_total_time="$SECONDS_TO_RUN" -max_len="$maxlen" -print_final_stats=1 \
+    "$corpus"
 }
 run fuzz_hw_decoder 4096 "$ROOT/tests/fuzz/corpus"
 run fuzz_problem 16384 "$ROOT/tests/data/grasp" "$ROOT/tests/fuzz/corpus-problem"
