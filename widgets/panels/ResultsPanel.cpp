@@ -22,13 +22,13 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     table_->setObjectName("resultsTable");
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    // A vector cell wraps at its "; " and the row grows to show all three
-    // components (fixed rows cut them to "(0.800; -1.386...").
+    // A vector cell wraps at its "; " into up to three lines, and its row is
+    // three lines high (the default height cut it to "(0.800; -1.386...").
     table_->setWordWrap(true);
-    table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     for (int r = 0; r < RowCount; ++r)
         for (int c = 0; c < 3; ++c) table_->setItem(r, c, new QTableWidgetItem);
 
+    sizeVectorRows();
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(summaryBox_);
     layout->addWidget(table_, 1);
@@ -38,6 +38,7 @@ ResultsPanel::ResultsPanel(QWidget* parent)
 
 void ResultsPanel::changeEvent(QEvent* e) {
     if (e->type() == QEvent::LanguageChange) retranslate();
+    if (e->type() == QEvent::FontChange) sizeVectorRows();
     QWidget::changeEvent(e);
 }
 
@@ -63,6 +64,13 @@ void ResultsPanel::retranslate() {
         tr("Cone margin (N)"), tr("Cone margin (\u00b0)"),
         //: a_j: the smallest k that puts this finger's force in its safety cone
         tr("Lower bound a\u2c7c (N)"), tr("Critical")});
+}
+
+// Set once, and again when the font changes: ResizeToContents would lay out
+// the text of every cell on every frame of a drag (3 ms a frame measured).
+void ResultsPanel::sizeVectorRows() {
+    const int height = 3 * table_->fontMetrics().lineSpacing() + 8;
+    for (const int row : {Manipulation, Internal, Final}) table_->setRowHeight(row, height);
 }
 
 QLabel* ResultsPanel::summary(QFormLayout* form, const QString& key) {

@@ -41,6 +41,7 @@ protected:
 
 private:
     void retranslate();
+    void sizeVectorRows();
     void clear(const QString& reason);
     QLabel* summary(QFormLayout* form, const QString& key);
     void setCaption(const QString& key, const QString& text);
