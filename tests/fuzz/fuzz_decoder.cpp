@@ -74,7 +74,9 @@ void checkPayloadWithCrc(const std::uint8_t* data, std::size_t size) {
     std::size_t used = 0;
     bool got = false;
     while (used < w + 1) {
-        used += d.feed(wire + used, w + 1 - used);
+        const std::size_t step = d.feed(wire + used, w + 1 - used);
+        if (step == 0 || step > w + 1 - used) std::abort();  // as in feedAll: progress, within the input
+        used += step;
         got |= d.hasFrame();
     }
     if (!got || d.stats().frames != 1 || d.stats().badFrames() != 0) std::abort();
