@@ -92,10 +92,18 @@ private:
 
     // Reads a string starting at the opening quote; returns its raw text
     // (escapes kept) and leaves i on the closing quote.
+    // The string that starts at text_[i] (a quote), escapes decoded, so that
+    // "mu0" and "\u006du0" are the same key; i is left on the closing quote.
+    // Text that is not a JSON string (past where QJsonDocument stopped) is
+    // taken as written.
     QString readString(qsizetype& i) const {
         const qsizetype begin = ++i;
         while (i < text_.size() && text_[i] != '"') i += text_[i] == '\\' ? 2 : 1;
-        return QString::fromUtf8(text_.mid(begin, i - begin));
+        const QByteArray raw = text_.mid(begin, i - begin);
+        if (!raw.contains('\\')) return QString::fromUtf8(raw);
+        const QJsonDocument one = QJsonDocument::fromJson("[\"" + raw + "\"]");
+        return one.isArray() && one.array().first().isString() ? one.array().first().toString()
+                                                               : QString::fromUtf8(raw);
     }
 
     void checkToken(const QByteArray& token) const {

@@ -188,6 +188,9 @@ private slots:
             {"unknown key, step", "\"wrench\"", "\"torque\": 1, \"wrench\"", "solve: steps[0].torque: expected one of"},
             {"repeated key", "\"safety_factor\": 0.9", "\"safety_factor\": 0.9, \"safety_factor\": 0.9",
              "friction.safety_factor: expected each key once"},
+            // the same key written with an escape is still the same key
+            {"repeated key, escaped", "\"safety_factor\": 0.9", "\"safety_factor\": 0.9, \"safety\\u005ffactor\": 0.9",
+             "friction.safety_factor: expected each key once"},
         };
         for (const Row& r : rows) QTest::newRow(r.name) << QByteArray(r.from) << QByteArray(r.to) << QByteArray(r.shown);
     }
@@ -213,6 +216,7 @@ private slots:
         QByteArray odd = plain;
         odd.replace("\"mu0\": 0.6", "\"mu0\" : 6E-1");
         odd.replace("\"safety_factor\": 0.9", "\"safety_factor\":0.09e+1");
+        odd.replace("\"contacts\"", "\"con\\u0074acts\"");  // an escaped key is the key
         QVERIFY(odd != plain);
         const Run a = solve({"--input", "-"}, plain), b = solve({"--input", "-"}, odd);
         QCOMPARE(a.code, 0);
