@@ -34,7 +34,9 @@ void printTable(const std::vector<grasp::StageCount>& rows) {
     std::printf("\nDivisions count as mul, subtractions/negations as add, abs as cmp; trig = sin, cos, atan.\n"
                 "total = manipulation + rotation (each figure the largest of the four cases) + grasping + internal\n"
                 "(the paper's worst path, bounded figure by figure). The force stages reuse the body vectors\n"
-                "u, v, w that every rotation row counts.\n");
+                "u, v, w and their squares that every rotation row counts. The paper's 2 abs are in its cmp.\n"
+                "rotation_triad (data not rigid to round-off, or an axis near the contact plane) is beyond\n"
+                "the paper's four cases and not in total.\n");
 }
 
 int run(const QStringList& args) {
@@ -50,7 +52,10 @@ int run(const QStringList& args) {
     } catch (const std::exception& e) {
         return reportError("opcount", e, kFailure);
     }
-    if (!json) { printTable(rows); return kOk; }
+    if (!json) {
+        printTable(rows);
+        return finishStdout("opcount");
+    }
     QJsonObject project, paper;
     for (const auto& r : rows) {
         project[QString::fromStdString(r.stage)] = countsJson(r.project);
@@ -59,7 +64,7 @@ int run(const QStringList& args) {
     QJsonObject root;
     root["project"] = project;
     root["paper"] = paper;
-    return printJson(root);
+    return printJson(root, "opcount");
 }
 
 const CommandRegistration kRegistration{{"opcount", "operation counts per stage vs the paper's Table 1", run}};

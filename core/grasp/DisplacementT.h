@@ -28,6 +28,8 @@ template <class S>
 struct DisplacementT {
     DisplacementCase kind = DisplacementCase::Translation;
     Tri<S> body{};                  ///< current u = r-q, v = p-q, w = p-r (shared with the force stages)
+    Tri<S> sq{};                    ///< their component squares (shared with the scatter of the manipulation force)
+    S len2[3] = {0, 0, 0};          ///< |u|^2, |v|^2, |w|^2 (rigidity test and residual)
     M3<S> rotation = M3<S>::Identity();
     S qw = 1;                       ///< quaternion (qw, qv), unnormalised; qw >= 0 after rotationAxisT
     V3<S> qv = V3<S>::Zero();
@@ -82,11 +84,17 @@ void rotationAxisT(DisplacementT<S>& d) {
 
 /// Special cases 2 and 3 (eqs 30-35) in homogeneous form: (n.sv, n x dv)
 /// from v, or, when v is ill-conditioned (axis along v = p - q), the same
-/// from w = p - r. For an axis in the plane |n x dv|^2 + (n.sv)^2 =
-/// |n|^2 |dv|^2, so v is judged by |dv|^2 against |du|^2 + |dv|^2 (the
-/// test of the old two-candidate dispatch, without forming the v candidate
-/// first). Called only once the caller has shown the axis to lie in the
-/// plane to round-off (the formulas are exact only then).
+/// from w = p - r. As n is normal to v0, n.sv = n.dv and so
+/// |n x dv|^2 + (n.sv)^2 = |n|^2 |dv|^2 (Lagrange): v is judged by |dv|^2
+/// against |du|^2 + |dv|^2, and the pair is then never smaller than
+/// delta |n| |dd| (for w, |dw| >= |du| - |dv| > (1 - 2 delta) |dd|).
+/// But n x dv is of second order in the angle (dv's first-order part is
+/// along n), so round-off of the coordinates, eps |q| in dv, puts an error
+/// of about eps |q| / (|v| phi) into R: the candidate is refused (false,
+/// and the triad fit is used) below sin(phi/2) = 1e-2, where that error
+/// stays within ~1e2 eps |q| / |v|. Called only once the caller has shown
+/// the axis to lie in the plane to round-off (the formulas are exact only
+/// then).
 template <class S>
 bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& dv, const V3<S>& sv, S dv2, S dd2, DisplacementT<S>& d) {
     V3<S> nc;
@@ -102,8 +110,8 @@ bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& dv, const V3<S>& sv,
         d.kind = DisplacementCase::AxisAlongEdge;
     }
     const S nc2 = nc.squaredNorm();
-    const S kc = nc2 + dc * dc;
-    if (!(kc >= m.planeCond * dd2)) return false;
+    const S kc = nc2 + dc * dc;  // nc2 / kc = sin^2(phi / 2)
+    if (!(nc2 >= m.inPlaneMinSin2 * kc)) return false;
     rotationFromQuaternion(dc, nc, kc, nc2, d);
     return true;
 }
@@ -154,13 +162,27 @@ void triadFit(const FrameModelT<S>& m, DisplacementT<S>& d) {
 /// a dimensionless measure of how far the axis leaves the contact plane.
 /// Above generalCond eq 26 is well conditioned; at or below planeTol the
 /// axis lies in the plane to round-off and the in-plane formulas are exact;
-/// in between (or for a candidate that fails its conditioning test) the
-/// triad fit is used.
+/// in between the triad fit is used.
+///
+/// All of that holds for a rigid motion only. Measured fingertips are not
+/// rigid, and the screw formulas turn a small non-rigidity into a large
+/// error in R: a 5e-11 m nudge of one fingertip of a still object made the
+/// in-plane formula report a half turn. So the screw formulas are used only
+/// when the three squared edge lengths are unchanged to round-off of the
+/// initial coordinates (rigidTol); other data take the triad fit, whose
+/// error is of the order of the data's own. (Far from where it started, the
+/// round-off of the coordinates grows, and exact data may take the triad fit
+/// too: still correct, with the case reported.)
 template <class S>
 void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d) {
+    using std::abs;
     d.body[0] = tips[2] - tips[1];
     d.body[1] = tips[0] - tips[1];
     d.body[2] = tips[0] - tips[2];
+    for (int i = 0; i < 3; ++i) {
+        d.sq[i] = d.body[i].cwiseProduct(d.body[i]);
+        d.len2[i] = d.sq[i].x() + d.sq[i].y() + d.sq[i].z();
+    }
     const V3<S>& u2 = d.body[0];
     const V3<S>& v2 = d.body[1];
     const V3<S> du = u2 - m.u0, dv = v2 - m.v0;
@@ -176,6 +198,14 @@ void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>
         d.qn2 = 0;
         d.angle = 0;
         d.hasAxis = false;
+        return;
+    }
+    S stretch = abs(d.len2[0] - m.edge0Sq[0]);
+    const S s1 = abs(d.len2[1] - m.edge0Sq[1]), s2 = abs(d.len2[2] - m.edge0Sq[2]);
+    if (s1 > stretch) stretch = s1;
+    if (s2 > stretch) stretch = s2;
+    if (!(stretch <= m.rigidTol)) {
+        triadFit(m, d);  // not rigid to round-off (or not finite)
         return;
     }
     const V3<S> sv = v2 + m.v0;

@@ -101,7 +101,17 @@ void applyForceLimits(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& f
         if (!bounded || kHi < hi) hi = kHi;
         bounded = true;
     }
-    if (!empty && lo <= hi) { o.k = lo; return; }
+    if (!empty && lo <= hi) {
+        o.k = lo;
+        // Raised from 0 by a limit alone (every a_j < 0): the critical finger is
+        // still the one with the largest a_j, the lowest on a tie.
+        if (o.k > S(0) && o.criticalFinger == 0) {
+            o.criticalFinger = 1;
+            for (int j = 1; j < 3; ++j)
+                if (o.kLowerBounds[j] > o.kLowerBounds[o.criticalFinger - 1]) o.criticalFinger = j + 1;
+        }
+        return;
+    }
     o.failure = StepFailure::OverForceLimit;
     S worst = S(-1);  // the finger most over its limit at the smallest cone-feasible k
     for (int j = 0; j < 3; ++j) {
@@ -148,14 +158,29 @@ void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg,
     for (int j = 0; j < 3; ++j) o.finalForce[j] = fm[j] + fg[j] * o.k;
 }
 
-/// Largest change of a pairwise fingertip distance (metres), from the
-/// current body vectors u, v, w.
+/// True when the current fingertips are collinear or coincident for the
+/// model, by the test the contacts pass (2 area / longest edge^2 >
+/// kMinTriangleShape), from the squared edge lengths alone:
+/// 16 area^2 = 4 |u|^2 |v|^2 - (|u|^2 + |v|^2 - |w|^2)^2. Its cancellation
+/// (~eps longest^4) is far below the threshold (1e-12 longest^4).
 template <class S>
-S rigidityResidualT(const FrameModelT<S>& m, const Tri<S>& e) {
+bool thinTriangleT(const FrameModelT<S>& m, const S (&len2)[3]) {
+    S longest = len2[0];
+    if (len2[1] > longest) longest = len2[1];
+    if (len2[2] > longest) longest = len2[2];
+    const S c = len2[0] + len2[1] - len2[2];
+    const S area16 = S(4) * len2[0] * len2[1] - c * c;
+    return !(area16 > m.minShape2x4 * (longest * longest));  // (2 area / longest^2)^2 > kMinTriangleShape^2
+}
+
+/// Largest change of a pairwise fingertip distance (metres), from the
+/// squared lengths of the current body vectors u, v, w.
+template <class S>
+S rigidityResidualT(const FrameModelT<S>& m, const S (&len2)[3]) {
     using std::abs;
     S worst = S(0);
     for (int i = 0; i < 3; ++i) {
-        const S d = abs(e[i].norm() - m.edge0[i]);
+        const S d = abs(sqrt(len2[i]) - m.edge0[i]);
         if (d > worst) worst = d;
     }
     return worst;

@@ -1,4 +1,5 @@
 #include "grasp/GraspTracker.h"
+#include "grasp/GraspModel.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -19,6 +20,14 @@ constexpr double kDelta2 = 1e-6;
 // 1e-3 to 1e3 m: 4e-15), which keeps R within ~2e-13, as in the general case;
 // anything between tau and delta takes the triad fit.
 constexpr double kTau2 = 1e-26;
+// Rigid to round-off: each squared edge length unchanged to within
+// kRigid L (L + q0), L the longest edge and q0 the largest initial
+// coordinate. Coordinates carry round-off of a few eps q0 (more if they come
+// from a pose), so |x|^2 carries a few eps L q0; 128 eps leaves room for
+// that and for the object moving a few times its distance from the origin.
+constexpr double kRigid = 128 * kEps;
+// In-plane formulas: sin(phi/2) >= 1e-2 (their error grows as 1/phi).
+constexpr double kInPlaneMinSin2 = 1e-4;
 // Slip: a pairwise fingertip distance changed by more than 1 % of the grasp.
 constexpr double kSlipFraction = 1e-2;
 
@@ -51,15 +60,23 @@ FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& normals,
     m.edge0[0] = m.u0.norm();
     m.edge0[1] = m.v0.norm();
     m.edge0[2] = m.w0.norm();
+    m.edge0Sq[0] = m.u0.squaredNorm();
+    m.edge0Sq[1] = m.v0.squaredNorm();
+    m.edge0Sq[2] = m.w0.squaredNorm();
     const double u2 = m.u0.squaredNorm(), v2 = m.v0.squaredNorm();
     m.translationTol2Base = kTranslationTol2 * (m.tips0[1].squaredNorm() + u2 + v2);
     m.translationTol2Factor = 3 * kTranslationTol2;  // |q|^2 <= 3 max|q_i|^2
     m.generalCond = kDelta2 * 4 * (u2 + v2);
-    m.planeCond = kDelta2 * m.plane0.squaredNorm();
     m.edgeSelect = kDelta2;
     m.planeTol = kTau2 * 4 * (u2 + v2);
+    const double longest = std::max({m.edge0[0], m.edge0[1], m.edge0[2]});
+    double q0 = 0;
+    for (const Vec3& t : m.tips0) q0 = std::max(q0, t.cwiseAbs().maxCoeff());
+    m.rigidTol = kRigid * longest * (longest + q0);
+    m.inPlaneMinSin2 = kInPlaneMinSin2;
     m.hasLimits = spec.maxForceNewton.has_value();
     for (int j = 0; j < 3; ++j) m.maxForce2[j] = m.hasLimits ? (*spec.maxForceNewton)[j] * (*spec.maxForceNewton)[j] : 0;
+    m.minShape2x4 = 4 * kMinTriangleShape * kMinTriangleShape;
     m.slipTol = kSlipFraction * std::max({m.edge0[0], m.edge0[1], m.edge0[2]});
     return m;
 }

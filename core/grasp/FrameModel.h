@@ -42,16 +42,19 @@ struct FrameModelT {
     S coneMu = 0;       ///< mu
     S coneAngleDeg = 0; ///< atan(mu) in degrees
     S edge0[3] = {0, 0, 0};  ///< |u0|, |v0|, |w0|
+    S edge0Sq[3] = {0, 0, 0};  ///< |u0|^2, |v0|^2, |w0|^2
     // Dimensionless dispatch tests, scaled once by the grasp size:
     S translationTol2Base = 0;   ///< (c eps)^2 (|q0|^2 + |u0|^2 + |v0|^2)
     S translationTol2Factor = 0; ///< 3 (c eps)^2, times max|q_now coordinate|^2
     S generalCond = 0;           ///< delta^2 * 4 (|u0|^2 + |v0|^2)
-    S planeCond = 0;             ///< delta^2 * |plane0|^2
     S edgeSelect = 0;            ///< delta^2: in-plane formula from v when |dv|^2 >= delta^2 (|du|^2 + |dv|^2)
     S planeTol = 0;              ///< tau^2 * 4 (|u0|^2 + |v0|^2): axis in the plane to round-off when k <= planeTol dd2
+    S rigidTol = 0;              ///< m^2: rigid to round-off when every | |x|^2 - |x0|^2 | <= rigidTol
+    S inPlaneMinSin2 = 0;        ///< in-plane formulas only for sin^2(phi/2) >= this
     bool hasLimits = false;
     S maxForce2[3] = {0, 0, 0};  ///< f_max^2 per finger
     S slipTol = 0;               ///< metres
+    S minShape2x4 = 0;           ///< 4 kMinTriangleShape^2 (see thinTriangleT)
 };
 
 template <class S>
@@ -61,6 +64,7 @@ FrameModelT<S> castFrameModel(const FrameModelT<double>& m) {
         r.tips0[j] = m.tips0[j].template cast<S>();
         r.normals0[j] = m.normals0[j].template cast<S>();
         r.edge0[j] = m.edge0[j];
+        r.edge0Sq[j] = m.edge0Sq[j];
         r.maxForce2[j] = m.maxForce2[j];
     }
     r.u0 = m.u0.template cast<S>();
@@ -76,11 +80,13 @@ FrameModelT<S> castFrameModel(const FrameModelT<double>& m) {
     r.translationTol2Base = m.translationTol2Base;
     r.translationTol2Factor = m.translationTol2Factor;
     r.generalCond = m.generalCond;
-    r.planeCond = m.planeCond;
     r.edgeSelect = m.edgeSelect;
     r.planeTol = m.planeTol;
+    r.rigidTol = m.rigidTol;
+    r.inPlaneMinSin2 = m.inPlaneMinSin2;
     r.hasLimits = m.hasLimits;
     r.slipTol = m.slipTol;
+    r.minShape2x4 = m.minShape2x4;
     return r;
 }
 

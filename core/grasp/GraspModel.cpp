@@ -8,11 +8,6 @@
 namespace trigrasp::grasp {
 namespace {
 
-// Contacts whose triangle is thinner than this (twice the area over the
-// squared longest edge) are collinear for the model: W W^T then has a
-// condition number above ~1e12 and forces would lose most of their digits.
-constexpr double kMinTriangleShape = 1e-6;
-
 std::string fmt(const Vec3& v) {
     return "[" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + "]";
 }

@@ -16,6 +16,11 @@ using NullBasis = Eigen::Matrix<double, 9, 3>;
 /// limits, collinear or coincident contacts. Returns unit inward normals.
 Triple validatedNormals(const GraspSpec& spec);
 
+/// Points whose triangle is thinner than this (twice the area over the
+/// squared longest edge) are collinear for the model: W W^T then has a
+/// condition number above ~1e12 and forces would lose most of their digits.
+inline constexpr double kMinTriangleShape = 1e-6;
+
 /// Throws InputError("<field>: expected three non-collinear ...") when the
 /// points are collinear or coincident (dimensionless test on the triangle).
 void checkNonCollinear(const Triple& points, const char* field);

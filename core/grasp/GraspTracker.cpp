@@ -43,6 +43,13 @@ bool allFinite(const Triple& tips, const Wrench& wrench) {
     return ok;
 }
 
+bool allFinite(const Triple& t) {
+    bool ok = true;
+    for (const Vec3& v : t)
+        for (int i = 0; i < 3; ++i) ok &= std::isfinite(v[i]);
+    return ok;
+}
+
 void copyDisplacement(const DisplacementT<double>& d, const ScrewT<double>& sc, Displacement& out) {
     out.kind = d.kind;
     out.rotation = d.rotation;
@@ -71,7 +78,7 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     // (the end of the forces' dependency chain) are still in flight. The
     // rotation axis comes before the margins, as the angle is the fourth lane
     // of their atan2.
-    manipulationForceT<double>(tipsNow, d.body, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
+    manipulationForceT<double>(tipsNow, d.body, d.sq, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
     graspForceT(frame_, d.body, d.rotation, out.graspForce, out.normals);
     internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, out);
     rotationAxisT(d);
@@ -80,7 +87,15 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     ScrewT<double> screw;
     screwParametersT(frame_, tipsNow, d, screw);
     copyDisplacement(d, screw, out.displacement);
-    out.rigidityResidual = rigidityResidualT(frame_, d.body);
+    out.rigidityResidual = rigidityResidualT(frame_, d.len2);
+    if (thinTriangleT(frame_, d.len2) || !allFinite(out.manipulationForce)) {
+        // The fingertips lie on one line, where no force holds the object (or
+        // a product left the double range). Nothing of the step is shown.
+        out = ForceSolution{};
+        out.failure = StepFailure::Degenerate;
+        out.feasible = false;
+        return;
+    }
     out.slip = !(out.rigidityResidual <= slipTolerance_);
     if (!initial_.feasible) {
         out.failure = StepFailure::NoFiniteK;  // no initial grasping force to scale
@@ -103,6 +118,9 @@ std::string describeFailure(const ForceSolution& s, const GraspSpec& spec) {
         if (s.failingFinger == 0) o << "no finite k: the input is not finite";
         else o << "no finite k at finger " << s.failingFinger
                << ": its grasping force is not strictly inside the safety cone";
+        break;
+    case StepFailure::Degenerate:
+        o << "no manipulation force: the fingertips are collinear or coincident";
         break;
     case StepFailure::OverForceLimit: {
         const double limit = spec.maxForceNewton ? (*spec.maxForceNewton)[s.failingFinger - 1] : 0.0;

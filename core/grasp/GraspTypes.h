@@ -88,6 +88,7 @@ enum class StepFailure {
     Slip,           ///< fingertips not rigid beyond tolerance
     NoFiniteK,      ///< a finger has no k that puts its force in the safety cone
     OverForceLimit, ///< the force limits leave no k
+    Degenerate,     ///< fingertips collinear or coincident (or beyond double range): no manipulation force
 };
 
 struct ForceSolution {

@@ -5,6 +5,8 @@
 // displacement stage already formed: sum rho rho^T = (u u^T + v v^T + w w^T)/3
 // and 3 rho = (v + w, -(u + v), u - w), so with J' = 3 J and W' = J'^-1 M_c
 // the factors of 3 cancel: fm_1 = F/3 + W' x (v + w), fm_2 = F/3 - W' x (u + v).
+// The component squares of u, v, w come from the displacement stage, which
+// needs them for its rigidity test.
 #pragma once
 
 #include "grasp/FrameModel.h"
@@ -12,14 +14,15 @@
 namespace trigrasp::grasp {
 
 template <class S>
-void manipulationForceT(const Tri<S>& tips, const Tri<S>& body, const V3<S>& force, const V3<S>& moment, Tri<S>& fm) {
+void manipulationForceT(const Tri<S>& tips, const Tri<S>& body, const Tri<S>& sq, const V3<S>& force, const V3<S>& moment,
+                        Tri<S>& fm) {
     const V3<S>& u = body[0];
     const V3<S>& v = body[1];
     const V3<S>& w = body[2];
     // Scatter u u^T + v v^T + w w^T; J' = trace I - scatter, written without negations.
-    S sxx = u.x() * u.x() + v.x() * v.x() + w.x() * w.x();
-    S syy = u.y() * u.y() + v.y() * v.y() + w.y() * w.y();
-    S szz = u.z() * u.z() + v.z() * v.z() + w.z() * w.z();
+    S sxx = sq[0].x() + sq[1].x() + sq[2].x();
+    S syy = sq[0].y() + sq[1].y() + sq[2].y();
+    S szz = sq[0].z() + sq[1].z() + sq[2].z();
     S sxy = u.x() * u.y() + v.x() * v.y() + w.x() * w.y();
     S sxz = u.x() * u.z() + v.x() * v.z() + w.x() * w.z();
     S syz = u.y() * u.z() + v.y() * v.z() + w.y() * w.z();

@@ -58,7 +58,7 @@ const std::vector<std::pair<std::string, OpCounts>>& paperTable() {
         {"manipulation_force", {67, 69, 0, 0, 1}},       {"rotation_general", {35, 41, 1, 3, 1}},
         {"rotation_translation", {5, 23, 0, 0, 7}},      {"rotation_axis_in_plane", {47, 55, 1, 3, 8}},
         {"rotation_axis_along_edge", {53, 63, 1, 3, 8}}, {"grasping_force", {27, 18, 0, 0, 0}},
-        {"internal_force", {85, 65, 3, 0, 8}},           {"total", {232, 215, 4, 3, 17}}};
+        {"internal_force", {85, 65, 3, 0, 10}},          {"total", {232, 215, 4, 3, 19}}};
     return t;
 }
 
@@ -85,8 +85,8 @@ std::vector<StageCount> measureOperationCounts() {
     DisplacementT<C> d;
     displacementT(m, general, d);
     // The force stages reuse the body vectors u, v, w the displacement formed
-    // (counted in every rotation row).
-    rows.push_back({"manipulation_force", count([&] { manipulationForceT(general, d.body, f, mo, fm); }), {}});
+    // and their component squares (counted in every rotation row).
+    rows.push_back({"manipulation_force", count([&] { manipulationForceT(general, d.body, d.sq, f, mo, fm); }), {}});
     rows.push_back({"rotation_general", rotationCount(m, general, DisplacementCase::General), {}});
     rows.push_back({"rotation_translation",
                     rotationCount(m, moved(tracker, plane, 0, Vec3(0.01, 0.02, 0.03)), DisplacementCase::Translation), {}});
@@ -114,7 +114,8 @@ std::vector<StageCount> measureOperationCounts() {
                         diagnosticsT(m, fm, fg, in.k, n, d, mn, md);
                         ScrewT<C> sc;
                         screwParametersT(m, general, d, sc);
-                        (void)rigidityResidualT(m, d.body);
+                        (void)rigidityResidualT(m, d.len2);
+                        (void)thinTriangleT(m, d.len2);
                     }), {}});
     Tri<C> fmPaper;
     rows.push_back({"paper_reduced_manipulation_force",

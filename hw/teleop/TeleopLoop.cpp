@@ -74,6 +74,9 @@ QString TeleopLoop::explain(const Verdict& v) const {
                                            "finger %1 would need %2 N, above its force limit")
             .arg(v.finger)
             .arg(v.valueN, 0, 'f', 3);
+    case grasp::StepFailure::Degenerate:
+        return QCoreApplication::translate("trigrasp::hw::TeleopLoop",
+                                           "the fingertips lie on one line: no force can hold the object");
     case grasp::StepFailure::None: break;
     }
     return QCoreApplication::translate("trigrasp::hw::TeleopLoop", "the initial grasp is not feasible");

@@ -184,6 +184,94 @@ private slots:
         QVERIFY(!s.slip);
     }
 
+    // Measured fingertips are never exactly rigid, and the screw formulas turn
+    // a small non-rigidity into a large error in R (the old dispatch made a
+    // 5e-11 m nudge of one fingertip of a still object a half turn, and 1e-4
+    // noise on a turn about an in-plane axis a 4-degree error). Whatever the
+    // case taken, R must stay within a small multiple of the noise.
+    void noisyFingertipsKeepTheRotationWithinTheNoise() {
+        std::mt19937 g(31);
+        std::uniform_real_distribution<double> u(-1, 1), logNoise(-10, -3), logAngle(-3, std::log10(M_PI));
+        std::normal_distribution<double> gauss(0, 1);
+        double worst = 0;
+        for (double scale : {1e-3, 1.0, 1e3})
+            for (int i = 0; i < 300; ++i) {
+                const GraspTracker t(randomGrasp(g, 0.05 * scale));
+                const Triple& t0 = t.tipsInitial();
+                const Vec3 v = t0[0] - t0[1], w = t0[2] - t0[1], n = v.cross(w).normalized();
+                const Vec3 inPlane = (w.normalized() + u(g) * v.normalized()).normalized();
+                // a still object, an axis in the contact plane (eq 26 ill-conditioned), any axis
+                const Mat3 r = i % 3 == 0 ? Mat3(Mat3::Identity())
+                                          : rotation(i % 3 == 1 ? inPlane : Vec3(n + inPlane * u(g)),
+                                                     std::pow(10.0, logAngle(g)));
+                const double edge = std::min({v.norm(), w.norm(), (t0[0] - t0[2]).norm()});
+                const double sigma = std::pow(10.0, logNoise(g));  // relative to the shortest edge
+                Triple tips = moved(t0, r, Vec3(0.1, -0.2, 0.05) * scale);
+                for (int j = 0; j < 3; ++j)  // every fourth: one fingertip only, the others exact
+                    if (i % 4 != 0 || j == 0)
+                        for (int c = 0; c < 3; ++c) tips[j][c] += sigma * edge * gauss(g);
+                ForceSolution s;
+                t.update(tips, Wrench::Zero(), s);
+                QVERIFY(!s.slip);
+                const double ratio = rotationError(s.displacement.rotation, r) / sigma;
+                worst = std::max(worst, ratio);
+                QVERIFY2(ratio < 20, qPrintable(QString("scale %1, motion %2: R off by %3 noise, case %4")
+                                                     .arg(scale).arg(i).arg(ratio).arg(int(s.displacement.kind))));
+            }
+        qInfo("worst R error / noise: %.3g", worst);
+    }
+
+    // Exactly rigid turns of 1e-9 rad about an edge or an axis in the plane of a
+    // grasp that lies in z = 0 (no round-off in the out-of-plane
+    // coordinates): the in-plane formulas' second-order numerator vanishes
+    // there, and they reported no axis and angle 0.
+    void tinyTurnsAboutInPlaneAxesKeepTheirAxis() {
+        GraspSpec spec;
+        for (int j = 0; j < 3; ++j) {
+            const double a = 2 * M_PI * j / 3;
+            spec.contacts[j].position = Vec3(0.05 * std::cos(a), 0.05 * std::sin(a), 0);
+            spec.contacts[j].normalInward = -spec.contacts[j].position;
+        }
+        const GraspTracker t(spec);
+        const Triple& t0 = t.tipsInitial();
+        for (const Vec3& axis : {Vec3(t0[2] - t0[1]), Vec3(t0[0] - t0[1]), Vec3(1, 0, 0), Vec3(0, 1, 0)}) {
+            const Mat3 r = rotation(axis, 1e-9);
+            ForceSolution s;
+            t.update(moved(t0, r, Vec3::Zero()), Wrench::Zero(), s);
+            QVERIFY(s.displacement.kind != DisplacementCase::Translation);
+            QVERIFY(s.displacement.hasAxis);
+            // R from round-off-limited tips: ~eps absolute, so the angle to ~1e-15
+            // and the axis to ~eps / angle
+            QVERIFY2(rotationError(s.displacement.rotation, r) < 1e-15,
+                     qPrintable(QString::number(rotationError(s.displacement.rotation, r))));
+            QVERIFY2(std::abs(s.displacement.angleRad - 1e-9) < 1e-15, qPrintable(QString::number(s.displacement.angleRad)));
+            QVERIFY((s.displacement.axis - axis.normalized()).norm() < 1e-5);
+        }
+    }
+
+    // Fingertips on one line (or one point): no manipulation force exists. The
+    // step says so, and holds no NaN.
+    void collinearFingertipsAreDegenerate() {
+        std::mt19937 g(32);
+        const GraspTracker t(feasibleGrasp(g));
+        const Triple& t0 = t.tipsInitial();
+        for (const Triple& tips : {Triple{t0[0], 0.5 * (t0[0] + t0[2]), t0[2]}, Triple{t0[1], t0[1], t0[1]}}) {
+            ForceSolution s;
+            t.update(tips, randomWrench(g), s);
+            QCOMPARE(s.failure, StepFailure::Degenerate);
+            QVERIFY(!s.feasible);
+            for (int j = 0; j < 3; ++j)
+                QVERIFY(s.manipulationForce[j].allFinite() && s.finalForce[j].allFinite() && s.graspForce[j].allFinite());
+            QVERIFY(s.displacement.rotation.allFinite() && std::isfinite(s.k));
+            QVERIFY(QString::fromStdString(describeFailure(s, t.spec())).contains("collinear"));
+        }
+        // thin, 2 area / longest edge^2 = 1e-4, but not collinear: not refused as such
+        const Vec3 across = (t0[0] - t0[2]).cross((t0[0] - t0[2]).cross(t0[1] - t0[2])).normalized();
+        ForceSolution s;
+        t.update({t0[0], 0.5 * (t0[0] + t0[2]) + 0.5e-4 * (t0[0] - t0[2]).norm() * across, t0[2]}, Wrench::Zero(), s);
+        QVERIFY(s.failure != StepFailure::Degenerate && s.manipulationForce[0].allFinite());
+    }
+
     void slipAndNonFiniteInputAreInfeasible() {
         std::mt19937 g(15);
         const GraspTracker t(feasibleGrasp(g));

@@ -337,6 +337,8 @@ QString GraspDocument::bannerText() const {
             return tr("Fingertips slip: distances changed by %1 mm").arg(loc.toString(s.rigidityResidual * 1e3, 'f', 2));
         case grasp::StepFailure::NoFiniteK:
             return tr("Slips at finger %1").arg(s.failingFinger);
+        case grasp::StepFailure::Degenerate:
+            return tr("Fingertips on one line: no force can hold the object");
         case grasp::StepFailure::OverForceLimit: {
             const auto& lim = scene_.fingers[std::max(s.failingFinger, 1) - 1].maxForceNewton;
             return tr("Finger %1 needs %2 N, its limit is %3 N")

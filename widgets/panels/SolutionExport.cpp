@@ -22,6 +22,7 @@ const char* failureKey(grasp::StepFailure f) {
         case grasp::StepFailure::Slip: return "slip";
         case grasp::StepFailure::NoFiniteK: return "no_finite_k";
         case grasp::StepFailure::OverForceLimit: return "over_force_limit";
+        case grasp::StepFailure::Degenerate: return "degenerate";
     }
     return "unknown";
 }
