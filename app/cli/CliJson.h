@@ -15,10 +15,19 @@ namespace trigrasp::cli {
 
 inline QJsonArray jsonVector(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-/// The object, indented, on standard output; returns kOk.
-inline int printJson(const QJsonObject& o) {
+/// Flushes standard output: kOk, or kFailure with a line on standard error
+/// when it could not be written (a full disk, a closed pipe).
+inline int finishStdout(const char* command) {
+    if (std::fflush(stdout) == 0 && !std::ferror(stdout)) return kOk;
+    std::fprintf(stderr, "trigrasp-cli %s: could not write standard output\n", command);
+    return kFailure;
+}
+
+/// The object, indented, on standard output; kOk, or kFailure when standard
+/// output could not be written.
+inline int printJson(const QJsonObject& o, const char* command) {
     std::fputs(QJsonDocument(o).toJson(QJsonDocument::Indented).constData(), stdout);
-    return kOk;
+    return finishStdout(command);
 }
 
 /// "trigrasp-cli COMMAND: what went wrong" on standard error; returns status.

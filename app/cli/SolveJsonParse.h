@@ -2,6 +2,7 @@
 #pragma once
 
 #include "SolveJson.h"
+#include "grasp/GraspModel.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -111,7 +112,9 @@ private:
         const QByteArray bare = lower.startsWith('-') || lower.startsWith('+') ? lower.mid(1) : lower;
         if (bare == "nan" || bare == "inf" || bare == "infinity")
             fail(path(), "expected a finite number, got the literal " + QString(token));
-        if (token.isEmpty() || !(QByteArrayView("-0123456789").contains(token[0]))) return;
+        if (token.isEmpty() || !(QByteArrayView("-+.0123456789").contains(token[0]))) return;
+        // Qt takes ".6" and "+1", which JSON does not
+        if (!isJsonNumber(token)) fail(path(), "expected a JSON number, got " + QString(token));
         double v = 0;
         const char* end = token.constData() + token.size();
         const auto r = std::from_chars(token.constData(), end, v);
@@ -121,6 +124,27 @@ private:
         if (overflows(token))
             fail(path(), "expected a finite number, got " + QString(token) + ", beyond the largest double");
         fail(path(), "expected a number a double can hold, got " + QString(token) + ", nearer to zero than the smallest double");
+    }
+
+    // -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
+    static bool isJsonNumber(const QByteArray& t) {
+        qsizetype i = 0;
+        const qsizetype n = t.size();
+        const auto digits = [&] {
+            const qsizetype from = i;
+            while (i < n && t[i] >= '0' && t[i] <= '9') ++i;
+            return i > from;
+        };
+        if (i < n && t[i] == '-') ++i;
+        if (i < n && t[i] == '0') ++i;
+        else if (!(i < n && t[i] >= '1' && t[i] <= '9') || !digits()) return false;
+        if (i < n && t[i] == '.' && (++i, !digits())) return false;
+        if (i < n && (t[i] == 'e' || t[i] == 'E')) {
+            ++i;
+            if (i < n && (t[i] == '+' || t[i] == '-')) ++i;
+            if (!digits()) return false;
+        }
+        return i == n;
     }
 
     // Called when from_chars finds a number out of range: true for an
@@ -250,6 +274,8 @@ inline ProblemStep step(const QJsonValue& v, const QString& field) {
     onlyKeys(o, field, {"fingertips", "wrench"});
     ProblemStep s;
     s.fingertips = triple(o["fingertips"], field + ".fingertips", "3 fingertip positions [x,y,z]");
+    // As for the contacts: on one line, no force holds the object.
+    grasp::checkNonCollinear(s.fingertips, (field + ".fingertips").toUtf8().constData());
     const QJsonArray w = array(o["wrench"], field + ".wrench", 6, "an array of 6 numbers [Fx,Fy,Fz,Mx,My,Mz]");
     for (int i = 0; i < 6; ++i) s.wrench[i] = number(w[i], field + ".wrench[" + QString::number(i) + "]");
     return s;
@@ -259,6 +285,12 @@ inline ProblemStep step(const QJsonValue& v, const QString& field) {
 
 inline Problem parseProblem(const QByteArray& text) {
     using namespace detail_parse;
+    // A number, string or literal alone is JSON, but not a problem (Qt reads
+    // it as "illegal value").
+    const QByteArray first = text.trimmed().left(1);
+    if (!first.isEmpty() && first != "{" && first != "[")
+        fail("document", "expected a JSON object, got " +
+                             QString::fromUtf8(text.trimmed().left(20)).replace('\n', ' ') + "...");
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(text, &err);
     if (err.error != QJsonParseError::NoError) {

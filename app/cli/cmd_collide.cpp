@@ -39,7 +39,7 @@ int run(const QStringList& args) {
                                     {"depth", p.depth},
                                     {"point", jsonVector(p.pointWorld)}});
         const QJsonObject out{{"colliding", !pairs.empty()}, {"pairs", list}};
-        return cli::printJson(out);
+        return cli::printJson(out, "collide");
     } catch (const std::exception& e) {
         return cli::reportError("collide", e);
     }

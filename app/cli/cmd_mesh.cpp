@@ -62,7 +62,7 @@ int run(const QStringList& args) {
             {"units_guessed", r.unitsGuessed},
             {"scale", r.scale},
             {"warnings", warnings}};
-        return cli::printJson(out);
+        return cli::printJson(out, "mesh");
     } catch (const std::exception& e) {
         return cli::reportError("mesh", e);
     }

@@ -72,7 +72,7 @@ int run(const QStringList& args) {
             out["triangle"] = static_cast<qint64>(hit->triangle);
             out["distance"] = hit->distance;
         }
-        return cli::printJson(out);
+        return cli::printJson(out, "pick");
     } catch (const BadInput& e) {
         std::fprintf(stderr, "trigrasp-cli pick: %s\n%s", e.why.c_str(), kUsage);
     } catch (const std::exception& e) {

@@ -99,10 +99,14 @@ void MainWindow::connectDocument() {
         refreshPanels();
     });
     connect(document_, &GraspDocument::graspRebuilt, this,
-            [this] { parameters_->showScene(document_->scene()); });
+            [this] {
+                parameters_->showComputed(document_->massProperties());
+                parameters_->showScene(document_->scene());
+            });
     connect(document_, &GraspDocument::sceneReplaced, this, [this] {
         nextContact_ = document_->placedContacts() % 3;
         history_->clear();
+        parameters_->showComputed(document_->massProperties());
         parameters_->showScene(document_->scene());
         viewport_->frameAll();
     });
@@ -121,6 +125,7 @@ void MainWindow::connectDocument() {
     });
     connect(classroom_, &widgets::ClassroomPanel::projectorModeChanged, this, &MainWindow::setProjectorMode);
     connect(files_, &FileController::fileChanged, this, &MainWindow::refreshTitle);
+    parameters_->showComputed(document_->massProperties());
     parameters_->showScene(document_->scene());
     parameters_->showViewOptions(document_->viewState().options);
 }

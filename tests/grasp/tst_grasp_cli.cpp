@@ -53,6 +53,8 @@ private slots:
         QTest::newRow("limits, mu0 > 1") << "disc-limits-high-friction.problem.json";
         QTest::newRow("given initial force") << "disc-given-force.problem.json";
         QTest::newRow("screwdriver scene (was reported infeasible)") << "screwdriver.problem.json";
+        // mu0 = 2 and finger 1 limited to 1.65 N: every a_j < 0, the limit alone raises k
+        QTest::newRow("a limit raises k from 0") << "disc-limit-raises-k.problem.json";
     }
     void solvesTheDiscProblem() {
         QFETCH(QString, file);
@@ -80,6 +82,12 @@ private slots:
             const double amax = std::max({a[0].toDouble(), a[1].toDouble(), a[2].toDouble()});
             if (!prob.contains("max_force")) QVERIFY(std::abs(k - std::max(0.0, amax)) <= 1e-12 * (1 + k));
             QCOMPARE(s["critical_finger"].isNull(), k == 0);
+            if (k > 0) {  // the largest a_j, the lowest index on a tie, whatever raised k
+                int largest = 0;
+                for (int j = 1; j < 3; ++j)
+                    if (a[j].toDouble() > a[largest].toDouble()) largest = j;
+                QCOMPARE(s["critical_finger"].toInt(), largest + 1);
+            }
             const QString kase = s["displacement"].toObject()["case"].toString();
             QVERIFY(QStringList({"translation", "general", "axis_in_plane", "axis_along_edge", "triad"}).contains(kase));
             const double angle = s["displacement"].toObject()["angle"].toDouble();
@@ -140,6 +148,7 @@ private slots:
             {"bad-string-number", "contacts[0].position[0]"}, {"bad-zero-normal", "contacts[2].normal"},
             {"bad-mu0", "friction.mu0"},            {"bad-safety-factor", "friction.safety_factor"},
             {"bad-collinear", "contacts"},          {"bad-coincident", "contacts"},
+            {"bad-collinear-step", "steps[0].fingertips"},
             {"bad-fingertip-count", "steps[1].fingertips"}, {"bad-wrench-length", "steps[0].wrench"},
             {"bad-initial-unbalanced", "initial_grasp_force"},
             {"bad-initial-outside-cone", "initial_grasp_force[0]"}, {"bad-max-force", "max_force[1]"},
@@ -188,6 +197,10 @@ private slots:
             {"unknown key, step", "\"wrench\"", "\"torque\": 1, \"wrench\"", "solve: steps[0].torque: expected one of"},
             {"repeated key", "\"safety_factor\": 0.9", "\"safety_factor\": 0.9, \"safety_factor\": 0.9",
              "friction.safety_factor: expected each key once"},
+            // JSON numbers have a digit before the point and no plus sign (Qt takes both)
+            {"no leading digit", "\"mu0\": 0.6", "\"mu0\": .6", "friction.mu0: expected a JSON number, got .6"},
+            {"plus sign", "\"mu0\": 0.6", "\"mu0\": +0.6", "friction.mu0: expected a JSON number, got +0.6"},
+            {"leading zero", "\"mu0\": 0.6", "\"mu0\": 00.6", "friction.mu0: expected a JSON number, got 00.6"},
             // the same key written with an escape is still the same key
             {"repeated key, escaped", "\"safety_factor\": 0.9", "\"safety_factor\": 0.9, \"safety\\u005ffactor\": 0.9",
              "friction.safety_factor: expected each key once"},
@@ -227,6 +240,13 @@ private slots:
                             editedDisc("\"trigrasp.problem/1\"", "\"a \\\"quoted\\\" {brace} [x] NaN, 1e999\""));
         QCOMPARE(c.code, 2);
         QVERIFY2(c.err.contains("format: expected \"trigrasp.problem/1\""), c.err.constData());
+
+        // valid JSON, but not an object: said so, not "illegal value"
+        for (const QByteArray& top : {QByteArray(" null\n"), QByteArray("\"x\""), QByteArray("0.5")}) {
+            const Run d = solve({"--input", "-"}, top);
+            QCOMPARE(d.code, 2);
+            QVERIFY2(d.err.contains("document: expected a JSON object, got " + top.trimmed()), d.err.constData());
+        }
     }
 
 };
