@@ -53,7 +53,7 @@
     </message>
     <message>
         <source>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</source>
-        <translation>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</translation>
+        <translation>Fm = Wᵀ(WWᵀ)⁻¹ Fe, gleichwertig fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</translation>
     </message>
     <message>
         <source>Fe: F = %1 N</source>
@@ -734,6 +734,10 @@
         <source>the initial grasp is not feasible</source>
         <translation>der anfängliche Griff ist nicht zulässig</translation>
     </message>
+    <message>
+        <source>the fingertips lie on one line: no force can hold the object</source>
+        <translation>die Fingerspitzen liegen auf einer Geraden: keine Kraft kann das Objekt halten</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::ClassroomPanel</name>
@@ -941,6 +945,10 @@
     <message>
         <source>orange: internal force k·fg</source>
         <translation>orange: innere Kraft k·fg</translation>
+    </message>
+    <message>
+        <source>Fingertips on one line: no force can hold the object</source>
+        <translation>Fingerspitzen auf einer Geraden: keine Kraft kann das Objekt halten</translation>
     </message>
 </context>
 <context>
@@ -1188,12 +1196,8 @@
         <translation>Schwerpunkt %1 (m)</translation>
     </message>
     <message>
-        <source>External wrench (added to the weight)</source>
-        <translation>Äußere Dyname (zum Gewicht addiert)</translation>
-    </message>
-    <message>
         <source>Fx (N)</source>
-        <extracomment>components of the external force (N) and moment (N·m) in the world frame</extracomment>
+        <extracomment>components of the extra force (N) and moment (N·m) in the world frame</extracomment>
         <translation>Fx (N)</translation>
     </message>
     <message>
@@ -1276,6 +1280,26 @@
     <message>
         <source>Rotation gizmo</source>
         <translation>Drehgriff</translation>
+    </message>
+    <message>
+        <source>Extra wrench from the fingers (besides holding the weight)</source>
+        <extracomment>a wrench the fingers apply to the object besides the force that holds its weight</extracomment>
+        <translation>Zusätzliche Dyname der Finger (neben dem Halten des Gewichts)</translation>
+    </message>
+    <message>
+        <source>%1 from the density</source>
+        <extracomment>the mass the object gets from its density and volume, in kg</extracomment>
+        <translation>%1 aus der Dichte</translation>
+    </message>
+    <message>
+        <source>%1 (default)</source>
+        <extracomment>the density used when neither mass nor density is given, in kg/m³</extracomment>
+        <translation>%1 (Vorgabe)</translation>
+    </message>
+    <message>
+        <source>%1 (computed)</source>
+        <extracomment>the centre-of-mass coordinate computed from the mesh, in metres</extracomment>
+        <translation>%1 (berechnet)</translation>
     </message>
 </context>
 <context>
@@ -1454,6 +1478,10 @@
     <message>
         <source>axis along an edge (eqs 34–35)</source>
         <translation>Achse entlang einer Kante (Gl. 34–35)</translation>
+    </message>
+    <message>
+        <source>the fingertips lie on one line: no force can hold the object</source>
+        <translation>die Fingerspitzen liegen auf einer Geraden: keine Kraft kann das Objekt halten</translation>
     </message>
 </context>
 </TS>

@@ -53,7 +53,7 @@
     </message>
     <message>
         <source>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</source>
-        <translation>Fm = Wᵀ(WWᵀ)⁻¹ Fe, equivalently fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</translation>
+        <translation>Fm = Wᵀ(WWᵀ)⁻¹ Fe, 等价地 fmⱼ = F/3 + (J⁻¹M_c) × ρⱼ</translation>
     </message>
     <message>
         <source>Fe: F = %1 N</source>
@@ -734,6 +734,10 @@
         <source>the initial grasp is not feasible</source>
         <translation>初始抓取不可行</translation>
     </message>
+    <message>
+        <source>the fingertips lie on one line: no force can hold the object</source>
+        <translation>指尖共线：没有任何力能握住物体</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::ClassroomPanel</name>
@@ -940,6 +944,10 @@
     <message>
         <source>orange: internal force k·fg</source>
         <translation>橙色：内力 k·fg</translation>
+    </message>
+    <message>
+        <source>Fingertips on one line: no force can hold the object</source>
+        <translation>指尖共线：没有任何力能握住物体</translation>
     </message>
 </context>
 <context>
@@ -1187,12 +1195,8 @@
         <translation>质心 %1 (m)</translation>
     </message>
     <message>
-        <source>External wrench (added to the weight)</source>
-        <translation>外部力旋量（叠加到重力上）</translation>
-    </message>
-    <message>
         <source>Fx (N)</source>
-        <extracomment>components of the external force (N) and moment (N·m) in the world frame</extracomment>
+        <extracomment>components of the extra force (N) and moment (N·m) in the world frame</extracomment>
         <translation>Fx (N)</translation>
     </message>
     <message>
@@ -1275,6 +1279,26 @@
     <message>
         <source>Rotation gizmo</source>
         <translation>旋转控件</translation>
+    </message>
+    <message>
+        <source>Extra wrench from the fingers (besides holding the weight)</source>
+        <extracomment>a wrench the fingers apply to the object besides the force that holds its weight</extracomment>
+        <translation>手指额外施加的力旋量（在承托重力之外）</translation>
+    </message>
+    <message>
+        <source>%1 from the density</source>
+        <extracomment>the mass the object gets from its density and volume, in kg</extracomment>
+        <translation>%1（由密度得出）</translation>
+    </message>
+    <message>
+        <source>%1 (default)</source>
+        <extracomment>the density used when neither mass nor density is given, in kg/m³</extracomment>
+        <translation>%1（默认）</translation>
+    </message>
+    <message>
+        <source>%1 (computed)</source>
+        <extracomment>the centre-of-mass coordinate computed from the mesh, in metres</extracomment>
+        <translation>%1（计算值）</translation>
     </message>
 </context>
 <context>
@@ -1453,6 +1477,10 @@
     <message>
         <source>axis along an edge (eqs 34–35)</source>
         <translation>轴沿一条边（式 34–35）</translation>
+    </message>
+    <message>
+        <source>the fingertips lie on one line: no force can hold the object</source>
+        <translation>指尖共线：没有任何力能握住物体</translation>
     </message>
 </context>
 </TS>

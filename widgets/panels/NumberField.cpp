@@ -31,7 +31,12 @@ void NumberField::changeEvent(QEvent* e) {
 }
 
 void NumberField::retranslate() {
-    if (optional_) edit_->setPlaceholderText(tr("none"));
+    edit_->setPlaceholderText(!placeholder_.isEmpty() ? placeholder_ : optional_ ? tr("none") : QString());
+}
+
+void NumberField::setPlaceholder(const QString& text) {
+    placeholder_ = text;
+    retranslate();
 }
 
 void NumberField::setValue(std::optional<double> value) {

@@ -21,6 +21,8 @@ public:
     NumberField(Rule rule, int decimals, bool optional, QWidget* parent = nullptr);
 
     void setValue(std::optional<double> value);  ///< shows it; emits nothing
+    /// Shown when the field is empty (for an optional field, instead of "none").
+    void setPlaceholder(const QString& text);
     std::optional<double> value() const { return value_; }
     QString reason() const;                       ///< the refusal shown, or empty
     QLineEdit* editor() const { return edit_; }
@@ -44,6 +46,7 @@ private:
     Rule rule_;
     int decimals_;
     bool optional_;
+    QString placeholder_;
     std::optional<double> value_;
     QLineEdit* edit_;
     QLabel* reason_;

@@ -1,5 +1,6 @@
 #include "panels/ParametersPanel.h"
 
+#include "panels/Format.h"
 #include "panels/NumberField.h"
 
 #include <QCheckBox>
@@ -44,6 +45,7 @@ void ParametersPanel::retranslate() {
     setCaption("sf", tr("Safety factor sf"));
 
     object_->setTitle(tr("Object"));
+    showPlaceholders();
     //: mass of the object in kilograms; empty uses the density
     setCaption("mass", tr("Mass (kg)"));
     //: density in kilograms per cubic metre, used when no mass is given
@@ -53,8 +55,9 @@ void ParametersPanel::retranslate() {
         //: a coordinate of the centre of mass in the object frame, metres
         setCaption(QStringLiteral("com.%1").arg(axis), tr("Centre of mass %1 (m)").arg(axis));
 
-    wrench_->setTitle(tr("External wrench (added to the weight)"));
-    //: components of the external force (N) and moment (N·m) in the world frame
+    //: a wrench the fingers apply to the object besides the force that holds its weight
+    wrench_->setTitle(tr("Extra wrench from the fingers (besides holding the weight)"));
+    //: components of the extra force (N) and moment (N·m) in the world frame
     const QString labels[] = {tr("Fx (N)"), tr("Fy (N)"), tr("Fz (N)"),
                               tr("Mx (N\u00b7m)"), tr("My (N\u00b7m)"), tr("Mz (N\u00b7m)")};
     for (int i = 0; i < 6; ++i) setCaption(QStringLiteral("wrench.%1").arg(i), labels[i]);
@@ -126,7 +129,7 @@ QWidget* ParametersPanel::objectGroup() {
     connect(comOverride_, &QCheckBox::toggled, this, [this](bool on) {
         if (on == scene_.object.centerOfMassOverride.has_value()) return;
         scene::Scene next = scene_;
-        if (on) next.object.centerOfMassOverride = Eigen::Vector3d::Zero();
+        if (on) next.object.centerOfMassOverride = computed_.centerOfMass;  // from where it is now
         else next.object.centerOfMassOverride.reset();
         scene_ = next;
         emit sceneEdited(next, tr("Change the centre of mass"));
@@ -135,11 +138,12 @@ QWidget* ParametersPanel::objectGroup() {
     for (int i = 0; i < 3; ++i) {
         bind(form, QStringLiteral("com.%1").arg(axes[i]), new NumberField(NumberField::any(), 4, false),
              [i](const scene::Scene& s) {
+                 // empty without an override: the placeholder shows the computed one
                  return s.object.centerOfMassOverride ? std::optional((*s.object.centerOfMassOverride)[i])
-                                                      : std::optional(0.0);
+                                                      : std::optional<double>();
              },
-             [i](scene::Scene& s, std::optional<double> v) {
-                 if (!s.object.centerOfMassOverride) s.object.centerOfMassOverride = Eigen::Vector3d::Zero();
+             [this, i](scene::Scene& s, std::optional<double> v) {
+                 if (!s.object.centerOfMassOverride) s.object.centerOfMassOverride = computed_.centerOfMass;
                  (*s.object.centerOfMassOverride)[i] = *v;
              });
     }
@@ -202,6 +206,26 @@ void ParametersPanel::showScene(const scene::Scene& s) {
     for (const Binding& b : bindings_) b.field->setValue(b.get(s));
     const QSignalBlocker block(comOverride_);
     comOverride_->setChecked(s.object.centerOfMassOverride.has_value());
+    showPlaceholders();
+}
+
+void ParametersPanel::showComputed(const scene::MassProperties& props) {
+    computed_ = props;
+    showPlaceholders();
+}
+
+void ParametersPanel::showPlaceholders() {
+    const scene::ObjectDesc& o = scene_.object;
+    //: the mass the object gets from its density and volume, in kg
+    field("mass")->setPlaceholder(o.massKg ? QString() : tr("%1 from the density").arg(formatNumber(scene::objectMass(o, computed_), 4)));
+    //: the density used when neither mass nor density is given, in kg/m³
+    field("density")->setPlaceholder(o.massKg || o.densityKgPerM3 ? QString()
+                                         : tr("%1 (default)").arg(formatNumber(scene::kDefaultDensityKgPerM3, 1)));
+    const char* axes[] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i)
+        //: the centre-of-mass coordinate computed from the mesh, in metres
+        field(QStringLiteral("com.%1").arg(axes[i]))
+            ->setPlaceholder(tr("%1 (computed)").arg(formatNumber(computed_.centerOfMass[i], 4)));
 }
 
 void ParametersPanel::showViewOptions(const ViewOptions& o) {

@@ -4,6 +4,7 @@
 // the undo stack; refused values show their reason next to the field.
 #pragma once
 
+#include "scene/MassProperties.h"
 #include "scene/Scene.h"
 #include "viewport/ViewState.h"
 
@@ -27,6 +28,9 @@ public:
     explicit ParametersPanel(QWidget* parent = nullptr);
 
     void showScene(const scene::Scene& scene);
+    /// What the object's empty fields stand for: the mass from the density
+    /// (or the default density) and the computed centre of mass.
+    void showComputed(const scene::MassProperties& props);
     void showViewOptions(const ViewOptions& options);
     /// The field bound to a parameter key ("mu0", "sf", "mass", "finger2.maxForce", ...).
     NumberField* field(const QString& key) const;
@@ -50,6 +54,7 @@ private:
     };
     NumberField* bind(QFormLayout* form, const QString& key, NumberField* field, Get get, Set set);
     void retranslate();
+    void showPlaceholders();
     void setCaption(const QString& key, const QString& text);
     QWidget* frictionGroup();
     QWidget* objectGroup();
@@ -58,6 +63,7 @@ private:
     QWidget* displayGroup();
 
     scene::Scene scene_;
+    scene::MassProperties computed_;
     ViewOptions options_;
     std::vector<Binding> bindings_;
     QGroupBox* friction_ = nullptr;

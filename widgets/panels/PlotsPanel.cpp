@@ -4,6 +4,7 @@
 #include "panels/SolutionHistory.h"
 
 #include <QChart>
+#include <QLocale>
 #include <QChartView>
 #include <QEvent>
 #include <QLineSeries>
@@ -58,7 +59,10 @@ void PlotsPanel::retranslate() {
     marginsView_->chart()->setTitle(tr("Cone margins"));
     //: vertical axis of the margin plot: degrees to the safety cone's surface
     marginsView_->chart()->axes(Qt::Vertical).front()->setTitleText(tr("degrees"));
-    for (QChartView* v : {forcesView_, marginsView_}) v->chart()->axes(Qt::Horizontal).front()->setTitleText(tr("step"));
+    for (QChartView* v : {forcesView_, marginsView_}) {
+        v->chart()->axes(Qt::Horizontal).front()->setTitleText(tr("step"));
+        v->chart()->setLocale(QLocale());
+    }
 }
 
 QChartView* PlotsPanel::makeView(QChart* chart) {
@@ -77,6 +81,9 @@ QChartView* PlotsPanel::makeView(QChart* chart) {
     chart->layout()->setContentsMargins(0, 0, 0, 0);
     chart->setBackgroundRoundness(0);
     chart->legend()->setAlignment(Qt::AlignRight);
+    // Tick labels in the user's locale (a decimal comma in German), as every
+    // other number of the window; the locale is renewed on a language change.
+    chart->setLocalizeNumbers(true);
     auto* view = new QChartView(chart, this);
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumSize(320, 200);
