@@ -69,11 +69,23 @@ Vec3 runSlsqp(const InitialGraspProblem& p, Vec3 start) {
     return Vec3(x[0], x[1], x[2]);
 }
 
-std::string infeasibleReason(const MaxMarginResult& mm, double muG) {
+// Why, in words that hold for this grasp: internal forces lie in the contact
+// plane, so a cone whose axis leaves the plane by more than its half-angle
+// holds none; otherwise the directions the three cones allow do not meet.
+std::string infeasibleReason(const MaxMarginResult& mm, double muG, const Triple& positions, const Triple& normals) {
     std::ostringstream s;
+    const int j = mm.worstContact - 1;
     s << "no internal force lies inside all three grasp cones (sf^2*mu0 = " << muG << "); contact "
-      << mm.worstContact << " fails worst (best margin " << mm.margins[mm.worstContact - 1]
-      << " per unit normal force): its cone axis leaves the contact plane by more than the cone half-angle";
+      << mm.worstContact << " fails worst (best margin " << mm.margins[j] << " per unit normal force): ";
+    const Vec3 plane = (positions[1] - positions[0]).cross(positions[2] - positions[0]).normalized();
+    const double outDeg = std::asin(std::min(1.0, std::abs(plane.dot(normals[j].normalized())))) * 180 / M_PI;
+    const double halfDeg = std::atan(muG) * 180 / M_PI;
+    if (outDeg > halfDeg)
+        s << "its cone axis leaves the contact plane by " << outDeg << " degrees, more than the cone half-angle "
+          << halfDeg;
+    else
+        s << "its cone axis leaves the contact plane by " << outDeg << " degrees, within the cone half-angle "
+          << halfDeg << ", but no squeeze along the lines between the contacts points into all three cones at once";
     return s.str();
 }
 
@@ -87,7 +99,7 @@ InitialGrasp solveInitialGrasp(const Triple& positions, const Triple& normals, c
     r.maxMargin = mm.margin;
     if (!(mm.margin > 0)) {
         r.worstContact = mm.worstContact;
-        r.reason = infeasibleReason(mm, muG);
+        r.reason = infeasibleReason(mm, muG, positions, normals);
         return r;
     }
     const Vec3 centre = normalised(p.basis, mm.lambda);

@@ -103,7 +103,16 @@ private slots:
         const QJsonObject sol = QJsonDocument::fromJson(r.out).object();
         QVERIFY(!sol["feasible"].toBool());
         QVERIFY(sol["reason"].toString().contains("grasp cones"));
+        // contact 3's normal leans 45 degrees out of the plane, its cone is 9.2 degrees wide
+        QVERIFY2(sol["reason"].toString().contains("leaves the contact plane by 45 degrees, more than the cone half-angle 9.2"),
+                 qPrintable(sol["reason"].toString()));
         QVERIFY(sol["steps"].toArray().isEmpty());
+        // normals in the plane, turned 27 degrees from the centre: the cause is not the plane
+        const Run p = solve({"--input", kData + "infeasible-in-plane.problem.json"});
+        QCOMPARE(p.code, 0);
+        const QString why = QJsonDocument::fromJson(p.out).object()["reason"].toString();
+        QVERIFY2(why.contains("by 0 degrees, within the cone half-angle") && why.contains("all three cones at once"),
+                 qPrintable(why));
     }
 
     void stdinAndOutputFile() {
