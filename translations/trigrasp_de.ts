@@ -950,6 +950,11 @@
         <source>Fingertips on one line: no force can hold the object</source>
         <translation>Fingerspitzen auf einer Geraden: keine Kraft kann das Objekt halten</translation>
     </message>
+    <message>
+        <source>cones: green room to spare, amber on the safety limit, red outside</source>
+        <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
+        <translation>Kegel: grün mit Reserve, bernsteinfarben an der Sicherheitsgrenze, rot außerhalb</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>

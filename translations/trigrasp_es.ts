@@ -950,6 +950,11 @@
         <source>Fingertips on one line: no force can hold the object</source>
         <translation>Yemas alineadas: ninguna fuerza puede sostener el objeto</translation>
     </message>
+    <message>
+        <source>cones: green room to spare, amber on the safety limit, red outside</source>
+        <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
+        <translation>conos: verde con holgura, ámbar en el límite de seguridad, rojo fuera</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>

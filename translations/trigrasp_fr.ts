@@ -950,6 +950,11 @@
         <source>Fingertips on one line: no force can hold the object</source>
         <translation>Bouts des doigts alignés : aucune force ne peut tenir l’objet</translation>
     </message>
+    <message>
+        <source>cones: green room to spare, amber on the safety limit, red outside</source>
+        <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
+        <translation>cônes : vert avec de la marge, ambre à la limite de sécurité, rouge au-delà</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>

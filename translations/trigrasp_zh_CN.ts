@@ -949,6 +949,11 @@
         <source>Fingertips on one line: no force can hold the object</source>
         <translation>指尖共线：没有任何力能握住物体</translation>
     </message>
+    <message>
+        <source>cones: green room to spare, amber on the safety limit, red outside</source>
+        <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
+        <translation>锥：绿色有余量，琥珀色在安全极限上，红色在外</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>

@@ -273,7 +273,9 @@ void GraspDocument::refreshView() {
             f.final = toQt(solution_.finalForce[i]);
             // Margin in degrees against the safety cone's half-angle.
             const double half = std::atan(mu) * 180.0 / M_PI;
-            f.marginRatio = float(std::clamp(solution_.marginsDegree[i] / std::max(half, 1e-9), 0.0, 1.0));
+            // Round-off of the critical finger's zero margin (-1e-15) is on the surface.
+            const double ratio = solution_.marginsDegree[i] / std::max(half, 1e-9);
+            f.marginRatio = float(std::clamp(ratio > -1e-9 ? std::max(ratio, 0.0) : ratio, -1.0, 1.0));
         } else {
             f.marginRatio = 1.0f;
         }
@@ -377,7 +379,8 @@ void GraspDocument::refreshOverlay() {
                     .arg(loc.toString(solution_.displacement.angleRad * 180.0 / M_PI, 'f', 1),
                          loc.toString(solution_.displacement.translationAlongAxis * 1e3, 'f', 1));
     const QString key = kText + '|' + critical + '|' + banner + '|' + scale + '|' + basis + '|' + screw + '|' +
-                        QString::number(int(o.manipulationForces) | int(o.internalForces) << 1 | int(o.finalForces) << 2);
+                        QString::number(int(o.manipulationForces) | int(o.internalForces) << 1 | int(o.finalForces) << 2 |
+                                        int(o.cones) << 3);
     if (key == overlayKey_) return;
     overlayKey_ = key;
 
@@ -394,11 +397,14 @@ void GraspDocument::refreshOverlay() {
         if (o.internalForces) add(tr("orange: internal force k·fg"), QColor(230, 150, 25));
         if (o.finalForces) add(tr("magenta: final force"), QColor(215, 40, 190));
         if (o.manipulationForces || o.internalForces || o.finalForces) add(scale, QColor(60, 60, 70));
+        //: colours of the safety cones by each finger's margin
+        if (o.cones) add(tr("cones: green room to spare, amber on the safety limit, red outside"), QColor(60, 60, 70));
         add(basis, QColor(10, 110, 100));
         add(screw, QColor(180, 20, 20));
     }
     QFont font;
-    font.setPixelSize(std::max(12, viewSize_.height() / 40));
+    // by the shorter side: a tall, narrow view got text too wide for it
+    font.setPixelSize(std::max(12, std::min(viewSize_.height(), viewSize_.width()) / 40));
     const QFontMetrics metrics(font);
     const int pad = font.pixelSize() / 2, line = font.pixelSize() + pad;
     int width = 0;

@@ -91,9 +91,13 @@ QMatrix4x4 alongAxis(const QVector3D& origin, const QVector3D& dir, float length
     return m;
 }
 
+// Amber on the safety cone's surface, where the optimal k puts the critical
+// finger by design (still inside the friction cone), green with room to
+// spare, red outside the safety cone. Red at the optimum read as slipping.
 QVector4D marginColor(float ratio, float alpha) {
-    const float t = std::clamp(ratio, 0.0f, 1.0f);
-    return {0.9f * (1 - t) + 0.15f * t, 0.2f * (1 - t) + 0.75f * t, 0.15f, alpha};
+    if (ratio < 0) return {0.9f, 0.15f, 0.12f, alpha};
+    const float t = std::min(ratio, 1.0f);
+    return {0.95f * (1 - t) + 0.15f * t, 0.62f * (1 - t) + 0.75f * t, 0.1f * (1 - t) + 0.15f * t, alpha};
 }
 
 const QVector4D kObjectColor(0.72f, 0.74f, 0.78f, 1.0f);

@@ -20,7 +20,8 @@ struct FingerItem {
     float capsuleRadius = 0.008f;
     float capsuleLength = 0.08f;
     bool colliding = false;
-    /// 0 = force on the safety cone's surface (red) .. 1 = comfortable margin (green).
+    /// Margin over the safety cone's half-angle: < 0 outside it (red), 0 on its
+    /// surface (amber) .. 1 comfortable (green).
     float marginRatio = 1.0f;
     bool hasForces = false;
     QVector3D manipulation, internal, final;  ///< newtons, world frame
