@@ -289,8 +289,8 @@ inline Problem parseProblem(const QByteArray& text) {
     // it as "illegal value").
     const QByteArray first = text.trimmed().left(1);
     if (!first.isEmpty() && first != "{" && first != "[")
-        fail("document", "expected a JSON object, got " +
-                             QString::fromUtf8(text.trimmed().left(20)).replace('\n', ' ') + "...");
+        fail("document", "expected a JSON object, got " + printable(QString::fromUtf8(text.trimmed().left(20))) +
+                             (text.trimmed().size() > 20 ? "..." : ""));
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(text, &err);
     if (err.error != QJsonParseError::NoError) {
