@@ -22,6 +22,7 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -81,7 +82,13 @@ void MainWindow::buildDocks() {
     QDockWidget* plots = dock(plots_, tr("Plots"), "plotsDock", Qt::BottomDockWidgetArea);
     classroomDock_ = dock(classroom_, tr("Classroom"), "classroomDock", Qt::BottomDockWidgetArea);
     hand_ = new widgets::HandPanel;
-    QDockWidget* hand = dock(hand_, tr("Hand"), "handDock", Qt::RightDockWidgetArea);
+    // Scrolled: its form is 407 px tall, and as a tab of the right column it
+    // kept the window from being shorter than 807 px (more in projector mode).
+    auto* handScroll = new QScrollArea;
+    handScroll->setWidget(hand_);
+    handScroll->setWidgetResizable(true);
+    handScroll->setFrameShape(QFrame::NoFrame);
+    QDockWidget* hand = dock(handScroll, tr("Hand"), "handDock", Qt::RightDockWidgetArea);
     handLink_ = new HandLink(document_, hand_, this);
     tabifyDockWidget(results, matrices);
     tabifyDockWidget(matrices, hand);
