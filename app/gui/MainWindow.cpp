@@ -53,6 +53,7 @@ MainWindow::MainWindow(widgets::GraspDocument* document, QWidget* parent, const 
     resize(1280, 800);
     restoreSettings();
     viewport_->frameAll();
+    if (document_->hasSolution() && history_->samples().empty()) history_->append(document_->solution());
     refreshPanels();
     refreshTitle();
     // The application's own recovery folder: offer a crashed session's work once the window is up.
@@ -113,6 +114,8 @@ void MainWindow::connectDocument() {
     connect(document_, &GraspDocument::sceneReplaced, this, [this] {
         nextContact_ = document_->placedContacts() % 3;
         history_->clear();
+        // The plots start at the grasp as it stands, not empty.
+        if (document_->hasSolution()) history_->append(document_->solution());
         parameters_->showComputed(document_->massProperties());
         parameters_->showScene(document_->scene());
         viewport_->frameAll();

@@ -67,7 +67,7 @@ void PlotsPanel::retranslate() {
 
 QChartView* PlotsPanel::makeView(QChart* chart) {
     auto* x = new QValueAxis;
-    x->setLabelFormat("%d");
+    x->setLabelFormat("%.0f");  // "%d" shows nothing once numbers are localised
     auto* y = new QValueAxis;
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);
@@ -117,6 +117,16 @@ void PlotsPanel::refresh() {
     for (int j = 0; j < 3; ++j) {
         final_[j]->replace(ff[j]);
         margins_[j]->replace(mg[j]);
+    }
+    // A line through one sample draws nothing: a single sample (the grasp at
+    // rest) is shown as a point.
+    const bool single = samples.size() == 1;
+    if (k_->pointsVisible() != single) {
+        k_->setPointsVisible(single);
+        for (int j = 0; j < 3; ++j) {
+            final_[j]->setPointsVisible(single);
+            margins_[j]->setPointsVisible(single);
+        }
     }
     // Steps are integers: ticks at whole steps, 1, 2 or 5 times a power of
     // ten apart, at most about six of them (a fixed tick count put labels
