@@ -9,15 +9,20 @@
 namespace trigrasp::widgets {
 namespace {
 
-QString perFinger(const QString& name, const grasp::Triple& t, int decimals = 4) {
+// unit: the SI symbol after each value ("m", "N"), or none for a dimensionless one.
+QString perFinger(const QString& name, const grasp::Triple& t, const char* unit = nullptr, int decimals = 4) {
     QStringList parts;
-    for (int j = 0; j < 3; ++j) parts << QStringLiteral("%1%2 = %3").arg(name).arg(j + 1).arg(formatVector(t[j], decimals));
+    for (int j = 0; j < 3; ++j)
+        parts << QStringLiteral("%1%2 = %3").arg(name).arg(j + 1).arg(formatVector(t[j], decimals)) +
+                     (unit ? QStringLiteral(" ") + QLatin1String(unit) : QString());
     return parts.join(QStringLiteral(",  "));
 }
 
-QString perFinger(const QString& name, const std::array<double, 3>& a, int decimals = 4) {
+QString perFinger(const QString& name, const std::array<double, 3>& a, const char* unit = nullptr, int decimals = 4) {
     QStringList parts;
-    for (int j = 0; j < 3; ++j) parts << QStringLiteral("%1%2 = %3").arg(name).arg(j + 1).arg(formatNumber(a[j], decimals));
+    for (int j = 0; j < 3; ++j)
+        parts << QStringLiteral("%1%2 = %3").arg(name).arg(j + 1).arg(formatNumber(a[j], decimals)) +
+                     (unit ? QStringLiteral(" ") + QLatin1String(unit) : QString());
     return parts.join(QStringLiteral(",  "));
 }
 
@@ -36,7 +41,7 @@ static PipelineStep basisStep(const PipelineState& st) {
     return {tr("1. Grasp matrix and internal-force basis"), tr("eqs 1, 2, 5"),
             tr("W = [I I I; [r1]\u00d7 [r2]\u00d7 [r3]\u00d7],  N1 = [r2\u2212r1; r1\u2212r2; 0], "
                "N2 = [r3\u2212r1; 0; r1\u2212r3], N3 = [0; r3\u2212r2; r2\u2212r3]"),
-            {perFinger(QStringLiteral("r"), st.tipsNow)},
+            {perFinger(QStringLiteral("r"), st.tipsNow, "m")},
             {tr("W N = 0: the three pairs push along the lines joining the contacts")},
             only(&ViewOptions::basis)};
 }
@@ -62,7 +67,7 @@ static PipelineStep manipulationStep(const PipelineState& st) {
             tr("Fm = W\u1d40(WW\u1d40)\u207b\u00b9 Fe, equivalently fm\u2c7c = F/3 + (J\u207b\u00b9M_c) \u00d7 \u03c1\u2c7c"),
             {tr("Fe: F = %1 N").arg(formatVector(st.wrench.head<3>())),
              tr("Fe: M = %1 N\u00b7m").arg(formatVector(st.wrench.tail<3>()))},
-            {perFinger(QStringLiteral("fm"), s.manipulationForce)},
+            {perFinger(QStringLiteral("fm"), s.manipulationForce, "N")},
             only(&ViewOptions::manipulationForces)};
 }
 
@@ -72,7 +77,7 @@ static PipelineStep displacementStep(const PipelineState& st) {
     return {tr("4. Object displacement from the fingertips"), tr("eqs 25–35"),
             tr("b = tan(\u03c6/2) s from x2 \u2212 x1 = b \u00d7 (x2 + x1); \u03c6 = 2 atan|b|; d = s\u00b7(p2\u2212p1); "
                "S = \u00bd[(p2+p1) \u2212 (s\u00b7(p2+p1)) s + s \u00d7 (p2\u2212p1) / tan(\u03c6/2)]"),
-            {perFinger(QStringLiteral("tip"), st.tipsNow), perFinger(QStringLiteral("tip\u2080"), st.tracker->tipsInitial())},
+            {perFinger(QStringLiteral("tip"), st.tipsNow, "m"), perFinger(QStringLiteral("tip\u2080"), st.tracker->tipsInitial(), "m")},
             {tr("case: %1").arg(ResultsPanel::caseName(d.kind)),
              tr("\u03c6 = %1\u00b0").arg(formatNumber(d.angleRad * 180.0 / M_PI, 3)),
              tr("s = %1").arg(d.hasAxis ? formatVector(d.axis) : tr("none")),
@@ -98,8 +103,8 @@ static PipelineStep boundsStep(const PipelineState& st) {
             tr("c0 = |fg|\u00b2 \u2212 m(fg\u00b7n)\u00b2, c1 = fg·fm \u2212 m(fg\u00b7n)(fm\u00b7n), "
                "c2 = |fm|\u00b2 \u2212 m(fm\u00b7n)\u00b2, a\u2c7c = (c1 + \u221a(c1\u00b2 \u2212 c0c2)) / (−c0)"),
             {tr("m = 1 + \u03bc\u00b2 = %1 (\u03bc = sf\u00b7\u03bc\u2080 = %2)").arg(formatNumber(1 + mu * mu, 4), formatNumber(mu, 4))},
-            {perFinger(QStringLiteral("c0_"), s.c0, 5), perFinger(QStringLiteral("c1_"), s.c1, 5),
-             perFinger(QStringLiteral("c2_"), s.c2, 5), perFinger(QStringLiteral("a"), s.kLowerBounds)},
+            {perFinger(QStringLiteral("c0_"), s.c0, nullptr, 5), perFinger(QStringLiteral("c1_"), s.c1, "N", 5),
+             perFinger(QStringLiteral("c2_"), s.c2, "N\u00b2", 5), perFinger(QStringLiteral("a"), s.kLowerBounds, "N")},
             only(&ViewOptions::cones)};
 }
 
@@ -107,13 +112,13 @@ static PipelineStep squeezeStep(const PipelineState& st) {
     const grasp::ForceSolution& s = *st.solution;
     QStringList numbers{tr("k = %1 N").arg(formatNumber(s.k)),
                         s.criticalFinger ? tr("critical finger: %1").arg(s.criticalFinger) : tr("no finger is critical"),
-                        perFinger(QStringLiteral("ff"), s.finalForce),
+                        perFinger(QStringLiteral("ff"), s.finalForce, "N"),
                         perFinger(QStringLiteral("margin (N) "), s.marginsNewton),
-                        perFinger(QStringLiteral("margin (\u00b0) "), s.marginsDegree, 2)};
+                        perFinger(QStringLiteral("margin (\u00b0) "), s.marginsDegree, nullptr, 2)};
     numbers << (s.feasible ? tr("feasible") : tr("not feasible"));
     return {tr("7. Optimal squeeze and final forces"), tr("eqs 37, 41"),
             tr("k* = max(0, a1, a2, a3),  ff\u2c7c = fm\u2c7c + k* fg\u2c7c"),
-            {perFinger(QStringLiteral("a"), s.kLowerBounds)}, numbers,
+            {perFinger(QStringLiteral("a"), s.kLowerBounds, "N")}, numbers,
             only(&ViewOptions::finalForces, &ViewOptions::cones)};
 }
 };
