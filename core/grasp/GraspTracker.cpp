@@ -31,22 +31,20 @@ GraspTracker::GraspTracker(const GraspSpec& spec) : spec_(spec) {
 
 namespace {
 
+bool allFinite(const Triple& t) {
+    bool ok = true;
+    for (const Vec3& v : t)
+        for (int i = 0; i < 3; ++i) ok &= std::isfinite(v[i]);
+    return ok;
+}
+
 bool allFinite(const Triple& tips, const Wrench& wrench) {
     // A classification of each number, combined with & rather than &&: one
     // test at the end instead of 15 branches. No arithmetic, so the per-frame
     // path does no floating-point work the operation counter cannot see
     // (x - x sums took 60 fewer instructions but were uncounted).
-    bool ok = true;
-    for (const Vec3& t : tips)
-        for (int i = 0; i < 3; ++i) ok &= std::isfinite(t[i]);
+    bool ok = allFinite(tips);
     for (int i = 0; i < 6; ++i) ok &= std::isfinite(wrench[i]);
-    return ok;
-}
-
-bool allFinite(const Triple& t) {
-    bool ok = true;
-    for (const Vec3& v : t)
-        for (int i = 0; i < 3; ++i) ok &= std::isfinite(v[i]);
     return ok;
 }
 
@@ -120,7 +118,7 @@ std::string describeFailure(const ForceSolution& s, const GraspSpec& spec) {
                << ": its grasping force is not strictly inside the safety cone";
         break;
     case StepFailure::Degenerate:
-        o << "no manipulation force: the fingertips are collinear or coincident";
+        o << "no manipulation force: the fingertips are collinear or coincident (or too far apart for a double)";
         break;
     case StepFailure::OverForceLimit: {
         const double limit = spec.maxForceNewton ? (*spec.maxForceNewton)[s.failingFinger - 1] : 0.0;
