@@ -68,6 +68,7 @@ inline QJsonObject solveProblem(const Problem& problem) {
     root["feasible"] = init.feasible;
     if (!init.feasible) {
         root["reason"] = QString::fromStdString(init.reason);
+        root["initial"] = QJsonValue(QJsonValue::Null);  // no grasping force: the key stays, as in every solution
         root["steps"] = QJsonArray();
         return root;
     }

@@ -107,6 +107,7 @@ private slots:
         QVERIFY2(sol["reason"].toString().contains("leaves the contact plane by 45 degrees, more than the cone half-angle 9.2"),
                  qPrintable(sol["reason"].toString()));
         QVERIFY(sol["steps"].toArray().isEmpty());
+        QVERIFY(sol.contains("initial") && sol["initial"].isNull());
         // normals in the plane, turned 27 degrees from the centre: the cause is not the plane
         const Run p = solve({"--input", kData + "infeasible-in-plane.problem.json"});
         QCOMPARE(p.code, 0);
