@@ -283,8 +283,11 @@ inline ProblemStep step(const QJsonValue& v, const QString& field) {
 
 }  // namespace detail_parse
 
-inline Problem parseProblem(const QByteArray& text) {
+inline Problem parseProblem(const QByteArray& input) {
     using namespace detail_parse;
+    // A UTF-8 byte-order mark (written by some editors) is not part of the
+    // JSON text; RFC 8259 lets a reader ignore it.
+    const QByteArray text = input.startsWith("\xEF\xBB\xBF") ? input.mid(3) : input;
     // A number, string or literal alone is JSON, but not a problem (Qt reads
     // it as "illegal value").
     const QByteArray first = text.trimmed().left(1);

@@ -80,6 +80,7 @@ void rotationAxisT(DisplacementT<S>& d) {
     d.qnorm = sqrt(d.qn2);
     d.hasAxis = d.qnorm > S(0);
     if (d.hasAxis) d.axis = d.qv * (S(1) / d.qnorm);
+    else d.kind = DisplacementCase::Translation;  // (w, 0): R = I exactly, a motion at round-off
 }
 
 /// Special cases 2 and 3 (eqs 30-35) in homogeneous form: (n.sv, n x dv)
@@ -218,7 +219,7 @@ void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>
         rotationFromQuaternion(den, nb, k, nb2, d);
         return;
     }
-    if (k <= m.planeTol * dd2 && inPlaneCandidate(m, dv, sv, dv2, dd2, d)) return;
+    if (k <= m.planeTol * dd2 && dd2 >= m.inPlaneMinMotion2 && inPlaneCandidate(m, dv, sv, dv2, dd2, d)) return;
     triadFit(m, d);
 }
 

@@ -11,9 +11,12 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 // Body vectors unchanged to within 16 ulps of the coordinates: no rotation.
 constexpr double kTranslationTol2 = (16 * kEps) * (16 * kEps);
-// Eq 26 in homogeneous form loses about 1/delta digits; delta = 1e-3 keeps
-// R within ~1e3 eps. Below it the axis lies within ~1e-3 of the contact plane.
-constexpr double kDelta2 = 1e-6;
+// Eq 26 in homogeneous form loses about 1/delta digits of the coordinates'
+// round-off; delta = 1e-2 keeps R within ~1e2 eps |q| / L, so that an object
+// far from the origin does not lose three digits to an axis 1e-3 off the
+// plane (1e-10 at 100 m for a 5 cm grasp with delta = 1e-3, against 4e-14
+// for the triad). Below it the axis lies within ~1e-2 of the contact plane.
+constexpr double kDelta2 = 1e-4;
 // In-plane formulas are exact only for an axis exactly in the plane; for an
 // axis eta out of it their R is off by ~2 eta. The eq 26 pair must vanish to
 // tau = 1e-13 relative (measured round-off for rotations above 0.3 rad at
@@ -74,6 +77,12 @@ FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& normals,
     for (const Vec3& t : m.tips0) q0 = std::max(q0, t.cwiseAbs().maxCoeff());
     m.rigidTol = kRigid * longest * (longest + q0);
     m.inPlaneMinSin2 = kInPlaneMinSin2;
+    // A rigid turn about an in-plane axis moves the body vectors by
+    // dd2 = 4 sin^2(phi/2) (|u_perp|^2 + |v_perp|^2) >= 4 sin^2(phi/2) |P|^2 / (|u0|^2 + |v0|^2)
+    // (the smaller eigenvalue of u0 u0^T + v0 v0^T); with sin^2(phi/2) >= kInPlaneMinSin2,
+    // a smaller motion is round-off (a 1e-15 m nudge of one tip), for which the
+    // in-plane formulas make a half turn. A quarter of that bound, for margin.
+    m.inPlaneMinMotion2 = kInPlaneMinSin2 * m.plane0.squaredNorm() / (u2 + v2);
     m.hasLimits = spec.maxForceNewton.has_value();
     for (int j = 0; j < 3; ++j) m.maxForce2[j] = m.hasLimits ? (*spec.maxForceNewton)[j] * (*spec.maxForceNewton)[j] : 0;
     m.minShape2x4 = 4 * kMinTriangleShape * kMinTriangleShape;

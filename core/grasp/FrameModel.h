@@ -51,6 +51,7 @@ struct FrameModelT {
     S planeTol = 0;              ///< tau^2 * 4 (|u0|^2 + |v0|^2): axis in the plane to round-off when k <= planeTol dd2
     S rigidTol = 0;              ///< m^2: rigid to round-off when every | |x|^2 - |x0|^2 | <= rigidTol
     S inPlaneMinSin2 = 0;        ///< in-plane formulas only for sin^2(phi/2) >= this
+    S inPlaneMinMotion2 = 0;     ///< ... and only for |du|^2 + |dv|^2 >= this (m^2)
     bool hasLimits = false;
     S maxForce2[3] = {0, 0, 0};  ///< f_max^2 per finger
     S slipTol = 0;               ///< metres
@@ -84,6 +85,7 @@ FrameModelT<S> castFrameModel(const FrameModelT<double>& m) {
     r.planeTol = m.planeTol;
     r.rigidTol = m.rigidTol;
     r.inPlaneMinSin2 = m.inPlaneMinSin2;
+    r.inPlaneMinMotion2 = m.inPlaneMinMotion2;
     r.hasLimits = m.hasLimits;
     r.slipTol = m.slipTol;
     r.minShape2x4 = m.minShape2x4;

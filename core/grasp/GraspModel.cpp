@@ -42,6 +42,9 @@ double triangleShape(const Triple& p) {
 
 void checkNonCollinear(const Triple& p, const char* field) {
     const double shape = triangleShape(p);
+    if (!std::isfinite(shape))
+        throw InputError(std::string(field) + ": expected points whose distances a double can hold, got points too "
+                                              "far apart (their squared distances overflow)");
     if (!(shape > kMinTriangleShape)) {
         std::ostringstream s;
         s << field << ": expected three non-collinear, distinct points, got collinear or coincident ones"

@@ -71,21 +71,28 @@ Vec3 runSlsqp(const InitialGraspProblem& p, Vec3 start) {
 
 // Why, in words that hold for this grasp: internal forces lie in the contact
 // plane, so a cone whose axis leaves the plane by more than its half-angle
-// holds none; otherwise the directions the three cones allow do not meet.
+// holds none, whatever the other contacts do (named first, as the cause);
+// otherwise the directions the three cones allow do not meet.
 std::string infeasibleReason(const MaxMarginResult& mm, double muG, const Triple& positions, const Triple& normals) {
     std::ostringstream s;
-    const int j = mm.worstContact - 1;
-    s << "no internal force lies inside all three grasp cones (sf^2*mu0 = " << muG << "); contact "
-      << mm.worstContact << " fails worst (best margin " << mm.margins[j] << " per unit normal force): ";
+    s << "no internal force lies inside all three grasp cones (sf^2*mu0 = " << muG << ")";
     const Vec3 plane = (positions[1] - positions[0]).cross(positions[2] - positions[0]).normalized();
-    const double outDeg = std::asin(std::min(1.0, std::abs(plane.dot(normals[j].normalized())))) * 180 / M_PI;
     const double halfDeg = std::atan(muG) * 180 / M_PI;
-    if (outDeg > halfDeg)
-        s << "its cone axis leaves the contact plane by " << outDeg << " degrees, more than the cone half-angle "
-          << halfDeg;
-    else
-        s << "its cone axis leaves the contact plane by " << outDeg << " degrees, within the cone half-angle "
-          << halfDeg << ", but no squeeze along the lines between the contacts points into all three cones at once";
+    int steepest = 0;
+    double steepestDeg = -1;
+    for (int j = 0; j < 3; ++j) {
+        const double out = std::asin(std::min(1.0, std::abs(plane.dot(normals[j].normalized())))) * 180 / M_PI;
+        if (out > steepestDeg) { steepestDeg = out; steepest = j; }
+    }
+    if (steepestDeg > halfDeg) {
+        s << "; contact " << steepest + 1 << ": its cone axis leaves the contact plane by " << steepestDeg
+          << " degrees, more than the cone half-angle " << halfDeg << ", and internal forces lie in that plane";
+        return s.str();
+    }
+    s << "; contact " << mm.worstContact << " fails worst (best margin " << mm.margins[mm.worstContact - 1]
+      << " per unit normal force): every cone axis is within its half-angle " << halfDeg
+      << " of the contact plane (at most " << steepestDeg
+      << " degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once";
     return s.str();
 }
 

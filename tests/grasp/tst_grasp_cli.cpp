@@ -103,16 +103,24 @@ private slots:
         const QJsonObject sol = QJsonDocument::fromJson(r.out).object();
         QVERIFY(!sol["feasible"].toBool());
         QVERIFY(sol["reason"].toString().contains("grasp cones"));
-        // contact 3's normal leans 45 degrees out of the plane, its cone is 9.2 degrees wide
-        QVERIFY2(sol["reason"].toString().contains("leaves the contact plane by 45 degrees, more than the cone half-angle 9.2"),
+        // every normal leans 45 degrees out of the plane, the cones are 9.2 degrees wide
+        QVERIFY2(sol["reason"].toString().contains("contact 1: its cone axis leaves the contact plane by 45 degrees, more "
+                                                   "than the cone half-angle 9.2"),
                  qPrintable(sol["reason"].toString()));
         QVERIFY(sol["steps"].toArray().isEmpty());
         QVERIFY(sol.contains("initial") && sol["initial"].isNull());
+        // only contact 1 leans (30 degrees, over the 25.9-degree half-angle): it is named, though the
+        // max-margin problem's worst contact is another
+        const Run one = solve({"--input", kData + "infeasible-one-steep.problem.json"});
+        QCOMPARE(one.code, 0);
+        const QString steep = QJsonDocument::fromJson(one.out).object()["reason"].toString();
+        QVERIFY2(steep.contains("contact 1: its cone axis leaves the contact plane by 30 degrees"), qPrintable(steep));
         // normals in the plane, turned 27 degrees from the centre: the cause is not the plane
         const Run p = solve({"--input", kData + "infeasible-in-plane.problem.json"});
         QCOMPARE(p.code, 0);
         const QString why = QJsonDocument::fromJson(p.out).object()["reason"].toString();
-        QVERIFY2(why.contains("by 0 degrees, within the cone half-angle") && why.contains("all three cones at once"),
+        QVERIFY2(why.contains("within its half-angle 25.9") && why.contains("at most 0 degrees out of it") &&
+                     why.contains("all three cones at once"),
                  qPrintable(why));
     }
 
@@ -250,6 +258,11 @@ private slots:
                             editedDisc("\"trigrasp.problem/1\"", "\"a \\\"quoted\\\" {brace} [x] NaN, 1e999\""));
         QCOMPARE(c.code, 2);
         QVERIFY2(c.err.contains("format: expected \"trigrasp.problem/1\""), c.err.constData());
+
+        // a UTF-8 byte-order mark is not part of the text
+        const Run bom = solve({"--input", "-"}, "\xEF\xBB\xBF" + plain);
+        QVERIFY2(bom.code == 0, bom.err.constData());
+        QCOMPARE(bom.out, a.out);
 
         // valid JSON, but not an object: said so, not "illegal value"
         for (const QByteArray& top : {QByteArray(" null\n"), QByteArray("\"x\""), QByteArray("0.5")}) {
