@@ -107,17 +107,13 @@ void MainWindow::connectDocument() {
         refreshPanels();
     });
     connect(document_, &GraspDocument::graspRebuilt, this,
-            [this] {
-                parameters_->showComputed(document_->massProperties());
-                parameters_->showScene(document_->scene());
-            });
+            [this] { showParameters(); });
     connect(document_, &GraspDocument::sceneReplaced, this, [this] {
         nextContact_ = document_->placedContacts() % 3;
         history_->clear();
         // The plots start at the grasp as it stands, not empty.
         if (document_->hasSolution()) history_->append(document_->solution());
-        parameters_->showComputed(document_->massProperties());
-        parameters_->showScene(document_->scene());
+        showParameters();
         viewport_->frameAll();
     });
     connect(parameters_, &widgets::ParametersPanel::sceneEdited, edits_, &EditController::applyScene);
@@ -135,8 +131,7 @@ void MainWindow::connectDocument() {
     });
     connect(classroom_, &widgets::ClassroomPanel::projectorModeChanged, this, &MainWindow::setProjectorMode);
     connect(files_, &FileController::fileChanged, this, &MainWindow::refreshTitle);
-    parameters_->showComputed(document_->massProperties());
-    parameters_->showScene(document_->scene());
+    showParameters();
     parameters_->showViewOptions(document_->viewState().options);
 }
 
@@ -203,6 +198,11 @@ void MainWindow::showSolutionInStatus() {
                                         : tr("k = %1 N, not feasible: %2")
                                               .arg(widgets::formatNumber(s.k),
                                                    widgets::ResultsPanel::failureText(s, document_->scene())));
+}
+
+void MainWindow::showParameters() {
+    parameters_->showComputed(document_->massProperties());
+    parameters_->showScene(document_->scene());
 }
 
 void MainWindow::setClassroomMode(bool on) {

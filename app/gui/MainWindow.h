@@ -67,6 +67,8 @@ private:
     void connectDocument();
     void connectViewport();
     void refreshPanels();
+    /// The document's scene and computed mass properties in the parameters panel.
+    void showParameters();
     void refreshTitle();
     void showSolutionInStatus();
     void pickContact(const QVector3D& origin, const QVector3D& direction, int finger);

@@ -134,6 +134,37 @@ private slots:
         QVERIFY(panel.field("sf")->reason().isEmpty());
     }
 
+    // Empty object fields say what is used instead: the mass from the density
+    // (or the default density) and the computed centre of mass; an override
+    // starts from that centre.
+    void emptyObjectFieldsShowWhatIsUsed() {
+        widgets::ParametersPanel panel;
+        scene::Scene s = doc_->scene();
+        s.object.massKg.reset();
+        s.object.densityKgPerM3.reset();
+        s.object.centerOfMassOverride.reset();
+        scene::MassProperties props;
+        props.volume = 2e-4;
+        props.centerOfMass = Eigen::Vector3d(0.043, 0, 0.015);
+        panel.showComputed(props);
+        panel.showScene(s);
+        const auto placeholder = [&](const char* key) { return panel.field(key)->editor()->placeholderText(); };
+        QVERIFY2(placeholder("mass").contains(num(scene::objectMass(s.object, props), 4)), qPrintable(placeholder("mass")));
+        QVERIFY2(placeholder("density").contains(num(scene::kDefaultDensityKgPerM3, 1)), qPrintable(placeholder("density")));
+        QVERIFY2(placeholder("com.x").contains(num(0.043, 4)), qPrintable(placeholder("com.x")));
+        QVERIFY(panel.field("com.x")->editor()->text().isEmpty());
+        scene::Scene edited;
+        connect(&panel, &widgets::ParametersPanel::sceneEdited, this, [&](const scene::Scene& e) { edited = e; });
+        commit(panel, "com.y", num(0.01, 4));
+        QVERIFY(edited.object.centerOfMassOverride.has_value());
+        QVERIFY((*edited.object.centerOfMassOverride - Eigen::Vector3d(0.043, 0.01, 0.015)).norm() < 1e-12);
+        // with a mass given, the mass field holds it and the density is unused
+        s.object.massKg = 0.3;
+        panel.showScene(s);
+        QVERIFY(placeholder("mass").isEmpty() || panel.field("mass")->editor()->text() == num(0.3, 4));
+        QVERIFY(!placeholder("density").contains(num(scene::kDefaultDensityKgPerM3, 1)));
+    }
+
     void stepThroughShowsTheSolutionNumbers() {
         widgets::ClassroomPanel panel;
         panel.showDocument(doc_.get());
