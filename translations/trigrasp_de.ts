@@ -1287,11 +1287,6 @@
         <translation>Drehgriff</translation>
     </message>
     <message>
-        <source>Extra wrench from the fingers (besides holding the weight)</source>
-        <extracomment>a wrench the fingers apply to the object besides the force that holds its weight</extracomment>
-        <translation>Zusätzliche Dyname der Finger (neben dem Halten des Gewichts)</translation>
-    </message>
-    <message>
         <source>%1 from the density</source>
         <extracomment>the mass the object gets from its density and volume, in kg</extracomment>
         <translation>%1 aus der Dichte</translation>
@@ -1305,6 +1300,16 @@
         <source>%1 (computed)</source>
         <extracomment>the centre-of-mass coordinate computed from the mesh, in metres</extracomment>
         <translation>%1 (berechnet)</translation>
+    </message>
+    <message>
+        <source>Extra wrench from the fingers</source>
+        <extracomment>a wrench the fingers apply to the object besides the force that holds its weight</extracomment>
+        <translation>Zusätzliche Dyname der Finger</translation>
+    </message>
+    <message>
+        <source>Applied besides the force that holds the weight, in the world frame.</source>
+        <extracomment>below the extra-wrench title: what the wrench is and its frame</extracomment>
+        <translation>Wirkt zusätzlich zur Kraft, die das Gewicht hält, im Weltkoordinatensystem.</translation>
     </message>
 </context>
 <context>

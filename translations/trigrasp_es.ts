@@ -1287,11 +1287,6 @@
         <translation>Control de rotación</translation>
     </message>
     <message>
-        <source>Extra wrench from the fingers (besides holding the weight)</source>
-        <extracomment>a wrench the fingers apply to the object besides the force that holds its weight</extracomment>
-        <translation>Torsor adicional de los dedos (además de sostener el peso)</translation>
-    </message>
-    <message>
         <source>%1 from the density</source>
         <extracomment>the mass the object gets from its density and volume, in kg</extracomment>
         <translation>%1 según la densidad</translation>
@@ -1305,6 +1300,16 @@
         <source>%1 (computed)</source>
         <extracomment>the centre-of-mass coordinate computed from the mesh, in metres</extracomment>
         <translation>%1 (calculado)</translation>
+    </message>
+    <message>
+        <source>Extra wrench from the fingers</source>
+        <extracomment>a wrench the fingers apply to the object besides the force that holds its weight</extracomment>
+        <translation>Torsor adicional de los dedos</translation>
+    </message>
+    <message>
+        <source>Applied besides the force that holds the weight, in the world frame.</source>
+        <extracomment>below the extra-wrench title: what the wrench is and its frame</extracomment>
+        <translation>Se aplica además de la fuerza que sostiene el peso, en el sistema de referencia del mundo.</translation>
     </message>
 </context>
 <context>

@@ -1287,11 +1287,6 @@
         <translation>Poignée de rotation</translation>
     </message>
     <message>
-        <source>Extra wrench from the fingers (besides holding the weight)</source>
-        <extracomment>a wrench the fingers apply to the object besides the force that holds its weight</extracomment>
-        <translation>Torseur supplémentaire des doigts (en plus de porter le poids)</translation>
-    </message>
-    <message>
         <source>%1 from the density</source>
         <extracomment>the mass the object gets from its density and volume, in kg</extracomment>
         <translation>%1 d’après la densité</translation>
@@ -1305,6 +1300,16 @@
         <source>%1 (computed)</source>
         <extracomment>the centre-of-mass coordinate computed from the mesh, in metres</extracomment>
         <translation>%1 (calculé)</translation>
+    </message>
+    <message>
+        <source>Extra wrench from the fingers</source>
+        <extracomment>a wrench the fingers apply to the object besides the force that holds its weight</extracomment>
+        <translation>Torseur supplémentaire des doigts</translation>
+    </message>
+    <message>
+        <source>Applied besides the force that holds the weight, in the world frame.</source>
+        <extracomment>below the extra-wrench title: what the wrench is and its frame</extracomment>
+        <translation>Appliqué en plus de la force qui porte le poids, dans le repère du monde.</translation>
     </message>
 </context>
 <context>

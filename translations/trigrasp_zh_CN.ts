@@ -1286,11 +1286,6 @@
         <translation>旋转控件</translation>
     </message>
     <message>
-        <source>Extra wrench from the fingers (besides holding the weight)</source>
-        <extracomment>a wrench the fingers apply to the object besides the force that holds its weight</extracomment>
-        <translation>手指额外施加的力旋量（在承托重力之外）</translation>
-    </message>
-    <message>
         <source>%1 from the density</source>
         <extracomment>the mass the object gets from its density and volume, in kg</extracomment>
         <translation>%1（由密度得出）</translation>
@@ -1304,6 +1299,16 @@
         <source>%1 (computed)</source>
         <extracomment>the centre-of-mass coordinate computed from the mesh, in metres</extracomment>
         <translation>%1（计算值）</translation>
+    </message>
+    <message>
+        <source>Extra wrench from the fingers</source>
+        <extracomment>a wrench the fingers apply to the object besides the force that holds its weight</extracomment>
+        <translation>手指额外施加的力旋量</translation>
+    </message>
+    <message>
+        <source>Applied besides the force that holds the weight, in the world frame.</source>
+        <extracomment>below the extra-wrench title: what the wrench is and its frame</extracomment>
+        <translation>在承托重力的力之外施加，以世界坐标系表示。</translation>
     </message>
 </context>
 <context>

@@ -18,6 +18,7 @@
 #include "viewport/Viewport.h"
 
 #include <QCloseEvent>
+#include <QShowEvent>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QMessageBox>
@@ -77,10 +78,12 @@ void MainWindow::buildDocks() {
     classroom_ = new widgets::ClassroomPanel;
     comparisons_ = new widgets::ComparisonsView;
     classroom_->addPage(comparisons_, tr("Comparisons"));
-    QDockWidget* params = dock(parameters_, tr("Parameters"), "parametersDock", Qt::LeftDockWidgetArea);
-    QDockWidget* results = dock(results_, tr("Results"), "resultsDock", Qt::RightDockWidgetArea);
+    paramsDock_ = dock(parameters_, tr("Parameters"), "parametersDock", Qt::LeftDockWidgetArea);
+    resultsDock_ = dock(results_, tr("Results"), "resultsDock", Qt::RightDockWidgetArea);
+    QDockWidget* results = resultsDock_;
     QDockWidget* matrices = dock(matrices_, tr("Matrices"), "matricesDock", Qt::RightDockWidgetArea);
-    QDockWidget* plots = dock(plots_, tr("Plots"), "plotsDock", Qt::BottomDockWidgetArea);
+    plotsDock_ = dock(plots_, tr("Plots"), "plotsDock", Qt::BottomDockWidgetArea);
+    QDockWidget* plots = plotsDock_;
     classroomDock_ = dock(classroom_, tr("Classroom"), "classroomDock", Qt::BottomDockWidgetArea);
     hand_ = new widgets::HandPanel;
     // Scrolled: its form is 407 px tall, and as a tab of the right column it
@@ -96,7 +99,26 @@ void MainWindow::buildDocks() {
     tabifyDockWidget(plots, classroomDock_);
     results->raise();
     plots->raise();
-    Q_UNUSED(params);
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+    QMainWindow::showEvent(e);
+    // Without a saved layout, size the docks once the window has its real
+    // size (after the event loop has run once, so a resize right after show
+    // counts too).
+    if (!layoutRestored_ && !defaultLayoutPending_) {
+        defaultLayoutPending_ = true;
+        layoutRestored_ = true;
+        QTimer::singleShot(0, this, &MainWindow::applyDefaultLayout);
+    }
+}
+
+void MainWindow::applyDefaultLayout() {
+    defaultLayoutPending_ = false;
+    // The view is what the window is for: the plots (or the classroom) get a
+    // quarter of the height, a third in classroom mode, where the step text
+    // is read. The side columns keep the width their forms ask for.
+    resizeDocks({plotsDock_}, {height() / (classroomMode_ ? 3 : 4)}, Qt::Vertical);
 }
 
 void MainWindow::connectDocument() {
@@ -206,6 +228,7 @@ void MainWindow::showParameters() {
 }
 
 void MainWindow::setClassroomMode(bool on) {
+    classroomMode_ = on;
     classroomDock_->setVisible(on);
     if (on) classroomDock_->raise();
 }
@@ -239,7 +262,7 @@ void MainWindow::dropEvent(QDropEvent* e) {
 void MainWindow::restoreSettings() {
     QSettings s;
     restoreGeometry(s.value("window/geometry").toByteArray());
-    restoreState(s.value("window/state").toByteArray());
+    layoutRestored_ = restoreState(s.value("window/state").toByteArray());
     autosave_->setIntervalSeconds(s.value("prefs/autosaveSeconds", 30).toInt());
     if (s.value("prefs/projectorMode", false).toBool()) classroom_->setProjectorMode(true);
 }

@@ -56,6 +56,7 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* e) override;
+    void showEvent(QShowEvent* e) override;
     void dragEnterEvent(QDragEnterEvent* e) override;
     void dropEvent(QDropEvent* e) override;
 
@@ -80,6 +81,7 @@ private:
     void restoreSettings();
     void saveSettings();
     void setProjectorMode(bool on);
+    void applyDefaultLayout();
 
     widgets::GraspDocument* document_;
     widgets::Viewport* viewport_;
@@ -92,6 +94,12 @@ private:
     widgets::ResultsPanel* results_ = nullptr;
     widgets::MatricesView* matrices_ = nullptr;
     widgets::PlotsPanel* plots_ = nullptr;
+    QDockWidget* paramsDock_ = nullptr;
+    QDockWidget* resultsDock_ = nullptr;
+    QDockWidget* plotsDock_ = nullptr;
+    bool layoutRestored_ = false;
+    bool defaultLayoutPending_ = false;
+    bool classroomMode_ = false;
     widgets::ClassroomPanel* classroom_ = nullptr;
     widgets::HandPanel* hand_ = nullptr;
     HandLink* handLink_ = nullptr;

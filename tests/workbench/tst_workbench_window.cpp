@@ -9,10 +9,15 @@
 #include "panels/NumberField.h"
 #include "panels/ParametersPanel.h"
 #include "panels/PlotsPanel.h"
+#include "panels/ResultsPanel.h"
 #include "scene/SceneIO.h"
 #include "viewport/OffscreenView.h"
+#include "viewport/Viewport.h"
 
 #include <QLineEdit>
+#include <QScrollArea>
+#include <QSettings>
+#include <QTableWidget>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -169,6 +174,32 @@ private slots:
         QVERIFY2(w.plots()->exportCsv(tmp_.filePath("history.csv"), &error), qPrintable(error));
         QVERIFY2(w.plots()->exportPng(tmp_.filePath("plots.png"), &error), qPrintable(error));
         QCOMPARE(QImage(tmp_.filePath("plots.png")).isNull(), false);
+        w.undoStack()->setClean();
+    }
+
+    void firstStartGivesTheViewTheRoom() {
+        // No saved layout: the 3D view gets over half the height (the plots
+        // took half the window before), the finger columns of the results
+        // table fit their numbers, and the parameters form needs no
+        // sideways scrolling.
+        QSettings().clear();
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("layout"));
+        w.setClassroomMode(true);  // the classroom's step list is the widest bottom dock
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTest::qWait(50);
+        const double share = double(w.viewport()->height()) / w.height();
+        QVERIFY2(share > 0.5, qPrintable(QString::number(share)));
+        QTableWidget* table = w.results()->table();
+        const int number = table->fontMetrics().horizontalAdvance(QStringLiteral("(-00.000;"));
+        for (int c = 0; c < 3; ++c)
+            QVERIFY2(table->columnWidth(c) >= number, qPrintable(QString::number(table->columnWidth(c))));
+        auto* scroll = w.parameters()->findChild<QScrollArea*>();
+        QVERIFY(scroll);
+        QVERIFY2(scroll->widget()->width() >= scroll->widget()->minimumSizeHint().width(),
+                 qPrintable(QString::number(scroll->widget()->width())));
         w.undoStack()->setClean();
     }
 };

@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
+#include <algorithm>
 #include <cmath>
 
 namespace trigrasp::widgets {
@@ -27,11 +28,22 @@ NumberField::NumberField(Rule rule, int decimals, bool optional, QWidget* parent
 
 void NumberField::changeEvent(QEvent* e) {
     if (e->type() == QEvent::LanguageChange) retranslate();
+    if (e->type() == QEvent::FontChange) fitWidth();
     QWidget::changeEvent(e);
 }
 
 void NumberField::retranslate() {
     edit_->setPlaceholderText(!placeholder_.isEmpty() ? placeholder_ : optional_ ? tr("none") : QString());
+    fitWidth();
+}
+
+// Narrow enough for a side column, wide enough for a number with its sign and
+// decimals, or for the placeholder that says which value is in use.
+void NumberField::fitWidth() {
+    const QFontMetrics fm = edit_->fontMetrics();
+    const int text = std::max(fm.horizontalAdvance(QStringLiteral("-0000.0000")),
+                              fm.horizontalAdvance(edit_->placeholderText()));
+    edit_->setMinimumWidth(text + 4 * fm.averageCharWidth());
 }
 
 void NumberField::setPlaceholder(const QString& text) {

@@ -41,6 +41,7 @@ protected:
 
 private:
     void retranslate();
+    void fitWidth();
     void commit();
 
     Rule rule_;

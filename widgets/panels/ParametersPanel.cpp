@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QVBoxLayout>
 
 namespace trigrasp::widgets {
@@ -23,18 +24,30 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     column->addWidget(fingersGroup());
     column->addWidget(displayGroup());
     column->addStretch(1);
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidget(inner);
-    scroll->setWidgetResizable(true);
+    scroll_ = new QScrollArea(this);
+    scroll_->setWidget(inner);
+    scroll_->setWidgetResizable(true);
+    // Scrolled up and down only: the column is as wide as its form needs
+    // (fitWidth), so no field is ever half hidden behind a sideways scroll.
+    scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(0, 0, 0, 0);
-    outer->addWidget(scroll);
+    outer->addWidget(scroll_);
     retranslate();
 }
 
 void ParametersPanel::changeEvent(QEvent* e) {
     if (e->type() == QEvent::LanguageChange) retranslate();
+    if (e->type() == QEvent::FontChange || e->type() == QEvent::StyleChange) fitWidth();
     QWidget::changeEvent(e);
+}
+
+void ParametersPanel::fitWidth() {
+    QWidget* inner = scroll_->widget();
+    inner->ensurePolished();
+    inner->layout()->activate();
+    scroll_->setMinimumWidth(inner->minimumSizeHint().width() + scroll_->verticalScrollBar()->sizeHint().width() +
+                             2 * scroll_->frameWidth());
 }
 
 void ParametersPanel::retranslate() {
@@ -56,7 +69,9 @@ void ParametersPanel::retranslate() {
         setCaption(QStringLiteral("com.%1").arg(axis), tr("Centre of mass %1 (m)").arg(axis));
 
     //: a wrench the fingers apply to the object besides the force that holds its weight
-    wrench_->setTitle(tr("Extra wrench from the fingers (besides holding the weight)"));
+    wrench_->setTitle(tr("Extra wrench from the fingers"));
+    //: below the extra-wrench title: what the wrench is and its frame
+    wrenchNote_->setText(tr("Applied besides the force that holds the weight, in the world frame."));
     //: components of the extra force (N) and moment (N·m) in the world frame
     const QString labels[] = {tr("Fx (N)"), tr("Fy (N)"), tr("Fz (N)"),
                               tr("Mx (N\u00b7m)"), tr("My (N\u00b7m)"), tr("Mz (N\u00b7m)")};
@@ -80,6 +95,7 @@ void ParametersPanel::retranslate() {
         {"fingers", tr("Finger capsules")},        {"gizmo", tr("Rotation gizmo")}};
     for (const auto& [key, label] : entries)
         if (QCheckBox* c = toggle(QString::fromLatin1(key))) c->setText(label);
+    fitWidth();
 }
 
 void ParametersPanel::setCaption(const QString& key, const QString& text) {
@@ -153,6 +169,9 @@ QWidget* ParametersPanel::objectGroup() {
 QWidget* ParametersPanel::wrenchGroup() {
     wrench_ = new QGroupBox;
     auto* form = new QFormLayout(wrench_);
+    wrenchNote_ = new QLabel;
+    wrenchNote_->setWordWrap(true);
+    form->addRow(wrenchNote_);
     for (int i = 0; i < 6; ++i)
         bind(form, QStringLiteral("wrench.%1").arg(i), new NumberField(NumberField::any(), 3, false),
              [i](const scene::Scene& s) { return std::optional(s.externalWrench[i]); },

@@ -17,6 +17,7 @@ class QCheckBox;
 class QFormLayout;
 class QGroupBox;
 class QLabel;
+class QScrollArea;
 
 namespace trigrasp::widgets {
 
@@ -54,6 +55,7 @@ private:
     };
     NumberField* bind(QFormLayout* form, const QString& key, NumberField* field, Get get, Set set);
     void retranslate();
+    void fitWidth();
     void showPlaceholders();
     void setCaption(const QString& key, const QString& text);
     QWidget* frictionGroup();
@@ -69,6 +71,8 @@ private:
     QGroupBox* friction_ = nullptr;
     QGroupBox* object_ = nullptr;
     QGroupBox* wrench_ = nullptr;
+    QLabel* wrenchNote_ = nullptr;
+    QScrollArea* scroll_ = nullptr;
     QGroupBox* fingers_ = nullptr;
     QGroupBox* display_ = nullptr;
     QCheckBox* comOverride_ = nullptr;

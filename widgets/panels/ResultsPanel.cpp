@@ -7,8 +7,10 @@
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 namespace trigrasp::widgets {
@@ -28,7 +30,6 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     for (int r = 0; r < RowCount; ++r)
         for (int c = 0; c < 3; ++c) table_->setItem(r, c, new QTableWidgetItem);
 
-    sizeVectorRows();
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(summaryBox_);
     layout->addWidget(table_, 1);
@@ -64,13 +65,32 @@ void ResultsPanel::retranslate() {
         tr("Cone margin (N)"), tr("Cone margin (\u00b0)"),
         //: a_j: the smallest k that puts this finger's force in its safety cone
         tr("Lower bound a\u2c7c (N)"), tr("Critical")});
+    sizeVectorRows();  // the headers' widths follow the language
 }
 
 // Set once, and again when the font changes: ResizeToContents would lay out
 // the text of every cell on every frame of a drag (3 ms a frame measured).
 void ResultsPanel::sizeVectorRows() {
-    const int height = 3 * table_->fontMetrics().lineSpacing() + 8;
+    const QFontMetrics fm = table_->fontMetrics();
+    const int height = 3 * fm.lineSpacing() + 8;
     for (const int row : {Manipulation, Internal, Final}) table_->setRowHeight(row, height);
+    // The preferred width gives each finger column a vector component such as
+    // "(-12.345;" and its header: narrower, the numbers were cut mid-digit
+    // ("1.\n308"). A small screen may still give less.
+    int column = fm.horizontalAdvance(QStringLiteral("(-00.000;")) + 12;
+    for (int c = 0; c < 3; ++c)
+        if (const QTableWidgetItem* h = table_->horizontalHeaderItem(c))
+            column = std::max(column, fm.horizontalAdvance(h->text()) + 16);
+    table_->verticalHeader()->ensurePolished();
+    const int margins = layout() ? layout()->contentsMargins().left() + layout()->contentsMargins().right() : 0;
+    preferredWidth_ = table_->verticalHeader()->sizeHint().width() + 3 * column + 2 * table_->frameWidth() +
+                      table_->verticalScrollBar()->sizeHint().width() + margins;
+    updateGeometry();
+}
+
+QSize ResultsPanel::sizeHint() const {
+    const QSize base = QWidget::sizeHint();
+    return {std::max(base.width(), preferredWidth_), base.height()};
 }
 
 QLabel* ResultsPanel::summary(QFormLayout* form, const QString& key) {

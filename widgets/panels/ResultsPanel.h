@@ -25,6 +25,8 @@ public:
         MarginNewton, MarginDegree, LowerBound, Critical, RowCount
     };
     explicit ResultsPanel(QWidget* parent = nullptr);
+    /// Wide enough for every finger column's numbers; the window may give less.
+    QSize sizeHint() const override;
 
     QTableWidget* table() const { return table_; }
     QString summaryText(const QString& key) const;  ///< "k", "feasible", "case", "angle", "axis", "pitch", "residual"
@@ -40,6 +42,7 @@ protected:
     void changeEvent(QEvent* e) override;
 
 private:
+    int preferredWidth_ = 0;
     void retranslate();
     void sizeVectorRows();
     void clear(const QString& reason);
