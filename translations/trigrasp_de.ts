@@ -955,6 +955,11 @@
         <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
         <translation>Kegel: grün mit Reserve, bernsteinfarben an der Sicherheitsgrenze, rot außerhalb</translation>
     </message>
+    <message>
+        <source>red tip: finger %1, named below</source>
+        <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
+        <translation>rote Spitze: Finger %1, unten genannt</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>

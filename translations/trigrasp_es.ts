@@ -955,6 +955,11 @@
         <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
         <translation>conos: verde con holgura, ámbar en el límite de seguridad, rojo fuera</translation>
     </message>
+    <message>
+        <source>red tip: finger %1, named below</source>
+        <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
+        <translation>punta roja: dedo %1, indicado abajo</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>

@@ -955,6 +955,11 @@
         <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
         <translation>cônes : vert avec de la marge, ambre à la limite de sécurité, rouge au-delà</translation>
     </message>
+    <message>
+        <source>red tip: finger %1, named below</source>
+        <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
+        <translation>pointe rouge : doigt %1, nommé ci-dessous</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>

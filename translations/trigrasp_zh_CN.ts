@@ -954,6 +954,11 @@
         <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
         <translation>锥：绿色有余量，琥珀色在安全极限上，红色在外</translation>
     </message>
+    <message>
+        <source>red tip: finger %1, named below</source>
+        <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
+        <translation>红色指尖：手指 %1，原因见下方</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>

@@ -107,6 +107,10 @@ private slots:
         QVERIFY(doc.hasSolution());
         QVERIFY(!doc.solution().feasible);
         QCOMPARE(doc.solution().failure, grasp::StepFailure::OverForceLimit);
+        // The named finger, and only it, is marked in the view.
+        for (int i = 0; i < 3; ++i)
+            QCOMPARE(doc.viewState().fingers[i].failing, doc.solution().failingFinger == i + 1);
+        QVERIFY(doc.solution().failingFinger >= 1);
         const QString failure = test::checkBaseline(render(doc), "infeasible-banner");
         QVERIFY2(failure.isEmpty(), qPrintable(failure));
     }

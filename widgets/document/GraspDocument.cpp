@@ -267,6 +267,7 @@ void GraspDocument::refreshView() {
         f.capsuleLength = float(scene_.fingers[i].capsuleLength);
         f.hasForces = solved;
         f.critical = solved && solution_.criticalFinger == i + 1;
+        f.failing = solved && !solution_.feasible && solution_.failingFinger == i + 1;
         if (solved) {
             f.manipulation = toQt(solution_.manipulationForce[i]);
             f.internal = toQt(solution_.k * solution_.graspForce[i]);
@@ -401,6 +402,9 @@ void GraspDocument::refreshOverlay() {
         if (o.cones) add(tr("cones: green room to spare, amber on the safety limit, red outside"), QColor(60, 60, 70));
         add(basis, QColor(10, 110, 100));
         add(screw, QColor(180, 20, 20));
+        if (!solution_.feasible && solution_.failingFinger > 0)
+            //: the failing finger's tip is drawn larger and red; the banner below says why
+            add(tr("red tip: finger %1, named below").arg(solution_.failingFinger), QColor(200, 20, 20));
     }
     QFont font;
     // by the shorter side: a tall, narrow view got text too wide for it

@@ -397,11 +397,14 @@ void Renderer::drawFingers(const ViewState& s) {
     for (const auto& f : s.fingers) {
         if (!f.placed) continue;
         const QVector3D outward = -f.normalInward;
-        const QVector4D tipColor = f.critical ? QVector4D(1.0f, 0.85f, 0.1f, 1)
-                                              : QVector4D(0.95f, 0.95f, 0.3f, 1);
+        // The finger the failure banner names has a larger red tip, so that
+        // the banner's "finger 2" can be found in the view.
+        const QVector4D tipColor = f.failing    ? QVector4D(0.9f, 0.1f, 0.1f, 1)
+                                   : f.critical ? QVector4D(1.0f, 0.85f, 0.1f, 1)
+                                                : QVector4D(0.95f, 0.95f, 0.3f, 1);
         QMatrix4x4 tip;
         tip.translate(f.tip);
-        tip.scale(f.capsuleRadius * 0.6f);
+        tip.scale(f.capsuleRadius * (f.failing ? 1.0f : 0.6f));
         drawShape(SmallSphere, tip, tipColor, Surface::LitClosed);
         if (s.options.fingers) {
             const QVector4D c = f.colliding ? kCollidingColor : QVector4D(0.45f, 0.5f, 0.58f, 1);

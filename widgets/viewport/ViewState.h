@@ -26,6 +26,7 @@ struct FingerItem {
     bool hasForces = false;
     QVector3D manipulation, internal, final;  ///< newtons, world frame
     bool critical = false;
+    bool failing = false;  ///< the finger the failure banner names (force limit, no finite k)
 };
 
 struct BoxItem {
