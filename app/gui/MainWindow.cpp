@@ -21,6 +21,7 @@
 #include <QShowEvent>
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QScrollArea>
@@ -81,7 +82,8 @@ void MainWindow::buildDocks() {
     paramsDock_ = dock(parameters_, tr("Parameters"), "parametersDock", Qt::LeftDockWidgetArea);
     resultsDock_ = dock(results_, tr("Results"), "resultsDock", Qt::RightDockWidgetArea);
     QDockWidget* results = resultsDock_;
-    QDockWidget* matrices = dock(matrices_, tr("Matrices"), "matricesDock", Qt::RightDockWidgetArea);
+    matricesDock_ = dock(matrices_, tr("Matrices"), "matricesDock", Qt::RightDockWidgetArea);
+    QDockWidget* matrices = matricesDock_;
     plotsDock_ = dock(plots_, tr("Plots"), "plotsDock", Qt::BottomDockWidgetArea);
     QDockWidget* plots = plotsDock_;
     classroomDock_ = dock(classroom_, tr("Classroom"), "classroomDock", Qt::BottomDockWidgetArea);
@@ -92,7 +94,8 @@ void MainWindow::buildDocks() {
     handScroll->setWidget(hand_);
     handScroll->setWidgetResizable(true);
     handScroll->setFrameShape(QFrame::NoFrame);
-    QDockWidget* hand = dock(handScroll, tr("Hand"), "handDock", Qt::RightDockWidgetArea);
+    handDock_ = dock(handScroll, tr("Hand"), "handDock", Qt::RightDockWidgetArea);
+    QDockWidget* hand = handDock_;
     handLink_ = new HandLink(document_, hand_, this);
     tabifyDockWidget(results, matrices);
     tabifyDockWidget(matrices, hand);
@@ -235,6 +238,20 @@ void MainWindow::setClassroomMode(bool on) {
 
 void MainWindow::setProjectorMode(bool on) {
     setStyleSheet(on ? widgets::ClassroomPanel::projectorStyleSheet() : QString());
+    // A projector shows the view and the lesson. In the large font the work
+    // docks would make the window far wider than a 1024x768 projector, so
+    // they step aside while the mode is on and come back as they were.
+    if (on && hiddenForProjector_.empty()) {
+        for (QDockWidget* d : {paramsDock_, resultsDock_, matricesDock_, handDock_, plotsDock_})
+            if (!d->isHidden()) {
+                hiddenForProjector_.push_back(d);
+                d->hide();
+            }
+        classroomDock_->show();
+        classroomDock_->raise();
+    } else if (!on) {
+        restoreProjectorDocks();
+    }
     QSettings().setValue("prefs/projectorMode", on);
 }
 
@@ -267,8 +284,20 @@ void MainWindow::restoreSettings() {
     if (s.value("prefs/projectorMode", false).toBool()) classroom_->setProjectorMode(true);
 }
 
+void MainWindow::restoreProjectorDocks() {
+    for (QDockWidget* d : hiddenForProjector_) d->show();
+    if (!hiddenForProjector_.empty()) {
+        resultsDock_->raise();
+        plotsDock_->raise();
+    }
+    hiddenForProjector_.clear();
+}
+
 void MainWindow::saveSettings() {
     QSettings s;
+    // The layout is saved with the work docks in place: projector mode hides
+    // them only while it is on, and it is itself a saved preference.
+    restoreProjectorDocks();
     s.setValue("window/geometry", saveGeometry());
     s.setValue("window/state", saveState());
 }

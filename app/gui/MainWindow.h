@@ -5,6 +5,7 @@
 
 #include <QMainWindow>
 #include <memory>
+#include <vector>
 
 class QUndoStack;
 
@@ -82,6 +83,7 @@ private:
     void saveSettings();
     void setProjectorMode(bool on);
     void applyDefaultLayout();
+    void restoreProjectorDocks();
 
     widgets::GraspDocument* document_;
     widgets::Viewport* viewport_;
@@ -97,6 +99,9 @@ private:
     QDockWidget* paramsDock_ = nullptr;
     QDockWidget* resultsDock_ = nullptr;
     QDockWidget* plotsDock_ = nullptr;
+    QDockWidget* matricesDock_ = nullptr;
+    QDockWidget* handDock_ = nullptr;
+    std::vector<QDockWidget*> hiddenForProjector_;  ///< the docks projector mode put aside
     bool layoutRestored_ = false;
     bool defaultLayoutPending_ = false;
     bool classroomMode_ = false;

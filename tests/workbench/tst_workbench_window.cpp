@@ -177,6 +177,33 @@ private slots:
         w.undoStack()->setClean();
     }
 
+    void projectorModeFitsASmallProjector() {
+        // In the large font the work docks made the window 1423x977; the
+        // mode puts them aside, fits 1024x768, and brings them back after.
+        QSettings().clear();
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("projector"));
+        w.setClassroomMode(true);
+        w.resize(1024, 768);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.parameters()->isVisible());
+        w.classroom()->setProjectorMode(true);
+        QCoreApplication::processEvents();
+        QVERIFY(!w.parameters()->isVisible());
+        QVERIFY(!w.results()->isVisible());
+        QVERIFY(w.classroom()->isVisible());
+        const QSize least = w.minimumSizeHint().expandedTo(w.minimumSize());
+        QVERIFY2(least.width() <= 1024 && least.height() <= 768,
+                 qPrintable(QStringLiteral("%1x%2").arg(least.width()).arg(least.height())));
+        w.classroom()->setProjectorMode(false);
+        QCoreApplication::processEvents();
+        QVERIFY(w.parameters()->isVisible());
+        QVERIFY(w.results()->isVisible());
+        QSettings().clear();
+        w.undoStack()->setClean();
+    }
+
     void firstStartGivesTheViewTheRoom() {
         // No saved layout: the 3D view gets over half the height (the plots
         // took half the window before), the finger columns of the results

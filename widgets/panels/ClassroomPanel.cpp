@@ -33,9 +33,13 @@ ClassroomPanel::ClassroomPanel(QWidget* parent)
     : QWidget(parent), tabs_(new QTabWidget(this)), list_(new QListWidget), detail_(new QTextBrowser),
       prev_(new QPushButton), next_(new QPushButton), projector_(new QCheckBox) {
     list_->setObjectName("classroomSteps");
+    list_->setWordWrap(true);
+    list_->setTextElideMode(Qt::ElideNone);
+    list_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     detail_->setObjectName("classroomDetail");
     projector_->setObjectName("projectorMode");
-    auto* split = new QSplitter(Qt::Horizontal);
+    split_ = new QSplitter(Qt::Horizontal);
+    auto* split = split_;
     split->addWidget(list_);
     split->addWidget(detail_);
     split->setStretchFactor(1, 3);
@@ -85,10 +89,12 @@ void ClassroomPanel::showDocument(const GraspDocument* doc) {
     const QSignalBlocker block(list_);
     list_->clear();
     for (const PipelineStep& s : steps_) list_->addItem(s.title);
-    // The list as wide as its longest title (in the current font, so also in
-    // projector mode): a cut "4. Object displacement from the fingertip..."
-    // with a horizontal scroll bar helps no one.
-    list_->setMinimumWidth(list_->sizeHintForColumn(0) + 2 * list_->frameWidth() +
+    // No title is ever cut ("4. Object displacement from the fingertip..."
+    // with a horizontal scroll bar helps no one): a title wider than the list
+    // wraps onto a second line, and the list is at least half as wide as the
+    // longest, so that in projector mode's large font it leaves the step's
+    // text the room.
+    list_->setMinimumWidth(list_->sizeHintForColumn(0) / 2 + 2 * list_->frameWidth() +
                            list_->verticalScrollBar()->sizeHint().width());
     current_ = std::clamp(current_, 0, int(steps_.size()) - 1);
     list_->setCurrentRow(current_);
@@ -126,7 +132,27 @@ void ClassroomPanel::setProjectorMode(bool on) {
         projector_->setChecked(on);  // re-enters through toggled
         return;
     }
+    // The step's text is what the class reads: in the large font it gets
+    // two thirds of the width, once the panel is shown with its size.
+    splitPending_ = true;
+    fitProjectorSplit();
     emit projectorModeChanged(on);
+}
+
+void ClassroomPanel::fitProjectorSplit() {
+    if (!splitPending_ || !split_->isVisible() || split_->width() < 200) return;
+    splitPending_ = false;
+    const int w = split_->width();
+    // The longest title on one line where it fits in half the width.
+    const int titles = list_->sizeHintForColumn(0) + 2 * list_->frameWidth() +
+                       list_->verticalScrollBar()->sizeHint().width();
+    const int left = projector_->isChecked() ? w / 3 : std::min(titles, w / 2);
+    split_->setSizes({left, w - left});
+}
+
+void ClassroomPanel::resizeEvent(QResizeEvent* e) {
+    QWidget::resizeEvent(e);
+    fitProjectorSplit();
 }
 
 QString ClassroomPanel::projectorStyleSheet() {

@@ -10,6 +10,7 @@
 
 class QCheckBox;
 class QListWidget;
+class QSplitter;
 class QPushButton;
 class QTabWidget;
 class QTextBrowser;
@@ -47,14 +48,18 @@ signals:
 
 protected:
     void changeEvent(QEvent* e) override;
+    void resizeEvent(QResizeEvent* e) override;
 
 private:
+    void fitProjectorSplit();
     void retranslate();
     void showCurrent();
 
     std::vector<PipelineStep> steps_;
     int current_ = 0;
     QTabWidget* tabs_;
+    QSplitter* split_ = nullptr;
+    bool splitPending_ = true;  ///< the list and text widths are set once the panel is shown, and on a projector toggle
     QListWidget* list_;
     QTextBrowser* detail_;
     QPushButton* prev_;

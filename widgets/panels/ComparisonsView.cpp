@@ -35,6 +35,10 @@ ComparisonsView::ComparisonsView(QWidget* parent)
         t->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
         t->verticalHeader()->hide();
     }
+    // Wrapped: in projector mode's large font a title on one line made the
+    // window wider than a 1024-pixel projector.
+    variantsTitle_->setWordWrap(true);
+    operationsTitle_->setWordWrap(true);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(variantsTitle_);
     layout->addWidget(variants_, 2);
