@@ -1,5 +1,7 @@
 #include "grasp/InitialGraspSolver.h"
 
+#include <cmath>
+
 namespace trigrasp::grasp {
 namespace {
 
@@ -24,11 +26,15 @@ void InitialGraspProblem::constraints(const Vec3& lambda, double out[7], Eigen::
     const Triple f = internalForces(basis, lambda);
     for (int j = 0; j < 3; ++j) {
         const Eigen::Matrix3d nj = block(basis, j);
-        const double fn = f[j].dot(normals[j]);
-        out[j] = f[j].squaredNorm() - coneM * fn * fn;
+        const double fn = f[j].dot(normals[j]), len = f[j].norm(), root = std::sqrt(coneM);
+        // The cone in its convex norm form, |f| <= sqrt(1 + mu_g^2) f.n. The
+        // squared form |f|^2 - m (f.n)^2 is zero on the double cone and
+        // flat at f = 0, and SLSQP stalled on it (1 grasp in 170).
+        out[j] = len - root * fn;
         out[3 + j] = -fn;
         if (grad) {
-            grad->row(j) = (2 * nj.transpose() * f[j] - 2 * coneM * fn * nj.transpose() * normals[j]).transpose();
+            const Vec3 unit = len > 0 ? Vec3(f[j] / len) : Vec3::Zero();
+            grad->row(j) = (nj.transpose() * (unit - root * normals[j])).transpose();
             grad->row(3 + j) = -(nj.transpose() * normals[j]).transpose();
         }
     }

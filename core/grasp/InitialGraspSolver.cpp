@@ -100,7 +100,14 @@ std::string infeasibleReason(const MaxMarginResult& mm, double muG, const Triple
 
 InitialGrasp solveInitialGrasp(const Triple& positions, const Triple& normals, const Friction& friction) {
     const double muG = friction.safetyFactor * friction.safetyFactor * friction.mu0;
-    InitialGraspProblem p{nullBasis(positions), normals, 1 + muG * muG};
+    const NullBasis basis = nullBasis(positions);
+    // SLSQP works on lambda scaled by the basis' column lengths (the edge
+    // lengths): every grasp, 1 mm or 1 km, is then the same problem in
+    // numbers of order 1. Unscaled, lambda ~ 1/L and SLSQP's first
+    // quasi-Newton steps were scale-dependent: it stopped early, round-off
+    // limited, on grasps of 100 m that it solved when scaled by 0.01.
+    const Vec3 columns = basis.colwise().norm().transpose();
+    InitialGraspProblem p{basis * columns.cwiseInverse().asDiagonal(), normals, 1 + muG * muG};
     const MaxMarginResult mm = maxMargin(positions, normals, muG);
     InitialGrasp r;
     r.maxMargin = mm.margin;
@@ -109,21 +116,30 @@ InitialGrasp solveInitialGrasp(const Triple& positions, const Triple& normals, c
         r.reason = infeasibleReason(mm, muG, positions, normals);
         return r;
     }
-    const Vec3 centre = normalised(p.basis, mm.lambda);
+    const Vec3 centre = normalised(p.basis, columns.cwiseProduct(mm.lambda));
     Vec3 best = centre;
     double bestValue = p.objective(centre, nullptr);
     const double spread = 0.3 * centre.norm();
     const Vec3 starts[] = {centre, centre + spread * Vec3::UnitX(), centre + spread * Vec3::UnitY(),
                            centre + spread * Vec3::UnitZ(), centre - spread * Vec3::Ones() / std::sqrt(3.0)};
-    for (const Vec3& s : starts) {
+    auto tryFrom = [&](const Vec3& s) {
         const Vec3 lambda = runSlsqp(p, normalised(p.basis, s));
-        if (!lambda.allFinite() || !feasible(p, lambda)) continue;
+        if (!lambda.allFinite() || !feasible(p, lambda)) return false;
         const double v = p.objective(lambda, nullptr);
-        if (v < bestValue) { bestValue = v; best = lambda; }
+        if (!(v < bestValue)) return false;
+        bestValue = v;
+        best = lambda;
+        return true;
+    };
+    for (const Vec3& s : starts) tryFrom(s);
+    // SLSQP can still stop short of the optimum (round-off limited, with a
+    // stale quasi-Newton matrix): a fresh run from the best point goes on
+    // while it improves.
+    for (int round = 0; round < 8 && tryFrom(best); ++round) {
     }
     r.feasible = true;
-    r.lambda = normalised(p.basis, best);
-    r.graspForce = internalForces(p.basis, r.lambda);
+    r.lambda = normalised(basis, best.cwiseQuotient(columns));
+    r.graspForce = internalForces(basis, r.lambda);
     r.objective = equalityObjective(r.graspForce);
     return r;
 }

@@ -15,7 +15,8 @@ struct InitialGraspProblem {
     double coneM = 0;  ///< 1 + mu_g^2, grasp cone
 
     double objective(const Vec3& lambda, Vec3* grad) const;
-    /// 7 values <= 0 / == 0: cone_j (3), -fg_j.n_j (3), |N lambda|^2 - 1 (last, equality).
+    /// 7 values <= 0 / == 0: cone_j as |fg_j| - sqrt(coneM) fg_j.n_j (3), -fg_j.n_j (3),
+    /// |N lambda|^2 - 1 (last, equality).
     void constraints(const Vec3& lambda, double out[7], Eigen::Matrix<double, 7, 3>* grad) const;
 };
 

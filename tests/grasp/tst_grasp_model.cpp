@@ -163,6 +163,63 @@ private slots:
         QVERIFY(feasible >= 20);
     }
 
+    // Eq 8 has no feasible descent at the returned lambda: around it (on
+    // the sphere |N lambda| = 1) no probe that lies in every grasp cone has
+    // a lower objective. Grasps of 1 mm to 100 m radius, placed up to 4
+    // radii from the origin. SLSQP used to stop early, round-off limited,
+    // on about 3 % of grasps (objective 0.40 where 0.13 was reachable), and
+    // at 100 m far more often.
+    void initialGraspHasNoFeasibleDescent() {
+        std::mt19937 g(11);
+        std::uniform_real_distribution<double> u(-1, 1);
+        std::uniform_real_distribution<double> mu(0.3, 2.0), sf(0.5, 0.99);
+        const double radii[] = {1e-3, 0.05, 1.0, 100.0};
+        int feasible = 0, worse = 0;
+        double worst = 0;
+        for (int i = 0; i < 400; ++i) {
+            // Contacts anywhere in a cube, normals towards the centroid tilted
+            // by up to about 40 degrees: grasps whose best forces are unequal.
+            const double r = radii[i % 4];
+            GraspSpec s;
+            s.friction.mu0 = mu(g);
+            s.friction.safetyFactor = sf(g);
+            const Vec3 centre = 4 * r * Vec3(u(g), u(g), u(g));
+            for (auto& c : s.contacts) c.position = centre + r * Vec3(u(g), u(g), u(g));
+            const Vec3 mid = (s.contacts[0].position + s.contacts[1].position + s.contacts[2].position) / 3;
+            for (auto& c : s.contacts)
+                c.normalInward = (mid - c.position).normalized() + 0.7 * Vec3(u(g), u(g), u(g));
+            try {
+                validatedNormals(s);
+            } catch (const InputError&) {
+                continue;  // a thin triangle
+            }
+            const GraspTracker t(s);
+            const InitialGrasp& ig = t.initial();
+            if (!ig.feasible) continue;
+            ++feasible;
+            const NullBasis n = nullBasis(t.tipsInitial());
+            const double muG = s.friction.safetyFactor * s.friction.safetyFactor * s.friction.mu0;
+            bool found = false;
+            for (const double step : {1e-1, 1e-2, 1e-4, 1e-6})
+                for (int probe = 0; probe < 200; ++probe) {
+                    Vec3 lambda = ig.lambda + step * ig.lambda.norm() * Vec3(u(g), u(g), u(g));
+                    lambda /= (n * lambda).norm();
+                    const Triple f = internalForces(n, lambda);
+                    bool inside = true;
+                    for (int j = 0; j < 3; ++j)
+                        inside = inside && inCone(f[j], t.spec().contacts[j].normalInward, muG, 0.0);
+                    if (!inside) continue;
+                    const double lower = ig.objective - equalityObjective(f);
+                    worst = std::max(worst, lower);
+                    found = found || lower > 1e-9;
+                }
+            worse += found;
+        }
+        QVERIFY2(feasible >= 100, qPrintable(QString::number(feasible)));
+        QVERIFY2(worse == 0, qPrintable(QStringLiteral("%1 of %2 grasps have a feasible descent (largest %3)")
+                                            .arg(worse).arg(feasible).arg(worst)));
+    }
+
     // Regression: assets/scenes/screwdriver.trigrasp.json (identity pose, so
     // object frame = task frame) was declared infeasible ("contact 2 fails
     // worst, margin -0.20", the margin at y = 0) because NLopt returned an
