@@ -960,6 +960,11 @@
         <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
         <translation>rote Spitze: Finger %1, unten genannt</translation>
     </message>
+    <message>
+        <source> (k set by the force limit of finger %1)</source>
+        <extracomment>k is raised above the cones&apos; bound by this finger&apos;s force limit (possible for mu0 &gt; 1)</extracomment>
+        <translation> (k durch die Kraftgrenze von Finger %1 bestimmt)</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>

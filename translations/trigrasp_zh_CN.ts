@@ -959,6 +959,11 @@
         <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
         <translation>红色指尖：手指 %1，原因见下方</translation>
     </message>
+    <message>
+        <source> (k set by the force limit of finger %1)</source>
+        <extracomment>k is raised above the cones&apos; bound by this finger&apos;s force limit (possible for mu0 &gt; 1)</extracomment>
+        <translation>（k 由手指 %1 的力上限决定）</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>

@@ -36,6 +36,7 @@ struct InternalT {
     std::array<S, 3> c0, c1, c2, kLowerBounds;  ///< kLowerBounds: the raw a_j
     S k = 0;
     int criticalFinger = 0;
+    int limitFinger = 0;
     Tri<S> finalForce;
     StepFailure failure = StepFailure::None;
     int failingFinger = 0;
@@ -90,6 +91,7 @@ inline void lowerBoundsK(const double c0[3], const double c1[3], const double c2
 template <class S, class Out>
 void applyForceLimits(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, Out& o) {
     S lo = o.k, hi = S(0);
+    int raisedBy = 0;  // the finger whose limit gives the largest lower end
     bool bounded = false, empty = false;
     for (int j = 0; j < 3; ++j) {
         const S a = fg[j].squaredNorm(), b = fg[j].dot(fm[j]), c = fm[j].squaredNorm() - m.maxForce2[j];
@@ -97,12 +99,13 @@ void applyForceLimits(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& f
         if (disc < S(0)) { empty = true; continue; }
         const S sq = sqrt(disc);
         const S kLo = (-b - sq) / a, kHi = (-b + sq) / a;
-        if (kLo > lo) lo = kLo;
+        if (kLo > lo) { lo = kLo; raisedBy = j + 1; }
         if (!bounded || kHi < hi) hi = kHi;
         bounded = true;
     }
     if (!empty && lo <= hi) {
         o.k = lo;
+        o.limitFinger = raisedBy;  // 0 when the cones alone set k
         // Raised from 0 by a limit alone (every a_j < 0): the critical finger is
         // still the one with the largest a_j, the lowest on a tie.
         if (o.k > S(0) && o.criticalFinger == 0) {
@@ -127,6 +130,7 @@ void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg,
     o.failingFinger = 0;
     o.k = S(0);
     o.criticalFinger = 0;
+    o.limitFinger = 0;
     // The fingers as lanes: five dot products per finger from three triples,
     // each one packed across the fingers.
     const Lanes3<S> g[3] = {component(fg, 0), component(fg, 1), component(fg, 2)};

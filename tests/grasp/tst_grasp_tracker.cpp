@@ -393,6 +393,40 @@ private slots:
         QVERIFY(s.k > free.k + 1e-6 * kMin);
         QVERIFY(std::abs(searchK(t, s, kMin + 1) - s.k) <= 1e-9 * kMin);
         QVERIFY(std::abs(s.finalForce[2].norm() - (*spec.maxForceNewton)[2]) < 1e-12);  // on the limit
+        QCOMPARE(s.limitFinger, 3);  // finger 3's limit, not a cone, set k
+        QCOMPARE(free.limitFinger, 0);
+    }
+
+    void limitFingerOnlyWhenALimitSetsK() {
+        // When the cones alone set k (k = max(0, a_j)), no finger is named;
+        // a finger named is on its limit. Random grasps almost never need a
+        // k above k* (forceLimitRaisesKWhenMuAboveOne builds one that does).
+        std::mt19937 g(23);
+        std::uniform_real_distribution<double> lim(3, 30);
+        int raised = 0, byCones = 0;
+        for (int i = 0; i < 600; ++i) {
+            GraspSpec spec = feasibleGrasp(g, 0.05, 2.0);
+            const Wrench w = randomWrench(g);
+            const Triple tips = moved(GraspTracker(spec).tipsInitial(), randomRotation(g, 1.0), Vec3::Zero());
+            spec.maxForceNewton = std::array<double, 3>{lim(g), lim(g), lim(g)};
+            const GraspTracker t(spec);
+            ForceSolution s;
+            t.update(tips, w, s);
+            if (!s.feasible) continue;
+            const double kStar = std::max({0.0, s.kLowerBounds[0], s.kLowerBounds[1], s.kLowerBounds[2]});
+            if (s.limitFinger == 0) {
+                QCOMPARE(s.k, kStar);
+                ++byCones;
+                continue;
+            }
+            ++raised;
+            QVERIFY(s.k > kStar);
+            const int j = s.limitFinger - 1;
+            const double limit = (*spec.maxForceNewton)[j];
+            QVERIFY2(std::abs(s.finalForce[j].norm() - limit) <= 1e-9 * limit,
+                     qPrintable(QString("%1 vs %2").arg(s.finalForce[j].norm()).arg(limit)));
+        }
+        QVERIFY2(byCones >= 200, qPrintable(QString("%1 raised, %2 by cones").arg(raised).arg(byCones)));
     }
 };
 

@@ -357,9 +357,12 @@ void GraspDocument::refreshOverlay() {
     const QLocale loc;
     const bool solved = hasSolution();
     const QString kText = solved ? tr("k = %1 N").arg(loc.toString(solution_.k, 'f', 3)) : QString();
-    const QString critical = solved && solution_.criticalFinger > 0
-                                 ? tr("critical finger: %1").arg(solution_.criticalFinger)
-                                 : (solved ? tr("no finger is critical") : QString());
+    QString critical = solved && solution_.criticalFinger > 0
+                           ? tr("critical finger: %1").arg(solution_.criticalFinger)
+                           : (solved ? tr("no finger is critical") : QString());
+    if (solved && solution_.feasible && solution_.limitFinger > 0)
+        //: k is raised above the cones' bound by this finger's force limit (possible for mu0 > 1)
+        critical += tr(" (k set by the force limit of finger %1)").arg(solution_.limitFinger);
     const QString banner = bannerText();
     //: length of a force arrow on screen per newton of force
     const QString scale = solved ? tr("arrow scale: 1 N = %1 mm")
