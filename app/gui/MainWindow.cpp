@@ -21,7 +21,6 @@
 #include <QShowEvent>
 #include <QDockWidget>
 #include <QFileInfo>
-#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QScrollArea>
@@ -109,15 +108,13 @@ void MainWindow::showEvent(QShowEvent* e) {
     // Without a saved layout, size the docks once the window has its real
     // size (after the event loop has run once, so a resize right after show
     // counts too).
-    if (!layoutRestored_ && !defaultLayoutPending_) {
-        defaultLayoutPending_ = true;
-        layoutRestored_ = true;
+    if (!layoutRestored_) {
+        layoutRestored_ = true;  // once
         QTimer::singleShot(0, this, &MainWindow::applyDefaultLayout);
     }
 }
 
 void MainWindow::applyDefaultLayout() {
-    defaultLayoutPending_ = false;
     // The view is what the window is for: the plots (or the classroom) get a
     // quarter of the height, a third in classroom mode, where the step text
     // is read. The side columns keep the width their forms ask for.
@@ -240,7 +237,8 @@ void MainWindow::setProjectorMode(bool on) {
     setStyleSheet(on ? widgets::ClassroomPanel::projectorStyleSheet() : QString());
     // A projector shows the view and the lesson. In the large font the work
     // docks would make the window far wider than a 1024x768 projector, so
-    // they step aside while the mode is on and come back as they were.
+    // they step aside while the mode is on and come back when it is off (the
+    // Results and Plots tabs in front).
     if (on && hiddenForProjector_.empty()) {
         for (QDockWidget* d : {paramsDock_, resultsDock_, matricesDock_, handDock_, plotsDock_})
             if (!d->isHidden()) {

@@ -102,8 +102,7 @@ private:
     QDockWidget* matricesDock_ = nullptr;
     QDockWidget* handDock_ = nullptr;
     std::vector<QDockWidget*> hiddenForProjector_;  ///< the docks projector mode put aside
-    bool layoutRestored_ = false;
-    bool defaultLayoutPending_ = false;
+    bool layoutRestored_ = false;  ///< a saved layout was restored, or the default one is applied
     bool classroomMode_ = false;
     widgets::ClassroomPanel* classroom_ = nullptr;
     widgets::HandPanel* hand_ = nullptr;

@@ -133,13 +133,15 @@ void ClassroomPanel::setProjectorMode(bool on) {
         return;
     }
     // The step's text is what the class reads: in the large font it gets
-    // two thirds of the width, once the panel is shown with its size.
+    // two thirds of the width (fitSplit, once the panel is shown).
     splitPending_ = true;
-    fitProjectorSplit();
+    fitSplit();
     emit projectorModeChanged(on);
 }
 
-void ClassroomPanel::fitProjectorSplit() {
+// The list's and the text's widths, set once the panel is shown with its
+// size and again on a projector toggle; a drag of the splitter stays.
+void ClassroomPanel::fitSplit() {
     if (!splitPending_ || !split_->isVisible() || split_->width() < 200) return;
     splitPending_ = false;
     const int w = split_->width();
@@ -152,7 +154,7 @@ void ClassroomPanel::fitProjectorSplit() {
 
 void ClassroomPanel::resizeEvent(QResizeEvent* e) {
     QWidget::resizeEvent(e);
-    fitProjectorSplit();
+    fitSplit();
 }
 
 QString ClassroomPanel::projectorStyleSheet() {

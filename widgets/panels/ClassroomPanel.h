@@ -51,7 +51,7 @@ protected:
     void resizeEvent(QResizeEvent* e) override;
 
 private:
-    void fitProjectorSplit();
+    void fitSplit();
     void retranslate();
     void showCurrent();
 
