@@ -43,7 +43,7 @@ void NumberField::fitWidth() {
     const QFontMetrics fm = edit_->fontMetrics();
     const int text = std::max(fm.horizontalAdvance(QStringLiteral("-0000.0000")),
                               fm.horizontalAdvance(edit_->placeholderText()));
-    edit_->setMinimumWidth(text + 4 * fm.averageCharWidth());
+    edit_->setMinimumWidth(text + 2 * fm.averageCharWidth());
 }
 
 void NumberField::setPlaceholder(const QString& text) {
