@@ -235,6 +235,7 @@ void MainWindow::setClassroomMode(bool on) {
 
 void MainWindow::setProjectorMode(bool on) {
     setStyleSheet(on ? widgets::ClassroomPanel::projectorStyleSheet() : QString());
+    document_->setOverlayScale(on ? 2.0 : 1.0);  // the view's legend and banner too
     // A projector shows the view and the lesson. In the large font the work
     // docks would make the window far wider than a 1024x768 projector, so
     // they step aside while the mode is on and come back when it is off (the

@@ -188,8 +188,13 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.parameters()->isVisible());
+        const int legend = doc->viewState().legend.image.height();
+        QVERIFY(legend > 0);
         w.classroom()->setProjectorMode(true);
         QCoreApplication::processEvents();
+        // the view's legend is read from the back of the room too
+        QVERIFY2(doc->viewState().legend.image.height() >= 2 * legend - 4,
+                 qPrintable(QStringLiteral("%1 -> %2").arg(legend).arg(doc->viewState().legend.image.height())));
         QVERIFY(!w.parameters()->isVisible());
         QVERIFY(!w.results()->isVisible());
         QVERIFY(w.classroom()->isVisible());
@@ -198,6 +203,7 @@ private slots:
                  qPrintable(QStringLiteral("%1x%2").arg(least.width()).arg(least.height())));
         w.classroom()->setProjectorMode(false);
         QCoreApplication::processEvents();
+        QCOMPARE(doc->viewState().legend.image.height(), legend);
         QVERIFY(w.parameters()->isVisible());
         QVERIFY(w.results()->isVisible());
         QSettings().clear();

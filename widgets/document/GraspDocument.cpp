@@ -222,6 +222,14 @@ void GraspDocument::setViewOptions(const ViewOptions& o) {
     emit viewChanged();
 }
 
+void GraspDocument::setOverlayScale(double scale) {
+    if (scale == overlayScale_ || !(scale > 0)) return;
+    overlayScale_ = scale;
+    overlayKey_.clear();
+    refreshOverlay();
+    emit viewChanged();
+}
+
 void GraspDocument::setViewSize(QSize size) {
     if (size == viewSize_ || size.isEmpty()) return;
     viewSize_ = size;
@@ -410,8 +418,9 @@ void GraspDocument::refreshOverlay() {
             add(tr("red tip: finger %1, named below").arg(solution_.failingFinger), QColor(200, 20, 20));
     }
     QFont font;
-    // by the shorter side: a tall, narrow view got text too wide for it
-    font.setPixelSize(std::max(12, std::min(viewSize_.height(), viewSize_.width()) / 40));
+    // by the shorter side: a tall, narrow view got text too wide for it;
+    // larger again in projector mode, where a room reads it from afar
+    font.setPixelSize(int(overlayScale_ * std::max(12, std::min(viewSize_.height(), viewSize_.width()) / 40)));
     const QFontMetrics metrics(font);
     const int pad = font.pixelSize() / 2, line = font.pixelSize() + pad;
     int width = 0;

@@ -81,6 +81,9 @@ public slots:
     void setScene(const scene::Scene& scene);  ///< parameter edits: same mesh, new settings
     void setViewOptions(const ViewOptions& options);
     void setViewSize(QSize size);
+    /// Text size of the view's legend and banner relative to the view's own
+    /// (1; projector mode sets 2).
+    void setOverlayScale(double scale);
 
 signals:
     void sceneReplaced();
@@ -119,6 +122,7 @@ private:
     int placed_ = 3;
     ViewState view_;
     QSize viewSize_{1280, 720};
+    double overlayScale_ = 1.0;
     QString overlayKey_;
 };
 
