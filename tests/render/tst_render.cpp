@@ -115,6 +115,19 @@ private slots:
         QVERIFY2(failure.isEmpty(), qPrintable(failure));
     }
 
+    void lowFrictionForcesShowThroughTheFingers() {
+        // mu0 = 0.15: the cones are narrow and, with the force arrows, lie
+        // along the fingers; the capsules are see-through so they stay in view.
+        widgets::GraspDocument doc;
+        QVERIFY(load(doc, "default.trigrasp.json"));
+        auto s = doc.scene();
+        s.friction.mu0 = 0.15;
+        doc.setScene(s);
+        QVERIFY(doc.hasSolution());
+        const QString failure = test::checkBaseline(render(doc), "low-friction");
+        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    }
+
     void collisionHighlight() {
         // Pushed 2 cm into the table: the object and the table collide.
         widgets::GraspDocument doc;

@@ -392,11 +392,39 @@ void Renderer::drawLines(const QVector3D* points, int count, const QVector4D& co
     glDrawArrays(mode, 0, n);
 }
 
+// The cones and the force arrows lie along the finger, where its capsule
+// is: at low friction (mu0 = 0.15) the capsules hid them whole. With either
+// shown the capsules are drawn see-through, after the cones.
+bool Renderer::capsulesSeeThrough(const ViewState& s) {
+    const ViewOptions& o = s.options;
+    return o.cones || o.manipulationForces || o.internalForces || o.finalForces;
+}
+
+void Renderer::drawCapsule(const FingerItem& f, float alpha) {
+    const QVector3D outward = -f.normalInward;
+    QVector4D c = f.colliding ? kCollidingColor : QVector4D(0.45f, 0.5f, 0.58f, 1);
+    c.setW(alpha);
+    const QVector3D a = f.tip + outward * f.capsuleRadius * 1.6f;
+    const float len = std::max(f.capsuleLength - f.capsuleRadius * 1.6f, 0.0f);
+    drawShape(Cylinder, alongAxis(a, outward, len, f.capsuleRadius), c, Surface::LitClosed);
+    QMatrix4x4 end;
+    end.translate(a + outward * len);
+    end.scale(f.capsuleRadius);
+    drawShape(Sphere, end, c, Surface::LitClosed);
+}
+
+void Renderer::drawSeeThroughCapsules(const ViewState& s) {
+    if (!s.options.fingers || !capsulesSeeThrough(s)) return;
+    glDepthMask(GL_FALSE);
+    for (const auto& f : s.fingers)
+        if (f.placed) drawCapsule(f, 0.4f);
+    glDepthMask(GL_TRUE);
+}
+
 void Renderer::drawFingers(const ViewState& s) {
     const float forceRadius = s.coneHeight * 0.045f;
     for (const auto& f : s.fingers) {
         if (!f.placed) continue;
-        const QVector3D outward = -f.normalInward;
         // The finger the failure banner names has a larger red tip, so that
         // the banner's "finger 2" can be found in the view.
         const QVector4D tipColor = f.failing    ? QVector4D(0.9f, 0.1f, 0.1f, 1)
@@ -406,16 +434,7 @@ void Renderer::drawFingers(const ViewState& s) {
         tip.translate(f.tip);
         tip.scale(f.capsuleRadius * (f.failing ? 1.0f : 0.6f));
         drawShape(SmallSphere, tip, tipColor, Surface::LitClosed);
-        if (s.options.fingers) {
-            const QVector4D c = f.colliding ? kCollidingColor : QVector4D(0.45f, 0.5f, 0.58f, 1);
-            const QVector3D a = f.tip + outward * f.capsuleRadius * 1.6f;
-            const float len = std::max(f.capsuleLength - f.capsuleRadius * 1.6f, 0.0f);
-            drawShape(Cylinder, alongAxis(a, outward, len, f.capsuleRadius), c, Surface::LitClosed);
-            QMatrix4x4 end;
-            end.translate(a + outward * len);
-            end.scale(f.capsuleRadius);
-            drawShape(Sphere, end, c, Surface::LitClosed);
-        }
+        if (s.options.fingers && !capsulesSeeThrough(s)) drawCapsule(f, 1.0f);
         if (!f.hasForces) continue;
         const float scale = s.metresPerNewton;
         if (s.options.manipulationForces)
@@ -577,6 +596,7 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
         glDepthMask(GL_TRUE);
     }
     drawCones(s);
+    drawSeeThroughCapsules(s);
     drawOverlay(s.legend, legendTexture_, true, w, h);
     drawOverlay(s.banner, bannerTexture_, false, w, h);
     glBindVertexArray(0);

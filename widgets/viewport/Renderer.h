@@ -57,6 +57,9 @@ private:
     void drawArrow(const QVector3D& tip, const QVector3D& vec, float radius, const QVector4D& color);
     void drawLines(const QVector3D* points, int count, const QVector4D& color, GLenum mode = GL_LINES);
     void drawFingers(const ViewState& s);
+    static bool capsulesSeeThrough(const ViewState& s);
+    void drawCapsule(const FingerItem& f, float alpha);
+    void drawSeeThroughCapsules(const ViewState& s);
     void drawCones(const ViewState& s);
     void drawBasis(const ViewState& s);
     struct OverlayTexture {
