@@ -37,6 +37,23 @@ private slots:
         }
     }
 
+    void windowOnTheOffscreenPlatformExplains() {
+        // A display, but the offscreen platform: the window's QOpenGLWidget
+        // cannot be shown there (Qt segfaulted on its first paint). A clear
+        // message and status 2; the windowless screenshot still works.
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
+        QTemporaryDir home;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("XDG_CONFIG_HOME", home.filePath("config"));
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        QByteArray err;
+        QCOMPARE(run({"--scene", scene, "--screenshot-window", home.filePath("w.png"), "--size", "800x600"}, env, &err),
+                 2);
+        QVERIFY2(err.contains("QT_QPA_PLATFORM=offscreen") && err.contains("xvfb-run"), err.constData());
+        QCOMPARE(run({"--scene", scene, "--screenshot", home.filePath("s.png"), "--size", "320x240"}, env, &err), 0);
+        QVERIFY(!QImage(home.filePath("s.png")).isNull());
+    }
+
     void badArgumentsRefused() {
         QByteArray err;
         QCOMPARE(run({"--size", "800by600"}, QProcessEnvironment::systemEnvironment(), &err), 2);
