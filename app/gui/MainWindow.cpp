@@ -21,6 +21,7 @@
 #include <QShowEvent>
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QScrollArea>
@@ -63,6 +64,11 @@ MainWindow::MainWindow(widgets::GraspDocument* document, QWidget* parent, const 
 
 MainWindow::~MainWindow() = default;
 
+bool MainWindow::platformCanShowWindow() {
+    const QString platform = QGuiApplication::platformName();
+    return platform != QLatin1String("offscreen") && platform != QLatin1String("minimal");
+}
+
 void MainWindow::buildDocks() {
     auto dock = [this](QWidget* w, const QString& title, const char* name, Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
@@ -80,11 +86,8 @@ void MainWindow::buildDocks() {
     classroom_->addPage(comparisons_, tr("Comparisons"));
     paramsDock_ = dock(parameters_, tr("Parameters"), "parametersDock", Qt::LeftDockWidgetArea);
     resultsDock_ = dock(results_, tr("Results"), "resultsDock", Qt::RightDockWidgetArea);
-    QDockWidget* results = resultsDock_;
     matricesDock_ = dock(matrices_, tr("Matrices"), "matricesDock", Qt::RightDockWidgetArea);
-    QDockWidget* matrices = matricesDock_;
     plotsDock_ = dock(plots_, tr("Plots"), "plotsDock", Qt::BottomDockWidgetArea);
-    QDockWidget* plots = plotsDock_;
     classroomDock_ = dock(classroom_, tr("Classroom"), "classroomDock", Qt::BottomDockWidgetArea);
     hand_ = new widgets::HandPanel;
     // Scrolled: its form is 407 px tall, and as a tab of the right column it
@@ -94,13 +97,12 @@ void MainWindow::buildDocks() {
     handScroll->setWidgetResizable(true);
     handScroll->setFrameShape(QFrame::NoFrame);
     handDock_ = dock(handScroll, tr("Hand"), "handDock", Qt::RightDockWidgetArea);
-    QDockWidget* hand = handDock_;
     handLink_ = new HandLink(document_, hand_, this);
-    tabifyDockWidget(results, matrices);
-    tabifyDockWidget(matrices, hand);
-    tabifyDockWidget(plots, classroomDock_);
-    results->raise();
-    plots->raise();
+    tabifyDockWidget(resultsDock_, matricesDock_);
+    tabifyDockWidget(matricesDock_, handDock_);
+    tabifyDockWidget(plotsDock_, classroomDock_);
+    resultsDock_->raise();
+    plotsDock_->raise();
 }
 
 void MainWindow::showEvent(QShowEvent* e) {

@@ -37,6 +37,10 @@ public:
                         const QString& recoveryFolder = QString());
     ~MainWindow() override;
 
+    /// False on the offscreen and minimal platforms: they cannot show the
+    /// window's QOpenGLWidget (Qt crashed on its first paint there).
+    static bool platformCanShowWindow();
+
     widgets::Viewport* viewport() const { return viewport_; }
     bool openScene(const QString& path);  ///< scene or mesh; a message box on failure
     /// Offers the autosaved work of a crashed session, if there is any.

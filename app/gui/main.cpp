@@ -115,14 +115,11 @@ int main(int argc, char** argv) {
 
     QOpenGLContext probe;
     if (!probe.create()) return noOpenGl(QStringLiteral("no OpenGL context could be created"));
-    // The window's 3D view is a QOpenGLWidget, which the offscreen and minimal
-    // platforms cannot show (Qt crashed on its first paint there). The
-    // headless modes above render without a window and work on them.
-    const QString platform = QGuiApplication::platformName();
-    if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
+    // The headless modes above render without a window and work on any platform.
+    if (!app::MainWindow::platformCanShowWindow())
         return noOpenGl(QStringLiteral("the window needs a display platform (xcb or wayland), got QT_QPA_PLATFORM=%1; "
                                        "--screenshot and --bench-frames work on it")
-                            .arg(platform));
+                            .arg(QGuiApplication::platformName()));
 
     app::MainWindow window(&document);
     window.show();

@@ -135,8 +135,8 @@ InitialGrasp solveInitialGrasp(const Triple& positions, const Triple& normals, c
     // SLSQP can still stop short of the optimum (round-off limited, with a
     // stale quasi-Newton matrix): a fresh run from the best point goes on
     // while it improves.
-    for (int round = 0; round < 8 && tryFrom(best); ++round) {
-    }
+    for (int round = 0; round < 8; ++round)
+        if (!tryFrom(best)) break;
     r.feasible = true;
     r.lambda = normalised(basis, best.cwiseQuotient(columns));
     r.graspForce = internalForces(basis, r.lambda);

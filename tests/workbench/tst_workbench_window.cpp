@@ -67,11 +67,9 @@ class WorkbenchWindow : public QObject {
 
 private slots:
     void initTestCase() {
-        // The window's QOpenGLWidget cannot be shown on the offscreen or
-        // minimal platform (Qt crashes on the first paint; the application
-        // refuses them for its window). CTest runs this suite under xvfb.
-        const QString platform = QGuiApplication::platformName();
-        if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
+        // CTest runs this suite under xvfb; the application refuses the
+        // offscreen and minimal platforms for its window, and so does this.
+        if (!app::MainWindow::platformCanShowWindow())
             QSKIP("the main window needs a display platform: run under xvfb-run");
         QStandardPaths::setTestModeEnabled(true);
         QCoreApplication::setOrganizationName("TriGraspTest");
