@@ -291,7 +291,8 @@ inline Problem parseProblem(const QByteArray& input) {
     // A number, string or literal alone is JSON, but not a problem (Qt reads
     // it as "illegal value").
     const QByteArray first = text.trimmed().left(1);
-    if (!first.isEmpty() && first != "{" && first != "[")
+    if (first.isEmpty()) fail("document", "expected a JSON object, got no text");
+    if (first != "{" && first != "[")
         fail("document", "expected a JSON object, got " + printable(QString::fromUtf8(text.trimmed().left(20))) +
                              (text.trimmed().size() > 20 ? "..." : ""));
     QJsonParseError err;
@@ -301,7 +302,7 @@ inline Problem parseProblem(const QByteArray& input) {
         fail("document", "expected valid JSON, got " + err.errorString() + " at " + lineColumn(text, err.offset) +
                              (near == "document" ? QString() : " (in " + near + ")"));
     }
-    if (!doc.isObject()) fail("document", "expected a JSON object");
+    if (!doc.isObject()) fail("document", "expected a JSON object, got an array");
     JsonWalk(text).checkKeys();
     const QJsonObject root = doc.object();
     if (root["format"].toString() != "trigrasp.problem/1")

@@ -270,6 +270,14 @@ private slots:
             QCOMPARE(d.code, 2);
             QVERIFY2(d.err.contains("document: expected a JSON object, got " + top.trimmed()), d.err.constData());
         }
+        const Run arr = solve({"--input", "-"}, "[1, 2]");
+        QCOMPARE(arr.code, 2);
+        QVERIFY2(arr.err.contains("document: expected a JSON object, got an array"), arr.err.constData());
+        for (const QByteArray& blank : {QByteArray(""), QByteArray(" \n\t")}) {
+            const Run e = solve({"--input", "-"}, blank);
+            QCOMPARE(e.code, 2);
+            QVERIFY2(e.err.contains("document: expected a JSON object, got no text"), e.err.constData());
+        }
     }
 
 };
