@@ -11,6 +11,7 @@
 #include "panels/SolutionExport.h"
 #include "panels/SolutionHistory.h"
 
+#include <QHeaderView>
 #include <QImageReader>
 #include <QLineEdit>
 #include <QLocale>
@@ -65,6 +66,37 @@ private slots:
             QCOMPARE(panel.table()->item(R::LowerBound, j)->text(), num(s.kLowerBounds[j]));
             QCOMPARE(panel.table()->item(R::Critical, j)->text() == "yes", s.criticalFinger == j + 1);
         }
+    }
+
+    // In a narrow dock (the Results dock of a 1024 px window in French is
+    // about 310 px) the row captions wrap and the finger columns keep room
+    // for a vector component such as "(-1,817;". Before, the captions kept
+    // their one-line width and the columns showed "(...".
+    void narrowResultsKeepTheNumbers() {
+        widgets::ResultsPanel panel;
+        panel.showDocument(doc_.get());
+        panel.resize(340, 700);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        QTableWidget* t = panel.table();
+        QHeaderView* header = t->verticalHeader();
+        QVERIFY2(header->width() < header->sizeHint().width(),
+                 qPrintable(QString("captions %1 px of %2").arg(header->width()).arg(header->sizeHint().width())));
+        const QFontMetrics fm = t->fontMetrics();
+        const int component = fm.horizontalAdvance(num(-1.817) + "; ");
+        for (int c = 0; c < 3; ++c)
+            QVERIFY2(t->columnWidth(c) >= component,
+                     qPrintable(QString("finger %1: %2 px for %3 px").arg(c + 1).arg(t->columnWidth(c)).arg(component)));
+        // Every wrapped caption fits its row.
+        const QFontMetrics hm = header->fontMetrics();
+        for (int r = 0; r < t->rowCount(); ++r) {
+            const QString text = t->verticalHeaderItem(r)->text();
+            const int need = hm.boundingRect(QRect(0, 0, header->width() - 12, 1 << 20), Qt::TextWordWrap, text).height();
+            QVERIFY2(t->rowHeight(r) >= need, qPrintable(QString("%1: %2 px for %3").arg(text).arg(t->rowHeight(r)).arg(need)));
+        }
+        // Wide again, the captions take one line each.
+        panel.resize(900, 700);
+        QTRY_COMPARE(header->width(), header->sizeHint().width());
     }
 
     // A round-off residue is shown as 0, not -0,000; a small value that

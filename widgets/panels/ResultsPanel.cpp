@@ -8,6 +8,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QScrollBar>
+#include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -27,6 +28,10 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     // A vector cell wraps at its "; " into up to three lines, and its row is
     // three lines high (the default height cut it to "(0.800; -1.386...").
     table_->setWordWrap(true);
+    // In a narrow dock the row captions wrap (fitCaptions) and leave the
+    // finger columns their numbers.
+    table_->verticalHeader()->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter | Qt::Alignment(Qt::TextWordWrap));
+    table_->installEventFilter(this);
     for (int r = 0; r < RowCount; ++r)
         for (int c = 0; c < 3; ++c) table_->setItem(r, c, new QTableWidgetItem);
 
@@ -41,6 +46,11 @@ void ResultsPanel::changeEvent(QEvent* e) {
     if (e->type() == QEvent::LanguageChange) retranslate();
     if (e->type() == QEvent::FontChange) sizeVectorRows();
     QWidget::changeEvent(e);
+}
+
+bool ResultsPanel::eventFilter(QObject* watched, QEvent* e) {
+    if (watched == table_ && e->type() == QEvent::Resize) fitCaptions();
+    return QWidget::eventFilter(watched, e);
 }
 
 void ResultsPanel::retranslate() {
@@ -72,8 +82,6 @@ void ResultsPanel::retranslate() {
 // the text of every cell on every frame of a drag (3 ms a frame measured).
 void ResultsPanel::sizeVectorRows() {
     const QFontMetrics fm = table_->fontMetrics();
-    const int height = 3 * fm.lineSpacing() + 8;
-    for (const int row : {Manipulation, Internal, Final}) table_->setRowHeight(row, height);
     // The preferred width gives each finger column a vector component such as
     // "(-12.345;" and its header: narrower, the numbers were cut mid-digit
     // ("1.\n308"). A small screen may still give less.
@@ -81,11 +89,37 @@ void ResultsPanel::sizeVectorRows() {
     for (int c = 0; c < 3; ++c)
         if (const QTableWidgetItem* h = table_->horizontalHeaderItem(c))
             column = std::max(column, fm.horizontalAdvance(h->text()) + 16);
+    fingerColumn_ = column;
     table_->verticalHeader()->ensurePolished();
     const int margins = layout() ? layout()->contentsMargins().left() + layout()->contentsMargins().right() : 0;
     preferredWidth_ = table_->verticalHeader()->sizeHint().width() + 3 * column + 2 * table_->frameWidth() +
                       table_->verticalScrollBar()->sizeHint().width() + margins;
     updateGeometry();
+    fitCaptions();
+}
+
+// When the table is narrower than its captions and three finger columns, the
+// captions column gives up its width first, down to about ten characters, its
+// captions wrapping at spaces ("Manipulation force fm (N)" over two lines);
+// the rows grow to hold them. At 1024 px wide in French the finger columns
+// showed "(..." before. Runs on a resize or a language or font change, not on
+// a frame.
+void ResultsPanel::fitCaptions() {
+    QHeaderView* header = table_->verticalHeader();
+    const int natural = header->sizeHint().width();
+    const QFontMetrics fm = header->fontMetrics();
+    const int room = table_->width() - 2 * table_->frameWidth() - table_->verticalScrollBar()->sizeHint().width() -
+                     3 * fingerColumn_;
+    const int width = std::clamp(room, std::min(natural, 10 * fm.averageCharWidth()), natural);
+    header->setMaximumWidth(width);
+    const int textWidth = width - 2 * style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, header) - 4;
+    const int vectorHeight = 3 * table_->fontMetrics().lineSpacing() + 8;
+    for (int r = 0; r < RowCount; ++r) {
+        const QTableWidgetItem* item = table_->verticalHeaderItem(r);
+        const int text = item ? fm.boundingRect(QRect(0, 0, textWidth, 1 << 20), Qt::TextWordWrap, item->text()).height() : 0;
+        const bool vector = r == Manipulation || r == Internal || r == Final;
+        table_->setRowHeight(r, std::max(vector ? vectorHeight : header->defaultSectionSize(), text + 8));
+    }
 }
 
 QSize ResultsPanel::sizeHint() const {

@@ -40,9 +40,12 @@ public slots:
 
 protected:
     void changeEvent(QEvent* e) override;
+    bool eventFilter(QObject* watched, QEvent* e) override;
 
 private:
     int preferredWidth_ = 0;
+    int fingerColumn_ = 0;  ///< least width of a finger column (numbers and header)
+    void fitCaptions();
     void retranslate();
     void sizeVectorRows();
     void clear(const QString& reason);
