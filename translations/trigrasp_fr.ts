@@ -1338,7 +1338,7 @@
     </message>
     <message>
         <source>Squeeze and final forces over the drag</source>
-        <translation>Serrage et forces finales pendant le glissement</translation>
+        <translation>Serrage et forces finales pendant le déplacement</translation>
     </message>
     <message>
         <source>N</source>
@@ -1385,7 +1385,7 @@
     <message>
         <source>Pitch (mm)</source>
         <extracomment>pitch: translation along the screw axis (eq 28), millimetres</extracomment>
-        <translation>Pas (mm)</translation>
+        <translation>Pas de vis (mm)</translation>
     </message>
     <message>
         <source>Rigidity residual (mm)</source>
