@@ -97,6 +97,12 @@ private slots:
         // Wide again, the captions take one line each.
         panel.resize(900, 700);
         QTRY_COMPARE(header->width(), header->sizeHint().width());
+        // A larger font (projector mode) sizes the rows for itself.
+        QFont big = panel.font();
+        big.setPointSizeF(big.pointSizeF() * 2);
+        panel.setFont(big);
+        QTRY_COMPARE(t->rowHeight(widgets::ResultsPanel::Final), 3 * QFontMetrics(big).lineSpacing() + 8);
+        QTRY_COMPARE(header->width(), header->sizeHint().width());
     }
 
     // A round-off residue is shown as 0, not -0,000; a small value that
