@@ -738,6 +738,10 @@
         <source>the fingertips lie on one line: no force can hold the object</source>
         <translation>die Fingerspitzen liegen auf einer Geraden: keine Kraft kann das Objekt halten</translation>
     </message>
+    <message>
+        <source>the forces or distances are too large or too small to compute with</source>
+        <translation>die Kräfte oder Abstände sind zu groß oder zu klein, um damit zu rechnen</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::ClassroomPanel</name>
@@ -964,6 +968,10 @@
         <source> (k set by the force limit of finger %1)</source>
         <extracomment>k is raised above the cones&apos; bound by this finger&apos;s force limit (possible for mu0 &gt; 1)</extracomment>
         <translation> (k durch die Kraftgrenze von Finger %1 bestimmt)</translation>
+    </message>
+    <message>
+        <source>Forces or distances too large or too small to compute with</source>
+        <translation>Kräfte oder Abstände zu groß oder zu klein, um damit zu rechnen</translation>
     </message>
 </context>
 <context>
@@ -1502,6 +1510,10 @@
     <message>
         <source>the fingertips lie on one line: no force can hold the object</source>
         <translation>die Fingerspitzen liegen auf einer Geraden: keine Kraft kann das Objekt halten</translation>
+    </message>
+    <message>
+        <source>the forces or distances are too large or too small to compute with</source>
+        <translation>die Kräfte oder Abstände sind zu groß oder zu klein, um damit zu rechnen</translation>
     </message>
 </context>
 </TS>

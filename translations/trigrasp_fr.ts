@@ -738,6 +738,10 @@
         <source>the fingertips lie on one line: no force can hold the object</source>
         <translation>les bouts des doigts sont alignés : aucune force ne peut tenir l’objet</translation>
     </message>
+    <message>
+        <source>the forces or distances are too large or too small to compute with</source>
+        <translation>les forces ou les distances sont trop grandes ou trop petites pour le calcul</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::ClassroomPanel</name>
@@ -964,6 +968,10 @@
         <source> (k set by the force limit of finger %1)</source>
         <extracomment>k is raised above the cones&apos; bound by this finger&apos;s force limit (possible for mu0 &gt; 1)</extracomment>
         <translation> (k fixé par la limite de force du doigt %1)</translation>
+    </message>
+    <message>
+        <source>Forces or distances too large or too small to compute with</source>
+        <translation>Forces ou distances trop grandes ou trop petites pour le calcul</translation>
     </message>
 </context>
 <context>
@@ -1502,6 +1510,10 @@
     <message>
         <source>the fingertips lie on one line: no force can hold the object</source>
         <translation>les bouts des doigts sont alignés : aucune force ne peut tenir l’objet</translation>
+    </message>
+    <message>
+        <source>the forces or distances are too large or too small to compute with</source>
+        <translation>les forces ou les distances sont trop grandes ou trop petites pour le calcul</translation>
     </message>
 </context>
 </TS>

@@ -738,6 +738,10 @@
         <source>the fingertips lie on one line: no force can hold the object</source>
         <translation>指尖共线：没有任何力能握住物体</translation>
     </message>
+    <message>
+        <source>the forces or distances are too large or too small to compute with</source>
+        <translation>力或距离过大或过小，无法计算</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::ClassroomPanel</name>
@@ -963,6 +967,10 @@
         <source> (k set by the force limit of finger %1)</source>
         <extracomment>k is raised above the cones&apos; bound by this finger&apos;s force limit (possible for mu0 &gt; 1)</extracomment>
         <translation>（k 由手指 %1 的力上限决定）</translation>
+    </message>
+    <message>
+        <source>Forces or distances too large or too small to compute with</source>
+        <translation>力或距离过大或过小，无法计算</translation>
     </message>
 </context>
 <context>
@@ -1501,6 +1509,10 @@
     <message>
         <source>the fingertips lie on one line: no force can hold the object</source>
         <translation>指尖共线：没有任何力能握住物体</translation>
+    </message>
+    <message>
+        <source>the forces or distances are too large or too small to compute with</source>
+        <translation>力或距离过大或过小，无法计算</translation>
     </message>
 </context>
 </TS>

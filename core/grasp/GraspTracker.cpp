@@ -38,6 +38,13 @@ bool allFinite(const Triple& t) {
     return ok;
 }
 
+template <std::size_t N>
+bool allFinite(const std::array<double, N>& a) {
+    bool ok = true;
+    for (double x : a) ok &= std::isfinite(x);
+    return ok;
+}
+
 bool allFinite(const Triple& tips, const Wrench& wrench) {
     // A classification of each number, combined with & rather than &&: one
     // test at the end instead of 15 branches. No arithmetic, so the per-frame
@@ -86,11 +93,22 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     screwParametersT(frame_, tipsNow, d, screw);
     copyDisplacement(d, screw, out.displacement);
     out.rigidityResidual = rigidityResidualT(frame_, d.len2);
-    if (thinTriangleT(frame_, d.len2) || !allFinite(out.manipulationForce)) {
-        // The fingertips lie on one line, where no force holds the object (or
-        // a product left the double range). Nothing of the step is shown.
+    if (thinTriangleT(frame_, d.len2)) {
+        // The fingertips lie on one line, where no force holds the object.
+        // Nothing of the step is shown.
         out = ForceSolution{};
         out.failure = StepFailure::Degenerate;
+        out.feasible = false;
+        return;
+    }
+    // Finite input can still overflow: |fm|^2 past the double range (forces
+    // above about 1e154 N), or the scatter's determinant (lengths to the
+    // sixth power) under or over it. A NaN there would have been dropped by
+    // the max that forms k and the step called feasible with k = 0.
+    if (!(allFinite(out.manipulationForce) & allFinite(out.c0) & allFinite(out.c1) & allFinite(out.c2) &
+          allFinite(out.marginsNewton) & std::isfinite(out.k))) {
+        out = ForceSolution{};
+        out.failure = StepFailure::OutOfRange;
         out.feasible = false;
         return;
     }
@@ -118,7 +136,11 @@ std::string describeFailure(const ForceSolution& s, const GraspSpec& spec) {
                << ": its grasping force is not strictly inside the safety cone";
         break;
     case StepFailure::Degenerate:
-        o << "no manipulation force: the fingertips are collinear or coincident (or too far apart for a double)";
+        o << "no manipulation force: the fingertips are collinear or coincident";
+        break;
+    case StepFailure::OutOfRange:
+        o << "out of the double range: the squares and products of this step's forces and lengths overflow or "
+             "underflow (forces above about 1e150 N, or lengths outside about 1e-50 to 1e50 m)";
         break;
     case StepFailure::OverForceLimit: {
         const double limit = spec.maxForceNewton ? (*spec.maxForceNewton)[s.failingFinger - 1] : 0.0;

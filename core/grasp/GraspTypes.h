@@ -88,7 +88,8 @@ enum class StepFailure {
     Slip,           ///< fingertips not rigid beyond tolerance
     NoFiniteK,      ///< a finger has no k that puts its force in the safety cone
     OverForceLimit, ///< the force limits leave no k
-    Degenerate,     ///< fingertips collinear or coincident (or beyond double range): no manipulation force
+    Degenerate,     ///< fingertips collinear or coincident: no manipulation force
+    OutOfRange,     ///< a square or product of the step's forces or lengths left the double range
 };
 
 struct ForceSolution {

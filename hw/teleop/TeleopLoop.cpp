@@ -77,6 +77,9 @@ QString TeleopLoop::explain(const Verdict& v) const {
     case grasp::StepFailure::Degenerate:
         return QCoreApplication::translate("trigrasp::hw::TeleopLoop",
                                            "the fingertips lie on one line: no force can hold the object");
+    case grasp::StepFailure::OutOfRange:
+        return QCoreApplication::translate("trigrasp::hw::TeleopLoop",
+                                           "the forces or distances are too large or too small to compute with");
     case grasp::StepFailure::None: break;
     }
     return QCoreApplication::translate("trigrasp::hw::TeleopLoop", "the initial grasp is not feasible");

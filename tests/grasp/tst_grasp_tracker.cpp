@@ -272,6 +272,35 @@ private slots:
         QVERIFY(s.failure != StepFailure::Degenerate && s.manipulationForce[0].allFinite());
     }
 
+    // Finite input whose squares leave the double range: a 1e160 N wrench
+    // (|fm|^2 overflows). Before, the NaN a_j were dropped by the max that
+    // forms k, and the step came out feasible with k = 0 and NaN margins.
+    // Up to 1e150 N the same step is computed, and holds no NaN.
+    void overflowingForcesAreOutOfRange() {
+        std::mt19937 g(41);
+        const GraspTracker t(feasibleGrasp(g));
+        for (int i = 0; i < 6; ++i) {
+            for (double size : {1e160, -1e200}) {
+                Wrench w = Wrench::Zero();
+                w[i] = size;
+                ForceSolution s;
+                t.update(t.tipsInitial(), w, s);
+                QVERIFY2(s.failure == StepFailure::OutOfRange && !s.feasible,
+                         qPrintable(QString("wrench[%1] = %2: failure %3, k %4").arg(i).arg(size).arg(int(s.failure)).arg(s.k)));
+                QVERIFY(std::isfinite(s.k) && s.finalForce[0].allFinite() && std::isfinite(s.marginsNewton[0]));
+                QVERIFY(QString::fromStdString(describeFailure(s, t.spec())).contains("double range"));
+            }
+            Wrench w = Wrench::Zero();
+            w[i] = 1e150;
+            ForceSolution s;
+            t.update(t.tipsInitial(), w, s);
+            QVERIFY2(s.failure != StepFailure::OutOfRange, qPrintable(QString("wrench[%1] = 1e150").arg(i)));
+            for (int j = 0; j < 3; ++j)
+                QVERIFY(s.finalForce[j].allFinite() && std::isfinite(s.marginsNewton[j]) && std::isfinite(s.kLowerBounds[j]));
+            QVERIFY(std::isfinite(s.k));
+        }
+    }
+
     void slipAndNonFiniteInputAreInfeasible() {
         std::mt19937 g(15);
         const GraspTracker t(feasibleGrasp(g));

@@ -350,6 +350,8 @@ QString GraspDocument::bannerText() const {
             return tr("Slips at finger %1").arg(s.failingFinger);
         case grasp::StepFailure::Degenerate:
             return tr("Fingertips on one line: no force can hold the object");
+        case grasp::StepFailure::OutOfRange:
+            return tr("Forces or distances too large or too small to compute with");
         case grasp::StepFailure::OverForceLimit: {
             const auto& lim = scene_.fingers[std::max(s.failingFinger, 1) - 1].maxForceNewton;
             return tr("Finger %1 needs %2 N, its limit is %3 N")

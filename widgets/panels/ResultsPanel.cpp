@@ -171,6 +171,8 @@ QString ResultsPanel::failureText(const grasp::ForceSolution& s, const scene::Sc
             return tr("slips at finger %1: no squeeze puts its force in the safety cone").arg(s.failingFinger);
         case grasp::StepFailure::Degenerate:
             return tr("the fingertips lie on one line: no force can hold the object");
+        case grasp::StepFailure::OutOfRange:
+            return tr("the forces or distances are too large or too small to compute with");
         case grasp::StepFailure::OverForceLimit: {
             const int j = std::clamp(s.failingFinger, 1, 3) - 1;
             return tr("finger %1 needs %2 N, its limit is %3 N")

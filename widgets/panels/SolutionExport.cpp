@@ -23,6 +23,7 @@ const char* failureKey(grasp::StepFailure f) {
         case grasp::StepFailure::NoFiniteK: return "no_finite_k";
         case grasp::StepFailure::OverForceLimit: return "over_force_limit";
         case grasp::StepFailure::Degenerate: return "degenerate";
+        case grasp::StepFailure::OutOfRange: return "out_of_range";
     }
     return "unknown";
 }
