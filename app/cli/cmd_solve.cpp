@@ -3,6 +3,7 @@
 #include "SolveJson.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QSaveFile>
 #include <QJsonDocument>
 #include <cstdio>
@@ -32,23 +33,38 @@ bool readAll(const QString& path, QByteArray& out) {
 
 // A file is replaced whole or not at all (QSaveFile writes beside it and
 // renames on commit): a full disk leaves the previous solution, not half of
-// a new one.
-bool writeAll(const QString& path, const QByteArray& data) {
-    if (path == "-") {
-        QFile f;
-        return f.open(stdout, QIODevice::WriteOnly) && f.write(data) == data.size() && f.flush();
+// a new one. A path that names something else than a file (a device such as
+// /dev/null, a FIFO, a shell's /dev/fd/63) is written to, never replaced:
+// renaming over it would put a regular file in place of /dev/null.
+bool writeAll(const QString& path, const QByteArray& data, QString& error) {
+    const QFileInfo info(path);
+    if (path == "-" || (info.exists() && !info.isFile() && !info.isDir())) {
+        QFile plain(path);
+        const bool ok = (path == "-" ? plain.open(stdout, QIODevice::WriteOnly) : plain.open(QIODevice::WriteOnly)) &&
+                        plain.write(data) == data.size() && plain.flush();
+        if (!ok) error = plain.errorString();
+        return ok;
     }
     QSaveFile f(path);
-    return f.open(QIODevice::WriteOnly) && f.write(data) == data.size() && f.commit();
+    const bool ok = f.open(QIODevice::WriteOnly) && f.write(data) == data.size() && f.commit();
+    if (!ok) error = f.errorString();
+    return ok;
 }
 
 int run(const QStringList& args) {
     QString input, output = "-";
+    bool inputSeen = false, outputSeen = false;
     for (qsizetype i = 0; i < args.size(); ++i) {
         if (args[i] == "--help" || args[i] == "-h") { std::fputs(kUsage, stdout); return kOk; }
         const bool isInput = args[i] == "--input";
         if ((isInput || args[i] == "--output") && i + 1 < args.size()) {
+            // Given twice, one of the two would be dropped without a word.
+            bool& seen = isInput ? inputSeen : outputSeen;
+            if (seen) return badInput(args[i] + ": given twice; expected it once");
+            seen = true;
             (isInput ? input : output) = args[i + 1];
+            if ((isInput ? input : output).isEmpty())
+                return badInput(args[i] + ": expected a file name or -, got an empty name");
             ++i;
         } else return badInput("unexpected argument '" + args[i] + "'; expected --input FILE|- [--output FILE|-]");
     }
@@ -61,8 +77,10 @@ int run(const QStringList& args) {
     } catch (const grasp::InputError& e) {
         return badInput(QString::fromStdString(e.what()));
     }
-    if (!writeAll(output, result)) {
-        std::fprintf(stderr, "trigrasp-cli solve: --output: cannot write '%s'\n", qPrintable(output));
+    QString error;
+    if (!writeAll(output, result, error)) {
+        std::fprintf(stderr, "trigrasp-cli solve: --output: cannot write '%s': %s\n", qPrintable(output),
+                     qPrintable(error));
         return kFailure;
     }
     return kOk;

@@ -7,6 +7,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace {
 
@@ -135,6 +138,51 @@ private slots:
         QFile o(out);
         QVERIFY(o.open(QIODevice::ReadOnly));
         QCOMPARE(QJsonDocument::fromJson(o.readAll()).object()["format"].toString(), QString("trigrasp.solution/1"));
+    }
+
+    // An output path that is not a file (a FIFO here; /dev/null, a shell's
+    // /dev/fd/63) is written to, not replaced by a renamed regular file: run
+    // as root, --output /dev/null replaced the system's /dev/null.
+    void outputToAFifoWritesThroughIt() {
+        QTemporaryDir dir;
+        const QByteArray fifo = QFile::encodeName(dir.filePath("pipe"));
+        QCOMPARE(::mkfifo(fifo.constData(), 0600), 0);
+        const int reader = ::open(fifo.constData(), O_RDONLY | O_NONBLOCK);  // the writer's open needs a reader
+        QVERIFY(reader >= 0);
+        const Run r = solve({"--input", kData + "disc.problem.json", "--output", QString::fromLocal8Bit(fifo)});
+        QByteArray got;
+        char buffer[4096];
+        for (ssize_t n; (n = ::read(reader, buffer, sizeof buffer)) > 0;) got.append(buffer, n);
+        ::close(reader);
+        QVERIFY2(r.code == 0, r.err.constData());
+        struct stat st {};
+        QCOMPARE(::lstat(fifo.constData(), &st), 0);
+        QVERIFY2(S_ISFIFO(st.st_mode), "the FIFO was replaced");
+        QCOMPARE(got, solve({"--input", kData + "disc.problem.json"}).out);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::System), QStringList{"pipe"});
+    }
+
+    // An option given twice, or with an empty name, is bad input: one of the
+    // two files would otherwise be dropped without a word.
+    void repeatedOrEmptyOptionsAreBadInput() {
+        const QString disc = kData + "disc.problem.json";
+        for (const QStringList& args : {QStringList{"--input", disc, "--input", disc},
+                                        QStringList{"--input", disc, "--output", "-", "--output", "-"}}) {
+            const Run r = solve(args);
+            QCOMPARE(r.code, 2);
+            QVERIFY(r.out.isEmpty());
+            QVERIFY2(r.err.contains("given twice"), r.err.constData());
+        }
+        for (const QStringList& args : {QStringList{"--input", ""}, QStringList{"--input", disc, "--output", ""}}) {
+            const Run r = solve(args);
+            QCOMPARE(r.code, 2);
+            QVERIFY2(r.err.contains("got an empty name"), r.err.constData());
+        }
+        // A directory cannot be written: said with the reason, status 1 (not bad input).
+        QTemporaryDir dir;
+        const Run d = solve({"--input", disc, "--output", dir.path()});
+        QCOMPARE(d.code, 1);
+        QVERIFY2(d.err.contains("cannot write '" + dir.path().toUtf8() + "': "), d.err.constData());
     }
 
     // Bad input writes nothing: an existing output file keeps its contents.
