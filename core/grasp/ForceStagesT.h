@@ -162,6 +162,29 @@ void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg,
     for (int j = 0; j < 3; ++j) o.finalForce[j] = fm[j] + fg[j] * o.k;
 }
 
+/// Relative spread of a_j within which fingers tie for "critical": the a_j
+/// of a symmetric grasp are equal, but their round-off made the finger named
+/// depend on it (finger 2 of a symmetric disc, equal to 4e-16). A turned and
+/// shifted disc spreads them by up to 3e-14, and round-off of coordinates
+/// far from the origin grows with |q| / L; 1e-9 of k stays far above that and
+/// far below any difference that matters to a hand.
+inline constexpr double kCriticalTie = 1e-9;
+
+/// The critical finger (display): among the fingers whose a_j is within
+/// kCriticalTie of the largest, the lowest. Keeps 0 (no finger critical).
+template <class S>
+void resolveCriticalTie(const std::array<S, 3>& a, int& critical) {
+    using std::abs;
+    if (critical == 0) return;
+    const S top = a[critical - 1];
+    const S floor = top - abs(top) * S(kCriticalTie);
+    for (int j = 0; j + 1 < critical; ++j)
+        if (a[j] >= floor) {
+            critical = j + 1;
+            return;
+        }
+}
+
 /// True when the current fingertips are collinear or coincident for the
 /// model, by the test the contacts pass (2 area / longest edge^2 >
 /// kMinTriangleShape), from the squared edge lengths alone:

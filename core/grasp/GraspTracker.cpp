@@ -86,6 +86,7 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     manipulationForceT<double>(tipsNow, d.body, d.sq, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
     graspForceT(frame_, d.body, d.rotation, out.graspForce, out.normals);
     internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, out);
+    resolveCriticalTie(out.kLowerBounds, out.criticalFinger);
     rotationAxisT(d);
     diagnosticsT(frame_, out.manipulationForce, out.graspForce, out.k, out.normals, d, out.marginsNewton.data(),
                  out.marginsDegree.data());

@@ -102,7 +102,9 @@ struct ForceSolution {
     std::array<double, 3> c0{}, c1{}, c2{};
     std::array<double, 3> kLowerBounds{};  ///< raw a_j
     double k = 0.0;
-    int criticalFinger = 0;       ///< 1..3, 0 when k = 0
+    /// 1..3: the finger with the largest a_j, the lowest of those within
+    /// 1e-9 of it (kCriticalTie: a tie to round-off); 0 when k = 0
+    int criticalFinger = 0;
     /// 1..3 when a force limit, not a cone, sets k (mu0 > 1: a larger k can
     /// lower a finger's force); 0 when the cones alone set it
     int limitFinger = 0;

@@ -109,6 +109,7 @@ std::vector<StageCount> measureOperationCounts() {
     rows.push_back({"total", rows[0].project + worstRotation + rows[5].project + rows[6].project, {}});
     rows.push_back({"rotation_triad", rotationCount(m, nearPlane, DisplacementCase::Triad), {}});
     rows.push_back({"diagnostics", count([&] {
+                        resolveCriticalTie(in.kLowerBounds, in.criticalFinger);
                         rotationAxisT(d);
                         C mn[3], md[3];
                         diagnosticsT(m, fm, fg, in.k, n, d, mn, md);

@@ -85,11 +85,16 @@ private slots:
             const double amax = std::max({a[0].toDouble(), a[1].toDouble(), a[2].toDouble()});
             if (!prob.contains("max_force")) QVERIFY(std::abs(k - std::max(0.0, amax)) <= 1e-12 * (1 + k));
             QCOMPARE(s["critical_finger"].isNull(), k == 0);
-            if (k > 0) {  // the largest a_j, the lowest index on a tie, whatever raised k
+            if (k > 0) {  // the largest a_j, the lowest index on a tie (to 1e-9), whatever raised k
                 int largest = 0;
-                for (int j = 1; j < 3; ++j)
-                    if (a[j].toDouble() > a[largest].toDouble()) largest = j;
+                while (a[largest].toDouble() < amax - 1e-9 * std::abs(amax)) ++largest;
                 QCOMPARE(s["critical_finger"].toInt(), largest + 1);
+                if (file == "disc-given-force.problem.json" && i == 0) {
+                    // The symmetric disc under its weight: the three a_j are equal, and
+                    // their round-off made finger 2 critical before.
+                    QVERIFY(a[1].toDouble() > a[0].toDouble());
+                    QCOMPARE(s["critical_finger"].toInt(), 1);
+                }
             }
             const QString kase = s["displacement"].toObject()["case"].toString();
             QVERIFY(QStringList({"translation", "general", "axis_in_plane", "axis_along_edge", "triad"}).contains(kase));

@@ -91,6 +91,50 @@ private slots:
         QVERIFY(withK > 50);
     }
 
+    // A symmetric disc (equal contacts, normals to the centre) turned anywhere
+    // and holding its weight along its axis: the three a_j are equal, and
+    // finger 1 is critical ("the lowest index on a tie"). Their round-off
+    // differs by a few ulps, which named finger 2 or 3 before in most turns.
+    void symmetricGraspTiesGoToFingerOne() {
+        std::mt19937 g(53);
+        GraspSpec disc;
+        for (int j = 0; j < 3; ++j) {
+            const double a = 2 * M_PI * j / 3;
+            const Vec3 p(std::cos(a), std::sin(a), 0);
+            disc.contacts[j].position = 0.05 * p;
+            disc.contacts[j].normalInward = -p;
+        }
+        const GraspTracker t(disc);
+        QVERIFY(t.initial().feasible);
+        int unordered = 0;  // turns where the raw a_j would name a later finger
+        for (int i = 0; i < 100; ++i) {
+            const Mat3 r = randomRotation(g);
+            const Vec3 centre(0.01, 0.02, -0.03), f = r * Vec3(0, 0, 3.9);
+            Wrench w;
+            w << f, centre.cross(f);  // along the axis, through the centre
+            ForceSolution s;
+            t.update(moved(t.tipsInitial(), r, centre), w, s);
+            QVERIFY(s.feasible && s.k > 0);
+            const auto& a = s.kLowerBounds;
+            const double spread = std::max({a[0], a[1], a[2]}) - std::min({a[0], a[1], a[2]});
+            // equal to round-off (3.3e-14 of k at most, measured over these 100 turns)
+            QVERIFY2(spread <= 1e-12 * s.k, qPrintable(QString::number(spread / s.k)));
+            if (a[1] > a[0] || a[2] > a[0]) ++unordered;
+            QCOMPARE(s.criticalFinger, 1);
+        }
+        QVERIFY2(unordered > 10, qPrintable(QString::number(unordered)));
+        // Apart by more than the tie's 1e-9, the largest is critical: a
+        // sideways push on finger 2's side.
+        Wrench w = Wrench::Zero();
+        w.head<3>() = Vec3(0, 0, 3.9) + 0.5 * t.tipsInitial()[1].normalized();
+        ForceSolution s;
+        t.update(t.tipsInitial(), w, s);
+        const auto& a = s.kLowerBounds;
+        const int largest = int(std::max_element(a.begin(), a.end()) - a.begin()) + 1;
+        QVERIFY(largest != 1);
+        QCOMPARE(s.criticalFinger, largest);
+    }
+
     void manipulationForceMatchesPseudoInverse() {
         std::mt19937 g(12);
         for (int i = 0; i < 100; ++i) {
