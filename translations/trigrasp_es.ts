@@ -163,6 +163,10 @@
         <source>c0 = |fg|² − m(fg·n)², c1 = fg·fm − m(fg·n)(fm·n), c2 = |fm|² − m(fm·n)², aⱼ = (c1 + √(c1² − c0c2)) / (−c0)</source>
         <translation>c0 = |fg|² − m(fg·n)², c1 = fg·fm − m(fg·n)(fm·n), c2 = |fm|² − m(fm·n)², aⱼ = (c1 + √(c1² − c0c2)) / (−c0)</translation>
     </message>
+    <message>
+        <source>a%1: none</source>
+        <translation>a%1: ninguna</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -860,6 +864,10 @@
         <source>bound a%1 (N), eqs 39–41</source>
         <translation>cota a%1 (N), ecs. 39–41</translation>
     </message>
+    <message>
+        <source>none</source>
+        <translation>ninguna</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::GraspDocument</name>
@@ -1514,6 +1522,11 @@
     <message>
         <source>the forces or distances are too large or too small to compute with</source>
         <translation>las fuerzas o las distancias son demasiado grandes o demasiado pequeñas para calcular</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <extracomment>no a_j: this finger&apos;s grasping force is outside its safety cone, no k helps</extracomment>
+        <translation>ninguna</translation>
     </message>
 </context>
 </TS>

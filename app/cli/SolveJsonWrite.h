@@ -49,7 +49,11 @@ inline QJsonObject stepJson(const grasp::ForceSolution& s, const grasp::GraspSpe
     o["normals"] = rows(s.normals);
     o["manipulation_force"] = rows(s.manipulationForce);
     o["k"] = s.k;
-    o["k_lower_bounds"] = arr3(s.kLowerBounds);
+    // null for a finger with no a_j (its grasping force outside the safety
+    // cone: no k puts it inside), not a 0 that would read as "already inside"
+    QJsonArray bounds;
+    for (int j = 0; j < 3; ++j) bounds.append(s.hasLowerBound[j] ? QJsonValue(s.kLowerBounds[j]) : QJsonValue());
+    o["k_lower_bounds"] = bounds;
     o["critical_finger"] = s.criticalFinger > 0 ? QJsonValue(s.criticalFinger) : QJsonValue(QJsonValue::Null);
     o["final_force"] = rows(s.finalForce);
     o["margins_newton"] = arr3(s.marginsNewton);

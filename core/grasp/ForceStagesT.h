@@ -34,6 +34,7 @@ void graspForceT(const FrameModelT<S>& m, const Tri<S>& body, const M3<S>& rot, 
 template <class S>
 struct InternalT {
     std::array<S, 3> c0, c1, c2, kLowerBounds;  ///< kLowerBounds: the raw a_j
+    std::array<bool, 3> hasLowerBound{};
     S k = 0;
     int criticalFinger = 0;
     int limitFinger = 0;
@@ -150,10 +151,12 @@ void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg,
         o.c2[j] = c2[j];
         if (!(c0[j] < S(0) && fgn[j] > S(0))) {  // fg not strictly inside the safety cone
             o.kLowerBounds[j] = S(0);
+            o.hasLowerBound[j] = false;
             if (o.failure == StepFailure::None) { o.failure = StepFailure::NoFiniteK; o.failingFinger = j + 1; }
             continue;
         }
         o.kLowerBounds[j] = a[j];
+        o.hasLowerBound[j] = true;
         const bool raise = a[j] > o.k;
         o.k = std::max(o.k, a[j]);  // maxsd, not a branch: which finger is critical is random
         o.criticalFinger = raise ? j + 1 : o.criticalFinger;

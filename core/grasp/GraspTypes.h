@@ -100,7 +100,10 @@ struct ForceSolution {
     Triple normals = zeroTriple();             ///< R n_initial
     Triple manipulationForce = zeroTriple();   ///< exact interaction-free Fm (eq 13)
     std::array<double, 3> c0{}, c1{}, c2{};
-    std::array<double, 3> kLowerBounds{};  ///< raw a_j
+    std::array<double, 3> kLowerBounds{};  ///< raw a_j (0 where there is none)
+    /// false where fg is not strictly inside the safety cone: no k puts that
+    /// finger's force in its cone, it has no a_j, and kLowerBounds holds 0
+    std::array<bool, 3> hasLowerBound{};
     double k = 0.0;
     /// 1..3: the finger with the largest a_j, the lowest of those within
     /// 1e-9 of it (kCriticalTie: a tie to round-off); 0 when k = 0

@@ -132,6 +132,21 @@ private slots:
                  qPrintable(why));
     }
 
+    // A step whose tips slipped so far that finger 3's grasping force left its
+    // safety cone: that finger has no a_j, written null (a 0 read as "inside
+    // already"), and the reason names it.
+    void fingerWithoutBoundIsNull() {
+        const Run r = solve({"--input", kData + "no-finite-k-step.problem.json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject step = QJsonDocument::fromJson(r.out).object()["steps"].toArray()[0].toObject();
+        QVERIFY(!step["feasible"].toBool());
+        QVERIFY2(step["reason"].toString().startsWith("no finite k at finger 3"), qPrintable(step["reason"].toString()));
+        const QJsonArray a = step["k_lower_bounds"].toArray();
+        QCOMPARE(a.size(), 3);
+        QVERIFY(a[0].isDouble() && a[1].isDouble() && a[0].toDouble() > 0 && a[1].toDouble() > 0);
+        QVERIFY(a[2].isNull());
+    }
+
     void stdinAndOutputFile() {
         QTemporaryDir dir;
         const QString out = dir.filePath("out.json");

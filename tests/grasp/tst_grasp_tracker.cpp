@@ -135,6 +135,36 @@ private slots:
         QCOMPARE(s.criticalFinger, largest);
     }
 
+    // A finger has an a_j exactly when its grasping force is strictly inside
+    // its safety cone; tips pushed apart at random put some outside.
+    void lowerBoundOnlyInsideTheCone() {
+        std::mt19937 g(61);
+        std::normal_distribution<double> nudge(0.0, 0.02);
+        int without = 0, with = 0;
+        for (int i = 0; i < 300; ++i) {
+            const GraspTracker t(feasibleGrasp(g));
+            Triple tips = moved(t.tipsInitial(), randomRotation(g), Vec3::Zero());
+            for (Vec3& p : tips) p += Vec3(nudge(g), nudge(g), nudge(g));
+            ForceSolution s;
+            t.update(tips, randomWrench(g), s);
+            if (s.failure == StepFailure::Degenerate) continue;
+            const double m = 1 + std::pow(t.spec().friction.mu0 * t.spec().friction.safetyFactor, 2);
+            for (int j = 0; j < 3; ++j) {
+                const double fgn = s.graspForce[j].dot(s.normals[j]);
+                const bool inside = s.graspForce[j].squaredNorm() - m * fgn * fgn < 0 && fgn > 0;
+                if (std::abs(s.graspForce[j].squaredNorm() - m * fgn * fgn) < 1e-9 * s.graspForce[j].squaredNorm())
+                    continue;  // on the cone to round-off: either answer
+                QCOMPARE(s.hasLowerBound[j], inside);
+                (inside ? with : without) += 1;
+                if (!inside) {
+                    QCOMPARE(s.kLowerBounds[j], 0.0);
+                    QVERIFY(!s.feasible && s.failure == StepFailure::NoFiniteK);
+                }
+            }
+        }
+        QVERIFY2(without > 20 && with > 20, qPrintable(QString("%1 without, %2 with").arg(without).arg(with)));
+    }
+
     void manipulationForceMatchesPseudoInverse() {
         std::mt19937 g(12);
         for (int i = 0; i < 100; ++i) {

@@ -107,9 +107,10 @@ void ComparisonsView::compute() {
     }
     const grasp::PaperK literal = grasp::paperLiteralK(s.manipulationForce, s.graspForce, s.normals, mu);
     for (int j = 0; j < 3; ++j)
-        setRow(variants_, row++, {tr("bound a%1 (N), eqs 39–41").arg(j + 1), formatNumber(s.kLowerBounds[j]),
+        setRow(variants_, row++, {tr("bound a%1 (N), eqs 39–41").arg(j + 1),
+                                  s.hasLowerBound[j] ? formatNumber(s.kLowerBounds[j]) : tr("none"),
                                   formatNumber(literal.bounds[j]),
-                                  formatNumber(literal.bounds[j] - s.kLowerBounds[j])});
+                                  s.hasLowerBound[j] ? formatNumber(literal.bounds[j] - s.kLowerBounds[j]) : tr("\u2014")});
     setRow(variants_, row++, {tr("k (N)"), formatNumber(s.k), formatNumber(literal.k),
                               std::abs(literal.k - s.k) > 1e-9 * std::max(1.0, s.k) ? tr("differ") : tr("agree")});
 

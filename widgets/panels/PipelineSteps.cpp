@@ -26,6 +26,17 @@ QString perFinger(const QString& name, const std::array<double, 3>& a, const cha
     return parts.join(QStringLiteral(",  "));
 }
 
+// a_j per finger; "none" for a finger whose grasping force is outside its
+// safety cone (no k puts it inside).
+QString boundsPerFinger(const grasp::ForceSolution& s) {
+    QStringList parts;
+    for (int j = 0; j < 3; ++j)
+        parts << (s.hasLowerBound[j] ? QStringLiteral("a%1 = %2 N").arg(j + 1).arg(formatNumber(s.kLowerBounds[j], 4))
+                                     : QCoreApplication::translate("PipelineSteps", "a%1: none")
+                                           .arg(j + 1));
+    return parts.join(QStringLiteral(",  "));
+}
+
 ViewOptions only(bool ViewOptions::*a, bool ViewOptions::*b = nullptr) {
     ViewOptions o;
     o.cones = o.manipulationForces = o.internalForces = o.finalForces = o.basis = o.screwAxis = false;
@@ -104,7 +115,7 @@ static PipelineStep boundsStep(const PipelineState& st) {
                "c2 = |fm|\u00b2 \u2212 m(fm\u00b7n)\u00b2, a\u2c7c = (c1 + \u221a(c1\u00b2 \u2212 c0c2)) / (−c0)"),
             {tr("m = 1 + \u03bc\u00b2 = %1 (\u03bc = sf\u00b7\u03bc\u2080 = %2)").arg(formatNumber(1 + mu * mu, 4), formatNumber(mu, 4))},
             {perFinger(QStringLiteral("c0_"), s.c0, nullptr, 5), perFinger(QStringLiteral("c1_"), s.c1, "N", 5),
-             perFinger(QStringLiteral("c2_"), s.c2, "N\u00b2", 5), perFinger(QStringLiteral("a"), s.kLowerBounds, "N")},
+             perFinger(QStringLiteral("c2_"), s.c2, "N\u00b2", 5), boundsPerFinger(s)},
             only(&ViewOptions::cones)};
 }
 
@@ -118,7 +129,7 @@ static PipelineStep squeezeStep(const PipelineState& st) {
     numbers << (s.feasible ? tr("feasible") : tr("not feasible"));
     return {tr("7. Optimal squeeze and final forces"), tr("eqs 37, 41"),
             tr("k* = max(0, a1, a2, a3),  ff\u2c7c = fm\u2c7c + k* fg\u2c7c"),
-            {perFinger(QStringLiteral("a"), s.kLowerBounds, "N")}, numbers,
+            {boundsPerFinger(s)}, numbers,
             only(&ViewOptions::finalForces, &ViewOptions::cones)};
 }
 };

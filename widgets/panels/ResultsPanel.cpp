@@ -207,7 +207,8 @@ void ResultsPanel::showDocument(const GraspDocument* doc) {
         set(FinalNorm, j, formatNumber(s.finalForce[j].norm()));
         set(MarginNewton, j, formatNumber(s.marginsNewton[j]));
         set(MarginDegree, j, formatNumber(s.marginsDegree[j], 2));
-        set(LowerBound, j, formatNumber(s.kLowerBounds[j]));
+        //: no a_j: this finger's grasping force is outside its safety cone, no k helps
+        set(LowerBound, j, s.hasLowerBound[j] ? formatNumber(s.kLowerBounds[j]) : tr("none"));
         set(Critical, j, s.criticalFinger == j + 1 ? tr("yes") : tr("no"));
     }
     auto put = [this](const QString& key, const QString& text) {

@@ -16,6 +16,13 @@ QJsonArray triple(const grasp::Triple& t) { return {vec(t[0]), vec(t[1]), vec(t[
 
 QJsonArray three(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
+/// a_j, null for a finger that has none
+QJsonArray bounds(const grasp::ForceSolution& s) {
+    QJsonArray out;
+    for (int j = 0; j < 3; ++j) out.append(s.hasLowerBound[j] ? QJsonValue(s.kLowerBounds[j]) : QJsonValue());
+    return out;
+}
+
 const char* failureKey(grasp::StepFailure f) {
     switch (f) {
         case grasp::StepFailure::None: return "none";
@@ -53,7 +60,7 @@ QJsonObject solutionToJson(const grasp::ForceSolution& s) {
         {"failure", failureKey(s.failure)},
         {"failing_finger", s.failingFinger},
         {"critical_finger", s.criticalFinger},
-        {"k_lower_bounds", three(s.kLowerBounds)},
+        {"k_lower_bounds", bounds(s)},
         {"manipulation_force", triple(s.manipulationForce)},
         {"grasp_force", triple(s.graspForce)},
         {"internal_force", triple(internal)},
@@ -84,7 +91,7 @@ QString forcesCsv(const grasp::ForceSolution& s) {
         for (const grasp::Vec3* v : {&s.manipulationForce[j], &internal, &s.finalForce[j]})
             for (int i = 0; i < 3; ++i) out += ',' + num((*v)[i]);
         out += ',' + num(s.finalForce[j].norm()) + ',' + num(s.marginsNewton[j]) + ',' + num(s.marginsDegree[j]) +
-               ',' + num(s.kLowerBounds[j]) + ',' + (s.criticalFinger == j + 1 ? "1" : "0") + '\n';
+               ',' + (s.hasLowerBound[j] ? num(s.kLowerBounds[j]) : QString()) + ',' + (s.criticalFinger == j + 1 ? "1" : "0") + '\n';
     }
     return out;
 }
