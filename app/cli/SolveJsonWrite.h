@@ -4,6 +4,8 @@
 #include "SolveJson.h"
 
 #include <QJsonArray>
+#include <QJsonDocument>
+#include <stdexcept>
 
 namespace trigrasp::cli {
 namespace detail_write {
@@ -63,17 +65,17 @@ inline QJsonObject stepJson(const grasp::ForceSolution& s, const grasp::GraspSpe
     return o;
 }
 
-inline QJsonObject solveProblem(const Problem& problem) {
+/// The solution document without its steps (an empty "steps" array).
+inline QJsonObject solutionHead(const grasp::GraspTracker& tracker) {
     using namespace detail_write;
-    const GraspTracker tracker(problem.spec);  // throws InputError on a bad spec
     QJsonObject root;
     root["format"] = "trigrasp.solution/1";
-    const InitialGrasp& init = tracker.initial();
+    const grasp::InitialGrasp& init = tracker.initial();
     root["feasible"] = init.feasible;
+    root["steps"] = QJsonArray();
     if (!init.feasible) {
         root["reason"] = QString::fromStdString(init.reason);
         root["initial"] = QJsonValue(QJsonValue::Null);  // no grasping force: the key stays, as in every solution
-        root["steps"] = QJsonArray();
         return root;
     }
     QJsonObject initial;
@@ -81,14 +83,57 @@ inline QJsonObject solveProblem(const Problem& problem) {
     initial["grasp_force"] = rows(init.graspForce);
     initial["objective"] = init.objective;
     root["initial"] = initial;
+    return root;
+}
+
+inline QJsonObject solveProblem(const Problem& problem) {
+    const grasp::GraspTracker tracker(problem.spec);  // throws InputError on a bad spec
+    QJsonObject root = solutionHead(tracker);
+    if (!tracker.initial().feasible) return root;
     QJsonArray steps;
-    ForceSolution s;
+    grasp::ForceSolution s;
     for (const ProblemStep& st : problem.steps) {
         tracker.update(st.fingertips, st.wrench, s);
         steps.append(stepJson(s, tracker.spec()));
     }
     root["steps"] = steps;
     return root;
+}
+
+/// The same bytes as QJsonDocument(solveProblem(problem)).toJson(Indented),
+/// handed to sink(const QByteArray&) -> bool piece by piece, one step at a
+/// time: 200,000 steps took 2.4 GB held as one QJsonObject. Throws
+/// InputError (a bad spec) before the first piece; stops at the first piece
+/// the sink refuses and returns false.
+template <class Sink>
+bool writeSolution(const Problem& problem, Sink&& sink) {
+    const grasp::GraspTracker tracker(problem.spec);
+    QByteArray head = QJsonDocument(solutionHead(tracker)).toJson(QJsonDocument::Indented);
+    // Keys are written sorted, so "steps" comes last: the text ends with its
+    // empty array, "[\n    ]\n}\n", and the steps go in between.
+    const QByteArray tail = "    ]\n}\n";
+    if (!tracker.initial().feasible || problem.steps.empty()) return sink(head);
+    if (!head.endsWith("\"steps\": [\n" + tail)) throw std::logic_error("solution head: steps are not last");
+    head.chop(tail.size());
+    if (!sink(head)) return false;
+    grasp::ForceSolution s;
+    QByteArray text;
+    for (std::size_t i = 0; i < problem.steps.size(); ++i) {
+        tracker.update(problem.steps[i].fingertips, problem.steps[i].wrench, s);
+        const QByteArray step = QJsonDocument(stepJson(s, tracker.spec())).toJson(QJsonDocument::Indented);
+        text.clear();
+        // two levels deeper: inside the root object and its "steps" array
+        for (qsizetype from = 0; from < step.size();) {
+            const qsizetype eol = step.indexOf('\n', from);
+            const qsizetype to = eol < 0 ? step.size() : eol;
+            text.append("        ").append(step.constData() + from, to - from);
+            from = to + 1;
+            if (from < step.size()) text.append('\n');
+        }
+        text.append(i + 1 < problem.steps.size() ? ",\n" : "\n");
+        if (!sink(text)) return false;
+    }
+    return sink(tail);
 }
 
 }  // namespace trigrasp::cli

@@ -7,6 +7,7 @@
 #include <QSaveFile>
 #include <QJsonDocument>
 #include <cstdio>
+#include <memory>
 
 namespace trigrasp::cli {
 namespace {
@@ -35,19 +36,26 @@ bool readAll(const QString& path, QByteArray& out) {
 // renames on commit): a full disk leaves the previous solution, not half of
 // a new one. A path that names something else than a file (a device such as
 // /dev/null, a FIFO, a shell's /dev/fd/63) is written to, never replaced:
-// renaming over it would put a regular file in place of /dev/null.
-bool writeAll(const QString& path, const QByteArray& data, QString& error) {
+// renaming over it would put a regular file in place of /dev/null. The
+// solution is written as it is computed, a step at a time.
+bool writeSolutionTo(const QString& path, const Problem& problem, QString& error) {
     const QFileInfo info(path);
+    std::unique_ptr<QFileDevice> out;
     if (path == "-" || (info.exists() && !info.isFile() && !info.isDir())) {
-        QFile plain(path);
-        const bool ok = (path == "-" ? plain.open(stdout, QIODevice::WriteOnly) : plain.open(QIODevice::WriteOnly)) &&
-                        plain.write(data) == data.size() && plain.flush();
-        if (!ok) error = plain.errorString();
-        return ok;
+        auto plain = std::make_unique<QFile>(path);
+        const bool open = path == "-" ? plain->open(stdout, QIODevice::WriteOnly) : plain->open(QIODevice::WriteOnly);
+        if (!open) { error = plain->errorString(); return false; }
+        out = std::move(plain);
+    } else {
+        auto file = std::make_unique<QSaveFile>(path);
+        if (!file->open(QIODevice::WriteOnly)) { error = file->errorString(); return false; }
+        out = std::move(file);
     }
-    QSaveFile f(path);
-    const bool ok = f.open(QIODevice::WriteOnly) && f.write(data) == data.size() && f.commit();
-    if (!ok) error = f.errorString();
+    const bool written = writeSolution(problem, [&](const QByteArray& piece) { return out->write(piece) == piece.size(); });
+    auto* save = qobject_cast<QSaveFile*>(out.get());
+    const bool ok = written && (save ? save->commit() : out->flush());
+    if (!ok) error = out->errorString();
+    if (!ok && save) save->cancelWriting();
     return ok;
 }
 
@@ -71,14 +79,17 @@ int run(const QStringList& args) {
     if (input.isEmpty()) return badInput("--input: missing; expected a file name or -");
     QByteArray text;
     if (!readAll(input, text)) return badInput("--input: expected a readable file, got '" + input + "'");
-    QByteArray result;
+    Problem problem;
     try {
-        result = QJsonDocument(solveProblem(parseProblem(text))).toJson(QJsonDocument::Indented);
+        problem = parseProblem(text);
+        text.clear();
+        text.squeeze();
+        const grasp::GraspTracker check(problem.spec);  // a bad spec is bad input, before any output
     } catch (const grasp::InputError& e) {
         return badInput(QString::fromStdString(e.what()));
     }
     QString error;
-    if (!writeAll(output, result, error)) {
+    if (!writeSolutionTo(output, problem, error)) {
         std::fprintf(stderr, "trigrasp-cli solve: --output: cannot write '%s': %s\n", qPrintable(output),
                      qPrintable(error));
         return kFailure;

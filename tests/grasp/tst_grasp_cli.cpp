@@ -147,6 +147,23 @@ private slots:
         QVERIFY(a[2].isNull());
     }
 
+    // The solution is written a step at a time; the text is the one Qt writes
+    // for the whole document (the same keys, order, indentation and numbers).
+    void streamedSolutionIsTheWholeDocument() {
+        int files = 0;
+        for (const QString& name : QDir(kData).entryList({"*.problem.json"})) {
+            if (name.startsWith("bad-")) continue;
+            const Run r = solve({"--input", kData + name});
+            QVERIFY2(r.code == 0, qPrintable(name + ": " + r.err));
+            QJsonParseError e;
+            const QJsonDocument doc = QJsonDocument::fromJson(r.out, &e);
+            QVERIFY2(e.error == QJsonParseError::NoError, qPrintable(name + ": " + e.errorString()));
+            QCOMPARE(doc.toJson(QJsonDocument::Indented), r.out);
+            ++files;
+        }
+        QVERIFY(files >= 8);
+    }
+
     void stdinAndOutputFile() {
         QTemporaryDir dir;
         const QString out = dir.filePath("out.json");
