@@ -178,6 +178,7 @@ void MainWindow::buildMenus() {
             if (const int i = tabs->indexOf(comparisons_); i >= 0) tabs->setTabText(i, tr("Comparisons"));
         refreshTitle();
         refreshPanels();
+        document_->retranslate();  // the view's legend, in the new language and locale
     });
 }
 

@@ -247,6 +247,35 @@ private slots:
         QVERIFY(Language::instance().choose(QStringLiteral("en")));
     }
 
+    // After a switch from German to English the fields show their numbers
+    // in English, so that Enter reads back the same value: "1,500" left in
+    // the Fz field was read as 1500 N. The view's legend is redrawn too.
+    void numbersFollowARunTimeSwitch() {
+        QVERIFY(Language::instance().choose(QStringLiteral("de")));
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-numbers"));
+        w.show();
+        settle();
+        widgets::NumberField* fz = w.parameters()->field("wrench.2");
+        QVERIFY(fz);
+        fz->editor()->setText(QStringLiteral("1,5"));
+        emit fz->editor()->editingFinished();
+        settle();
+        QCOMPARE(doc->scene().externalWrench[2], 1.5);
+        const int legend = doc->viewState().legend.version;
+
+        QVERIFY(Language::instance().choose(QStringLiteral("en")));
+        settle();
+        QCOMPARE(fz->editor()->text(), QStringLiteral("1.500"));
+        QCOMPARE(w.parameters()->field("mu0")->editor()->text(), QStringLiteral("0.800"));
+        emit fz->editor()->editingFinished();  // Enter on the shown text changes nothing
+        settle();
+        QCOMPARE(doc->scene().externalWrench[2], 1.5);
+        QVERIFY(fz->reason().isEmpty());
+        QVERIFY2(doc->viewState().legend.version != legend, "the legend kept its German text and decimals");
+        w.undoStack()->setClean();
+    }
+
     void panelsFollowARunTimeSwitch() {
         QVERIFY(Language::instance().choose(QStringLiteral("en")));
         auto doc = loadDefault();

@@ -222,6 +222,12 @@ void GraspDocument::setViewOptions(const ViewOptions& o) {
     emit viewChanged();
 }
 
+void GraspDocument::retranslate() {
+    overlayKey_.clear();
+    refreshOverlay();
+    emit viewChanged();
+}
+
 void GraspDocument::setOverlayScale(double scale) {
     if (scale == overlayScale_ || !(scale > 0)) return;
     overlayScale_ = scale;

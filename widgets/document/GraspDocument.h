@@ -83,6 +83,9 @@ public slots:
     void setViewSize(QSize size);
     /// Text size of the view's legend and banner relative to the view's own
     /// (1; projector mode sets 2).
+    /// Redraws the view's legend and banner in the current language and
+    /// locale (after a language switch).
+    void retranslate();
     void setOverlayScale(double scale);
 
 signals:

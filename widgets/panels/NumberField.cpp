@@ -33,6 +33,13 @@ void NumberField::changeEvent(QEvent* e) {
 }
 
 void NumberField::retranslate() {
+    // The value follows the new locale. Left as "0,900" after a switch from
+    // German to English, the text was read back as 900 on the next Enter
+    // (and "1,5" N as 1500 N). Text the user is still typing is left alone.
+    if (edit_->text() == shown_) {
+        shown_ = value_ ? formatNumber(*value_, decimals_) : QString();
+        edit_->setText(shown_);
+    }
     edit_->setPlaceholderText(!placeholder_.isEmpty() ? placeholder_ : optional_ ? tr("none") : QString());
     fitWidth();
 }
@@ -53,7 +60,8 @@ void NumberField::setPlaceholder(const QString& text) {
 
 void NumberField::setValue(std::optional<double> value) {
     value_ = value;
-    edit_->setText(value ? formatNumber(*value, decimals_) : QString());
+    shown_ = value ? formatNumber(*value, decimals_) : QString();
+    edit_->setText(shown_);
     reason_->clear();
     reason_->hide();
 }
@@ -75,7 +83,9 @@ void NumberField::commit() {
     }
     reason_->setText(why);
     reason_->setVisible(!why.isEmpty());
-    if (!why.isEmpty() || parsed == value_) return;
+    if (!why.isEmpty()) return;
+    shown_ = edit_->text();  // accepted as typed ("1,5"): the locale's own
+    if (parsed == value_) return;
     value_ = parsed;
     emit committed(value_);
 }

@@ -48,6 +48,7 @@ private:
     int decimals_;
     bool optional_;
     QString placeholder_;
+    QString shown_;  ///< the text setValue or a commit last wrote
     std::optional<double> value_;
     QLineEdit* edit_;
     QLabel* reason_;
