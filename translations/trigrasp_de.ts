@@ -210,6 +210,10 @@
         <source>%1: expected a trigrasp.recovery/1 object with a 16-number pose</source>
         <translation>%1: erwartet wurde ein trigrasp.recovery/1-Objekt mit einer Pose aus 16 Zahlen</translation>
     </message>
+    <message>
+        <source>another TriGrasp window keeps its recovery in %1</source>
+        <translation>ein anderes TriGrasp-Fenster führt seine Wiederherstellung in %1</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::EditController</name>

@@ -210,6 +210,10 @@
         <source>%1: expected a trigrasp.recovery/1 object with a 16-number pose</source>
         <translation>%1: se esperaba un objeto trigrasp.recovery/1 con una pose de 16 números</translation>
     </message>
+    <message>
+        <source>another TriGrasp window keeps its recovery in %1</source>
+        <translation>otra ventana de TriGrasp guarda su recuperación en %1</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::EditController</name>

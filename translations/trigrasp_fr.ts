@@ -210,6 +210,10 @@
         <source>%1: expected a trigrasp.recovery/1 object with a 16-number pose</source>
         <translation>%1 : objet trigrasp.recovery/1 attendu, avec une pose de 16 nombres</translation>
     </message>
+    <message>
+        <source>another TriGrasp window keeps its recovery in %1</source>
+        <translation>une autre fenêtre TriGrasp garde sa récupération dans %1</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::EditController</name>

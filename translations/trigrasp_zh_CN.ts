@@ -210,6 +210,10 @@
         <source>%1: expected a trigrasp.recovery/1 object with a 16-number pose</source>
         <translation>%1：应为带有 16 个数字位姿的 trigrasp.recovery/1 对象</translation>
     </message>
+    <message>
+        <source>another TriGrasp window keeps its recovery in %1</source>
+        <translation>另一个 TriGrasp 窗口正在 %1 中保存其恢复数据</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::EditController</name>

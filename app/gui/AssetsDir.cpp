@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QFileInfo>
 
 namespace trigrasp::app {
 
@@ -25,6 +26,13 @@ QStringList exampleScenes() {
     for (const QString& name : dir.entryList({"*.trigrasp.json"}, QDir::Files, QDir::Name))
         out << dir.absoluteFilePath(name);
     return out;
+}
+
+bool isExampleScene(const QString& path) {
+    const QString root = assetsDir();
+    if (root.isEmpty() || path.isEmpty()) return false;
+    const QString scenes = QFileInfo(root + "/scenes").canonicalFilePath();
+    return !scenes.isEmpty() && QFileInfo(QFileInfo(path).absolutePath()).canonicalFilePath() == scenes;
 }
 
 }  // namespace trigrasp::app

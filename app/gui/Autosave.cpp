@@ -11,6 +11,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLockFile>
 #include <QStandardPaths>
 #include <QTimer>
 
@@ -19,7 +20,16 @@ namespace trigrasp::app {
 Autosave::Autosave(widgets::GraspDocument* doc, FileController* files, QString folder, QObject* parent)
     : QObject(parent), doc_(doc), files_(files), folder_(std::move(folder)), timer_(new QTimer(this)) {
     connect(timer_, &QTimer::timeout, this, &Autosave::tick);
+    // A lock held by a process that is gone (a crash) is taken over: that is
+    // the case recovery is for. Only a live holder keeps it.
+    if (QDir().mkpath(folder_)) {
+        lock_ = std::make_unique<QLockFile>(folder_ + "/recovery.lock");
+        lock_->setStaleLockTime(0);
+        owner_ = lock_->tryLock(0);
+    }
 }
+
+Autosave::~Autosave() = default;
 
 QString Autosave::defaultFolder() {
     return QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + "/recovery";
@@ -36,12 +46,16 @@ QString Autosave::scenePath() const { return folder_ + "/recovery.trigrasp.json"
 QString Autosave::infoPath() const { return folder_ + "/recovery-info.json"; }
 
 void Autosave::tick() {
-    if (!files_->isModified()) return;
+    if (!owner_ || !files_->isModified()) return;
     QString error;
     if (!writeNow(&error)) qWarning("autosave: %s", qPrintable(error));
 }
 
 bool Autosave::writeNow(QString* error) {
+    if (!owner_) {
+        if (error) *error = tr("another TriGrasp window keeps its recovery in %1").arg(folder_);
+        return false;
+    }
     if (!QDir().mkpath(folder_)) {
         if (error) *error = tr("cannot create the recovery folder %1").arg(folder_);
         return false;
@@ -63,7 +77,7 @@ bool Autosave::writeNow(QString* error) {
     return widgets::writeTextFile(infoPath(), QJsonDocument(info).toJson(), error);
 }
 
-bool Autosave::hasRecovery() const { return QFile::exists(scenePath()) && QFile::exists(infoPath()); }
+bool Autosave::hasRecovery() const { return owner_ && QFile::exists(scenePath()) && QFile::exists(infoPath()); }
 
 QString Autosave::recoveredFrom() const {
     QFile f(infoPath());
@@ -93,6 +107,7 @@ bool Autosave::recover(QString* error) {
 }
 
 void Autosave::discard() {
+    if (!owner_) return;
     QFile::remove(scenePath());
     QFile::remove(infoPath());
 }

@@ -1,10 +1,16 @@
 // Autosave: a timer writes the open grasp to a recovery folder (the scene,
 // atomically, plus the current pose and the file it belongs to). A clean
 // exit removes it; after a crash the next start finds it and offers it back.
+// One instance owns a folder at a time (a lock file in it): a second
+// TriGrasp started while the first runs neither offers the first one's
+// recovery as a crash's nor writes over it.
 #pragma once
 
 #include <QObject>
 #include <QString>
+#include <memory>
+
+class QLockFile;
 
 class QTimer;
 class QUndoStack;
@@ -21,12 +27,17 @@ class Autosave : public QObject {
     Q_OBJECT
 public:
     Autosave(widgets::GraspDocument* doc, FileController* files, QString folder, QObject* parent = nullptr);
+    ~Autosave() override;
+
+    /// Whether this instance holds the folder's lock (else it writes,
+    /// offers and removes nothing there).
+    bool ownsFolder() const { return owner_; }
 
     static QString defaultFolder();  ///< under the user's application data folder
     void setIntervalSeconds(int seconds);  ///< 0 turns autosave off
     int intervalSeconds() const;
 
-    bool writeNow(QString* error);  ///< whether or not anything changed
+    bool writeNow(QString* error);  ///< whether or not anything changed; false when another instance owns the folder
     bool hasRecovery() const;
     QString recoveredFrom() const;  ///< the file the recovery belongs to (may be empty)
     /// Loads the recovery into the document and marks it modified. False with a reason.
@@ -42,6 +53,8 @@ private:
     FileController* files_;
     QString folder_;
     QTimer* timer_;
+    std::unique_ptr<QLockFile> lock_;
+    bool owner_ = false;
 };
 
 }  // namespace trigrasp::app

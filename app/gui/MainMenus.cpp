@@ -18,6 +18,7 @@
 
 #include <QActionGroup>
 #include <QApplication>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -27,6 +28,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QToolBar>
@@ -59,6 +61,14 @@ public:
 private:
     std::vector<std::function<void()>> texts_;
 };
+
+/// The platform's keys for a standard action, or FALLBACK where it has none
+/// (Save As and Full Screen have none outside GNOME and KDE: the user guide's
+/// Ctrl+Shift+S did nothing on a plain X11 desktop).
+QList<QKeySequence> standardOr(QKeySequence::StandardKey key, const QKeySequence& fallback) {
+    const QList<QKeySequence> keys = QKeySequence::keyBindings(key);
+    return keys.isEmpty() ? QList<QKeySequence>{fallback} : keys;
+}
 
 Retranslator* retranslator(QWidget* window) {
     // No Q_OBJECT here, so find it by name: findChild<Retranslator*> would match any QObject.
@@ -137,7 +147,7 @@ void MainWindow::buildMenus() {
     QAction* full = named(this, view->addAction(QString(), this, [this](bool on) { on ? showFullScreen() : showNormal(); }),
                           [] { return tr("F&ull Screen"); });
     full->setCheckable(true);
-    full->setShortcut(QKeySequence::FullScreen);
+    full->setShortcuts(standardOr(QKeySequence::FullScreen, QKeySequence(Qt::Key_F11)));
     QAction* projector = named(this, view->addAction(QString(), classroom_, &widgets::ClassroomPanel::setProjectorMode),
                                [] { return tr("&Projector Mode"); });
     projector->setCheckable(true);
@@ -208,7 +218,7 @@ void MainWindow::buildFileMenu() {
     named(this, file->addAction(QString(), this, &MainWindow::save), [] { return tr("&Save"); })
         ->setShortcut(QKeySequence::Save);
     named(this, file->addAction(QString(), this, &MainWindow::saveAs), [] { return tr("Save &As\u2026"); })
-        ->setShortcut(QKeySequence::SaveAs);
+        ->setShortcuts(standardOr(QKeySequence::SaveAs, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)));
     buildExportMenu();
     file->addMenu(findChild<QMenu*>("exportMenu"));
     file->addSeparator();
@@ -255,20 +265,35 @@ void MainWindow::exportReport() {
 }
 
 bool MainWindow::save() {
-    if (files_->currentPath().isEmpty() || !FileController::isScenePath(files_->currentPath())) return saveAs();
+    // A bundled example is saved under a new name: Ctrl+S overwrote it, and
+    // the next class found a changed example.
+    if (files_->currentPath().isEmpty() || !FileController::isScenePath(files_->currentPath()) ||
+        isExampleScene(files_->currentPath()))
+        return saveAs();
     QString error;
-    if (files_->save(files_->currentPath(), &error)) return true;
+    if (files_->save(files_->currentPath(), &error)) {
+        autosave_->discard();  // the saved file holds the work now
+        return true;
+    }
     QMessageBox::warning(this, tr("Cannot save"), error);
     return false;
 }
 
 bool MainWindow::saveAs() {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save Scene"), files_->currentPath(),
+    const QString current = files_->currentPath();
+    const QString suggested =
+        isExampleScene(current)
+            ? QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)).filePath(QFileInfo(current).fileName())
+            : current;
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Scene"), suggested,
                                                 tr("TriGrasp scenes (*.trigrasp.json)"));
     if (path.isEmpty()) return false;
     if (!path.endsWith(".trigrasp.json")) path += ".trigrasp.json";
     QString error;
-    if (files_->save(path, &error)) return true;
+    if (files_->save(path, &error)) {
+        autosave_->discard();
+        return true;
+    }
     QMessageBox::warning(this, tr("Cannot save"), error);
     return false;
 }

@@ -22,6 +22,7 @@
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QGuiApplication>
+#include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QScrollArea>
@@ -211,14 +212,21 @@ void MainWindow::pickContact(const QVector3D& origin, const QVector3D& direction
     if (finger == nextContact_) nextContact_ = (nextContact_ + 1) % 3;
 }
 
+// A permanent label, not a status message: a menu's status tips cleared the
+// message, and the headline number was gone until the next solve.
 void MainWindow::showSolutionInStatus() {
+    if (!statusSolution_) {
+        statusSolution_ = new QLabel(this);
+        statusSolution_->setObjectName("statusSolution");
+        statusBar()->addWidget(statusSolution_, 1);
+    }
     if (!document_->hasSolution()) {
-        statusBar()->showMessage(document_->graspError());
+        statusSolution_->setText(document_->graspError());
         return;
     }
     const auto& s = document_->solution();
     //: k is the squeeze in newtons
-    statusBar()->showMessage(s.feasible ? tr("k = %1 N, feasible").arg(widgets::formatNumber(s.k))
+    statusSolution_->setText(s.feasible ? tr("k = %1 N, feasible").arg(widgets::formatNumber(s.k))
                                         : tr("k = %1 N, not feasible: %2")
                                               .arg(widgets::formatNumber(s.k),
                                                    widgets::ResultsPanel::failureText(s, document_->scene())));

@@ -9,6 +9,8 @@
 
 class QUndoStack;
 
+class QLabel;
+
 namespace trigrasp::widgets {
 class ClassroomPanel;
 class ComparisonsView;
@@ -66,6 +68,7 @@ protected:
     void dropEvent(QDropEvent* e) override;
 
 private:
+    QLabel* statusSolution_ = nullptr;  ///< the solution line of the status bar
     void buildDocks();
     void buildMenus();
     void buildFileMenu();

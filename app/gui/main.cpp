@@ -13,6 +13,7 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QTemporaryDir>
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
 #include <QThread>
@@ -121,7 +122,11 @@ int main(int argc, char** argv) {
                                        "--screenshot and --bench-frames work on it")
                             .arg(QGuiApplication::platformName()));
 
-    app::MainWindow window(&document);
+    // A window screenshot runs unattended: a recovery folder of its own, so
+    // that a crashed session's recovery is not offered in a dialog that would
+    // wait for a click (and is left for the next interactive start).
+    QTemporaryDir ownRecovery;
+    app::MainWindow window(&document, nullptr, options.windowScreenshotPath.isEmpty() ? QString() : ownRecovery.path());
     window.show();
     if (options.classroom) {
         window.setClassroomMode(true);

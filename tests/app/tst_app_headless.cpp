@@ -2,6 +2,8 @@
 #include "../render/ImageCompare.h"
 
 #include <QImage>
+#include <QDir>
+#include <QFile>
 #include <QProcess>
 #include <QSet>
 #include <QTemporaryDir>
@@ -89,9 +91,21 @@ private slots:
         env.insert("XDG_CACHE_HOME", home.filePath("cache"));
         env.insert("LANG", "C.UTF-8");
         env.insert("LC_ALL", "C.UTF-8");
+        // A crashed session's recovery is waiting: an unattended screenshot
+        // must not stop at the dialog that offers it (it waited for a click),
+        // and leaves it for the next interactive start.
+        const QString recovery = home.filePath("data/TriGrasp/TriGrasp/recovery");
+        QVERIFY(QDir().mkpath(recovery));
+        QVERIFY(QFile::copy(scene, recovery + "/recovery.trigrasp.json"));
+        QFile info(recovery + "/recovery-info.json");
+        QVERIFY(info.open(QIODevice::WriteOnly));
+        info.write(R"({"format": "trigrasp.recovery/1", "source": "", "placed_contacts": 3,
+                      "world_from_object": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]})");
+        info.close();
         const QString out = home.filePath("window.png");
         QByteArray err;
         QCOMPARE(run({"--scene", scene, "--classroom", "--screenshot-window", out, "--size", "1280x800"}, env, &err), 0);
+        QVERIFY(QFile::exists(recovery + "/recovery-info.json"));
         const QImage img(out);
         QVERIFY2(!img.isNull(), err.constData());
         const QString failure = trigrasp::test::checkBaseline(img, "window-classroom");

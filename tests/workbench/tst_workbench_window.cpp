@@ -1,5 +1,6 @@
 // The main window: undo and redo restore the solution exactly, a scene
 // survives save and load, and autosave brings the work back after a crash.
+#include "AssetsDir.h"
 #include "Autosave.h"
 #include "EditController.h"
 #include "FileController.h"
@@ -14,7 +15,10 @@
 #include "viewport/OffscreenView.h"
 #include "viewport/Viewport.h"
 
+#include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
+#include <QStatusTipEvent>
 #include <QScrollArea>
 #include <QSettings>
 #include <QTableWidget>
@@ -163,6 +167,91 @@ private slots:
         QVERIFY(w.files()->isModified());
         w.autosave()->discard();
         QVERIFY(!w.autosave()->hasRecovery());
+    }
+
+    // A second window on the same recovery folder while the first runs: it
+    // neither offers the first one's recovery as a crash's nor writes over
+    // or removes it. Once the first is gone, its recovery is offered.
+    void secondWindowLeavesTheFirstsRecovery() {
+        const QString folder = tmp_.filePath("recovery-shared");
+        auto firstDoc = loadDefault();
+        auto first = std::make_unique<app::MainWindow>(firstDoc.get(), nullptr, folder);
+        QVERIFY(first->autosave()->ownsFolder());
+        editMu(*first, 0.62);
+        QString error;
+        QVERIFY2(first->autosave()->writeNow(&error), qPrintable(error));
+        {
+            auto doc = loadDefault();
+            app::MainWindow second(doc.get(), nullptr, folder);
+            QVERIFY(!second.autosave()->ownsFolder());
+            QVERIFY(!second.autosave()->hasRecovery());
+            QVERIFY(!second.autosave()->writeNow(&error));
+            QVERIFY2(error.contains(folder), qPrintable(error));
+            second.autosave()->discard();
+        }
+        QVERIFY(first->autosave()->hasRecovery());
+        first.reset();  // as after a crash: the recovery stays, the lock goes
+        auto doc = loadDefault();
+        app::MainWindow third(doc.get(), nullptr, folder);
+        QVERIFY(third.autosave()->ownsFolder());
+        QVERIFY(third.autosave()->hasRecovery());
+        third.autosave()->discard();
+    }
+
+    // Saving puts the work in the file: the recovery of it is removed (it
+    // stayed, and the next start offered saved work back as lost).
+    void savingRemovesTheRecovery() {
+        const QString scene = tmp_.filePath("saved.trigrasp.json");
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-save"));
+        QString error;
+        QVERIFY2(w.files()->save(scene, &error), qPrintable(error));  // a copy of the example, with its mesh path
+        QCOMPARE(w.files()->currentPath(), scene);
+        editMu(w, 0.66);
+        QVERIFY2(w.autosave()->writeNow(&error), qPrintable(error));
+        QVERIFY(w.autosave()->hasRecovery());
+        QAction* save = nullptr;
+        for (QAction* a : w.findChild<QMenu*>("fileMenu")->actions())
+            if (a->shortcuts().contains(QKeySequence(QKeySequence::Save))) save = a;
+        QVERIFY(save);
+        save->trigger();
+        QVERIFY(!w.files()->isModified());
+        QVERIFY(!w.autosave()->hasRecovery());
+        QCOMPARE(scene::loadScene(scene.toStdString()).friction.mu0, 0.66);
+    }
+
+    // Save As and Full Screen have keys on every desktop (Qt has none for
+    // them on a plain X11 session), and the bundled examples are not saved
+    // over.
+    void shortcutsAndExamples() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-keys"));
+        QStringList keys;
+        for (QAction* a : w.findChild<QMenu*>("fileMenu")->actions())
+            if (!a->shortcut().isEmpty()) keys << a->shortcut().toString(QKeySequence::PortableText);
+        QVERIFY2(keys.contains(QKeySequence::keyBindings(QKeySequence::SaveAs).value(0, QKeySequence("Ctrl+Shift+S"))
+                                   .toString(QKeySequence::PortableText)),
+                 qPrintable(keys.join(", ")));
+        QVERIFY(app::isExampleScene(QString::fromLatin1(kScene)));
+        QVERIFY(!app::isExampleScene(tmp_.filePath("default.trigrasp.json")));
+    }
+
+    // The status line keeps the solution when a menu's status tip passes
+    // over it (it was cleared until the next solve).
+    void statusLineSurvivesStatusTips() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-status"));
+        w.show();
+        auto* line = w.findChild<QLabel*>("statusSolution");
+        QVERIFY(line);
+        const QString before = line->text();
+        QVERIFY2(before.startsWith("k = "), qPrintable(before));
+        QStatusTipEvent tip(QStringLiteral("Opens a file"));
+        QCoreApplication::sendEvent(&w, &tip);
+        QStatusTipEvent gone{QString()};
+        QCoreApplication::sendEvent(&w, &gone);
+        QCOMPARE(line->text(), before);
+        QVERIFY(line->isVisible());
     }
 
     void classroomAndPlotsFollowTheDrag() {
