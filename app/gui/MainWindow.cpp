@@ -244,6 +244,8 @@ void MainWindow::setClassroomMode(bool on) {
 }
 
 void MainWindow::setProjectorMode(bool on) {
+    // The layout as it is, before the large font changes it.
+    if (on && hiddenForProjector_.empty()) layoutBeforeProjector_ = saveState();
     setStyleSheet(on ? widgets::ClassroomPanel::projectorStyleSheet() : QString());
     document_->setOverlayScale(on ? 2.0 : 1.0);  // the view's legend and banner too
     // A projector shows the view and the lesson. In the large font the work
@@ -295,20 +297,26 @@ void MainWindow::restoreSettings() {
 
 void MainWindow::restoreProjectorDocks() {
     for (QDockWidget* d : hiddenForProjector_) d->show();
-    if (!hiddenForProjector_.empty()) {
-        resultsDock_->raise();
-        plotsDock_->raise();
-    }
     hiddenForProjector_.clear();
+    // The layout as it was, dock sizes included: shown again, the parameters
+    // dock came back 480 px wide instead of 340 and the view lost the
+    // difference. Once the shown docks are polished in the normal font (a
+    // hidden widget takes its style when shown), or their large-font least
+    // widths hold the docks wide.
+    if (layoutBeforeProjector_.isEmpty()) return;
+    QTimer::singleShot(0, this, [this, state = layoutBeforeProjector_] {
+        if (layoutBeforeProjector_ != state || !hiddenForProjector_.empty()) return;  // the mode is back on
+        restoreState(state);
+        layoutBeforeProjector_.clear();
+    });
 }
 
 void MainWindow::saveSettings() {
     QSettings s;
     // The layout is saved with the work docks in place: projector mode hides
     // them only while it is on, and it is itself a saved preference.
-    restoreProjectorDocks();
     s.setValue("window/geometry", saveGeometry());
-    s.setValue("window/state", saveState());
+    s.setValue("window/state", layoutBeforeProjector_.isEmpty() ? saveState() : layoutBeforeProjector_);
 }
 
 }  // namespace trigrasp::app

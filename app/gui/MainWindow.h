@@ -109,6 +109,7 @@ private:
     QDockWidget* matricesDock_ = nullptr;
     QDockWidget* handDock_ = nullptr;
     std::vector<QDockWidget*> hiddenForProjector_;  ///< the docks projector mode put aside
+    QByteArray layoutBeforeProjector_;  ///< saveState() when projector mode began
     bool layoutRestored_ = false;  ///< a saved layout was restored, or the default one is applied
     bool classroomMode_ = false;
     widgets::ClassroomPanel* classroom_ = nullptr;

@@ -15,12 +15,14 @@
 #include "viewport/OffscreenView.h"
 #include "viewport/Viewport.h"
 
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QStatusTipEvent>
 #include <QScrollArea>
 #include <QSettings>
+#include <QSplitter>
 #include <QTableWidget>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -299,6 +301,42 @@ private slots:
         QCOMPARE(doc->viewState().legend.image.height(), legend);
         QVERIFY(w.parameters()->isVisible());
         QVERIFY(w.results()->isVisible());
+        QSettings().clear();
+        w.undoStack()->setClean();
+    }
+
+    // Projector mode on and off again gives the window back as it was: the
+    // docks' widths, the view, the results' captions (they stayed cut to
+    // "Mar / forc" with the parameters dock 480 px wide).
+    void projectorModeOffRestoresTheLayout() {
+        QSettings().clear();
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("projector-off"));
+        w.setClassroomMode(true);
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTest::qWait(100);
+        auto layout = [&] {
+            QHeaderView* h = w.results()->table()->verticalHeader();
+            return QStringList{QString("parameters %1").arg(w.parameters()->width()),
+                               QString("results %1").arg(w.results()->width()),
+                               QString("view %1x%2").arg(w.viewport()->width()).arg(w.viewport()->height()),
+                               QString("captions %1 of %2").arg(h->width()).arg(h->sizeHint().width()),
+                               QString("row0 %1").arg(w.results()->table()->rowHeight(0)),
+                               QString("classroom split %1").arg([&] {
+                                   QStringList sizes;
+                                   for (const QSplitter* sp : w.classroom()->findChildren<QSplitter*>())
+                                       for (int v : sp->sizes()) sizes << QString::number(v);
+                                   return sizes.join(' ');
+                               }())};
+        };
+        const QStringList before = layout();
+        w.classroom()->setProjectorMode(true);
+        QTest::qWait(100);
+        w.classroom()->setProjectorMode(false);
+        QTest::qWait(100);
+        QCOMPARE(layout(), before);
         QSettings().clear();
         w.undoStack()->setClean();
     }

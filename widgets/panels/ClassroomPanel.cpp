@@ -133,9 +133,17 @@ void ClassroomPanel::setProjectorMode(bool on) {
         return;
     }
     // The step's text is what the class reads: in the large font it gets
-    // two thirds of the width (fitSplit, once the panel is shown).
-    splitPending_ = true;
-    fitSplit();
+    // two thirds of the width (fitSplit, once the panel is shown). Off again,
+    // the split is given back as it was (measured then, the list's titles
+    // were still in the large font and took half the width).
+    if (on) splitBeforeProjector_ = split_->sizes();
+    if (!on && splitBeforeProjector_.size() == 2 && split_->isVisible()) {
+        split_->setSizes(splitBeforeProjector_);
+        splitBeforeProjector_.clear();
+    } else {
+        splitPending_ = true;
+        fitSplit();
+    }
     emit projectorModeChanged(on);
 }
 

@@ -59,6 +59,7 @@ private:
     int current_ = 0;
     QTabWidget* tabs_;
     QSplitter* split_ = nullptr;
+    QList<int> splitBeforeProjector_;  ///< the list and text widths when projector mode began
     bool splitPending_ = true;  ///< the list and text widths are set once the panel is shown, and on a projector toggle
     QListWidget* list_;
     QTextBrowser* detail_;

@@ -11,10 +11,30 @@
 #include <cmath>
 
 namespace trigrasp::widgets {
+namespace {
+
+// Narrow enough for a side column, wide enough for a number with its sign and
+// decimals, or for the placeholder that says which value is in use; from the
+// font it has now. (A width fixed at a font change went stale: a style sheet
+// gives the field its font after its parent, and after projector mode the
+// fields kept their large-font widths.)
+class FieldEdit : public QLineEdit {
+public:
+    using QLineEdit::QLineEdit;
+    QSize minimumSizeHint() const override {
+        const QFontMetrics fm = fontMetrics();
+        const int text = std::max(fm.horizontalAdvance(QStringLiteral("-0000.0000")), fm.horizontalAdvance(placeholderText()));
+        const QSize base = QLineEdit::minimumSizeHint();
+        return {std::max(base.width(), text + 2 * fm.averageCharWidth()), base.height()};
+    }
+    QSize sizeHint() const override { return QLineEdit::sizeHint().expandedTo(minimumSizeHint()); }
+};
+
+}  // namespace
 
 NumberField::NumberField(Rule rule, int decimals, bool optional, QWidget* parent)
     : QWidget(parent), rule_(std::move(rule)), decimals_(decimals), optional_(optional),
-      edit_(new QLineEdit(this)), reason_(new QLabel(this)) {
+      edit_(new FieldEdit(this)), reason_(new QLabel(this)) {
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(edit_, 1);
@@ -44,14 +64,9 @@ void NumberField::retranslate() {
     fitWidth();
 }
 
-// Narrow enough for a side column, wide enough for a number with its sign and
-// decimals, or for the placeholder that says which value is in use.
-void NumberField::fitWidth() {
-    const QFontMetrics fm = edit_->fontMetrics();
-    const int text = std::max(fm.horizontalAdvance(QStringLiteral("-0000.0000")),
-                              fm.horizontalAdvance(edit_->placeholderText()));
-    edit_->setMinimumWidth(text + 2 * fm.averageCharWidth());
-}
+// The least width is the editor's own (FieldEdit); a new placeholder or
+// font changes it.
+void NumberField::fitWidth() { edit_->updateGeometry(); }
 
 void NumberField::setPlaceholder(const QString& text) {
     placeholder_ = text;

@@ -15,6 +15,27 @@
 
 namespace trigrasp::widgets {
 
+// The column's least width is its form's, read when asked: the form's hint
+// follows its fields' current fonts (a width set at a font change kept the
+// projector's 480 px once the normal font was back).
+class ParametersPanel::ColumnScroll : public QScrollArea {
+public:
+    using QScrollArea::QScrollArea;
+    QSize minimumSizeHint() const override {
+        const QSize base = QScrollArea::minimumSizeHint();
+        if (!widget()) return base;
+        return {widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() + 2 * frameWidth(),
+                base.height()};
+    }
+    QSize sizeHint() const override { return QScrollArea::sizeHint().expandedTo(minimumSizeHint()); }
+
+protected:
+    bool eventFilter(QObject* o, QEvent* e) override {
+        if (o == widget() && e->type() == QEvent::LayoutRequest) updateGeometry();
+        return QScrollArea::eventFilter(o, e);
+    }
+};
+
 ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     auto* inner = new QWidget;
     auto* column = new QVBoxLayout(inner);
@@ -24,7 +45,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     column->addWidget(fingersGroup());
     column->addWidget(displayGroup());
     column->addStretch(1);
-    scroll_ = new QScrollArea(this);
+    scroll_ = new ColumnScroll(this);
     scroll_->setWidget(inner);
     scroll_->setWidgetResizable(true);
     // Scrolled up and down only: the column is as wide as its form needs
@@ -43,11 +64,8 @@ void ParametersPanel::changeEvent(QEvent* e) {
 }
 
 void ParametersPanel::fitWidth() {
-    QWidget* inner = scroll_->widget();
-    inner->ensurePolished();
-    inner->layout()->activate();
-    scroll_->setMinimumWidth(inner->minimumSizeHint().width() + scroll_->verticalScrollBar()->sizeHint().width() +
-                             2 * scroll_->frameWidth());
+    if (QWidget* inner = scroll_->widget(); inner && inner->layout()) inner->layout()->invalidate();
+    scroll_->updateGeometry();
 }
 
 void ParametersPanel::retranslate() {

@@ -72,6 +72,7 @@ private:
     QGroupBox* object_ = nullptr;
     QGroupBox* wrench_ = nullptr;
     QLabel* wrenchNote_ = nullptr;
+    class ColumnScroll;
     QScrollArea* scroll_ = nullptr;
     QGroupBox* fingers_ = nullptr;
     QGroupBox* display_ = nullptr;

@@ -32,6 +32,7 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     // finger columns their numbers.
     table_->verticalHeader()->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter | Qt::Alignment(Qt::TextWordWrap));
     table_->installEventFilter(this);
+    table_->verticalHeader()->installEventFilter(this);
     for (int r = 0; r < RowCount; ++r)
         for (int c = 0; c < 3; ++c) table_->setItem(r, c, new QTableWidgetItem);
 
@@ -48,8 +49,13 @@ void ResultsPanel::changeEvent(QEvent* e) {
     QWidget::changeEvent(e);
 }
 
+// The table and its header take a style sheet's font after the panel does
+// (projector mode): sized on the panel's own FontChange alone, the rows and
+// captions kept the other font's sizes.
 bool ResultsPanel::eventFilter(QObject* watched, QEvent* e) {
+    const bool font = e->type() == QEvent::FontChange || e->type() == QEvent::StyleChange;
     if (watched == table_ && e->type() == QEvent::Resize) fitCaptions();
+    else if ((watched == table_ || watched == table_->verticalHeader()) && font) sizeVectorRows();
     return QWidget::eventFilter(watched, e);
 }
 
