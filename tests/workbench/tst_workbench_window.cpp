@@ -283,6 +283,8 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.parameters()->isVisible());
+        w.classroom()->setCurrentStep(0);  // the legend of the step projector mode shows
+        QCoreApplication::processEvents();
         const int legend = doc->viewState().legend.image.height();
         QVERIFY(legend > 0);
         w.classroom()->setProjectorMode(true);
@@ -338,6 +340,57 @@ private slots:
         QTest::qWait(100);
         QCOMPARE(layout(), before);
         QSettings().clear();
+        w.undoStack()->setClean();
+    }
+
+    // Projector mode shows what the highlighted step is about from the start:
+    // step 1 (the basis) without the force arrows; it showed every force
+    // until Next and Previous were pressed.
+    void projectorModeShowsTheStepsView() {
+        QSettings().clear();
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("projector-step"));
+        w.show();
+        QVERIFY(doc->viewState().options.finalForces && doc->viewState().options.manipulationForces);
+        w.classroom()->setProjectorMode(true);
+        QCoreApplication::processEvents();
+        QCOMPARE(w.classroom()->currentStep(), 0);
+        QVERIFY(doc->viewState().options.basis);
+        QVERIFY(!doc->viewState().options.finalForces && !doc->viewState().options.manipulationForces);
+        w.classroom()->setProjectorMode(false);
+        QSettings().clear();
+        w.undoStack()->setClean();
+    }
+
+    // Ctrl+Z right after Enter in a field undoes that edit (the field kept the
+    // keys and undid nothing); while a number is being typed it undoes the
+    // typing.
+    void undoKeysFromAField() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("undo-keys"));
+        w.show();
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        const double mu = doc->scene().friction.mu0;
+        QLineEdit* e = w.parameters()->field("mu0")->editor();
+        e->setFocus();
+        e->selectAll();
+        QTest::keyClicks(e, QLocale().toString(0.65, 'f', 2));
+        QTest::keyClick(e, Qt::Key_Return);
+        QCOMPARE(doc->scene().friction.mu0, 0.65);
+        QVERIFY(e->hasFocus());
+        QTest::keyClick(e, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(doc->scene().friction.mu0, mu);
+        QCOMPARE(e->text(), QLocale().toString(mu, 'f', 3));
+        QTest::keyClick(e, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(doc->scene().friction.mu0, 0.65);
+        // typing: the keys are the field's
+        QTest::keyClick(e, Qt::Key_End);
+        QTest::keyClick(e, Qt::Key_5);
+        const QString typed = e->text();
+        QTest::keyClick(e, Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(e->text() != typed);
+        QCOMPARE(doc->scene().friction.mu0, 0.65);
         w.undoStack()->setClean();
     }
 

@@ -145,6 +145,9 @@ void ClassroomPanel::setProjectorMode(bool on) {
         fitSplit();
     }
     emit projectorModeChanged(on);
+    // The view shows what the highlighted step is about from the start (it
+    // showed every force until Next and Previous were pressed).
+    if (on && current_ >= 0 && current_ < int(steps_.size())) emit highlightRequested(steps_[current_].highlight);
 }
 
 // The list's and the text's widths, set once the panel is shown with its

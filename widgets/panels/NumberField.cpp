@@ -4,6 +4,7 @@
 
 #include <QEvent>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
@@ -43,7 +44,23 @@ NumberField::NumberField(Rule rule, int decimals, bool optional, QWidget* parent
     reason_->setWordWrap(true);
     reason_->hide();
     connect(edit_, &QLineEdit::editingFinished, this, &NumberField::commit);
+    edit_->installEventFilter(this);
     retranslate();
+}
+
+// Ctrl+Z and Ctrl+Shift+Z in a field that shows its committed value undo and
+// redo the document's edits, as everywhere else in the window: the focus
+// stays in the field after Enter, and the keys undid nothing there. While a
+// new number is being typed they undo the typing, as in any text field.
+bool NumberField::eventFilter(QObject* watched, QEvent* e) {
+    if (watched == edit_ && e->type() == QEvent::ShortcutOverride) {
+        auto* key = static_cast<QKeyEvent*>(e);
+        if ((key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo)) && edit_->text() == shown_) {
+            e->ignore();  // not the field's: the window's Undo and Redo take the keys
+            return true;
+        }
+    }
+    return QWidget::eventFilter(watched, e);
 }
 
 void NumberField::changeEvent(QEvent* e) {
