@@ -141,6 +141,24 @@ private slots:
         QVERIFY2(failure.isEmpty(), qPrintable(failure));
     }
 
+    // The legend wraps its lines in a narrow view instead of running past its
+    // edge (a 1024 px window leaves the view ~330 px; "cones: green room to
+    // spare, amber on the safety limit, red outside" was cut). Same font in
+    // both views (by the shorter side): only the width differs.
+    void legendWrapsInANarrowView() {
+        widgets::GraspDocument doc;
+        QVERIFY(load(doc, "default.trigrasp.json"));
+        doc.setViewSize(QSize(1280, 330));
+        const QImage wide = doc.viewState().legend.image;
+        doc.setViewSize(QSize(330, 330));
+        const QImage narrow = doc.viewState().legend.image;
+        QVERIFY(!wide.isNull() && !narrow.isNull());
+        QVERIFY2(wide.width() > 330, qPrintable(QString::number(wide.width())));  // the long lines need more
+        QVERIFY(narrow.width() <= 330);
+        QVERIFY2(narrow.height() > wide.height(),
+                 qPrintable(QString("%1 against %2").arg(narrow.height()).arg(wide.height())));
+    }
+
     void paintingAllocatesNothing() {
         // Renderer::render for a state that changes pose, forces and text
         // between frames: after the first frame (mesh upload, overlay

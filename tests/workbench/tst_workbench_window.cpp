@@ -285,13 +285,21 @@ private slots:
         QVERIFY(w.parameters()->isVisible());
         w.classroom()->setCurrentStep(0);  // the legend of the step projector mode shows
         QCoreApplication::processEvents();
+        // Measured in a view wide enough for every line unwrapped, so that
+        // only the text size differs (the view's own width changes with the
+        // docks, and a narrow one wraps the lines).
+        const QSize measure(4000, 768);
+        const QSize shown = w.viewport()->size();
+        doc->setViewSize(measure);
         const int legend = doc->viewState().legend.image.height();
         QVERIFY(legend > 0);
         w.classroom()->setProjectorMode(true);
         QCoreApplication::processEvents();
+        doc->setViewSize(measure);
         // the view's legend is read from the back of the room too
         QVERIFY2(doc->viewState().legend.image.height() >= 2 * legend - 4,
                  qPrintable(QStringLiteral("%1 -> %2").arg(legend).arg(doc->viewState().legend.image.height())));
+        doc->setViewSize(shown);
         QVERIFY(!w.parameters()->isVisible());
         QVERIFY(!w.results()->isVisible());
         QVERIFY(w.classroom()->isVisible());
@@ -300,7 +308,9 @@ private slots:
                  qPrintable(QStringLiteral("%1x%2").arg(least.width()).arg(least.height())));
         w.classroom()->setProjectorMode(false);
         QCoreApplication::processEvents();
+        doc->setViewSize(measure);
         QCOMPARE(doc->viewState().legend.image.height(), legend);
+        doc->setViewSize(shown);
         QVERIFY(w.parameters()->isVisible());
         QVERIFY(w.results()->isVisible());
         QSettings().clear();

@@ -431,6 +431,25 @@ void GraspDocument::refreshOverlay() {
     font.setPixelSize(int(overlayScale_ * std::max(12, std::min(viewSize_.height(), viewSize_.width()) / 40)));
     const QFontMetrics metrics(font);
     const int pad = font.pixelSize() / 2, line = font.pixelSize() + pad;
+    // A line wider than the view wraps at its spaces (in a 1024 px window the
+    // view is ~330 px wide, and "cones: green room to spare, amber on the
+    // safety lim" ended there).
+    const int room = viewSize_.width() - 3 * pad;
+    std::vector<std::pair<QString, QColor>> wrapped;
+    for (const auto& [text, colour] : lines) {
+        QString current;
+        for (const QString& word : text.split(QLatin1Char(' '))) {
+            const QString longer = current.isEmpty() ? word : current + QLatin1Char(' ') + word;
+            if (!current.isEmpty() && metrics.horizontalAdvance(longer) > room) {
+                wrapped.emplace_back(current, colour);
+                current = QStringLiteral("  ") + word;  // a continuation, indented
+            } else {
+                current = longer;
+            }
+        }
+        wrapped.emplace_back(current, colour);
+    }
+    lines = std::move(wrapped);
     int width = 0;
     for (const auto& l : lines) width = std::max(width, metrics.horizontalAdvance(l.first) + 2 * pad);
     view_.legend.image = QImage();
@@ -461,7 +480,7 @@ void GraspDocument::refreshOverlay() {
         bold.setBold(true);
         p.setFont(bold);
         p.setPen(Qt::white);
-        p.drawText(img.rect(), Qt::AlignCenter, banner);
+        p.drawText(img.rect().adjusted(pad, 0, -pad, 0), Qt::AlignCenter | Qt::TextWordWrap, banner);
         p.end();
         view_.banner.image = img;
     }
