@@ -9,6 +9,7 @@ DocumentSnapshot capture(const widgets::GraspDocument& doc) {
 }
 
 void restore(widgets::GraspDocument& doc, const DocumentSnapshot& s) {
+    const widgets::GraspDocument::Batch once(doc);  // one solve and one plot point for the whole restore
     if (doc.placedContacts() > s.placed) doc.clearContacts();
     for (int i = doc.placedContacts(); i < s.placed; ++i) doc.setContact(i, s.scene.contacts[i]);
     doc.setScene(s.scene);  // settings, contacts and the initial pose

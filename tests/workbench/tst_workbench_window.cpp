@@ -11,6 +11,7 @@
 #include "panels/ParametersPanel.h"
 #include "panels/PlotsPanel.h"
 #include "panels/ResultsPanel.h"
+#include "panels/SolutionHistory.h"
 #include "scene/SceneIO.h"
 #include "viewport/OffscreenView.h"
 #include "viewport/Viewport.h"
@@ -254,6 +255,31 @@ private slots:
         QCoreApplication::sendEvent(&w, &gone);
         QCOMPARE(line->text(), before);
         QVERIFY(line->isVisible());
+    }
+
+    // An undo or redo is one state: one solve, one point on the plots, with
+    // the restored k. It gave two, the first at the scene's starting pose,
+    // which the grasp never had at that time.
+    void undoIsOnePointOnThePlots() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("undo-plot"));
+        w.edits()->rotate({0, 1, 0}, 0.2);
+        const double kRotated = doc->solution().k;
+        editMu(w, 0.7);
+        const double kEdited = doc->solution().k;
+        QVERIFY(std::abs(kEdited - kRotated) > 1e-6);
+        int solves = 0;
+        connect(doc.get(), &GraspDocument::solutionChanged, this, [&] { ++solves; });
+        const std::size_t before = w.history()->samples().size();
+        w.undoStack()->undo();
+        QCOMPARE(solves, 1);
+        QCOMPARE(w.history()->samples().size(), before + 1);
+        QCOMPARE(w.history()->samples().back().k, kRotated);
+        QCOMPARE(doc->solution().k, kRotated);
+        w.undoStack()->redo();
+        QCOMPARE(solves, 2);
+        QCOMPARE(w.history()->samples().back().k, kEdited);
+        w.undoStack()->setClean();
     }
 
     void classroomAndPlotsFollowTheDrag() {

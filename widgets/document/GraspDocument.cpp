@@ -132,7 +132,20 @@ void GraspDocument::rebuildTracker() {
     recompute();
 }
 
+GraspDocument::Batch::Batch(GraspDocument& doc) : doc_(doc) { ++doc_.batch_; }
+
+GraspDocument::Batch::~Batch() {
+    if (--doc_.batch_ == 0 && doc_.recomputePending_) {
+        doc_.recomputePending_ = false;
+        doc_.recompute();
+    }
+}
+
 void GraspDocument::recompute() {
+    if (batch_ > 0) {  // once, at the end of the batch
+        recomputePending_ = true;
+        return;
+    }
     if (hasSolution()) tracker_->update(tipsNow(), requiredWrench(), solution_);
     else solution_ = grasp::ForceSolution{};
     collisions_ = &noCollisions_;

@@ -23,6 +23,20 @@ namespace trigrasp::widgets {
 class GraspDocument : public QObject {
     Q_OBJECT
 public:
+    /// Changes made while a Batch lives are solved once, when it ends, with
+    /// one solutionChanged: an undo that sets the contacts, the scene and the
+    /// pose gave the plots a point for each, the first at a pose that never was.
+    class Batch {
+    public:
+        explicit Batch(GraspDocument& doc);
+        ~Batch();
+        Batch(const Batch&) = delete;
+        Batch& operator=(const Batch&) = delete;
+
+    private:
+        GraspDocument& doc_;
+    };
+
     explicit GraspDocument(QObject* parent = nullptr);
     ~GraspDocument() override;
 
@@ -81,11 +95,11 @@ public slots:
     void setScene(const scene::Scene& scene);  ///< parameter edits: same mesh, new settings
     void setViewOptions(const ViewOptions& options);
     void setViewSize(QSize size);
-    /// Text size of the view's legend and banner relative to the view's own
-    /// (1; projector mode sets 2).
     /// Redraws the view's legend and banner in the current language and
     /// locale (after a language switch).
     void retranslate();
+    /// Text size of the view's legend and banner relative to the view's own
+    /// (1; projector mode sets 2).
     void setOverlayScale(double scale);
 
 signals:
@@ -126,6 +140,8 @@ private:
     ViewState view_;
     QSize viewSize_{1280, 720};
     double overlayScale_ = 1.0;
+    int batch_ = 0;                  ///< open Batch scopes
+    bool recomputePending_ = false;  ///< a change inside them waits for the end
     QString overlayKey_;
 };
 
