@@ -13,6 +13,7 @@
 
 #include <QHeaderView>
 #include <QImageReader>
+#include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
 #include <QTableWidget>
@@ -103,6 +104,26 @@ private slots:
         panel.setFont(big);
         QTRY_COMPARE(t->rowHeight(widgets::ResultsPanel::Final), 3 * QFontMetrics(big).lineSpacing() + 8);
         QTRY_COMPARE(header->width(), header->sizeHint().width());
+    }
+
+    // A long reason for an infeasible step wraps in the summary and gets the
+    // height of its lines (its second line was cut off at 1280 x 800).
+    void longReasonIsShownWhole() {
+        scene::Scene sc = doc_->scene();
+        sc.fingers[0].maxForceNewton = 0.5;
+        doc_->setScene(sc);
+        QVERIFY(!doc_->solution().feasible);
+        widgets::ResultsPanel panel;
+        panel.showDocument(doc_.get());
+        panel.resize(330, 700);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        auto* label = panel.findChild<QLabel*>("feasible");
+        QVERIFY(label);
+        QVERIFY2(label->text().size() > 40, qPrintable(label->text()));
+        QTRY_VERIFY2(label->height() >= label->heightForWidth(label->width()),
+                     qPrintable(QString("%1 px for %2").arg(label->height()).arg(label->heightForWidth(label->width()))));
+        QVERIFY(label->heightForWidth(label->width()) > label->fontMetrics().lineSpacing() * 3 / 2);  // two lines or more
     }
 
     // A round-off residue is shown as 0, not -0,000; a small value that

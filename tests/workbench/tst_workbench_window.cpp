@@ -282,6 +282,25 @@ private slots:
         w.undoStack()->setClean();
     }
 
+    // In the window's Results dock too, a long reason gets all its lines.
+    void longReasonIsShownWholeInTheDock() {
+        QSettings().clear();
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("long-reason"));
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        scene::Scene sc = doc->scene();
+        sc.fingers[0].maxForceNewton = 0.5;
+        doc->setScene(sc);
+        QVERIFY(!doc->solution().feasible);
+        auto* label = w.results()->findChild<QLabel*>("feasible");
+        QVERIFY(label);
+        QTRY_VERIFY2(label->height() >= label->heightForWidth(label->width()),
+                     qPrintable(QString("%1 px for %2 (%3)").arg(label->height()).arg(label->heightForWidth(label->width())).arg(label->text())));
+        w.undoStack()->setClean();
+    }
+
     void classroomAndPlotsFollowTheDrag() {
         auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, tmp_.filePath("plots"));

@@ -19,6 +19,7 @@ namespace trigrasp::widgets {
 ResultsPanel::ResultsPanel(QWidget* parent)
     : QWidget(parent), table_(new QTableWidget(RowCount, 3, this)), summaryBox_(new QWidget(this)) {
     auto* form = new QFormLayout(summaryBox_);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);  // values as wide as the column
     for (const char* key : {"k", "feasible", "case", "angle", "axis", "pitch", "residual"})
         summary(form, QString::fromLatin1(key));
 
@@ -33,6 +34,7 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     table_->verticalHeader()->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter | Qt::Alignment(Qt::TextWordWrap));
     table_->installEventFilter(this);
     table_->verticalHeader()->installEventFilter(this);
+    for (const auto& [key, label] : summary_) label->installEventFilter(this);
     for (int r = 0; r < RowCount; ++r)
         for (int c = 0; c < 3; ++c) table_->setItem(r, c, new QTableWidgetItem);
 
@@ -54,6 +56,7 @@ void ResultsPanel::changeEvent(QEvent* e) {
 // captions kept the other font's sizes.
 bool ResultsPanel::eventFilter(QObject* watched, QEvent* e) {
     const bool font = e->type() == QEvent::FontChange || e->type() == QEvent::StyleChange;
+    if (e->type() == QEvent::Resize && watched != table_ && watched != table_->verticalHeader()) fitSummary();
     if (watched == table_ && e->type() == QEvent::Resize) fitCaptions();
     else if ((watched == table_ || watched == table_->verticalHeader()) && font) sizeVectorRows();
     return QWidget::eventFilter(watched, e);
@@ -128,6 +131,24 @@ void ResultsPanel::fitCaptions() {
     }
 }
 
+// Each summary value's least height is its wrapped lines' at its width: the
+// form gave a value its one-line height, and a long reason ("no: finger 1
+// needs 2.2 N, its limit is 0.5 N") lost its second line. Set when a value is
+// resized and when the feasibility text changes, not on every frame.
+void ResultsPanel::fitSummary() {
+    // From the text itself: QLabel::heightForWidth never answers below the
+    // minimum height it is given, so it could only ever grow.
+    for (const auto& [key, label] : summary_) {
+        const QRect text = label->contentsRect();
+        if (text.width() <= 0) continue;
+        const int lines = label->fontMetrics()
+                              .boundingRect(QRect(0, 0, text.width(), 1 << 20), Qt::TextWordWrap, label->text())
+                              .height();
+        const int height = lines + (label->height() - text.height());
+        if (height != label->minimumHeight()) label->setMinimumHeight(height);
+    }
+}
+
 QSize ResultsPanel::sizeHint() const {
     const QSize base = QWidget::sizeHint();
     return {std::max(base.width(), preferredWidth_), base.height()};
@@ -194,6 +215,7 @@ void ResultsPanel::clear(const QString& reason) {
     for (const auto& [key, label] : summary_) label->setText(key == "feasible" ? reason : tr("\u2014"));
     for (int r = 0; r < RowCount; ++r)
         for (int c = 0; c < 3; ++c) table_->item(r, c)->setText(QString());
+    fitSummary();
 }
 
 void ResultsPanel::showDocument(const GraspDocument* doc) {
@@ -222,13 +244,16 @@ void ResultsPanel::showDocument(const GraspDocument* doc) {
             if (k == key) label->setText(text);
     };
     put("k", formatNumber(s.k));
-    put("feasible", s.feasible ? tr("yes") : tr("no: %1").arg(failureText(s, doc->scene())));
+    const QString feasible = s.feasible ? tr("yes") : tr("no: %1").arg(failureText(s, doc->scene()));
+    const bool refit = feasible != summaryText("feasible");
+    put("feasible", feasible);
     const grasp::Displacement& d = s.displacement;
     put("case", caseName(d.kind));
     put("angle", formatNumber(d.angleRad * 180.0 / M_PI, 2));
     put("axis", d.hasAxis ? formatVector(d.axis) : tr("none (stationary)"));
     put("pitch", formatNumber(d.translationAlongAxis * 1e3, 2));
     put("residual", formatNumber(s.rigidityResidual * 1e3, 4));
+    if (refit) fitSummary();
 }
 
 }  // namespace trigrasp::widgets

@@ -46,6 +46,7 @@ private:
     int preferredWidth_ = 0;
     int fingerColumn_ = 0;  ///< least width of a finger column (numbers and header)
     void fitCaptions();
+    void fitSummary();
     void retranslate();
     void sizeVectorRows();
     void clear(const QString& reason);
