@@ -537,6 +537,26 @@
         <source>Place Contacts &amp;Automatically</source>
         <translation>Kontakte &amp;automatisch platzieren</translation>
     </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About TriGrasp</source>
+        <translation>&amp;Über TriGrasp</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>Über &amp;Qt</translation>
+    </message>
+    <message>
+        <source>About TriGrasp</source>
+        <translation>Über TriGrasp</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fingertip forces of three-fingered robot grasps: the grasp matrix and its internal forces, the manipulation force, the object&apos;s displacement, and the smallest squeeze that keeps every fingertip force inside its friction cone.&lt;/p&gt;&lt;p&gt;Method: Y. C. Park and G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Built with Qt %2, Eigen, NLopt, assimp and Bullet.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fingerspitzenkräfte dreifingriger Robotergriffe: die Griffmatrix und ihre inneren Kräfte, die Manipulationskraft, die Verschiebung des Objekts und die kleinste Klemmkraft, die jede Fingerspitzenkraft in ihrem Reibkegel hält.&lt;/p&gt;&lt;p&gt;Verfahren: Y. C. Park und G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Erstellt mit Qt %2, Eigen, NLopt, assimp und Bullet.&lt;/p&gt;</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>

@@ -537,6 +537,26 @@
         <source>Place Contacts &amp;Automatically</source>
         <translation>&amp;Colocar contactos automáticamente</translation>
     </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>Ay&amp;uda</translation>
+    </message>
+    <message>
+        <source>&amp;About TriGrasp</source>
+        <translation>&amp;Acerca de TriGrasp</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>Acerca de &amp;Qt</translation>
+    </message>
+    <message>
+        <source>About TriGrasp</source>
+        <translation>Acerca de TriGrasp</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fingertip forces of three-fingered robot grasps: the grasp matrix and its internal forces, the manipulation force, the object&apos;s displacement, and the smallest squeeze that keeps every fingertip force inside its friction cone.&lt;/p&gt;&lt;p&gt;Method: Y. C. Park and G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Built with Qt %2, Eigen, NLopt, assimp and Bullet.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fuerzas en las yemas de agarres robóticos de tres dedos: la matriz de agarre y sus fuerzas internas, la fuerza de manipulación, el desplazamiento del objeto y el menor apriete que mantiene cada fuerza dentro de su cono de fricción.&lt;/p&gt;&lt;p&gt;Método: Y. C. Park y G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Hecho con Qt %2, Eigen, NLopt, assimp y Bullet.&lt;/p&gt;</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>

@@ -537,6 +537,26 @@
         <source>Place Contacts &amp;Automatically</source>
         <translation>&amp;Placer les contacts automatiquement</translation>
     </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>Aid&amp;e</translation>
+    </message>
+    <message>
+        <source>&amp;About TriGrasp</source>
+        <translation>À &amp;propos de TriGrasp</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>À propos de &amp;Qt</translation>
+    </message>
+    <message>
+        <source>About TriGrasp</source>
+        <translation>À propos de TriGrasp</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fingertip forces of three-fingered robot grasps: the grasp matrix and its internal forces, the manipulation force, the object&apos;s displacement, and the smallest squeeze that keeps every fingertip force inside its friction cone.&lt;/p&gt;&lt;p&gt;Method: Y. C. Park and G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Built with Qt %2, Eigen, NLopt, assimp and Bullet.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Forces aux bouts des doigts des prises robotiques à trois doigts : la matrice de prise et ses forces internes, la force de manipulation, le déplacement de l’objet et le plus petit serrage qui garde chaque force dans son cône de frottement.&lt;/p&gt;&lt;p&gt;Méthode : Y. C. Park et G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Construit avec Qt %2, Eigen, NLopt, assimp et Bullet.&lt;/p&gt;</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>

@@ -537,6 +537,26 @@
         <source>Place Contacts &amp;Automatically</source>
         <translation>自动放置接触点(&amp;A)</translation>
     </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;About TriGrasp</source>
+        <translation>关于 TriGrasp(&amp;A)</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>关于 Qt(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>About TriGrasp</source>
+        <translation>关于 TriGrasp</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fingertip forces of three-fingered robot grasps: the grasp matrix and its internal forces, the manipulation force, the object&apos;s displacement, and the smallest squeeze that keeps every fingertip force inside its friction cone.&lt;/p&gt;&lt;p&gt;Method: Y. C. Park and G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Built with Qt %2, Eigen, NLopt, assimp and Bullet.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;三指机器人抓取的指尖力：抓取矩阵及其内力、操作力、物体位移，以及使每个指尖力保持在摩擦锥内的最小夹紧量。&lt;/p&gt;&lt;p&gt;方法：Y. C. Park and G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;基于 Qt %2、Eigen、NLopt、assimp 和 Bullet 构建。&lt;/p&gt;</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>

@@ -18,7 +18,8 @@ add_library(trigrasp_workbench STATIC
   HandLink.h HandLink.cpp
 )
 target_include_directories(trigrasp_workbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(trigrasp_workbench PRIVATE TRIGRASP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(trigrasp_workbench PRIVATE TRIGRASP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+                                                     TRIGRASP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(trigrasp_workbench
   PUBLIC trigrasp_panels trigrasp_handpanel trigrasp_viewport trigrasp_scene Qt6::Widgets
   PRIVATE trigrasp_options)

@@ -155,6 +155,10 @@ void MainWindow::buildMenus() {
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
     menuBar()->addMenu(Language::instance().createMenu(this));
+    QMenu* help = named(this, menuBar()->addMenu(QString()), [] { return tr("&Help"); });
+    help->setObjectName("helpMenu");
+    named(this, help->addAction(QString(), this, &MainWindow::showAbout), [] { return tr("&About TriGrasp"); });
+    named(this, help->addAction(QString(), qApp, &QApplication::aboutQt), [] { return tr("About &Qt"); });
 
     QToolBar* files = addToolBar(QString());
     files->setObjectName("fileToolBar");
@@ -306,6 +310,20 @@ bool MainWindow::maybeSave() {
     if (answer == QMessageBox::Save) return save();
     return answer == QMessageBox::Discard;
 }
+
+QString MainWindow::aboutText() {
+    return tr("<h3>TriGrasp %1</h3>"
+              "<p>Fingertip forces of three-fingered robot grasps: the grasp matrix and its internal "
+              "forces, the manipulation force, the object's displacement, and the smallest squeeze that "
+              "keeps every fingertip force inside its friction cone.</p>"
+              "<p>Method: Y. C. Park and G. P. Starr, \u201c" "Efficient fingertip force computation for object "
+              "manipulation using dexterous robot hand\u201d, <i>Computers &amp; Electrical Engineering</i> "
+              "16(1), 23\u2013" "34, 1990.</p>"
+              "<p>Built with Qt %2, Eigen, NLopt, assimp and Bullet.</p>")
+        .arg(QStringLiteral(TRIGRASP_VERSION), QString::fromLatin1(qVersion()));
+}
+
+void MainWindow::showAbout() { QMessageBox::about(this, tr("About TriGrasp"), aboutText()); }
 
 void MainWindow::offerRecovery() {
     if (!autosave_->hasRecovery()) return;

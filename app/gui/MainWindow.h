@@ -47,6 +47,9 @@ public:
     bool openScene(const QString& path);  ///< scene or mesh; a message box on failure
     /// Offers the autosaved work of a crashed session, if there is any.
     void offerRecovery();
+    /// Help > About: version, what it computes, the paper, the libraries.
+    static QString aboutText();
+    void showAbout();
 
     QUndoStack* undoStack() const { return stack_; }
     EditController* edits() const { return edits_; }

@@ -8,6 +8,7 @@ trigrasp_add_test(tst_workbench_window
   SOURCES tst_workbench_window.cpp
   LIBS trigrasp_workbench
   LABELS gui)
+target_compile_definitions(tst_workbench_window PRIVATE TRIGRASP_TEST_VERSION="${PROJECT_VERSION}")
 trigrasp_add_test(tst_step_vs_cli
   SOURCES tst_step_vs_cli.cpp
   LIBS trigrasp_panels

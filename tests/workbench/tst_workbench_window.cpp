@@ -239,6 +239,19 @@ private slots:
         QVERIFY(!app::isExampleScene(tmp_.filePath("default.trigrasp.json")));
     }
 
+    // Help > About says what the program is, its version and the paper.
+    void helpMenuHasAbout() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-help"));
+        auto* help = w.findChild<QMenu*>("helpMenu");
+        QVERIFY(help);
+        QCOMPARE(help->actions().size(), 2);
+        const QString about = app::MainWindow::aboutText();
+        QVERIFY2(about.contains(QStringLiteral(TRIGRASP_TEST_VERSION)) && about.contains("Park") &&
+                     about.contains("1990") && about.contains(QString::fromLatin1(qVersion())),
+                 qPrintable(about));
+    }
+
     // The status line keeps the solution when a menu's status tip passes
     // over it (it was cleared until the next solve).
     void statusLineSurvivesStatusTips() {

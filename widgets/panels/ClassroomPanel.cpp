@@ -171,6 +171,9 @@ void ClassroomPanel::resizeEvent(QResizeEvent* e) {
 QString ClassroomPanel::projectorStyleSheet() {
     return QStringLiteral(
         "QWidget { font-size: 22pt; background: #000000; color: #ffffff; }"
+        // disabled controls (Undo with nothing to undo) look disabled: they
+        // were as white as the enabled ones
+        "QWidget:disabled { color: #7a7a7a; }"
         "QTextBrowser, QListWidget, QTableWidget, QPlainTextEdit, QLineEdit { background: #000000; color: #ffff66; }"
         "QListWidget::item:selected, QTableWidget::item:selected { background: #ffff66; color: #000000; }"
         "QPushButton { border: 2px solid #ffffff; padding: 6px; }"
