@@ -105,9 +105,11 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     // Finite input can still overflow: |fm|^2 past the double range (forces
     // above about 1e154 N), or the scatter's determinant (lengths to the
     // sixth power) under or over it. A NaN there would have been dropped by
-    // the max that forms k and the step called feasible with k = 0.
-    if (!(allFinite(out.manipulationForce) & allFinite(out.c0) & allFinite(out.c1) & allFinite(out.c2) &
-          allFinite(out.marginsNewton) & std::isfinite(out.k))) {
+    // the max that forms k and the step called feasible with k = 0. c2 holds
+    // |fm|^2 and c0 |fg|^2 (c1 = fg.fm - ... stays below the larger of the
+    // two), the margins k fg: with those and k finite, so is every number of
+    // the step. (A non-finite fm gives a NaN c2.)
+    if (!(allFinite(out.c0) & allFinite(out.c2) & allFinite(out.marginsNewton) & std::isfinite(out.k))) {
         out = ForceSolution{};
         out.failure = StepFailure::OutOfRange;
         out.feasible = false;
