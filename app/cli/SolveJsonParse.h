@@ -39,7 +39,10 @@ inline QString printable(const QString& key) {
     QString out;
     for (const QChar c : key.left(40)) {
         if (c == '\n') out += "\\n";
-        else if (c.unicode() < 0x20 || c.unicode() == 0x7f)
+        // control characters, lone surrogates (a "\ud800" key) and the
+        // replacement character of invalid UTF-8 are shown as escapes, not
+        // as a "?" or raw bytes
+        else if (c.unicode() < 0x20 || c.unicode() == 0x7f || c.isSurrogate() || c.unicode() == 0xfffd)
             out += QString("\\u%1").arg(c.unicode(), 4, 16, QChar('0'));
         else out += c;
     }

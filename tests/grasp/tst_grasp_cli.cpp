@@ -307,6 +307,9 @@ private slots:
             // the same key written with an escape is still the same key
             {"repeated key, escaped", "\"safety_factor\": 0.9", "\"safety_factor\": 0.9, \"safety\\u005ffactor\": 0.9",
              "friction.safety_factor: expected each key once"},
+            // a key that is no text is shown as its escape (it was "?")
+            {"lone surrogate key", "\"mu0\"", "\"\\ud800\": 1, \"mu0\"",
+             "solve: friction.\\ud800: expected one of the keys"},
         };
         for (const Row& r : rows) QTest::newRow(r.name) << QByteArray(r.from) << QByteArray(r.to) << QByteArray(r.shown);
     }
