@@ -49,7 +49,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     scroll_->setWidget(inner);
     scroll_->setWidgetResizable(true);
     // Scrolled up and down only: the column is as wide as its form needs
-    // (fitWidth), so no field is ever half hidden behind a sideways scroll.
+    // (ColumnScroll), so no field is ever half hidden behind a sideways scroll.
     scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(0, 0, 0, 0);
@@ -59,13 +59,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
 
 void ParametersPanel::changeEvent(QEvent* e) {
     if (e->type() == QEvent::LanguageChange) retranslate();
-    if (e->type() == QEvent::FontChange || e->type() == QEvent::StyleChange) fitWidth();
     QWidget::changeEvent(e);
-}
-
-void ParametersPanel::fitWidth() {
-    if (QWidget* inner = scroll_->widget(); inner && inner->layout()) inner->layout()->invalidate();
-    scroll_->updateGeometry();
 }
 
 void ParametersPanel::retranslate() {
@@ -113,7 +107,6 @@ void ParametersPanel::retranslate() {
         {"fingers", tr("Finger capsules")},        {"gizmo", tr("Rotation gizmo")}};
     for (const auto& [key, label] : entries)
         if (QCheckBox* c = toggle(QString::fromLatin1(key))) c->setText(label);
-    fitWidth();
 }
 
 void ParametersPanel::setCaption(const QString& key, const QString& text) {

@@ -55,7 +55,6 @@ private:
     };
     NumberField* bind(QFormLayout* form, const QString& key, NumberField* field, Get get, Set set);
     void retranslate();
-    void fitWidth();
     void showPlaceholders();
     void setCaption(const QString& key, const QString& text);
     QWidget* frictionGroup();
