@@ -101,13 +101,12 @@ inline QJsonObject solveProblem(const Problem& problem) {
 }
 
 /// The same bytes as QJsonDocument(solveProblem(problem)).toJson(Indented),
-/// handed to sink(const QByteArray&) -> bool piece by piece, one step at a
-/// time: 200,000 steps took 2.4 GB held as one QJsonObject. Throws
-/// InputError (a bad spec) before the first piece; stops at the first piece
-/// the sink refuses and returns false.
+/// with TRACKER made from problem.spec, handed to sink(const QByteArray&) ->
+/// bool piece by piece, one step at a time: 200,000 steps took 2.4 GB held as
+/// one QJsonObject. Stops at the first piece the sink refuses and returns
+/// false.
 template <class Sink>
-bool writeSolution(const Problem& problem, Sink&& sink) {
-    const grasp::GraspTracker tracker(problem.spec);
+bool writeSolution(const Problem& problem, const grasp::GraspTracker& tracker, Sink&& sink) {
     QByteArray head = QJsonDocument(solutionHead(tracker)).toJson(QJsonDocument::Indented);
     // Keys are written sorted, so "steps" comes last: the text ends with its
     // empty array, "[\n    ]\n}\n", and the steps go in between.

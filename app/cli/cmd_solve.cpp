@@ -8,6 +8,7 @@
 #include <QJsonDocument>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 namespace trigrasp::cli {
 namespace {
@@ -38,7 +39,7 @@ bool readAll(const QString& path, QByteArray& out) {
 // /dev/null, a FIFO, a shell's /dev/fd/63) is written to, never replaced:
 // renaming over it would put a regular file in place of /dev/null. The
 // solution is written as it is computed, a step at a time.
-bool writeSolutionTo(const QString& path, const Problem& problem, QString& error) {
+bool writeSolutionTo(const QString& path, const Problem& problem, const grasp::GraspTracker& tracker, QString& error) {
     const QFileInfo info(path);
     std::unique_ptr<QFileDevice> out;
     if (path == "-" || (info.exists() && !info.isFile() && !info.isDir())) {
@@ -51,7 +52,8 @@ bool writeSolutionTo(const QString& path, const Problem& problem, QString& error
         if (!file->open(QIODevice::WriteOnly)) { error = file->errorString(); return false; }
         out = std::move(file);
     }
-    const bool written = writeSolution(problem, [&](const QByteArray& piece) { return out->write(piece) == piece.size(); });
+    const bool written =
+        writeSolution(problem, tracker, [&](const QByteArray& piece) { return out->write(piece) == piece.size(); });
     auto* save = qobject_cast<QSaveFile*>(out.get());
     const bool ok = written && (save ? save->commit() : out->flush());
     if (!ok) error = out->errorString();
@@ -80,16 +82,17 @@ int run(const QStringList& args) {
     QByteArray text;
     if (!readAll(input, text)) return badInput("--input: expected a readable file, got '" + input + "'");
     Problem problem;
+    std::optional<grasp::GraspTracker> tracker;
     try {
         problem = parseProblem(text);
         text.clear();
         text.squeeze();
-        const grasp::GraspTracker check(problem.spec);  // a bad spec is bad input, before any output
+        tracker.emplace(problem.spec);  // a bad spec is bad input, before any output
     } catch (const grasp::InputError& e) {
         return badInput(QString::fromStdString(e.what()));
     }
     QString error;
-    if (!writeSolutionTo(output, problem, error)) {
+    if (!writeSolutionTo(output, problem, *tracker, error)) {
         std::fprintf(stderr, "trigrasp-cli solve: --output: cannot write '%s': %s\n", qPrintable(output),
                      qPrintable(error));
         return kFailure;
