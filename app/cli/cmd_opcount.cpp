@@ -34,7 +34,7 @@ void printTable(const std::vector<grasp::StageCount>& rows) {
     std::printf("\nDivisions count as mul, subtractions/negations as add, abs as cmp; trig = sin, cos, atan.\n"
                 "total = manipulation + rotation (each figure the largest of the four cases) + grasping + internal\n"
                 "(the paper's worst path, bounded figure by figure). The force stages reuse the body vectors\n"
-                "u, v, w and their squares that every rotation row counts. The paper's 2 abs are in its cmp.\n"
+                "u, v, w and their squared lengths that every rotation row counts. The paper's 2 abs are in its cmp.\n"
                 "rotation_triad (data not rigid to round-off, or an axis near the contact plane) is beyond\n"
                 "the paper's four cases and not in total.\n");
 }

@@ -28,7 +28,6 @@ template <class S>
 struct DisplacementT {
     DisplacementCase kind = DisplacementCase::Translation;
     Tri<S> body{};                  ///< current u = r-q, v = p-q, w = p-r (shared with the force stages)
-    Tri<S> sq{};                    ///< their component squares (shared with the scatter of the manipulation force)
     S len2[3] = {0, 0, 0};          ///< |u|^2, |v|^2, |w|^2 (rigidity test and residual)
     M3<S> rotation = M3<S>::Identity();
     S qw = 1;                       ///< quaternion (qw, qv), unnormalised; qw >= 0 after rotationAxisT
@@ -180,10 +179,7 @@ void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>
     d.body[0] = tips[2] - tips[1];
     d.body[1] = tips[0] - tips[1];
     d.body[2] = tips[0] - tips[2];
-    for (int i = 0; i < 3; ++i) {
-        d.sq[i] = d.body[i].cwiseProduct(d.body[i]);
-        d.len2[i] = d.sq[i].x() + d.sq[i].y() + d.sq[i].z();
-    }
+    for (int i = 0; i < 3; ++i) d.len2[i] = d.body[i].squaredNorm();
     const V3<S>& u2 = d.body[0];
     const V3<S>& v2 = d.body[1];
     const V3<S> du = u2 - m.u0, dv = v2 - m.v0;

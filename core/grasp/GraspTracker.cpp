@@ -83,7 +83,7 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     // (the end of the forces' dependency chain) are still in flight. The
     // rotation axis comes before the margins, as the angle is the fourth lane
     // of their atan2.
-    manipulationForceT<double>(tipsNow, d.body, d.sq, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
+    manipulationForceT<double>(tipsNow, d.body, d.len2, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
     graspForceT(frame_, d.body, d.rotation, out.graspForce, out.normals);
     internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, out);
     resolveCriticalTie(out.kLowerBounds, out.criticalFinger);
@@ -103,8 +103,8 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
         return;
     }
     // Finite input can still overflow: |fm|^2 past the double range (forces
-    // above about 1e154 N), or the scatter's determinant (lengths to the
-    // sixth power) under or over it. A NaN there would have been dropped by
+    // above about 1e154 N), or |u x v|^2 (lengths to the fourth power) under
+    // or over it. A NaN there would have been dropped by
     // the max that forms k and the step called feasible with k = 0. c2 holds
     // |fm|^2 and c0 |fg|^2 (c1 = fg.fm - ... stays below the larger of the
     // two), the margins k fg: with those and k finite, so is every number of
@@ -143,7 +143,7 @@ std::string describeFailure(const ForceSolution& s, const GraspSpec& spec) {
         break;
     case StepFailure::OutOfRange:
         o << "out of the double range: the squares and products of this step's forces and lengths overflow or "
-             "underflow (forces above about 1e150 N, or lengths outside about 1e-50 to 1e50 m)";
+             "underflow (forces above about 1e150 N, or lengths outside about 1e-75 to 1e75 m)";
         break;
     case StepFailure::OverForceLimit: {
         const double limit = spec.maxForceNewton ? (*spec.maxForceNewton)[s.failingFinger - 1] : 0.0;

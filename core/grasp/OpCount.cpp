@@ -85,8 +85,8 @@ std::vector<StageCount> measureOperationCounts() {
     DisplacementT<C> d;
     displacementT(m, general, d);
     // The force stages reuse the body vectors u, v, w the displacement formed
-    // and their component squares (counted in every rotation row).
-    rows.push_back({"manipulation_force", count([&] { manipulationForceT(general, d.body, d.sq, f, mo, fm); }), {}});
+    // and their squared lengths (counted in every rotation row).
+    rows.push_back({"manipulation_force", count([&] { manipulationForceT(general, d.body, d.len2, f, mo, fm); }), {}});
     rows.push_back({"rotation_general", rotationCount(m, general, DisplacementCase::General), {}});
     rows.push_back({"rotation_translation",
                     rotationCount(m, moved(tracker, plane, 0, Vec3(0.01, 0.02, 0.03)), DisplacementCase::Translation), {}});

@@ -2,6 +2,7 @@
 // manipulation force against a dense pseudo-inverse, k against a search.
 #include "GraspTestUtil.h"
 #include "grasp/DiagnosticsT.h"
+#include "grasp/ManipulationForceT.h"
 #include "grasp/GraspModel.h"
 
 #include <Eigen/QR>
@@ -163,6 +164,45 @@ private slots:
             }
         }
         QVERIFY2(without > 20 && with > 20, qPrintable(QString("%1 without, %2 with").arg(without).arg(with)));
+    }
+
+    // In a thin contact triangle (height h, longest edge L) the manipulation
+    // force keeps eps L / h, as an SVD of W does: J' is inverted from the
+    // plane's normal u x v, not by its adjugate, whose determinant cancelled
+    // and lost eps (L/h)^2 (4.4e-6 relative at h/L = 3e-6). Against a long
+    // double pseudo-inverse of W (eps 1e-19).
+    void manipulationForceExactInThinTriangles() {
+        std::mt19937 g(71);
+        using LMat = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+        double worst = 0;
+        for (const double ratio : {1e-3, 1e-4, 1e-5, 3e-6, 1.5e-6}) {
+            for (int i = 0; i < 20; ++i) {
+                const double L = 0.1;
+                std::uniform_real_distribution<double> along(0.1, 0.9);
+                const Triple flat{Vec3(0, 0, 0), Vec3(along(g) * L, ratio * L, 0), Vec3(L, 0, 0)};
+                const Triple tips = moved(flat, randomRotation(g), Vec3(0.2, -0.1, 0.3));
+                const Wrench w = randomWrench(g);
+                Tri<double> body{tips[2] - tips[1], tips[0] - tips[1], tips[0] - tips[2]};
+                const double len2[3] = {body[0].squaredNorm(), body[1].squaredNorm(), body[2].squaredNorm()};
+                Tri<double> fm;
+                manipulationForceT<double>(tips, body, len2, w.head<3>(), w.tail<3>(), fm);
+                const LMat W = graspMatrix(tips).cast<long double>();
+                const Eigen::Matrix<long double, Eigen::Dynamic, 1> ref =
+                    W.completeOrthogonalDecomposition().pseudoInverse() * w.cast<long double>();
+                long double err = 0, size = 0;
+                for (int j = 0; j < 3; ++j)
+                    for (int c = 0; c < 3; ++c) {
+                        err += std::pow(fm[j][c] - ref(3 * j + c), 2);
+                        size += std::pow(ref(3 * j + c), 2);
+                    }
+                const double rel = double(std::sqrt(err / size));
+                worst = std::max(worst, rel * ratio);
+                // eps L/h: measured at most 2.0e-16 / ratio over these 100
+                // triangles; 2e-15 / ratio leaves a factor 10
+                QVERIFY2(rel <= 2e-15 / ratio, qPrintable(QString("h/L = %1: %2").arg(ratio).arg(rel)));
+            }
+        }
+        QVERIFY(worst > 0);  // the comparison sees round-off at all
     }
 
     void manipulationForceMatchesPseudoInverse() {
@@ -372,6 +412,41 @@ private slots:
             for (int j = 0; j < 3; ++j)
                 QVERIFY(s.finalForce[j].allFinite() && std::isfinite(s.marginsNewton[j]) && std::isfinite(s.kLowerBounds[j]));
             QVERIFY(std::isfinite(s.k));
+        }
+    }
+
+    // The same grasp from 1e-70 m to 1e70 m gives the same k: the method is
+    // scale free while |u x v|^2, a fourth power of the lengths, stays in the
+    // double range. (The adjugate's determinant, a sixth power, left it
+    // beyond about 1e+-50 m.)
+    void scaleFreeUntilTheDoubleRange() {
+        std::mt19937 g(83);
+        const Mat3 turn = randomRotation(g);
+        auto disc = [](double scale) {
+            GraspSpec s;
+            for (int j = 0; j < 3; ++j) {
+                const double a = 2 * M_PI * j / 3 + 0.3 * j * j;  // not symmetric
+                const Vec3 p(std::cos(a), std::sin(a), 0.1 * j);
+                s.contacts[j].position = 0.05 * scale * p;
+                s.contacts[j].normalInward = -Vec3(p.x(), p.y(), 0);
+            }
+            return s;
+        };
+        auto solve = [&](double scale, ForceSolution& s) {
+            const GraspTracker t(disc(scale));
+            QVERIFY(t.initial().feasible);
+            Wrench w;
+            w << Vec3(0.3, -0.2, 4.9), Vec3(0.01, 0.02, -0.01) * scale;  // moments scale with the lengths
+            t.update(moved(t.tipsInitial(), turn, Vec3(0.01, 0.02, 0.03) * scale), w, s);
+        };
+        ForceSolution unit;
+        solve(1.0, unit);
+        QVERIFY(unit.feasible && unit.k > 0);
+        for (double scale : {1e-70, 1e-30, 1e30, 1e70}) {
+            ForceSolution s;
+            solve(scale, s);
+            QVERIFY2(s.feasible && std::abs(s.k - unit.k) <= 1e-9 * unit.k,
+                     qPrintable(QString("scale %1: k %2 against %3").arg(scale).arg(s.k).arg(unit.k)));
         }
     }
 
