@@ -18,7 +18,7 @@
 // The adjugate's determinant cancelled to about eps L^2 on a smallest
 // eigenvalue of about h^2 (contact triangle of height h, longest edge L), so
 // fm lost eps (L/h)^2 (4.4e-6 at 2 area/L^2 = 3e-6); |c| is exact to
-// eps L/h, as an SVD of W is. 3 fewer multiplications, 6 fewer additions.
+// eps L/h, as an SVD of W is. 3 fewer multiplications, 7 fewer additions.
 // tr S = |u|^2 + |v|^2 + |w|^2 comes from the displacement stage.
 #pragma once
 
