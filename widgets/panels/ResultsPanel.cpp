@@ -87,7 +87,8 @@ void ResultsPanel::retranslate() {
     sizeVectorRows();  // the headers' widths follow the language
 }
 
-// Set once, and again when the font changes: ResizeToContents would lay out
+// The finger columns' least width and, through fitCaptions, the row heights:
+// set once and again when the font changes. ResizeToContents would lay out
 // the text of every cell on every frame of a drag (3 ms a frame measured).
 void ResultsPanel::sizeVectorRows() {
     const QFontMetrics fm = table_->fontMetrics();
