@@ -10,47 +10,53 @@ namespace trigrasp::app {
 EditController::EditController(widgets::GraspDocument* doc, QUndoStack* stack, QObject* parent)
     : QObject(parent), doc_(doc), stack_(stack) {}
 
-void EditController::record(const QString& text, const std::function<void()>& edit) {
+void EditController::record(EditLabel label, const std::function<void()>& edit) {
     DocumentSnapshot before = capture(*doc_);
     edit();
-    stack_->push(new SnapshotCommand(doc_, std::move(before), capture(*doc_), text));
+    stack_->push(new SnapshotCommand(doc_, std::move(before), capture(*doc_), std::move(label)));
     ++drag_;  // a later drag never merges across another edit
 }
 
-void EditController::applyScene(const scene::Scene& scene, const QString& text) {
-    record(text, [&] { doc_->setScene(scene); });
+void EditController::retranslate() {
+    // Every command on the stack is one of ours, made non-const by push().
+    for (int i = 0; i < stack_->count(); ++i)
+        const_cast<LabelledCommand*>(static_cast<const LabelledCommand*>(stack_->command(i)))->retranslate();
+}
+
+void EditController::applyScene(const scene::Scene& scene, const std::function<QString()>& label) {
+    record(label, [&] { doc_->setScene(scene); });
 }
 
 void EditController::placeContact(int finger, const grasp::Contact& c) {
-    record(tr("Place contact %1").arg(finger + 1), [&] { doc_->setContact(finger, c); });
+    record([finger] { return tr("Place contact %1").arg(finger + 1); }, [&] { doc_->setContact(finger, c); });
 }
 
 void EditController::clearContacts() {
-    record(tr("Clear contacts"), [&] { doc_->clearContacts(); });
+    record([] { return tr("Clear contacts"); }, [&] { doc_->clearContacts(); });
 }
 
 void EditController::resetPose() {
     const Eigen::Isometry3d before = doc_->worldFromObject();
     doc_->resetPose();
-    recordPose(before, tr("Reset object pose"), -1);
+    recordPose(before, [] { return tr("Reset object pose"); }, -1);
 }
 
 void EditController::translate(const Eigen::Vector3d& d) {
     const Eigen::Isometry3d before = doc_->worldFromObject();
     doc_->translate(d);
-    recordPose(before, tr("Move object"), drag_);
+    recordPose(before, [] { return tr("Move object"); }, drag_);
 }
 
 void EditController::rotate(const Eigen::Vector3d& axis, double angle) {
     const Eigen::Isometry3d before = doc_->worldFromObject();
     doc_->rotateAboutCentre(axis, angle);
-    recordPose(before, tr("Rotate object"), drag_);
+    recordPose(before, [] { return tr("Rotate object"); }, drag_);
 }
 
 void EditController::dragFinished() { ++drag_; }
 
-void EditController::recordPose(const Eigen::Isometry3d& before, const QString& text, int drag) {
-    stack_->push(new PoseCommand(doc_, before, doc_->worldFromObject(), drag, text));
+void EditController::recordPose(const Eigen::Isometry3d& before, EditLabel label, int drag) {
+    stack_->push(new PoseCommand(doc_, before, doc_->worldFromObject(), drag, std::move(label)));
 }
 
 }  // namespace trigrasp::app

@@ -3,6 +3,7 @@
 // command, closed by dragFinished()).
 #pragma once
 
+#include "UndoCommands.h"
 #include "grasp/GraspTypes.h"
 #include "scene/Scene.h"
 
@@ -24,11 +25,14 @@ public:
     EditController(widgets::GraspDocument* doc, QUndoStack* stack, QObject* parent = nullptr);
 
     QUndoStack* stack() const { return stack_; }
-    /// Runs EDIT on the document and records it as one undoable command.
-    void record(const QString& text, const std::function<void()>& edit);
+    /// Runs EDIT on the document and records it as one undoable command,
+    /// named by LABEL in the language of the moment.
+    void record(EditLabel label, const std::function<void()>& edit);
+    /// Names every command of the history again in the current language.
+    void retranslate();
 
 public slots:
-    void applyScene(const trigrasp::scene::Scene& scene, const QString& text);
+    void applyScene(const trigrasp::scene::Scene& scene, const std::function<QString()>& label);
     void placeContact(int finger, const trigrasp::grasp::Contact& contactObject);
     void clearContacts();
     void resetPose();
@@ -37,7 +41,7 @@ public slots:
     void dragFinished();
 
 private:
-    void recordPose(const Eigen::Isometry3d& before, const QString& text, int drag);
+    void recordPose(const Eigen::Isometry3d& before, EditLabel label, int drag);
 
     widgets::GraspDocument* doc_;
     QUndoStack* stack_;

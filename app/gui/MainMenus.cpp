@@ -110,6 +110,8 @@ void MainWindow::buildMenus() {
     const auto undoText = [this] { return stack_->undoText().isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(stack_->undoText()); };
     //: %1 names the edit to redo; it may be empty
     const auto redoText = [this] { return stack_->redoText().isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(stack_->redoText()); };
+    // The history first, so that the Undo and Redo texts below name its commands in the new language.
+    retranslator(this)->add([this] { edits_->retranslate(); });
     named(this, undo, undoText);
     named(this, redo, redoText);
     connect(stack_, &QUndoStack::indexChanged, undo, [undo, undoText] { undo->setText(undoText()); });
@@ -123,7 +125,7 @@ void MainWindow::buildMenus() {
     named(this, edit->addAction(QString(), this, [this] {
         bool ok = false;
         QString error;
-        edits_->record(tr("Place contacts automatically"), [&] { ok = document_->autoPlaceContacts(&error); });
+        edits_->record([] { return tr("Place contacts automatically"); }, [&] { ok = document_->autoPlaceContacts(&error); });
         if (!ok) statusBar()->showMessage(tr("Automatic placement failed: %1").arg(error));
     }), [] { return tr("Place Contacts &Automatically"); })
         ->setShortcut(Qt::CTRL | Qt::Key_K);

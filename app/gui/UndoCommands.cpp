@@ -17,8 +17,8 @@ void restore(widgets::GraspDocument& doc, const DocumentSnapshot& s) {
 }
 
 SnapshotCommand::SnapshotCommand(widgets::GraspDocument* doc, DocumentSnapshot before, DocumentSnapshot after,
-                                 const QString& text)
-    : QUndoCommand(text), doc_(doc), before_(std::move(before)), after_(std::move(after)) {}
+                                 EditLabel label)
+    : LabelledCommand(std::move(label)), doc_(doc), before_(std::move(before)), after_(std::move(after)) {}
 
 void SnapshotCommand::undo() { restore(*doc_, before_); }
 
@@ -31,8 +31,8 @@ void SnapshotCommand::redo() {
 }
 
 PoseCommand::PoseCommand(widgets::GraspDocument* doc, const Eigen::Isometry3d& before,
-                         const Eigen::Isometry3d& after, int drag, const QString& text)
-    : QUndoCommand(text), doc_(doc), before_(before), after_(after), drag_(drag) {}
+                         const Eigen::Isometry3d& after, int drag, EditLabel label)
+    : LabelledCommand(std::move(label)), doc_(doc), before_(before), after_(after), drag_(drag) {}
 
 void PoseCommand::undo() { doc_->setPose(before_); }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <QUndoCommand>
+#include <functional>
 
 namespace trigrasp::widgets {
 class GraspDocument;
@@ -25,11 +26,24 @@ DocumentSnapshot capture(const widgets::GraspDocument& doc);
 /// Brings the document to the snapshot through its public slots.
 void restore(widgets::GraspDocument& doc, const DocumentSnapshot& snapshot);
 
-/// Any edit: before and after snapshots. The edit is already applied when pushed.
-class SnapshotCommand : public QUndoCommand {
+/// A command's name in the current language ("Change μ0"): the undo
+/// history is named again on every language switch.
+using EditLabel = std::function<QString()>;
+
+/// A command whose text is its label in the current language.
+class LabelledCommand : public QUndoCommand {
 public:
-    SnapshotCommand(widgets::GraspDocument* doc, DocumentSnapshot before, DocumentSnapshot after,
-                    const QString& text);
+    explicit LabelledCommand(EditLabel label) : QUndoCommand(label()), label_(std::move(label)) {}
+    void retranslate() { setText(label_()); }
+
+private:
+    EditLabel label_;
+};
+
+/// Any edit: before and after snapshots. The edit is already applied when pushed.
+class SnapshotCommand : public LabelledCommand {
+public:
+    SnapshotCommand(widgets::GraspDocument* doc, DocumentSnapshot before, DocumentSnapshot after, EditLabel label);
     void undo() override;
     void redo() override;
 
@@ -40,10 +54,10 @@ private:
 };
 
 /// A pose change; consecutive commands of the same drag merge into one.
-class PoseCommand : public QUndoCommand {
+class PoseCommand : public LabelledCommand {
 public:
     PoseCommand(widgets::GraspDocument* doc, const Eigen::Isometry3d& before, const Eigen::Isometry3d& after,
-                int drag, const QString& text);
+                int drag, EditLabel label);
     void undo() override;
     void redo() override;
     int id() const override { return 1; }

@@ -1,6 +1,7 @@
 // The main window in German and in Chinese: menu titles, dock titles and the
 // panels' labels are translated, Qt's own strings too, numbers use the
 // language's locale, and switching at run time retranslates the open window.
+#include "EditController.h"
 #include "Language.h"
 #include "MainWindow.h"
 #include "document/GraspDocument.h"
@@ -273,6 +274,40 @@ private slots:
         QCOMPARE(doc->scene().externalWrench[2], 1.5);
         QVERIFY(fz->reason().isEmpty());
         QVERIFY2(doc->viewState().legend.version != legend, "the legend kept its German text and decimals");
+        w.undoStack()->setClean();
+    }
+
+    // The undo history is named in the language of the moment: after a
+    // switch from German to English, Edit > Undo said "Undo Fz (N) ändern".
+    void undoHistoryFollowsARunTimeSwitch() {
+        QVERIFY(Language::instance().choose(QStringLiteral("de")));
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-undo"));
+        w.show();
+        settle();
+        widgets::NumberField* fz = w.parameters()->field("wrench.2");
+        QVERIFY(fz);
+        fz->editor()->setText(QStringLiteral("1,5"));
+        emit fz->editor()->editingFinished();
+        settle();
+        w.edits()->translate(Eigen::Vector3d(0.01, 0, 0));
+        w.edits()->dragFinished();
+        QCOMPARE(w.undoStack()->count(), 2);
+        const QString germanFz = w.undoStack()->text(0);
+        QVERIFY2(germanFz.contains(QStringLiteral("Fz")) && germanFz != QStringLiteral("Change Fz (N)"),
+                 qPrintable(germanFz));
+        QVERIFY2(actionTexts(w, "editMenu").first() != QStringLiteral("&Undo Move object"),
+                 qPrintable(actionTexts(w, "editMenu").first()));
+
+        QVERIFY(Language::instance().choose(QStringLiteral("en")));
+        settle();
+        QCOMPARE(w.undoStack()->text(0), QStringLiteral("Change Fz (N)"));
+        QCOMPARE(w.undoStack()->text(1), QStringLiteral("Move object"));
+        QCOMPARE(actionTexts(w, "editMenu").first(), QStringLiteral("&Undo Move object"));
+        w.undoStack()->undo();
+        settle();
+        QCOMPARE(actionTexts(w, "editMenu").first(), QStringLiteral("&Undo Change Fz (N)"));
+        QCOMPARE(actionTexts(w, "editMenu").at(1), QStringLiteral("&Redo Move object"));
         w.undoStack()->setClean();
     }
 

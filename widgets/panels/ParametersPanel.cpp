@@ -9,6 +9,7 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPointer>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QVBoxLayout>
@@ -124,7 +125,10 @@ NumberField* ParametersPanel::bind(QFormLayout* form, const QString& key, Number
         scene::Scene next = scene_;
         set(next, v);
         scene_ = next;
-        emit sceneEdited(next, tr("Change %1").arg(caption->text()));
+        // The caption is retranslated with the panel; it lives as long as the window and its history.
+        emit sceneEdited(next, [caption = QPointer<QLabel>(caption)] {
+            return tr("Change %1").arg(caption ? caption->text() : QString());
+        });
     });
     return f;
 }
@@ -159,7 +163,7 @@ QWidget* ParametersPanel::objectGroup() {
         if (on) next.object.centerOfMassOverride = computed_.centerOfMass;  // from where it is now
         else next.object.centerOfMassOverride.reset();
         scene_ = next;
-        emit sceneEdited(next, tr("Change the centre of mass"));
+        emit sceneEdited(next, [] { return tr("Change the centre of mass"); });
     });
     const char* axes[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {

@@ -41,7 +41,8 @@ protected:
     void changeEvent(QEvent* e) override;
 
 signals:
-    void sceneEdited(const trigrasp::scene::Scene& scene, const QString& description);
+    /// DESCRIBE names the edit in the language of the moment ("Change μ0").
+    void sceneEdited(const trigrasp::scene::Scene& scene, const std::function<QString()>& describe);
     void viewOptionsEdited(const trigrasp::widgets::ViewOptions& options);
 
 private:
