@@ -35,9 +35,12 @@ std::string formatNumber(double v) {
 
 double triangleShape(const Triple& p) {
     const Vec3 a = p[1] - p[0], b = p[2] - p[0], c = p[2] - p[1];
-    const double longest = std::max({a.norm(), b.norm(), c.norm()});
+    const double longest = std::max({a.stableNorm(), b.stableNorm(), c.stableNorm()});
     if (!(longest > 0.0)) return 0.0;
-    return a.cross(b).norm() / (longest * longest);
+    // The edges scaled to the longest one first: no square or product under-
+    // or overflows at any scale a double holds (the area of an equilateral
+    // triangle 1e-80 m across came out as 0, so it was called collinear).
+    return (a / longest).cross(b / longest).norm();
 }
 
 void checkNonCollinear(const Triple& p, const char* field) {
@@ -49,6 +52,16 @@ void checkNonCollinear(const Triple& p, const char* field) {
         std::ostringstream s;
         s << field << ": expected three non-collinear, distinct points, got collinear or coincident ones"
           << " (2*area/longest_edge^2 = " << shape << ", needs > " << kMinTriangleShape << ")";
+        throw InputError(s.str());
+    }
+}
+
+void checkGraspSize(const Triple& p, const char* field) {
+    const double longest = std::max({(p[1] - p[0]).stableNorm(), (p[2] - p[0]).stableNorm(), (p[2] - p[1]).stableNorm()});
+    if (!(longest >= kMinGraspSize && longest <= kMaxGraspSize)) {
+        std::ostringstream s;
+        s << field << ": expected points between " << kMinGraspSize << " and " << kMaxGraspSize
+          << " m apart, got a longest distance of " << longest << " m";
         throw InputError(s.str());
     }
 }
@@ -73,6 +86,7 @@ Triple validatedNormals(const GraspSpec& spec) {
         normals[j] = unitNormal(spec.contacts[j].normalInward, base + ".normal");
     }
     checkNonCollinear(contactPositions(spec), "contacts");
+    checkGraspSize(contactPositions(spec), "contacts");
     return normals;
 }
 

@@ -25,6 +25,16 @@ inline constexpr double kMinTriangleShape = 1e-6;
 /// points are collinear or coincident (dimensionless test on the triangle).
 void checkNonCollinear(const Triple& points, const char* field);
 
+/// The contacts' longest distance lies in this range (metres): the squares
+/// and products of lengths in the per-frame path (lengths to the fourth
+/// power) stay inside the double range, and the pipeline is tested at both
+/// ends (tst_grasp_tracker::scaleFreeUntilTheDoubleRange).
+inline constexpr double kMinGraspSize = 1e-70, kMaxGraspSize = 1e70;
+
+/// Throws InputError("<field>: expected points between ...") when the
+/// longest distance of the points is outside [kMinGraspSize, kMaxGraspSize].
+void checkGraspSize(const Triple& points, const char* field);
+
 /// Twice the triangle area over the squared longest edge: 0 for collinear,
 /// sqrt(3)/2 for equilateral points. Scale free.
 double triangleShape(const Triple& points);

@@ -83,6 +83,32 @@ private slots:
         }
     }
 
+    // The shape test scales the edges first: an equilateral triangle 1e-80 m
+    // across had an area of 0 (its squared cross product underflowed) and
+    // was called collinear. Out of the pipeline's range, the contacts are
+    // refused for their size, with the range.
+    void shapeAtEveryScaleAndSizeRange() {
+        const double unit = triangleShape(contactPositions(disc()));
+        QVERIFY(std::abs(unit - std::sqrt(3.0) / 2) <= 1e-15);
+        // The scaled coordinates are rounded anew (eps/2 each) and the shape
+        // takes a few more roundings: a few eps of the unit shape, not more.
+        const double eps = std::numeric_limits<double>::epsilon();
+        for (double scale : {1e-300, 1e-150, 1e-80, 1e80, 1e150, 1e300}) {
+            const double shape = triangleShape(contactPositions(disc(scale)));
+            QVERIFY2(std::abs(shape - unit) <= 8 * eps * unit,
+                     qPrintable(QString("scale %1: off by %2").arg(scale).arg(shape - unit)));
+        }
+        for (double scale : {1e-80, 1e80}) {
+            const QString msg = errorOf(disc(scale));
+            QVERIFY2(msg.startsWith("contacts: expected points between 1e-70 and 1e+70 m apart, got a longest distance of "),
+                     qPrintable(msg));
+            QVERIFY2(!msg.contains("collinear"), qPrintable(msg));
+        }
+        // Inside the range by a factor of two at both ends (the disc is 0.0866 * scale across).
+        QVERIFY(errorOf(disc(2e-70 / 0.0866)).isEmpty());
+        QVERIFY(errorOf(disc(0.5e70 / 0.0866)).isEmpty());
+    }
+
     void nullBasisSpansTheNullSpaceOfW() {
         std::mt19937 g(1);
         for (int i = 0; i < 50; ++i) {

@@ -442,7 +442,12 @@ private slots:
         ForceSolution unit;
         solve(1.0, unit);
         QVERIFY(unit.feasible && unit.k > 0);
-        for (double scale : {1e-70, 1e-30, 1e30, 1e70}) {
+        // The disc's longest distance is about 0.1 * scale: from the smallest
+        // grasp the contacts may be to the largest (kMinGraspSize, kMaxGraspSize).
+        const Triple unitTips = contactPositions(disc(1.0));
+        const double across = std::max({(unitTips[1] - unitTips[0]).norm(), (unitTips[2] - unitTips[0]).norm(),
+                                        (unitTips[2] - unitTips[1]).norm()});
+        for (double scale : {1.000001 * kMinGraspSize / across, 1e-30, 1e30, 0.999999 * kMaxGraspSize / across}) {
             ForceSolution s;
             solve(scale, s);
             QVERIFY2(s.feasible && std::abs(s.k - unit.k) <= 1e-9 * unit.k,
