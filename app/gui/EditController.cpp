@@ -12,7 +12,15 @@ EditController::EditController(widgets::GraspDocument* doc, QUndoStack* stack, Q
 
 void EditController::record(EditLabel label, const std::function<void()>& edit) {
     DocumentSnapshot before = capture(*doc_);
-    edit();
+    try {
+        edit();
+    } catch (const std::exception& e) {
+        // An edit the document refuses: no exception leaves a slot (it would
+        // end the program), and the document goes back to where it was.
+        restore(*doc_, before);
+        emit editRefused(tr("%1 was not applied: %2").arg(label(), QString::fromStdString(e.what())));
+        return;
+    }
     stack_->push(new SnapshotCommand(doc_, std::move(before), capture(*doc_), std::move(label)));
     ++drag_;  // a later drag never merges across another edit
 }

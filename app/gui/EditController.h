@@ -26,10 +26,15 @@ public:
 
     QUndoStack* stack() const { return stack_; }
     /// Runs EDIT on the document and records it as one undoable command,
-    /// named by LABEL in the language of the moment.
+    /// named by LABEL in the language of the moment. An edit that throws is
+    /// undone and reported by editRefused, not recorded.
     void record(EditLabel label, const std::function<void()>& edit);
     /// Names every command of the history again in the current language.
     void retranslate();
+
+signals:
+    /// An edit was refused and undone; REASON says which and why.
+    void editRefused(const QString& reason);
 
 public slots:
     void applyScene(const trigrasp::scene::Scene& scene, const std::function<QString()>& label);

@@ -142,6 +142,10 @@ void MainWindow::connectDocument() {
         viewport_->frameAll();
     });
     connect(parameters_, &widgets::ParametersPanel::sceneEdited, edits_, &EditController::applyScene);
+    connect(edits_, &EditController::editRefused, this, [this](const QString& reason) {
+        showParameters();  // the panels show the document as it stayed
+        statusBar()->showMessage(reason, 10000);
+    });
     connect(parameters_, &widgets::ParametersPanel::viewOptionsEdited, document_, &GraspDocument::setViewOptions);
     connect(classroom_, &widgets::ClassroomPanel::highlightRequested, this, [this](const widgets::ViewOptions& o) {
         widgets::ViewOptions merged = document_->viewState().options;

@@ -177,6 +177,60 @@ private slots:
         QCOMPARE(doc_->scene().object.massKg.value_or(0), 1.2);
     }
 
+    // A capsule no longer than its two end caps (length < 2 radius) ended the
+    // program: the collision world threw from inside the edit's slot. The
+    // fields refuse it against the other field's value, and the document
+    // refuses it too, unchanged.
+    void capsuleShorterThanItsCapsIsRefused() {
+        widgets::ParametersPanel panel;
+        panel.showScene(doc_->scene());
+        const double radius = doc_->scene().fingers[0].capsuleRadius, length = doc_->scene().fingers[0].capsuleLength;
+        QVERIFY(length > 4 * radius);  // room on both sides for the edits below
+        int edits = 0;
+        connect(&panel, &widgets::ParametersPanel::sceneEdited, this, [&] { ++edits; });
+        commit(panel, "finger1.radius", num(0.6 * length, 4));
+        QCOMPARE(edits, 0);
+        QVERIFY2(panel.field("finger1.radius")->reason().contains(QLocale().toString(length / 2)),
+                 qPrintable(panel.field("finger1.radius")->reason()));
+        commit(panel, "finger2.length", num(1.5 * radius, 4));
+        QCOMPARE(edits, 0);
+        QVERIFY2(panel.field("finger2.length")->reason().contains(QLocale().toString(2 * radius)),
+                 qPrintable(panel.field("finger2.length")->reason()));
+        // Exactly at the limit, and a longer capsule, are taken.
+        commit(panel, "finger1.radius", num(length / 2, 4));
+        QCOMPARE(edits, 1);
+        commit(panel, "finger2.length", num(2 * radius, 4));
+        QCOMPARE(edits, 2);
+
+        scene::Scene bad = doc_->scene();
+        bad.fingers[2].capsuleRadius = 0.6 * bad.fingers[2].capsuleLength;
+        const scene::Scene before = doc_->scene();
+        const double k = doc_->solution().k;
+        QVERIFY_THROWS_EXCEPTION(std::exception, doc_->setScene(bad));
+        QCOMPARE(doc_->scene().fingers[2].capsuleRadius, before.fingers[2].capsuleRadius);
+        QCOMPARE(doc_->solution().k, k);
+        const Eigen::Vector3d centre = doc_->worldFromObject() * doc_->centreOfMassObject();
+        QVERIFY(doc_->pickSurface(centre + Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1)).has_value());
+    }
+
+    // Enter in a field whose text is as shown keeps the exact value: the
+    // shown text is rounded (0.41234567 kg shows 0,4123), and reading it
+    // back replaced the mass and added an undo step.
+    void enterOnTheShownTextKeepsTheValue() {
+        scene::Scene s = doc_->scene();
+        s.object.massKg = 0.41234567;
+        widgets::ParametersPanel panel;
+        panel.showScene(s);
+        QCOMPARE(panel.field("mass")->editor()->text(), num(0.4123, 4));
+        int edits = 0;
+        connect(&panel, &widgets::ParametersPanel::sceneEdited, this, [&] { ++edits; });
+        emit panel.field("mass")->editor()->editingFinished();
+        QCOMPARE(edits, 0);
+        QCOMPARE(*panel.field("mass")->value(), 0.41234567);
+        commit(panel, "mass", num(0.5, 4));  // a real change still goes through
+        QCOMPARE(edits, 1);
+    }
+
     void outOfRangeIsRefusedWithTheReason() {
         widgets::ParametersPanel panel;
         panel.showScene(doc_->scene());

@@ -20,6 +20,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
+#include <QStatusBar>
 #include <QStatusTipEvent>
 #include <QScrollArea>
 #include <QSettings>
@@ -254,6 +255,33 @@ private slots:
 
     // The status line keeps the solution when a menu's status tip passes
     // over it (it was cleared until the next solve).
+    // An edit the document refuses (it throws) is undone, not recorded, and
+    // said in the status bar; an exception out of the edit's slot ended the
+    // program.
+    void refusedEditIsUndoneAndSaid() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-refused"));
+        w.show();
+        w.edits()->translate({0.01, 0, 0});
+        w.edits()->dragFinished();
+        const Fingerprint before = print(*doc);
+        const int count = w.undoStack()->count();
+        QString said;
+        connect(w.edits(), &app::EditController::editRefused, this, [&](const QString& r) { said = r; });
+        w.edits()->record([] { return QStringLiteral("Shorten finger 1"); }, [&] {
+            doc->translate({0, 0.02, 0});  // a first part that did go through
+            scene::Scene s = doc->scene();
+            s.fingers[0].capsuleLength = s.fingers[0].capsuleRadius;
+            doc->setScene(s);
+        });
+        QCOMPARE(w.undoStack()->count(), count);
+        QVERIFY(print(*doc) == before);
+        QVERIFY2(said.startsWith(QStringLiteral("Shorten finger 1 was not applied: ")) && said.contains("capsule"),
+                 qPrintable(said));
+        QCOMPARE(w.statusBar()->currentMessage(), said);
+        w.undoStack()->setClean();
+    }
+
     void statusLineSurvivesStatusTips() {
         auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-status"));

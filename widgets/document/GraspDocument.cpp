@@ -59,25 +59,32 @@ bool GraspDocument::loadMesh(const QString& path, QString* error) {
 }
 
 void GraspDocument::setScene(const scene::Scene& s, scene::MeshPtr mesh, const QString& path) {
+    rebuildSceneServices(s, mesh);  // may throw: then nothing has changed
     scene_ = s;
     mesh_ = std::move(mesh);
     path_ = path;
     placed_ = 3;
     worldFromObject_ = scene_.object.worldFromObject;
-    rebuildSceneServices();
     rebuildTracker();
     emit sceneReplaced();
 }
 
-void GraspDocument::rebuildSceneServices() {
+void GraspDocument::rebuildSceneServices(const scene::Scene& s, const scene::MeshPtr& mesh) {
+    // Built first and swapped in after: a scene the collision world refuses
+    // (it throws) leaves the document as it was.
+    std::unique_ptr<scene::RayPicker> picker;
+    std::unique_ptr<scene::CollisionWorld> world;
+    scene::MassProperties mass;
+    if (mesh) {
+        auto bullet = std::make_shared<const scene::BulletMesh>(mesh);
+        picker = std::make_unique<scene::RayPicker>(bullet);
+        world = std::make_unique<scene::CollisionWorld>(bullet, s.environment, s.fingers);
+        mass = scene::computeMassProperties(*mesh);
+    }
+    massProperties_ = mass;
     collisions_ = &noCollisions_;
-    collisionWorld_.reset();
-    picker_.reset();
-    massProperties_ = mesh_ ? scene::computeMassProperties(*mesh_) : scene::MassProperties{};
-    if (!mesh_) return;
-    auto bullet = std::make_shared<const scene::BulletMesh>(mesh_);
-    picker_ = std::make_unique<scene::RayPicker>(bullet);
-    collisionWorld_ = std::make_unique<scene::CollisionWorld>(bullet, scene_.environment, scene_.fingers);
+    picker_ = std::move(picker);
+    collisionWorld_ = std::move(world);
 }
 
 void GraspDocument::setScene(const scene::Scene& s) {
@@ -89,9 +96,9 @@ void GraspDocument::setScene(const scene::Scene& s) {
     for (int i = 0; i < 3; ++i)
         fingersChanged |= s.fingers[i].capsuleRadius != scene_.fingers[i].capsuleRadius ||
                           s.fingers[i].capsuleLength != scene_.fingers[i].capsuleLength;
+    if (worldChanged || fingersChanged) rebuildSceneServices(s, mesh_);  // may throw: then nothing has changed
     scene_ = s;
     if (poseChanged) worldFromObject_ = scene_.object.worldFromObject;
-    if (worldChanged || fingersChanged) rebuildSceneServices();
     rebuildTracker();
 }
 

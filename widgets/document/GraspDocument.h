@@ -46,6 +46,8 @@ public:
     /// (units guessed from its size) and three contacts placed automatically.
     bool loadMesh(const QString& path, QString* error);
     /// Takes a scene whose mesh is already loaded (worker-thread loads end here).
+    /// Throws std::exception for a scene the collision world refuses (a
+    /// capsule shorter than its two caps); the document is then unchanged.
     void setScene(const scene::Scene& scene, scene::MeshPtr mesh, const QString& path);
 
     const scene::Scene& scene() const { return scene_; }
@@ -92,7 +94,9 @@ public slots:
     std::optional<grasp::Contact> pickSurface(const Eigen::Vector3d& originWorld,
                                               const Eigen::Vector3d& directionWorld) const;
     void setFriction(const grasp::Friction& friction);
-    void setScene(const scene::Scene& scene);  ///< parameter edits: same mesh, new settings
+    /// Parameter edits: same mesh, new settings. Throws as the other setScene,
+    /// leaving the document unchanged.
+    void setScene(const scene::Scene& scene);
     void setViewOptions(const ViewOptions& options);
     void setViewSize(QSize size);
     /// Redraws the view's legend and banner in the current language and
@@ -111,7 +115,7 @@ signals:
 
 private:
     void rebuildTracker();
-    void rebuildSceneServices();
+    void rebuildSceneServices(const scene::Scene& s, const scene::MeshPtr& mesh);
     void recompute();
     void refreshView();
     void refreshOverlay();

@@ -101,6 +101,13 @@ void NumberField::setValue(std::optional<double> value) {
 QString NumberField::reason() const { return reason_->text(); }
 
 void NumberField::commit() {
+    if (edit_->text() == shown_) {
+        // Enter on the text as shown: nothing changed, and the value keeps
+        // its digits (the shown text is rounded: 0.41234567 kg shows 0.4123).
+        reason_->clear();
+        reason_->hide();
+        return;
+    }
     const QString text = edit_->text().trimmed();
     QString why;
     std::optional<double> parsed;

@@ -9,12 +9,19 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPointer>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QVBoxLayout>
 
 namespace trigrasp::widgets {
+namespace {
+
+/// A number in the user's locale with all its digits ("0.04001", not "0.0400").
+QString shortest(double v) { return QLocale().toString(v, 'g', QLocale::FloatingPointShortest); }
+
+}  // namespace
 
 // The column's least width is its form's, read when asked: the form's hint
 // follows its fields' current fonts (a width set at a font change kept the
@@ -202,10 +209,31 @@ QWidget* ParametersPanel::fingersGroup() {
         bind(form, k + "maxForce", new NumberField(NumberField::positive(), 2, true),
              [j](const scene::Scene& s) { return s.fingers[j].maxForceNewton; },
              [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].maxForceNewton = v; });
-        bind(form, k + "radius", new NumberField(NumberField::positive(), 4, false),
+        // A capsule is at least as long as its two end caps (length >= 2 radius),
+        // checked against the other field's committed value.
+        const NumberField::Rule positive = NumberField::positive();
+        bind(form, k + "radius",
+             new NumberField(
+                 [this, j, positive](double v) {
+                     if (QString why = positive(v); !why.isEmpty()) return why;
+                     const double length = scene_.fingers[j].capsuleLength;
+                     return 2 * v <= length ? QString()
+                                            : tr("must be at most half the capsule length (%1 m), got %2")
+                                                  .arg(shortest(length / 2), shortest(v));
+                 },
+                 4, false),
              [j](const scene::Scene& s) { return std::optional(s.fingers[j].capsuleRadius); },
              [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].capsuleRadius = *v; });
-        bind(form, k + "length", new NumberField(NumberField::positive(), 4, false),
+        bind(form, k + "length",
+             new NumberField(
+                 [this, j, positive](double v) {
+                     if (QString why = positive(v); !why.isEmpty()) return why;
+                     const double radius = scene_.fingers[j].capsuleRadius;
+                     return v >= 2 * radius ? QString()
+                                            : tr("must be at least twice the capsule radius (%1 m), got %2")
+                                                  .arg(shortest(2 * radius), shortest(v));
+                 },
+                 4, false),
              [j](const scene::Scene& s) { return std::optional(s.fingers[j].capsuleLength); },
              [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].capsuleLength = *v; });
     }
