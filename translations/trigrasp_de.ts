@@ -237,6 +237,10 @@
         <source>Rotate object</source>
         <translation>Objekt drehen</translation>
     </message>
+    <message>
+        <source>%1 was not applied: %2</source>
+        <translation>%1 wurde nicht übernommen: %2</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::Language</name>
@@ -1360,6 +1364,14 @@
         <source>Applied besides the force that holds the weight, in the world frame.</source>
         <extracomment>below the extra-wrench title: what the wrench is and its frame</extracomment>
         <translation>Wirkt zusätzlich zur Kraft, die das Gewicht hält, im Weltkoordinatensystem.</translation>
+    </message>
+    <message>
+        <source>must be at most half the capsule length (%1 m), got %2</source>
+        <translation>darf höchstens die halbe Kapsellänge (%1 m) betragen, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>must be at least twice the capsule radius (%1 m), got %2</source>
+        <translation>muss mindestens der doppelte Kapselradius (%1 m) sein, erhalten: %2</translation>
     </message>
 </context>
 <context>

@@ -237,6 +237,10 @@
         <source>Rotate object</source>
         <translation>Girar el objeto</translation>
     </message>
+    <message>
+        <source>%1 was not applied: %2</source>
+        <translation>%1 no se aplicó: %2</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::Language</name>
@@ -1360,6 +1364,14 @@
         <source>Applied besides the force that holds the weight, in the world frame.</source>
         <extracomment>below the extra-wrench title: what the wrench is and its frame</extracomment>
         <translation>Se aplica además de la fuerza que sostiene el peso, en el sistema de referencia del mundo.</translation>
+    </message>
+    <message>
+        <source>must be at most half the capsule length (%1 m), got %2</source>
+        <translation>debe ser como máximo la mitad de la longitud de la cápsula (%1 m); se recibió %2</translation>
+    </message>
+    <message>
+        <source>must be at least twice the capsule radius (%1 m), got %2</source>
+        <translation>debe ser al menos el doble del radio de la cápsula (%1 m); se recibió %2</translation>
     </message>
 </context>
 <context>

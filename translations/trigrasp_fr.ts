@@ -237,6 +237,10 @@
         <source>Rotate object</source>
         <translation>Tourner l’objet</translation>
     </message>
+    <message>
+        <source>%1 was not applied: %2</source>
+        <translation>%1 n’a pas été appliqué : %2</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::Language</name>
@@ -1360,6 +1364,14 @@
         <source>Applied besides the force that holds the weight, in the world frame.</source>
         <extracomment>below the extra-wrench title: what the wrench is and its frame</extracomment>
         <translation>Appliqué en plus de la force qui porte le poids, dans le repère du monde.</translation>
+    </message>
+    <message>
+        <source>must be at most half the capsule length (%1 m), got %2</source>
+        <translation>doit valoir au plus la moitié de la longueur de la capsule (%1 m), reçu %2</translation>
+    </message>
+    <message>
+        <source>must be at least twice the capsule radius (%1 m), got %2</source>
+        <translation>doit valoir au moins deux fois le rayon de la capsule (%1 m), reçu %2</translation>
     </message>
 </context>
 <context>

@@ -237,6 +237,10 @@
         <source>Rotate object</source>
         <translation>旋转物体</translation>
     </message>
+    <message>
+        <source>%1 was not applied: %2</source>
+        <translation>%1 未应用：%2</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::Language</name>
@@ -1359,6 +1363,14 @@
         <source>Applied besides the force that holds the weight, in the world frame.</source>
         <extracomment>below the extra-wrench title: what the wrench is and its frame</extracomment>
         <translation>在承托重力的力之外施加，以世界坐标系表示。</translation>
+    </message>
+    <message>
+        <source>must be at most half the capsule length (%1 m), got %2</source>
+        <translation>不得超过胶囊长度的一半（%1 m），实际为 %2</translation>
+    </message>
+    <message>
+        <source>must be at least twice the capsule radius (%1 m), got %2</source>
+        <translation>至少应为胶囊半径的两倍（%1 m），实际为 %2</translation>
     </message>
 </context>
 <context>

@@ -73,8 +73,12 @@ std::optional<PickHit> RayPicker::pick(const Eigen::Vector3d& origin, const Eige
     const auto& tri = m.triangles[hit.triangle];
     Eigen::Vector3d outward = m.faceNormal(hit.triangle);
     if (mode == NormalMode::Smooth) {
-        const Eigen::Vector3d s = (1 - u - v) * m.vertexNormals[tri[0]] + u * m.vertexNormals[tri[1]] +
-                                  v * m.vertexNormals[tri[2]];
+        // Each corner's normal as the view shades it: smoothed, or the face
+        // normal at a crease (a click on a box face gives that face's normal,
+        // not a blend of the diagonal corner normals).
+        const double weight[3] = {1 - u - v, u, v};
+        Eigen::Vector3d s = Eigen::Vector3d::Zero();
+        for (int c = 0; c < 3; ++c) s += weight[c] * (m.smoothAt(outward, tri[c]) ? m.vertexNormals[tri[c]] : outward);
         if (s.norm() > 1e-9) outward = s.normalized();
     }
     hit.normalInward = -outward;

@@ -78,6 +78,38 @@ private slots:
         QVERIFY(std::abs(flat->position.norm() - 0.04) < 0.04 * (1 - std::cos(7.5 * std::numbers::pi / 180)));
     }
 
+    // Smooth normals keep the creases the view shades: a click on a box face
+    // gives that face's normal. Blending the box's diagonal corner normals
+    // gave (-0.40, -0.57, -0.72) for the top face, 44 degrees off. On a can,
+    // the side stays smooth and its flat caps stay flat.
+    void smoothNormalsKeepCreases() {
+        const RayPicker box(bulletOf(t::box({0.06, 0.05, 0.10})));
+        for (const Eigen::Vector3d& at : {Eigen::Vector3d(0.01, 0.01, 0.2), Eigen::Vector3d(-0.02, 0.015, 0.2),
+                                          Eigen::Vector3d(0.029, -0.024, 0.2)}) {
+            const auto hit = box.pick(at, {0, 0, -1}, NormalMode::Smooth);
+            QVERIFY(hit);
+            QVERIFY2((hit->normalInward - Eigen::Vector3d(0, 0, -1)).norm() < 1e-15,
+                     qPrintable(QString("%1 %2 %3").arg(hit->normalInward.x()).arg(hit->normalInward.y()).arg(hit->normalInward.z())));
+        }
+        const RayPicker can(bulletOf(t::cylinder(0.035, 0.12, 64)));
+        const auto top = can.pick({0.01, 0.02, 0.3}, {0, 0, -1}, NormalMode::Smooth);
+        QVERIFY(top);
+        QVERIFY((top->normalInward - Eigen::Vector3d(0, 0, -1)).norm() < 1e-15);
+        // On the side, a fifth of a 5.6-degree facet from a vertex: the flat
+        // normal is 1.7 degrees off the radial direction there, the smooth
+        // one much closer (the vertex normals lean a little to the caps).
+        const double at = 0.2 * 2 * std::numbers::pi / 64;
+        const Eigen::Vector3d radial(std::cos(at), std::sin(at), 0);
+        const Eigen::Vector3d from = 0.2 * radial + Eigen::Vector3d(0, 0, 0.06);
+        const auto side = can.pick(from, -radial, NormalMode::Smooth), flat = can.pick(from, -radial);
+        QVERIFY(side && flat);
+        const auto degreesOff = [&](const Eigen::Vector3d& n) {
+            return std::acos(std::min(1.0, -n.dot(radial))) * 180 / std::numbers::pi;
+        };
+        QVERIFY2(degreesOff(flat->normalInward) > 1.6, QByteArray::number(degreesOff(flat->normalInward)));
+        QVERIFY2(degreesOff(side->normalInward) < 0.05, QByteArray::number(degreesOff(side->normalInward)));
+    }
+
     void autoPlacementIsAFeasibleGrasp() {
         const auto mesh = bulletOf(t::cylinder(0.035, 0.12, 64));
         const RayPicker picker(mesh);

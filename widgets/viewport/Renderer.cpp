@@ -230,12 +230,12 @@ void Renderer::uploadMesh(const scene::MeshPtr& mesh) {
     uploadedMesh_ = mesh.get();
     meshCulled_ = mesh && mesh->watertight;
     if (!mesh) return;
-    // Smooth shading with creases: a corner takes the smoothed vertex normal
-    // unless it leaves the face normal by more than 40 degrees (the rim of a
-    // can, the edges of a box), then the face normal. Smooth corners share
-    // the mesh vertex, so the vertex shader runs about once per vertex, not
-    // three times per triangle; creased corners get a vertex of their own.
-    constexpr float kCreaseCos = 0.766f;
+    // Smooth shading with creases (TriangleMesh::smoothAt): a corner takes
+    // the smoothed vertex normal unless it leaves the face normal by more
+    // than 40 degrees (the rim of a can, the edges of a box), then the face
+    // normal. Smooth corners share the mesh vertex, so the vertex shader runs
+    // about once per vertex, not three times per triangle; creased corners
+    // get a vertex of their own.
     constexpr unsigned kUnused = ~0u;
     std::vector<float> v;
     v.reserve(mesh->vertices.size() * 6 + mesh->triangles.size() * 3);
@@ -253,7 +253,7 @@ void Renderer::uploadMesh(const scene::MeshPtr& mesh) {
         for (int c = 0; c < 3; ++c) {
             const std::uint32_t vi = tri[c];
             const Eigen::Vector3d& smooth = mesh->vertexNormals[vi];
-            if (smooth.dot(face) >= kCreaseCos) {
+            if (mesh->smoothAt(face, vi)) {
                 if (shared[vi] == kUnused) shared[vi] = push(mesh->vertices[vi], smooth);
                 idx[3 * t + c] = shared[vi];
             } else {
