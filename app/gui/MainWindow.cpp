@@ -172,7 +172,12 @@ void MainWindow::connectViewport() {
             [this](QVector3D axis, float angle) { edits_->rotate(toEigen(axis), angle); });
     connect(viewport_, &Viewport::dragFinished, edits_, &EditController::dragFinished);
     connect(viewport_, &Viewport::surfaceClicked, this, [this](QVector3D o, QVector3D d) {
-        pickContact(o, d, nextContact_);
+        // Until the grasp has its three contacts a click places the first
+        // missing one (after Clear Contacts: 1, 2, 3); then clicks replace
+        // them in turn.
+        const int placed = document_->placedContacts();
+        const int finger = placed < 3 ? placed : nextContact_;
+        if (pickContact(o, d, finger)) nextContact_ = (finger + 1) % 3;
     });
     connect(viewport_, &Viewport::contactDragged, this,
             [this](int finger, QVector3D o, QVector3D d) { pickContact(o, d, finger); });
@@ -205,15 +210,15 @@ bool MainWindow::openScene(const QString& path) {
     return true;
 }
 
-void MainWindow::pickContact(const QVector3D& origin, const QVector3D& direction, int finger) {
+bool MainWindow::pickContact(const QVector3D& origin, const QVector3D& direction, int finger) {
     // The document's picker (Bullet ray test at the current pose); the edit goes through undo.
     const auto contact = document_->pickSurface(toEigen(origin), toEigen(direction));
     if (!contact) {
         statusBar()->showMessage(tr("No surface under the cursor"), 3000);
-        return;
+        return false;
     }
     edits_->placeContact(finger, *contact);
-    if (finger == nextContact_) nextContact_ = (nextContact_ + 1) % 3;
+    return true;
 }
 
 // A permanent label, not a status message: a menu's status tips cleared the

@@ -83,7 +83,8 @@ private:
     void showParameters();
     void refreshTitle();
     void showSolutionInStatus();
-    void pickContact(const QVector3D& origin, const QVector3D& direction, int finger);
+    /// Places contact FINGER where the ray meets the object; false on a miss (said in the status bar).
+    bool pickContact(const QVector3D& origin, const QVector3D& direction, int finger);
     bool maybeSave();
     bool saveAs();
     bool save();

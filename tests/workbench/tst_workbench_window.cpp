@@ -282,6 +282,47 @@ private slots:
         w.undoStack()->setClean();
     }
 
+    // After Clear Contacts the clicks place contacts 1, 2, 3 in order and the
+    // grasp needs all three: the first click placed contact 2, and the grasp
+    // was completed with the cleared contact 1.
+    void clicksAfterAClearPlaceOneTwoThree() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-clicks"));
+        w.show();
+        const Eigen::Vector3d centre = doc->worldFromObject() * doc->centreOfMassObject();
+        // Three rays at the can's side from 120 degrees apart, and one more.
+        const auto click = [&](double deg) {
+            const double a = deg * M_PI / 180;
+            const Eigen::Vector3d from = centre + 0.5 * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
+            const Eigen::Vector3d dir = centre - from;
+            emit w.viewport()->surfaceClicked(QVector3D(from.x(), from.y(), from.z()), QVector3D(dir.x(), dir.y(), dir.z()));
+        };
+        click(10);  // replaces contact 1 of the complete grasp
+        w.edits()->clearContacts();
+        QCOMPARE(doc->placedContacts(), 0);
+        click(100);
+        QCOMPARE(doc->placedContacts(), 1);
+        click(220);
+        QCOMPARE(doc->placedContacts(), 2);
+        QVERIFY(!doc->hasSolution());
+        click(340);
+        QCOMPARE(doc->placedContacts(), 3);
+        QVERIFY(doc->hasSolution());
+        const auto degrees = [&](int j) {  // where contact j is around the centre, in the world
+            const Eigen::Vector3d p = doc->worldFromObject() * doc->scene().contacts[j].position - centre;
+            return std::atan2(p.y(), p.x()) * 180 / M_PI;
+        };
+        for (int j = 0; j < 3; ++j) {
+            const double deg = degrees(j);
+            const double want = std::remainder(100.0 + 120 * j, 360.0);
+            QVERIFY2(std::abs(std::remainder(deg - want, 360.0)) < 1, qPrintable(QString("contact %1 at %2 degrees").arg(j + 1).arg(deg)));
+        }
+        click(40);  // a complete grasp: clicks replace 1, 2, 3 in turn
+        const double first = degrees(0);
+        QVERIFY2(std::abs(first - 40) < 1, qPrintable(QString::number(first)));
+        w.undoStack()->setClean();
+    }
+
     void statusLineSurvivesStatusTips() {
         auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-status"));
