@@ -243,6 +243,14 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::app::FileController</name>
+    <message>
+        <source>units: %1, guessed from the size (%2 units across)</source>
+        <extracomment>%1 a unit (mm, cm, m), %2 the object&apos;s largest side in the file&apos;s own units</extracomment>
+        <translation>Einheit: %1, aus der Größe geschätzt (%2 Einheiten breit)</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::Language</name>
     <message>
         <source>&amp;Language</source>
@@ -337,10 +345,6 @@
     <message>
         <source>Open a Scene or a Mesh</source>
         <translation>Szene oder Netz öffnen</translation>
-    </message>
-    <message>
-        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;All files (*)</source>
-        <translation>TriGrasp-Szenen (*.trigrasp.json);;Netze (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>E&amp;xamples</source>
@@ -560,6 +564,23 @@
     <message>
         <source>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fingertip forces of three-fingered robot grasps: the grasp matrix and its internal forces, the manipulation force, the object&apos;s displacement, and the smallest squeeze that keeps every fingertip force inside its friction cone.&lt;/p&gt;&lt;p&gt;Method: Y. C. Park and G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Built with Qt %2, Eigen, NLopt, assimp and Bullet.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fingerspitzenkräfte dreifingriger Robotergriffe: die Griffmatrix und ihre inneren Kräfte, die Manipulationskraft, die Verschiebung des Objekts und die kleinste Klemmkraft, die jede Fingerspitzenkraft in ihrem Reibkegel hält.&lt;/p&gt;&lt;p&gt;Verfahren: Y. C. Park und G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Erstellt mit Qt %2, Eigen, NLopt, assimp und Bullet.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (%1);;All files (*)</source>
+        <translation>TriGrasp-Szenen (*.trigrasp.json);;Netze (%1);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2</source>
+        <extracomment>%1 a file name, %2 what was noticed while opening it</extracomment>
+        <translation>%1 geöffnet: %2</translation>
+    </message>
+    <message>
+        <source>Opened with warnings</source>
+        <translation>Mit Warnungen geöffnet</translation>
+    </message>
+    <message>
+        <source>%1 was opened, with these warnings:</source>
+        <translation>%1 wurde geöffnet, mit diesen Warnungen:</translation>
     </message>
 </context>
 <context>
@@ -1008,6 +1029,10 @@
     <message>
         <source>Forces or distances too large or too small to compute with</source>
         <translation>Kräfte oder Abstände zu groß oder zu klein, um damit zu rechnen</translation>
+    </message>
+    <message>
+        <source>no contacts were placed automatically (%1): place three with Place Contacts</source>
+        <translation>es wurden keine Kontakte automatisch gesetzt (%1): drei mit „Kontakte setzen“ platzieren</translation>
     </message>
 </context>
 <context>

@@ -243,6 +243,14 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::app::FileController</name>
+    <message>
+        <source>units: %1, guessed from the size (%2 units across)</source>
+        <extracomment>%1 a unit (mm, cm, m), %2 the object&apos;s largest side in the file&apos;s own units</extracomment>
+        <translation>unidades: %1, deducidas del tamaño (%2 unidades de ancho)</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::Language</name>
     <message>
         <source>&amp;Language</source>
@@ -337,10 +345,6 @@
     <message>
         <source>Open a Scene or a Mesh</source>
         <translation>Abrir una escena o una malla</translation>
-    </message>
-    <message>
-        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;All files (*)</source>
-        <translation>Escenas de TriGrasp (*.trigrasp.json);;Mallas (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;Todos los archivos (*)</translation>
     </message>
     <message>
         <source>E&amp;xamples</source>
@@ -560,6 +564,23 @@
     <message>
         <source>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fingertip forces of three-fingered robot grasps: the grasp matrix and its internal forces, the manipulation force, the object&apos;s displacement, and the smallest squeeze that keeps every fingertip force inside its friction cone.&lt;/p&gt;&lt;p&gt;Method: Y. C. Park and G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Built with Qt %2, Eigen, NLopt, assimp and Bullet.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fuerzas en las yemas de agarres robóticos de tres dedos: la matriz de agarre y sus fuerzas internas, la fuerza de manipulación, el desplazamiento del objeto y el menor apriete que mantiene cada fuerza dentro de su cono de fricción.&lt;/p&gt;&lt;p&gt;Método: Y. C. Park y G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Hecho con Qt %2, Eigen, NLopt, assimp y Bullet.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (%1);;All files (*)</source>
+        <translation>Escenas de TriGrasp (*.trigrasp.json);;Mallas (%1);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2</source>
+        <extracomment>%1 a file name, %2 what was noticed while opening it</extracomment>
+        <translation>%1 abierto: %2</translation>
+    </message>
+    <message>
+        <source>Opened with warnings</source>
+        <translation>Abierto con advertencias</translation>
+    </message>
+    <message>
+        <source>%1 was opened, with these warnings:</source>
+        <translation>%1 se abrió, con estas advertencias:</translation>
     </message>
 </context>
 <context>
@@ -1008,6 +1029,10 @@
     <message>
         <source>Forces or distances too large or too small to compute with</source>
         <translation>Fuerzas o distancias demasiado grandes o demasiado pequeñas para calcular</translation>
+    </message>
+    <message>
+        <source>no contacts were placed automatically (%1): place three with Place Contacts</source>
+        <translation>no se colocó ningún contacto automáticamente (%1): coloque tres con «Colocar contactos»</translation>
     </message>
 </context>
 <context>

@@ -243,6 +243,14 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::app::FileController</name>
+    <message>
+        <source>units: %1, guessed from the size (%2 units across)</source>
+        <extracomment>%1 a unit (mm, cm, m), %2 the object&apos;s largest side in the file&apos;s own units</extracomment>
+        <translation>unité : %1, déduite de la taille (%2 unités de large)</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::Language</name>
     <message>
         <source>&amp;Language</source>
@@ -337,10 +345,6 @@
     <message>
         <source>Open a Scene or a Mesh</source>
         <translation>Ouvrir une scène ou un maillage</translation>
-    </message>
-    <message>
-        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;All files (*)</source>
-        <translation>Scènes TriGrasp (*.trigrasp.json);;Maillages (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;Tous les fichiers (*)</translation>
     </message>
     <message>
         <source>E&amp;xamples</source>
@@ -560,6 +564,23 @@
     <message>
         <source>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fingertip forces of three-fingered robot grasps: the grasp matrix and its internal forces, the manipulation force, the object&apos;s displacement, and the smallest squeeze that keeps every fingertip force inside its friction cone.&lt;/p&gt;&lt;p&gt;Method: Y. C. Park and G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Built with Qt %2, Eigen, NLopt, assimp and Bullet.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Forces aux bouts des doigts des prises robotiques à trois doigts : la matrice de prise et ses forces internes, la force de manipulation, le déplacement de l’objet et le plus petit serrage qui garde chaque force dans son cône de frottement.&lt;/p&gt;&lt;p&gt;Méthode : Y. C. Park et G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Construit avec Qt %2, Eigen, NLopt, assimp et Bullet.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (%1);;All files (*)</source>
+        <translation>Scènes TriGrasp (*.trigrasp.json);;Maillages (%1);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2</source>
+        <extracomment>%1 a file name, %2 what was noticed while opening it</extracomment>
+        <translation>%1 ouvert : %2</translation>
+    </message>
+    <message>
+        <source>Opened with warnings</source>
+        <translation>Ouvert avec des avertissements</translation>
+    </message>
+    <message>
+        <source>%1 was opened, with these warnings:</source>
+        <translation>%1 a été ouvert, avec ces avertissements :</translation>
     </message>
 </context>
 <context>
@@ -1008,6 +1029,10 @@
     <message>
         <source>Forces or distances too large or too small to compute with</source>
         <translation>Forces ou distances trop grandes ou trop petites pour le calcul</translation>
+    </message>
+    <message>
+        <source>no contacts were placed automatically (%1): place three with Place Contacts</source>
+        <translation>aucun contact n’a été placé automatiquement (%1) : placez-en trois avec « Placer les contacts »</translation>
     </message>
 </context>
 <context>

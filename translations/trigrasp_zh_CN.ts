@@ -243,6 +243,14 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::app::FileController</name>
+    <message>
+        <source>units: %1, guessed from the size (%2 units across)</source>
+        <extracomment>%1 a unit (mm, cm, m), %2 the object&apos;s largest side in the file&apos;s own units</extracomment>
+        <translation>单位：%1，根据尺寸推测（宽 %2 个单位）</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::Language</name>
     <message>
         <source>&amp;Language</source>
@@ -337,10 +345,6 @@
     <message>
         <source>Open a Scene or a Mesh</source>
         <translation>打开场景或网格</translation>
-    </message>
-    <message>
-        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;All files (*)</source>
-        <translation>TriGrasp 场景 (*.trigrasp.json);;网格 (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;所有文件 (*)</translation>
     </message>
     <message>
         <source>E&amp;xamples</source>
@@ -560,6 +564,23 @@
     <message>
         <source>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;Fingertip forces of three-fingered robot grasps: the grasp matrix and its internal forces, the manipulation force, the object&apos;s displacement, and the smallest squeeze that keeps every fingertip force inside its friction cone.&lt;/p&gt;&lt;p&gt;Method: Y. C. Park and G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;Built with Qt %2, Eigen, NLopt, assimp and Bullet.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;TriGrasp %1&lt;/h3&gt;&lt;p&gt;三指机器人抓取的指尖力：抓取矩阵及其内力、操作力、物体位移，以及使每个指尖力保持在摩擦锥内的最小夹紧量。&lt;/p&gt;&lt;p&gt;方法：Y. C. Park and G. P. Starr, “Efficient fingertip force computation for object manipulation using dexterous robot hand”, &lt;i&gt;Computers &amp;amp; Electrical Engineering&lt;/i&gt; 16(1), 23–34, 1990.&lt;/p&gt;&lt;p&gt;基于 Qt %2、Eigen、NLopt、assimp 和 Bullet 构建。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>TriGrasp scenes (*.trigrasp.json);;Meshes (%1);;All files (*)</source>
+        <translation>TriGrasp 场景 (*.trigrasp.json);;网格 (%1);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2</source>
+        <extracomment>%1 a file name, %2 what was noticed while opening it</extracomment>
+        <translation>已打开 %1：%2</translation>
+    </message>
+    <message>
+        <source>Opened with warnings</source>
+        <translation>已打开，但有警告</translation>
+    </message>
+    <message>
+        <source>%1 was opened, with these warnings:</source>
+        <translation>%1 已打开，警告如下：</translation>
     </message>
 </context>
 <context>
@@ -1007,6 +1028,10 @@
     <message>
         <source>Forces or distances too large or too small to compute with</source>
         <translation>力或距离过大或过小，无法计算</translation>
+    </message>
+    <message>
+        <source>no contacts were placed automatically (%1): place three with Place Contacts</source>
+        <translation>未能自动放置接触点（%1）：请用“放置接触点”放置三个</translation>
     </message>
 </context>
 <context>

@@ -97,7 +97,7 @@ bool Autosave::recover(QString* error) {
         if (error) *error = tr("%1: expected a trigrasp.recovery/1 object with a 16-number pose").arg(infoPath());
         return false;
     }
-    if (!files_->open(scenePath(), error)) return false;
+    if (!files_->open(scenePath(), error, FileController::Remember::No)) return false;
     DocumentSnapshot s = capture(*doc_);
     for (int i = 0; i < 16; ++i) s.pose.matrix()(i / 4, i % 4) = pose[i].toDouble();
     s.placed = std::clamp(info.value("placed_contacts").toInt(3), 0, 3);

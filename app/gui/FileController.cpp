@@ -7,6 +7,7 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QLocale>
 #include <QUndoStack>
 
 namespace trigrasp::app {
@@ -29,12 +30,14 @@ bool FileController::isScenePath(const QString& path) {
 
 bool FileController::isModified() const { return recovered_ || !stack_->isClean(); }
 
-bool FileController::open(const QString& path, QString* error) {
+bool FileController::open(const QString& path, QString* error, Remember remember) {
+    unitGuess_.clear();
+    warnings_.clear();
     const bool ok = isScenePath(path) ? openScene(path, error) : openMesh(path, error);
     if (!ok) return false;
     recovered_ = false;
     stack_->clear();
-    recent_->add(path);
+    if (remember == Remember::Yes) recent_->add(path);
     emit fileChanged();
     return true;
 }
@@ -53,6 +56,7 @@ bool FileController::openScene(const QString& path, QString* error) {
         if (error) *error = loaded.cancelled ? QString() : loaded.error;
         return false;
     }
+    warnings_ = loaded.warnings;
     doc_->setScene(s, loaded.mesh, path);
     currentPath_ = QFileInfo(path).absoluteFilePath();
     meshPath_ = QFileInfo(mesh).absoluteFilePath();
@@ -60,23 +64,18 @@ bool FileController::openScene(const QString& path, QString* error) {
 }
 
 bool FileController::openMesh(const QString& path, QString* error) {
-    MeshLoadOutcome loaded = loadMeshInWorker(path, 1.0, dialogParent_);
-    double scale = 1.0;
-    // Files in millimetres are the common case for CAD exports: larger than 5 m means millimetres.
-    if (loaded.mesh && loaded.mesh->diagonal() > 5.0) {
-        scale = 0.001;
-        loaded = loadMeshInWorker(path, scale, dialogParent_);
-    }
+    // The unit guessed from the size, as trigrasp --mesh and trigrasp-cli mesh do.
+    const MeshLoadOutcome loaded = loadMeshInWorker(path, std::nullopt, dialogParent_);
     if (!loaded.mesh) {
         if (error) *error = loaded.cancelled ? QString() : loaded.error;
         return false;
     }
-    scene::Scene s;
-    s.object.meshPath = QFileInfo(path).absoluteFilePath().toStdString();
-    s.object.unitScale = scale;
-    s.object.massKg = 0.3;
-    doc_->setScene(s, loaded.mesh, QString());
-    doc_->clearContacts();
+    const QString placement = doc_->openMesh(path, loaded.mesh, loaded.scale);
+    //: %1 a unit (mm, cm, m), %2 the object's largest side in the file's own units
+    unitGuess_ = tr("units: %1, guessed from the size (%2 units across)")
+                     .arg(QString::fromStdString(scene::unitName(loaded.units)), QLocale().toString(loaded.fileExtent, 'g', 4));
+    warnings_ = loaded.warnings;
+    if (!placement.isEmpty()) warnings_ << placement;
     currentPath_.clear();
     meshPath_ = QFileInfo(path).absoluteFilePath();
     return true;

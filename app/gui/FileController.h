@@ -7,6 +7,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
 class QUndoStack;
 class QWidget;
@@ -24,8 +25,17 @@ class FileController : public QObject {
 public:
     FileController(widgets::GraspDocument* doc, QUndoStack* stack, QWidget* dialogParent, QObject* parent = nullptr);
 
-    /// A scene or a mesh, by extension. False with the reason in *error (empty when cancelled).
-    bool open(const QString& path, QString* error);
+    enum class Remember { Yes, No };
+    /// A scene or a mesh, by extension. False with the reason in *error
+    /// (empty when cancelled). Remember::No keeps it out of Open Recent (a
+    /// recovery file, removed at the next save).
+    bool open(const QString& path, QString* error, Remember remember = Remember::Yes);
+    /// The unit the last open guessed for a bare mesh ("units: cm, guessed
+    /// from the size (4 units across)"); empty for a scene, which has its own.
+    QString lastUnitGuess() const { return unitGuess_; }
+    /// What the last open found wrong: the mesh loader's warnings (an open
+    /// surface, dropped triangles), a failed automatic placement.
+    QStringList lastOpenWarnings() const { return warnings_; }
     bool save(const QString& path, QString* error);
     /// The current scene with its mesh path made relative to TARGET's folder (absolute when TARGET is empty).
     scene::Scene sceneFor(const QString& target) const;
@@ -52,6 +62,8 @@ private:
     QString currentPath_;
     QString meshPath_;
     bool recovered_ = false;
+    QString unitGuess_;
+    QStringList warnings_;
 };
 
 }  // namespace trigrasp::app

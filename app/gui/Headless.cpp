@@ -14,6 +14,11 @@ bool parseOptions(const QStringList& args, Options& out, QString& error) {
                 error = QStringLiteral("%1 needs a value").arg(a);
                 return false;
             }
+            if (!into.isEmpty()) {
+                // The last one silently won; say it instead.
+                error = QStringLiteral("%1 given twice: expected one, got '%2' and '%3'").arg(a, into, args[i + 1]);
+                return false;
+            }
             into = args[++i];
             return true;
         };
@@ -48,6 +53,17 @@ bool parseOptions(const QStringList& args, Options& out, QString& error) {
             error = QStringLiteral("unknown argument '%1' (see --help)").arg(a);
             return false;
         }
+    }
+    // Options that exclude each other: one document, one headless job.
+    if (!out.scenePath.isEmpty() && !out.meshPath.isEmpty()) {
+        error = QStringLiteral("expected --scene or --mesh, got both ('%1' and '%2')").arg(out.scenePath, out.meshPath);
+        return false;
+    }
+    const int jobs = !out.screenshotPath.isEmpty() + !out.windowScreenshotPath.isEmpty() + (out.benchFrames > 0);
+    if (jobs > 1) {
+        error = QStringLiteral("expected one of --screenshot, --screenshot-window and --bench-frames, got %1 of them")
+                    .arg(jobs);
+        return false;
     }
     return true;
 }

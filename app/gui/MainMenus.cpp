@@ -13,6 +13,7 @@
 #include "panels/PlotsPanel.h"
 #include "panels/SolutionExport.h"
 #include "panels/SolutionHistory.h"
+#include "scene/MeshLoader.h"
 #include "scene/SceneIO.h"
 #include "viewport/Viewport.h"
 
@@ -68,6 +69,13 @@ private:
 QList<QKeySequence> standardOr(QKeySequence::StandardKey key, const QKeySequence& fallback) {
     const QList<QKeySequence> keys = QKeySequence::keyBindings(key);
     return keys.isEmpty() ? QList<QKeySequence>{fallback} : keys;
+}
+
+/// "*.3mf *.obj ...": every extension the mesh loader reads (3MF was missing from a list typed in).
+QString meshPatterns() {
+    QStringList out;
+    for (const std::string& ext : scene::supportedMeshExtensions()) out << QStringLiteral("*.") + QString::fromStdString(ext);
+    return out.join(QLatin1Char(' '));
 }
 
 Retranslator* retranslator(QWidget* window) {
@@ -205,7 +213,7 @@ void MainWindow::buildFileMenu() {
         if (!maybeSave()) return;
         const QString path = QFileDialog::getOpenFileName(
             this, tr("Open a Scene or a Mesh"), QString(),
-            tr("TriGrasp scenes (*.trigrasp.json);;Meshes (*.obj *.stl *.ply *.off *.glb *.gltf *.dae *.fbx);;All files (*)"));
+            tr("TriGrasp scenes (*.trigrasp.json);;Meshes (%1);;All files (*)").arg(meshPatterns()));
         if (!path.isEmpty()) openScene(path);
     }), [] { return tr("&Open\u2026"); })->setShortcut(QKeySequence::Open);
     QMenu* examples = named(this, file->addMenu(QString()), [] { return tr("E&xamples"); });

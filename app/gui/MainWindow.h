@@ -44,7 +44,8 @@ public:
     static bool platformCanShowWindow();
 
     widgets::Viewport* viewport() const { return viewport_; }
-    bool openScene(const QString& path);  ///< scene or mesh; a message box on failure
+    bool openScene(const QString& path);  ///< scene or mesh; a message box on failure, the warnings after
+
     /// Offers the autosaved work of a crashed session, if there is any.
     void offerRecovery();
     /// Help > About: version, what it computes, the paper, the libraries.
@@ -71,6 +72,8 @@ protected:
     void dropEvent(QDropEvent* e) override;
 
 private:
+    /// The unit guessed for a bare mesh and the loader's warnings, after opening PATH.
+    void showOpenNotes(const QString& path);
     QLabel* statusSolution_ = nullptr;  ///< the solution line of the status bar
     void buildDocks();
     void buildMenus();

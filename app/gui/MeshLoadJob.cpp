@@ -16,19 +16,19 @@ namespace {
 struct Shared {
     scene::MeshLoader loader;
     std::atomic<int> permille{0};  ///< progress written by the worker, read by the dialog
-    scene::MeshPtr mesh;
+    scene::MeshLoadResult result;
     QString error;
 };
 
 }  // namespace
 
-MeshLoadOutcome loadMeshInWorker(const QString& path, double scale, QWidget* parent) {
+MeshLoadOutcome loadMeshInWorker(const QString& path, std::optional<double> scale, QWidget* parent) {
     auto shared = std::make_shared<Shared>();
     shared->loader.setProgressCallback(
         [raw = shared.get()](double fraction) { raw->permille.store(int(fraction * 1000.0)); });
     QThread* worker = QThread::create([shared, file = path.toStdString(), scale] {
         try {
-            shared->mesh = shared->loader.load(file, scale).mesh;
+            shared->result = scale ? shared->loader.load(file, *scale) : shared->loader.load(file, scene::Units::Auto);
         } catch (const scene::MeshLoadCancelled&) {
             // The user cancelled; the outcome says so.
         } catch (const std::exception& e) {
@@ -58,8 +58,19 @@ MeshLoadOutcome loadMeshInWorker(const QString& path, double scale, QWidget* par
     }
     worker->start();
     loop.exec();
-    if (cancelled) return {nullptr, true, QObject::tr("loading %1 was cancelled").arg(path)};
-    return {shared->mesh, false, shared->error};
+    MeshLoadOutcome out;
+    if (cancelled) {
+        out.cancelled = true;
+        out.error = QObject::tr("loading %1 was cancelled").arg(path);
+        return out;
+    }
+    out.mesh = shared->result.mesh;
+    out.error = shared->error;
+    for (const std::string& w : shared->result.warnings) out.warnings << QString::fromStdString(w);
+    out.units = shared->result.units;
+    out.scale = shared->result.scale;
+    out.fileExtent = shared->result.fileExtent;
+    return out;
 }
 
 }  // namespace trigrasp::app

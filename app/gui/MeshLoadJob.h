@@ -4,8 +4,11 @@
 #pragma once
 
 #include "scene/Mesh.h"
+#include "scene/Units.h"
 
 #include <QString>
+#include <QStringList>
+#include <optional>
 
 class QWidget;
 
@@ -15,9 +18,14 @@ struct MeshLoadOutcome {
     scene::MeshPtr mesh;  ///< null when cancelled or failed
     bool cancelled = false;
     QString error;
+    QStringList warnings;  ///< what the loader repaired or could not (an open surface, dropped triangles)
+    scene::Units units = scene::Units::Metre;  ///< guessed when no scale was given
+    double scale = 1.0;                        ///< file units to metres, applied
+    double fileExtent = 0.0;                   ///< largest bounding-box side, file units
 };
 
-/// SCALE converts file units to metres. PARENT may be null (no dialog).
-MeshLoadOutcome loadMeshInWorker(const QString& path, double scale, QWidget* parent);
+/// SCALE converts file units to metres; without one the unit is guessed from
+/// the object's size (scene::guessUnits). PARENT may be null (no dialog).
+MeshLoadOutcome loadMeshInWorker(const QString& path, std::optional<double> scale, QWidget* parent);
 
 }  // namespace trigrasp::app

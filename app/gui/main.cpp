@@ -105,12 +105,14 @@ int main(int argc, char** argv) {
     if (options.scenePath.isEmpty() && options.meshPath.isEmpty())
         options.scenePath = QDir(QCoreApplication::applicationDirPath())
                                 .filePath("../../assets/scenes/default.trigrasp.json");
-    const bool loaded = options.scenePath.isEmpty() ? document.loadMesh(options.meshPath, &error)
-                                                    : document.loadScene(options.scenePath, &error);
+    QStringList warnings;
+    const bool loaded = options.scenePath.isEmpty() ? document.loadMesh(options.meshPath, &error, &warnings)
+                                                    : document.loadScene(options.scenePath, &error, &warnings);
     if (!loaded) {
         std::fprintf(stderr, "trigrasp: %s\n", qPrintable(error));
         return 2;
     }
+    for (const QString& w : warnings) std::fprintf(stderr, "trigrasp: warning: %s\n", qPrintable(w));
     if (!options.screenshotPath.isEmpty()) return screenshot(document, options);
     if (options.benchFrames > 0) return app::runFrameBench(document, options);
 

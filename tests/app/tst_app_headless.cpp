@@ -64,6 +64,39 @@ private slots:
         QVERIFY(err.contains("--frobnicate"));
     }
 
+    // Options that exclude each other are refused, not silently dropped:
+    // --screenshot with --screenshot-window wrote only the first and exited 0.
+    void conflictingOptionsRefused() {
+        QTemporaryDir dir;
+        const auto env = QProcessEnvironment::systemEnvironment();
+        QByteArray err;
+        QCOMPARE(run({"--scene", scene, "--screenshot", dir.filePath("a.png"), "--screenshot-window", dir.filePath("b.png")},
+                     env, &err), 2);
+        QVERIFY2(err.contains("expected one of --screenshot, --screenshot-window and --bench-frames, got 2"), err.constData());
+        QCOMPARE(run({"--scene", scene, "--mesh", "box.stl", "--screenshot", dir.filePath("a.png")}, env, &err), 2);
+        QVERIFY2(err.contains("expected --scene or --mesh, got both"), err.constData());
+        QCOMPARE(run({"--scene", scene, "--scene", "other.trigrasp.json"}, env, &err), 2);
+        QVERIFY2(err.contains("--scene given twice"), err.constData());
+        QVERIFY(!QFile::exists(dir.filePath("a.png")) && !QFile::exists(dir.filePath("b.png")));
+    }
+
+    // A mesh where no three contacts can be placed automatically (one flat
+    // triangle: the rays in its plane miss) opens without contacts and says
+    // why; it was refused with status 2.
+    void meshWithoutAutomaticContactsOpens() {
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
+        QTemporaryDir dir;
+        QFile obj(dir.filePath("tri.obj"));
+        QVERIFY(obj.open(QIODevice::WriteOnly));
+        obj.write("v 0 0 0\nv 0.04 0 0\nv 0 0.04 0\nf 1 2 3\n");
+        obj.close();
+        QByteArray err;
+        QCOMPARE(run({"--mesh", obj.fileName(), "--screenshot", dir.filePath("tri.png"), "--size", "320x240"},
+                     QProcessEnvironment::systemEnvironment(), &err), 0);
+        QVERIFY2(err.contains("warning: no contacts were placed automatically"), err.constData());
+        QVERIFY(QFile::exists(dir.filePath("tri.png")));
+    }
+
     void screenshotShowsObject() {
         if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
         QTemporaryDir dir;

@@ -5,6 +5,7 @@
 #include "EditController.h"
 #include "FileController.h"
 #include "MainWindow.h"
+#include "RecentFiles.h"
 #include "document/GraspDocument.h"
 #include "panels/ClassroomPanel.h"
 #include "panels/NumberField.h"
@@ -20,6 +21,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
+#include <QMessageBox>
 #include <QStatusBar>
 #include <QStatusTipEvent>
 #include <QScrollArea>
@@ -169,8 +171,52 @@ private slots:
         QCOMPARE(fresh.scene().friction.mu0, 0.65);
         QVERIFY(fresh.worldFromObject().matrix().isApprox(before.pose, 1e-15));
         QVERIFY(w.files()->isModified());
+        // The recovery file is removed at the next save: not a recent file.
+        for (const QString& f : w.files()->recent()->files())
+            QVERIFY2(!f.startsWith(folder), qPrintable(f));
         w.autosave()->discard();
         QVERIFY(!w.autosave()->hasRecovery());
+    }
+
+    // File > Open of a bare mesh guesses its unit as trigrasp --mesh and
+    // trigrasp-cli mesh do, rests it on the table, places the contacts, and
+    // says the unit; an open surface is said too (its volume and mass are
+    // not those of a solid). A 4-unit box opened as 4 mm and sat half inside
+    // the table, and the warning was dropped.
+    void openMeshGuessesUnitsAndSaysWarnings() {
+        const QString closed = tmp_.filePath("box4.obj"), open = tmp_.filePath("open4.obj");
+        const char* vertices = "v -2 -1.5 -1\nv 2 -1.5 -1\nv 2 1.5 -1\nv -2 1.5 -1\n"
+                               "v -2 -1.5 1\nv 2 -1.5 1\nv 2 1.5 1\nv -2 1.5 1\n";
+        const char* sides = "f 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\nf 1 4 3 2\n";
+        for (const QString& path : {closed, open}) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(vertices);
+            f.write(sides);
+            if (path == closed) f.write("f 5 6 7 8\n");  // the top, missing from the open one
+        }
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-open-mesh"));
+        w.show();
+        QVERIFY(w.openScene(closed));
+        QCOMPARE(doc->scene().object.unitScale, 0.01);
+        QVERIFY2(w.files()->lastUnitGuess().contains("cm"), qPrintable(w.files()->lastUnitGuess()));
+        QVERIFY2(w.files()->lastOpenWarnings().isEmpty(), qPrintable(w.files()->lastOpenWarnings().join("; ")));
+        QVERIFY(w.statusBar()->currentMessage().contains("cm"));
+        QVERIFY(!w.findChild<QMessageBox*>("openWarnings"));
+        const double lowest = (doc->worldFromObject() * Eigen::Vector3d(0, 0, -0.01)).z();
+        QVERIFY2(std::abs(lowest) < 1e-12, qPrintable(QString::number(lowest)));
+        QCOMPARE(doc->placedContacts(), 3);
+        QVERIFY(doc->hasSolution());
+
+        QVERIFY(w.openScene(open));
+        const QString warnings = w.files()->lastOpenWarnings().join("; ");
+        QVERIFY2(warnings.contains("open"), qPrintable(warnings));
+        auto* box = w.findChild<QMessageBox*>("openWarnings");
+        QVERIFY(box);
+        QVERIFY2(box->informativeText().contains("open"), qPrintable(box->informativeText()));
+        box->close();
+        w.undoStack()->setClean();
     }
 
     // A second window on the same recovery folder while the first runs: it

@@ -29,12 +29,23 @@ QMatrix4x4 toQt(const Eigen::Isometry3d& p) {
 GraspDocument::GraspDocument(QObject* parent) : QObject(parent) {}
 GraspDocument::~GraspDocument() = default;
 
-bool GraspDocument::loadScene(const QString& path, QString* error) {
+namespace {
+
+QStringList toQt(const std::vector<std::string>& lines) {
+    QStringList out;
+    for (const std::string& l : lines) out << QString::fromStdString(l);
+    return out;
+}
+
+}  // namespace
+
+bool GraspDocument::loadScene(const QString& path, QString* error, QStringList* warnings) {
     try {
         const scene::Scene s = scene::loadScene(path.toStdString());
         const auto loaded =
             scene::loadMesh(scene::resolveMeshPath(s, path.toStdString()), s.object.unitScale);
         setScene(s, loaded.mesh, path);
+        if (warnings) *warnings = toQt(loaded.warnings);
         return true;
     } catch (const std::exception& e) {
         if (error) *error = QString::fromStdString(e.what());
@@ -42,20 +53,32 @@ bool GraspDocument::loadScene(const QString& path, QString* error) {
     }
 }
 
-bool GraspDocument::loadMesh(const QString& path, QString* error) {
+bool GraspDocument::loadMesh(const QString& path, QString* error, QStringList* warnings) {
     try {
         const auto loaded = scene::loadMesh(path.toStdString(), scene::Units::Auto);
-        scene::Scene s;
-        s.object.meshPath = QFileInfo(path).absoluteFilePath().toStdString();
-        s.object.unitScale = loaded.scale;
-        // Resting on the table: the lowest point at z = 0.
-        s.object.worldFromObject.translation() = Eigen::Vector3d(0, 0, -loaded.mesh->boundsMin.z());
-        setScene(s, loaded.mesh, QString());
-        return autoPlaceContacts(error);
+        const QString placement = openMesh(path, loaded.mesh, loaded.scale);
+        if (warnings) {
+            *warnings = toQt(loaded.warnings);
+            if (!placement.isEmpty()) *warnings << placement;
+        }
+        return true;
     } catch (const std::exception& e) {
         if (error) *error = QString::fromStdString(e.what());
         return false;
     }
+}
+
+QString GraspDocument::openMesh(const QString& path, scene::MeshPtr mesh, double unitScale) {
+    scene::Scene s;
+    s.object.meshPath = QFileInfo(path).absoluteFilePath().toStdString();
+    s.object.unitScale = unitScale;
+    // Resting on the table: the lowest point at z = 0.
+    s.object.worldFromObject.translation() = Eigen::Vector3d(0, 0, -mesh->boundsMin.z());
+    setScene(s, std::move(mesh), QString());
+    QString error;
+    if (autoPlaceContacts(&error)) return {};
+    clearContacts();  // no grasp rather than the default scene's contacts on another object
+    return tr("no contacts were placed automatically (%1): place three with Place Contacts").arg(error);
 }
 
 void GraspDocument::setScene(const scene::Scene& s, scene::MeshPtr mesh, const QString& path) {

@@ -15,6 +15,7 @@
 #include <QObject>
 #include <QSize>
 #include <QString>
+#include <QStringList>
 #include <memory>
 #include <optional>
 
@@ -40,11 +41,18 @@ public:
     explicit GraspDocument(QObject* parent = nullptr);
     ~GraspDocument() override;
 
-    /// Loads a scene file and its mesh synchronously. False with a reason.
-    bool loadScene(const QString& path, QString* error);
+    /// Loads a scene file and its mesh synchronously. False with a reason;
+    /// the mesh loader's warnings go to *WARNINGS.
+    bool loadScene(const QString& path, QString* error, QStringList* warnings = nullptr);
     /// Opens a bare mesh: a new scene with the object resting on the table
     /// (units guessed from its size) and three contacts placed automatically.
-    bool loadMesh(const QString& path, QString* error);
+    /// The loader's warnings, and a failed placement (then no contacts), go
+    /// to *WARNINGS.
+    bool loadMesh(const QString& path, QString* error, QStringList* warnings = nullptr);
+    /// A loaded bare mesh as a new document (both loadMesh and the window's
+    /// File > Open): resting on the table, three contacts placed
+    /// automatically. Returns why no contacts could be placed, else empty.
+    QString openMesh(const QString& path, scene::MeshPtr mesh, double unitScale);
     /// Takes a scene whose mesh is already loaded (worker-thread loads end here).
     /// Throws std::exception for a scene the collision world refuses (a
     /// capsule shorter than its two caps); the document is then unchanged.
