@@ -243,9 +243,12 @@ void MainWindow::buildFileMenu() {
 void MainWindow::buildExportMenu() {
     auto* menu = named(this, new QMenu(this), [] { return tr("&Export"); });
     menu->setObjectName("exportMenu");
-    named(this, menu->addAction(QString(), this, [this] {
+    QAction* forces = named(this, menu->addAction(QString(), this, [this] {
         exportText(tr("Export Forces"), tr("CSV files (*.csv)"), widgets::forcesCsv(document_->solution()).toUtf8());
     }), [] { return tr("&Forces as CSV\u2026"); });
+    forces->setObjectName("exportForces");
+    // Without a solution there are no forces: the rows were all zeros.
+    connect(menu, &QMenu::aboutToShow, forces, [this, forces] { forces->setEnabled(document_->hasSolution()); });
     named(this, menu->addAction(QString(), this, [this] {
         exportText(tr("Export History"), tr("CSV files (*.csv)"), history_->toCsv().toUtf8());
     }), [] { return tr("&History as CSV\u2026"); });
@@ -269,11 +272,13 @@ void MainWindow::exportReport() {
     const QString image = QFileInfo(path).absoluteDir().filePath(QFileInfo(path).completeBaseName() + ".png");
     QString error;
     widgets::writeImageFile(viewport_->grabFramebuffer(), image, &error);
-    const QJsonObject report{
+    QJsonObject report{
         {"format", "trigrasp.report/1"},
         {"screenshot", QFileInfo(image).fileName()},
         {"scene", QJsonDocument::fromJson(QByteArray::fromStdString(scene::serializeScene(files_->sceneFor(path)))).object()},
-        {"solution", widgets::solutionToJson(document_->solution())}};
+        // null without a solution, and why (zeros read as a solution with k = 0)
+        {"solution", document_->hasSolution() ? QJsonValue(widgets::solutionToJson(document_->solution())) : QJsonValue()}};
+    if (!document_->hasSolution()) report.insert("no_solution", document_->graspError());
     if (error.isEmpty()) widgets::writeTextFile(path, QJsonDocument(report).toJson(), &error);
     if (!error.isEmpty()) QMessageBox::warning(this, tr("Export Report"), error);
 }

@@ -317,9 +317,14 @@ private slots:
         const grasp::ForceSolution& s = doc_->solution();
         const QStringList lines = widgets::forcesCsv(s).split('\n', Qt::SkipEmptyParts);
         QCOMPARE(lines.size(), 4);
+        // The columns say what they hold: k fg, the internal force (they were
+        // headed fg_x .. fg_z, which trigrasp-cli calls the unscaled fg).
+        QVERIFY2(lines[0].startsWith("finger,fm_x,fm_y,fm_z,kfg_x,kfg_y,kfg_z,ff_x"), qPrintable(lines[0]));
         for (int j = 0; j < 3; ++j) {
             const QStringList f = lines[j + 1].split(',');
             QCOMPARE(f.size(), 15);
+            for (int i = 0; i < 3; ++i)  // 12 significant digits
+                QVERIFY(std::abs(f[4 + i].toDouble() - s.k * s.graspForce[j][i]) <= 1e-11 * s.k * s.graspForce[j].norm());
             QVERIFY(std::abs(f[10].toDouble() - s.finalForce[j].norm()) < 1e-9);
             QVERIFY(std::abs(f[13].toDouble() - s.kLowerBounds[j]) < 1e-9);
         }

@@ -369,6 +369,24 @@ private slots:
         w.undoStack()->setClean();
     }
 
+    // No solution, no forces to export: the CSV was three rows of zeros.
+    void forcesExportNeedsASolution() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-export"));
+        auto* menu = w.findChild<QMenu*>("exportMenu");
+        auto* forces = w.findChild<QAction*>("exportForces");
+        QVERIFY(menu && forces);
+        emit menu->aboutToShow();
+        QVERIFY(forces->isEnabled());
+        w.edits()->clearContacts();
+        emit menu->aboutToShow();
+        QVERIFY(!forces->isEnabled());
+        w.undoStack()->undo();
+        emit menu->aboutToShow();
+        QVERIFY(forces->isEnabled());
+        w.undoStack()->setClean();
+    }
+
     void statusLineSurvivesStatusTips() {
         auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-status"));

@@ -83,7 +83,7 @@ QJsonObject solutionToJson(const grasp::ForceSolution& s) {
 
 QString forcesCsv(const grasp::ForceSolution& s) {
     QString out = QStringLiteral(
-        "finger,fm_x,fm_y,fm_z,fg_x,fg_y,fg_z,ff_x,ff_y,ff_z,ff_norm_N,margin_N,margin_deg,a_j,critical\n");
+        "finger,fm_x,fm_y,fm_z,kfg_x,kfg_y,kfg_z,ff_x,ff_y,ff_z,ff_norm_N,margin_N,margin_deg,a_j,critical\n");
     auto num = [](double v) { return QString::number(v, 'g', 12); };
     for (int j = 0; j < 3; ++j) {
         const grasp::Vec3 internal = s.k * s.graspForce[j];
