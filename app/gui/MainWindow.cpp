@@ -148,15 +148,15 @@ void MainWindow::connectDocument() {
     });
     connect(parameters_, &widgets::ParametersPanel::viewOptionsEdited, document_, &GraspDocument::setViewOptions);
     connect(classroom_, &widgets::ClassroomPanel::highlightRequested, this, [this](const widgets::ViewOptions& o) {
-        widgets::ViewOptions merged = document_->viewState().options;
-        merged.cones = o.cones;
-        merged.manipulationForces = o.manipulationForces;
-        merged.internalForces = o.internalForces;
-        merged.finalForces = o.finalForces;
-        merged.basis = o.basis;
-        merged.screwAxis = o.screwAxis;
-        document_->setViewOptions(merged);
-        parameters_->showViewOptions(merged);
+        // The user's own options, given back when the classroom is left.
+        if (!optionsBeforeHighlight_) optionsBeforeHighlight_ = document_->viewState().options;
+        showHighlight(o);
+    });
+    connect(classroomDock_, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+        if (shown || !optionsBeforeHighlight_) return;
+        const widgets::ViewOptions own = *optionsBeforeHighlight_;
+        optionsBeforeHighlight_.reset();
+        showHighlight(own);  // the steps' views end with the classroom (cones and forces stayed hidden)
     });
     connect(classroom_, &widgets::ClassroomPanel::projectorModeChanged, this, &MainWindow::setProjectorMode);
     connect(files_, &FileController::fileChanged, this, &MainWindow::refreshTitle);
@@ -259,6 +259,18 @@ void MainWindow::showSolutionInStatus() {
                                         : tr("k = %1 N, not feasible: %2")
                                               .arg(widgets::formatNumber(s.k),
                                                    widgets::ResultsPanel::failureText(s, document_->scene())));
+}
+
+void MainWindow::showHighlight(const widgets::ViewOptions& o) {
+    widgets::ViewOptions merged = document_->viewState().options;
+    merged.cones = o.cones;
+    merged.manipulationForces = o.manipulationForces;
+    merged.internalForces = o.internalForces;
+    merged.finalForces = o.finalForces;
+    merged.basis = o.basis;
+    merged.screwAxis = o.screwAxis;
+    document_->setViewOptions(merged);
+    parameters_->showViewOptions(merged);
 }
 
 void MainWindow::showParameters() {

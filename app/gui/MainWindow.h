@@ -3,8 +3,11 @@
 // work: EditController (undo), FileController (files), Autosave, panels.
 #pragma once
 
+#include "viewport/ViewState.h"
+
 #include <QMainWindow>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QUndoStack;
@@ -74,6 +77,8 @@ protected:
 private:
     /// The unit guessed for a bare mesh and the loader's warnings, after opening PATH.
     void showOpenNotes(const QString& path);
+    /// The view shows O's cones, forces, basis and screw axis; the other options stay.
+    void showHighlight(const widgets::ViewOptions& o);
     QLabel* statusSolution_ = nullptr;  ///< the solution line of the status bar
     void buildDocks();
     void buildMenus();
@@ -119,6 +124,8 @@ private:
     QByteArray layoutBeforeProjector_;  ///< saveState() when projector mode began
     bool layoutRestored_ = false;  ///< a saved layout was restored, or the default one is applied
     bool classroomMode_ = false;
+    /// The view options before the classroom's first highlight, until it is left.
+    std::optional<widgets::ViewOptions> optionsBeforeHighlight_;
     widgets::ClassroomPanel* classroom_ = nullptr;
     widgets::HandPanel* hand_ = nullptr;
     HandLink* handLink_ = nullptr;

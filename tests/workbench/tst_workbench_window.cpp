@@ -17,6 +17,8 @@
 #include "viewport/OffscreenView.h"
 #include "viewport/Viewport.h"
 
+#include <QCheckBox>
+#include <QDockWidget>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
@@ -460,6 +462,37 @@ private slots:
         QVERIFY2(w.plots()->exportCsv(tmp_.filePath("history.csv"), &error), qPrintable(error));
         QVERIFY2(w.plots()->exportPng(tmp_.filePath("plots.png"), &error), qPrintable(error));
         QCOMPARE(QImage(tmp_.filePath("plots.png")).isNull(), false);
+        w.undoStack()->setClean();
+    }
+
+    // The steps' highlights are the classroom's: leaving it (the Plots tab,
+    // or closing its dock) gives the view its own options back. Cones and
+    // forces stayed hidden after step 1.
+    void leavingTheClassroomRestoresTheView() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-highlight"));
+        w.setClassroomMode(true);
+        w.show();
+        QCoreApplication::processEvents();
+        widgets::ViewOptions own = doc->viewState().options;
+        own.internalForces = false;  // one of the user's own choices, which must come back too
+        doc->setViewOptions(own);
+        const auto flags = [](const widgets::ViewOptions& o) {
+            return QVector<bool>{o.cones, o.manipulationForces, o.internalForces, o.finalForces, o.basis, o.screwAxis};
+        };
+        const QVector<bool> before = flags(own);
+        bool changed = false;
+        for (int step = 0; step < w.classroom()->stepCount(); ++step) {
+            w.classroom()->setCurrentStep(step);
+            changed |= flags(doc->viewState().options) != before;
+        }
+        w.classroom()->setCurrentStep(0);
+        QVERIFY2(changed, "no step changed the view: nothing to restore");
+        QVERIFY(flags(doc->viewState().options) != before);
+        w.findChild<QDockWidget*>("plotsDock")->raise();
+        QCoreApplication::processEvents();
+        QCOMPARE(flags(doc->viewState().options), before);
+        QCOMPARE(w.findChild<QCheckBox*>("cones")->isChecked(), before[0]);
         w.undoStack()->setClean();
     }
 
