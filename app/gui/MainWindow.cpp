@@ -153,10 +153,16 @@ void MainWindow::connectDocument() {
         showHighlight(o);
     });
     connect(classroomDock_, &QDockWidget::visibilityChanged, this, [this](bool shown) {
-        if (shown || !optionsBeforeHighlight_) return;
-        const widgets::ViewOptions own = *optionsBeforeHighlight_;
-        optionsBeforeHighlight_.reset();
-        showHighlight(own);  // the steps' views end with the classroom (cones and forces stayed hidden)
+        if (!shown && optionsBeforeHighlight_) {
+            // The steps' views end with the classroom (cones and forces stayed hidden).
+            const widgets::ViewOptions own = *optionsBeforeHighlight_;
+            optionsBeforeHighlight_.reset();
+            showHighlight(own);
+            highlightLeft_ = true;
+        } else if (shown && highlightLeft_) {
+            highlightLeft_ = false;  // back in the classroom: its step's view again
+            classroom_->setCurrentStep(classroom_->currentStep());
+        }
     });
     connect(classroom_, &widgets::ClassroomPanel::projectorModeChanged, this, &MainWindow::setProjectorMode);
     connect(files_, &FileController::fileChanged, this, &MainWindow::refreshTitle);

@@ -126,6 +126,7 @@ private:
     bool classroomMode_ = false;
     /// The view options before the classroom's first highlight, until it is left.
     std::optional<widgets::ViewOptions> optionsBeforeHighlight_;
+    bool highlightLeft_ = false;  ///< the classroom was left with a step highlighted
     widgets::ClassroomPanel* classroom_ = nullptr;
     widgets::HandPanel* hand_ = nullptr;
     HandLink* handLink_ = nullptr;

@@ -493,6 +493,16 @@ private slots:
         QCoreApplication::processEvents();
         QCOMPARE(flags(doc->viewState().options), before);
         QCOMPARE(w.findChild<QCheckBox*>("cones")->isChecked(), before[0]);
+        // Back in the classroom, its step's view again.
+        const QVector<bool> stepView = [&] {
+            w.classroom()->setCurrentStep(0);
+            return flags(doc->viewState().options);
+        }();
+        w.findChild<QDockWidget*>("plotsDock")->raise();
+        QCoreApplication::processEvents();
+        w.findChild<QDockWidget*>("classroomDock")->raise();
+        QCoreApplication::processEvents();
+        QCOMPARE(flags(doc->viewState().options), stepView);
         w.undoStack()->setClean();
     }
 
