@@ -46,7 +46,13 @@ QString Autosave::scenePath() const { return folder_ + "/recovery.trigrasp.json"
 QString Autosave::infoPath() const { return folder_ + "/recovery-info.json"; }
 
 void Autosave::tick() {
-    if (!owner_ || !files_->isModified()) return;
+    if (!owner_) return;
+    if (!files_->isModified()) {
+        // Only its own: a crashed session's recovery may still be waiting for
+        // the user's answer (the timer runs under that question too).
+        if (wrote_) discard();
+        return;
+    }
     QString error;
     if (!writeNow(&error)) qWarning("autosave: %s", qPrintable(error));
 }
@@ -74,7 +80,8 @@ bool Autosave::writeNow(QString* error) {
                            {"source", files_->currentPath()},
                            {"placed_contacts", doc_->placedContacts()},
                            {"world_from_object", pose}};
-    return widgets::writeTextFile(infoPath(), QJsonDocument(info).toJson(), error);
+    wrote_ = widgets::writeTextFile(infoPath(), QJsonDocument(info).toJson(), error);
+    return wrote_;
 }
 
 bool Autosave::hasRecovery() const { return owner_ && QFile::exists(scenePath()) && QFile::exists(infoPath()); }

@@ -43,9 +43,13 @@ public:
     /// Loads the recovery into the document and marks it modified. False with a reason.
     bool recover(QString* error);
     void discard();  ///< removes the recovery files (clean exit, or the user declined)
+    /// One autosave (the timer's): writes the grasp when it is modified, and
+    /// removes the recovery this instance wrote once it is not (saved, or
+    /// undone back to the file), so that a crash never offers work the user
+    /// had undone.
+    void tick();
 
 private:
-    void tick();
     QString scenePath() const;
     QString infoPath() const;
 
@@ -55,6 +59,7 @@ private:
     QTimer* timer_;
     std::unique_ptr<QLockFile> lock_;
     bool owner_ = false;
+    bool wrote_ = false;  ///< the recovery in the folder is this instance's
 };
 
 }  // namespace trigrasp::app

@@ -221,6 +221,33 @@ private slots:
         w.undoStack()->setClean();
     }
 
+    // Work undone back to the file leaves no recovery: a crash offered the
+    // state the user had undone. A crashed session's recovery that was not
+    // answered yet stays.
+    void undoneWorkLeavesNoRecovery() {
+        const QString folder = tmp_.filePath("recovery-undone");
+        {
+            auto doc = loadDefault();
+            app::MainWindow w(doc.get(), nullptr, folder);
+            editMu(w, 0.65);
+            w.autosave()->tick();
+            QVERIFY(w.autosave()->hasRecovery());
+            w.undoStack()->undo();
+            QVERIFY(!w.files()->isModified());
+            w.autosave()->tick();
+            QVERIFY(!w.autosave()->hasRecovery());
+            editMu(w, 0.7);
+            w.autosave()->tick();
+            QVERIFY(w.autosave()->hasRecovery());
+        }  // a crash: no closeEvent, the recovery stays
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, folder);
+        QVERIFY(w.autosave()->hasRecovery());
+        w.autosave()->tick();  // unmodified, but the recovery is the crashed session's
+        QVERIFY(w.autosave()->hasRecovery());
+        w.autosave()->discard();
+    }
+
     // A second window on the same recovery folder while the first runs: it
     // neither offers the first one's recovery as a crash's nor writes over
     // or removes it. Once the first is gone, its recovery is offered.
