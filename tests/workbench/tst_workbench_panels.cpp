@@ -213,6 +213,27 @@ private slots:
         QVERIFY(doc_->pickSurface(centre + Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1)).has_value());
     }
 
+    // A box that moves (not one more or fewer) rebuilds the collision world.
+    void movedBoxIsCollidedWith() {
+        const auto touchesBox = [&] {
+            for (const scene::CollisionPair& p : doc_->collisions())
+                if (p.a.kind == scene::BodyKind::Box || p.b.kind == scene::BodyKind::Box) return true;
+            return false;
+        };
+        scene::Scene s = doc_->scene();
+        scene::BoxDesc box;
+        box.halfExtents = Eigen::Vector3d::Constant(0.02);
+        box.worldFromBox.translation() = Eigen::Vector3d(5, 5, 0.02);  // far away
+        s.environment.boxes.push_back(box);
+        doc_->setScene(s);
+        QVERIFY(!touchesBox());
+        // onto the object's centre, where it crosses the object's surface
+        const Eigen::Vector3d centre = doc_->worldFromObject() * doc_->centreOfMassObject();
+        s.environment.boxes[0].worldFromBox.translation() = centre + Eigen::Vector3d(0.035, 0, 0);
+        doc_->setScene(s);
+        QVERIFY(touchesBox());
+    }
+
     // Enter in a field whose text is as shown keeps the exact value: the
     // shown text is rounded (0.41234567 kg shows 0,4123), and reading it
     // back replaced the mass and added an undo step.

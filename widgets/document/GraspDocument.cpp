@@ -112,9 +112,14 @@ void GraspDocument::rebuildSceneServices(const scene::Scene& s, const scene::Mes
 
 void GraspDocument::setScene(const scene::Scene& s) {
     const bool poseChanged = !s.object.worldFromObject.isApprox(scene_.object.worldFromObject);
-    const bool worldChanged = s.environment.hasTable != scene_.environment.hasTable ||
-                              s.environment.tableHeight != scene_.environment.tableHeight ||
-                              s.environment.boxes.size() != scene_.environment.boxes.size();
+    bool worldChanged = s.environment.hasTable != scene_.environment.hasTable ||
+                        s.environment.tableHeight != scene_.environment.tableHeight ||
+                        s.environment.boxes.size() != scene_.environment.boxes.size();
+    for (std::size_t i = 0; !worldChanged && i < s.environment.boxes.size(); ++i) {
+        // a box moved or resized, not only one more or fewer
+        const scene::BoxDesc &a = s.environment.boxes[i], &b = scene_.environment.boxes[i];
+        worldChanged = a.worldFromBox.matrix() != b.worldFromBox.matrix() || a.halfExtents != b.halfExtents;
+    }
     bool fingersChanged = false;
     for (int i = 0; i < 3; ++i)
         fingersChanged |= s.fingers[i].capsuleRadius != scene_.fingers[i].capsuleRadius ||
