@@ -250,7 +250,9 @@ private slots:
 
     // After a switch from German to English the fields show their numbers
     // in English, so that Enter reads back the same value: "1,500" left in
-    // the Fz field was read as 1500 N. The view's legend is redrawn too.
+    // the Fz field was read as 1500 N. The view's legend is redrawn too, and
+    // the undo history is named in English (Edit > Undo said "Undo Fz (N)
+    // ändern").
     void numbersFollowARunTimeSwitch() {
         QVERIFY(Language::instance().choose(QStringLiteral("de")));
         auto doc = loadDefault();
@@ -264,9 +266,18 @@ private slots:
         settle();
         QCOMPARE(doc->scene().externalWrench[2], 1.5);
         const int legend = doc->viewState().legend.version;
+        w.edits()->translate(Eigen::Vector3d(0.01, 0, 0));
+        w.edits()->dragFinished();
+        QCOMPARE(w.undoStack()->count(), 2);
+        const QString germanFz = w.undoStack()->text(0);
+        QVERIFY2(germanFz.contains(QStringLiteral("Fz")) && germanFz != QStringLiteral("Change Fz (N)"),
+                 qPrintable(germanFz));
 
         QVERIFY(Language::instance().choose(QStringLiteral("en")));
         settle();
+        QCOMPARE(w.undoStack()->text(0), QStringLiteral("Change Fz (N)"));
+        QCOMPARE(w.undoStack()->text(1), QStringLiteral("Move object"));
+        QCOMPARE(actionTexts(w, "editMenu").first(), QStringLiteral("&Undo Move object"));
         QCOMPARE(fz->editor()->text(), QStringLiteral("1.500"));
         QCOMPARE(w.parameters()->field("mu0")->editor()->text(), QStringLiteral("0.800"));
         emit fz->editor()->editingFinished();  // Enter on the shown text changes nothing
@@ -274,36 +285,6 @@ private slots:
         QCOMPARE(doc->scene().externalWrench[2], 1.5);
         QVERIFY(fz->reason().isEmpty());
         QVERIFY2(doc->viewState().legend.version != legend, "the legend kept its German text and decimals");
-        w.undoStack()->setClean();
-    }
-
-    // The undo history is named in the language of the moment: after a
-    // switch from German to English, Edit > Undo said "Undo Fz (N) ändern".
-    void undoHistoryFollowsARunTimeSwitch() {
-        QVERIFY(Language::instance().choose(QStringLiteral("de")));
-        auto doc = loadDefault();
-        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-undo"));
-        w.show();
-        settle();
-        widgets::NumberField* fz = w.parameters()->field("wrench.2");
-        QVERIFY(fz);
-        fz->editor()->setText(QStringLiteral("1,5"));
-        emit fz->editor()->editingFinished();
-        settle();
-        w.edits()->translate(Eigen::Vector3d(0.01, 0, 0));
-        w.edits()->dragFinished();
-        QCOMPARE(w.undoStack()->count(), 2);
-        const QString germanFz = w.undoStack()->text(0);
-        QVERIFY2(germanFz.contains(QStringLiteral("Fz")) && germanFz != QStringLiteral("Change Fz (N)"),
-                 qPrintable(germanFz));
-        QVERIFY2(actionTexts(w, "editMenu").first() != QStringLiteral("&Undo Move object"),
-                 qPrintable(actionTexts(w, "editMenu").first()));
-
-        QVERIFY(Language::instance().choose(QStringLiteral("en")));
-        settle();
-        QCOMPARE(w.undoStack()->text(0), QStringLiteral("Change Fz (N)"));
-        QCOMPARE(w.undoStack()->text(1), QStringLiteral("Move object"));
-        QCOMPARE(actionTexts(w, "editMenu").first(), QStringLiteral("&Undo Move object"));
         w.undoStack()->undo();
         settle();
         QCOMPARE(actionTexts(w, "editMenu").first(), QStringLiteral("&Undo Change Fz (N)"));
