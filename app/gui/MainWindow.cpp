@@ -213,25 +213,25 @@ bool MainWindow::openScene(const QString& path) {
             QMessageBox::warning(this, tr("Cannot open"), tr("%1 could not be opened:\n%2").arg(path, error));
         return false;
     }
-    showOpenNotes(path);
+    showOpenNotes(path, files_->lastUnitGuess(), files_->lastOpenWarnings());
     return true;
 }
 
-void MainWindow::showOpenNotes(const QString& path) {
-    QStringList notes = files_->lastOpenWarnings();
-    if (!files_->lastUnitGuess().isEmpty()) notes.prepend(files_->lastUnitGuess());
+void MainWindow::showOpenNotes(const QString& path, const QString& unitGuess, const QStringList& warnings) {
+    QStringList notes = warnings;
+    if (!unitGuess.isEmpty()) notes.prepend(unitGuess);
     if (notes.isEmpty()) return;
     const QString name = QFileInfo(path).fileName();
     //: %1 a file name, %2 what was noticed while opening it
     statusBar()->showMessage(tr("Opened %1: %2").arg(name, notes.join(QStringLiteral("; "))), 20000);
-    if (files_->lastOpenWarnings().isEmpty()) return;
+    if (warnings.isEmpty()) return;
     // Warnings are about the numbers shown (an open surface has no true
     // volume or mass): said in a window that does not wait, so that nothing
     // (a test, a script) is held up by it.
     auto* box = new QMessageBox(QMessageBox::Warning, tr("Opened with warnings"),
                                 tr("%1 was opened, with these warnings:").arg(name), QMessageBox::Ok, this);
     box->setObjectName(QStringLiteral("openWarnings"));
-    box->setInformativeText(files_->lastOpenWarnings().join(QLatin1Char('\n')));
+    box->setInformativeText(warnings.join(QLatin1Char('\n')));
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->open();
 }

@@ -48,6 +48,9 @@ public:
 
     widgets::Viewport* viewport() const { return viewport_; }
     bool openScene(const QString& path);  ///< scene or mesh; a message box on failure, the warnings after
+    /// After PATH was opened: the unit guessed for a bare mesh in the status
+    /// bar, and the loader's warnings there and in a window that does not wait.
+    void showOpenNotes(const QString& path, const QString& unitGuess, const QStringList& warnings);
 
     /// Offers the autosaved work of a crashed session, if there is any.
     void offerRecovery();
@@ -75,8 +78,7 @@ protected:
     void dropEvent(QDropEvent* e) override;
 
 private:
-    /// The unit guessed for a bare mesh and the loader's warnings, after opening PATH.
-    void showOpenNotes(const QString& path);
+
     /// The view shows O's cones, forces, basis and screw axis; the other options stay.
     void showHighlight(const widgets::ViewOptions& o);
     QLabel* statusSolution_ = nullptr;  ///< the solution line of the status bar

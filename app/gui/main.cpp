@@ -130,6 +130,8 @@ int main(int argc, char** argv) {
     QTemporaryDir ownRecovery;
     app::MainWindow window(&document, nullptr, options.windowScreenshotPath.isEmpty() ? QString() : ownRecovery.path());
     window.show();
+    if (options.windowScreenshotPath.isEmpty())  // the user's window: the warnings printed above, where they are seen
+        window.showOpenNotes(options.scenePath.isEmpty() ? options.meshPath : options.scenePath, QString(), warnings);
     if (options.classroom) {
         window.setClassroomMode(true);
         window.classroom()->setCurrentStep(2);
