@@ -1,5 +1,7 @@
 #include "scene/MeshCleanup.h"
 
+#include "scene/Distance.h"
+
 #include <Eigen/Geometry>
 #include <bit>
 #include <cmath>
@@ -101,12 +103,68 @@ double signedVolume(const std::vector<std::uint32_t>& faces, const std::vector<s
     return six / 6.0;
 }
 
-/// Consistent winding per edge-connected part; closed parts face outward,
-/// open ones keep the winding most of their triangles had.
+/// A closed edge-connected part: its faces and bounding box.
+struct Shell {
+    std::vector<std::uint32_t> faces;
+    Eigen::Vector3d lo, hi;
+};
+
+Shell shellOf(std::vector<std::uint32_t> faces, const std::vector<std::array<std::uint32_t, 3>>& tris,
+              const std::vector<Eigen::Vector3d>& v) {
+    Shell s;
+    s.faces = std::move(faces);
+    s.lo = s.hi = v[tris[s.faces.front()][0]];
+    for (auto f : s.faces)
+        for (auto i : tris[f]) {
+            s.lo = s.lo.cwiseMin(v[i]);
+            s.hi = s.hi.cwiseMax(v[i]);
+        }
+    return s;
+}
+
+/// Is POINT inside closed shell OUTER? Ray parity in three fixed general
+/// directions, majority vote (a ray grazing an edge cannot decide alone).
+bool insideShell(const Eigen::Vector3d& point, const Shell& outer, const std::vector<std::array<std::uint32_t, 3>>& tris,
+                 const std::vector<Eigen::Vector3d>& v) {
+    static const Eigen::Vector3d dirs[3] = {Eigen::Vector3d(0.5773, 0.6412, 0.5064).normalized(),
+                                            Eigen::Vector3d(-0.7123, 0.2987, -0.6352).normalized(),
+                                            Eigen::Vector3d(0.1877, -0.8461, 0.4990).normalized()};
+    int odd = 0;
+    for (const auto& d : dirs) {
+        int hits = 0;
+        for (auto f : outer.faces)
+            if (geom::rayTriangle(point, d, v[tris[f][0]], v[tris[f][1]], v[tris[f][2]]) > 0) ++hits;
+        odd += hits % 2;
+    }
+    return odd >= 2;
+}
+
+/// How many other closed shells enclose shell A: those whose bounding box
+/// strictly contains A's and that contain the centroid of A's first triangle.
+int nestingDepth(std::size_t a, const std::vector<Shell>& shells, const std::vector<std::array<std::uint32_t, 3>>& tris,
+                 const std::vector<Eigen::Vector3d>& v) {
+    const auto& t = tris[shells[a].faces.front()];
+    const Eigen::Vector3d probe = (v[t[0]] + v[t[1]] + v[t[2]]) / 3.0;
+    int depth = 0;
+    for (std::size_t b = 0; b < shells.size(); ++b) {
+        if (b == a) continue;
+        const Shell& o = shells[b];
+        if ((shells[a].lo.array() <= o.lo.array()).any() || (shells[a].hi.array() >= o.hi.array()).any()) continue;
+        if (insideShell(probe, o, tris, v)) ++depth;
+    }
+    return depth;
+}
+
+/// Consistent winding per edge-connected part. Closed parts face out of the
+/// solid: a shell inside an even number of others (0: an outer surface) gets
+/// a positive signed volume, one inside an odd number (a cavity) a negative
+/// one, so the solid's volume is outer minus cavities. Open parts keep the
+/// winding most of their triangles had.
 void orient(std::vector<std::array<std::uint32_t, 3>>& tris, const std::vector<Eigen::Vector3d>& v,
             const Topology& topo, CleanupReport& report) {
     std::vector<std::uint8_t> flip(tris.size(), 0), seen(tris.size(), 0);
     std::vector<std::uint32_t> part;
+    std::vector<Shell> shells;
     for (std::uint32_t seed = 0; seed < tris.size(); ++seed) {
         if (seen[seed]) continue;
         ++report.components;
@@ -131,11 +189,21 @@ void orient(std::vector<std::array<std::uint32_t, 3>>& tris, const std::vector<E
                 }
             }
         }
+        if (closed) {
+            shells.push_back(shellOf(part, tris, v));
+            continue;
+        }
         std::size_t flipped = 0;
         for (auto f : part) flipped += flip[f];
-        const bool turn = closed ? signedVolume(part, tris, flip, v) < 0 : 2 * flipped > part.size();
-        if (turn)
+        if (2 * flipped > part.size())
             for (auto f : part) flip[f] ^= 1;
+    }
+    for (std::size_t a = 0; a < shells.size(); ++a) {
+        const bool cavity = shells.size() > 1 && nestingDepth(a, shells, tris, v) % 2 == 1;
+        report.cavities += cavity;
+        const bool negative = signedVolume(shells[a].faces, tris, flip, v) < 0;
+        if (negative != cavity)
+            for (auto f : shells[a].faces) flip[f] ^= 1;
     }
     for (std::size_t f = 0; f < tris.size(); ++f) {
         if (!flip[f]) continue;

@@ -1,6 +1,7 @@
 // Turns a triangle soup into a usable TriangleMesh: welds equal positions,
 // drops triangles with non-finite or coincident corners, makes the winding
-// consistent across shared edges and outward on closed parts, and reports
+// consistent across shared edges and out of the solid on closed parts
+// (outward on outer shells, into the cavity on cavity shells), and reports
 // what it found (boundary and non-manifold edges, what was dropped).
 #pragma once
 
@@ -40,8 +41,9 @@ struct CleanupReport {
     std::size_t degenerateTriangles = 0;  ///< two corners at one point, or zero area
     std::size_t boundaryEdges = 0;        ///< used by one triangle: the mesh is open
     std::size_t nonManifoldEdges = 0;     ///< used by three or more triangles
-    std::size_t flippedTriangles = 0;     ///< re-wound to agree with their neighbours / face outward
+    std::size_t flippedTriangles = 0;     ///< re-wound to agree with their neighbours / face out of the solid
     std::size_t components = 0;           ///< edge-connected parts
+    std::size_t cavities = 0;             ///< closed parts inside an odd number of others: wound inward
     bool orientable = true;               ///< false when no consistent winding exists (Moebius-like)
     bool watertight() const { return boundaryEdges == 0 && nonManifoldEdges == 0 && orientable; }
     std::size_t droppedTriangles() const { return nonFiniteTriangles + degenerateTriangles; }

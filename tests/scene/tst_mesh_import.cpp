@@ -79,6 +79,70 @@ private slots:
         QVERIFY(computeMassProperties(*r.mesh).volume > 0);
     }
 
+    void cavityKeepsItsInwardWinding_data() {
+        QTest::addColumn<bool>("cavityWoundOutward");
+        QTest::addColumn<int>("flipped");
+        QTest::newRow("cavity wound into the cavity (correct)") << false << 0;
+        QTest::newRow("cavity wound like a solid (repaired)") << true << 12;
+    }
+    void cavityKeepsItsInwardWinding() {
+        // 40 x 30 x 20 mm with a 20 x 10 x 10 mm cavity: 24000 - 2000 mm^3.
+        QFETCH(bool, cavityWoundOutward);
+        QFETCH(int, flipped);
+        t::Soup s = t::box({40, 30, 20});
+        t::Soup cavity = t::box({20, 10, 10});
+        const auto base = static_cast<std::uint32_t>(s.v.size());
+        s.v.insert(s.v.end(), cavity.v.begin(), cavity.v.end());
+        for (auto tri : cavity.t) {
+            if (!cavityWoundOutward) std::swap(tri[1], tri[2]);
+            s.t.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+        }
+        const auto r = loadMesh(t::write(s, t::Format::Obj, dir(), "hollow"), Units::Millimetre);
+        QVERIFY(r.mesh->watertight);
+        const MassProperties p = computeMassProperties(*r.mesh);
+        // Integer millimetres scaled by 0.001: the volume is exact to rounding (1e-15 relative).
+        QVERIFY2(std::abs(p.volume / 2.2e-5 - 1) < 1e-12, QByteArray::number(p.volume, 'g', 17));
+        QCOMPARE(r.report.components, std::size_t(2));
+        QCOMPARE(r.report.cavities, std::size_t(1));
+        QCOMPARE(r.report.flippedTriangles, std::size_t(flipped));
+        QVERIFY(p.centerOfMass.norm() < 1e-15);  // both boxes centred on the origin
+        // Inertia about z: the outer box's minus the cavity's, (a^2 + b^2) V / 12.
+        const double izz = (0.04 * 0.04 + 0.03 * 0.03) * 2.4e-5 / 12 - (0.02 * 0.02 + 0.01 * 0.01) * 2e-6 / 12;
+        QVERIFY2(std::abs(p.inertiaUnitDensity(2, 2) / izz - 1) < 1e-12, QByteArray::number(p.inertiaUnitDensity(2, 2)));
+    }
+
+    void nestedShellsAlternate() {
+        // A 10 mm cube floating in the cavity of a 40 mm cube with 30 mm
+        // cavity: depth 0 and 2 are solid, depth 1 a cavity, whatever the
+        // file's winding (here all three wound like solids).
+        t::Soup s;
+        for (double side : {40.0, 30.0, 10.0}) {
+            const t::Soup b = t::box({side, side, side});
+            const auto base = static_cast<std::uint32_t>(s.v.size());
+            s.v.insert(s.v.end(), b.v.begin(), b.v.end());
+            for (const auto& tri : b.t) s.t.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+        }
+        const auto r = loadMesh(t::write(s, t::Format::Obj, dir(), "nested"), Units::Millimetre);
+        const double v = computeMassProperties(*r.mesh).volume;
+        QVERIFY2(std::abs(v / (64e-6 - 27e-6 + 1e-6) - 1) < 1e-12, QByteArray::number(v, 'g', 17));
+        QCOMPARE(r.report.cavities, std::size_t(1));
+        QCOMPARE(r.report.flippedTriangles, std::size_t(12));
+    }
+
+    void separateInvertedPartsAreEachTurnedOutward() {
+        // Two cubes side by side, the second wound inward: neither is inside
+        // the other, so both are solids (not one minus the other).
+        t::Soup s = t::box({10, 10, 10});
+        const t::Soup b = t::box({10, 10, 10});
+        const auto base = static_cast<std::uint32_t>(s.v.size());
+        for (const auto& v : b.v) s.v.push_back(v + Eigen::Vector3d(30, 0, 0));
+        for (const auto& tri : b.t) s.t.push_back({tri[0] + base, tri[2] + base, tri[1] + base});
+        const auto r = loadMesh(t::write(s, t::Format::Obj, dir(), "apart"), Units::Millimetre);
+        QCOMPARE(r.report.cavities, std::size_t(0));
+        QCOMPARE(r.report.flippedTriangles, std::size_t(12));
+        QVERIFY(std::abs(computeMassProperties(*r.mesh).volume / 2e-6 - 1) < 1e-12);
+    }
+
     void mixedWindingIsMadeConsistent() {
         t::Soup s = t::uvSphere(40, 24, 12);
         for (std::size_t i = 0; i < s.t.size(); i += 3) std::swap(s.t[i][1], s.t[i][2]);

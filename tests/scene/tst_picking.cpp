@@ -61,6 +61,31 @@ private slots:
         QVERIFY((hit->normalInward - Eigen::Vector3d(0, 0, -1)).norm() < 1e-15);
     }
 
+    void cavityWallNormalPointsIntoTheMaterial() {
+        // A 40 x 30 x 20 mm box with a 20 x 10 x 10 mm cavity wound into the
+        // cavity. A finger inside the cavity pressing on its wall pushes into
+        // the material: from the cavity's centre towards +x the wall is at
+        // x = 0.01 and the inward normal is +x (flat and smooth).
+        t::Soup s = t::box({0.04, 0.03, 0.02});
+        const t::Soup cavity = t::box({0.02, 0.01, 0.01});
+        const auto base = static_cast<std::uint32_t>(s.v.size());
+        s.v.insert(s.v.end(), cavity.v.begin(), cavity.v.end());
+        for (const auto& tri : cavity.t) s.t.push_back({tri[0] + base, tri[2] + base, tri[1] + base});
+        const RayPicker picker(bulletOf(s));
+        for (auto mode : {NormalMode::Flat, NormalMode::Smooth}) {
+            const auto hit = picker.pick({0, 0.001, 0.002}, {1, 0, 0}, mode);
+            QVERIFY(hit);
+            QVERIFY(std::abs(hit->position.x() - 0.01) < 1e-15);
+            QVERIFY(hit->normalInward.x() > 0.5);  // smooth: the cavity's corner normals lean, but stay +x
+            if (mode == NormalMode::Flat) QVERIFY((hit->normalInward - Eigen::Vector3d::UnitX()).norm() < 1e-15);
+        }
+        // From outside, the outer face still has its inward normal.
+        const auto outer = picker.pick({0.1, 0.001, 0.002}, {-1, 0, 0});
+        QVERIFY(outer);
+        QVERIFY(std::abs(outer->position.x() - 0.02) < 1e-15);
+        QVERIFY((outer->normalInward - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-15);
+    }
+
     void sphereSmoothNormalPointsToTheCentre() {
         const RayPicker picker(bulletOf(t::uvSphere(0.04, 48, 24)));
         const Eigen::Vector3d origin(0.1, 0.03, 0.02);
