@@ -151,6 +151,28 @@ struct CollisionWorld::Impl {
         return (onObject - tipsObject[finger - 1]).norm() < r && p.depth < 0.5 * r;
     }
 
+    /// Boxes Bullet found no contact for but whose centre lies inside the
+    /// closed object (ray parity): a box buried in the object crosses no
+    /// triangle, so the convex-concave test cannot see it. Depth as for a
+    /// buried finger: the box's smallest half extent plus its centre's
+    /// distance to the surface.
+    void buriedBoxes(const Eigen::Isometry3d& objectFromWorld, const Eigen::Isometry3d& worldFromObject) {
+        if (!mesh->mesh().watertight) return;
+        for (std::size_t i = 0; i < env.boxes.size(); ++i) {
+            const int index = static_cast<int>(i + 1);
+            bool found = false;
+            for (const auto& p : pairs)
+                found = found || ((p.a.kind == BodyKind::Box && p.a.index == index && p.b.kind == BodyKind::Object) ||
+                                  (p.b.kind == BodyKind::Box && p.b.index == index && p.a.kind == BodyKind::Object));
+            const Eigen::Vector3d centre = objectFromWorld * env.boxes[i].worldFromBox.translation();
+            if (found || !mesh->tree().contains(centre)) continue;
+            Eigen::Vector3d onSegment, onTriangle;
+            const double depth = env.boxes[i].halfExtents.minCoeff() +
+                                 mesh->tree().nearestToSegment(centre, centre, onSegment, onTriangle);
+            pairs.push_back({{BodyKind::Object, 0}, {BodyKind::Box, index}, depth, worldFromObject * onTriangle});
+        }
+    }
+
     /// The lowest vertex against the table plane. The tree finds the same
     /// vertex a scan of all vertices would, looking only below the height at
     /// which a vertex could collide (with a margin far above rounding).
@@ -254,6 +276,7 @@ const std::vector<CollisionPair>& CollisionWorld::query(const Eigen::Isometry3d&
         }
         if (pair.depth > 0) w.pairs.push_back(pair);
     }
+    w.buriedBoxes(objectFromWorld, worldFromObject);
     return w.pairs;
 }
 

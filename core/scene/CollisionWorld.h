@@ -5,7 +5,7 @@
 // geometry as moving the mesh and keeps the query cheap. Finger capsules are
 // tested exactly (segment-triangle distance over the mesh's box tree, a ray
 // parity test for a capsule buried inside), object-table by the lowest vertex;
-// Bullet handles the boxes.
+// Bullet handles the boxes, and the same ray parity finds a box buried inside.
 #pragma once
 
 #include "scene/BulletMesh.h"

@@ -1,6 +1,7 @@
 // Collisions: object in the table, finger through the object, finger into
 // the table, object against a box, and a clear grasp; the exact primitives
-// against sampling, the exact method against Bullet's, a buried finger.
+// against sampling, the exact method against Bullet's, a buried finger, a
+// box inside, outside and across the wall.
 #include "TestMeshes.h"
 #include "scene/CollisionWorld.h"
 #include "scene/Distance.h"
@@ -93,6 +94,47 @@ private slots:
         double depth = 0;
         QVERIFY(has(pairs, {BodyKind::Object, 0}, {BodyKind::Box, 1}, &depth));
         QVERIFY(depth > 0.002);
+    }
+
+    void boxInsideOutsideAndAcrossTheWall_data() {
+        QTest::addColumn<double>("x");  // the box's centre in the can's frame
+        QTest::addColumn<double>("y");
+        QTest::addColumn<double>("z");
+        QTest::addColumn<bool>("colliding");
+        QTest::addColumn<double>("depth");  // 0: only "more than 2 mm" is known (Bullet's)
+        // Half extent 10 mm. Inside at z = 0.1: the top face is 20 mm away,
+        // the wall 34.9 mm, so the depth is 10 + 20 mm.
+        QTest::newRow("inside the can") << 0.0 << 0.0 << 0.1 << true << 0.03;
+        QTest::newRow("outside the can") << 0.1 << 0.0 << 0.06 << false << 0.0;
+        QTest::newRow("across the wall") << 0.035 << 0.0 << 0.06 << true << 0.0;
+    }
+    void boxInsideOutsideAndAcrossTheWall() {
+        QFETCH(double, x);
+        QFETCH(double, y);
+        QFETCH(double, z);
+        const Eigen::Vector3d centre(x, y, z);
+        QFETCH(bool, colliding);
+        QFETCH(double, depth);
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // the object moved: the box follows it
+        pose.translation() = Eigen::Vector3d(0.2, -0.1, 0.05);
+        pose.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 2).normalized()).toRotationMatrix();
+        EnvironmentDesc env = scene_.environment;
+        env.hasTable = false;
+        BoxDesc box;
+        box.halfExtents = {0.01, 0.01, 0.01};
+        box.worldFromBox.translation() = pose * centre;
+        box.worldFromBox.linear() = pose.linear();
+        env.boxes.push_back(box);
+        for (auto method : {CollisionMethod::Exact, CollisionMethod::Bullet}) {
+            CollisionSettings settings;
+            settings.method = method;
+            CollisionWorld world(can_, env, scene_.fingers, settings);
+            const auto& pairs = world.query(pose, fingerPoses(scene_, pose));
+            double found = 0;
+            QCOMPARE(has(pairs, {BodyKind::Object, 0}, {BodyKind::Box, 1}, &found), colliding);
+            if (colliding && depth > 0) QVERIFY2(std::abs(found - depth) < 1e-12, QByteArray::number(found, 'g', 17));
+            if (colliding && depth == 0) QVERIFY(found > 0.002);
+        }
     }
 
     void queryReusesItsBuffer() {
