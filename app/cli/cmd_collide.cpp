@@ -3,7 +3,6 @@
 #include "CliJson.h"
 
 #include "scene/CollisionWorld.h"
-#include "scene/MeshLoader.h"
 #include "scene/SceneIO.h"
 
 #include <cstdio>
@@ -29,7 +28,7 @@ int run(const QStringList& args) {
     try {
         const std::string path = args[1].toStdString();
         const scene::Scene s = scene::loadScene(path);
-        const auto loaded = scene::loadMesh(scene::resolveMeshPath(s, path), s.object.unitScale);
+        const auto loaded = scene::loadSceneMesh(s, path);
         scene::CollisionWorld world(std::make_shared<scene::BulletMesh>(loaded.mesh), s.environment, s.fingers);
         const auto& pairs = world.query(s.object.worldFromObject, scene::fingerPoses(s, s.object.worldFromObject));
         QJsonArray list;

@@ -7,7 +7,6 @@
 #include "hw/teleop/CsvLog.h"
 #include "hw/teleop/TeleopLoop.h"
 #include "scene/MassProperties.h"
-#include "scene/MeshLoader.h"
 #include "scene/SceneGrasp.h"
 #include "scene/SceneIO.h"
 
@@ -83,7 +82,7 @@ bool parseOptions(const QStringList& args, Options& o, QString& error) {
 std::unique_ptr<hw::TeleopLoop> makeLoop(const QString& scenePath) {
     const std::string path = scenePath.toStdString();
     const scene::Scene s = scene::loadScene(path);
-    const auto mesh = scene::loadMesh(scene::resolveMeshPath(s, path), s.object.unitScale);
+    const auto mesh = scene::loadSceneMesh(s, path);
     const scene::MassProperties props = scene::computeMassProperties(*mesh.mesh);
     const Eigen::Isometry3d& pose = s.object.worldFromObject;
     const grasp::GraspSpec spec = scene::graspSpec(s);

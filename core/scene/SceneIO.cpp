@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
+#include <algorithm>
 #include <cmath>
 
 namespace trigrasp::scene {
@@ -27,39 +28,56 @@ std::string quoted(const std::string& text) {
     throw SceneError(where + ": " + what);
 }
 
-std::string kindOf(const QJsonValue& v) {
+using grasp::formatNumber;
+
+std::string count(qsizetype n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+/// What came, as an error message shows it: the value itself for a number,
+/// a boolean or a string, and the count for an array ("2 numbers").
+std::string describe(const QJsonValue& v) {
     switch (v.type()) {
         case QJsonValue::Null: return "null";
-        case QJsonValue::Bool: return "a boolean";
-        case QJsonValue::Double: return "a number";
-        case QJsonValue::String: return "a string";
-        case QJsonValue::Array: return "an array";
+        case QJsonValue::Bool: return v.toBool() ? "true" : "false";
+        case QJsonValue::Double: return formatNumber(v.toDouble());
+        case QJsonValue::String: return quoted(v.toString().toStdString());
+        case QJsonValue::Array: {
+            const QJsonArray a = v.toArray();
+            const bool numbers = std::all_of(a.begin(), a.end(), [](const QJsonValue& e) { return e.isDouble(); });
+            if (a.isEmpty()) return "an empty array";
+            return numbers ? count(a.size(), "number", "numbers") : "an array of " + count(a.size(), "entry", "entries");
+        }
         case QJsonValue::Object: return "an object";
         default: return "nothing";
     }
 }
 
+std::string list(const Eigen::Vector3d& v) {
+    return "[" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + "]";
+}
+
 double number(const QJsonValue& v, const std::string& field) {
-    if (!v.isDouble()) fail(field, "expected a number, got " + kindOf(v));
+    if (!v.isDouble()) fail(field, "expected a number, got " + describe(v));
     const double d = v.toDouble();
-    if (!std::isfinite(d)) fail(field, "expected a finite number");
+    if (!std::isfinite(d)) fail(field, "expected a finite number, got " + formatNumber(d));
     return d;
 }
 
 Eigen::Vector3d vec3(const QJsonValue& v, const std::string& field) {
     if (!v.isArray() || v.toArray().size() != 3)
-        fail(field, "expected an array of 3 numbers, got " + kindOf(v));
+        fail(field, "expected an array of 3 numbers, got " + describe(v));
     const QJsonArray a = v.toArray();
     return {number(a[0], field + "[0]"), number(a[1], field + "[1]"), number(a[2], field + "[2]")};
 }
 
 QJsonObject object(const QJsonValue& v, const std::string& field) {
-    if (!v.isObject()) fail(field, "expected an object, got " + kindOf(v));
+    if (!v.isObject()) fail(field, "expected an object, got " + describe(v));
     return v.toObject();
 }
 
 QJsonArray array(const QJsonValue& v, const std::string& field, qsizetype size) {
-    if (!v.isArray()) fail(field, "expected an array, got " + kindOf(v));
+    if (!v.isArray()) fail(field, "expected an array, got " + describe(v));
     const QJsonArray a = v.toArray();
     if (size >= 0 && a.size() != size)
         fail(field, "expected " + std::to_string(size) + " entries, got " + std::to_string(a.size()));
@@ -68,12 +86,12 @@ QJsonArray array(const QJsonValue& v, const std::string& field, qsizetype size) 
 
 double positive(const QJsonValue& v, const std::string& field) {
     const double d = number(v, field);
-    if (!(d > 0)) fail(field, "expected a positive number, got " + std::to_string(d));
+    if (!(d > 0)) fail(field, "expected a positive number, got " + formatNumber(d));
     return d;
 }
 
 bool boolean(const QJsonValue& v, const std::string& field) {
-    if (!v.isBool()) fail(field, "expected true or false, got " + kindOf(v));
+    if (!v.isBool()) fail(field, "expected true or false, got " + describe(v));
     return v.toBool();
 }
 
@@ -87,10 +105,10 @@ Eigen::Isometry3d pose(const QJsonValue& v, const std::string& field) {
     if (o.contains("rotation_axis_angle")) {
         const std::string f = field + ".rotation_axis_angle";
         if (!o["rotation_axis_angle"].isArray() || o["rotation_axis_angle"].toArray().size() != 4)
-            fail(f, "expected [x, y, z, angle_rad], got " + kindOf(o["rotation_axis_angle"]));
+            fail(f, "expected [x, y, z, angle_rad], got " + describe(o["rotation_axis_angle"]));
         const QJsonArray a = o["rotation_axis_angle"].toArray();
         Eigen::Vector3d axis(number(a[0], f + "[0]"), number(a[1], f + "[1]"), number(a[2], f + "[2]"));
-        if (axis.norm() == 0.0) fail(field + ".rotation_axis_angle", "expected a non-zero axis");
+        if (axis.norm() == 0.0) fail(f, "expected a non-zero axis, got " + list(axis));
         p.linear() = Eigen::AngleAxisd(number(a[3], f + "[3]"), axis.normalized()).toRotationMatrix();
     }
     return p;
@@ -105,12 +123,19 @@ QJsonObject poseJson(const Eigen::Isometry3d& p) {
 }  // namespace
 
 Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
+    const QByteArray bytes = QByteArray::fromStdString(jsonText);
+    if (bytes.trimmed().isEmpty())
+        fail(sourceName, "expected a scene document (a JSON object), got " +
+                             std::string(bytes.isEmpty() ? "an empty file" : "only white space"));
     QJsonParseError err{};
-    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(jsonText), &err);
-    if (err.error != QJsonParseError::NoError)
-        fail(sourceName, "not valid JSON (" + err.errorString().toStdString() + " at offset " +
-                             std::to_string(err.offset) + ")");
-    if (!doc.isObject()) fail(sourceName, "expected a JSON object at the top level");
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &err);
+    if (err.error != QJsonParseError::NoError) {
+        const QByteArray before = bytes.left(err.offset);
+        const auto line = before.count('\n') + 1, column = err.offset - (before.lastIndexOf('\n') + 1) + 1;
+        fail(sourceName, "expected valid JSON, got " + err.errorString().toStdString() + " at line " +
+                             std::to_string(line) + ", column " + std::to_string(column));
+    }
+    if (!doc.isObject()) fail(sourceName, "expected a JSON object at the top level, got an array");
     const QJsonObject root = doc.object();
     const QString format = root["format"].toString();
     if (format != kFormat) {
@@ -120,14 +145,14 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
             fail("format", "the file is " + quoted(format.toStdString()) + ", written by a newer TriGrasp; this one reads " +
                                quoted(kFormat) + " only");
         fail("format", "expected " + quoted(kFormat) + ", got " +
-                           (root["format"].isString() ? quoted(format.toStdString()) : kindOf(root["format"])));
+                           (root["format"].isString() ? quoted(format.toStdString()) : describe(root["format"])));
     }
     Scene s;
     const QJsonObject obj = object(root["object"], "object");
-    if (!obj["mesh"].isString()) fail("object.mesh", "expected a file path, got " + kindOf(obj["mesh"]));
+    if (!obj["mesh"].isString()) fail("object.mesh", "expected a file path, got " + describe(obj["mesh"]));
     s.object.meshPath = obj["mesh"].toString().toStdString();
     if (obj.contains("unit_scale")) s.object.unitScale = number(obj["unit_scale"], "object.unit_scale");
-    if (!(s.object.unitScale > 0)) fail("object.unit_scale", "expected a positive scale, got " + std::to_string(s.object.unitScale));
+    if (!(s.object.unitScale > 0)) fail("object.unit_scale", "expected a positive scale, got " + formatNumber(s.object.unitScale));
     s.object.worldFromObject = pose(obj["pose"], "object.pose");
     if (obj.contains("mass_kg")) s.object.massKg = positive(obj["mass_kg"], "object.mass_kg");
     if (obj.contains("density_kg_m3"))
@@ -138,22 +163,24 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
     const QJsonValue cv = root["contacts"];
     if (!cv.isArray() || cv.toArray().size() != 3)
         fail("contacts", "expected an array of 3 contacts, got " +
-                             (cv.isArray() ? std::to_string(cv.toArray().size()) + " entries" : kindOf(cv)));
+                             (cv.isArray() ? std::to_string(cv.toArray().size()) + " entries" : describe(cv)));
     for (int i = 0; i < 3; ++i) {
         const std::string f = "contacts[" + std::to_string(i) + "]";
         const QJsonObject c = object(cv.toArray()[i], f);
         s.contacts[i].position = vec3(c["position"], f + ".position");
         s.contacts[i].normalInward = vec3(c["normal"], f + ".normal");
-        if (s.contacts[i].normalInward.norm() == 0.0) fail(f + ".normal", "expected a non-zero normal");
+        if (s.contacts[i].normalInward.norm() == 0.0)
+            fail(f + ".normal", "expected a non-zero normal, got " + list(s.contacts[i].normalInward));
         // Unit to rounding already: keep the written digits, so a save/load round trip is exact.
         if (std::abs(s.contacts[i].normalInward.norm() - 1.0) > 1e-12) s.contacts[i].normalInward.normalize();
     }
     const QJsonObject fr = object(root["friction"], "friction");
     s.friction.mu0 = number(fr["mu0"], "friction.mu0");
     s.friction.safetyFactor = number(fr["safety_factor"], "friction.safety_factor");
-    if (!(s.friction.mu0 > 0)) fail("friction.mu0", "expected a positive number");
+    if (!(s.friction.mu0 > 0)) fail("friction.mu0", "expected a positive number, got " + formatNumber(s.friction.mu0));
     if (!(s.friction.safetyFactor > 0 && s.friction.safetyFactor < 1))
-        fail("friction.safety_factor", "expected a number strictly between 0 and 1");
+        fail("friction.safety_factor",
+             "expected a number strictly between 0 and 1, got " + formatNumber(s.friction.safetyFactor));
 
     if (root.contains("fingers")) {
         const QJsonArray fa = array(root["fingers"], "fingers", 3);
@@ -164,9 +191,10 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
             if (o.contains("capsule_length")) s.fingers[i].capsuleLength = positive(o["capsule_length"], f + ".capsule_length");
             if (o.contains("max_force")) s.fingers[i].maxForceNewton = positive(o["max_force"], f + ".max_force");
             if (s.fingers[i].capsuleLength < 2 * s.fingers[i].capsuleRadius)
-                fail(f + ".capsule_length", "expected at least twice capsule_radius (" +
-                                                std::to_string(2 * s.fingers[i].capsuleRadius) + "), got " +
-                                                std::to_string(s.fingers[i].capsuleLength));
+                fail(f + ".capsule_length", "expected at least twice capsule_radius, " +
+                                                formatNumber(2 * s.fingers[i].capsuleRadius) + ", got " +
+                                                formatNumber(s.fingers[i].capsuleLength) + " (radius " +
+                                                formatNumber(s.fingers[i].capsuleRadius) + ")");
         }
     }
     if (root.contains("external_wrench")) {
@@ -185,7 +213,8 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
             BoxDesc box;
             box.worldFromBox = pose(b["pose"], f + ".pose");
             box.halfExtents = vec3(b["half_extents"], f + ".half_extents");
-            if (!(box.halfExtents.minCoeff() > 0)) fail(f + ".half_extents", "expected three positive numbers");
+            if (!(box.halfExtents.minCoeff() > 0))
+                fail(f + ".half_extents", "expected three positive numbers, got " + list(box.halfExtents));
             s.environment.boxes.push_back(box);
         }
     }
@@ -256,6 +285,16 @@ std::string resolveMeshPath(const Scene& scene, const std::string& scenePath) {
     const QString mesh = QString::fromStdString(scene.object.meshPath);
     if (QFileInfo(mesh).isAbsolute()) return scene.object.meshPath;
     return QFileInfo(QString::fromStdString(scenePath)).dir().filePath(mesh).toStdString();
+}
+
+MeshLoadResult loadSceneMesh(const Scene& scene, const std::string& scenePath) {
+    try {
+        return loadMesh(resolveMeshPath(scene, scenePath), scene.object.unitScale);
+    } catch (const MeshLoadCancelled&) {
+        throw;
+    } catch (const MeshLoadError& e) {
+        throw MeshLoadError(std::string("object.mesh: ") + e.what());
+    }
 }
 
 }  // namespace trigrasp::scene

@@ -1,6 +1,7 @@
 // Reading and writing the scene document; see docs/scene-format.md.
 #pragma once
 
+#include "scene/MeshLoader.h"
 #include "scene/Scene.h"
 
 #include <stdexcept>
@@ -21,5 +22,9 @@ std::string serializeScene(const Scene& scene);
 void saveScene(const Scene& scene, const std::string& path);
 /// The mesh path resolved against the scene file's directory.
 std::string resolveMeshPath(const Scene& scene, const std::string& scenePath);
+/// The scene's mesh: resolveMeshPath, scaled by unit_scale. Throws
+/// MeshLoadError whose message names the field: "object.mesh: cannot open
+/// mesh '/a/gone.obj': no such file".
+MeshLoadResult loadSceneMesh(const Scene& scene, const std::string& scenePath);
 
 }  // namespace trigrasp::scene

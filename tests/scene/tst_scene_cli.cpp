@@ -5,6 +5,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -73,6 +74,24 @@ private slots:
         const Run r = cli({"collide", "--scene", QString(TRIGRASP_SOURCE_DIR) + "/assets/scenes/default.trigrasp.json"});
         QCOMPARE(r.code, 0);
         QCOMPARE(r.json["colliding"].toBool(), false);
+    }
+
+    void collideNamesTheMeshField() {
+        const QString path = dir_.filePath("gone.trigrasp.json");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        QFile def(QString(TRIGRASP_SOURCE_DIR) + "/assets/scenes/default.trigrasp.json");
+        QVERIFY(def.open(QIODevice::ReadOnly));
+        QJsonObject root = QJsonDocument::fromJson(def.readAll()).object();
+        QJsonObject o = root["object"].toObject();
+        o["mesh"] = "gone.obj";
+        root["object"] = o;
+        f.write(QJsonDocument(root).toJson());
+        f.close();
+        const Run r = cli({"collide", "--scene", path});
+        QCOMPARE(r.code, 2);
+        QCOMPARE(r.err, "trigrasp-cli collide: object.mesh: cannot open mesh '" + dir_.filePath("gone.obj") +
+                            "': no such file\n");
     }
 
     void unusableInputExitsTwo_data() {

@@ -96,7 +96,7 @@ private slots:
             auto e = r["environment"].toObject(); e["boxes"] = QJsonArray{QJsonObject{{"half_extents", QJsonArray{1, 0, 1}}}}; r["environment"] = e; }, "environment.boxes[0].half_extents");
         row("rotation", [](QJsonObject& r) {
             auto o = r["object"].toObject(); o["pose"] = QJsonObject{{"rotation_axis_angle", QJsonArray{0, 0, 1, "a"}}}; r["object"] = o; }, "object.pose.rotation_axis_angle[3]");
-        QTest::newRow("not json") << QByteArray("{ nope") << "not valid JSON";
+        QTest::newRow("not json") << QByteArray("{ nope") << "test.trigrasp.json: expected valid JSON, got ";
         QTest::newRow("array") << QByteArray("[]") << "JSON object";
     }
     void errorsNameTheField() {
@@ -107,6 +107,71 @@ private slots:
             QFAIL("expected a SceneError");
         } catch (const SceneError& e) {
             QVERIFY2(QString(e.what()).contains(field), e.what());
+        }
+    }
+
+    void errorsSayWhatCame_data() {
+        QTest::addColumn<QByteArray>("json");
+        QTest::addColumn<QString>("message");
+        auto row = [](const char* name, const std::function<void(QJsonObject&)>& patch, const char* message) {
+            QTest::newRow(name) << QByteArray::fromStdString(edited(patch)) << message;
+        };
+        auto object = [](QJsonObject& r, const char* key, const QJsonValue& v) {
+            auto o = r["object"].toObject(); o[key] = v; r["object"] = o;
+        };
+        auto contact = [](QJsonObject& r, int i, const char* key, const QJsonValue& v) {
+            auto a = r["contacts"].toArray(); auto c = a[i].toObject(); c[key] = v; a[i] = c; r["contacts"] = a;
+        };
+        auto finger = [](QJsonObject& r, const QJsonObject& f) {
+            auto a = r["fingers"].toArray(); a[0] = f; r["fingers"] = a;
+        };
+        row("tiny negative mass", [&](QJsonObject& r) { object(r, "mass_kg", -1e-9); },
+            "object.mass_kg: expected a positive number, got -1e-09");
+        row("scale", [&](QJsonObject& r) { object(r, "unit_scale", -0.001); },
+            "object.unit_scale: expected a positive scale, got -0.001");
+        row("tiny capsule", [&](QJsonObject& r) { finger(r, {{"capsule_radius", 4e-7}, {"capsule_length", 7e-7}}); },
+            "fingers[0].capsule_length: expected at least twice capsule_radius, 8e-07, got 7e-07 (radius 4e-07)");
+        row("two numbers", [&](QJsonObject& r) { contact(r, 1, "position", QJsonArray{0.1, 0.2}); },
+            "contacts[1].position: expected an array of 3 numbers, got 2 numbers");
+        row("one number", [&](QJsonObject& r) { contact(r, 1, "position", QJsonArray{0.1}); },
+            "contacts[1].position: expected an array of 3 numbers, got 1 number");
+        row("mixed array", [&](QJsonObject& r) { contact(r, 1, "position", QJsonArray{0.1, "y"}); },
+            "contacts[1].position: expected an array of 3 numbers, got an array of 2 entries");
+        row("number for a vector", [&](QJsonObject& r) { contact(r, 0, "normal", 0.5); },
+            "contacts[0].normal: expected an array of 3 numbers, got 0.5");
+        row("zero normal", [&](QJsonObject& r) { contact(r, 2, "normal", QJsonArray{0, 0, 0}); },
+            "contacts[2].normal: expected a non-zero normal, got [0, 0, 0]");
+        row("mu0", [](QJsonObject& r) { r["friction"] = QJsonObject{{"mu0", -0.25}, {"safety_factor", 0.9}}; },
+            "friction.mu0: expected a positive number, got -0.25");
+        row("sf 1", [](QJsonObject& r) { r["friction"] = QJsonObject{{"mu0", 0.8}, {"safety_factor", 1.0}}; },
+            "friction.safety_factor: expected a number strictly between 0 and 1, got 1");
+        row("box extents", [](QJsonObject& r) {
+            auto e = r["environment"].toObject(); e["boxes"] = QJsonArray{QJsonObject{{"half_extents", QJsonArray{1, 0, 0.125}}}}; r["environment"] = e; },
+            "environment.boxes[0].half_extents: expected three positive numbers, got [1, 0, 0.125]");
+        row("zero axis", [&](QJsonObject& r) { object(r, "pose", QJsonObject{{"rotation_axis_angle", QJsonArray{0, 0, 0, 1}}}); },
+            "object.pose.rotation_axis_angle: expected a non-zero axis, got [0, 0, 0]");
+        row("three rotation numbers", [&](QJsonObject& r) { object(r, "pose", QJsonObject{{"rotation_axis_angle", QJsonArray{0, 0, 1}}}); },
+            "object.pose.rotation_axis_angle: expected [x, y, z, angle_rad], got 3 numbers");
+        row("table number", [](QJsonObject& r) { auto e = r["environment"].toObject(); e["table"] = 1; r["environment"] = e; },
+            "environment.table: expected true or false, got 1");
+        row("format string", [](QJsonObject& r) { r["format"] = "trigrasp.scene/0"; },
+            "format: expected \"trigrasp.scene/1\", got \"trigrasp.scene/0\"");
+        row("mesh number", [&](QJsonObject& r) { object(r, "mesh", 3); }, "object.mesh: expected a file path, got 3");
+        QTest::newRow("empty file") << QByteArray()
+                                    << "test.trigrasp.json: expected a scene document (a JSON object), got an empty file";
+        QTest::newRow("white space") << QByteArray(" \n\t")
+                                     << "test.trigrasp.json: expected a scene document (a JSON object), got only white space";
+        QTest::newRow("array") << QByteArray("[1]") << "test.trigrasp.json: expected a JSON object at the top level, got an array";
+        QTest::newRow("syntax") << QByteArray("{\n  \"format\": x\n}") << "test.trigrasp.json: expected valid JSON, got illegal number at line 2, column 13";
+    }
+    void errorsSayWhatCame() {
+        QFETCH(QByteArray, json);
+        QFETCH(QString, message);
+        try {
+            parseScene(json.toStdString(), "test.trigrasp.json");
+            QFAIL("expected a SceneError");
+        } catch (const SceneError& e) {
+            QCOMPARE(QString(e.what()), message);
         }
     }
 
