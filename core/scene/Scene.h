@@ -16,6 +16,12 @@ struct ObjectDesc {
     std::string meshPath;        ///< as written in the file: relative to the scene file
     double unitScale = 1.0;      ///< file units to metres
     Eigen::Isometry3d worldFromObject = Eigen::Isometry3d::Identity();  ///< initial pose
+    /// The pose's rotation as the file wrote it, [x, y, z, angle_rad]. Saving
+    /// writes these four numbers back while worldFromObject's rotation is
+    /// still exactly the one they give (the pose was not edited), so a
+    /// load-save round trip changes nothing; otherwise it writes the matrix's
+    /// axis-angle. Leave it alone when editing the pose.
+    std::optional<Eigen::Vector4d> rotationAsWritten;
     std::optional<double> massKg;
     std::optional<double> densityKgPerM3;
     std::optional<Eigen::Vector3d> centerOfMassOverride;  ///< object frame
@@ -29,6 +35,7 @@ struct FingerDesc {
 
 struct BoxDesc {
     Eigen::Isometry3d worldFromBox = Eigen::Isometry3d::Identity();
+    std::optional<Eigen::Vector4d> rotationAsWritten;  ///< as for ObjectDesc::rotationAsWritten
     Eigen::Vector3d halfExtents = Eigen::Vector3d::Constant(0.05);
 };
 

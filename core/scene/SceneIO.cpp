@@ -97,8 +97,15 @@ bool boolean(const QJsonValue& v, const std::string& field) {
 
 QJsonArray toJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-Eigen::Isometry3d pose(const QJsonValue& v, const std::string& field) {
+/// The rotation [x, y, z, angle_rad] as written gives exactly this matrix.
+Eigen::Matrix3d rotationOf(const Eigen::Vector4d& axisAngle) {
+    return Eigen::AngleAxisd(axisAngle[3], axisAngle.head<3>().normalized()).toRotationMatrix();
+}
+
+/// Reads a pose; WRITTEN receives the rotation's four numbers as they came.
+Eigen::Isometry3d pose(const QJsonValue& v, const std::string& field, std::optional<Eigen::Vector4d>& written) {
     Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    written.reset();
     if (v.isUndefined()) return p;
     const QJsonObject o = object(v, field);
     if (o.contains("position")) p.translation() = vec3(o["position"], field + ".position");
@@ -107,17 +114,25 @@ Eigen::Isometry3d pose(const QJsonValue& v, const std::string& field) {
         if (!o["rotation_axis_angle"].isArray() || o["rotation_axis_angle"].toArray().size() != 4)
             fail(f, "expected [x, y, z, angle_rad], got " + describe(o["rotation_axis_angle"]));
         const QJsonArray a = o["rotation_axis_angle"].toArray();
-        Eigen::Vector3d axis(number(a[0], f + "[0]"), number(a[1], f + "[1]"), number(a[2], f + "[2]"));
+        const Eigen::Vector3d axis(number(a[0], f + "[0]"), number(a[1], f + "[1]"), number(a[2], f + "[2]"));
         if (axis.norm() == 0.0) fail(f, "expected a non-zero axis, got " + list(axis));
-        p.linear() = Eigen::AngleAxisd(number(a[3], f + "[3]"), axis.normalized()).toRotationMatrix();
+        written = Eigen::Vector4d(axis.x(), axis.y(), axis.z(), number(a[3], f + "[3]"));
+        p.linear() = rotationOf(*written);
     }
     return p;
 }
 
-QJsonObject poseJson(const Eigen::Isometry3d& p) {
-    const Eigen::AngleAxisd aa(p.linear());
-    return {{"position", toJson(p.translation())},
-            {"rotation_axis_angle", QJsonArray{aa.axis().x(), aa.axis().y(), aa.axis().z(), aa.angle()}}};
+/// The rotation as it was read while the pose still has exactly that
+/// rotation (not edited since), else Eigen's axis-angle of the matrix.
+QJsonObject poseJson(const Eigen::Isometry3d& p, const std::optional<Eigen::Vector4d>& written) {
+    QJsonArray rotation;
+    if (written && rotationOf(*written) == p.linear()) {
+        for (int i = 0; i < 4; ++i) rotation.append((*written)[i]);
+    } else {
+        const Eigen::AngleAxisd aa(p.linear());
+        rotation = QJsonArray{aa.axis().x(), aa.axis().y(), aa.axis().z(), aa.angle()};
+    }
+    return {{"position", toJson(p.translation())}, {"rotation_axis_angle", rotation}};
 }
 
 }  // namespace
@@ -153,7 +168,7 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
     s.object.meshPath = obj["mesh"].toString().toStdString();
     if (obj.contains("unit_scale")) s.object.unitScale = number(obj["unit_scale"], "object.unit_scale");
     if (!(s.object.unitScale > 0)) fail("object.unit_scale", "expected a positive scale, got " + formatNumber(s.object.unitScale));
-    s.object.worldFromObject = pose(obj["pose"], "object.pose");
+    s.object.worldFromObject = pose(obj["pose"], "object.pose", s.object.rotationAsWritten);
     if (obj.contains("mass_kg")) s.object.massKg = positive(obj["mass_kg"], "object.mass_kg");
     if (obj.contains("density_kg_m3"))
         s.object.densityKgPerM3 = positive(obj["density_kg_m3"], "object.density_kg_m3");
@@ -211,7 +226,7 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
             const std::string f = "environment.boxes[" + std::to_string(i) + "]";
             const QJsonObject b = object(boxes[i], f);
             BoxDesc box;
-            box.worldFromBox = pose(b["pose"], f + ".pose");
+            box.worldFromBox = pose(b["pose"], f + ".pose", box.rotationAsWritten);
             box.halfExtents = vec3(b["half_extents"], f + ".half_extents");
             if (!(box.halfExtents.minCoeff() > 0))
                 fail(f + ".half_extents", "expected three positive numbers, got " + list(box.halfExtents));
@@ -238,7 +253,7 @@ Scene loadScene(const std::string& path) {
 std::string serializeScene(const Scene& s) {
     QJsonObject obj{{"mesh", QString::fromStdString(s.object.meshPath)},
                     {"unit_scale", s.object.unitScale},
-                    {"pose", poseJson(s.object.worldFromObject)}};
+                    {"pose", poseJson(s.object.worldFromObject, s.object.rotationAsWritten)}};
     if (s.object.massKg) obj["mass_kg"] = *s.object.massKg;
     if (s.object.densityKgPerM3) obj["density_kg_m3"] = *s.object.densityKgPerM3;
     if (s.object.centerOfMassOverride) obj["center_of_mass"] = toJson(*s.object.centerOfMassOverride);
@@ -251,7 +266,7 @@ std::string serializeScene(const Scene& s) {
         fingers.append(o);
     }
     for (const auto& b : s.environment.boxes)
-        boxes.append(QJsonObject{{"pose", poseJson(b.worldFromBox)}, {"half_extents", toJson(b.halfExtents)}});
+        boxes.append(QJsonObject{{"pose", poseJson(b.worldFromBox, b.rotationAsWritten)}, {"half_extents", toJson(b.halfExtents)}});
     for (int i = 0; i < 6; ++i) wrench.append(s.externalWrench[i]);
     const QJsonObject root{
         {"format", kFormat},

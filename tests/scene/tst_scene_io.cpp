@@ -60,6 +60,43 @@ private slots:
         QCOMPARE(back.friction.mu0, 0.8);
     }
 
+    void saveLoadSaveIsByteIdentical() {
+        // A pose as a person writes it: an axis that is not unit length and a
+        // negative angle; a box turned the same way.
+        const std::string text = edited([](QJsonObject& r) {
+            auto o = r["object"].toObject();
+            const QJsonObject pose{{"position", QJsonArray{0.01, -0.02, 0.03}},
+                                   {"rotation_axis_angle", QJsonArray{0.3, 0.5, 0.8, -2.7}}};
+            o["pose"] = pose;
+            r["object"] = o;
+            auto e = r["environment"].toObject();
+            e["boxes"] = QJsonArray{QJsonObject{{"pose", pose}, {"half_extents", QJsonArray{0.1, 0.2, 0.3}}}};
+            r["environment"] = e;
+        });
+        const Scene first = parseScene(text, "written");
+        const std::string save1 = serializeScene(first);
+        const Scene second = parseScene(save1, "save 1");
+        const std::string save2 = serializeScene(second);
+        QCOMPARE(QString::fromStdString(save2), QString::fromStdString(save1));
+        const QJsonObject saved = QJsonDocument::fromJson(QByteArray::fromStdString(save1)).object();
+        QCOMPARE(saved["object"].toObject()["pose"].toObject()["rotation_axis_angle"].toArray(),
+                 (QJsonArray{0.3, 0.5, 0.8, -2.7}));  // as written, not re-derived
+        QVERIFY(second.object.worldFromObject.matrix() == first.object.worldFromObject.matrix());  // bitwise
+        QVERIFY(second.environment.boxes[0].worldFromBox.matrix() == first.environment.boxes[0].worldFromBox.matrix());
+
+        // An edited pose is written as the matrix's axis-angle; from the first
+        // save on, the numbers reload and save unchanged.
+        Scene moved = second;
+        moved.object.worldFromObject.linear() = Eigen::AngleAxisd(1.1, Eigen::Vector3d(-1, 2, 0.5).normalized()).toRotationMatrix();
+        const std::string edit1 = serializeScene(moved);
+        const Scene edit1Loaded = parseScene(edit1, "edit 1");
+        const std::string edit2 = serializeScene(edit1Loaded);
+        QCOMPARE(QString::fromStdString(edit2), QString::fromStdString(edit1));
+        QVERIFY(parseScene(edit2, "edit 2").object.worldFromObject.matrix() == edit1Loaded.object.worldFromObject.matrix());
+        // The reloaded rotation is the edited one to rounding (a few ulp of 1).
+        QVERIFY((edit1Loaded.object.worldFromObject.linear() - moved.object.worldFromObject.linear()).cwiseAbs().maxCoeff() < 1e-15);
+    }
+
     void saveIsAtomicAndLoadable() {
         QTemporaryDir dir;
         const std::string path = dir.filePath("a.trigrasp.json").toStdString();
