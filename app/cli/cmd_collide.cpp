@@ -1,8 +1,10 @@
 // trigrasp-cli collide --scene FILE: the colliding pairs of a scene (object
-// at its pose, fingers on their contacts) as JSON.
+// at its pose, fingers on their contacts) as JSON, with the warnings about
+// the mesh and the contacts (off the surface, normals out of the object).
 #include "CliJson.h"
 
 #include "scene/CollisionWorld.h"
+#include "scene/SceneChecks.h"
 #include "scene/SceneIO.h"
 
 #include <cstdio>
@@ -29,7 +31,8 @@ int run(const QStringList& args) {
         const std::string path = args[1].toStdString();
         const scene::Scene s = scene::loadScene(path);
         const auto loaded = scene::loadSceneMesh(s, path);
-        scene::CollisionWorld world(std::make_shared<scene::BulletMesh>(loaded.mesh), s.environment, s.fingers);
+        const auto bullet = std::make_shared<scene::BulletMesh>(loaded.mesh);
+        scene::CollisionWorld world(bullet, s.environment, s.fingers);
         const auto& pairs = world.query(s.object.worldFromObject, scene::fingerPoses(s, s.object.worldFromObject));
         QJsonArray list;
         for (const auto& p : pairs)
@@ -37,7 +40,10 @@ int run(const QStringList& args) {
                                     {"b", QString::fromStdString(scene::describe(p.b))},
                                     {"depth", p.depth},
                                     {"point", jsonVector(p.pointWorld)}});
-        const QJsonObject out{{"colliding", !pairs.empty()}, {"pairs", list}};
+        QJsonArray warnings;
+        for (const auto& w : loaded.warnings) warnings.append(QString::fromStdString("object.mesh: " + w));
+        for (const auto& w : scene::checkContacts(s, *bullet)) warnings.append(QString::fromStdString(w));
+        const QJsonObject out{{"colliding", !pairs.empty()}, {"pairs", list}, {"warnings", warnings}};
         return cli::printJson(out, "collide");
     } catch (const std::exception& e) {
         return cli::reportError("collide", e);

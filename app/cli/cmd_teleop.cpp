@@ -7,6 +7,7 @@
 #include "hw/teleop/CsvLog.h"
 #include "hw/teleop/TeleopLoop.h"
 #include "scene/MassProperties.h"
+#include "scene/SceneChecks.h"
 #include "scene/SceneGrasp.h"
 #include "scene/SceneIO.h"
 
@@ -83,6 +84,8 @@ std::unique_ptr<hw::TeleopLoop> makeLoop(const QString& scenePath) {
     const std::string path = scenePath.toStdString();
     const scene::Scene s = scene::loadScene(path);
     const auto mesh = scene::loadSceneMesh(s, path);
+    for (const auto& w : scene::checkContacts(s, scene::BulletMesh(mesh.mesh)))
+        std::fprintf(stderr, "trigrasp-cli teleop: warning: %s\n", w.c_str());
     const scene::MassProperties props = scene::computeMassProperties(*mesh.mesh);
     const Eigen::Isometry3d& pose = s.object.worldFromObject;
     const grasp::GraspSpec spec = scene::graspSpec(s);

@@ -5,7 +5,7 @@ add_library(trigrasp_scene STATIC
   MeshCleanup.h MeshCleanup.cpp AssimpScene.h AssimpScene.cpp MeshLoader.h MeshLoader.cpp
   MassProperties.h MassProperties.cpp
   Distance.h MeshTree.h MeshTree.cpp BulletMesh.h BulletMesh.cpp RayPicker.h RayPicker.cpp CollisionWorld.h CollisionWorld.cpp
-  Scene.h SceneIO.h SceneIO.cpp SceneGrasp.h SceneGrasp.cpp
+  Scene.h SceneIO.h SceneIO.cpp SceneGrasp.h SceneGrasp.cpp SceneChecks.h SceneChecks.cpp
 )
 target_include_directories(trigrasp_scene PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_include_directories(trigrasp_scene SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})

@@ -76,6 +76,35 @@ private slots:
         QCOMPARE(r.json["colliding"].toBool(), false);
     }
 
+    void collideWarnsAboutContacts() {
+        // The box (mm) with contact 1 far off the surface and contact 3's
+        // normal pointing out of it.
+        const QJsonArray pose{0, 0, 1, 0};
+        QJsonObject scene{
+            {"format", "trigrasp.scene/1"},
+            {"object", QJsonObject{{"mesh", "box.stl"}, {"unit_scale", 0.001},
+                                   {"pose", QJsonObject{{"position", QJsonArray{0, 0, 0.05}}, {"rotation_axis_angle", pose}}}}},
+            {"contacts", QJsonArray{QJsonObject{{"position", QJsonArray{0.5, 0.5, 0.5}}, {"normal", QJsonArray{-1, 0, 0}}},
+                                    QJsonObject{{"position", QJsonArray{-0.03, 0, 0}}, {"normal", QJsonArray{1, 0, 0}}},
+                                    QJsonObject{{"position", QJsonArray{0, 0.025, 0}}, {"normal", QJsonArray{0, 1, 0}}}}},
+            {"friction", QJsonObject{{"mu0", 0.8}, {"safety_factor", 0.9}}}};
+        const QString path = dir_.filePath("warn.trigrasp.json");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QJsonDocument(scene).toJson());
+        f.close();
+        const Run r = cli({"collide", "--scene", path});
+        QCOMPARE(r.code, 0);
+        // 60 x 50 x 100 mm: 1 % of the 0.127 m diagonal; (0.5, 0.5, 0.5) is 0.81 m from the corner.
+        QCOMPARE(r.json["warnings"].toArray(),
+                 (QJsonArray{"contacts[0].position: expected a point on the surface (within 0.0013 m, 1% of the "
+                             "object's size), got one 0.81 m from it",
+                             "contacts[2].normal: expected a normal pointing into the object, got one pointing out of "
+                             "it (180 degrees from the surface normal)"}));
+        QCOMPARE(cli({"collide", "--scene", QString(TRIGRASP_SOURCE_DIR) + "/assets/scenes/default.trigrasp.json"})
+                     .json["warnings"].toArray(), QJsonArray());
+    }
+
     void collideNamesTheMeshField() {
         const QString path = dir_.filePath("gone.trigrasp.json");
         QFile f(path);

@@ -4,6 +4,7 @@
 #include "scene/CollisionWorld.h"
 #include "scene/MassProperties.h"
 #include "scene/MeshLoader.h"
+#include "scene/SceneChecks.h"
 #include "scene/SceneIO.h"
 
 #include <QDir>
@@ -228,8 +229,10 @@ private slots:
         QFETCH(QString, name);
         const std::string path = kAssets + name.toStdString();
         const Scene s = loadScene(path);
-        const auto loaded = loadMesh(resolveMeshPath(s, path), s.object.unitScale);
+        const auto loaded = loadSceneMesh(s, path);
         QVERIFY(loaded.mesh->watertight);
+        const auto contactWarnings = checkContacts(s, BulletMesh(loaded.mesh));  // contacts on the surface, normals in
+        QVERIFY2(contactWarnings.empty(), contactWarnings.empty() ? "" : contactWarnings.front().c_str());
         const MassProperties props = computeMassProperties(*loaded.mesh);
         trigrasp::grasp::GraspSpec spec;
         spec.contacts = s.contacts;

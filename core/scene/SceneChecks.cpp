@@ -1,0 +1,66 @@
+#include "scene/SceneChecks.h"
+
+#include "scene/Distance.h"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace trigrasp::scene {
+namespace {
+
+/// Two significant digits ("0.69", "0.0014", "1.5e-05"), whole numbers from 10 on ("120"):
+/// a size in a warning, not a value to read back.
+std::string twoDigits(double v) {
+    char buf[32];
+    const auto r = std::abs(v) >= 10 ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 0)
+                                     : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 2);
+    return std::string(buf, r.ptr);
+}
+
+std::string degrees(double rad) {
+    return std::to_string(static_cast<long>(std::lround(rad * 180.0 / std::numbers::pi)));
+}
+
+}  // namespace
+
+std::vector<std::string> checkContacts(const Scene& scene, const BulletMesh& bullet, const ContactCheckSettings& settings) {
+    const TriangleMesh& mesh = bullet.mesh();
+    const MeshTree& tree = bullet.tree();
+    const double size = mesh.diagonal(), allowed = settings.maxDistanceFraction * size;
+    std::vector<std::string> warnings;
+    for (int i = 0; i < 3; ++i) {
+        const std::string field = "contacts[" + std::to_string(i) + "]";
+        const Eigen::Vector3d p = scene.contacts[i].position;
+        Eigen::Vector3d onSegment, onTriangle;
+        const double distance = tree.nearestToSegment(p, p, onSegment, onTriangle);
+        if (distance > allowed) {
+            warnings.push_back(field + ".position: expected a point on the surface (within " + twoDigits(allowed) +
+                               " m, " + twoDigits(100 * settings.maxDistanceFraction) +
+                               "% of the object's size), got one " + twoDigits(distance) + " m from it");
+            continue;
+        }
+        if (!mesh.watertight) continue;
+        // The triangles at the nearest distance (to rounding: an edge or a
+        // corner has several); the normal is judged against the closest of them.
+        const Eigen::Vector3d n = scene.contacts[i].normalInward.normalized();
+        const double reach = distance + 1e-9 * size;
+        double bestCos = -std::numeric_limits<double>::infinity();
+        tree.forEachNearSegment(p, p, reach, [&](const MeshTree::Tri& t) {
+            if ((geom::closestOnTriangle(p, t.a, t.b, t.c) - p).norm() > reach) return;
+            bestCos = std::max(bestCos, n.dot(-mesh.faceNormal(t.index)));
+        });
+        if (!std::isfinite(bestCos)) continue;
+        const double angle = std::acos(std::clamp(bestCos, -1.0, 1.0));
+        if (angle > std::numbers::pi / 2)
+            warnings.push_back(field + ".normal: expected a normal pointing into the object, got one pointing out of it (" +
+                               degrees(angle) + " degrees from the surface normal)");
+        else if (angle > settings.maxNormalAngleDeg * std::numbers::pi / 180.0)
+            warnings.push_back(field + ".normal: expected a normal within " + twoDigits(settings.maxNormalAngleDeg) +
+                               " degrees of the surface normal, got one " + degrees(angle) + " degrees from it");
+    }
+    return warnings;
+}
+
+}  // namespace trigrasp::scene
