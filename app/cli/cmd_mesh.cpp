@@ -1,10 +1,12 @@
 // trigrasp-cli mesh FILE [--units auto|mm|cm|m]: size, topology and mass
 // properties of a mesh as JSON (SI units after scaling; inertia about the
-// centre of mass for density 1 kg/m^3).
+// centre of mass for density 1 kg/m^3; both null for a mesh that encloses no
+// volume).
 #include "CliJson.h"
 
 #include "scene/MassProperties.h"
 #include "scene/MeshLoader.h"
+#include "scene/SceneChecks.h"
 
 #include <cstdio>
 
@@ -46,9 +48,7 @@ int run(const QStringList& args) {
         const scene::MassProperties p = scene::computeMassProperties(*r.mesh);
         QJsonArray inertia, warnings;
         for (int row = 0; row < 3; ++row) inertia.append(jsonVector(p.inertiaUnitDensity.row(row).transpose()));
-        for (const auto& w : r.warnings) warnings.append(QString::fromStdString(w));
-        for (const auto& w : p.warnings)
-            if (!r.report.watertight() || w.find("not closed") == std::string::npos) warnings.append(QString::fromStdString(w));
+        for (const auto& w : scene::meshWarnings(r, p)) warnings.append(QString::fromStdString(w));
         const QJsonObject out{
             {"file", file},
             {"triangles", static_cast<qint64>(r.mesh->triangles.size())},
@@ -56,8 +56,8 @@ int run(const QStringList& args) {
             {"bounds", QJsonObject{{"min", jsonVector(r.mesh->boundsMin)}, {"max", jsonVector(r.mesh->boundsMax)}}},
             {"watertight", r.mesh->watertight},
             {"volume", p.volume},
-            {"center_of_mass", jsonVector(p.centerOfMass)},
-            {"inertia", inertia},
+            {"center_of_mass", p.enclosesVolume ? QJsonValue(jsonVector(p.centerOfMass)) : QJsonValue()},
+            {"inertia", p.enclosesVolume ? QJsonValue(inertia) : QJsonValue()},
             {"units", QString::fromStdString(r.units == scene::Units::Auto ? "custom" : scene::unitName(r.units))},
             {"units_guessed", r.unitsGuessed},
             {"scale", r.scale},

@@ -24,14 +24,14 @@ MassProperties computeMassProperties(const TriangleMesh& mesh) {
     }
     p.volume = sixV / 6.0;
     if (!mesh.watertight)
-        p.warnings.push_back("the mesh is not closed: volume, centre of mass and inertia are those of the "
-                             "surface closed by its origin cones, not of a solid");
+        p.warnings.push_back(kNotClosedWarning);
     if (!(std::abs(p.volume) > 0) || !std::isfinite(p.volume)) {
         p.warnings.push_back("the mesh encloses no volume: no centre of mass or inertia");
         p.volume = 0.0;
         p.centerOfMass = ref;
         return p;
     }
+    p.enclosesVolume = true;
     if (p.volume < 0) p.warnings.push_back("the mesh encloses a negative volume: it is wound inward");
     const Eigen::Vector3d comRel = first / (24.0 * p.volume);
     const Eigen::Matrix3d covRef = second / 120.0;                       // integral of x x^T about ref

@@ -20,6 +20,10 @@ struct MassProperties {
     /// scale by the density for a real object.
     Eigen::Matrix3d inertiaUnitDensity = Eigen::Matrix3d::Zero();
     bool watertight = false;
+    /// False when the surface encloses no volume: then centerOfMass is only
+    /// the bounding-box centre (a stand-in, not a centre of mass) and the
+    /// inertia is zero; show neither as computed.
+    bool enclosesVolume = false;
     /// Why the numbers may not describe a solid (open, non-manifold, no volume).
     std::vector<std::string> warnings;
 
@@ -27,6 +31,11 @@ struct MassProperties {
 };
 
 MassProperties computeMassProperties(const TriangleMesh& mesh);
+
+/// The warning computeMassProperties gives for a mesh that is not watertight.
+inline constexpr const char* kNotClosedWarning =
+    "the mesh is not closed: volume, centre of mass and inertia are those of the surface closed by its origin "
+    "cones, not of a solid";
 
 /// Default density when a scene gives neither mass nor density (water).
 inline constexpr double kDefaultDensityKgPerM3 = 1000.0;

@@ -25,6 +25,14 @@ std::string degrees(double rad) {
 
 }  // namespace
 
+std::vector<std::string> meshWarnings(const MeshLoadResult& load, const MassProperties& props) {
+    std::vector<std::string> w = load.warnings;
+    const bool toldWhy = !load.report.watertight();
+    for (const auto& p : props.warnings)
+        if (!(toldWhy && p == kNotClosedWarning)) w.push_back(p);
+    return w;
+}
+
 std::vector<std::string> checkContacts(const Scene& scene, const BulletMesh& bullet, const ContactCheckSettings& settings) {
     const TriangleMesh& mesh = bullet.mesh();
     const MeshTree& tree = bullet.tree();

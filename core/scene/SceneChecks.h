@@ -1,9 +1,10 @@
-// What a loaded scene is checked for against its mesh: contacts that lie on
-// the surface with normals into the object. The CLI prints these warnings;
-// the window should show them.
+// What a loaded mesh and scene are checked for: one list of mesh warnings,
+// and contacts that lie on the surface with normals into the object. The CLI
+// prints these warnings; the window should show them.
 #pragma once
 
 #include "scene/BulletMesh.h"
+#include "scene/MassProperties.h"
 #include "scene/MeshLoader.h"
 #include "scene/Scene.h"
 
@@ -11,6 +12,11 @@
 #include <vector>
 
 namespace trigrasp::scene {
+
+/// The load's warnings, then those of the mass properties that add to them:
+/// "the mesh is not closed" is left out when the load already said why the
+/// mesh is not watertight (open, non-manifold or without a consistent winding).
+std::vector<std::string> meshWarnings(const MeshLoadResult& load, const MassProperties& props);
 
 struct ContactCheckSettings {
     /// A contact farther from the surface than this fraction of the mesh's

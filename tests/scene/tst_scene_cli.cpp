@@ -76,6 +76,27 @@ private slots:
         QCOMPARE(r.json["colliding"].toBool(), false);
     }
 
+    void meshWithoutVolumeHasNoCentreOfMass() {
+        // One triangle: open, no volume. No centre of mass is printed beside
+        // the warning that there is none, and "not closed" is said once.
+        const QString tri = dir_.filePath("tri.obj");
+        QFile f(tri);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("v 0 0 0\nv 40 0 0\nv 0 40 0\nf 1 2 3\n");
+        f.close();
+        const Run r = cli({"mesh", tri});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.json.contains("center_of_mass"));
+        QVERIFY(r.json["center_of_mass"].isNull());
+        QVERIFY(r.json["inertia"].isNull());
+        QCOMPARE(r.json["warnings"].toArray(),
+                 (QJsonArray{"the mesh is open (3 boundary edges): volume, centre of mass and inertia are not those "
+                             "of a solid",
+                             "the mesh encloses no volume: no centre of mass or inertia"}));
+        QVERIFY(r.json["center_of_mass"].isNull());
+        QCOMPARE(cli({"mesh", box_}).json["center_of_mass"].toArray(), (QJsonArray{0, 0, 0}));  // a solid keeps it
+    }
+
     void collideWarnsAboutContacts() {
         // The box (mm) with contact 1 far off the surface and contact 3's
         // normal pointing out of it.
