@@ -54,7 +54,10 @@ std::string describe(const QJsonValue& v) {
 }
 
 std::string list(const Eigen::Vector3d& v) {
-    return "[" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + "]";
+    // Appended in place: GCC 12 at -O3 warns (-Wrestrict) on "[" + std::string&&.
+    std::string out = "[";
+    out.append(formatNumber(v.x())).append(", ").append(formatNumber(v.y())).append(", ").append(formatNumber(v.z()));
+    return out.append("]");
 }
 
 double number(const QJsonValue& v, const std::string& field) {
