@@ -53,11 +53,12 @@ bool FileController::openScene(const QString& path, QString* error) {
     const QString mesh = QString::fromStdString(scene::resolveMeshPath(s, path.toStdString()));
     const MeshLoadOutcome loaded = loadMeshInWorker(mesh, s.object.unitScale, dialogParent_);
     if (!loaded.mesh) {
-        if (error) *error = loaded.cancelled ? QString() : loaded.error;
+        // named by its field, as trigrasp-cli does (scene::loadSceneMesh)
+        if (error) *error = loaded.cancelled ? QString() : QStringLiteral("object.mesh: ") + loaded.error;
         return false;
     }
-    warnings_ = loaded.warnings;
     doc_->setScene(s, loaded.mesh, path);
+    warnings_ = loaded.warnings + doc_->contactWarnings();
     currentPath_ = QFileInfo(path).absoluteFilePath();
     meshPath_ = QFileInfo(mesh).absoluteFilePath();
     return true;

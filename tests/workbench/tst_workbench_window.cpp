@@ -218,6 +218,18 @@ private slots:
         QVERIFY(box);
         QVERIFY2(box->informativeText().contains("open"), qPrintable(box->informativeText()));
         box->close();
+        QCoreApplication::processEvents();
+
+        // A scene whose contact is far from the surface is said so (scene::checkContacts).
+        scene::Scene far = scene::loadScene(kScene);
+        far.object.meshPath = scene::resolveMeshPath(far, kScene);
+        far.contacts[0].position = Eigen::Vector3d(0.5, 0.5, 0.5);
+        const QString farPath = tmp_.filePath("far.trigrasp.json");
+        scene::saveScene(far, farPath.toStdString());
+        QVERIFY(w.openScene(farPath));
+        const QString said = w.files()->lastOpenWarnings().join("; ");
+        QVERIFY2(said.contains("contacts[0].position: expected a point on the surface"), qPrintable(said));
+        QVERIFY(w.findChild<QMessageBox*>("openWarnings"));
         w.undoStack()->setClean();
     }
 

@@ -2,6 +2,7 @@
 
 #include "scene/BulletMesh.h"
 #include "scene/MeshLoader.h"
+#include "scene/SceneChecks.h"
 #include "scene/SceneGrasp.h"
 #include "scene/SceneIO.h"
 
@@ -42,10 +43,9 @@ QStringList toQt(const std::vector<std::string>& lines) {
 bool GraspDocument::loadScene(const QString& path, QString* error, QStringList* warnings) {
     try {
         const scene::Scene s = scene::loadScene(path.toStdString());
-        const auto loaded =
-            scene::loadMesh(scene::resolveMeshPath(s, path.toStdString()), s.object.unitScale);
+        const auto loaded = scene::loadSceneMesh(s, path.toStdString());  // its errors name object.mesh
         setScene(s, loaded.mesh, path);
-        if (warnings) *warnings = toQt(loaded.warnings);
+        if (warnings) *warnings = toQt(scene::meshWarnings(loaded, massProperties_)) + contactWarnings();
         return true;
     } catch (const std::exception& e) {
         if (error) *error = QString::fromStdString(e.what());
@@ -66,6 +66,11 @@ bool GraspDocument::loadMesh(const QString& path, QString* error, QStringList* w
         if (error) *error = QString::fromStdString(e.what());
         return false;
     }
+}
+
+QStringList GraspDocument::contactWarnings() const {
+    if (!picker_ || placed_ < 3) return {};
+    return toQt(scene::checkContacts(scene_, picker_->bulletMesh()));
 }
 
 QString GraspDocument::openMesh(const QString& path, scene::MeshPtr mesh, double unitScale) {

@@ -53,6 +53,9 @@ public:
     /// File > Open): resting on the table, three contacts placed
     /// automatically. Returns why no contacts could be placed, else empty.
     QString openMesh(const QString& path, scene::MeshPtr mesh, double unitScale);
+    /// Contacts off the mesh's surface or with normals out of it, one line
+    /// each naming the contact (scene::checkContacts); empty when all is well.
+    QStringList contactWarnings() const;
     /// Takes a scene whose mesh is already loaded (worker-thread loads end here).
     /// Throws std::exception for a scene the collision world refuses (a
     /// capsule shorter than its two caps); the document is then unchanged.
