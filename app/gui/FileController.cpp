@@ -89,6 +89,7 @@ scene::Scene FileController::sceneFor(const QString& target) const {
                                              : QFileInfo(target).absoluteDir().relativeFilePath(meshPath_);
         s.object.meshPath = rel.toStdString();
     }
+    if (camera_) s.camera = camera_();
     return s;
 }
 

@@ -8,6 +8,7 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <functional>
 
 class QUndoStack;
 class QWidget;
@@ -37,8 +38,12 @@ public:
     /// surface, dropped triangles), a failed automatic placement.
     QStringList lastOpenWarnings() const { return warnings_; }
     bool save(const QString& path, QString* error);
-    /// The current scene with its mesh path made relative to TARGET's folder (absolute when TARGET is empty).
+    /// The current scene with its mesh path made relative to TARGET's folder
+    /// (absolute when TARGET is empty), and the camera source's view.
     scene::Scene sceneFor(const QString& target) const;
+    /// Where sceneFor takes the camera from (the window's view); without one
+    /// the scene keeps the camera it was opened with.
+    void setCameraSource(std::function<scene::CameraDesc()> source) { camera_ = std::move(source); }
 
     QString currentPath() const { return currentPath_; }  ///< the scene file, empty when untitled
     QString meshPath() const { return meshPath_; }        ///< absolute
@@ -62,6 +67,7 @@ private:
     QString currentPath_;
     QString meshPath_;
     bool recovered_ = false;
+    std::function<scene::CameraDesc()> camera_;
     QString unitGuess_;
     QStringList warnings_;
 };

@@ -55,7 +55,9 @@ MainWindow::MainWindow(widgets::GraspDocument* document, QWidget* parent, const 
     connectViewport();
     resize(1280, 800);
     restoreSettings();
-    viewport_->frameAll();
+    viewport_->showSceneView(document_->scene().camera);
+    // Saved scenes keep the view the user left (the scene's camera).
+    files_->setCameraSource([this] { return viewport_->camera().saved(); });
     if (document_->hasSolution() && history_->samples().empty()) history_->append(document_->solution());
     refreshPanels();
     refreshTitle();
@@ -139,7 +141,7 @@ void MainWindow::connectDocument() {
         // The plots start at the grasp as it stands, not empty.
         if (document_->hasSolution()) history_->append(document_->solution());
         showParameters();
-        viewport_->frameAll();
+        viewport_->showSceneView(document_->scene().camera);
     });
     connect(parameters_, &widgets::ParametersPanel::sceneEdited, edits_, &EditController::applyScene);
     connect(edits_, &EditController::editRefused, this, [this](const QString& reason) {

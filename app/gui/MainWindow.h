@@ -47,6 +47,7 @@ public:
     static bool platformCanShowWindow();
 
     widgets::Viewport* viewport() const { return viewport_; }
+    widgets::GraspDocument* document() const { return document_; }
     bool openScene(const QString& path);  ///< scene or mesh; a message box on failure, the warnings after
     /// After PATH was opened: the unit guessed for a bare mesh in the status
     /// bar, and the loader's warnings there and in a window that does not wait.

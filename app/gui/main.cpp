@@ -45,10 +45,8 @@ int screenshot(trigrasp::widgets::GraspDocument& doc, const trigrasp::app::Optio
     QString error;
     if (!view.create(o.size, &error)) return noOpenGl(error);
     doc.setViewSize(o.size);
-    trigrasp::widgets::Camera camera;
-    camera.yawDeg = float(doc.scene().camera.yawDeg);
-    camera.pitchDeg = float(doc.scene().camera.pitchDeg);
-    camera.frame(doc.viewState().objectCentre, doc.viewState().objectRadius * 1.3f);
+    trigrasp::widgets::Camera camera;  // the scene's saved view, as the window shows it
+    camera.show(doc.scene().camera, doc.viewState().objectCentre, doc.viewState().objectRadius * 1.3f);
     const QImage image = view.render(doc.viewState(), camera);
     if (!trigrasp::widgets::writeImageFile(image, o.screenshotPath, &error)) {
         std::fprintf(stderr, "trigrasp: %s\n", qPrintable(error));
@@ -64,7 +62,7 @@ int grabWindow(trigrasp::app::MainWindow& window, const trigrasp::app::Options& 
         QCoreApplication::processEvents();
         QThread::msleep(20);
     }
-    window.viewport()->frameAll();
+    window.viewport()->showSceneView(window.document()->scene().camera);
     QCoreApplication::processEvents();
     const QImage image = window.grab().toImage();
     QString error;

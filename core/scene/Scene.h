@@ -51,6 +51,9 @@ struct CameraDesc {
     double distance = 0.4;
     double yawDeg = 30.0;
     double pitchDeg = 25.0;
+    /// Read from the scene file (or taken from the view when saving); a
+    /// scene without one is framed on its object instead.
+    bool given = false;
 };
 
 struct Scene {

@@ -238,6 +238,7 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
     }
     if (root.contains("camera")) {
         const QJsonObject c = object(root["camera"], "camera");
+        s.camera.given = true;
         if (c.contains("target")) s.camera.target = vec3(c["target"], "camera.target");
         if (c.contains("distance")) s.camera.distance = positive(c["distance"], "camera.distance");
         if (c.contains("yaw_deg")) s.camera.yawDeg = number(c["yaw_deg"], "camera.yaw_deg");

@@ -14,6 +14,7 @@
 #include "panels/ResultsPanel.h"
 #include "panels/SolutionHistory.h"
 #include "scene/SceneIO.h"
+#include "viewport/Camera.h"
 #include "viewport/OffscreenView.h"
 #include "viewport/Viewport.h"
 
@@ -425,6 +426,39 @@ private slots:
         w.undoStack()->undo();
         emit menu->aboutToShow();
         QVERIFY(forces->isEnabled());
+        w.undoStack()->setClean();
+    }
+
+    // A scene's camera is the view the window opens with, and a save keeps
+    // the view the user left; both were ignored (every scene framed the
+    // object from the default angles, and saving wrote the camera it was
+    // opened with).
+    void sceneCameraIsOpenedAndSaved() {
+        scene::Scene s = scene::loadScene(kScene);
+        s.object.meshPath = scene::resolveMeshPath(s, kScene);
+        s.camera.target = Eigen::Vector3d(0.1, 0, 0.02);
+        s.camera.distance = 2;
+        s.camera.yawDeg = 120;
+        s.camera.pitchDeg = 70;
+        const QString path = tmp_.filePath("camera.trigrasp.json");
+        scene::saveScene(s, path.toStdString());
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("recovery-camera"));
+        QVERIFY(w.openScene(path));
+        const widgets::Camera& c = w.viewport()->camera();
+        QCOMPARE(c.yawDeg, 120.0f);
+        QCOMPARE(c.pitchDeg, 70.0f);
+        QCOMPARE(c.distance, 2.0f);
+        QCOMPARE(c.target, QVector3D(0.1f, 0, 0.02f));
+        w.viewport()->camera().orbit(15, -5);
+        const widgets::Camera left = w.viewport()->camera();
+        QString error;
+        QVERIFY2(w.files()->save(path, &error), qPrintable(error));
+        const scene::Scene saved = scene::loadScene(path.toStdString());
+        QVERIFY(saved.camera.given);
+        QCOMPARE(float(saved.camera.yawDeg), left.yawDeg);
+        QCOMPARE(float(saved.camera.pitchDeg), left.pitchDeg);
+        QCOMPARE(float(saved.camera.distance), left.distance);
         w.undoStack()->setClean();
     }
 

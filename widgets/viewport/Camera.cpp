@@ -58,6 +58,27 @@ void Camera::frame(const QVector3D& centre, float radius) {
     distance = std::max(radius, 1e-3f) / std::sin(half) * 1.15f;
 }
 
+void Camera::show(const scene::CameraDesc& c, const QVector3D& centre, float radius) {
+    yawDeg = float(c.yawDeg);
+    pitchDeg = float(c.pitchDeg);
+    if (!c.given) {
+        frame(centre, radius);
+        return;
+    }
+    target = QVector3D(float(c.target.x()), float(c.target.y()), float(c.target.z()));
+    distance = float(c.distance);
+}
+
+scene::CameraDesc Camera::saved() const {
+    scene::CameraDesc c;
+    c.target = Eigen::Vector3d(target.x(), target.y(), target.z());
+    c.distance = distance;
+    c.yawDeg = yawDeg;
+    c.pitchDeg = pitchDeg;
+    c.given = true;
+    return c;
+}
+
 void Camera::setStandardView(View v) {
     switch (v) {
         case View::Front: yawDeg = -90; pitchDeg = 0; break;

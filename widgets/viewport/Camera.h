@@ -1,6 +1,8 @@
 // Orbit camera around a target: yaw about world z, pitch above the horizon.
 #pragma once
 
+#include "scene/Scene.h"
+
 #include <QMatrix4x4>
 #include <QVector3D>
 
@@ -25,6 +27,11 @@ struct Camera {
     void zoom(float steps);  ///< positive moves closer
     /// Looks at a sphere so that it fills the view.
     void frame(const QVector3D& centre, float radius);
+    /// The view a scene saved; a scene without one is seen from its yaw and
+    /// pitch (the defaults) and framed on the sphere CENTRE, RADIUS.
+    void show(const scene::CameraDesc& saved, const QVector3D& centre, float radius);
+    /// This view as a scene saves it.
+    scene::CameraDesc saved() const;
 
     enum class View { Front, Back, Left, Right, Top, Bottom, Iso };
     void setStandardView(View v);

@@ -66,6 +66,12 @@ void Viewport::frameAll() {
     update();
 }
 
+void Viewport::showSceneView(const scene::CameraDesc& saved) {
+    if (!state_) return;
+    camera_.show(saved, state_->objectCentre, state_->objectRadius * 1.3f);  // framed as frameAll
+    update();
+}
+
 void Viewport::setStandardView(Camera::View view) {
     camera_.setStandardView(view);
     update();

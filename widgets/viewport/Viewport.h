@@ -40,6 +40,8 @@ public:
 public slots:
     void setMode(Mode mode);
     void frameAll();
+    /// The view the scene saved, or framed on the object when it has none.
+    void showSceneView(const scene::CameraDesc& saved);
     void setStandardView(Camera::View view);
     void stateChanged();  ///< call after the ViewState changed
 
