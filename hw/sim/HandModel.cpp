@@ -43,8 +43,13 @@ void HandModel::onHello(const Message& m, std::uint64_t nowUs) {
     hostSeq_.observe(m.seq);
     send(makeAck(m.seq));
     seq_.reset();
-    send(makeHelloAck({config_.maxForceN, config_.maxForceN, config_.maxForceN},
-                      config_.name.data(), config_.name.size()));
+    Message ack = makeHelloAck({config_.maxForceN, config_.maxForceN, config_.maxForceN}, config_.name.data(),
+                               config_.name.size());
+    std::get<HelloAck>(ack.body).version = config_.protocolVersion;
+    std::get<HelloAck>(ack.body).fingers = config_.fingers;
+    send(ack);
+    // HELLO re-arms a relaxed hand (spec: ESTOP and the watchdog last until
+    // the next HELLO); it does not cancel a COMMAND in force.
     session_ = true;
     relaxed_ = false;
     watchdogTripped_ = false;
@@ -67,6 +72,7 @@ void HandModel::onCommand(const Command& c, std::uint64_t nowUs) {
     }
     overForce_ = false;
     targets_ = c.tipsM;
+    targets_[0] += config_.tipOffsetM;
     const bool feasible = (c.flags & kFlagFeasible) != 0;
     forces_ = feasible ? c.forcesN : Floats9{};
     if (feasible && !grasping_) {

@@ -26,6 +26,9 @@ struct HandConfig {
     double tipSpeedMps = 0.25;     ///< servo speed towards the targets
     RigidMotion motion;
     std::string name = "trigrasp-handsim";
+    std::uint8_t protocolVersion = kProtocolVersion;  ///< what HELLO_ACK claims (tests of an incompatible hand)
+    std::uint8_t fingers = 3;                         ///< what HELLO_ACK claims
+    float tipOffsetM = 0.0f;   ///< finger 1 settles this far off its target along x (blocked by the object)
     Floats9 restTipsM{0.06f, 0.0f, 0.05f, -0.03f, 0.052f, 0.05f, -0.03f, -0.052f, 0.05f};
 };
 

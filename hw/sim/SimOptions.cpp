@@ -16,11 +16,15 @@ bool number(const std::string& s, double lo, double hi, double& out) {
 const char* simUsage() {
     return "Usage: trigrasp-handsim [--pty [--link PATH] | --port PATH [--baud B]]\n"
            "       [--max-force N] [--motion none|lift|sway|turn] [--motion-period S]\n"
+           "       [--protocol-version V] [--fingers N] [--tip-offset-mm MM]\n"
            "       [--telemetry-hz HZ] [--drop P] [--corrupt P] [--stall-ms MS [--stall-at S]]\n"
-           "       [--disconnect-after S [--reappear-ms MS]] [--quit-after S] [--seed N]\n"
+           "       [--mute-ms MS [--mute-at S]] [--disconnect-after S [--reappear-ms MS]]\n"
+           "       [--quit-after S] [--seed N]\n"
            "Simulates a three-fingered hand speaking the TriGrasp hand link protocol.\n"
            "With --pty (the default) it prints the pseudo-terminal's path on stdout.\n"
-           "Times of --stall-at and --disconnect-after count from the first HELLO.\n";
+           "--stall-ms: neither reads nor sends (what the host sends queues up);\n"
+           "--mute-ms: sends nothing but still obeys the host (hand-to-host traffic lost).\n"
+           "Times of --stall-at, --mute-at and --disconnect-after count from the first HELLO.\n";
 }
 
 std::optional<SimOptions> parseSimOptions(int argc, char** argv, std::string& error) {
@@ -32,13 +36,17 @@ std::optional<SimOptions> parseSimOptions(int argc, char** argv, std::string& er
     };
     double maxForce = o.hand.maxForceN, hz = o.hand.telemetryHz, baud = o.baud, seed = o.seed;
     double period = o.hand.motion.periodS;
+    double version = o.hand.protocolVersion, fingers = o.hand.fingers, tipOffsetMm = 0.0;
     const Num nums[] = {
         {"--max-force", 0.0, 1e6, &maxForce}, {"--telemetry-hz", 1.0, 5000.0, &hz},
         {"--baud", 50.0, 4e6, &baud},         {"--drop", 0.0, 1.0, &o.dropP},
         {"--corrupt", 0.0, 1.0, &o.corruptP}, {"--stall-ms", 0.0, 60000.0, &o.stallMs},
-        {"--stall-at", 0.0, 3600.0, &o.stallAtS}, {"--disconnect-after", 0.0, 3600.0, &o.disconnectAfterS},
+        {"--stall-at", 0.0, 3600.0, &o.stallAtS}, {"--mute-ms", 0.0, 60000.0, &o.muteMs},
+        {"--mute-at", 0.0, 3600.0, &o.muteAtS},   {"--disconnect-after", 0.0, 3600.0, &o.disconnectAfterS},
         {"--reappear-ms", 0.0, 60000.0, &o.reappearMs}, {"--quit-after", 0.0, 1e6, &o.quitAfterS},
         {"--seed", 0.0, 4e9, &seed},          {"--motion-period", 0.1, 3600.0, &period},
+        {"--protocol-version", 0.0, 255.0, &version}, {"--fingers", 0.0, 255.0, &fingers},
+        {"--tip-offset-mm", -100.0, 100.0, &tipOffsetMm},
     };
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -92,6 +100,9 @@ std::optional<SimOptions> parseSimOptions(int argc, char** argv, std::string& er
     o.hand.maxForceN = static_cast<float>(maxForce);
     o.hand.telemetryHz = hz;
     o.hand.motion.periodS = period;
+    o.hand.protocolVersion = static_cast<std::uint8_t>(version);
+    o.hand.fingers = static_cast<std::uint8_t>(fingers);
+    o.hand.tipOffsetM = static_cast<float>(tipOffsetMm * 1e-3);
     o.baud = static_cast<int>(baud);
     o.seed = static_cast<unsigned>(seed);
     return o;

@@ -18,6 +18,8 @@ struct SimOptions {
     double corruptP = 0.0;     ///< per outgoing frame: one bit flipped
     double stallMs = 0.0;      ///< silence (no reading, no sending) once
     double stallAtS = 1.0;     ///< after the first HELLO
+    double muteMs = 0.0;       ///< once: the hand sends nothing but still hears the host
+    double muteAtS = 1.0;      ///< after the first HELLO
     double disconnectAfterS = 0.0;  ///< after the first HELLO; 0 = never
     double reappearMs = 500.0;
     double quitAfterS = 0.0;   ///< 0 = run until SIGINT/SIGTERM

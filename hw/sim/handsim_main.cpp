@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
     HandModel hand(opts->hand, sink);
     FrameDecoder decoder;
     std::uint64_t firstHelloUs = 0;
-    bool stalled = false, disconnected = false, wasStalling = false;
+    bool stalled = false, muted = false, disconnected = false, wasStalling = false;
     std::uint8_t in[4096];
     while (!gStop) {
         const std::uint64_t now = nowUs();
@@ -116,6 +116,10 @@ int main(int argc, char** argv) {
                               sinceHelloS < opts->stallAtS + opts->stallMs * 1e-3;
         if (stalling && !stalled) std::fprintf(stderr, "trigrasp-handsim: stalling %.0f ms\n", opts->stallMs);
         stalled = stalled || stalling;
+        const bool muting = opts->muteMs > 0 && sinceHelloS >= opts->muteAtS &&
+                            sinceHelloS < opts->muteAtS + opts->muteMs * 1e-3;
+        if (muting && !muted) std::fprintf(stderr, "trigrasp-handsim: muted for %.0f ms\n", opts->muteMs);
+        muted = muted || muting;
         if (!disconnected && opts->disconnectAfterS > 0 && sinceHelloS >= opts->disconnectAfterS) {
             disconnected = true;
             std::fprintf(stderr, "trigrasp-handsim: disconnecting for %.0f ms\n", opts->reappearMs);
@@ -131,6 +135,7 @@ int main(int argc, char** argv) {
         // Coming out of a stall the hand's own clock runs first: its
         // watchdog sees the silence before it reads what queued up
         // meanwhile (the host's HELLOs would otherwise re-arm it unseen).
+        sink.silent = stalling || muting;
         if (wasStalling && !stalling) hand.tick(at);
         wasStalling = stalling;
         if (got > 0 && !stalling) {
@@ -143,7 +148,6 @@ int main(int argc, char** argv) {
                 if (decoder.hasFrame()) hand.onFrame(decoder.frame(), at);
             }
         }
-        sink.silent = stalling;
         if (!stalling) hand.tick(at);
     }
     printStats(hand, decoder, sink);
