@@ -106,19 +106,16 @@ void Session::emergencyStop() {
         say(NoticeLevel::Error, tr("emergency stop: the port is not open, no ESTOP could be sent"));
         return;
     }
-    estopSeq_ = link_.send(makeEstop());
-    lastSentUs_ = monotonicUs();
-    ++stats_.estopsSent;
+    sendEstop();
+    handMayHoldCommand_ = false;
     setState(SessionState::Stopped);
     say(NoticeLevel::Warning, tr("emergency stop sent: the hand relaxes and stays relaxed until the next HELLO"));
 }
 
 void Session::close() {
-    if (link_.isOpen() && commanding()) {
-        link_.send(makeEstop());
-        ++stats_.estopsSent;
-        link_.flush(100);
-    }
+    if (link_.isOpen() && (commanding() || handMayHoldCommand_)) sendEstop();
+    handMayHoldCommand_ = false;
+    link_.flush(100);  // the ESTOP (ours or the user's) must leave before the port closes
     service_.stop();
     commandTimer_.stop();
     link_.close();
@@ -128,6 +125,12 @@ void Session::close() {
 
 void Session::sendFrame(const Message& m) {
     if (link_.send(m) >= 0) lastSentUs_ = monotonicUs();
+}
+
+void Session::sendEstop() {
+    estopSeq_ = link_.send(makeEstop());
+    lastSentUs_ = monotonicUs();
+    ++stats_.estopsSent;
 }
 
 void Session::sendHello() {
@@ -150,6 +153,10 @@ void Session::lose(const QString& why) {
     say(NoticeLevel::Warning, why);
     ++stats_.reconnects;
     pendingValid_ = false;
+    // The hand still hears us (heartbeats and HELLOs keep its watchdog fed)
+    // and would keep the last forces: release it first; the HELLO below
+    // re-arms it with nothing commanded.
+    if (handMayHoldCommand_) sendEstop();
     helloCount_ = 0;
     setState(SessionState::Reconnecting);
     sendHello();

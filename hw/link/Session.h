@@ -63,7 +63,8 @@ public:
     void stream();
     /// Sends ESTOP at once; commanding stops until restart() or stream().
     void emergencyStop();
-    /// ESTOP first when commanding, then closes the port.
+    /// ESTOP first when commanding or when a COMMAND sent may still be in
+    /// force (after the host watchdog, for one), then closes the port.
     void close();
 
     SessionState state() const { return state_; }
@@ -100,6 +101,7 @@ private:
     void writeCommand(qint64 nowUs);
     void sendHello();
     void sendFrame(const Message& m);
+    void sendEstop();
     void lose(const QString& why);
     void setState(SessionState s);
     void say(NoticeLevel level, const QString& text);
@@ -131,6 +133,10 @@ private:
     double worstApproachM_ = 0.0;
     int worstApproachFinger_ = 0;
     int estopSeq_ = -1;
+    /// A COMMAND went out and no ESTOP released it that the user asked for or
+    /// the hand acknowledged: the hand may still apply it (spec: HELLO and
+    /// HEARTBEAT do not cancel a COMMAND).
+    bool handMayHoldCommand_ = false;
     std::uint8_t lastStatus_ = 0;
     mutable LinkStats stats_;
 };

@@ -12,8 +12,9 @@ void Session::onFrame(const Message& m, qint64 receivedUs) {
     case MsgType::Telemetry: onTelemetry(std::get<Telemetry>(m.body), receivedUs); break;
     case MsgType::HelloAck: onHelloAck(std::get<HelloAck>(m.body), receivedUs); break;
     case MsgType::Ack:
-        if (estopSeq_ >= 0 && std::get<Ack>(m.body).ackedSeq == estopSeq_ && state_ == SessionState::Stopped) {
-            say(NoticeLevel::Info, tr("the hand acknowledged the emergency stop"));
+        if (estopSeq_ >= 0 && std::get<Ack>(m.body).ackedSeq == estopSeq_) {
+            if (state_ == SessionState::Stopped) say(NoticeLevel::Info, tr("the hand acknowledged the emergency stop"));
+            handMayHoldCommand_ = false;
             estopSeq_ = -1;
         }
         break;

@@ -52,8 +52,12 @@ void Session::serviceTick() {
     case SessionState::Streaming:
     case SessionState::Holding:
         if (now - lastTelemetryUs_ >= kHostWatchdogMs * 1000) {
-            lose(tr("no TELEMETRY for %1 ms: stopped commanding; reconnecting with HELLO and a new approach")
-                     .arg((now - lastTelemetryUs_) / 1000));
+            lose(handMayHoldCommand_
+                     ? tr("no TELEMETRY for %1 ms: stopped commanding and sent ESTOP; reconnecting with HELLO "
+                          "and a new approach")
+                           .arg((now - lastTelemetryUs_) / 1000)
+                     : tr("no TELEMETRY for %1 ms: stopped commanding; reconnecting with HELLO and a new approach")
+                           .arg((now - lastTelemetryUs_) / 1000));
             return;
         }
         if (state_ == SessionState::Approaching && now - approachStartUs_ >= config_.approachTimeoutMs * 1000LL) {
@@ -96,6 +100,7 @@ void Session::writeCommand(qint64 nowUs) {
     pending_.tUs = static_cast<std::uint32_t>(nowUs);
     if (link_.send(makeCommand(pending_)) < 0) return;
     lastSentUs_ = lastCommandUs_ = nowUs;
+    handMayHoldCommand_ = true;
     ++stats_.commandsSent;
     // Keep the average rate through small delays; after a long one, start over
     // rather than burst.

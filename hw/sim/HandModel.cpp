@@ -54,9 +54,6 @@ void HandModel::onHello(const Message& m, std::uint64_t nowUs) {
     relaxed_ = false;
     watchdogTripped_ = false;
     overForce_ = false;
-    grasping_ = false;
-    forces_.fill(0.0f);
-    targets_ = tips_;
     nextTelemetryUs_ = nowUs;
 }
 
@@ -87,6 +84,7 @@ void HandModel::relax() {
     relaxed_ = true;
     grasping_ = false;
     forces_.fill(0.0f);
+    targets_ = tips_;  // a relaxed finger forgets where it was sent
 }
 
 void HandModel::servo(double dtS) {

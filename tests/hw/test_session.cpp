@@ -176,6 +176,49 @@ private slots:
         QCOMPARE(c.value("watchdog"), 1);  // the hand's own watchdog tripped during the stall
     }
 
+    void hostWatchdogReleasesTheHand() {
+        SimProcess sim;
+        // 0.5 s after the first HELLO the hand's frames stop reaching the host
+        // for 800 ms; the hand still hears the host (its watchdog stays fed).
+        const QString pty = sim.start({"--pty", "--mute-at", "0.5", "--mute-ms", "800"});
+        FixedSource source;
+        Session session(source);
+        SessionProbe probe(session);
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Reconnecting, 2000);
+        QVERIFY(probe.said("sent ESTOP"));
+        // The first TELEMETRY that comes through again: the hand applies no force.
+        Telemetry first;
+        bool got = false;
+        connect(&session, &Session::telemetryReceived, [&](const Telemetry& t, qint64) {
+            if (!got) first = t;
+            got = true;
+        });
+        QTRY_VERIFY_WITH_TIMEOUT(got, 2000);
+        for (int i = 0; i < 9; ++i) QVERIFY2(first.forcesN[i] == 0.0f, qPrintable(QString::number(first.forcesN[i])));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        session.emergencyStop();
+        session.close();
+        const auto c = sim.stop();
+        QCOMPARE(c.value("estops"), 2);    // the host watchdog's, then the user's
+        QCOMPARE(c.value("watchdog"), 0);  // the hand was fed throughout
+    }
+
+    void closeWhileReconnectingSendsEstop() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty", "--mute-at", "0.5", "--mute-ms", "10000"});
+        FixedSource source;
+        Session session(source);
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Reconnecting, 2000);
+        runFor(100);
+        session.close();  // no ACK came for the watchdog's ESTOP: send another
+        const auto c = sim.stop();
+        QCOMPARE(c.value("estops"), 2);
+    }
+
     void reconnectAfterDisconnect() {
         QTemporaryDir dir;
         const QString link = dir.filePath("hand");
