@@ -13,6 +13,7 @@
 
 #include <QCoreApplication>
 #include <QTimer>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <memory>
@@ -22,11 +23,13 @@ namespace {
 
 const char* kUsage =
     "Usage: trigrasp-cli teleop --port PATH --scene FILE [--baud B] [--rate HZ] [--duration S]\n"
-    "                           [--log FILE.csv] [--mode follow|drive]\n"
+    "                           [--log FILE.csv] [--mode follow|drive] [--approach-timeout S]\n"
     "Streams the scene's grasp forces to a hand over a serial line (docs/protocol.md).\n"
     "--rate is lowered to what the baud rate carries (84-byte frames, 10 bits per byte).\n"
+    "--approach-timeout (default 5): seconds the fingers have to reach the grasp.\n"
     "--duration 0 (the default) runs until SIGINT, which sends ESTOP before exiting.\n"
-    "Exit 0 after a run that streamed, 1 when no hand answered or the approach failed,\n"
+    "Exit 0 after a run that streamed, 1 when no hand answered, the hand is incompatible\n"
+    "(protocol version, finger count, force limits) or the approach failed,\n"
     "2 on bad input, 130 after SIGINT.\n";
 
 volatile std::sig_atomic_t gInterrupted = 0;
@@ -41,6 +44,7 @@ struct Options {
     QString port, scene, log;
     int baud = 115200, rateHz = 100;
     double durationS = 0.0;
+    double approachTimeoutS = 5.0;
     hw::TeleopMode mode = hw::TeleopMode::FollowHand;
 };
 
@@ -67,6 +71,7 @@ bool parseOptions(const QStringList& args, Options& o, QString& error) {
         else if (a == "--baud") { if (!parseNumber(a, v, 50, 4e6, x, error)) return false; o.baud = int(x); }
         else if (a == "--rate") { if (!parseNumber(a, v, 1, 65535, x, error)) return false; o.rateHz = int(x); }
         else if (a == "--duration") { if (!parseNumber(a, v, 0, 1e7, o.durationS, error)) return false; }
+        else if (a == "--approach-timeout") { if (!parseNumber(a, v, 0.1, 3600, o.approachTimeoutS, error)) return false; }
         else if (a == "--mode" && (v == "follow" || v == "drive"))
             o.mode = v == "follow" ? hw::TeleopMode::FollowHand : hw::TeleopMode::Drive;
         else {
@@ -138,7 +143,13 @@ int run(const QStringList& args) {
     });
     QObject::connect(&session, &hw::Session::stateChanged, [&](hw::SessionState st) {
         streamed = streamed || st == hw::SessionState::Streaming;
-        if (st == hw::SessionState::Holding && !streamed) status = kFailure;
+        if (st != hw::SessionState::Incompatible) return;
+        status = kFailure;  // the reason is out already; nothing here can change it
+        QCoreApplication::exit(kFailure);
+    });
+    QObject::connect(&session, &hw::Session::approachFailed, [&] {
+        status = kFailure;
+        QCoreApplication::exit(kFailure);
     });
     QObject::connect(&session, &hw::Session::noHandAnswered, [&] {
         status = kFailure;
@@ -158,6 +169,7 @@ int run(const QStringList& args) {
     config.port = o.port;
     config.baud = o.baud;
     config.rateHz = o.rateHz;
+    config.approachTimeoutMs = static_cast<int>(std::lround(o.approachTimeoutS * 1000.0));
     if (!session.start(config)) return kFailure;
     QCoreApplication::exec();
     session.close();  // ESTOP when still commanding

@@ -28,6 +28,8 @@ QString Session::stateName(SessionState s) {
     case SessionState::Approaching: return tr("approaching");
     case SessionState::Streaming: return tr("streaming");
     case SessionState::Holding: return tr("holding");
+    //: The hand answered but speaks another protocol version, has another finger count or bad force limits.
+    case SessionState::Incompatible: return tr("incompatible hand");
     case SessionState::Stopped: return tr("emergency stopped");
     case SessionState::Reconnecting: return tr("reconnecting");
     case SessionState::WaitingForDevice: return tr("waiting for the port");
@@ -91,6 +93,10 @@ void Session::restart() {
 }
 
 void Session::stream() {
+    if (state_ == SessionState::Incompatible) {
+        say(NoticeLevel::Error, tr("not streaming: %1").arg(incompatibility_));
+        return;
+    }
     wantStream_ = true;
     if (state_ == SessionState::Holding && !(lastTelemetry_.status & kStatusRelaxed)) {
         beginApproach(monotonicUs());

@@ -32,6 +32,7 @@ enum class SessionState {
     Approaching,       ///< commanding targets with zero forces
     Streaming,         ///< commanding forces while the solution is feasible
     Holding,           ///< connected, heartbeats only (not asked to stream, or the approach failed)
+    Incompatible,      ///< the HELLO_ACK does not fit this host (version, fingers, max_force): never commands
     Stopped,           ///< ESTOP sent; the hand stays relaxed until restart()
     Reconnecting,      ///< lost the hand: HELLO every 500 ms until it answers
     WaitingForDevice,  ///< the port went away: reopening every 500 ms
@@ -59,7 +60,8 @@ public:
     bool start(const SessionConfig& config);
     /// HELLO again (opening the port if needed); approaches when streaming is wanted.
     void restart();
-    /// Approach and stream: from Holding at once, otherwise after a new HELLO.
+    /// Approach and stream: from Holding at once, otherwise after a new HELLO;
+    /// refused (with the reason) while the hand is Incompatible.
     void stream();
     /// Sends ESTOP at once; commanding stops until restart() or stream().
     void emergencyStop();
@@ -76,6 +78,8 @@ public:
     const SessionConfig& config() const { return config_; }
     /// The reason the current solution is withheld (None while it is sent).
     const Verdict& withheld() const { return withheld_; }
+    /// Why the hand is Incompatible (empty otherwise).
+    const QString& incompatibility() const { return incompatibility_; }
 
     static QString stateName(SessionState s);
 
@@ -83,6 +87,8 @@ signals:
     void stateChanged(trigrasp::hw::SessionState s);
     void notice(trigrasp::hw::NoticeLevel level, const QString& text);
     void noHandAnswered();
+    /// The approach timed out; the session holds (heartbeats only).
+    void approachFailed();
     void telemetryReceived(const trigrasp::hw::Telemetry& t, qint64 receivedUs);
     void commandSent(const trigrasp::hw::Command& c, qint64 sentUs);
 
@@ -113,6 +119,7 @@ private:
     SessionConfig config_;
     SessionState state_ = SessionState::Closed;
     HandInfo hand_;
+    QString incompatibility_;
     Telemetry lastTelemetry_;
     Command pending_;
     bool pendingValid_ = false;

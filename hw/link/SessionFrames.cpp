@@ -43,10 +43,12 @@ void Session::onHelloAck(const HelloAck& a, qint64 nowUs) {
                           .arg(double(a.maxForceN[f]))
                           .arg(f + 1);
     if (!problem.isEmpty()) {
+        incompatibility_ = problem;
         say(NoticeLevel::Error, problem);
-        setState(SessionState::Holding);
+        setState(SessionState::Incompatible);
         return;
     }
+    incompatibility_.clear();
     hand_.name = QString::fromUtf8(a.name.data(), a.nameLen);
     hand_.maxForceN = a.maxForceN;
     source_.onConnected(hand_.maxForceN);

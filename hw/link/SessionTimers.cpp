@@ -70,11 +70,13 @@ void Session::serviceTick() {
                                         .arg(worstApproachFinger_)
                                         .arg(worstApproachM_ * 1000.0, 0, 'f', 1)
                                         .arg(config_.approachToleranceM * 1000.0));
+            emit approachFailed();
             return;
         }
         break;
     case SessionState::Closed:
-    case SessionState::Stopped: break;
+    case SessionState::Stopped:
+    case SessionState::Incompatible: break;
     }
     if (link_.isOpen() && now - lastSentUs_ >= kHeartbeatMs * 1000) {
         sendFrame(makeHeartbeat());

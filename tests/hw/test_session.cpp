@@ -152,6 +152,40 @@ private slots:
         QCOMPARE(c.value("watchdog"), 0);
     }
 
+    void incompatibleHandRefusesToStream_data() {
+        QTest::addColumn<QStringList>("simArgs");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("version") << QStringList{"--protocol-version", "2"} << "protocol version 2, expected 1";
+        QTest::newRow("fingers") << QStringList{"--fingers", "4"} << "4 fingers, expected 3";
+        QTest::newRow("max_force") << QStringList{"--max-force", "0"} << "max_force 0 N for finger 1";
+    }
+
+    void incompatibleHandRefusesToStream() {
+        QFETCH(QStringList, simArgs);
+        QFETCH(QString, reason);
+        SimProcess sim;
+        const QString pty = sim.start(QStringList{"--pty"} + simArgs);
+        FixedSource source;
+        Session session(source);
+        SessionProbe probe(session);
+        SessionConfig config = configFor(pty);
+        config.streamOnConnect = false;  // as the GUI connects: Stream comes from the user
+        QVERIFY(session.start(config));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Incompatible, 2000);
+        QVERIFY2(probe.said(reason), qPrintable(probe.notices.join('\n')));
+        QVERIFY(session.incompatibility().contains(reason));
+        session.stream();
+        QCOMPARE(session.state(), SessionState::Incompatible);
+        QVERIFY(probe.said("not streaming: " + session.incompatibility()));
+        runFor(300);
+        QCOMPARE(session.state(), SessionState::Incompatible);
+        QCOMPARE(session.stats().commandsSent, std::uint64_t(0));
+        session.close();
+        const auto c = sim.stop();
+        QCOMPARE(c.value("commands"), 0);
+        QCOMPARE(c.value("estops"), 0);
+    }
+
     void hostWatchdogAndReconnect() {
         SimProcess sim;
         // The hand goes silent for 600 ms, 0.5 s after the first HELLO.

@@ -10,6 +10,7 @@
 #include "hw/teleop/CsvLog.h"
 #include "hw/teleop/TeleopLoop.h"
 
+#include <QElapsedTimer>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
@@ -112,6 +113,34 @@ private slots:
         const auto c = sim.stop();
         QCOMPARE(c.value("estops"), 1);
         QCOMPARE(c.value("commands"), commands);  // every command sent is in the log
+    }
+
+    void cliExitsOnAnIncompatibleHand() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty", "--fingers", "4"});
+        QProcess p;
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene()});
+        QVERIFY(p.waitForFinished(3000));  // at once, not after a timeout or SIGINT
+        QCOMPARE(p.exitCode(), 1);
+        QVERIFY(p.readAllStandardError().contains("the hand reports 4 fingers, expected 3"));
+        QCOMPARE(sim.stop().value("commands"), 0);
+    }
+
+    void cliExitsWhenTheApproachFails() {
+        SimProcess sim;
+        // Finger 1 stops 5 mm short of its target: the 2 mm approach never succeeds.
+        const QString pty = sim.start({"--pty", "--tip-offset-mm", "5"});
+        QProcess p;
+        QElapsedTimer t;
+        t.start();
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--approach-timeout", "1"});
+        QVERIFY(p.waitForFinished(4000));
+        QVERIFY2(t.elapsed() < 3000, qPrintable(QString::number(t.elapsed())));
+        QCOMPARE(p.exitCode(), 1);
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY2(err.contains("approach failed: after 1 s finger 1 is still 5.0 mm"), err.constData());
+        const auto c = sim.stop();
+        QCOMPARE(c.value("estops"), 1);  // the approach commanded the fingers: released on exit
     }
 
     void cliSaysNoHandAnswered() {
