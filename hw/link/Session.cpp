@@ -72,7 +72,7 @@ bool Session::start(const SessionConfig& config) {
     }
     stats_ = LinkStats{};
     wantStream_ = config.streamOnConnect;
-    service_.start(10);
+    service_.start(kServiceTickMs);
     commandTimer_.start(std::max<int>(1, static_cast<int>(periodUs_ / 4000)));
     restart();
     return true;

@@ -49,7 +49,11 @@ class Session : public QObject {
     Q_OBJECT
 public:
     static constexpr int kHelloRetryMs = 500;
-    static constexpr int kHeartbeatMs = 40;     ///< below the protocol's 50 ms
+    static constexpr int kServiceTickMs = 10;
+    /// HEARTBEAT once this long has passed without a frame. Checked every
+    /// service tick, so a gap is at most 30 + 10 ms plus timer latency: 10 ms
+    /// of margin below the protocol's 50 ms.
+    static constexpr int kHeartbeatMs = 30;
     static constexpr int kHostWatchdogMs = 250;
     static constexpr int kReopenMs = 500;
 

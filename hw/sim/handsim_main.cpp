@@ -74,12 +74,16 @@ void printStats(const HandModel& hand, const FrameDecoder& dec, const LineSink& 
     const HandStats& s = hand.stats();
     std::fprintf(stderr,
                  "trigrasp-handsim: hellos=%llu commands=%llu lost=%llu refused=%llu watchdog=%llu "
-                 "estops=%llu telemetry=%llu bad_frames=%llu crc_errors=%llu dropped=%llu corrupted=%llu\n",
+                 "estops=%llu telemetry=%llu bad_frames=%llu crc_errors=%llu dropped=%llu corrupted=%llu "
+                 "late=%llu median_gap_ms=%llu p90_gap_ms=%llu max_gap_ms=%llu\n",
                  (unsigned long long)s.hellos, (unsigned long long)s.commands, (unsigned long long)s.lost,
                  (unsigned long long)s.refused, (unsigned long long)s.watchdogTrips,
                  (unsigned long long)s.estops, (unsigned long long)s.telemetrySent,
                  (unsigned long long)dec.stats().badFrames(), (unsigned long long)dec.stats().badCrc,
-                 (unsigned long long)sink.dropped, (unsigned long long)sink.corrupted);
+                 (unsigned long long)sink.dropped, (unsigned long long)sink.corrupted,
+                 (unsigned long long)s.lateFrames, (unsigned long long)s.gapQuantileMs(0.5),
+                 (unsigned long long)s.gapQuantileMs(0.9),
+                 (unsigned long long)(s.maxGapUs / 1000));
 }
 
 }  // namespace

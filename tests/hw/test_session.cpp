@@ -73,6 +73,30 @@ private slots:
         QCOMPARE(c.value("watchdog"), 0);
     }
 
+    void heartbeatsKeepEveryGapUnder50ms() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty"});
+        FixedSource source;
+        Session session(source);
+        SessionConfig config = configFor(pty);
+        config.streamOnConnect = false;  // heartbeats only: the case with no COMMAND to fill the gaps
+        QVERIFY(session.start(config));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Holding, 2000);
+        runFor(2000);
+        const auto heartbeats = session.stats().heartbeatsSent;
+        session.close();
+        const auto c = sim.stop();
+        QVERIFY2(heartbeats >= 40, qPrintable(QString::number(heartbeats)));
+        // Measured at the hand in real time (a generous check, not a timing
+        // claim). A heartbeat due 30 ms after the last frame, on the 10 ms
+        // service tick, leaves gaps of 30-40 ms: 90 % of them at most 35-36 ms
+        // here. Due at 40 ms it left 40-50 ms, the 90th percentile 46-50 ms
+        // and up to 8 gaps over 50 ms in 2 s. 2 late frames are allowed for a
+        // busy machine.
+        QVERIFY2(c.value("p90_gap_ms") <= 44, qPrintable(sim.stderrText()));
+        QVERIFY2(c.value("late") <= 2, qPrintable(sim.stderrText()));
+    }
+
     void rateCappedByBaud() {
         SimProcess sim;
         const QString pty = sim.start({"--pty"});
