@@ -43,6 +43,7 @@ struct LinkStats {
     std::uint64_t estopsSent = 0;
     std::uint64_t framesReceived = 0;   ///< valid frames from the hand
     std::uint64_t telemetryReceived = 0;
+    std::uint64_t telemetryRefused = 0;  ///< non-finite fingertips: not used, not passed on
     std::uint64_t lost = 0;             ///< seq gaps in the hand's frames
     std::uint64_t crcErrors = 0;
     std::uint64_t badFrames = 0;        ///< every dropped frame, CRC errors included

@@ -77,6 +77,7 @@ public:
     bool commanding() const { return state_ == SessionState::Approaching || state_ == SessionState::Streaming; }
     const LinkStats& stats() const;
     const HandInfo& hand() const { return hand_; }
+    /// The last TELEMETRY with finite fingertips (and the status of the very last one).
     const Telemetry& lastTelemetry() const { return lastTelemetry_; }
     int rateHz() const { return rateHz_; }
     const SessionConfig& config() const { return config_; }
@@ -100,6 +101,7 @@ private:
     void onFrame(const Message& m, qint64 receivedUs);
     void onHelloAck(const HelloAck& a, qint64 nowUs);
     void onTelemetry(const Telemetry& t, qint64 nowUs);
+    void refuseTelemetry(const Telemetry& t, int nonFiniteIndex);
     void onDeviceLost(const QString& reason);
     void serviceTick();
     void commandTick();
@@ -149,6 +151,7 @@ private:
     /// HEARTBEAT do not cancel a COMMAND).
     bool handMayHoldCommand_ = false;
     std::uint8_t lastStatus_ = 0;
+    bool tipsRefused_ = false;  ///< the last TELEMETRY had a non-finite fingertip (said once per run)
     mutable LinkStats stats_;
 };
 

@@ -88,17 +88,36 @@ void Session::reportStatus(std::uint8_t status) {
         say(NoticeLevel::Warning, tr("the hand refused a command above its force limit"));
 }
 
+namespace {
+
+/// Index (0..8) of the first fingertip coordinate that is NaN or infinite, or -1.
+int firstNonFiniteTip(const Floats9& tipsM) {
+    for (int i = 0; i < 9; ++i)
+        if (!std::isfinite(tipsM[i])) return i;
+    return -1;
+}
+
+}  // namespace
+
 void Session::onTelemetry(const Telemetry& t, qint64 nowUs) {
     ++stats_.telemetryReceived;
-    lastTelemetry_ = t;
-    lastTelemetryUs_ = nowUs;
+    lastTelemetryUs_ = nowUs;  // the hand is alive, whatever its tips say
     reportStatus(t.status);
-    if (commanding() && (t.status & kStatusRelaxed)) {
+    if (commanding() && (t.status & kStatusRelaxed))
         lose(tr("the hand relaxed on its own (status 0x%1): re-arming it with HELLO and a new approach")
                  .arg(t.status, 2, 16, QLatin1Char('0')));
-    } else if (state_ == SessionState::Approaching) {
-        checkApproach(t, nowUs);
+    // Checked at the door: the approach, the tracker and the listeners see finite tips only.
+    const int bad = firstNonFiniteTip(t.tipsM);
+    if (bad >= 0) {
+        refuseTelemetry(t, bad);
+        return;
     }
+    if (tipsRefused_) {
+        tipsRefused_ = false;
+        say(NoticeLevel::Info, tr("TELEMETRY fingertip positions are finite again"));
+    }
+    lastTelemetry_ = t;
+    if (state_ == SessionState::Approaching) checkApproach(t, nowUs);
     if (state_ == SessionState::Streaming) {
         computeCommand(t);
         if (pendingValid_ && commandDue(nowUs)) {
@@ -107,6 +126,25 @@ void Session::onTelemetry(const Telemetry& t, qint64 nowUs) {
         }
     }
     emit telemetryReceived(t, nowUs);
+}
+
+void Session::refuseTelemetry(const Telemetry& t, int index) {
+    ++stats_.telemetryRefused;
+    lastTelemetry_.status = t.status;
+    if (state_ == SessionState::Streaming && pendingValid_) {
+        pendingValid_ = false;  // computed from older tips: not sent while the current ones are unknown
+        ++stats_.commandsWithheld;
+    }
+    if (tipsRefused_) return;
+    tipsRefused_ = true;
+    const float v = t.tipsM[index];
+    //: %1 finger number, %2 coordinate (x, y or z), %3 NaN, +inf or -inf.
+    say(NoticeLevel::Warning, tr("TELEMETRY finger %1 %2 is %3: expected finite fingertip positions (m); "
+                                 "ignoring such frames and sending no forces until they are finite")
+                                  .arg(index / 3 + 1)
+                                  .arg(QLatin1Char("xyz"[index % 3]))
+                                  .arg(std::isnan(v) ? QStringLiteral("NaN")
+                                                     : (v > 0 ? QStringLiteral("+inf") : QStringLiteral("-inf"))));
 }
 
 void Session::checkApproach(const Telemetry& t, qint64 nowUs) {

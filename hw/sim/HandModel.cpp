@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace trigrasp::hw::sim {
 
@@ -141,6 +142,7 @@ void HandModel::tick(std::uint64_t nowUs) {
     Telemetry t;
     t.tUs = static_cast<std::uint32_t>(nowUs);
     t.tipsM = tips_;
+    if (tipSensorFault_) t.tipsM[0] = std::numeric_limits<float>::quiet_NaN();
     t.forcesN = forces_;
     t.status = status();
     ++stats_.telemetrySent;

@@ -57,6 +57,8 @@ public:
     /// Advances servo, motion and watchdog; sends TELEMETRY when due.
     void tick(std::uint64_t nowUs);
 
+    /// A failed position sensor: TELEMETRY reports finger 1's x as NaN.
+    void setTipSensorFault(bool on) { tipSensorFault_ = on; }
     bool relaxed() const { return relaxed_; }
     std::uint8_t status() const;
     const Floats9& tips() const { return tips_; }
@@ -78,6 +80,7 @@ private:
     bool watchdogTripped_ = false;
     bool overForce_ = false;
     bool grasping_ = false;
+    bool tipSensorFault_ = false;
     std::uint64_t lastValidUs_ = 0;
     std::uint64_t lastTickUs_ = 0;
     std::uint64_t nextTelemetryUs_ = 0;

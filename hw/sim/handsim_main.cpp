@@ -124,6 +124,7 @@ int main(int argc, char** argv) {
                             sinceHelloS < opts->muteAtS + opts->muteMs * 1e-3;
         if (muting && !muted) std::fprintf(stderr, "trigrasp-handsim: muted for %.0f ms\n", opts->muteMs);
         muted = muted || muting;
+        hand.setTipSensorFault(opts->nanTipAtS > 0 && sinceHelloS >= opts->nanTipAtS);
         if (!disconnected && opts->disconnectAfterS > 0 && sinceHelloS >= opts->disconnectAfterS) {
             disconnected = true;
             std::fprintf(stderr, "trigrasp-handsim: disconnecting for %.0f ms\n", opts->reappearMs);

@@ -14,6 +14,7 @@
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <fcntl.h>
@@ -82,6 +83,39 @@ private slots:
         const auto c = sim.stop();
         QCOMPARE(c.value("refused"), 0);
         QCOMPARE(c.value("watchdog"), 0);
+    }
+
+    void nonFiniteTipsRefusedAtTheDoor() {
+        SimProcess sim;
+        // From 0.6 s after HELLO the hand reports finger 1's x as NaN.
+        const QString pty = sim.start({"--pty", "--nan-tip-at", "0.6"});
+        TeleopLoop loop(boxGraspSpec(), boxLoad());
+        Session session(loop);
+        SessionProbe probe(session);
+        bool refused = false;
+        int forcesAfter = 0;
+        connect(&session, &Session::notice, [&](NoticeLevel, const QString& text) {
+            refused = refused || text.startsWith("TELEMETRY finger 1 x is NaN");
+        });
+        connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
+            if (refused && (c.flags & kFlagFeasible)) ++forcesAfter;
+        });
+        int nonFiniteSeen = 0;
+        connect(&session, &Session::telemetryReceived, [&](const Telemetry& t, qint64) {
+            for (float x : t.tipsM) nonFiniteSeen += std::isfinite(x) ? 0 : 1;
+        });
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        QTest::qWait(1200);  // NaN from 0.6 s after HELLO: at least 0.5 s of it
+        QVERIFY2(!probe.said("friction cone") && !probe.said("finger 0"), qPrintable(probe.notices.join('\n')));
+        QVERIFY(probe.said("TELEMETRY finger 1 x is NaN: expected finite fingertip positions (m)"));
+        QVERIFY(session.stats().telemetryRefused > 50);  // 200 Hz for 0.5 s or more, each counted
+        QCOMPARE(nonFiniteSeen, 0);                      // none passed on
+        QCOMPARE(forcesAfter, 0);                        // no forces from stale tips
+        QVERIFY(std::isfinite(session.lastTelemetry().tipsM[0]));
+        QVERIFY(loop.solution().feasible);  // the tracker never saw the NaN
+        session.close();
+        sim.stop();
     }
 
     void cliLogsAndStopsOnSigint() {
