@@ -1,6 +1,7 @@
 // trigrasp-cli teleop: the hand link session without a window. Measured
 // fingertips go through the scene's GraspTracker, forces go to the hand;
-// every COMMAND and TELEMETRY is logged; SIGINT sends ESTOP first.
+// every COMMAND and TELEMETRY is logged; SIGINT, SIGTERM and SIGHUP send
+// ESTOP first.
 #include "Command.h"
 
 #include "hw/link/Session.h"
@@ -27,13 +28,15 @@ const char* kUsage =
     "Streams the scene's grasp forces to a hand over a serial line (docs/protocol.md).\n"
     "--rate is lowered to what the baud rate carries (84-byte frames, 10 bits per byte).\n"
     "--approach-timeout (default 5): seconds the fingers have to reach the grasp.\n"
-    "--duration 0 (the default) runs until SIGINT, which sends ESTOP before exiting.\n"
+    "--duration 0 (the default) runs until SIGINT; SIGINT, SIGTERM and SIGHUP send ESTOP,\n"
+    "complete the log and exit with 128 + the signal's number (130, 143, 129).\n"
     "Exit 0 after a run that streamed, 1 when no hand answered, the hand is incompatible\n"
     "(protocol version, finger count, force limits) or the approach failed,\n"
-    "2 on bad input, 130 after SIGINT.\n";
+    "2 on bad input, 128 + N after signal N.\n";
 
-volatile std::sig_atomic_t gInterrupted = 0;
-void onSigint(int) { gInterrupted = 1; }
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+volatile std::sig_atomic_t gStopSignal = 0;
+void onStopSignal(int sig) { gStopSignal = sig; }
 
 int badInput(const QString& message) {
     std::fprintf(stderr, "trigrasp-cli teleop: %s\n", qPrintable(message));
@@ -156,13 +159,13 @@ int run(const QStringList& args) {
         status = kFailure;
         QCoreApplication::exit(kFailure);
     });
-    std::signal(SIGINT, onSigint);
+    for (int sig : kStopSignals) std::signal(sig, onStopSignal);
     QTimer interruptPoll;
     QObject::connect(&interruptPoll, &QTimer::timeout, [&] {
-        if (!gInterrupted) return;
-        session.emergencyStop();  // ESTOP before anything else
-        status = 130;
-        QCoreApplication::exit(130);
+        if (!gStopSignal) return;
+        session.emergencyStop();  // ESTOP before anything else; the log is closed after the loop
+        status = 128 + gStopSignal;
+        QCoreApplication::exit(status);
     });
     interruptPoll.start(5);
     if (o.durationS > 0) QTimer::singleShot(int(o.durationS * 1000), [] { QCoreApplication::exit(0); });

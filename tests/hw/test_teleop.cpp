@@ -1,6 +1,6 @@
 // Teleoperation against the simulator: the GraspTracker's forces reach the
 // hand while it moves; a hand too weak for the solution gets none of them;
-// trigrasp-cli teleop logs every frame and sends ESTOP on SIGINT.
+// trigrasp-cli teleop logs every frame and sends ESTOP on SIGINT, SIGTERM, SIGHUP.
 #include "BoxGrasp.h"
 #include "SessionProbe.h"
 #include "SimProcess.h"
@@ -118,7 +118,15 @@ private slots:
         sim.stop();
     }
 
-    void cliLogsAndStopsOnSigint() {
+    void cliLogsAndStopsOnSignal_data() {
+        QTest::addColumn<int>("signal");
+        QTest::newRow("SIGINT") << SIGINT;
+        QTest::newRow("SIGTERM") << SIGTERM;
+        QTest::newRow("SIGHUP") << SIGHUP;
+    }
+
+    void cliLogsAndStopsOnSignal() {
+        QFETCH(int, signal);
         QTemporaryDir dir;
         const QString csv = dir.filePath("run.csv");
         SimProcess sim;
@@ -129,9 +137,10 @@ private slots:
         QByteArray err;
         QTRY_VERIFY_WITH_TIMEOUT((err += p.readAllStandardError()).contains("commanding forces"), 4000);
         QTest::qWait(1000);
-        ::kill(pid_t(p.processId()), SIGINT);
+        ::kill(pid_t(p.processId()), signal);
         QVERIFY(p.waitForFinished(3000));
-        QCOMPARE(p.exitCode(), 130);
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);  // handled, not killed by it
+        QCOMPARE(p.exitCode(), 128 + signal);
         QVERIFY(p.readAllStandardOutput().contains("telemetry-to-command median"));
         QFile f(csv);
         QVERIFY(f.open(QIODevice::ReadOnly));
