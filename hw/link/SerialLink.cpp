@@ -2,6 +2,8 @@
 
 #include "hw/link/Clock.h"
 
+#include <QFileInfo>
+
 namespace trigrasp::hw {
 
 SerialLink::SerialLink(QObject* parent) : QObject(parent) {
@@ -11,11 +13,24 @@ SerialLink::SerialLink(QObject* parent) : QObject(parent) {
 
 SerialLink::~SerialLink() { close(); }
 
+QString SerialLink::devicePath(const QString& port) {
+    if (port.startsWith(QLatin1Char('/'))) return port;
+    // A path with a directory in it, or a file here, is relative to the
+    // working directory; a bare name (ttyUSB0) is a device in /dev/ as
+    // QSerialPort reads it.
+    const QFileInfo here(port);
+    if (port.contains(QLatin1Char('/')) || here.exists()) return here.absoluteFilePath();
+    return QStringLiteral("/dev/") + port;
+}
+
 bool SerialLink::open(const QString& port, int baud, QString& error) {
     close();
-    port_.setPortName(port);
+    const QString path = devicePath(port);
+    port_.setPortName(path);
     if (!port_.open(QIODevice::ReadWrite)) {
-        error = tr("cannot open %1: %2").arg(port, port_.errorString());
+        error = path == port ? tr("cannot open %1: %2").arg(port, port_.errorString())
+                             //: %1 the port as given, %2 the path opened for it.
+                             : tr("cannot open %1 (as %2): %3").arg(port, path, port_.errorString());
         return false;
     }
     const bool configured = port_.setBaudRate(baud) && port_.setDataBits(QSerialPort::Data8) &&

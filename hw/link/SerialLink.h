@@ -22,6 +22,9 @@ public:
 
     /// Opens port at baud, 8N1, no flow control. On failure error says why.
     bool open(const QString& port, int baud, QString& error);
+    /// What open() opens for port: an absolute path as is; a relative one
+    /// against the working directory; a bare name not found there in /dev/.
+    static QString devicePath(const QString& port);
     void close();
     bool isOpen() const { return port_.isOpen(); }
     QString portName() const { return portName_; }

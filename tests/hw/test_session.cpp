@@ -8,6 +8,7 @@
 #include "hw/codec/ForceLimit.h"
 #include "hw/link/Session.h"
 
+#include <QDir>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -295,6 +296,26 @@ private slots:
         QVERIFY(session.stats().reconnects >= 1);
         session.close();
         sim.stop();
+    }
+
+    void relativePortIsOpenedInTheWorkingDirectory() {
+        QTemporaryDir dir;
+        SimProcess sim;
+        QCOMPARE(sim.start({"--pty", "--link", dir.filePath("hand")}), dir.filePath("hand"));
+        const QString before = QDir::currentPath();
+        QVERIFY(QDir::setCurrent(dir.path()));
+        FixedSource source;
+        Session session(source);
+        SessionProbe probe(session);
+        const bool started = session.start(configFor("hand"));  // ./hand, not /dev/hand
+        QDir::setCurrent(before);
+        QVERIFY2(started, qPrintable(probe.notices.join('\n')));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        session.close();
+        sim.stop();
+        // Nothing by that name here: the error says what was tried.
+        QVERIFY(!session.start(configFor("no-such-hand")));
+        QVERIFY2(probe.said("cannot open no-such-hand (as /dev/no-such-hand): "), qPrintable(probe.notices.join('\n')));
     }
 
     void faultsCountedAndSurvived() {
