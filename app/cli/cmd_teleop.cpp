@@ -73,11 +73,16 @@ bool parseOptions(const QStringList& args, Options& o, QString& error) {
         else if (a == "--log") o.log = v;
         else if (a == "--baud") { if (!parseNumber(a, v, 50, 4e6, x, error)) return false; o.baud = int(x); }
         else if (a == "--rate") { if (!parseNumber(a, v, 1, 65535, x, error)) return false; o.rateHz = int(x); }
-        else if (a == "--duration") { if (!parseNumber(a, v, 0, 1e7, o.durationS, error)) return false; }
+        // At most 2e6 s (23 days): the run's timer counts int milliseconds.
+        else if (a == "--duration") { if (!parseNumber(a, v, 0, 2e6, o.durationS, error)) return false; }
         else if (a == "--approach-timeout") { if (!parseNumber(a, v, 0.1, 3600, o.approachTimeoutS, error)) return false; }
-        else if (a == "--mode" && (v == "follow" || v == "drive"))
+        else if (a == "--mode") {
+            if (v != "follow" && v != "drive") {
+                error = QString("--mode: expected follow or drive, got '%1'").arg(v);
+                return false;
+            }
             o.mode = v == "follow" ? hw::TeleopMode::FollowHand : hw::TeleopMode::Drive;
-        else {
+        } else {
             error = QString("unexpected argument '%1 %2'; see --help").arg(a, v);
             return false;
         }
@@ -168,11 +173,13 @@ int run(const QStringList& args) {
         QCoreApplication::exit(status);
     });
     interruptPoll.start(5);
-    if (o.durationS > 0) QTimer::singleShot(int(o.durationS * 1000), [] { QCoreApplication::exit(0); });
+    if (o.durationS > 0)
+        QTimer::singleShot(static_cast<int>(std::lround(o.durationS * 1000.0)), [] { QCoreApplication::exit(0); });
     hw::SessionConfig config;
     config.port = o.port;
     config.baud = o.baud;
     config.rateHz = o.rateHz;
+    config.retryAfterNoHand = false;  // exit 1 instead
     config.approachTimeoutMs = static_cast<int>(std::lround(o.approachTimeoutS * 1000.0));
     if (!session.start(config)) return kFailure;
     QCoreApplication::exec();

@@ -23,6 +23,7 @@ struct SessionConfig {
     double approachToleranceM = 0.002;
     int approachTimeoutMs = 5000;
     int helloAttempts = 3;              ///< 500 ms apart, then "no hand answered"
+    bool retryAfterNoHand = true;       ///< keep sending HELLO after "no hand answered" (else close)
     bool streamOnConnect = true;        ///< approach and stream after HELLO_ACK, else hold until stream()
 };
 

@@ -38,11 +38,17 @@ void Session::serviceTick() {
         if (now - helloSentUs_ < kHelloRetryMs * 1000) break;
         if (state_ == SessionState::Connecting && helloCount_ >= config_.helloAttempts && !reportedNoHand_) {
             reportedNoHand_ = true;
-            say(NoticeLevel::Error, tr("no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK; "
-                                       "still trying")
-                                        .arg(helloCount_)
-                                        .arg(kHelloRetryMs)
-                                        .arg(config_.port));
+            const QString what = tr("no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK")
+                                     .arg(helloCount_)
+                                     .arg(kHelloRetryMs)
+                                     .arg(config_.port);
+            if (!config_.retryAfterNoHand) {
+                say(NoticeLevel::Error, what);
+                close();
+                emit noHandAnswered();
+                return;
+            }
+            say(NoticeLevel::Error, tr("%1; still trying").arg(what));
             setState(SessionState::Reconnecting);
             emit noHandAnswered();
         }

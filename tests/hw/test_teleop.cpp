@@ -193,7 +193,33 @@ private slots:
         p.start(cli(), {"teleop", "--port", QString::fromLocal8Bit(ptsname(master)), "--scene", boxScene()});
         QVERIFY(p.waitForFinished(5000));
         QCOMPARE(p.exitCode(), 1);
-        QVERIFY(p.readAllStandardError().contains("no hand answered"));
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY(err.contains("no hand answered"));
+        QVERIFY2(!err.contains("still trying"), err.constData());  // it does not: it exits
+        ::close(master);
+    }
+
+    void cliRefusesBadInput_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        // 3e6 s is 3e9 ms, more than the run's int millisecond timer holds.
+        QTest::newRow("duration") << QStringList{"--duration", "3000000"}
+                                  << "--duration: expected a number in [0, 2e+06], got '3000000'";
+        QTest::newRow("mode") << QStringList{"--mode", "fast"} << "--mode: expected follow or drive, got 'fast'";
+    }
+
+    void cliRefusesBadInput() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const int master = posix_openpt(O_RDWR | O_NOCTTY);
+        QVERIFY(master >= 0 && grantpt(master) == 0 && unlockpt(master) == 0);
+        QProcess p;
+        p.start(cli(), QStringList{"teleop", "--port", QString::fromLocal8Bit(ptsname(master)), "--scene", boxScene()} +
+                           args);
+        QVERIFY(p.waitForFinished(5000));
+        const QByteArray err = p.readAllStandardError();
+        QCOMPARE(p.exitCode(), 2);
+        QVERIFY2(err.contains(message.toUtf8()), err.constData());
         ::close(master);
     }
 };
