@@ -75,7 +75,7 @@ void printStats(const HandModel& hand, const FrameDecoder& dec, const LineSink& 
     std::fprintf(stderr,
                  "trigrasp-handsim: hellos=%llu commands=%llu lost=%llu refused=%llu watchdog=%llu "
                  "estops=%llu telemetry=%llu bad_frames=%llu crc_errors=%llu dropped=%llu corrupted=%llu "
-                 "late=%llu median_gap_ms=%llu p90_gap_ms=%llu max_gap_ms=%llu\n",
+                 "late=%llu median_gap_ms=%llu p90_gap_ms=%llu max_gap_ms=%llu write_failures=%llu\n",
                  (unsigned long long)s.hellos, (unsigned long long)s.commands, (unsigned long long)s.lost,
                  (unsigned long long)s.refused, (unsigned long long)s.watchdogTrips,
                  (unsigned long long)s.estops, (unsigned long long)s.telemetrySent,
@@ -83,7 +83,7 @@ void printStats(const HandModel& hand, const FrameDecoder& dec, const LineSink& 
                  (unsigned long long)sink.dropped, (unsigned long long)sink.corrupted,
                  (unsigned long long)s.lateFrames, (unsigned long long)s.gapQuantileMs(0.5),
                  (unsigned long long)s.gapQuantileMs(0.9),
-                 (unsigned long long)(s.maxGapUs / 1000));
+                 (unsigned long long)(s.maxGapUs / 1000), (unsigned long long)sink.writeFailures);
 }
 
 }  // namespace
@@ -134,8 +134,14 @@ int main(int argc, char** argv) {
             continue;
         }
         pollfd p{port.fd(), POLLIN, 0};
-        ::poll(&p, 1, 1);
-        const ssize_t got = ::read(port.fd(), in, sizeof in);
+        ssize_t got = 0;
+        if (stalling) {
+            // Not reading: what the host sends queues up in the line, as in a UART's buffer.
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        } else {
+            ::poll(&p, 1, 1);
+            got = ::read(port.fd(), in, sizeof in);
+        }
         const std::uint64_t at = nowUs();
         // Coming out of a stall the hand's own clock runs first: its
         // watchdog sees the silence before it reads what queued up
@@ -143,7 +149,7 @@ int main(int argc, char** argv) {
         sink.silent = stalling || muting;
         if (wasStalling && !stalling) hand.tick(at);
         wasStalling = stalling;
-        if (got > 0 && !stalling) {
+        if (got > 0) {
             const std::uint8_t* q = in;
             std::size_t left = static_cast<std::size_t>(got);
             while (left > 0) {

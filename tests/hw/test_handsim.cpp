@@ -97,6 +97,29 @@ private slots:
         QCOMPARE(counters.value("lost"), 0);
     }
 
+    void stallQueuesWhatTheHostSends() {
+        SimProcess sim;
+        // 200 ms after HELLO the hand neither reads nor sends for 300 ms.
+        RawClient c(sim.start({"--pty", "--stall-at", "0.2", "--stall-ms", "300"}));
+        QVERIFY(handshake(c));
+        // COMMANDs every 10 ms for 700 ms: before, during and after the stall.
+        int sent = 0;
+        const qint64 end = monotonicUs() + 700'000;
+        while (monotonicUs() < end) {
+            c.send(makeCommand(commandAt({}, {}, false)));
+            ++sent;
+            c.readUntil([](const Message&) { return false; }, 10);
+        }
+        QCOMPARE(c.writeFailures, 0);
+        QTest::qWait(50);
+        const auto counters = sim.stop();
+        // A UART keeps what comes while its owner is busy: every COMMAND arrives, none is lost.
+        QCOMPARE(counters.value("commands"), sent);
+        QCOMPARE(counters.value("lost"), 0);
+        QCOMPARE(counters.value("watchdog"), 1);  // the 300 ms of not reading tripped it
+        QCOMPARE(counters.value("write_failures"), 0);
+    }
+
     void rejectsBadOptions() {
         QProcess p;
         p.start(SimProcess::binary(), {"--drop", "2"});
