@@ -112,11 +112,12 @@ std::unique_ptr<hw::TeleopLoop> makeLoop(const QString& scenePath) {
 
 void printSummary(const hw::Session& session) {
     const hw::LinkStats& s = session.stats();
-    std::printf("frames sent %llu (commands %llu, heartbeats %llu, withheld %llu), received %llu "
+    std::printf("frames sent %llu (commands %llu, heartbeats %llu, withheld %llu, skipped %llu), received %llu "
                 "(telemetry %llu, refused %llu), lost %llu, CRC errors %llu, bad frames %llu, reconnects %llu, "
                 "telemetry-to-command median %.0f us, max %.0f us\n",
                 (unsigned long long)s.framesSent, (unsigned long long)s.commandsSent,
                 (unsigned long long)s.heartbeatsSent, (unsigned long long)s.commandsWithheld,
+                (unsigned long long)s.commandsSkipped,
                 (unsigned long long)s.framesReceived, (unsigned long long)s.telemetryReceived,
                 (unsigned long long)s.telemetryRefused,
                 (unsigned long long)s.lost, (unsigned long long)s.crcErrors, (unsigned long long)s.badFrames,

@@ -48,6 +48,7 @@ struct LinkStats {
     std::uint64_t crcErrors = 0;
     std::uint64_t badFrames = 0;        ///< every dropped frame, CRC errors included
     std::uint64_t commandsWithheld = 0; ///< solutions not sent (infeasible, over limit)
+    std::uint64_t commandsSkipped = 0;  ///< COMMANDs due while the previous frame had not left the host
     std::uint64_t reconnects = 0;
     LatencyWindow processingUs;         ///< TELEMETRY received -> COMMAND written
 };

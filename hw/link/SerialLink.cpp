@@ -3,6 +3,9 @@
 #include "hw/link/Clock.h"
 
 #include <QFileInfo>
+#include <cerrno>
+#include <poll.h>
+#include <sys/ioctl.h>
 
 namespace trigrasp::hw {
 
@@ -45,6 +48,9 @@ bool SerialLink::open(const QString& port, int baud, QString& error) {
     portName_ = port;
     baud_ = baud;
     port_.clear();
+    // Whatever the hand's decoder holds from before (a frame cut off when the
+    // port went away) ends here, not in our first frame.
+    needDelimiter_ = true;
     return true;
 }
 
@@ -52,14 +58,40 @@ void SerialLink::close() {
     if (port_.isOpen()) port_.close();
 }
 
+bool SerialLink::osWritable() const {
+    pollfd p{static_cast<int>(port_.handle()), POLLOUT, 0};
+    return ::poll(&p, 1, 0) == 1 && (p.revents & POLLOUT);
+}
+
+bool SerialLink::draining() const {
+    if (port_.bytesToWrite() > 0 || !osWritable()) return false;
+    int osQueued = 0;  // bytes in the driver still to go out (a pty reports 0)
+    if (::ioctl(static_cast<int>(port_.handle()), TIOCOUTQ, &osQueued) != 0) osQueued = 0;
+    return osQueued <= static_cast<int>(kStreamWireBytes);
+}
+
 int SerialLink::send(const Message& m) {
-    if (!port_.isOpen()) return -1;
-    std::uint8_t buf[kMaxWireFrame];
+    if (!port_.isOpen()) return kClosed;
+    if (m.type == MsgType::Estop) {
+        // Nothing queued (by Qt or the driver) may delay the stop; a frame
+        // cut off by this ends at the delimiter in front of the ESTOP.
+        port_.clear(QSerialPort::Output);
+        needDelimiter_ = true;
+    } else if (!draining()) {
+        ++skipped_;
+        return kNotDraining;
+    }
+    std::uint8_t buf[1 + kMaxWireFrame];
+    buf[0] = 0x00;  // the delimiter, sent only when needed
+    const std::size_t lead = needDelimiter_ ? 1 : 0;
     const std::uint16_t seq = txSeq_.take();
-    const std::size_t n = encodeFrame(m, seq, buf);
-    if (port_.write(reinterpret_cast<const char*>(buf), static_cast<qint64>(n)) != static_cast<qint64>(n))
-        return -1;
-    port_.flush();  // hand the bytes to the OS now, without blocking
+    const std::size_t n = lead + encodeFrame(m, seq, buf + 1);
+    if (port_.write(reinterpret_cast<const char*>(buf + 1 - lead), static_cast<qint64>(n)) != static_cast<qint64>(n))
+        return kClosed;
+    needDelimiter_ = false;
+    // Hand the bytes to the OS now when it takes them (a full OS buffer
+    // would fail the write with EAGAIN); otherwise the write notifier does.
+    if (osWritable()) port_.flush();
     ++framesSent_;
     return seq;
 }
@@ -91,6 +123,12 @@ void SerialLink::onReadyRead() {
 
 void SerialLink::onError(QSerialPort::SerialPortError e) {
     if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError) return;
+    if ((e == QSerialPort::ResourceError || e == QSerialPort::WriteError) && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+        // The OS buffer is full: the line is slow, not gone. The bytes stay
+        // queued and go when it drains.
+        port_.clearError();
+        return;
+    }
     const QString reason = port_.errorString();
     if (e == QSerialPort::OpenError || e == QSerialPort::DeviceNotFoundError ||
         e == QSerialPort::PermissionError)

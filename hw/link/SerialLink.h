@@ -30,9 +30,19 @@ public:
     QString portName() const { return portName_; }
     int baud() const { return baud_; }
 
-    /// Encodes with the next seq and queues it; returns the seq used, or -1
-    /// when the port is closed or refuses the bytes.
+    static constexpr int kClosed = -1;       ///< send(): the port is closed or refused the bytes
+    static constexpr int kNotDraining = -2;  ///< send(): the previous frame has not left; nothing queued
+
+    /// Encodes with the next seq and queues it; returns the seq used, or
+    /// kClosed, or kNotDraining when output from before is still waiting (in
+    /// Qt's buffer, an OS buffer that takes no more, or more than one frame
+    /// in the driver): a frame is never queued behind another, so nothing
+    /// goes out stale. ESTOP is never refused: it discards what is queued
+    /// and goes next. The first frame after open() or a discard starts with
+    /// a 0x00 delimiter so the hand's decoder resynchronises.
     int send(const Message& m);
+    /// Frames send() refused with kNotDraining.
+    std::uint64_t framesSkipped() const { return skipped_; }
     /// Next frame from this host gets seq 0 (just before a HELLO).
     void restartSeq() { txSeq_.reset(); }
     /// Waits up to ms for queued bytes to leave (only when closing).
@@ -49,6 +59,8 @@ signals:
     void deviceLost(const QString& reason);
 
 private:
+    bool draining() const;
+    bool osWritable() const;
     void onReadyRead();
     void onError(QSerialPort::SerialPortError e);
 
@@ -59,6 +71,8 @@ private:
     SeqCounter txSeq_;
     SeqTracker rxSeq_;
     std::uint64_t framesSent_ = 0;
+    std::uint64_t skipped_ = 0;
+    bool needDelimiter_ = false;
     std::array<std::uint8_t, 4096> rx_{};
 };
 

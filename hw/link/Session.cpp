@@ -129,8 +129,10 @@ void Session::close() {
     setState(SessionState::Closed);
 }
 
-void Session::sendFrame(const Message& m) {
-    if (link_.send(m) >= 0) lastSentUs_ = monotonicUs();
+bool Session::sendFrame(const Message& m) {
+    if (link_.send(m) < 0) return false;
+    lastSentUs_ = monotonicUs();
+    return true;
 }
 
 void Session::sendEstop() {
@@ -141,10 +143,9 @@ void Session::sendEstop() {
 
 void Session::sendHello() {
     link_.restartSeq();
-    sendFrame(makeHello(static_cast<std::uint16_t>(rateHz_)));
-    helloSentUs_ = monotonicUs();
+    if (sendFrame(makeHello(static_cast<std::uint16_t>(rateHz_)))) ++stats_.hellosSent;
+    helloSentUs_ = monotonicUs();  // sent or not, the next try is kHelloRetryMs away
     ++helloCount_;
-    ++stats_.hellosSent;
 }
 
 void Session::setState(SessionState s) {

@@ -111,9 +111,11 @@ private:
     void reportStatus(std::uint8_t status);
     void computeCommand(const Telemetry& t);
     bool commandDue(qint64 nowUs) const;
-    void writeCommand(qint64 nowUs);
+    bool writeCommand(qint64 nowUs);
+    void skipCommand(qint64 nowUs);
+    void advanceSchedule(qint64 nowUs);
     void sendHello();
-    void sendFrame(const Message& m);
+    bool sendFrame(const Message& m);
     void sendEstop();
     void lose(const QString& why);
     void setState(SessionState s);
@@ -152,6 +154,7 @@ private:
     /// HEARTBEAT do not cancel a COMMAND).
     bool handMayHoldCommand_ = false;
     std::uint8_t lastStatus_ = 0;
+    bool lineStalled_ = false;  ///< COMMANDs are being skipped: the line is not draining (said once per stall)
     bool tipsRefused_ = false;  ///< the last TELEMETRY had a non-finite fingertip (said once per run)
     mutable LinkStats stats_;
 };

@@ -120,10 +120,8 @@ void Session::onTelemetry(const Telemetry& t, qint64 nowUs) {
     if (state_ == SessionState::Approaching) checkApproach(t, nowUs);
     if (state_ == SessionState::Streaming) {
         computeCommand(t);
-        if (pendingValid_ && commandDue(nowUs)) {
-            writeCommand(monotonicUs());
+        if (pendingValid_ && commandDue(nowUs) && writeCommand(monotonicUs()))
             stats_.processingUs.add(double(monotonicUs() - nowUs));
-        }
     }
     emit telemetryReceived(t, nowUs);
 }

@@ -84,10 +84,8 @@ void Session::serviceTick() {
     case SessionState::Stopped:
     case SessionState::Incompatible: break;
     }
-    if (link_.isOpen() && now - lastSentUs_ >= kHeartbeatMs * 1000) {
-        sendFrame(makeHeartbeat());
+    if (link_.isOpen() && now - lastSentUs_ >= kHeartbeatMs * 1000 && sendFrame(makeHeartbeat()))
         ++stats_.heartbeatsSent;
-    }
 }
 
 bool Session::commandDue(qint64 nowUs) const { return nowUs >= nextCommandUs_ - periodUs_ / 4; }
@@ -98,23 +96,49 @@ void Session::commandTick() {
     if (commandDue(now)) writeCommand(now);
 }
 
-void Session::writeCommand(qint64 nowUs) {
+bool Session::writeCommand(qint64 nowUs) {
     // The last gate before the wire: nothing over max_force ever leaves.
     if (firstFingerOverLimit(pending_.forcesN, hand_.maxForceN) >= 0) {
         pendingValid_ = false;
         ++stats_.commandsWithheld;
-        return;
+        return false;
     }
     pending_.tUs = static_cast<std::uint32_t>(nowUs);
-    if (link_.send(makeCommand(pending_)) < 0) return;
+    const int seq = link_.send(makeCommand(pending_));
+    if (seq == SerialLink::kNotDraining) {
+        skipCommand(nowUs);
+        return false;
+    }
+    if (seq < 0) return false;
     lastSentUs_ = lastCommandUs_ = nowUs;
     handMayHoldCommand_ = true;
     ++stats_.commandsSent;
+    advanceSchedule(nowUs);
+    if (lineStalled_) {
+        lineStalled_ = false;
+        say(NoticeLevel::Info, tr("the line drains again: commanding resumes (%1 COMMAND frames skipped so far)")
+                                   .arg(stats_.commandsSkipped));
+    }
+    emit commandSent(pending_, nowUs);
+    return true;
+}
+
+void Session::skipCommand(qint64 nowUs) {
+    // This period's COMMAND is dropped, not queued: behind unsent output it
+    // would reach the hand late, with forces for fingertips long gone.
+    ++stats_.commandsSkipped;
+    advanceSchedule(nowUs);
+    if (lineStalled_) return;
+    lineStalled_ = true;
+    say(NoticeLevel::Warning, tr("the line is not draining: the previous frame has not left the host, so COMMAND "
+                                 "frames are skipped rather than sent late"));
+}
+
+void Session::advanceSchedule(qint64 nowUs) {
     // Keep the average rate through small delays; after a long one, start over
     // rather than burst.
     nextCommandUs_ += periodUs_;
     if (nextCommandUs_ < nowUs - std::max(kCatchUpPeriods * periodUs_, kCatchUpUs)) nextCommandUs_ = nowUs;
-    emit commandSent(pending_, nowUs);
 }
 
 }  // namespace trigrasp::hw

@@ -57,6 +57,8 @@ public:
     /// Advances servo, motion and watchdog; sends TELEMETRY when due.
     void tick(std::uint64_t nowUs);
 
+    /// Counts as a valid frame for the watchdog only (for --noread-ms).
+    void holdWatchdog(std::uint64_t nowUs) { lastValidUs_ = nowUs; }
     /// A failed position sensor: TELEMETRY reports finger 1's x as NaN.
     void setTipSensorFault(bool on) { tipSensorFault_ = on; }
     bool relaxed() const { return relaxed_; }

@@ -19,13 +19,16 @@ const char* simUsage() {
            "       [--protocol-version V] [--fingers N] [--tip-offset-mm MM]\n"
            "       [--telemetry-hz HZ] [--drop P] [--corrupt P] [--stall-ms MS [--stall-at S]]\n"
            "       [--mute-ms MS [--mute-at S]] [--disconnect-after S [--reappear-ms MS]]\n"
-           "       [--nan-tip-at S] [--quit-after S] [--seed N]\n"
+           "       [--noread-ms MS [--noread-at S]] [--nan-tip-at S] [--quit-after S] [--seed N]\n"
            "Simulates a three-fingered hand speaking the TriGrasp hand link protocol.\n"
            "With --pty (the default) it prints the pseudo-terminal's path on stdout.\n"
            "--stall-ms: neither reads nor sends (what the host sends queues up);\n"
            "--mute-ms: sends nothing but still obeys the host (hand-to-host traffic lost).\n"
+           "--noread-ms: reads nothing (the host's output backs up), keeps sending TELEMETRY and\n"
+           "holding its command, its watchdog paused.\n"
            "--nan-tip-at: from then on TELEMETRY reports finger 1's x as NaN (a failed sensor).\n"
-           "Times of --stall-at, --mute-at, --nan-tip-at and --disconnect-after count from the first HELLO.\n";
+           "Times of --stall-at, --mute-at, --noread-at, --nan-tip-at and --disconnect-after count\n"
+           "from the first HELLO.\n";
 }
 
 std::optional<SimOptions> parseSimOptions(int argc, char** argv, std::string& error) {
@@ -48,6 +51,7 @@ std::optional<SimOptions> parseSimOptions(int argc, char** argv, std::string& er
         {"--seed", 0.0, 4e9, &seed},          {"--motion-period", 0.1, 3600.0, &period},
         {"--protocol-version", 0.0, 255.0, &version}, {"--fingers", 0.0, 255.0, &fingers},
         {"--tip-offset-mm", -100.0, 100.0, &tipOffsetMm}, {"--nan-tip-at", 0.0, 3600.0, &o.nanTipAtS},
+        {"--noread-ms", 0.0, 60000.0, &o.noReadMs}, {"--noread-at", 0.0, 3600.0, &o.noReadAtS},
     };
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];

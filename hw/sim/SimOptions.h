@@ -20,6 +20,8 @@ struct SimOptions {
     double stallAtS = 1.0;     ///< after the first HELLO
     double muteMs = 0.0;       ///< once: the hand sends nothing but still hears the host
     double muteAtS = 1.0;      ///< after the first HELLO
+    double noReadMs = 0.0;     ///< once: reads nothing (the host's output backs up) but keeps sending; watchdog paused
+    double noReadAtS = 1.0;    ///< after the first HELLO
     double nanTipAtS = 0.0;    ///< after the first HELLO finger 1's x reads NaN; 0 = never
     double disconnectAfterS = 0.0;  ///< after the first HELLO; 0 = never
     double reappearMs = 500.0;

@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
     HandModel hand(opts->hand, sink);
     FrameDecoder decoder;
     std::uint64_t firstHelloUs = 0;
-    bool stalled = false, muted = false, disconnected = false, wasStalling = false;
+    bool stalled = false, muted = false, stoppedReading = false, disconnected = false, wasStalling = false;
     std::uint8_t in[4096];
     while (!gStop) {
         const std::uint64_t now = nowUs();
@@ -124,6 +124,11 @@ int main(int argc, char** argv) {
                             sinceHelloS < opts->muteAtS + opts->muteMs * 1e-3;
         if (muting && !muted) std::fprintf(stderr, "trigrasp-handsim: muted for %.0f ms\n", opts->muteMs);
         muted = muted || muting;
+        const bool notReading = opts->noReadMs > 0 && sinceHelloS >= opts->noReadAtS &&
+                                sinceHelloS < opts->noReadAtS + opts->noReadMs * 1e-3;
+        if (notReading && !stoppedReading)
+            std::fprintf(stderr, "trigrasp-handsim: not reading for %.0f ms\n", opts->noReadMs);
+        stoppedReading = stoppedReading || notReading;
         hand.setTipSensorFault(opts->nanTipAtS > 0 && sinceHelloS >= opts->nanTipAtS);
         if (!disconnected && opts->disconnectAfterS > 0 && sinceHelloS >= opts->disconnectAfterS) {
             disconnected = true;
@@ -135,9 +140,10 @@ int main(int argc, char** argv) {
         }
         pollfd p{port.fd(), POLLIN, 0};
         ssize_t got = 0;
-        if (stalling) {
+        if (stalling || notReading) {
             // Not reading: what the host sends queues up in the line, as in a UART's buffer.
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            if (notReading) hand.holdWatchdog(nowUs());
         } else {
             ::poll(&p, 1, 1);
             got = ::read(port.fd(), in, sizeof in);
