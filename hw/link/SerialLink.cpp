@@ -73,10 +73,13 @@ bool SerialLink::draining() const {
 int SerialLink::send(const Message& m) {
     if (!port_.isOpen()) return kClosed;
     if (m.type == MsgType::Estop) {
-        // Nothing queued (by Qt or the driver) may delay the stop; a frame
-        // cut off by this ends at the delimiter in front of the ESTOP.
-        port_.clear(QSerialPort::Output);
-        needDelimiter_ = true;
+        // A backlog (in Qt or the driver) must not delay the stop: discard
+        // it; a frame cut off by this ends at the delimiter in front of the
+        // ESTOP. A line that drains holds at most the frame on its way out.
+        if (!draining()) {
+            port_.clear(QSerialPort::Output);
+            needDelimiter_ = true;
+        }
     } else if (!draining()) {
         ++skipped_;
         return kNotDraining;

@@ -37,9 +37,10 @@ public:
     /// kClosed, or kNotDraining when output from before is still waiting (in
     /// Qt's buffer, an OS buffer that takes no more, or more than one frame
     /// in the driver): a frame is never queued behind another, so nothing
-    /// goes out stale. ESTOP is never refused: it discards what is queued
-    /// and goes next. The first frame after open() or a discard starts with
-    /// a 0x00 delimiter so the hand's decoder resynchronises.
+    /// goes out stale. ESTOP is never refused: on a line that is not
+    /// draining it discards what is queued and goes next. The first frame
+    /// after open() or a discard starts with a 0x00 delimiter so the hand's
+    /// decoder resynchronises.
     int send(const Message& m);
     /// Frames send() refused with kNotDraining.
     std::uint64_t framesSkipped() const { return skipped_; }

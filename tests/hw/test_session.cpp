@@ -371,7 +371,7 @@ private slots:
         QVERIFY2(c.value("bad_frames") <= 1, qPrintable(sim.stderrText()));
     }
 
-    void delimiterAfterOpenAndBeforeEstop() {
+    void delimiterFirstAfterOpen() {
         const int master = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
         QVERIFY(master >= 0 && grantpt(master) == 0 && unlockpt(master) == 0);
         const QString pty = QString::fromLocal8Bit(ptsname(master));
@@ -397,9 +397,11 @@ private slots:
         for (std::uint16_t seq : {0, 1})
             expected.append(reinterpret_cast<const char*>(buf), qsizetype(encodeFrame(makeHeartbeat(), seq, buf)));
         QCOMPARE(readAll().toHex(' '), expected.toHex(' '));
+        // On a line that drains ESTOP discards nothing and needs no delimiter.
         QVERIFY(link.send(makeEstop()) >= 0);
         const QByteArray estop = readAll();
-        QVERIFY2(estop.startsWith('\0') && estop.size() > 1 && estop.at(1) != '\0', estop.toHex(' ').constData());
+        QVERIFY2(!estop.startsWith('\0') && estop.endsWith('\0'), estop.toHex(' ').constData());
+        // (Behind a backlog it discards and leads with 00: estopGoesBeforeWhatIsQueued.)
         link.close();
         ::close(master);
     }
