@@ -30,8 +30,8 @@ const char* kUsage =
     "--approach-timeout (default 5): seconds the fingers have to reach the grasp.\n"
     "--duration 0 (the default) runs until SIGINT; SIGINT, SIGTERM and SIGHUP send ESTOP,\n"
     "complete the log and exit with 128 + the signal's number (130, 143, 129).\n"
-    "Exit 0 after a run that streamed, 1 when no hand answered, the hand is incompatible\n"
-    "(protocol version, finger count, force limits) or the approach failed,\n"
+    "Exit 0 after a run that commanded forces; 1 when none was sent, no hand answered, the hand\n"
+    "is incompatible (protocol version, finger count, force limits) or the approach failed;\n"
     "2 on bad input, 128 + N after signal N.\n";
 
 constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
@@ -147,12 +147,14 @@ int run(const QStringList& args) {
     if (!o.log.isEmpty() && !log.open(o.log, error)) return badInput("--log: " + error);
     log.attach(session);
     int status = kOk;
-    bool streamed = false;
+    bool forcesSent = false;
+    QObject::connect(&session, &hw::Session::commandSent, [&](const hw::Command& c, qint64) {
+        forcesSent = forcesSent || (c.flags & hw::kFlagFeasible);
+    });
     QObject::connect(&session, &hw::Session::notice, [](hw::NoticeLevel, const QString& text) {
         std::fprintf(stderr, "trigrasp-cli teleop: %s\n", qPrintable(text));
     });
     QObject::connect(&session, &hw::Session::stateChanged, [&](hw::SessionState st) {
-        streamed = streamed || st == hw::SessionState::Streaming;
         if (st != hw::SessionState::Incompatible) return;
         status = kFailure;  // the reason is out already; nothing here can change it
         QCoreApplication::exit(kFailure);
@@ -187,7 +189,13 @@ int run(const QStringList& args) {
     session.close();  // ESTOP when still commanding
     log.close();
     printSummary(session);
-    if (status == kOk && !streamed) status = kFailure;
+    if (status == kOk && !forcesSent) {
+        const hw::Verdict& why = session.withheld();
+        std::fprintf(stderr, "trigrasp-cli teleop: no COMMAND with forces was sent in this run%s%s\n",
+                     why.reason == hw::Withheld::None ? "" : ": ",
+                     why.reason == hw::Withheld::None ? "" : qPrintable(loop->explain(why)));
+        status = kFailure;
+    }
     return status;
 }
 

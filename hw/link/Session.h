@@ -154,6 +154,8 @@ private:
     /// HEARTBEAT do not cancel a COMMAND).
     bool handMayHoldCommand_ = false;
     std::uint8_t lastStatus_ = 0;
+    bool forcesAnnounced_ = false;      ///< "commanding forces" said since the approach or the last withheld notice
+    bool forcesSinceApproach_ = false;  ///< a COMMAND with forces went out since the approach began
     bool lineStalled_ = false;  ///< COMMANDs are being skipped: the line is not draining (said once per stall)
     bool tipsRefused_ = false;  ///< the last TELEMETRY had a non-finite fingertip (said once per run)
     mutable LinkStats stats_;

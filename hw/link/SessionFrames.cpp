@@ -76,6 +76,7 @@ void Session::beginApproach(qint64 nowUs) {
     pending_.tipsM = source_.approachTargets();
     pendingValid_ = true;
     nextCommandUs_ = nowUs;
+    forcesAnnounced_ = forcesSinceApproach_ = false;
     setState(SessionState::Approaching);
 }
 
@@ -163,7 +164,7 @@ void Session::checkApproach(const Telemetry& t, qint64 nowUs) {
     }
     if (worstApproachM_ > config_.approachToleranceM || !std::isfinite(worstApproachM_)) return;
     setState(SessionState::Streaming);
-    say(NoticeLevel::Info, tr("approach done: every fingertip within %1 mm of its target; commanding forces")
+    say(NoticeLevel::Info, tr("approach done: every fingertip within %1 mm of its target")
                                .arg(config_.approachToleranceM * 1000.0));
 }
 
@@ -184,11 +185,10 @@ void Session::computeCommand(const Telemetry& t) {
     if (!pendingValid_) ++stats_.commandsWithheld;
     const bool changed = v.reason != withheld_.reason || v.code != withheld_.code || v.finger != withheld_.finger;
     withheld_ = v;
-    if (!changed) return;
-    if (pendingValid_)
-        say(NoticeLevel::Info, tr("force solution feasible again: commanding forces"));
-    else
-        say(NoticeLevel::Warning, tr("not sending forces, staying on HEARTBEAT: %1").arg(source_.explain(v)));
+    // "commanding forces" is said by writeCommand(), once a COMMAND with forces is out.
+    if (!changed || pendingValid_) return;
+    forcesAnnounced_ = false;
+    say(NoticeLevel::Warning, tr("not sending forces, staying on HEARTBEAT: %1").arg(source_.explain(v)));
 }
 
 }  // namespace trigrasp::hw

@@ -114,6 +114,11 @@ bool Session::writeCommand(qint64 nowUs) {
     handMayHoldCommand_ = true;
     ++stats_.commandsSent;
     advanceSchedule(nowUs);
+    if ((pending_.flags & kFlagFeasible) && !forcesAnnounced_) {
+        say(NoticeLevel::Info, forcesSinceApproach_ ? tr("force solution feasible again: commanding forces")
+                                                    : tr("commanding forces"));
+        forcesAnnounced_ = forcesSinceApproach_ = true;
+    }
     if (lineStalled_) {
         lineStalled_ = false;
         say(NoticeLevel::Info, tr("the line drains again: commanding resumes (%1 COMMAND frames skipped so far)")

@@ -186,6 +186,23 @@ private slots:
         QCOMPARE(c.value("estops"), 1);  // the approach commanded the fingers: released on exit
     }
 
+    void cliFailsWhenNoForceWasSent() {
+        SimProcess sim;
+        // Finger 1 settles 1.5 mm off its target: within the 2 mm approach
+        // tolerance, outside the tracker's slip tolerance (1 % of the longest
+        // edge, about 0.5 mm here), so every solution is withheld.
+        const QString pty = sim.start({"--pty", "--tip-offset-mm", "1.5"});
+        QProcess p;
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--duration", "1.5"});
+        QVERIFY(p.waitForFinished(5000));
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY2(err.contains("approach done"), err.constData());
+        QVERIFY2(!err.contains("commanding forces"), err.constData());  // none went out
+        QVERIFY2(err.contains("no COMMAND with forces was sent in this run: the fingertips slip"), err.constData());
+        QCOMPARE(p.exitCode(), 1);
+        sim.stop();
+    }
+
     void cliSaysNoHandAnswered() {
         const int master = posix_openpt(O_RDWR | O_NOCTTY);
         QVERIFY(master >= 0 && grantpt(master) == 0 && unlockpt(master) == 0);
