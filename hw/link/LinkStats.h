@@ -50,7 +50,7 @@ struct LinkStats {
     std::uint64_t commandsWithheld = 0; ///< solutions not sent (infeasible, over limit)
     std::uint64_t commandsSkipped = 0;  ///< COMMANDs due while the previous frame had not left the host
     std::uint64_t reconnects = 0;
-    LatencyWindow processingUs;         ///< TELEMETRY received -> COMMAND written
+    LatencyWindow processingUs;         ///< per COMMAND with forces: its TELEMETRY received -> it written
 };
 
 }  // namespace trigrasp::hw

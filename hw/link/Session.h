@@ -141,6 +141,7 @@ private:
     qint64 lastSentUs_ = 0;
     qint64 lastCommandUs_ = 0;
     qint64 lastTelemetryUs_ = 0;
+    qint64 pendingTelemetryUs_ = 0;  ///< receipt of the TELEMETRY pending_'s forces were computed from
     qint64 approachStartUs_ = 0;
     qint64 nextReopenUs_ = 0;
     qint64 nextCommandUs_ = 0;

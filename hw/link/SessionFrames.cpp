@@ -121,8 +121,7 @@ void Session::onTelemetry(const Telemetry& t, qint64 nowUs) {
     if (state_ == SessionState::Approaching) checkApproach(t, nowUs);
     if (state_ == SessionState::Streaming) {
         computeCommand(t);
-        if (pendingValid_ && commandDue(nowUs) && writeCommand(monotonicUs()))
-            stats_.processingUs.add(double(monotonicUs() - nowUs));
+        if (pendingValid_ && commandDue(nowUs)) writeCommand(monotonicUs());
     }
     emit telemetryReceived(t, nowUs);
 }
@@ -169,6 +168,7 @@ void Session::checkApproach(const Telemetry& t, qint64 nowUs) {
 }
 
 void Session::computeCommand(const Telemetry& t) {
+    pendingTelemetryUs_ = lastTelemetryUs_;  // when the TELEMETRY behind these forces came
     Verdict v = source_.compute(t, pending_);
     if (v.reason == Withheld::None) {
         for (float x : pending_.forcesN)

@@ -113,6 +113,9 @@ bool Session::writeCommand(qint64 nowUs) {
     lastSentUs_ = lastCommandUs_ = nowUs;
     handMayHoldCommand_ = true;
     ++stats_.commandsSent;
+    // The age of the data in every COMMAND with forces, whether the TELEMETRY
+    // handler or the timer writes it.
+    if (pending_.flags & kFlagFeasible) stats_.processingUs.add(double(monotonicUs() - pendingTelemetryUs_));
     advanceSchedule(nowUs);
     if ((pending_.flags & kFlagFeasible) && !forcesAnnounced_) {
         say(NoticeLevel::Info, forcesSinceApproach_ ? tr("force solution feasible again: commanding forces")

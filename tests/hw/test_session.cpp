@@ -98,6 +98,30 @@ private slots:
         QVERIFY2(c.value("late") <= 2, qPrintable(sim.stderrText()));
     }
 
+    void everyForceCommandGivesItsTelemetryAge() {
+        SimProcess sim;
+        // TELEMETRY at 50 Hz, COMMAND at 100 Hz: every other COMMAND is the timer's.
+        const QString pty = sim.start({"--pty", "--telemetry-hz", "50"});
+        FixedSource source;
+        Session session(source);
+        std::size_t forceCommands = 0;
+        connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
+            forceCommands += (c.flags & kFlagFeasible) ? 1 : 0;
+        });
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        runFor(1000);
+        const LinkStats& s = session.stats();
+        QVERIFY2(forceCommands > 50, qPrintable(QString::number(forceCommands)));
+        // One sample per COMMAND with forces, the timer's as well as the handler's.
+        QCOMPARE(s.processingUs.count(), std::min(forceCommands, LatencyWindow::kSize));
+        // Each is the age of the TELEMETRY the forces came from: half of them
+        // about 10 ms (written by the timer between two TELEMETRY 20 ms apart).
+        QVERIFY2(s.processingUs.max() >= 5'000, qPrintable(QString::number(s.processingUs.max())));
+        session.close();
+        sim.stop();
+    }
+
     void rateCappedByBaud() {
         SimProcess sim;
         const QString pty = sim.start({"--pty"});
