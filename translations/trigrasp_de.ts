@@ -631,6 +631,11 @@
         <source>cannot set %1 to %2 baud 8N1: %3</source>
         <translation>kann %1 nicht auf %2 Baud 8N1 einstellen: %3</translation>
     </message>
+    <message>
+        <source>cannot open %1 (as %2): %3</source>
+        <extracomment>%1 the port as given, %2 the path opened for it.</extracomment>
+        <translation>%1 kann nicht geöffnet werden (als %2): %3</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::Session</name>
@@ -739,10 +744,6 @@
         <translation>die Hand hat sich von selbst entspannt (Status 0x%1): erneutes Scharfschalten mit HELLO und neuer Annäherung</translation>
     </message>
     <message>
-        <source>approach done: every fingertip within %1 mm of its target; commanding forces</source>
-        <translation>Annäherung abgeschlossen: jede Fingerspitze liegt innerhalb %1 mm ihres Ziels; Kräfte werden befohlen</translation>
-    </message>
-    <message>
         <source>force solution feasible again: commanding forces</source>
         <translation>Kraftlösung wieder zulässig: Kräfte werden befohlen</translation>
     </message>
@@ -755,16 +756,58 @@
         <translation>der Port %1 ist wieder da</translation>
     </message>
     <message>
-        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK; still trying</source>
-        <translation>keine Hand antwortet: %1 HELLO-Rahmen im Abstand von %2 ms auf %3 erhielten kein HELLO_ACK; weiterer Versuch</translation>
-    </message>
-    <message>
         <source>no TELEMETRY for %1 ms: stopped commanding; reconnecting with HELLO and a new approach</source>
         <translation>seit %1 ms keine TELEMETRY: keine Befehle mehr; neue Verbindung mit HELLO und neuer Annäherung</translation>
     </message>
     <message>
         <source>approach failed: after %1 s finger %2 is still %3 mm from its target (tolerance %4 mm); not commanding forces</source>
         <translation>Annäherung fehlgeschlagen: nach %1 s ist Finger %2 noch %3 mm von seinem Ziel entfernt (Toleranz %4 mm); keine Kräfte befohlen</translation>
+    </message>
+    <message>
+        <source>incompatible hand</source>
+        <extracomment>The hand answered but speaks another protocol version, has another finger count or bad force limits.</extracomment>
+        <translation>inkompatible Hand</translation>
+    </message>
+    <message>
+        <source>not streaming: %1</source>
+        <translation>keine Übertragung: %1</translation>
+    </message>
+    <message>
+        <source>TELEMETRY fingertip positions are finite again</source>
+        <translation>die Fingerspitzenpositionen der TELEMETRY sind wieder endlich</translation>
+    </message>
+    <message>
+        <source>TELEMETRY finger %1 %2 is %3: expected finite fingertip positions (m); ignoring such frames and sending no forces until they are finite</source>
+        <extracomment>%1 finger number, %2 coordinate (x, y or z), %3 NaN, +inf or -inf.</extracomment>
+        <translation>TELEMETRY Finger %1 %2 ist %3: endliche Fingerspitzenpositionen (m) erwartet; solche Rahmen werden ignoriert und keine Kräfte gesendet, bis sie endlich sind</translation>
+    </message>
+    <message>
+        <source>approach done: every fingertip within %1 mm of its target</source>
+        <translation>Annäherung abgeschlossen: jede Fingerspitze liegt innerhalb %1 mm ihres Ziels</translation>
+    </message>
+    <message>
+        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK</source>
+        <translation>keine Hand antwortet: %1 HELLO-Rahmen im Abstand von %2 ms auf %3 erhielten kein HELLO_ACK</translation>
+    </message>
+    <message>
+        <source>%1; still trying</source>
+        <translation>%1; weiterer Versuch</translation>
+    </message>
+    <message>
+        <source>no TELEMETRY for %1 ms: stopped commanding and sent ESTOP; reconnecting with HELLO and a new approach</source>
+        <translation>seit %1 ms keine TELEMETRY: keine Befehle mehr, ESTOP gesendet; neue Verbindung mit HELLO und neuer Annäherung</translation>
+    </message>
+    <message>
+        <source>commanding forces</source>
+        <translation>Kräfte werden befohlen</translation>
+    </message>
+    <message>
+        <source>the line drains again: commanding resumes (%1 COMMAND frames skipped so far)</source>
+        <translation>die Leitung leert sich wieder: Befehle werden fortgesetzt (bisher %1 COMMAND-Rahmen übersprungen)</translation>
+    </message>
+    <message>
+        <source>the line is not draining: the previous frame has not left the host, so COMMAND frames are skipped rather than sent late</source>
+        <translation>die Leitung leert sich nicht: der vorige Rahmen hat den Host noch nicht verlassen, daher werden COMMAND-Rahmen übersprungen statt verspätet gesendet</translation>
     </message>
 </context>
 <context>

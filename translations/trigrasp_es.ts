@@ -631,6 +631,11 @@
         <source>cannot set %1 to %2 baud 8N1: %3</source>
         <translation>no se puede configurar %1 a %2 baudios 8N1: %3</translation>
     </message>
+    <message>
+        <source>cannot open %1 (as %2): %3</source>
+        <extracomment>%1 the port as given, %2 the path opened for it.</extracomment>
+        <translation>no se puede abrir %1 (como %2): %3</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::Session</name>
@@ -739,10 +744,6 @@
         <translation>la mano se relajó por sí sola (estado 0x%1): se rearma con HELLO y una nueva aproximación</translation>
     </message>
     <message>
-        <source>approach done: every fingertip within %1 mm of its target; commanding forces</source>
-        <translation>aproximación terminada: cada yema está a menos de %1 mm de su objetivo; se ordenan fuerzas</translation>
-    </message>
-    <message>
         <source>force solution feasible again: commanding forces</source>
         <translation>la solución de fuerzas vuelve a ser factible: se ordenan fuerzas</translation>
     </message>
@@ -755,16 +756,58 @@
         <translation>el puerto %1 ha vuelto</translation>
     </message>
     <message>
-        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK; still trying</source>
-        <translation>ninguna mano respondió: %1 tramas HELLO separadas %2 ms en %3 no recibieron HELLO_ACK; se sigue intentando</translation>
-    </message>
-    <message>
         <source>no TELEMETRY for %1 ms: stopped commanding; reconnecting with HELLO and a new approach</source>
         <translation>sin TELEMETRY durante %1 ms: órdenes detenidas; reconectando con HELLO y una nueva aproximación</translation>
     </message>
     <message>
         <source>approach failed: after %1 s finger %2 is still %3 mm from its target (tolerance %4 mm); not commanding forces</source>
         <translation>la aproximación falló: tras %1 s el dedo %2 sigue a %3 mm de su objetivo (tolerancia %4 mm); no se ordenan fuerzas</translation>
+    </message>
+    <message>
+        <source>incompatible hand</source>
+        <extracomment>The hand answered but speaks another protocol version, has another finger count or bad force limits.</extracomment>
+        <translation>mano incompatible</translation>
+    </message>
+    <message>
+        <source>not streaming: %1</source>
+        <translation>sin transmitir: %1</translation>
+    </message>
+    <message>
+        <source>TELEMETRY fingertip positions are finite again</source>
+        <translation>las posiciones de las yemas de la TELEMETRY vuelven a ser finitas</translation>
+    </message>
+    <message>
+        <source>TELEMETRY finger %1 %2 is %3: expected finite fingertip positions (m); ignoring such frames and sending no forces until they are finite</source>
+        <extracomment>%1 finger number, %2 coordinate (x, y or z), %3 NaN, +inf or -inf.</extracomment>
+        <translation>TELEMETRY dedo %1 %2 es %3: se esperaban posiciones de yemas finitas (m); se ignoran esas tramas y no se envían fuerzas hasta que sean finitas</translation>
+    </message>
+    <message>
+        <source>approach done: every fingertip within %1 mm of its target</source>
+        <translation>aproximación terminada: cada yema está a menos de %1 mm de su objetivo</translation>
+    </message>
+    <message>
+        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK</source>
+        <translation>ninguna mano respondió: %1 tramas HELLO separadas %2 ms en %3 no recibieron HELLO_ACK</translation>
+    </message>
+    <message>
+        <source>%1; still trying</source>
+        <translation>%1; se sigue intentando</translation>
+    </message>
+    <message>
+        <source>no TELEMETRY for %1 ms: stopped commanding and sent ESTOP; reconnecting with HELLO and a new approach</source>
+        <translation>sin TELEMETRY durante %1 ms: órdenes detenidas y ESTOP enviado; reconectando con HELLO y una nueva aproximación</translation>
+    </message>
+    <message>
+        <source>commanding forces</source>
+        <translation>se ordenan fuerzas</translation>
+    </message>
+    <message>
+        <source>the line drains again: commanding resumes (%1 COMMAND frames skipped so far)</source>
+        <translation>la línea vuelve a vaciarse: se reanudan las órdenes (%1 tramas COMMAND omitidas hasta ahora)</translation>
+    </message>
+    <message>
+        <source>the line is not draining: the previous frame has not left the host, so COMMAND frames are skipped rather than sent late</source>
+        <translation>la línea no se vacía: la trama anterior no ha salido del host, así que las tramas COMMAND se omiten en lugar de enviarse tarde</translation>
     </message>
 </context>
 <context>

@@ -631,6 +631,11 @@
         <source>cannot set %1 to %2 baud 8N1: %3</source>
         <translation>impossible de régler %1 sur %2 bauds 8N1 : %3</translation>
     </message>
+    <message>
+        <source>cannot open %1 (as %2): %3</source>
+        <extracomment>%1 the port as given, %2 the path opened for it.</extracomment>
+        <translation>impossible d’ouvrir %1 (en tant que %2) : %3</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::Session</name>
@@ -739,10 +744,6 @@
         <translation>la main s’est relâchée d’elle-même (état 0x%1) : réarmement avec HELLO et une nouvelle approche</translation>
     </message>
     <message>
-        <source>approach done: every fingertip within %1 mm of its target; commanding forces</source>
-        <translation>approche terminée : chaque bout de doigt est à moins de %1 mm de sa cible ; envoi des forces</translation>
-    </message>
-    <message>
         <source>force solution feasible again: commanding forces</source>
         <translation>solution de forces à nouveau réalisable : envoi des forces</translation>
     </message>
@@ -755,16 +756,58 @@
         <translation>le port %1 est de retour</translation>
     </message>
     <message>
-        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK; still trying</source>
-        <translation>aucune main n’a répondu : %1 trames HELLO espacées de %2 ms sur %3 sans HELLO_ACK ; nouvel essai</translation>
-    </message>
-    <message>
         <source>no TELEMETRY for %1 ms: stopped commanding; reconnecting with HELLO and a new approach</source>
         <translation>aucune TELEMETRY depuis %1 ms : commandes arrêtées ; reconnexion avec HELLO et une nouvelle approche</translation>
     </message>
     <message>
         <source>approach failed: after %1 s finger %2 is still %3 mm from its target (tolerance %4 mm); not commanding forces</source>
         <translation>échec de l’approche : après %1 s, le doigt %2 est encore à %3 mm de sa cible (tolérance %4 mm) ; aucune force envoyée</translation>
+    </message>
+    <message>
+        <source>incompatible hand</source>
+        <extracomment>The hand answered but speaks another protocol version, has another finger count or bad force limits.</extracomment>
+        <translation>main incompatible</translation>
+    </message>
+    <message>
+        <source>not streaming: %1</source>
+        <translation>pas de diffusion : %1</translation>
+    </message>
+    <message>
+        <source>TELEMETRY fingertip positions are finite again</source>
+        <translation>les positions des bouts de doigts de la TELEMETRY sont de nouveau finies</translation>
+    </message>
+    <message>
+        <source>TELEMETRY finger %1 %2 is %3: expected finite fingertip positions (m); ignoring such frames and sending no forces until they are finite</source>
+        <extracomment>%1 finger number, %2 coordinate (x, y or z), %3 NaN, +inf or -inf.</extracomment>
+        <translation>TELEMETRY doigt %1 %2 vaut %3 : positions de bouts de doigts finies attendues (m) ; ces trames sont ignorées et aucune force n’est envoyée tant qu’elles ne sont pas finies</translation>
+    </message>
+    <message>
+        <source>approach done: every fingertip within %1 mm of its target</source>
+        <translation>approche terminée : chaque bout de doigt est à moins de %1 mm de sa cible</translation>
+    </message>
+    <message>
+        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK</source>
+        <translation>aucune main n’a répondu : %1 trames HELLO espacées de %2 ms sur %3 sans HELLO_ACK</translation>
+    </message>
+    <message>
+        <source>%1; still trying</source>
+        <translation>%1 ; nouvel essai</translation>
+    </message>
+    <message>
+        <source>no TELEMETRY for %1 ms: stopped commanding and sent ESTOP; reconnecting with HELLO and a new approach</source>
+        <translation>aucune TELEMETRY depuis %1 ms : commandes arrêtées et ESTOP envoyé ; reconnexion avec HELLO et une nouvelle approche</translation>
+    </message>
+    <message>
+        <source>commanding forces</source>
+        <translation>envoi des forces</translation>
+    </message>
+    <message>
+        <source>the line drains again: commanding resumes (%1 COMMAND frames skipped so far)</source>
+        <translation>la ligne se vide de nouveau : les commandes reprennent (%1 trames COMMAND sautées jusqu’ici)</translation>
+    </message>
+    <message>
+        <source>the line is not draining: the previous frame has not left the host, so COMMAND frames are skipped rather than sent late</source>
+        <translation>la ligne ne se vide pas : la trame précédente n’a pas quitté l’hôte, les trames COMMAND sont donc sautées plutôt qu’envoyées en retard</translation>
     </message>
 </context>
 <context>

@@ -631,6 +631,11 @@
         <source>cannot set %1 to %2 baud 8N1: %3</source>
         <translation>无法将 %1 设为 %2 波特 8N1：%3</translation>
     </message>
+    <message>
+        <source>cannot open %1 (as %2): %3</source>
+        <extracomment>%1 the port as given, %2 the path opened for it.</extracomment>
+        <translation>无法打开 %1（作为 %2）：%3</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::Session</name>
@@ -739,10 +744,6 @@
         <translation>机械手自行放松（状态 0x%1）：以 HELLO 和新的接近过程重新使能</translation>
     </message>
     <message>
-        <source>approach done: every fingertip within %1 mm of its target; commanding forces</source>
-        <translation>接近完成：每个指尖距目标不超过 %1 mm；开始发送力命令</translation>
-    </message>
-    <message>
         <source>force solution feasible again: commanding forces</source>
         <translation>力解再次可行：开始发送力命令</translation>
     </message>
@@ -755,16 +756,58 @@
         <translation>端口 %1 已恢复</translation>
     </message>
     <message>
-        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK; still trying</source>
-        <translation>没有机械手应答：在 %3 上以 %2 ms 间隔发送的 %1 个 HELLO 帧均未收到 HELLO_ACK；仍在重试</translation>
-    </message>
-    <message>
         <source>no TELEMETRY for %1 ms: stopped commanding; reconnecting with HELLO and a new approach</source>
         <translation>%1 ms 内没有 TELEMETRY：已停止发送命令；以 HELLO 和新的接近过程重新连接</translation>
     </message>
     <message>
         <source>approach failed: after %1 s finger %2 is still %3 mm from its target (tolerance %4 mm); not commanding forces</source>
         <translation>接近失败：%1 s 后手指 %2 距目标仍有 %3 mm（容差 %4 mm）；不发送力命令</translation>
+    </message>
+    <message>
+        <source>incompatible hand</source>
+        <extracomment>The hand answered but speaks another protocol version, has another finger count or bad force limits.</extracomment>
+        <translation>不兼容的机械手</translation>
+    </message>
+    <message>
+        <source>not streaming: %1</source>
+        <translation>未传输：%1</translation>
+    </message>
+    <message>
+        <source>TELEMETRY fingertip positions are finite again</source>
+        <translation>TELEMETRY 的指尖位置已恢复为有限值</translation>
+    </message>
+    <message>
+        <source>TELEMETRY finger %1 %2 is %3: expected finite fingertip positions (m); ignoring such frames and sending no forces until they are finite</source>
+        <extracomment>%1 finger number, %2 coordinate (x, y or z), %3 NaN, +inf or -inf.</extracomment>
+        <translation>TELEMETRY 手指 %1 的 %2 为 %3：应为有限的指尖位置（m）；忽略此类帧，在其恢复为有限值之前不发送力</translation>
+    </message>
+    <message>
+        <source>approach done: every fingertip within %1 mm of its target</source>
+        <translation>接近完成：每个指尖距目标不超过 %1 mm</translation>
+    </message>
+    <message>
+        <source>no hand answered: %1 HELLO frames %2 ms apart on %3 got no HELLO_ACK</source>
+        <translation>没有机械手应答：在 %3 上以 %2 ms 间隔发送的 %1 个 HELLO 帧均未收到 HELLO_ACK</translation>
+    </message>
+    <message>
+        <source>%1; still trying</source>
+        <translation>%1；仍在重试</translation>
+    </message>
+    <message>
+        <source>no TELEMETRY for %1 ms: stopped commanding and sent ESTOP; reconnecting with HELLO and a new approach</source>
+        <translation>%1 ms 内没有 TELEMETRY：已停止发送命令并发送 ESTOP；以 HELLO 和新的接近过程重新连接</translation>
+    </message>
+    <message>
+        <source>commanding forces</source>
+        <translation>开始发送力命令</translation>
+    </message>
+    <message>
+        <source>the line drains again: commanding resumes (%1 COMMAND frames skipped so far)</source>
+        <translation>线路恢复畅通：继续发送命令（迄今跳过 %1 个 COMMAND 帧）</translation>
+    </message>
+    <message>
+        <source>the line is not draining: the previous frame has not left the host, so COMMAND frames are skipped rather than sent late</source>
+        <translation>线路未排空：上一帧尚未离开主机，因此跳过 COMMAND 帧，而不是延迟发送</translation>
     </message>
 </context>
 <context>
