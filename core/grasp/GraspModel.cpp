@@ -8,12 +8,8 @@
 namespace trigrasp::grasp {
 namespace {
 
-std::string fmt(const Vec3& v) {
-    return "[" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + "]";
-}
-
 void requireFinite(const Vec3& v, const std::string& field) {
-    if (!v.allFinite()) throw InputError(field + ": expected finite numbers, got " + fmt(v));
+    if (!v.allFinite()) throw InputError(field + ": expected finite numbers, got " + formatVector(v));
 }
 
 Vec3 unitNormal(const Vec3& n, const std::string& field) {
@@ -21,7 +17,7 @@ Vec3 unitNormal(const Vec3& n, const std::string& field) {
     const double len = n.stableNorm();
     const Vec3 unit = n / len;
     if (!(len > 0.0) || !unit.allFinite())
-        throw InputError(field + ": expected a non-zero vector, got " + fmt(n));
+        throw InputError(field + ": expected a non-zero vector, got " + formatVector(n));
     return unit;
 }
 
@@ -31,6 +27,13 @@ std::string formatNumber(double v) {
     char buf[32];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
     return std::string(buf, r.ptr);
+}
+
+std::string formatVector(const Vec3& v) {
+    // Appended in place: GCC 12 at -O3 warns (-Wrestrict) on "[" + std::string&&.
+    std::string out = "[";
+    out.append(formatNumber(v.x())).append(", ").append(formatNumber(v.y())).append(", ").append(formatNumber(v.z()));
+    return out.append("]");
 }
 
 double triangleShape(const Triple& p) {

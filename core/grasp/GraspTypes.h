@@ -31,6 +31,8 @@ public:
 /// to the same double ("1e-09", "1.0000001", "-0", "inf", "nan"), so that a
 /// rejected value is shown as it came and not rounded to six decimals.
 std::string formatNumber(double v);
+/// A vector as "[x, y, z]", each number as formatNumber writes it.
+std::string formatVector(const Vec3& v);
 
 struct Friction {
     double mu0 = 0.6;           ///< assumed friction coefficient, > 0

@@ -29,6 +29,7 @@ std::string quoted(const std::string& text) {
 }
 
 using grasp::formatNumber;
+using grasp::formatVector;
 
 std::string count(qsizetype n, const char* one, const char* many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
@@ -51,13 +52,6 @@ std::string describe(const QJsonValue& v) {
         case QJsonValue::Object: return "an object";
         default: return "nothing";
     }
-}
-
-std::string list(const Eigen::Vector3d& v) {
-    // Appended in place: GCC 12 at -O3 warns (-Wrestrict) on "[" + std::string&&.
-    std::string out = "[";
-    out.append(formatNumber(v.x())).append(", ").append(formatNumber(v.y())).append(", ").append(formatNumber(v.z()));
-    return out.append("]");
 }
 
 double number(const QJsonValue& v, const std::string& field) {
@@ -118,7 +112,7 @@ Eigen::Isometry3d pose(const QJsonValue& v, const std::string& field, std::optio
             fail(f, "expected [x, y, z, angle_rad], got " + describe(o["rotation_axis_angle"]));
         const QJsonArray a = o["rotation_axis_angle"].toArray();
         const Eigen::Vector3d axis(number(a[0], f + "[0]"), number(a[1], f + "[1]"), number(a[2], f + "[2]"));
-        if (axis.norm() == 0.0) fail(f, "expected a non-zero axis, got " + list(axis));
+        if (axis.norm() == 0.0) fail(f, "expected a non-zero axis, got " + formatVector(axis));
         written = Eigen::Vector4d(axis.x(), axis.y(), axis.z(), number(a[3], f + "[3]"));
         p.linear() = rotationOf(*written);
     }
@@ -188,7 +182,7 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
         s.contacts[i].position = vec3(c["position"], f + ".position");
         s.contacts[i].normalInward = vec3(c["normal"], f + ".normal");
         if (s.contacts[i].normalInward.norm() == 0.0)
-            fail(f + ".normal", "expected a non-zero normal, got " + list(s.contacts[i].normalInward));
+            fail(f + ".normal", "expected a non-zero normal, got " + formatVector(s.contacts[i].normalInward));
         // Unit to rounding already: keep the written digits, so a save/load round trip is exact.
         if (std::abs(s.contacts[i].normalInward.norm() - 1.0) > 1e-12) s.contacts[i].normalInward.normalize();
     }
@@ -232,7 +226,7 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
             box.worldFromBox = pose(b["pose"], f + ".pose", box.rotationAsWritten);
             box.halfExtents = vec3(b["half_extents"], f + ".half_extents");
             if (!(box.halfExtents.minCoeff() > 0))
-                fail(f + ".half_extents", "expected three positive numbers, got " + list(box.halfExtents));
+                fail(f + ".half_extents", "expected three positive numbers, got " + formatVector(box.halfExtents));
             s.environment.boxes.push_back(box);
         }
     }
