@@ -599,6 +599,72 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::grasp</name>
+    <message>
+        <source>%1: expected finite numbers, got %2</source>
+        <translation>%1: endliche Zahlen erwartet, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a non-zero vector, got %2</source>
+        <translation>%1: Vektor ungleich null erwartet, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>%1: expected points whose distances a double can hold, got points too far apart (their squared distances overflow)</source>
+        <translation>%1: Punkte erwartet, deren Abstände ein double darstellen kann, erhalten: Punkte, die zu weit auseinanderliegen (ihre quadrierten Abstände laufen über)</translation>
+    </message>
+    <message>
+        <source>%1: expected three non-collinear, distinct points, got collinear or coincident ones (2*area/longest_edge^2 = %2, needs &gt; %3)</source>
+        <extracomment>%2 and %3 are numbers; 2*area/longest_edge^2 is a formula, keep it as it is.</extracomment>
+        <translation>%1: drei verschiedene Punkte erwartet, die nicht auf einer Geraden liegen, erhalten: Punkte auf einer Geraden oder zusammenfallende Punkte (2*area/longest_edge^2 = %2, benötigt &gt; %3)</translation>
+    </message>
+    <message>
+        <source>%1: expected points between %2 and %3 m apart, got a longest distance of %4 m</source>
+        <translation>%1: Punkte mit Abständen zwischen %2 und %3 m erwartet, erhalten: größter Abstand %4 m</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite number &gt; 0, got %2</source>
+        <translation>%1: endliche Zahl &gt; 0 erwartet, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a number in (0, 1), got %2</source>
+        <translation>%1: Zahl in (0, 1) erwartet, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite force &gt; 0 N, got %2</source>
+        <translation>%1: endliche Kraft &gt; 0 N erwartet, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>no internal force lies inside all three grasp cones (sf^2*mu0 = %1)</source>
+        <extracomment>The grasp cones are the friction cones narrowed twice by the safety factor sf (sf^2*mu0 is a formula).</extracomment>
+        <translation>keine innere Kraft liegt in allen drei Greifkegeln (sf^2*mu0 = %1)</translation>
+    </message>
+    <message>
+        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle %4, and internal forces lie in that plane</source>
+        <translation>%1; Kontakt %2: seine Kegelachse weicht um %3 Grad von der Kontaktebene ab, mehr als der halbe Öffnungswinkel %4 des Kegels, und innere Kräfte liegen in dieser Ebene</translation>
+    </message>
+    <message>
+        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle %4 of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
+        <translation>%1; Kontakt %2 schneidet am schlechtesten ab (bester Abstand %3 je Einheit Normalkraft): jede Kegelachse liegt innerhalb ihres halben Öffnungswinkels %4 zur Kontaktebene (höchstens %5 Grad außerhalb), aber keine Klemmkraft entlang der Verbindungslinien der Kontakte zeigt gleichzeitig in alle drei Kegel</translation>
+    </message>
+    <message>
+        <source>%1: expected finite numbers</source>
+        <translation>%1: endliche Zahlen erwartet</translation>
+    </message>
+    <message>
+        <source>%1: expected a non-zero internal force, got all zeros</source>
+        <translation>%1: innere Kraft ungleich null erwartet, erhalten: lauter Nullen</translation>
+    </message>
+    <message>
+        <source>%1: expected an internal force (W Fg = 0), got net force %2 N and net moment %3 N m</source>
+        <extracomment>W Fg = 0 is a formula (the grasp matrix times the grasping force); N m is newton metres.</extracomment>
+        <translation>%1: innere Kraft (W Fg = 0) erwartet, erhalten: resultierende Kraft %2 N und resultierendes Moment %3 N m</translation>
+    </message>
+    <message>
+        <source>%1: expected a force strictly inside the safety cone (sf*mu0 = %2) of contact %3, got margin %4 N</source>
+        <translation>%1: Kraft echt innerhalb des Sicherheitskegels (sf*mu0 = %2) von Kontakt %3 erwartet, erhalten: Abstand %4 N</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::hw::CommandSource</name>
     <message>
         <source>no feasible force solution</source>
@@ -837,6 +903,269 @@
     <message>
         <source>the forces or distances are too large or too small to compute with</source>
         <translation>die Kräfte oder Abstände sind zu groß oder zu klein, um damit zu rechnen</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::scene</name>
+    <message>
+        <source>the mesh is not closed: volume, centre of mass and inertia are those of the surface closed by its origin cones, not of a solid</source>
+        <extracomment>The origin cones: the volume is summed over cones from the origin to each triangle.</extracomment>
+        <translation>das Netz ist nicht geschlossen: Volumen, Schwerpunkt und Trägheit sind die der durch seine Kegel zum Ursprung geschlossenen Oberfläche, nicht die eines Festkörpers</translation>
+    </message>
+    <message>
+        <source>the mesh encloses no volume: no centre of mass or inertia</source>
+        <translation>das Netz umschließt kein Volumen: kein Schwerpunkt und keine Trägheit</translation>
+    </message>
+    <message>
+        <source>the mesh encloses a negative volume: it is wound inward</source>
+        <translation>das Netz umschließt ein negatives Volumen: es ist nach innen orientiert</translation>
+    </message>
+    <message>
+        <source>dropped %1 of %2 triangles with a NaN or infinite coordinate</source>
+        <translation>%1 von %2 Dreiecken mit einer NaN- oder unendlichen Koordinate verworfen</translation>
+    </message>
+    <message>
+        <source>dropped %1 of %2 degenerate triangles (zero area)</source>
+        <translation>%1 von %2 Dreiecken als entartet verworfen (Fläche null)</translation>
+    </message>
+    <message>
+        <source>the mesh is open (%1 boundary edges): volume, centre of mass and inertia are not those of a solid</source>
+        <translation>das Netz ist offen (%1 Randkanten): Volumen, Schwerpunkt und Trägheit sind nicht die eines Festkörpers</translation>
+    </message>
+    <message>
+        <source>%1 non-manifold edges (shared by three or more triangles): mass properties are unreliable</source>
+        <translation>%1 nicht-mannigfaltige Kanten (von drei oder mehr Dreiecken geteilt): die Masseneigenschaften sind unzuverlässig</translation>
+    </message>
+    <message>
+        <source>the surface has no consistent winding: mass properties are unreliable</source>
+        <translation>die Oberfläche hat keine einheitliche Orientierung: die Masseneigenschaften sind unzuverlässig</translation>
+    </message>
+    <message>
+        <source>re-wound %1 triangles to a consistent outward winding</source>
+        <translation>%1 Dreiecke auf eine einheitliche, nach außen zeigende Orientierung umorientiert</translation>
+    </message>
+    <message>
+        <source>cannot open mesh &apos;%1&apos;: no such file</source>
+        <translation>kann Netz '%1' nicht öffnen: Datei nicht vorhanden</translation>
+    </message>
+    <message>
+        <source>cannot open mesh &apos;%1&apos;: not a regular file</source>
+        <translation>kann Netz '%1' nicht öffnen: keine reguläre Datei</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: the file is empty (0 bytes)</source>
+        <translation>kann Netz '%1' nicht lesen: die Datei ist leer (0 Byte)</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: expected a mesh file extension (%2), got %3</source>
+        <extracomment>%2 lists file extensions, %3 the file&apos;s own (&apos;.txt&apos;) or &quot;no extension&quot;.</extracomment>
+        <translation>kann Netz '%1' nicht lesen: Endung einer Netzdatei erwartet (%2), erhalten: %3</translation>
+    </message>
+    <message>
+        <source>&apos;no extension&apos;</source>
+        <translation>'keine Endung'</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite positive number, got %2</source>
+        <translation>%1: endliche positive Zahl erwartet, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: %2</source>
+        <extracomment>%2 is the importer&apos;s own message.</extracomment>
+        <translation>kann Netz '%1' nicht lesen: %2</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: expected a valid .%2 file, assimp says: %3</source>
+        <extracomment>%2 is a file extension; %3 the importer&apos;s (assimp&apos;s) own message.</extracomment>
+        <translation>kann Netz '%1' nicht lesen: gültige .%2-Datei erwartet, assimp meldet: %3</translation>
+    </message>
+    <message>
+        <source>expected at least one usable triangle, got none</source>
+        <translation>mindestens ein brauchbares Dreieck erwartet, erhalten: keines</translation>
+    </message>
+    <message>
+        <source>%1 (all %2 were degenerate or non-finite)</source>
+        <translation>%1 (alle %2 waren entartet oder nicht endlich)</translation>
+    </message>
+    <message>
+        <source>%1 (%2 points/lines ignored)</source>
+        <translation>%1 (%2 Punkte/Linien ignoriert)</translation>
+    </message>
+    <message>
+        <source>cannot use mesh &apos;%1&apos;: %2</source>
+        <translation>kann Netz '%1' nicht verwenden: %2</translation>
+    </message>
+    <message>
+        <source>dropped %1 triangles whose vertex indices are out of range</source>
+        <translation>%1 Dreiecke mit Eckpunktindizes außerhalb des gültigen Bereichs verworfen</translation>
+    </message>
+    <message>
+        <source>ignored %1 point and line primitives</source>
+        <translation>%1 Punkt- und Linienprimitive ignoriert</translation>
+    </message>
+    <message>
+        <source>loading cancelled</source>
+        <translation>Laden abgebrochen</translation>
+    </message>
+    <message>
+        <source>automatic contacts: the ray at %1 degrees misses the object</source>
+        <translation>automatische Kontakte: der Strahl bei %1 Grad verfehlt das Objekt</translation>
+    </message>
+    <message>
+        <source>%1.position: expected a point on the surface (within %2 m, %3% of the object&apos;s size), got one %4 m from it</source>
+        <translation>%1.position: Punkt auf der Oberfläche erwartet (innerhalb von %2 m, %3% der Objektgröße), erhalten: ein Punkt %4 m davon entfernt</translation>
+    </message>
+    <message>
+        <source>%1.normal: expected a normal pointing into the object, got one pointing out of it (%2 degrees from the surface normal)</source>
+        <translation>%1.normal: ins Objekt zeigende Normale erwartet, erhalten: eine herauszeigende (%2 Grad von der Flächennormalen)</translation>
+    </message>
+    <message>
+        <source>%1.normal: expected a normal within %2 degrees of the surface normal, got one %3 degrees from it</source>
+        <translation>%1.normal: Normale mit höchstens %2 Grad Abweichung von der Flächennormalen erwartet, erhalten: eine mit %3 Grad Abweichung</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <extracomment>A field of the scene file, then what is wrong with it.</extracomment>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>1 entry</source>
+        <translation>1 Eintrag</translation>
+    </message>
+    <message>
+        <source>%1 entries</source>
+        <translation>%1 Einträge</translation>
+    </message>
+    <message>
+        <source>an empty array</source>
+        <translation>ein leeres Array</translation>
+    </message>
+    <message>
+        <source>an array of %1</source>
+        <translation>ein Array (%1)</translation>
+    </message>
+    <message>
+        <source>1 number</source>
+        <translation>1 Zahl</translation>
+    </message>
+    <message>
+        <source>%1 numbers</source>
+        <translation>%1 Zahlen</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>ein Objekt</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <source>expected a number, got %1</source>
+        <translation>Zahl erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected a finite number, got %1</source>
+        <translation>endliche Zahl erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected an array of 3 numbers, got %1</source>
+        <translation>Array aus 3 Zahlen erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected an object, got %1</source>
+        <translation>Objekt erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected an array, got %1</source>
+        <translation>Array erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected %1 entries, got %2</source>
+        <translation>%1 Einträge erwartet, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>expected a positive number, got %1</source>
+        <translation>positive Zahl erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected true or false, got %1</source>
+        <translation>true oder false erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected [x, y, z, angle_rad], got %1</source>
+        <translation>[x, y, z, angle_rad] erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected a non-zero axis, got %1</source>
+        <translation>Achse ungleich null erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected a scene document (a JSON object), got %1</source>
+        <translation>Szenendokument (ein JSON-Objekt) erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>an empty file</source>
+        <translation>eine leere Datei</translation>
+    </message>
+    <message>
+        <source>only white space</source>
+        <translation>nur Leerraum</translation>
+    </message>
+    <message>
+        <source>expected valid JSON, got %1 at line %2, column %3</source>
+        <extracomment>%1 is the JSON reader&apos;s own message.</extracomment>
+        <translation>gültiges JSON erwartet, erhalten: %1 in Zeile %2, Spalte %3</translation>
+    </message>
+    <message>
+        <source>expected a JSON object at the top level, got an array</source>
+        <translation>JSON-Objekt auf oberster Ebene erwartet, erhalten: ein Array</translation>
+    </message>
+    <message>
+        <source>the file is %1, written by a newer TriGrasp; this one reads %2 only</source>
+        <translation>die Datei ist %1, von einem neueren TriGrasp geschrieben; diese Version liest nur %2</translation>
+    </message>
+    <message>
+        <source>expected %1, got %2</source>
+        <translation>%1 erwartet, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>expected a file path, got %1</source>
+        <translation>Dateipfad erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected a positive scale, got %1</source>
+        <translation>positiver Maßstab erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected an array of 3 contacts, got %1</source>
+        <translation>Array aus 3 Kontakten erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected a non-zero normal, got %1</source>
+        <translation>Normale ungleich null erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected a number strictly between 0 and 1, got %1</source>
+        <translation>Zahl echt zwischen 0 und 1 erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected at least twice capsule_radius, %1, got %2 (radius %3)</source>
+        <extracomment>capsule_radius is a field name of the scene file.</extracomment>
+        <translation>mindestens das Doppelte von capsule_radius, also %1, erwartet, erhalten: %2 (Radius %3)</translation>
+    </message>
+    <message>
+        <source>expected three positive numbers, got %1</source>
+        <translation>drei positive Zahlen erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>cannot open scene &apos;%1&apos;: %2</source>
+        <extracomment>%2 is the system&apos;s reason.</extracomment>
+        <translation>kann Szene '%1' nicht öffnen: %2</translation>
+    </message>
+    <message>
+        <source>cannot write scene &apos;%1&apos;: %2</source>
+        <translation>kann Szene '%1' nicht schreiben: %2</translation>
     </message>
 </context>
 <context>

@@ -599,6 +599,72 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::grasp</name>
+    <message>
+        <source>%1: expected finite numbers, got %2</source>
+        <translation>%1: se esperaban números finitos; se recibió %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a non-zero vector, got %2</source>
+        <translation>%1: se esperaba un vector no nulo; se recibió %2</translation>
+    </message>
+    <message>
+        <source>%1: expected points whose distances a double can hold, got points too far apart (their squared distances overflow)</source>
+        <translation>%1: se esperaban puntos cuyas distancias quepan en un double; se recibieron puntos demasiado alejados (sus distancias al cuadrado desbordan)</translation>
+    </message>
+    <message>
+        <source>%1: expected three non-collinear, distinct points, got collinear or coincident ones (2*area/longest_edge^2 = %2, needs &gt; %3)</source>
+        <extracomment>%2 and %3 are numbers; 2*area/longest_edge^2 is a formula, keep it as it is.</extracomment>
+        <translation>%1: se esperaban tres puntos distintos y no alineados; se recibieron puntos alineados o coincidentes (2*area/longest_edge^2 = %2, se necesita &gt; %3)</translation>
+    </message>
+    <message>
+        <source>%1: expected points between %2 and %3 m apart, got a longest distance of %4 m</source>
+        <translation>%1: se esperaban puntos separados entre %2 y %3 m; se recibió una distancia máxima de %4 m</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite number &gt; 0, got %2</source>
+        <translation>%1: se esperaba un número finito &gt; 0; se recibió %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a number in (0, 1), got %2</source>
+        <translation>%1: se esperaba un número en (0, 1); se recibió %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite force &gt; 0 N, got %2</source>
+        <translation>%1: se esperaba una fuerza finita &gt; 0 N; se recibió %2</translation>
+    </message>
+    <message>
+        <source>no internal force lies inside all three grasp cones (sf^2*mu0 = %1)</source>
+        <extracomment>The grasp cones are the friction cones narrowed twice by the safety factor sf (sf^2*mu0 is a formula).</extracomment>
+        <translation>ninguna fuerza interna queda dentro de los tres conos de agarre (sf^2*mu0 = %1)</translation>
+    </message>
+    <message>
+        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle %4, and internal forces lie in that plane</source>
+        <translation>%1; contacto %2: el eje de su cono se aparta %3 grados del plano de contacto, más que el semiángulo del cono, %4, y las fuerzas internas están en ese plano</translation>
+    </message>
+    <message>
+        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle %4 of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
+        <translation>%1; el contacto %2 es el que peor falla (mejor margen %3 por unidad de fuerza normal): cada eje de cono está a menos de su semiángulo, %4, del plano de contacto (como máximo %5 grados fuera de él), pero ningún apriete a lo largo de las rectas que unen los contactos apunta a la vez hacia el interior de los tres conos</translation>
+    </message>
+    <message>
+        <source>%1: expected finite numbers</source>
+        <translation>%1: se esperaban números finitos</translation>
+    </message>
+    <message>
+        <source>%1: expected a non-zero internal force, got all zeros</source>
+        <translation>%1: se esperaba una fuerza interna no nula; se recibieron solo ceros</translation>
+    </message>
+    <message>
+        <source>%1: expected an internal force (W Fg = 0), got net force %2 N and net moment %3 N m</source>
+        <extracomment>W Fg = 0 is a formula (the grasp matrix times the grasping force); N m is newton metres.</extracomment>
+        <translation>%1: se esperaba una fuerza interna (W Fg = 0); se recibió una fuerza neta de %2 N y un momento neto de %3 N m</translation>
+    </message>
+    <message>
+        <source>%1: expected a force strictly inside the safety cone (sf*mu0 = %2) of contact %3, got margin %4 N</source>
+        <translation>%1: se esperaba una fuerza estrictamente dentro del cono de seguridad (sf*mu0 = %2) del contacto %3; se recibió un margen de %4 N</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::hw::CommandSource</name>
     <message>
         <source>no feasible force solution</source>
@@ -837,6 +903,269 @@
     <message>
         <source>the forces or distances are too large or too small to compute with</source>
         <translation>las fuerzas o las distancias son demasiado grandes o demasiado pequeñas para calcular</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::scene</name>
+    <message>
+        <source>the mesh is not closed: volume, centre of mass and inertia are those of the surface closed by its origin cones, not of a solid</source>
+        <extracomment>The origin cones: the volume is summed over cones from the origin to each triangle.</extracomment>
+        <translation>la malla no está cerrada: el volumen, el centro de masas y la inercia son los de la superficie cerrada por sus conos desde el origen, no los de un sólido</translation>
+    </message>
+    <message>
+        <source>the mesh encloses no volume: no centre of mass or inertia</source>
+        <translation>la malla no encierra ningún volumen: no hay centro de masas ni inercia</translation>
+    </message>
+    <message>
+        <source>the mesh encloses a negative volume: it is wound inward</source>
+        <translation>la malla encierra un volumen negativo: está orientada hacia dentro</translation>
+    </message>
+    <message>
+        <source>dropped %1 of %2 triangles with a NaN or infinite coordinate</source>
+        <translation>se descartaron %1 de %2 triángulos con una coordenada NaN o infinita</translation>
+    </message>
+    <message>
+        <source>dropped %1 of %2 degenerate triangles (zero area)</source>
+        <translation>se descartaron %1 de %2 triángulos degenerados (área nula)</translation>
+    </message>
+    <message>
+        <source>the mesh is open (%1 boundary edges): volume, centre of mass and inertia are not those of a solid</source>
+        <translation>la malla está abierta (%1 aristas de borde): el volumen, el centro de masas y la inercia no son los de un sólido</translation>
+    </message>
+    <message>
+        <source>%1 non-manifold edges (shared by three or more triangles): mass properties are unreliable</source>
+        <translation>%1 aristas no variedad (compartidas por tres o más triángulos): las propiedades de masa no son fiables</translation>
+    </message>
+    <message>
+        <source>the surface has no consistent winding: mass properties are unreliable</source>
+        <translation>la superficie no tiene una orientación coherente: las propiedades de masa no son fiables</translation>
+    </message>
+    <message>
+        <source>re-wound %1 triangles to a consistent outward winding</source>
+        <translation>se reorientaron %1 triángulos para lograr una orientación coherente hacia fuera</translation>
+    </message>
+    <message>
+        <source>cannot open mesh &apos;%1&apos;: no such file</source>
+        <translation>no se puede abrir la malla '%1': el archivo no existe</translation>
+    </message>
+    <message>
+        <source>cannot open mesh &apos;%1&apos;: not a regular file</source>
+        <translation>no se puede abrir la malla '%1': no es un archivo normal</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: the file is empty (0 bytes)</source>
+        <translation>no se puede leer la malla '%1': el archivo está vacío (0 bytes)</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: expected a mesh file extension (%2), got %3</source>
+        <extracomment>%2 lists file extensions, %3 the file&apos;s own (&apos;.txt&apos;) or &quot;no extension&quot;.</extracomment>
+        <translation>no se puede leer la malla '%1': se esperaba una extensión de archivo de malla (%2); se recibió %3</translation>
+    </message>
+    <message>
+        <source>&apos;no extension&apos;</source>
+        <translation>'sin extensión'</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite positive number, got %2</source>
+        <translation>%1: se esperaba un número positivo finito; se recibió %2</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: %2</source>
+        <extracomment>%2 is the importer&apos;s own message.</extracomment>
+        <translation>no se puede leer la malla '%1': %2</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: expected a valid .%2 file, assimp says: %3</source>
+        <extracomment>%2 is a file extension; %3 the importer&apos;s (assimp&apos;s) own message.</extracomment>
+        <translation>no se puede leer la malla '%1': se esperaba un archivo .%2 válido; assimp dice: %3</translation>
+    </message>
+    <message>
+        <source>expected at least one usable triangle, got none</source>
+        <translation>se esperaba al menos un triángulo utilizable; no se recibió ninguno</translation>
+    </message>
+    <message>
+        <source>%1 (all %2 were degenerate or non-finite)</source>
+        <translation>%1 (los %2 eran todos degenerados o no finitos)</translation>
+    </message>
+    <message>
+        <source>%1 (%2 points/lines ignored)</source>
+        <translation>%1 (%2 puntos/líneas ignorados)</translation>
+    </message>
+    <message>
+        <source>cannot use mesh &apos;%1&apos;: %2</source>
+        <translation>no se puede usar la malla '%1': %2</translation>
+    </message>
+    <message>
+        <source>dropped %1 triangles whose vertex indices are out of range</source>
+        <translation>se descartaron %1 triángulos cuyos índices de vértice están fuera de rango</translation>
+    </message>
+    <message>
+        <source>ignored %1 point and line primitives</source>
+        <translation>se ignoraron %1 primitivas de punto y de línea</translation>
+    </message>
+    <message>
+        <source>loading cancelled</source>
+        <translation>carga cancelada</translation>
+    </message>
+    <message>
+        <source>automatic contacts: the ray at %1 degrees misses the object</source>
+        <translation>contactos automáticos: el rayo a %1 grados no alcanza el objeto</translation>
+    </message>
+    <message>
+        <source>%1.position: expected a point on the surface (within %2 m, %3% of the object&apos;s size), got one %4 m from it</source>
+        <translation>%1.position: se esperaba un punto en la superficie (a menos de %2 m, el %3% del tamaño del objeto); se recibió uno a %4 m de ella</translation>
+    </message>
+    <message>
+        <source>%1.normal: expected a normal pointing into the object, got one pointing out of it (%2 degrees from the surface normal)</source>
+        <translation>%1.normal: se esperaba una normal que apunte hacia el interior del objeto; se recibió una que apunta hacia fuera (a %2 grados de la normal de la superficie)</translation>
+    </message>
+    <message>
+        <source>%1.normal: expected a normal within %2 degrees of the surface normal, got one %3 degrees from it</source>
+        <translation>%1.normal: se esperaba una normal a menos de %2 grados de la normal de la superficie; se recibió una a %3 grados de ella</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <extracomment>A field of the scene file, then what is wrong with it.</extracomment>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>1 entry</source>
+        <translation>1 entrada</translation>
+    </message>
+    <message>
+        <source>%1 entries</source>
+        <translation>%1 entradas</translation>
+    </message>
+    <message>
+        <source>an empty array</source>
+        <translation>un array vacío</translation>
+    </message>
+    <message>
+        <source>an array of %1</source>
+        <translation>un array de %1</translation>
+    </message>
+    <message>
+        <source>1 number</source>
+        <translation>1 número</translation>
+    </message>
+    <message>
+        <source>%1 numbers</source>
+        <translation>%1 números</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>un objeto</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nada</translation>
+    </message>
+    <message>
+        <source>expected a number, got %1</source>
+        <translation>se esperaba un número; recibido: %1</translation>
+    </message>
+    <message>
+        <source>expected a finite number, got %1</source>
+        <translation>se esperaba un número finito; se recibió %1</translation>
+    </message>
+    <message>
+        <source>expected an array of 3 numbers, got %1</source>
+        <translation>se esperaba un array de 3 números; recibido: %1</translation>
+    </message>
+    <message>
+        <source>expected an object, got %1</source>
+        <translation>se esperaba un objeto; recibido: %1</translation>
+    </message>
+    <message>
+        <source>expected an array, got %1</source>
+        <translation>se esperaba un array; recibido: %1</translation>
+    </message>
+    <message>
+        <source>expected %1 entries, got %2</source>
+        <translation>se esperaban %1 entradas; se recibieron %2</translation>
+    </message>
+    <message>
+        <source>expected a positive number, got %1</source>
+        <translation>se esperaba un número positivo; se recibió %1</translation>
+    </message>
+    <message>
+        <source>expected true or false, got %1</source>
+        <translation>se esperaba true o false; recibido: %1</translation>
+    </message>
+    <message>
+        <source>expected [x, y, z, angle_rad], got %1</source>
+        <translation>se esperaba [x, y, z, angle_rad]; recibido: %1</translation>
+    </message>
+    <message>
+        <source>expected a non-zero axis, got %1</source>
+        <translation>se esperaba un eje no nulo; se recibió %1</translation>
+    </message>
+    <message>
+        <source>expected a scene document (a JSON object), got %1</source>
+        <translation>se esperaba un documento de escena (un objeto JSON); recibido: %1</translation>
+    </message>
+    <message>
+        <source>an empty file</source>
+        <translation>un archivo vacío</translation>
+    </message>
+    <message>
+        <source>only white space</source>
+        <translation>solo espacios en blanco</translation>
+    </message>
+    <message>
+        <source>expected valid JSON, got %1 at line %2, column %3</source>
+        <extracomment>%1 is the JSON reader&apos;s own message.</extracomment>
+        <translation>se esperaba JSON válido; se encontró %1 en la línea %2, columna %3</translation>
+    </message>
+    <message>
+        <source>expected a JSON object at the top level, got an array</source>
+        <translation>se esperaba un objeto JSON en el nivel superior; se recibió un array</translation>
+    </message>
+    <message>
+        <source>the file is %1, written by a newer TriGrasp; this one reads %2 only</source>
+        <translation>el archivo es %1, escrito por un TriGrasp más reciente; esta versión solo lee %2</translation>
+    </message>
+    <message>
+        <source>expected %1, got %2</source>
+        <translation>se esperaba %1; recibido: %2</translation>
+    </message>
+    <message>
+        <source>expected a file path, got %1</source>
+        <translation>se esperaba una ruta de archivo; recibido: %1</translation>
+    </message>
+    <message>
+        <source>expected a positive scale, got %1</source>
+        <translation>se esperaba una escala positiva; se recibió %1</translation>
+    </message>
+    <message>
+        <source>expected an array of 3 contacts, got %1</source>
+        <translation>se esperaba un array de 3 contactos; recibido: %1</translation>
+    </message>
+    <message>
+        <source>expected a non-zero normal, got %1</source>
+        <translation>se esperaba una normal no nula; se recibió %1</translation>
+    </message>
+    <message>
+        <source>expected a number strictly between 0 and 1, got %1</source>
+        <translation>se esperaba un número estrictamente entre 0 y 1; se recibió %1</translation>
+    </message>
+    <message>
+        <source>expected at least twice capsule_radius, %1, got %2 (radius %3)</source>
+        <extracomment>capsule_radius is a field name of the scene file.</extracomment>
+        <translation>se esperaba al menos el doble de capsule_radius, %1; se recibió %2 (radio %3)</translation>
+    </message>
+    <message>
+        <source>expected three positive numbers, got %1</source>
+        <translation>se esperaban tres números positivos; se recibió %1</translation>
+    </message>
+    <message>
+        <source>cannot open scene &apos;%1&apos;: %2</source>
+        <extracomment>%2 is the system&apos;s reason.</extracomment>
+        <translation>no se puede abrir la escena '%1': %2</translation>
+    </message>
+    <message>
+        <source>cannot write scene &apos;%1&apos;: %2</source>
+        <translation>no se puede escribir la escena '%1': %2</translation>
     </message>
 </context>
 <context>

@@ -599,6 +599,72 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::grasp</name>
+    <message>
+        <source>%1: expected finite numbers, got %2</source>
+        <translation>%1 : nombres finis attendus, reçu %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a non-zero vector, got %2</source>
+        <translation>%1 : vecteur non nul attendu, reçu %2</translation>
+    </message>
+    <message>
+        <source>%1: expected points whose distances a double can hold, got points too far apart (their squared distances overflow)</source>
+        <translation>%1 : points attendus à des distances représentables par un double, reçu des points trop éloignés les uns des autres (le carré de leurs distances déborde)</translation>
+    </message>
+    <message>
+        <source>%1: expected three non-collinear, distinct points, got collinear or coincident ones (2*area/longest_edge^2 = %2, needs &gt; %3)</source>
+        <extracomment>%2 and %3 are numbers; 2*area/longest_edge^2 is a formula, keep it as it is.</extracomment>
+        <translation>%1 : trois points distincts et non alignés attendus, reçu des points alignés ou confondus (2*area/longest_edge^2 = %2, il faut &gt; %3)</translation>
+    </message>
+    <message>
+        <source>%1: expected points between %2 and %3 m apart, got a longest distance of %4 m</source>
+        <translation>%1 : points distants de %2 à %3 m attendus, reçu une plus grande distance de %4 m</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite number &gt; 0, got %2</source>
+        <translation>%1 : nombre fini &gt; 0 attendu, reçu %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a number in (0, 1), got %2</source>
+        <translation>%1 : nombre dans (0, 1) attendu, reçu %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite force &gt; 0 N, got %2</source>
+        <translation>%1 : force finie &gt; 0 N attendue, reçu %2</translation>
+    </message>
+    <message>
+        <source>no internal force lies inside all three grasp cones (sf^2*mu0 = %1)</source>
+        <extracomment>The grasp cones are the friction cones narrowed twice by the safety factor sf (sf^2*mu0 is a formula).</extracomment>
+        <translation>aucune force interne ne se trouve dans les trois cônes de préhension (sf^2*mu0 = %1)</translation>
+    </message>
+    <message>
+        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle %4, and internal forces lie in that plane</source>
+        <translation>%1 ; contact %2 : l’axe de son cône s’écarte de %3 degrés du plan des contacts, plus que le demi-angle du cône, %4, et les forces internes sont dans ce plan</translation>
+    </message>
+    <message>
+        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle %4 of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
+        <translation>%1 ; le contact %2 échoue le plus nettement (meilleure marge %3 par unité de force normale) : chaque axe de cône est à moins de son demi-angle, %4, du plan des contacts (au plus %5 degrés en dehors), mais aucun serrage le long des droites joignant les contacts ne pointe à la fois dans les trois cônes</translation>
+    </message>
+    <message>
+        <source>%1: expected finite numbers</source>
+        <translation>%1 : nombres finis attendus</translation>
+    </message>
+    <message>
+        <source>%1: expected a non-zero internal force, got all zeros</source>
+        <translation>%1 : force interne non nulle attendue, reçu uniquement des zéros</translation>
+    </message>
+    <message>
+        <source>%1: expected an internal force (W Fg = 0), got net force %2 N and net moment %3 N m</source>
+        <extracomment>W Fg = 0 is a formula (the grasp matrix times the grasping force); N m is newton metres.</extracomment>
+        <translation>%1 : force interne (W Fg = 0) attendue, reçu une force résultante de %2 N et un moment résultant de %3 N m</translation>
+    </message>
+    <message>
+        <source>%1: expected a force strictly inside the safety cone (sf*mu0 = %2) of contact %3, got margin %4 N</source>
+        <translation>%1 : force strictement à l’intérieur du cône de sécurité (sf*mu0 = %2) du contact %3 attendue, reçu une marge de %4 N</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::hw::CommandSource</name>
     <message>
         <source>no feasible force solution</source>
@@ -837,6 +903,269 @@
     <message>
         <source>the forces or distances are too large or too small to compute with</source>
         <translation>les forces ou les distances sont trop grandes ou trop petites pour le calcul</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::scene</name>
+    <message>
+        <source>the mesh is not closed: volume, centre of mass and inertia are those of the surface closed by its origin cones, not of a solid</source>
+        <extracomment>The origin cones: the volume is summed over cones from the origin to each triangle.</extracomment>
+        <translation>le maillage n’est pas fermé : le volume, le centre de masse et l’inertie sont ceux de la surface fermée par ses cônes issus de l’origine, non ceux d’un solide</translation>
+    </message>
+    <message>
+        <source>the mesh encloses no volume: no centre of mass or inertia</source>
+        <translation>le maillage n’enferme aucun volume : ni centre de masse ni inertie</translation>
+    </message>
+    <message>
+        <source>the mesh encloses a negative volume: it is wound inward</source>
+        <translation>le maillage enferme un volume négatif : il est orienté vers l’intérieur</translation>
+    </message>
+    <message>
+        <source>dropped %1 of %2 triangles with a NaN or infinite coordinate</source>
+        <translation>%1 triangles sur %2 écartés pour une coordonnée NaN ou infinie</translation>
+    </message>
+    <message>
+        <source>dropped %1 of %2 degenerate triangles (zero area)</source>
+        <translation>%1 triangles dégénérés (aire nulle) sur %2 écartés</translation>
+    </message>
+    <message>
+        <source>the mesh is open (%1 boundary edges): volume, centre of mass and inertia are not those of a solid</source>
+        <translation>le maillage est ouvert (%1 arêtes de bord) : le volume, le centre de masse et l’inertie ne sont pas ceux d’un solide</translation>
+    </message>
+    <message>
+        <source>%1 non-manifold edges (shared by three or more triangles): mass properties are unreliable</source>
+        <translation>%1 arêtes non manifold (partagées par trois triangles ou plus) : les propriétés de masse ne sont pas fiables</translation>
+    </message>
+    <message>
+        <source>the surface has no consistent winding: mass properties are unreliable</source>
+        <translation>la surface n’a pas d’orientation cohérente : les propriétés de masse ne sont pas fiables</translation>
+    </message>
+    <message>
+        <source>re-wound %1 triangles to a consistent outward winding</source>
+        <translation>%1 triangles réorientés pour une orientation cohérente vers l’extérieur</translation>
+    </message>
+    <message>
+        <source>cannot open mesh &apos;%1&apos;: no such file</source>
+        <translation>impossible d’ouvrir le maillage '%1' : fichier inexistant</translation>
+    </message>
+    <message>
+        <source>cannot open mesh &apos;%1&apos;: not a regular file</source>
+        <translation>impossible d’ouvrir le maillage '%1' : ce n’est pas un fichier ordinaire</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: the file is empty (0 bytes)</source>
+        <translation>impossible de lire le maillage '%1' : le fichier est vide (0 octet)</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: expected a mesh file extension (%2), got %3</source>
+        <extracomment>%2 lists file extensions, %3 the file&apos;s own (&apos;.txt&apos;) or &quot;no extension&quot;.</extracomment>
+        <translation>impossible de lire le maillage '%1' : extension de fichier de maillage attendue (%2), reçu %3</translation>
+    </message>
+    <message>
+        <source>&apos;no extension&apos;</source>
+        <translation>'sans extension'</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite positive number, got %2</source>
+        <translation>%1 : nombre positif fini attendu, reçu %2</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: %2</source>
+        <extracomment>%2 is the importer&apos;s own message.</extracomment>
+        <translation>impossible de lire le maillage '%1' : %2</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: expected a valid .%2 file, assimp says: %3</source>
+        <extracomment>%2 is a file extension; %3 the importer&apos;s (assimp&apos;s) own message.</extracomment>
+        <translation>impossible de lire le maillage '%1' : fichier .%2 valide attendu, assimp indique : %3</translation>
+    </message>
+    <message>
+        <source>expected at least one usable triangle, got none</source>
+        <translation>au moins un triangle utilisable attendu, aucun reçu</translation>
+    </message>
+    <message>
+        <source>%1 (all %2 were degenerate or non-finite)</source>
+        <translation>%1 (les %2 étaient tous dégénérés ou non finis)</translation>
+    </message>
+    <message>
+        <source>%1 (%2 points/lines ignored)</source>
+        <translation>%1 (%2 points/lignes ignorés)</translation>
+    </message>
+    <message>
+        <source>cannot use mesh &apos;%1&apos;: %2</source>
+        <translation>impossible d’utiliser le maillage '%1' : %2</translation>
+    </message>
+    <message>
+        <source>dropped %1 triangles whose vertex indices are out of range</source>
+        <translation>%1 triangles écartés car leurs indices de sommets sont hors limites</translation>
+    </message>
+    <message>
+        <source>ignored %1 point and line primitives</source>
+        <translation>%1 primitives de points et de lignes ignorées</translation>
+    </message>
+    <message>
+        <source>loading cancelled</source>
+        <translation>chargement annulé</translation>
+    </message>
+    <message>
+        <source>automatic contacts: the ray at %1 degrees misses the object</source>
+        <translation>contacts automatiques : le rayon à %1 degrés manque l’objet</translation>
+    </message>
+    <message>
+        <source>%1.position: expected a point on the surface (within %2 m, %3% of the object&apos;s size), got one %4 m from it</source>
+        <translation>%1.position : point sur la surface attendu (à moins de %2 m, soit %3% de la taille de l’objet), reçu un point à %4 m de celle-ci</translation>
+    </message>
+    <message>
+        <source>%1.normal: expected a normal pointing into the object, got one pointing out of it (%2 degrees from the surface normal)</source>
+        <translation>%1.normal : normale pointant vers l’intérieur de l’objet attendue, reçu une normale pointant vers l’extérieur (à %2 degrés de la normale à la surface)</translation>
+    </message>
+    <message>
+        <source>%1.normal: expected a normal within %2 degrees of the surface normal, got one %3 degrees from it</source>
+        <translation>%1.normal : normale à moins de %2 degrés de la normale à la surface attendue, reçu une normale à %3 degrés de celle-ci</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <extracomment>A field of the scene file, then what is wrong with it.</extracomment>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <source>1 entry</source>
+        <translation>1 entrée</translation>
+    </message>
+    <message>
+        <source>%1 entries</source>
+        <translation>%1 entrées</translation>
+    </message>
+    <message>
+        <source>an empty array</source>
+        <translation>un tableau vide</translation>
+    </message>
+    <message>
+        <source>an array of %1</source>
+        <translation>un tableau de %1</translation>
+    </message>
+    <message>
+        <source>1 number</source>
+        <translation>1 nombre</translation>
+    </message>
+    <message>
+        <source>%1 numbers</source>
+        <translation>%1 nombres</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>un objet</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>rien</translation>
+    </message>
+    <message>
+        <source>expected a number, got %1</source>
+        <translation>nombre attendu, reçu : %1</translation>
+    </message>
+    <message>
+        <source>expected a finite number, got %1</source>
+        <translation>nombre fini attendu, reçu %1</translation>
+    </message>
+    <message>
+        <source>expected an array of 3 numbers, got %1</source>
+        <translation>tableau de 3 nombres attendu, reçu : %1</translation>
+    </message>
+    <message>
+        <source>expected an object, got %1</source>
+        <translation>objet attendu, reçu : %1</translation>
+    </message>
+    <message>
+        <source>expected an array, got %1</source>
+        <translation>tableau attendu, reçu : %1</translation>
+    </message>
+    <message>
+        <source>expected %1 entries, got %2</source>
+        <translation>%1 entrées attendues, %2 reçues</translation>
+    </message>
+    <message>
+        <source>expected a positive number, got %1</source>
+        <translation>nombre positif attendu, reçu %1</translation>
+    </message>
+    <message>
+        <source>expected true or false, got %1</source>
+        <translation>true ou false attendu, reçu : %1</translation>
+    </message>
+    <message>
+        <source>expected [x, y, z, angle_rad], got %1</source>
+        <translation>[x, y, z, angle_rad] attendu, reçu : %1</translation>
+    </message>
+    <message>
+        <source>expected a non-zero axis, got %1</source>
+        <translation>axe non nul attendu, reçu %1</translation>
+    </message>
+    <message>
+        <source>expected a scene document (a JSON object), got %1</source>
+        <translation>document de scène (un objet JSON) attendu, reçu : %1</translation>
+    </message>
+    <message>
+        <source>an empty file</source>
+        <translation>un fichier vide</translation>
+    </message>
+    <message>
+        <source>only white space</source>
+        <translation>uniquement des espaces</translation>
+    </message>
+    <message>
+        <source>expected valid JSON, got %1 at line %2, column %3</source>
+        <extracomment>%1 is the JSON reader&apos;s own message.</extracomment>
+        <translation>JSON valide attendu, reçu %1 à la ligne %2, colonne %3</translation>
+    </message>
+    <message>
+        <source>expected a JSON object at the top level, got an array</source>
+        <translation>objet JSON attendu au niveau supérieur, reçu un tableau</translation>
+    </message>
+    <message>
+        <source>the file is %1, written by a newer TriGrasp; this one reads %2 only</source>
+        <translation>le fichier est au format %1, écrit par un TriGrasp plus récent ; cette version ne lit que %2</translation>
+    </message>
+    <message>
+        <source>expected %1, got %2</source>
+        <translation>%1 attendu, reçu : %2</translation>
+    </message>
+    <message>
+        <source>expected a file path, got %1</source>
+        <translation>chemin de fichier attendu, reçu : %1</translation>
+    </message>
+    <message>
+        <source>expected a positive scale, got %1</source>
+        <translation>échelle positive attendue, reçu %1</translation>
+    </message>
+    <message>
+        <source>expected an array of 3 contacts, got %1</source>
+        <translation>tableau de 3 contacts attendu, reçu : %1</translation>
+    </message>
+    <message>
+        <source>expected a non-zero normal, got %1</source>
+        <translation>normale non nulle attendue, reçu %1</translation>
+    </message>
+    <message>
+        <source>expected a number strictly between 0 and 1, got %1</source>
+        <translation>nombre strictement compris entre 0 et 1 attendu, reçu %1</translation>
+    </message>
+    <message>
+        <source>expected at least twice capsule_radius, %1, got %2 (radius %3)</source>
+        <extracomment>capsule_radius is a field name of the scene file.</extracomment>
+        <translation>au moins deux fois capsule_radius attendu, soit %1, reçu %2 (rayon %3)</translation>
+    </message>
+    <message>
+        <source>expected three positive numbers, got %1</source>
+        <translation>trois nombres positifs attendus, reçu %1</translation>
+    </message>
+    <message>
+        <source>cannot open scene &apos;%1&apos;: %2</source>
+        <extracomment>%2 is the system&apos;s reason.</extracomment>
+        <translation>impossible d’ouvrir la scène '%1' : %2</translation>
+    </message>
+    <message>
+        <source>cannot write scene &apos;%1&apos;: %2</source>
+        <translation>impossible d’écrire la scène '%1' : %2</translation>
     </message>
 </context>
 <context>

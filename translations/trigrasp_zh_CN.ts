@@ -599,6 +599,72 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::grasp</name>
+    <message>
+        <source>%1: expected finite numbers, got %2</source>
+        <translation>%1：应为有限数，实际为 %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a non-zero vector, got %2</source>
+        <translation>%1：应为非零向量，实际为 %2</translation>
+    </message>
+    <message>
+        <source>%1: expected points whose distances a double can hold, got points too far apart (their squared distances overflow)</source>
+        <translation>%1：应为距离可用 double 表示的点，实际各点相距过远（距离的平方溢出）</translation>
+    </message>
+    <message>
+        <source>%1: expected three non-collinear, distinct points, got collinear or coincident ones (2*area/longest_edge^2 = %2, needs &gt; %3)</source>
+        <extracomment>%2 and %3 are numbers; 2*area/longest_edge^2 is a formula, keep it as it is.</extracomment>
+        <translation>%1：应为三个互不重合且不共线的点，实际为共线或重合的点（2*area/longest_edge^2 = %2，需 &gt; %3）</translation>
+    </message>
+    <message>
+        <source>%1: expected points between %2 and %3 m apart, got a longest distance of %4 m</source>
+        <translation>%1：应为相距 %2 到 %3 m 的点，实际最大距离为 %4 m</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite number &gt; 0, got %2</source>
+        <translation>%1：应为 &gt; 0 的有限数，实际为 %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a number in (0, 1), got %2</source>
+        <translation>%1：应为 (0, 1) 内的数，实际为 %2</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite force &gt; 0 N, got %2</source>
+        <translation>%1：应为 &gt; 0 N 的有限力，实际为 %2</translation>
+    </message>
+    <message>
+        <source>no internal force lies inside all three grasp cones (sf^2*mu0 = %1)</source>
+        <extracomment>The grasp cones are the friction cones narrowed twice by the safety factor sf (sf^2*mu0 is a formula).</extracomment>
+        <translation>没有内力同时位于三个抓取锥内（sf^2*mu0 = %1）</translation>
+    </message>
+    <message>
+        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle %4, and internal forces lie in that plane</source>
+        <translation>%1；接触点 %2：其锥轴偏离接触平面 %3 度，超过锥的半角 %4，而内力位于该平面内</translation>
+    </message>
+    <message>
+        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle %4 of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
+        <translation>%1；接触点 %2 最差（每单位法向力的最佳裕度为 %3）：每个锥轴与接触平面的夹角都在其半角 %4 以内（最多偏离 %5 度），但沿接触点连线的任何夹紧量都无法同时指向三个锥内</translation>
+    </message>
+    <message>
+        <source>%1: expected finite numbers</source>
+        <translation>%1：应为有限数</translation>
+    </message>
+    <message>
+        <source>%1: expected a non-zero internal force, got all zeros</source>
+        <translation>%1：应为非零内力，实际全为零</translation>
+    </message>
+    <message>
+        <source>%1: expected an internal force (W Fg = 0), got net force %2 N and net moment %3 N m</source>
+        <extracomment>W Fg = 0 is a formula (the grasp matrix times the grasping force); N m is newton metres.</extracomment>
+        <translation>%1：应为内力（W Fg = 0），实际合力为 %2 N，合力矩为 %3 N m</translation>
+    </message>
+    <message>
+        <source>%1: expected a force strictly inside the safety cone (sf*mu0 = %2) of contact %3, got margin %4 N</source>
+        <translation>%1：应为严格位于接触点 %3 的安全锥（sf*mu0 = %2）内的力，实际裕度为 %4 N</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::hw::CommandSource</name>
     <message>
         <source>no feasible force solution</source>
@@ -837,6 +903,269 @@
     <message>
         <source>the forces or distances are too large or too small to compute with</source>
         <translation>力或距离过大或过小，无法计算</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::scene</name>
+    <message>
+        <source>the mesh is not closed: volume, centre of mass and inertia are those of the surface closed by its origin cones, not of a solid</source>
+        <extracomment>The origin cones: the volume is summed over cones from the origin to each triangle.</extracomment>
+        <translation>网格未封闭：体积、质心和惯量是由其原点锥封闭的表面的值，而非实体的值</translation>
+    </message>
+    <message>
+        <source>the mesh encloses no volume: no centre of mass or inertia</source>
+        <translation>网格未包围任何体积：没有质心和惯量</translation>
+    </message>
+    <message>
+        <source>the mesh encloses a negative volume: it is wound inward</source>
+        <translation>网格包围的体积为负：其绕向朝内</translation>
+    </message>
+    <message>
+        <source>dropped %1 of %2 triangles with a NaN or infinite coordinate</source>
+        <translation>已丢弃 %2 个三角形中含 NaN 或无穷坐标的 %1 个</translation>
+    </message>
+    <message>
+        <source>dropped %1 of %2 degenerate triangles (zero area)</source>
+        <translation>已丢弃 %2 个三角形中的 %1 个退化三角形（面积为零）</translation>
+    </message>
+    <message>
+        <source>the mesh is open (%1 boundary edges): volume, centre of mass and inertia are not those of a solid</source>
+        <translation>网格不封闭（%1 条边界边）：体积、质心和惯量并非实体的值</translation>
+    </message>
+    <message>
+        <source>%1 non-manifold edges (shared by three or more triangles): mass properties are unreliable</source>
+        <translation>%1 条非流形边（由三个或更多三角形共享）：质量属性不可靠</translation>
+    </message>
+    <message>
+        <source>the surface has no consistent winding: mass properties are unreliable</source>
+        <translation>表面没有一致的绕向：质量属性不可靠</translation>
+    </message>
+    <message>
+        <source>re-wound %1 triangles to a consistent outward winding</source>
+        <translation>已将 %1 个三角形重新调整为一致的朝外绕向</translation>
+    </message>
+    <message>
+        <source>cannot open mesh &apos;%1&apos;: no such file</source>
+        <translation>无法打开网格 '%1'：文件不存在</translation>
+    </message>
+    <message>
+        <source>cannot open mesh &apos;%1&apos;: not a regular file</source>
+        <translation>无法打开网格 '%1'：不是常规文件</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: the file is empty (0 bytes)</source>
+        <translation>无法读取网格 '%1'：文件为空（0 字节）</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: expected a mesh file extension (%2), got %3</source>
+        <extracomment>%2 lists file extensions, %3 the file&apos;s own (&apos;.txt&apos;) or &quot;no extension&quot;.</extracomment>
+        <translation>无法读取网格 '%1'：应为网格文件扩展名（%2），实际为 %3</translation>
+    </message>
+    <message>
+        <source>&apos;no extension&apos;</source>
+        <translation>'无扩展名'</translation>
+    </message>
+    <message>
+        <source>%1: expected a finite positive number, got %2</source>
+        <translation>%1：应为有限正数，实际为 %2</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: %2</source>
+        <extracomment>%2 is the importer&apos;s own message.</extracomment>
+        <translation>无法读取网格 '%1'：%2</translation>
+    </message>
+    <message>
+        <source>cannot read mesh &apos;%1&apos;: expected a valid .%2 file, assimp says: %3</source>
+        <extracomment>%2 is a file extension; %3 the importer&apos;s (assimp&apos;s) own message.</extracomment>
+        <translation>无法读取网格 '%1'：应为有效的 .%2 文件，assimp 报告：%3</translation>
+    </message>
+    <message>
+        <source>expected at least one usable triangle, got none</source>
+        <translation>应至少有一个可用的三角形，实际一个也没有</translation>
+    </message>
+    <message>
+        <source>%1 (all %2 were degenerate or non-finite)</source>
+        <translation>%1（全部 %2 个均退化或含非有限值）</translation>
+    </message>
+    <message>
+        <source>%1 (%2 points/lines ignored)</source>
+        <translation>%1（已忽略 %2 个点/线）</translation>
+    </message>
+    <message>
+        <source>cannot use mesh &apos;%1&apos;: %2</source>
+        <translation>无法使用网格 '%1'：%2</translation>
+    </message>
+    <message>
+        <source>dropped %1 triangles whose vertex indices are out of range</source>
+        <translation>已丢弃 %1 个顶点索引越界的三角形</translation>
+    </message>
+    <message>
+        <source>ignored %1 point and line primitives</source>
+        <translation>已忽略 %1 个点和线图元</translation>
+    </message>
+    <message>
+        <source>loading cancelled</source>
+        <translation>已取消加载</translation>
+    </message>
+    <message>
+        <source>automatic contacts: the ray at %1 degrees misses the object</source>
+        <translation>自动接触点：%1 度方向的射线未击中物体</translation>
+    </message>
+    <message>
+        <source>%1.position: expected a point on the surface (within %2 m, %3% of the object&apos;s size), got one %4 m from it</source>
+        <translation>%1.position：应为表面上的点（距离不超过 %2 m，即物体尺寸的 %3%），实际距表面 %4 m</translation>
+    </message>
+    <message>
+        <source>%1.normal: expected a normal pointing into the object, got one pointing out of it (%2 degrees from the surface normal)</source>
+        <translation>%1.normal：应为指向物体内部的法向，实际指向外部（与表面法向相差 %2 度）</translation>
+    </message>
+    <message>
+        <source>%1.normal: expected a normal within %2 degrees of the surface normal, got one %3 degrees from it</source>
+        <translation>%1.normal：应为与表面法向相差不超过 %2 度的法向，实际相差 %3 度</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <extracomment>A field of the scene file, then what is wrong with it.</extracomment>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>1 entry</source>
+        <translation>1 个条目</translation>
+    </message>
+    <message>
+        <source>%1 entries</source>
+        <translation>%1 个条目</translation>
+    </message>
+    <message>
+        <source>an empty array</source>
+        <translation>空数组</translation>
+    </message>
+    <message>
+        <source>an array of %1</source>
+        <translation>含 %1 的数组</translation>
+    </message>
+    <message>
+        <source>1 number</source>
+        <translation>1 个数字</translation>
+    </message>
+    <message>
+        <source>%1 numbers</source>
+        <translation>%1 个数字</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>对象</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>缺失值</translation>
+    </message>
+    <message>
+        <source>expected a number, got %1</source>
+        <translation>应为数字，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected a finite number, got %1</source>
+        <translation>应为有限数，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected an array of 3 numbers, got %1</source>
+        <translation>应为含 3 个数字的数组，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected an object, got %1</source>
+        <translation>应为对象，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected an array, got %1</source>
+        <translation>应为数组，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected %1 entries, got %2</source>
+        <translation>应为 %1 个条目，实际为 %2 个</translation>
+    </message>
+    <message>
+        <source>expected a positive number, got %1</source>
+        <translation>应为正数，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected true or false, got %1</source>
+        <translation>应为 true 或 false，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected [x, y, z, angle_rad], got %1</source>
+        <translation>应为 [x, y, z, angle_rad]，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected a non-zero axis, got %1</source>
+        <translation>应为非零轴，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected a scene document (a JSON object), got %1</source>
+        <translation>应为场景文档（JSON 对象），实际为 %1</translation>
+    </message>
+    <message>
+        <source>an empty file</source>
+        <translation>空文件</translation>
+    </message>
+    <message>
+        <source>only white space</source>
+        <translation>纯空白字符</translation>
+    </message>
+    <message>
+        <source>expected valid JSON, got %1 at line %2, column %3</source>
+        <extracomment>%1 is the JSON reader&apos;s own message.</extracomment>
+        <translation>应为有效的 JSON，实际在第 %2 行第 %3 列出现 %1</translation>
+    </message>
+    <message>
+        <source>expected a JSON object at the top level, got an array</source>
+        <translation>顶层应为 JSON 对象，实际为数组</translation>
+    </message>
+    <message>
+        <source>the file is %1, written by a newer TriGrasp; this one reads %2 only</source>
+        <translation>该文件为 %1，由较新版本的 TriGrasp 写入；此版本只能读取 %2</translation>
+    </message>
+    <message>
+        <source>expected %1, got %2</source>
+        <translation>应为 %1，实际为 %2</translation>
+    </message>
+    <message>
+        <source>expected a file path, got %1</source>
+        <translation>应为文件路径，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected a positive scale, got %1</source>
+        <translation>应为正的缩放比例，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected an array of 3 contacts, got %1</source>
+        <translation>应为含 3 个接触点的数组，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected a non-zero normal, got %1</source>
+        <translation>应为非零法向，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected a number strictly between 0 and 1, got %1</source>
+        <translation>应为严格介于 0 和 1 之间的数，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected at least twice capsule_radius, %1, got %2 (radius %3)</source>
+        <extracomment>capsule_radius is a field name of the scene file.</extracomment>
+        <translation>应至少为 capsule_radius 的两倍，即 %1，实际为 %2（半径 %3）</translation>
+    </message>
+    <message>
+        <source>expected three positive numbers, got %1</source>
+        <translation>应为三个正数，实际为 %1</translation>
+    </message>
+    <message>
+        <source>cannot open scene &apos;%1&apos;: %2</source>
+        <extracomment>%2 is the system&apos;s reason.</extracomment>
+        <translation>无法打开场景 '%1'：%2</translation>
+    </message>
+    <message>
+        <source>cannot write scene &apos;%1&apos;: %2</source>
+        <translation>无法写入场景 '%1'：%2</translation>
     </message>
 </context>
 <context>

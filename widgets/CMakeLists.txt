@@ -7,6 +7,7 @@ add_library(trigrasp_viewport STATIC
   viewport/Renderer.h viewport/Renderer.cpp
   viewport/OffscreenView.h viewport/OffscreenView.cpp
   viewport/Viewport.h viewport/Viewport.cpp
+  document/CoreText.h document/CoreText.cpp
   document/GraspDocument.h document/GraspDocument.cpp
   document/ViewportBinding.h document/ViewportBinding.cpp
 )

@@ -74,7 +74,7 @@ inline QJsonObject solutionHead(const grasp::GraspTracker& tracker) {
     root["feasible"] = init.feasible;
     root["steps"] = QJsonArray();
     if (!init.feasible) {
-        root["reason"] = QString::fromStdString(init.reason);
+        root["reason"] = QString::fromStdString(init.reason.english());
         root["initial"] = QJsonValue(QJsonValue::Null);  // no grasping force: the key stays, as in every solution
         return root;
     }

@@ -41,8 +41,8 @@ int run(const QStringList& args) {
                                     {"depth", p.depth},
                                     {"point", jsonVector(p.pointWorld)}});
         QJsonArray warnings;
-        for (const auto& w : loaded.warnings) warnings.append(QString::fromStdString("object.mesh: " + w));
-        for (const auto& w : scene::checkContacts(s, *bullet)) warnings.append(QString::fromStdString(w));
+        for (const auto& w : loaded.warnings) warnings.append(QString::fromStdString("object.mesh: " + w.english()));
+        for (const auto& w : scene::checkContacts(s, *bullet)) warnings.append(QString::fromStdString(w.english()));
         const QJsonObject out{{"colliding", !pairs.empty()}, {"pairs", list}, {"warnings", warnings}};
         return cli::printJson(out, "collide");
     } catch (const std::exception& e) {

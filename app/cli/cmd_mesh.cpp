@@ -48,7 +48,7 @@ int run(const QStringList& args) {
         const scene::MassProperties p = scene::computeMassProperties(*r.mesh);
         QJsonArray inertia, warnings;
         for (int row = 0; row < 3; ++row) inertia.append(jsonVector(p.inertiaUnitDensity.row(row).transpose()));
-        for (const auto& w : scene::meshWarnings(r, p)) warnings.append(QString::fromStdString(w));
+        for (const auto& w : scene::meshWarnings(r, p)) warnings.append(QString::fromStdString(w.english()));
         const QJsonObject out{
             {"file", file},
             {"triangles", static_cast<qint64>(r.mesh->triangles.size())},

@@ -98,7 +98,7 @@ std::unique_ptr<hw::TeleopLoop> makeLoop(const QString& scenePath) {
     const scene::Scene s = scene::loadScene(path);
     const auto mesh = scene::loadSceneMesh(s, path);
     for (const auto& w : scene::checkContacts(s, scene::BulletMesh(mesh.mesh)))
-        std::fprintf(stderr, "trigrasp-cli teleop: warning: %s\n", w.c_str());
+        std::fprintf(stderr, "trigrasp-cli teleop: warning: %s\n", w.english().c_str());
     const scene::MassProperties props = scene::computeMassProperties(*mesh.mesh);
     const Eigen::Isometry3d& pose = s.object.worldFromObject;
     const grasp::GraspSpec spec = scene::graspSpec(s);
@@ -140,7 +140,7 @@ int run(const QStringList& args) {
     }
     if (!loop->tracker().initial().feasible)
         return badInput(QString("--scene %1: the initial grasp is not feasible: %2")
-                            .arg(o.scene, QString::fromStdString(loop->tracker().initial().reason)));
+                            .arg(o.scene, QString::fromStdString(loop->tracker().initial().reason.english())));
     loop->setMode(o.mode);
     hw::Session session(*loop);
     hw::CsvLog log;

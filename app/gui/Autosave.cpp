@@ -1,5 +1,7 @@
 #include "Autosave.h"
 
+#include "document/CoreText.h"
+
 #include "FileController.h"
 #include "UndoCommands.h"
 #include "document/GraspDocument.h"
@@ -69,7 +71,7 @@ bool Autosave::writeNow(QString* error) {
     try {
         scene::saveScene(files_->sceneFor(QString()), scenePath().toStdString());
     } catch (const std::exception& e) {
-        if (error) *error = QString::fromStdString(e.what());
+        if (error) *error = widgets::errorText(e);
         return false;
     }
     QJsonArray pose;

@@ -1,5 +1,7 @@
 #include "EditController.h"
 
+#include "document/CoreText.h"
+
 #include "UndoCommands.h"
 #include "document/GraspDocument.h"
 
@@ -18,7 +20,7 @@ void EditController::record(EditLabel label, const std::function<void()>& edit) 
         // An edit the document refuses: no exception leaves a slot (it would
         // end the program), and the document goes back to where it was.
         restore(*doc_, before);
-        emit editRefused(tr("%1 was not applied: %2").arg(label(), QString::fromStdString(e.what())));
+        emit editRefused(tr("%1 was not applied: %2").arg(label(), widgets::errorText(e)));
         return;
     }
     stack_->push(new SnapshotCommand(doc_, std::move(before), capture(*doc_), std::move(label)));

@@ -1,5 +1,7 @@
 #include "FileController.h"
 
+#include "document/CoreText.h"
+
 #include "MeshLoadJob.h"
 #include "RecentFiles.h"
 #include "document/GraspDocument.h"
@@ -47,7 +49,7 @@ bool FileController::openScene(const QString& path, QString* error) {
     try {
         s = scene::loadScene(path.toStdString());
     } catch (const std::exception& e) {
-        if (error) *error = QString::fromStdString(e.what());
+        if (error) *error = widgets::errorText(e);
         return false;
     }
     const QString mesh = QString::fromStdString(scene::resolveMeshPath(s, path.toStdString()));
@@ -97,7 +99,7 @@ bool FileController::save(const QString& path, QString* error) {
     try {
         scene::saveScene(sceneFor(path), path.toStdString());
     } catch (const std::exception& e) {
-        if (error) *error = QString::fromStdString(e.what());
+        if (error) *error = widgets::errorText(e);
         return false;
     }
     currentPath_ = QFileInfo(path).absoluteFilePath();

@@ -1,5 +1,7 @@
 #include "MeshLoadJob.h"
 
+#include "document/CoreText.h"
+
 #include "scene/MeshLoader.h"
 
 #include <QEventLoop>
@@ -32,7 +34,7 @@ MeshLoadOutcome loadMeshInWorker(const QString& path, std::optional<double> scal
         } catch (const scene::MeshLoadCancelled&) {
             // The user cancelled; the outcome says so.
         } catch (const std::exception& e) {
-            shared->error = QString::fromStdString(e.what());
+            shared->error = widgets::errorText(e);
         }
     });
     QObject::connect(worker, &QThread::finished, worker, &QObject::deleteLater);
@@ -66,7 +68,7 @@ MeshLoadOutcome loadMeshInWorker(const QString& path, std::optional<double> scal
     }
     out.mesh = shared->result.mesh;
     out.error = shared->error;
-    for (const std::string& w : shared->result.warnings) out.warnings << QString::fromStdString(w);
+    out.warnings = widgets::toQt(shared->result.warnings);
     out.units = shared->result.units;
     out.scale = shared->result.scale;
     out.fileExtent = shared->result.fileExtent;

@@ -4,6 +4,8 @@
 // preallocated ForceSolution without allocating.
 #pragma once
 
+#include "grasp/Text.h"
+
 #include <Eigen/Core>
 #include <array>
 #include <optional>
@@ -21,10 +23,12 @@ using Triple = std::array<Vec3, 3>;          ///< one vector per finger, finger 
 inline Triple zeroTriple() { return {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}; }
 
 /// Thrown by every public entry on bad input; the message names the field,
-/// what was expected and what came.
-class InputError : public std::invalid_argument {
+/// what was expected and what came. what() is English; text() is the same
+/// message for translation (a plain string is kept verbatim: the problem
+/// reader's messages, which only the command line shows).
+class InputError : public std::invalid_argument, public TextCarrier {
 public:
-    using std::invalid_argument::invalid_argument;
+    explicit InputError(Text text) : std::invalid_argument(text.english()), TextCarrier(std::move(text)) {}
 };
 
 /// A number as an error message shows it: the shortest text that reads back
@@ -33,6 +37,8 @@ public:
 std::string formatNumber(double v);
 /// A vector as "[x, y, z]", each number as formatNumber writes it.
 std::string formatVector(const Vec3& v);
+/// A measure as a message shows it: six significant digits ("1.23457e-13").
+std::string formatSignificant(double v);
 
 struct Friction {
     double mu0 = 0.6;           ///< assumed friction coefficient, > 0
@@ -56,7 +62,7 @@ struct GraspSpec {
 /// Result of the once-per-grasp optimisation (ALGORITHM.md section 2).
 struct InitialGrasp {
     bool feasible = false;
-    std::string reason;           ///< why not, when !feasible (English; for logs and the CLI)
+    Text reason;                  ///< why not, when !feasible (english() for logs and the CLI)
     int worstContact = 0;         ///< 1..3 when infeasible, 0 otherwise
     Vec3 lambda = Vec3::Zero();   ///< Fg = N lambda, |Fg| = 1
     Triple graspForce = zeroTriple();          ///< fg_j at the initial grasp

@@ -73,9 +73,7 @@ Vec3 runSlsqp(const InitialGraspProblem& p, Vec3 start) {
 // plane, so a cone whose axis leaves the plane by more than its half-angle
 // holds none, whatever the other contacts do (named first, as the cause);
 // otherwise the directions the three cones allow do not meet.
-std::string infeasibleReason(const MaxMarginResult& mm, double muG, const Triple& positions, const Triple& normals) {
-    std::ostringstream s;
-    s << "no internal force lies inside all three grasp cones (sf^2*mu0 = " << muG << ")";
+Text infeasibleReason(const MaxMarginResult& mm, double muG, const Triple& positions, const Triple& normals) {
     const Vec3 plane = (positions[1] - positions[0]).cross(positions[2] - positions[0]).normalized();
     const double halfDeg = std::atan(muG) * 180 / M_PI;
     int steepest = 0;
@@ -84,16 +82,19 @@ std::string infeasibleReason(const MaxMarginResult& mm, double muG, const Triple
         const double out = std::asin(std::min(1.0, std::abs(plane.dot(normals[j].normalized())))) * 180 / M_PI;
         if (out > steepestDeg) { steepestDeg = out; steepest = j; }
     }
-    if (steepestDeg > halfDeg) {
-        s << "; contact " << steepest + 1 << ": its cone axis leaves the contact plane by " << steepestDeg
-          << " degrees, more than the cone half-angle " << halfDeg << ", and internal forces lie in that plane";
-        return s.str();
-    }
-    s << "; contact " << mm.worstContact << " fails worst (best margin " << mm.margins[mm.worstContact - 1]
-      << " per unit normal force): every cone axis is within its half-angle " << halfDeg
-      << " of the contact plane (at most " << steepestDeg
-      << " degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once";
-    return s.str();
+    //: The grasp cones are the friction cones narrowed twice by the safety factor sf (sf^2*mu0 is a formula).
+    const Text none(TG_TEXT("trigrasp::grasp", "no internal force lies inside all three grasp cones (sf^2*mu0 = %1)"),
+                    {formatSignificant(muG)});
+    if (steepestDeg > halfDeg)
+        return Text(TG_TEXT("trigrasp::grasp", "%1; contact %2: its cone axis leaves the contact plane by %3 degrees, "
+                                               "more than the cone half-angle %4, and internal forces lie in that plane"),
+                    {none, std::to_string(steepest + 1), formatSignificant(steepestDeg), formatSignificant(halfDeg)});
+    return Text(TG_TEXT("trigrasp::grasp", "%1; contact %2 fails worst (best margin %3 per unit normal force): every "
+                                           "cone axis is within its half-angle %4 of the contact plane (at most %5 "
+                                           "degrees out of it), but no squeeze along the lines between the contacts "
+                                           "points into all three cones at once"),
+                {none, std::to_string(mm.worstContact), formatSignificant(mm.margins[mm.worstContact - 1]),
+                 formatSignificant(halfDeg), formatSignificant(steepestDeg)});
 }
 
 }  // namespace
@@ -150,30 +151,34 @@ InitialGrasp adoptInitialGrasp(const Triple& positions, const Triple& normals, c
     Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
     for (int j = 0; j < 3; ++j) {
         if (!fg[j].allFinite())
-            throw InputError("initial_grasp_force[" + std::to_string(j) + "]: expected finite numbers");
+            throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected finite numbers"),
+                                  {"initial_grasp_force[" + std::to_string(j) + "]"}));
         size += fg[j].norm();
         reach += positions[j].norm() * fg[j].norm();
         force += fg[j];
         moment += positions[j].cross(fg[j]);
     }
-    if (!(size > 0)) throw InputError("initial_grasp_force: expected a non-zero internal force, got all zeros");
+    if (!(size > 0))
+        throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected a non-zero internal force, got all zeros"),
+                              {std::string("initial_grasp_force")}));
     // Equilibrium to the precision of typed numbers (about 10 significant
     // digits): residuals relative to the sums of the magnitudes that cancel.
     constexpr double kEquilibriumTol = 1e-9;
     if (force.norm() > kEquilibriumTol * size || moment.norm() > kEquilibriumTol * std::max(reach, 1e-300)) {
-        std::ostringstream s;
-        s << "initial_grasp_force: expected an internal force (W Fg = 0), got net force " << force.norm()
-          << " N and net moment " << moment.norm() << " N m";
-        throw InputError(s.str());
+        //: W Fg = 0 is a formula (the grasp matrix times the grasping force); N m is newton metres.
+        throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected an internal force (W Fg = 0), got net force %2 N "
+                                                         "and net moment %3 N m"),
+                              {std::string("initial_grasp_force"), formatSignificant(force.norm()),
+                               formatSignificant(moment.norm())}));
     }
     const double mu = friction.safetyFactor * friction.mu0, m = 1 + mu * mu;
     for (int j = 0; j < 3; ++j) {
         const double fn = fg[j].dot(normals[j]);
         if (!(fn > 0) || !(fg[j].squaredNorm() - m * fn * fn < 0)) {
-            std::ostringstream s;
-            s << "initial_grasp_force[" << j << "]: expected a force strictly inside the safety cone (sf*mu0 = "
-              << mu << ") of contact " << j + 1 << ", got margin " << coneMargin(fg[j], normals[j], mu) << " N";
-            throw InputError(s.str());
+            throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected a force strictly inside the safety cone "
+                                                             "(sf*mu0 = %2) of contact %3, got margin %4 N"),
+                                  {"initial_grasp_force[" + std::to_string(j) + "]", formatSignificant(mu),
+                                   std::to_string(j + 1), formatSignificant(coneMargin(fg[j], normals[j], mu))}));
         }
     }
     const NullBasis n = nullBasis(positions);

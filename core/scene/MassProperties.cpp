@@ -5,6 +5,12 @@
 
 namespace trigrasp::scene {
 
+Text notClosedWarning() {
+    //: The origin cones: the volume is summed over cones from the origin to each triangle.
+    return Text(TG_TEXT("trigrasp::scene", "the mesh is not closed: volume, centre of mass and inertia are those of the surface "
+                                       "closed by its origin cones, not of a solid"));
+}
+
 MassProperties computeMassProperties(const TriangleMesh& mesh) {
     MassProperties p;
     p.watertight = mesh.watertight;
@@ -24,15 +30,16 @@ MassProperties computeMassProperties(const TriangleMesh& mesh) {
     }
     p.volume = sixV / 6.0;
     if (!mesh.watertight)
-        p.warnings.push_back(kNotClosedWarning);
+        p.warnings.push_back(notClosedWarning());
     if (!(std::abs(p.volume) > 0) || !std::isfinite(p.volume)) {
-        p.warnings.push_back("the mesh encloses no volume: no centre of mass or inertia");
+        p.warnings.push_back(Text(TG_TEXT("trigrasp::scene", "the mesh encloses no volume: no centre of mass or inertia")));
         p.volume = 0.0;
         p.centerOfMass = ref;
         return p;
     }
     p.enclosesVolume = true;
-    if (p.volume < 0) p.warnings.push_back("the mesh encloses a negative volume: it is wound inward");
+    if (p.volume < 0)
+        p.warnings.push_back(Text(TG_TEXT("trigrasp::scene", "the mesh encloses a negative volume: it is wound inward")));
     const Eigen::Vector3d comRel = first / (24.0 * p.volume);
     const Eigen::Matrix3d covRef = second / 120.0;                       // integral of x x^T about ref
     const Eigen::Matrix3d cov = covRef - p.volume * comRel * comRel.transpose();  // about the COM

@@ -25,17 +25,16 @@ struct MassProperties {
     /// inertia is zero; show neither as computed.
     bool enclosesVolume = false;
     /// Why the numbers may not describe a solid (open, non-manifold, no volume).
-    std::vector<std::string> warnings;
+    std::vector<Text> warnings;
 
     Eigen::Matrix3d inertia(double densityKgPerM3) const { return densityKgPerM3 * inertiaUnitDensity; }
 };
 
 MassProperties computeMassProperties(const TriangleMesh& mesh);
 
-/// The warning computeMassProperties gives for a mesh that is not watertight.
-inline constexpr const char* kNotClosedWarning =
-    "the mesh is not closed: volume, centre of mass and inertia are those of the surface closed by its origin "
-    "cones, not of a solid";
+/// The warning computeMassProperties gives for a mesh that is not watertight
+/// (the first of its warnings then).
+Text notClosedWarning();
 
 /// Default density when a scene gives neither mass nor density (water).
 inline constexpr double kDefaultDensityKgPerM3 = 1000.0;

@@ -255,23 +255,28 @@ std::uint32_t PositionWelder::add(const Eigen::Vector3d& p) {
     return next;
 }
 
-std::vector<std::string> CleanupReport::warnings() const {
-    std::vector<std::string> w;
+std::vector<Text> CleanupReport::warnings() const {
+    std::vector<Text> w;
+    const std::string of = std::to_string(inputTriangles);
     if (nonFiniteTriangles)
-        w.push_back("dropped " + std::to_string(nonFiniteTriangles) + " of " + std::to_string(inputTriangles) +
-                    " triangles with a NaN or infinite coordinate");
+        w.emplace_back(TG_TEXT("trigrasp::scene", "dropped %1 of %2 triangles with a NaN or infinite coordinate"),
+                       std::vector<Text>{std::to_string(nonFiniteTriangles), of});
     if (degenerateTriangles)
-        w.push_back("dropped " + std::to_string(degenerateTriangles) + " of " + std::to_string(inputTriangles) +
-                    " degenerate triangles (zero area)");
+        w.emplace_back(TG_TEXT("trigrasp::scene", "dropped %1 of %2 degenerate triangles (zero area)"),
+                       std::vector<Text>{std::to_string(degenerateTriangles), of});
     if (boundaryEdges)
-        w.push_back("the mesh is open (" + std::to_string(boundaryEdges) +
-                    " boundary edges): volume, centre of mass and inertia are not those of a solid");
+        w.emplace_back(TG_TEXT("trigrasp::scene", "the mesh is open (%1 boundary edges): volume, centre of mass and inertia are "
+                                                "not those of a solid"),
+                       std::vector<Text>{std::to_string(boundaryEdges)});
     if (nonManifoldEdges)
-        w.push_back(std::to_string(nonManifoldEdges) +
-                    " non-manifold edges (shared by three or more triangles): mass properties are unreliable");
-    if (!orientable) w.push_back("the surface has no consistent winding: mass properties are unreliable");
+        w.emplace_back(TG_TEXT("trigrasp::scene", "%1 non-manifold edges (shared by three or more triangles): mass properties are "
+                                                "unreliable"),
+                       std::vector<Text>{std::to_string(nonManifoldEdges)});
+    if (!orientable)
+        w.emplace_back(TG_TEXT("trigrasp::scene", "the surface has no consistent winding: mass properties are unreliable"));
     if (flippedTriangles)
-        w.push_back("re-wound " + std::to_string(flippedTriangles) + " triangles to a consistent outward winding");
+        w.emplace_back(TG_TEXT("trigrasp::scene", "re-wound %1 triangles to a consistent outward winding"),
+                       std::vector<Text>{std::to_string(flippedTriangles)});
     return w;
 }
 

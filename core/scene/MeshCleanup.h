@@ -5,6 +5,7 @@
 // what it found (boundary and non-manifold edges, what was dropped).
 #pragma once
 
+#include "grasp/Text.h"
 #include "scene/Mesh.h"
 
 #include <cstddef>
@@ -48,7 +49,7 @@ struct CleanupReport {
     bool watertight() const { return boundaryEdges == 0 && nonManifoldEdges == 0 && orientable; }
     std::size_t droppedTriangles() const { return nonFiniteTriangles + degenerateTriangles; }
     /// Human-readable warnings, one per finding; empty for a clean closed mesh.
-    std::vector<std::string> warnings() const;
+    std::vector<Text> warnings() const;
 };
 
 /// Consumes RAW. The result may have zero triangles (the caller decides).

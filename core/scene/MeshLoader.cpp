@@ -50,16 +50,18 @@ void checkFile(const std::string& path) {
     namespace fs = std::filesystem;
     std::error_code ec;
     const auto status = fs::status(path, ec);
-    if (ec || !fs::exists(status)) throw MeshLoadError("cannot open mesh '" + path + "': no such file");
-    if (!fs::is_regular_file(status)) throw MeshLoadError("cannot open mesh '" + path + "': not a regular file");
+    if (ec || !fs::exists(status)) throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot open mesh '%1': no such file"), {path}));
+    if (!fs::is_regular_file(status))
+        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot open mesh '%1': not a regular file"), {path}));
     if (fs::file_size(path, ec) == 0 && !ec)
-        throw MeshLoadError("cannot read mesh '" + path + "': the file is empty (0 bytes)");
+        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot read mesh '%1': the file is empty (0 bytes)"), {path}));
     const std::string ext = lowerExtension(path);
     const auto known = supportedMeshExtensions();
     if (std::find(known.begin(), known.end(), ext) == known.end())
-        throw MeshLoadError("cannot read mesh '" + path + "': expected a mesh file extension (" +
-                            joined({"obj", "stl", "ply", "off", "gltf", "glb", "3mf", "dae", "..."}) +
-                            "), got '" + (ext.empty() ? std::string("no extension") : "." + ext) + "'");
+        //: %2 lists file extensions, %3 the file's own ('.txt') or "no extension".
+        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot read mesh '%1': expected a mesh file extension (%2), got %3"),
+                                 {path, joined({"obj", "stl", "ply", "off", "gltf", "glb", "3mf", "dae", "..."}),
+                                  ext.empty() ? Text(TG_TEXT("trigrasp::scene", "'no extension'")) : Text("'." + ext + "'")}));
 }
 
 std::string scaleText(double s) {
@@ -89,7 +91,7 @@ void MeshLoader::report(double fraction) const {
 }
 
 void MeshLoader::checkCancelled() const {
-    if (cancelled()) throw MeshLoadCancelled("loading cancelled");
+    if (cancelled()) throw MeshLoadCancelled();
 }
 
 MeshLoadResult MeshLoader::load(const std::string& path, Units units) {
@@ -98,7 +100,8 @@ MeshLoadResult MeshLoader::load(const std::string& path, Units units) {
 
 MeshLoadResult MeshLoader::load(const std::string& path, double scale) {
     if (!std::isfinite(scale) || !(scale > 0))
-        throw MeshLoadError("mesh scale: expected a finite positive number, got " + scaleText(scale));
+        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "%1: expected a finite positive number, got %2"),
+                                 {std::string("mesh scale"), scaleText(scale)}));
     Units units = Units::Auto;  // a custom scale has no unit name
     for (Units u : {Units::Millimetre, Units::Centimetre, Units::Metre})
         if (unitScale(u) == scale) units = u;
@@ -123,12 +126,14 @@ MeshLoadResult MeshLoader::loadScaled(const std::string& path, Units units, doub
             polygons = polygons || (s->mMeshes[m] && (s->mMeshes[m]->mPrimitiveTypes & aiPrimitiveType_POLYGON));
         if (polygons) s = importer.ApplyPostProcessing(aiProcess_Triangulate);
     } catch (const std::exception& e) {
-        throw MeshLoadError("cannot read mesh '" + path + "': " + e.what());
+        //: %2 is the importer's own message.
+        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot read mesh '%1': %2"), {path, std::string(e.what())}));
     }
     checkCancelled();
     if (!s || !s->mRootNode)
-        throw MeshLoadError("cannot read mesh '" + path + "': expected a valid ." + lowerExtension(path) +
-                            " file, assimp says: " + importer.GetErrorString());
+        //: %2 is a file extension; %3 the importer's (assimp's) own message.
+        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot read mesh '%1': expected a valid .%2 file, assimp says: %3"),
+                                 {path, lowerExtension(path), std::string(importer.GetErrorString())}));
     RawMesh raw;
     CollectCounts counts;
     collectTriangles(*s, raw, counts);
@@ -140,11 +145,13 @@ MeshLoadResult MeshLoader::loadScaled(const std::string& path, Units units, doub
     auto mesh = std::make_shared<TriangleMesh>(cleanupMesh(std::move(raw), result.report));
     report(0.95);
     if (mesh->triangles.empty()) {
-        std::string why = "expected at least one usable triangle, got none";
+        Text why(TG_TEXT("trigrasp::scene", "expected at least one usable triangle, got none"));
         if (result.report.droppedTriangles())
-            why += " (all " + std::to_string(result.report.inputTriangles) + " were degenerate or non-finite)";
-        if (counts.otherPrimitives) why += " (" + std::to_string(counts.otherPrimitives) + " points/lines ignored)";
-        throw MeshLoadError("cannot use mesh '" + path + "': " + why);
+            why = Text(TG_TEXT("trigrasp::scene", "%1 (all %2 were degenerate or non-finite)"),
+                       {why, std::to_string(result.report.inputTriangles)});
+        if (counts.otherPrimitives)
+            why = Text(TG_TEXT("trigrasp::scene", "%1 (%2 points/lines ignored)"), {why, std::to_string(counts.otherPrimitives)});
+        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot use mesh '%1': %2"), {path, why}));
     }
     const Eigen::Vector3d extent = mesh->boundsMax - mesh->boundsMin;
     result.fileExtent = extent.maxCoeff();
@@ -161,10 +168,11 @@ MeshLoadResult MeshLoader::loadScaled(const std::string& path, Units units, doub
         mesh->boundsMax *= scale;
     }
     if (counts.badIndices)
-        result.warnings.push_back("dropped " + std::to_string(counts.badIndices) +
-                                  " triangles whose vertex indices are out of range");
+        result.warnings.emplace_back(TG_TEXT("trigrasp::scene", "dropped %1 triangles whose vertex indices are out of range"),
+                                     std::vector<Text>{std::to_string(counts.badIndices)});
     if (counts.otherPrimitives)
-        result.warnings.push_back("ignored " + std::to_string(counts.otherPrimitives) + " point and line primitives");
+        result.warnings.emplace_back(TG_TEXT("trigrasp::scene", "ignored %1 point and line primitives"),
+                                     std::vector<Text>{std::to_string(counts.otherPrimitives)});
     for (auto& w : result.report.warnings()) result.warnings.push_back(std::move(w));
     result.mesh = std::move(mesh);
     report(1.0);

@@ -13,20 +13,21 @@
 
 namespace trigrasp::scene {
 
-class MeshLoadError : public std::runtime_error {
+/// what() is English; text() the same message for translation.
+class MeshLoadError : public std::runtime_error, public TextCarrier {
 public:
-    using std::runtime_error::runtime_error;
+    explicit MeshLoadError(Text text) : std::runtime_error(text.english()), TextCarrier(std::move(text)) {}
 };
 
 /// Thrown by MeshLoader::load after cancel().
 class MeshLoadCancelled : public MeshLoadError {
 public:
-    using MeshLoadError::MeshLoadError;
+    MeshLoadCancelled() : MeshLoadError(Text(TG_TEXT("trigrasp::scene", "loading cancelled"))) {}
 };
 
 struct MeshLoadResult {
     MeshPtr mesh;                       ///< metres, immutable, shared with the renderer
-    std::vector<std::string> warnings;  ///< dropped triangles, open or non-manifold surface, ...
+    std::vector<Text> warnings;         ///< dropped triangles, open or non-manifold surface, ...
     Units units = Units::Metre;         ///< the unit used (guessed when Auto was asked)
     bool unitsGuessed = false;
     double scale = 1.0;                 ///< file units to metres, already applied

@@ -100,8 +100,8 @@ std::array<grasp::Contact, 3> autoPlaceContacts(const RayPicker& picker, const E
         const Eigen::Vector3d dir = std::cos(angle) * u + std::sin(angle) * w;
         const auto hit = picker.pick(center + far * dir, -dir, mode);
         if (!hit)
-            throw std::runtime_error("automatic contacts: the ray at " + std::to_string(angle * 180.0 / std::numbers::pi) +
-                                     " degrees misses the object");
+            throw TextError(Text(TG_TEXT("trigrasp::scene", "automatic contacts: the ray at %1 degrees misses the object"),
+                                 {std::to_string(angle * 180.0 / std::numbers::pi)}));
         contacts[k].position = hit->position;
         contacts[k].normalInward = hit->normalInward;
     }

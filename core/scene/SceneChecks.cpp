@@ -25,28 +25,30 @@ std::string degrees(double rad) {
 
 }  // namespace
 
-std::vector<std::string> meshWarnings(const MeshLoadResult& load, const MassProperties& props) {
-    std::vector<std::string> w = load.warnings;
+std::vector<Text> meshWarnings(const MeshLoadResult& load, const MassProperties& props) {
+    std::vector<Text> w = load.warnings;
     const bool toldWhy = !load.report.watertight();
+    const std::string notClosed = notClosedWarning().english();
     for (const auto& p : props.warnings)
-        if (!(toldWhy && p == kNotClosedWarning)) w.push_back(p);
+        if (!(toldWhy && p.english() == notClosed)) w.push_back(p);
     return w;
 }
 
-std::vector<std::string> checkContacts(const Scene& scene, const BulletMesh& bullet, const ContactCheckSettings& settings) {
+std::vector<Text> checkContacts(const Scene& scene, const BulletMesh& bullet, const ContactCheckSettings& settings) {
     const TriangleMesh& mesh = bullet.mesh();
     const MeshTree& tree = bullet.tree();
     const double size = mesh.diagonal(), allowed = settings.maxDistanceFraction * size;
-    std::vector<std::string> warnings;
+    std::vector<Text> warnings;
     for (int i = 0; i < 3; ++i) {
         const std::string field = "contacts[" + std::to_string(i) + "]";
         const Eigen::Vector3d p = scene.contacts[i].position;
         Eigen::Vector3d onSegment, onTriangle;
         const double distance = tree.nearestToSegment(p, p, onSegment, onTriangle);
         if (distance > allowed) {
-            warnings.push_back(field + ".position: expected a point on the surface (within " + twoDigits(allowed) +
-                               " m, " + twoDigits(100 * settings.maxDistanceFraction) +
-                               "% of the object's size), got one " + twoDigits(distance) + " m from it");
+            warnings.emplace_back(TG_TEXT("trigrasp::scene", "%1.position: expected a point on the surface (within %2 m, %3% of the "
+                                                           "object's size), got one %4 m from it"),
+                                  std::vector<Text>{field, twoDigits(allowed), twoDigits(100 * settings.maxDistanceFraction),
+                                                    twoDigits(distance)});
             continue;
         }
         if (!mesh.watertight) continue;
@@ -62,11 +64,13 @@ std::vector<std::string> checkContacts(const Scene& scene, const BulletMesh& bul
         if (!std::isfinite(bestCos)) continue;
         const double angle = std::acos(std::clamp(bestCos, -1.0, 1.0));
         if (angle > std::numbers::pi / 2)
-            warnings.push_back(field + ".normal: expected a normal pointing into the object, got one pointing out of it (" +
-                               degrees(angle) + " degrees from the surface normal)");
+            warnings.emplace_back(TG_TEXT("trigrasp::scene", "%1.normal: expected a normal pointing into the object, got one pointing "
+                                                           "out of it (%2 degrees from the surface normal)"),
+                                  std::vector<Text>{field, degrees(angle)});
         else if (angle > settings.maxNormalAngleDeg * std::numbers::pi / 180.0)
-            warnings.push_back(field + ".normal: expected a normal within " + twoDigits(settings.maxNormalAngleDeg) +
-                               " degrees of the surface normal, got one " + degrees(angle) + " degrees from it");
+            warnings.emplace_back(TG_TEXT("trigrasp::scene", "%1.normal: expected a normal within %2 degrees of the surface normal, got "
+                                                           "one %3 degrees from it"),
+                                  std::vector<Text>{field, twoDigits(settings.maxNormalAngleDeg), degrees(angle)});
     }
     return warnings;
 }

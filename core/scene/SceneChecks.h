@@ -16,7 +16,7 @@ namespace trigrasp::scene {
 /// The load's warnings, then those of the mass properties that add to them:
 /// "the mesh is not closed" is left out when the load already said why the
 /// mesh is not watertight (open, non-manifold or without a consistent winding).
-std::vector<std::string> meshWarnings(const MeshLoadResult& load, const MassProperties& props);
+std::vector<Text> meshWarnings(const MeshLoadResult& load, const MassProperties& props);
 
 struct ContactCheckSettings {
     /// A contact farther from the surface than this fraction of the mesh's
@@ -44,7 +44,7 @@ struct ContactCheckSettings {
 /// Empty when every contact is on the surface with a plausible normal. The
 /// normal is checked only for a contact on the surface of a watertight mesh
 /// (an open mesh's winding, and so its inward side, is a guess).
-std::vector<std::string> checkContacts(const Scene& scene, const BulletMesh& mesh,
+std::vector<Text> checkContacts(const Scene& scene, const BulletMesh& mesh,
                                        const ContactCheckSettings& settings = {});
 
 }  // namespace trigrasp::scene

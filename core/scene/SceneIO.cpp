@@ -24,71 +24,73 @@ std::string quoted(const std::string& text) {
     return q;
 }
 
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
-    throw SceneError(where + ": " + what);
+[[noreturn]] void fail(const std::string& where, Text what) {
+    //: A field of the scene file, then what is wrong with it.
+    throw SceneError(Text(TG_TEXT("trigrasp::scene", "%1: %2"), {where, std::move(what)}));
 }
 
 using grasp::formatNumber;
 using grasp::formatVector;
 
-std::string count(qsizetype n, const char* one, const char* many) {
-    return std::to_string(n) + " " + (n == 1 ? one : many);
+Text entries(qsizetype n) {
+    return n == 1 ? Text(TG_TEXT("trigrasp::scene", "1 entry")) : Text(TG_TEXT("trigrasp::scene", "%1 entries"), {std::to_string(n)});
 }
 
 /// What came, as an error message shows it: the value itself for a number,
 /// a boolean or a string, and the count for an array ("2 numbers").
-std::string describe(const QJsonValue& v) {
+Text describe(const QJsonValue& v) {
     switch (v.type()) {
-        case QJsonValue::Null: return "null";
-        case QJsonValue::Bool: return v.toBool() ? "true" : "false";
+        case QJsonValue::Null: return std::string("null");
+        case QJsonValue::Bool: return std::string(v.toBool() ? "true" : "false");
         case QJsonValue::Double: return formatNumber(v.toDouble());
         case QJsonValue::String: return quoted(v.toString().toStdString());
         case QJsonValue::Array: {
             const QJsonArray a = v.toArray();
             const bool numbers = std::all_of(a.begin(), a.end(), [](const QJsonValue& e) { return e.isDouble(); });
-            if (a.isEmpty()) return "an empty array";
-            return numbers ? count(a.size(), "number", "numbers") : "an array of " + count(a.size(), "entry", "entries");
+            if (a.isEmpty()) return Text(TG_TEXT("trigrasp::scene", "an empty array"));
+            if (!numbers) return Text(TG_TEXT("trigrasp::scene", "an array of %1"), {entries(a.size())});
+            return a.size() == 1 ? Text(TG_TEXT("trigrasp::scene", "1 number")) : Text(TG_TEXT("trigrasp::scene", "%1 numbers"), {std::to_string(a.size())});
         }
-        case QJsonValue::Object: return "an object";
-        default: return "nothing";
+        case QJsonValue::Object: return Text(TG_TEXT("trigrasp::scene", "an object"));
+        default: return Text(TG_TEXT("trigrasp::scene", "nothing"));
     }
 }
 
 double number(const QJsonValue& v, const std::string& field) {
-    if (!v.isDouble()) fail(field, "expected a number, got " + describe(v));
+    if (!v.isDouble()) fail(field, Text(TG_TEXT("trigrasp::scene", "expected a number, got %1"), {describe(v)}));
     const double d = v.toDouble();
-    if (!std::isfinite(d)) fail(field, "expected a finite number, got " + formatNumber(d));
+    if (!std::isfinite(d)) fail(field, Text(TG_TEXT("trigrasp::scene", "expected a finite number, got %1"), {formatNumber(d)}));
     return d;
 }
 
 Eigen::Vector3d vec3(const QJsonValue& v, const std::string& field) {
     if (!v.isArray() || v.toArray().size() != 3)
-        fail(field, "expected an array of 3 numbers, got " + describe(v));
+        fail(field, Text(TG_TEXT("trigrasp::scene", "expected an array of 3 numbers, got %1"), {describe(v)}));
     const QJsonArray a = v.toArray();
     return {number(a[0], field + "[0]"), number(a[1], field + "[1]"), number(a[2], field + "[2]")};
 }
 
 QJsonObject object(const QJsonValue& v, const std::string& field) {
-    if (!v.isObject()) fail(field, "expected an object, got " + describe(v));
+    if (!v.isObject()) fail(field, Text(TG_TEXT("trigrasp::scene", "expected an object, got %1"), {describe(v)}));
     return v.toObject();
 }
 
 QJsonArray array(const QJsonValue& v, const std::string& field, qsizetype size) {
-    if (!v.isArray()) fail(field, "expected an array, got " + describe(v));
+    if (!v.isArray()) fail(field, Text(TG_TEXT("trigrasp::scene", "expected an array, got %1"), {describe(v)}));
     const QJsonArray a = v.toArray();
     if (size >= 0 && a.size() != size)
-        fail(field, "expected " + std::to_string(size) + " entries, got " + std::to_string(a.size()));
+        fail(field, Text(TG_TEXT("trigrasp::scene", "expected %1 entries, got %2"), {std::to_string(size), std::to_string(a.size())}));
     return a;
 }
 
 double positive(const QJsonValue& v, const std::string& field) {
     const double d = number(v, field);
-    if (!(d > 0)) fail(field, "expected a positive number, got " + formatNumber(d));
+    if (!(d > 0)) fail(field, Text(TG_TEXT("trigrasp::scene", "expected a positive number, got %1"), {formatNumber(d)}));
     return d;
 }
 
 bool boolean(const QJsonValue& v, const std::string& field) {
-    if (!v.isBool()) fail(field, "expected true or false, got " + describe(v));
+    if (!v.isBool()) fail(field, Text(TG_TEXT("trigrasp::scene", "expected true or false, got %1"), {describe(v)}));
     return v.toBool();
 }
 
@@ -109,10 +111,10 @@ Eigen::Isometry3d pose(const QJsonValue& v, const std::string& field, std::optio
     if (o.contains("rotation_axis_angle")) {
         const std::string f = field + ".rotation_axis_angle";
         if (!o["rotation_axis_angle"].isArray() || o["rotation_axis_angle"].toArray().size() != 4)
-            fail(f, "expected [x, y, z, angle_rad], got " + describe(o["rotation_axis_angle"]));
+            fail(f, Text(TG_TEXT("trigrasp::scene", "expected [x, y, z, angle_rad], got %1"), {describe(o["rotation_axis_angle"])}));
         const QJsonArray a = o["rotation_axis_angle"].toArray();
         const Eigen::Vector3d axis(number(a[0], f + "[0]"), number(a[1], f + "[1]"), number(a[2], f + "[2]"));
-        if (axis.norm() == 0.0) fail(f, "expected a non-zero axis, got " + formatVector(axis));
+        if (axis.norm() == 0.0) fail(f, Text(TG_TEXT("trigrasp::scene", "expected a non-zero axis, got %1"), {formatVector(axis)}));
         written = Eigen::Vector4d(axis.x(), axis.y(), axis.z(), number(a[3], f + "[3]"));
         p.linear() = rotationOf(*written);
     }
@@ -137,34 +139,36 @@ QJsonObject poseJson(const Eigen::Isometry3d& p, const std::optional<Eigen::Vect
 Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
     const QByteArray bytes = QByteArray::fromStdString(jsonText);
     if (bytes.trimmed().isEmpty())
-        fail(sourceName, "expected a scene document (a JSON object), got " +
-                             std::string(bytes.isEmpty() ? "an empty file" : "only white space"));
+        fail(sourceName, Text(TG_TEXT("trigrasp::scene", "expected a scene document (a JSON object), got %1"),
+                              {bytes.isEmpty() ? Text(TG_TEXT("trigrasp::scene", "an empty file")) : Text(TG_TEXT("trigrasp::scene", "only white space"))}));
     QJsonParseError err{};
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &err);
     if (err.error != QJsonParseError::NoError) {
         const QByteArray before = bytes.left(err.offset);
         const auto line = before.count('\n') + 1, column = err.offset - (before.lastIndexOf('\n') + 1) + 1;
-        fail(sourceName, "expected valid JSON, got " + err.errorString().toStdString() + " at line " +
-                             std::to_string(line) + ", column " + std::to_string(column));
+        //: %1 is the JSON reader's own message.
+        fail(sourceName, Text(TG_TEXT("trigrasp::scene", "expected valid JSON, got %1 at line %2, column %3"),
+                              {err.errorString().toStdString(), std::to_string(line), std::to_string(column)}));
     }
-    if (!doc.isObject()) fail(sourceName, "expected a JSON object at the top level, got an array");
+    if (!doc.isObject()) fail(sourceName, Text(TG_TEXT("trigrasp::scene", "expected a JSON object at the top level, got an array")));
     const QJsonObject root = doc.object();
     const QString format = root["format"].toString();
     if (format != kFormat) {
         bool numeric = false;
         const int version = format.startsWith("trigrasp.scene/") ? format.mid(15).toInt(&numeric) : 0;
         if (numeric && version > 1)
-            fail("format", "the file is " + quoted(format.toStdString()) + ", written by a newer TriGrasp; this one reads " +
-                               quoted(kFormat) + " only");
-        fail("format", "expected " + quoted(kFormat) + ", got " +
-                           (root["format"].isString() ? quoted(format.toStdString()) : describe(root["format"])));
+            fail("format", Text(TG_TEXT("trigrasp::scene", "the file is %1, written by a newer TriGrasp; this one reads %2 only"),
+                                {quoted(format.toStdString()), quoted(kFormat)}));
+        fail("format", Text(TG_TEXT("trigrasp::scene", "expected %1, got %2"),
+                            {quoted(kFormat), root["format"].isString() ? Text(quoted(format.toStdString()))
+                                                                        : describe(root["format"])}));
     }
     Scene s;
     const QJsonObject obj = object(root["object"], "object");
-    if (!obj["mesh"].isString()) fail("object.mesh", "expected a file path, got " + describe(obj["mesh"]));
+    if (!obj["mesh"].isString()) fail("object.mesh", Text(TG_TEXT("trigrasp::scene", "expected a file path, got %1"), {describe(obj["mesh"])}));
     s.object.meshPath = obj["mesh"].toString().toStdString();
     if (obj.contains("unit_scale")) s.object.unitScale = number(obj["unit_scale"], "object.unit_scale");
-    if (!(s.object.unitScale > 0)) fail("object.unit_scale", "expected a positive scale, got " + formatNumber(s.object.unitScale));
+    if (!(s.object.unitScale > 0)) fail("object.unit_scale", Text(TG_TEXT("trigrasp::scene", "expected a positive scale, got %1"), {formatNumber(s.object.unitScale)}));
     s.object.worldFromObject = pose(obj["pose"], "object.pose", s.object.rotationAsWritten);
     if (obj.contains("mass_kg")) s.object.massKg = positive(obj["mass_kg"], "object.mass_kg");
     if (obj.contains("density_kg_m3"))
@@ -174,25 +178,27 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
 
     const QJsonValue cv = root["contacts"];
     if (!cv.isArray() || cv.toArray().size() != 3)
-        fail("contacts", "expected an array of 3 contacts, got " +
-                             (cv.isArray() ? std::to_string(cv.toArray().size()) + " entries" : describe(cv)));
+        fail("contacts", Text(TG_TEXT("trigrasp::scene", "expected an array of 3 contacts, got %1"),
+                              {cv.isArray() ? Text(TG_TEXT("trigrasp::scene", "%1 entries"), {std::to_string(cv.toArray().size())})
+                                            : describe(cv)}));
     for (int i = 0; i < 3; ++i) {
         const std::string f = "contacts[" + std::to_string(i) + "]";
         const QJsonObject c = object(cv.toArray()[i], f);
         s.contacts[i].position = vec3(c["position"], f + ".position");
         s.contacts[i].normalInward = vec3(c["normal"], f + ".normal");
         if (s.contacts[i].normalInward.norm() == 0.0)
-            fail(f + ".normal", "expected a non-zero normal, got " + formatVector(s.contacts[i].normalInward));
+            fail(f + ".normal", Text(TG_TEXT("trigrasp::scene", "expected a non-zero normal, got %1"), {formatVector(s.contacts[i].normalInward)}));
         // Unit to rounding already: keep the written digits, so a save/load round trip is exact.
         if (std::abs(s.contacts[i].normalInward.norm() - 1.0) > 1e-12) s.contacts[i].normalInward.normalize();
     }
     const QJsonObject fr = object(root["friction"], "friction");
     s.friction.mu0 = number(fr["mu0"], "friction.mu0");
     s.friction.safetyFactor = number(fr["safety_factor"], "friction.safety_factor");
-    if (!(s.friction.mu0 > 0)) fail("friction.mu0", "expected a positive number, got " + formatNumber(s.friction.mu0));
+    if (!(s.friction.mu0 > 0))
+        fail("friction.mu0", Text(TG_TEXT("trigrasp::scene", "expected a positive number, got %1"), {formatNumber(s.friction.mu0)}));
     if (!(s.friction.safetyFactor > 0 && s.friction.safetyFactor < 1))
-        fail("friction.safety_factor",
-             "expected a number strictly between 0 and 1, got " + formatNumber(s.friction.safetyFactor));
+        fail("friction.safety_factor", Text(TG_TEXT("trigrasp::scene", "expected a number strictly between 0 and 1, got %1"),
+                                            {formatNumber(s.friction.safetyFactor)}));
 
     if (root.contains("fingers")) {
         const QJsonArray fa = array(root["fingers"], "fingers", 3);
@@ -203,10 +209,11 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
             if (o.contains("capsule_length")) s.fingers[i].capsuleLength = positive(o["capsule_length"], f + ".capsule_length");
             if (o.contains("max_force")) s.fingers[i].maxForceNewton = positive(o["max_force"], f + ".max_force");
             if (s.fingers[i].capsuleLength < 2 * s.fingers[i].capsuleRadius)
-                fail(f + ".capsule_length", "expected at least twice capsule_radius, " +
-                                                formatNumber(2 * s.fingers[i].capsuleRadius) + ", got " +
-                                                formatNumber(s.fingers[i].capsuleLength) + " (radius " +
-                                                formatNumber(s.fingers[i].capsuleRadius) + ")");
+                //: capsule_radius is a field name of the scene file.
+                fail(f + ".capsule_length", Text(TG_TEXT("trigrasp::scene", "expected at least twice capsule_radius, %1, got %2 (radius %3)"),
+                                                 {formatNumber(2 * s.fingers[i].capsuleRadius),
+                                                  formatNumber(s.fingers[i].capsuleLength),
+                                                  formatNumber(s.fingers[i].capsuleRadius)}));
         }
     }
     if (root.contains("external_wrench")) {
@@ -226,7 +233,7 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
             box.worldFromBox = pose(b["pose"], f + ".pose", box.rotationAsWritten);
             box.halfExtents = vec3(b["half_extents"], f + ".half_extents");
             if (!(box.halfExtents.minCoeff() > 0))
-                fail(f + ".half_extents", "expected three positive numbers, got " + formatVector(box.halfExtents));
+                fail(f + ".half_extents", Text(TG_TEXT("trigrasp::scene", "expected three positive numbers, got %1"), {formatVector(box.halfExtents)}));
             s.environment.boxes.push_back(box);
         }
     }
@@ -244,7 +251,8 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
 Scene loadScene(const std::string& path) {
     QFile f(QString::fromStdString(path));
     if (!f.open(QIODevice::ReadOnly))
-        throw SceneError("cannot open scene '" + path + "': " + f.errorString().toStdString());
+        //: %2 is the system's reason.
+        throw SceneError(Text(TG_TEXT("trigrasp::scene", "cannot open scene '%1': %2"), {path, f.errorString().toStdString()}));
     return parseScene(f.readAll().toStdString(), path);
 }
 
@@ -287,11 +295,11 @@ std::string serializeScene(const Scene& s) {
 void saveScene(const Scene& scene, const std::string& path) {
     QSaveFile f(QString::fromStdString(path));
     if (!f.open(QIODevice::WriteOnly))
-        throw SceneError("cannot write scene '" + path + "': " + f.errorString().toStdString());
+        throw SceneError(Text(TG_TEXT("trigrasp::scene", "cannot write scene '%1': %2"), {path, f.errorString().toStdString()}));
     const std::string text = serializeScene(scene);
     f.write(text.data(), static_cast<qint64>(text.size()));
     if (!f.commit())
-        throw SceneError("cannot write scene '" + path + "': " + f.errorString().toStdString());
+        throw SceneError(Text(TG_TEXT("trigrasp::scene", "cannot write scene '%1': %2"), {path, f.errorString().toStdString()}));
 }
 
 std::string resolveMeshPath(const Scene& scene, const std::string& scenePath) {
@@ -306,7 +314,7 @@ MeshLoadResult loadSceneMesh(const Scene& scene, const std::string& scenePath) {
     } catch (const MeshLoadCancelled&) {
         throw;
     } catch (const MeshLoadError& e) {
-        throw MeshLoadError(std::string("object.mesh: ") + e.what());
+        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "%1: %2"), {std::string("object.mesh"), e.text()}));
     }
 }
 

@@ -1,6 +1,7 @@
 // Reading and writing the scene document; see docs/scene-format.md.
 #pragma once
 
+#include "grasp/Text.h"
 #include "scene/MeshLoader.h"
 #include "scene/Scene.h"
 
@@ -9,9 +10,10 @@
 
 namespace trigrasp::scene {
 
-class SceneError : public std::runtime_error {
+/// what() is English; text() the same message for translation.
+class SceneError : public std::runtime_error, public TextCarrier {
 public:
-    using std::runtime_error::runtime_error;
+    explicit SceneError(Text text) : std::runtime_error(text.english()), TextCarrier(std::move(text)) {}
 };
 
 /// Parses and validates; errors name the field, what was expected and what came.

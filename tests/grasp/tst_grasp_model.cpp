@@ -270,7 +270,7 @@ private slots:
         s.friction = {0.8, 0.9};
         for (int j = 0; j < 3; ++j) s.contacts[j] = {p[j], n[j]};
         const GraspTracker t(s);
-        QVERIFY2(t.initial().feasible, t.initial().reason.c_str());
+        QVERIFY2(t.initial().feasible, t.initial().reason.english().c_str());
     }
 
     // The max-margin optimum is at least the best of many random internal
@@ -307,7 +307,7 @@ private slots:
         const GraspTracker t(s);
         QVERIFY(!t.initial().feasible);
         QCOMPARE(t.initial().worstContact, 2);
-        QVERIFY(QString::fromStdString(t.initial().reason).contains("contact 2"));
+        QVERIFY(QString::fromStdString(t.initial().reason.english()).contains("contact 2"));
         ForceSolution out;
         t.update(t.tipsInitial(), Wrench::Zero(), out);
         QVERIFY(!out.feasible);

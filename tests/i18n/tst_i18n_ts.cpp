@@ -1,6 +1,6 @@
 // Every translation file is complete (no unfinished, obsolete or vanished
 // entry, every numerus form filled, placeholders kept) and current: a fresh
-// lupdate over app/, widgets/ and hw/ into a copy adds and drops nothing.
+// lupdate over core/, app/, widgets/ and hw/ into a copy adds and drops nothing.
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -131,11 +131,12 @@ private slots:
         QVERIFY(tmp.isValid());
         const QString copy = tmp.filePath(QStringLiteral("trigrasp_%1.ts").arg(lang));
         QVERIFY(QFile::copy(tsPath(lang), copy));
-        QStringList args{"-locations", "none", "-no-obsolete"};
+        // The options and directories of the update_translations target.
+        QStringList args = QStringLiteral(TRIGRASP_LUPDATE_OPTIONS).split('|', Qt::SkipEmptyParts);
         for (const QString& inc : QStringLiteral(TRIGRASP_I18N_INCLUDES).split('|', Qt::SkipEmptyParts))
             args << QStringLiteral("-I") + inc;
         args << "-recursive";
-        for (const char* dir : {"app", "widgets", "hw"}) args << QStringLiteral(TRIGRASP_SOURCE_DIR "/") + dir;
+        for (const char* dir : {"core", "app", "widgets", "hw"}) args << QStringLiteral(TRIGRASP_SOURCE_DIR "/") + dir;
         args << "-ts" << copy;
         QProcess lupdate;
         lupdate.start(QStringLiteral(TRIGRASP_LUPDATE), args);

@@ -15,6 +15,9 @@
 #include <QCheckBox>
 #include <QDockWidget>
 #include <QFormLayout>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -334,6 +337,56 @@ private slots:
         QCOMPARE(fieldCaption(w.parameters(), "mass"), QStringLiteral("Mass (kg)"));
         QVERIFY2(buttonTexts(hand).contains(QStringLiteral("Stream")), qPrintable(buttonTexts(hand).join(", ")));
         w.undoStack()->setClean();
+    }
+    // The core's messages (scene reader, grasp checks, contact warnings) are
+    // shown in the window's language, and rendered when shown: a switch at
+    // run time applies without reloading.
+    void coreMessagesFollowTheLanguage() {
+        QFile in(kScene);
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QJsonObject root = QJsonDocument::fromJson(in.readAll()).object();
+        QJsonObject object = root["object"].toObject();
+        object["mesh"] = QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/meshes/can.obj");
+        root["object"] = object;
+        auto write = [&](const QString& name, const QJsonObject& o) {
+            QFile out(tmp_.filePath(name));
+            if (!out.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(out.fileName()));
+            out.write(QJsonDocument(o).toJson());
+            return out.fileName();
+        };
+        QJsonObject bad = root;
+        bad["friction"] = QJsonObject{{"mu0", -1}, {"safety_factor", 0.9}};
+        const QString badPath = write("negative-mu.json", bad);
+        // Three contacts on a line through the can's axis: the middle one is
+        // inside the can, and no grasp can be made of them.
+        QJsonObject line = root;
+        QJsonArray contacts;
+        for (double x : {0.035, 0.0, -0.035})
+            contacts.append(QJsonObject{{"position", QJsonArray{x, 0.0, 0.06}}, {"normal", QJsonArray{-x, 0.0, 0.0}}});
+        contacts[1] = QJsonObject{{"position", QJsonArray{0.0, 0.0, 0.06}}, {"normal", QJsonArray{0.0, 1.0, 0.0}}};
+        line["contacts"] = contacts;
+        const QString linePath = write("collinear.json", line);
+
+        QVERIFY(Language::instance().choose(QStringLiteral("de")));
+        widgets::GraspDocument doc;
+        QString error;
+        QVERIFY(!doc.loadScene(badPath, &error));
+        QCOMPARE(error, QString::fromUtf8("friction.mu0: positive Zahl erwartet, erhalten: -1"));
+        QStringList warnings;
+        QVERIFY2(doc.loadScene(linePath, &error, &warnings), qPrintable(error));
+        QCOMPARE(warnings.value(0), QString::fromUtf8("contacts[1].position: Punkt auf der Oberfläche erwartet (innerhalb von "
+                                                       "0.0016 m, 1% der Objektgröße), erhalten: ein Punkt 0.035 m "
+                                                       "davon entfernt"));
+        QCOMPARE(doc.graspError(),
+                 QString::fromUtf8("contacts: drei verschiedene Punkte erwartet, die nicht auf einer Geraden liegen, "
+                                   "erhalten: Punkte auf einer Geraden oder zusammenfallende Punkte "
+                                   "(2*area/longest_edge^2 = 0, benötigt > 1e-06)"));
+
+        QVERIFY(Language::instance().choose(QStringLiteral("en")));
+        QCOMPARE(doc.graspError(), QStringLiteral("contacts: expected three non-collinear, distinct points, got collinear "
+                                                  "or coincident ones (2*area/longest_edge^2 = 0, needs > 1e-06)"));
+        QVERIFY(!doc.loadScene(badPath, &error));
+        QCOMPARE(error, QStringLiteral("friction.mu0: expected a positive number, got -1"));
     }
 };
 

@@ -103,7 +103,7 @@ private slots:
         const auto r = loadMesh(p, Units::Auto);
         QCOMPARE(int(r.mesh->triangles.size()), triangles);
         QString all;
-        for (const auto& w : r.warnings) all += QString::fromStdString(w) + "\n";
+        for (const auto& w : r.warnings) all += QString::fromStdString(w.english()) + "\n";
         qInfo("%s", qPrintable(all));
         QVERIFY2(all.contains(warning), qPrintable(all));
         for (const auto& v : r.mesh->vertices) QVERIFY(v.allFinite());

@@ -92,7 +92,7 @@ private slots:
         const MassProperties p = computeMassProperties(meshOf(s));
         QVERIFY(!p.watertight);
         QVERIFY(!p.warnings.empty());
-        QVERIFY(QString::fromStdString(p.warnings.front()).contains("not closed"));
+        QVERIFY(QString::fromStdString(p.warnings.front().english()).contains("not closed"));
     }
 
     void weightWrenchFollowsTheConvention() {

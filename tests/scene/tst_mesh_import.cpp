@@ -34,7 +34,7 @@ private slots:
         QCOMPARE(r.mesh->triangles.size(), s.t.size());
         QCOMPARE(r.mesh->vertices.size(), s.v.size());
         QVERIFY2(r.mesh->watertight, path.c_str());
-        QVERIFY2(r.warnings.empty(), r.warnings.empty() ? "" : r.warnings.front().c_str());
+        QVERIFY2(r.warnings.empty(), r.warnings.empty() ? "" : r.warnings.front().english().c_str());
         const MassProperties p = computeMassProperties(*r.mesh);
         const double prism = 0.5 * 64 * 0.035 * 0.035 * std::sin(2 * M_PI / 64) * 0.12;
         // Files store float32 (relative 6e-8) or 9 digits: volume (cubic) and

@@ -152,7 +152,7 @@ private slots:
         spec.contacts = contacts;
         spec.friction = {0.8, 0.9};
         const trigrasp::grasp::GraspTracker tracker(spec);
-        QVERIFY2(tracker.initial().feasible, tracker.initial().reason.c_str());
+        QVERIFY2(tracker.initial().feasible, tracker.initial().reason.english().c_str());
     }
 };
 

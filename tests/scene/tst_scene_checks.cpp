@@ -29,9 +29,9 @@ Scene boxScene() {
     return s;
 }
 
-QStringList toList(const std::vector<std::string>& w) {
+QStringList toList(const std::vector<trigrasp::Text>& w) {
     QStringList l;
-    for (const auto& s : w) l << QString::fromStdString(s);
+    for (const auto& s : w) l << QString::fromStdString(s.english());
     return l;
 }
 

@@ -232,7 +232,7 @@ private slots:
         const auto loaded = loadSceneMesh(s, path);
         QVERIFY(loaded.mesh->watertight);
         const auto contactWarnings = checkContacts(s, BulletMesh(loaded.mesh));  // contacts on the surface, normals in
-        QVERIFY2(contactWarnings.empty(), contactWarnings.empty() ? "" : contactWarnings.front().c_str());
+        QVERIFY2(contactWarnings.empty(), contactWarnings.empty() ? "" : contactWarnings.front().english().c_str());
         const MassProperties props = computeMassProperties(*loaded.mesh);
         trigrasp::grasp::GraspSpec spec;
         spec.contacts = s.contacts;
@@ -240,7 +240,7 @@ private slots:
         spec.maxForceNewton = std::array<double, 3>{*s.fingers[0].maxForceNewton, *s.fingers[1].maxForceNewton,
                                                     *s.fingers[2].maxForceNewton};
         const trigrasp::grasp::GraspTracker tracker(spec);
-        QVERIFY2(tracker.initial().feasible, tracker.initial().reason.c_str());
+        QVERIFY2(tracker.initial().feasible, tracker.initial().reason.english().c_str());
         // Holding the object against its weight at the initial grasp (object frame = world at identity pose).
         trigrasp::grasp::ForceSolution sol;
         trigrasp::grasp::Triple tips;

@@ -1,5 +1,7 @@
 #include "document/GraspDocument.h"
 
+#include "document/CoreText.h"
+
 #include "scene/BulletMesh.h"
 #include "scene/MeshLoader.h"
 #include "scene/SceneChecks.h"
@@ -30,16 +32,6 @@ QMatrix4x4 toQt(const Eigen::Isometry3d& p) {
 GraspDocument::GraspDocument(QObject* parent) : QObject(parent) {}
 GraspDocument::~GraspDocument() = default;
 
-namespace {
-
-QStringList toQt(const std::vector<std::string>& lines) {
-    QStringList out;
-    for (const std::string& l : lines) out << QString::fromStdString(l);
-    return out;
-}
-
-}  // namespace
-
 bool GraspDocument::loadScene(const QString& path, QString* error, QStringList* warnings) {
     try {
         const scene::Scene s = scene::loadScene(path.toStdString());
@@ -48,7 +40,7 @@ bool GraspDocument::loadScene(const QString& path, QString* error, QStringList* 
         if (warnings) *warnings = toQt(scene::meshWarnings(loaded, massProperties_)) + contactWarnings();
         return true;
     } catch (const std::exception& e) {
-        if (error) *error = QString::fromStdString(e.what());
+        if (error) *error = errorText(e);
         return false;
     }
 }
@@ -63,7 +55,7 @@ bool GraspDocument::loadMesh(const QString& path, QString* error, QStringList* w
         }
         return true;
     } catch (const std::exception& e) {
-        if (error) *error = QString::fromStdString(e.what());
+        if (error) *error = errorText(e);
         return false;
     }
 }
@@ -155,21 +147,25 @@ grasp::Triple GraspDocument::tipsNow() const {
 
 void GraspDocument::rebuildTracker() {
     tracker_.reset();
-    graspError_.clear();
+    graspProblem_ = Text();
     if (placed_ == 3) {
         const grasp::GraspSpec spec = scene::graspSpec(scene_);
         try {
             tracker_ = std::make_unique<grasp::GraspTracker>(spec);
-            if (!tracker_->initial().feasible)
-                graspError_ = QString::fromStdString(tracker_->initial().reason);
+            if (!tracker_->initial().feasible) graspProblem_ = tracker_->initial().reason;
+        } catch (const grasp::InputError& e) {
+            graspProblem_ = e.text();
         } catch (const std::exception& e) {
-            graspError_ = QString::fromStdString(e.what());
+            graspProblem_ = Text(std::string(e.what()));
         }
-    } else {
-        graspError_ = tr("Place %n more contact(s) on the object", nullptr, 3 - placed_);
     }
     emit graspRebuilt();
     recompute();
+}
+
+QString GraspDocument::graspError() const {
+    if (placed_ < 3) return tr("Place %n more contact(s) on the object", nullptr, 3 - placed_);
+    return toQt(graspProblem_);
 }
 
 GraspDocument::Batch::Batch(GraspDocument& doc) : doc_(doc) { ++doc_.batch_; }
@@ -259,7 +255,7 @@ bool GraspDocument::autoPlaceContacts(QString* error) {
         rebuildTracker();
         return true;
     } catch (const std::exception& e) {
-        if (error) *error = QString::fromStdString(e.what());
+        if (error) *error = errorText(e);
         return false;
     }
 }
@@ -393,8 +389,8 @@ QString GraspDocument::collisionText(const scene::CollisionPair& c) {
 
 QString GraspDocument::bannerText() const {
     if (!tracker_ || !tracker_->initial().feasible) {
-        if (!tracker_ && placed_ == 3) return tr("Invalid grasp: %1").arg(graspError_);
-        if (!tracker_) return graspError_;
+        if (!tracker_ && placed_ == 3) return tr("Invalid grasp: %1").arg(graspError());
+        if (!tracker_) return graspError();
         return tr("No feasible initial grasp: no internal force lies inside all three grasp cones "
                   "(worst at finger %1)").arg(tracker_->initial().worstContact);
     }

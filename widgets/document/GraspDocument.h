@@ -69,7 +69,7 @@ public:
     /// The tracker for the current contacts and friction, or null when the
     /// contacts are incomplete or invalid (graspError() says why).
     const grasp::GraspTracker* tracker() const { return tracker_.get(); }
-    const QString& graspError() const { return graspError_; }
+    QString graspError() const;
     const grasp::ForceSolution& solution() const { return solution_; }
     bool hasSolution() const { return tracker_ != nullptr && tracker_->initial().feasible; }
 
@@ -148,7 +148,7 @@ private:
     std::unique_ptr<scene::CollisionWorld> collisionWorld_;
     const std::vector<scene::CollisionPair>* collisions_ = &noCollisions_;
     std::vector<scene::CollisionPair> noCollisions_;
-    QString graspError_;
+    Text graspProblem_;  ///< why there is no feasible initial grasp with three contacts
     grasp::ForceSolution solution_;
     Eigen::Isometry3d worldFromObject_ = Eigen::Isometry3d::Identity();
     int placed_ = 3;

@@ -1,5 +1,7 @@
 #include "panels/ComparisonsView.h"
 
+#include "document/CoreText.h"
+
 #include "document/GraspDocument.h"
 #include "grasp/FullOptimum.h"
 #include "grasp/OpCount.h"
@@ -72,7 +74,7 @@ void ComparisonsView::fillOperationCounts() {
                    {QString::fromStdString(rows[i].stage), counts(rows[i].project),
                     rows[i].paper ? counts(*rows[i].paper) : tr("\u2014")});
     } catch (const std::exception& e) {
-        setRow(operations_, 0, {tr("unavailable"), QString::fromStdString(e.what()), QString()});
+        setRow(operations_, 0, {tr("unavailable"), errorText(e), QString()});
     }
 }
 
