@@ -8,6 +8,7 @@ add_library(trigrasp_viewport STATIC
   viewport/OffscreenView.h viewport/OffscreenView.cpp
   viewport/Viewport.h viewport/Viewport.cpp
   document/CoreText.h document/CoreText.cpp
+  document/NumberText.h document/NumberText.cpp
   document/GraspDocument.h document/GraspDocument.cpp
   document/ViewportBinding.h document/ViewportBinding.cpp
 )

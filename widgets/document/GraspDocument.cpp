@@ -1,6 +1,7 @@
 #include "document/GraspDocument.h"
 
 #include "document/CoreText.h"
+#include "document/NumberText.h"
 
 #include "scene/BulletMesh.h"
 #include "scene/MeshLoader.h"
@@ -14,6 +15,7 @@
 #include <QPainter>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 
 namespace trigrasp::widgets {
 namespace {
@@ -341,7 +343,7 @@ void GraspDocument::refreshView() {
             const double ratio = solution_.marginsDegree[i] / std::max(half, 1e-9);
             f.marginRatio = float(std::clamp(ratio > -1e-9 ? std::max(ratio, 0.0) : ratio, -1.0, 1.0));
         } else {
-            f.marginRatio = 1.0f;
+            f.marginRatio = std::numeric_limits<float>::quiet_NaN();  // no forces: no margin to colour
         }
     }
     v.objectColliding = v.tableColliding = false;
@@ -409,10 +411,8 @@ QString GraspDocument::bannerText() const {
             return tr("Forces or distances too large or too small to compute with");
         case grasp::StepFailure::OverForceLimit: {
             const auto& lim = scene_.fingers[std::max(s.failingFinger, 1) - 1].maxForceNewton;
-            return tr("Finger %1 needs %2 N, its limit is %3 N")
-                .arg(s.failingFinger)
-                .arg(loc.toString(s.failingForceNewton, 'f', 1))
-                .arg(loc.toString(lim.value_or(0.0), 'f', 1));
+            const auto [needs, limit] = distinctNumbers(s.failingForceNewton, lim.value_or(0.0), 1);
+            return tr("Finger %1 needs %2 N, its limit is %3 N").arg(s.failingFinger).arg(needs, limit);
         }
     }
     return {};

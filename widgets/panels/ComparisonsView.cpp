@@ -25,6 +25,25 @@ void setRow(QTableWidget* t, int row, const QStringList& cells) {
 
 QString counts(const grasp::OpCounts& c) { return QStringLiteral("%1 / %2").arg(c.mul).arg(c.add); }
 
+/// The mean time of one CALL in microseconds: after a first call, calls are
+/// repeated, doubling their count, until they take 2 ms in all; RUNS gets
+/// the count timed.
+template <class Call>
+double meanMicroseconds(Call&& call, int& runs) {
+    constexpr qint64 kBudgetNs = 2'000'000;
+    call();
+    QElapsedTimer clock;
+    for (int n = 1;; n *= 2) {
+        clock.start();
+        for (int i = 0; i < n; ++i) call();
+        const qint64 ns = clock.nsecsElapsed();
+        if (ns >= kBudgetNs || n >= (1 << 24)) {
+            runs = n;
+            return ns / 1e3 / n;
+        }
+    }
+}
+
 }  // namespace
 
 ComparisonsView::ComparisonsView(QWidget* parent)
@@ -116,23 +135,28 @@ void ComparisonsView::compute() {
     setRow(variants_, row++, {tr("k (N)"), formatNumber(s.k), formatNumber(literal.k),
                               std::abs(literal.k - s.k) > 1e-9 * std::max(1.0, s.k) ? tr("differ") : tr("agree")});
 
-    QElapsedTimer clock;
-    clock.start();
+    // One cold call measures the cache, not the method: each is repeated,
+    // doubling the count, until the runs take 2 ms in all, and the mean shown.
     grasp::ForceSolution again;
-    doc->tracker()->update(tips, w, again);
-    const double closedUs = clock.nsecsElapsed() / 1e3;
-    clock.restart();
-    const grasp::FullOptimumResult opt =
-        grasp::fullOptimum(tips, s.manipulationForce, s.normals, mu, s.k * doc->tracker()->initial().lambda);
-    const double optimumUs = clock.nsecsElapsed() / 1e3;
+    int closedRuns = 0, optimumRuns = 0;
+    const double closedUs = meanMicroseconds([&] { doc->tracker()->update(tips, w, again); }, closedRuns);
+    grasp::FullOptimumResult opt;
+    const double optimumUs = meanMicroseconds(
+        [&] {
+            opt = grasp::fullOptimum(tips, s.manipulationForce, s.normals, mu, s.k * doc->tracker()->initial().lambda);
+        },
+        optimumRuns);
     //: squeeze: the magnitude of the internal force |N lambda|, newtons
     setRow(variants_, row++, {tr("squeeze |N\u03bb| (N), closed form vs full optimum"),
                               formatNumber(opt.startInternalNorm),
                               opt.converged ? formatNumber(opt.internalNorm) : tr("not converged"),
                               formatNumber(opt.startInternalNorm - opt.internalNorm)});
-    //: time of one step in microseconds
-    setRow(variants_, row++, {tr("time (\u00b5s), one full step vs the optimum"), formatNumber(closedUs, 1),
-                              formatNumber(optimumUs, 1), tr("\u00d7%1").arg(formatNumber(optimumUs / std::max(closedUs, 1e-3), 1))});
+    //: mean time of one call in microseconds, measured now; %1 and %2 are how many calls were timed
+    setRow(variants_, row++, {tr("time (\u00b5s), one full step vs the optimum (mean of %1 and %2 calls)")
+                                  .arg(closedRuns)
+                                  .arg(optimumRuns),
+                              formatNumber(closedUs, 3), formatNumber(optimumUs, 1),
+                              tr("\u00d7%1").arg(formatNumber(optimumUs / std::max(closedUs, 1e-6), 0))});
 }
 
 }  // namespace trigrasp::widgets

@@ -14,7 +14,7 @@ QString perFinger(const QString& name, const grasp::Triple& t, const char* unit 
     QStringList parts;
     for (int j = 0; j < 3; ++j)
         parts << QStringLiteral("%1%2 = %3").arg(name).arg(j + 1).arg(formatVector(t[j], decimals)) +
-                     (unit ? QStringLiteral(" ") + QLatin1String(unit) : QString());
+                     (unit ? QStringLiteral(" ") + QString::fromUtf8(unit) : QString());
     return parts.join(QStringLiteral(",  "));
 }
 
@@ -22,7 +22,7 @@ QString perFinger(const QString& name, const std::array<double, 3>& a, const cha
     QStringList parts;
     for (int j = 0; j < 3; ++j)
         parts << QStringLiteral("%1%2 = %3").arg(name).arg(j + 1).arg(formatNumber(a[j], decimals)) +
-                     (unit ? QStringLiteral(" ") + QLatin1String(unit) : QString());
+                     (unit ? QStringLiteral(" ") + QString::fromUtf8(unit) : QString());
     return parts.join(QStringLiteral(",  "));
 }
 
@@ -66,9 +66,15 @@ static PipelineStep initialStep(const PipelineState& st) {
             {tr("\u03bc\u2080 = %1, sf = %2, grasp cone sf\u00b2\u03bc\u2080 = %3")
                  .arg(formatNumber(f.mu0), formatNumber(f.safetyFactor),
                       formatNumber(f.safetyFactor * f.safetyFactor * f.mu0))},
-            {tr("\u03bb = %1").arg(formatVector(g.lambda, 5)), perFinger(QStringLiteral("fg"), g.graspForce),
-             tr("objective (eq 8) = %1").arg(formatNumber(g.objective, 6)),
-             tr("largest smallest grasp-cone margin = %1").arg(formatNumber(g.maxMargin, 5))},
+            // No feasible grasp has no grasping force: zeros would read as a perfect optimum.
+            g.feasible ? QStringList{tr("\u03bb = %1").arg(formatVector(g.lambda, 5)),
+                                     perFinger(QStringLiteral("fg"), g.graspForce),
+                                     tr("objective (eq 8) = %1").arg(formatNumber(g.objective, 6)),
+                                     tr("largest smallest grasp-cone margin = %1").arg(formatNumber(g.maxMargin, 5))}
+                       : QStringList{tr("no feasible initial grasp: no internal force lies inside all three grasp "
+                                        "cones (worst at finger %1)").arg(g.worstContact),
+                                     tr("largest smallest grasp-cone margin = %1 (not positive)")
+                                         .arg(formatNumber(g.maxMargin, 5))},
             only(&ViewOptions::cones, &ViewOptions::internalForces)};
 }
 

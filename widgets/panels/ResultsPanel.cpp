@@ -1,5 +1,7 @@
 #include "panels/ResultsPanel.h"
 
+#include "document/NumberText.h"
+
 #include "document/GraspDocument.h"
 #include "panels/Format.h"
 
@@ -203,10 +205,9 @@ QString ResultsPanel::failureText(const grasp::ForceSolution& s, const scene::Sc
             return tr("the forces or distances are too large or too small to compute with");
         case grasp::StepFailure::OverForceLimit: {
             const int j = std::clamp(s.failingFinger, 1, 3) - 1;
-            return tr("finger %1 needs %2 N, its limit is %3 N")
-                .arg(s.failingFinger)
-                .arg(formatNumber(s.failingForceNewton, 1))
-                .arg(formatNumber(scene.fingers[j].maxForceNewton.value_or(0.0), 1));
+            const auto [needs, limit] =
+                distinctNumbers(s.failingForceNewton, scene.fingers[j].maxForceNewton.value_or(0.0), 1);
+            return tr("finger %1 needs %2 N, its limit is %3 N").arg(s.failingFinger).arg(needs, limit);
         }
     }
     return {};

@@ -95,6 +95,7 @@ QMatrix4x4 alongAxis(const QVector3D& origin, const QVector3D& dir, float length
 // finger by design (still inside the friction cone), green with room to
 // spare, red outside the safety cone. Red at the optimum read as slipping.
 QVector4D marginColor(float ratio, float alpha) {
+    if (std::isnan(ratio)) return {0.55f, 0.57f, 0.6f, alpha};  // no solution: neither room nor lack of it
     if (ratio < 0) return {0.9f, 0.15f, 0.12f, alpha};
     const float t = std::min(ratio, 1.0f);
     return {0.95f * (1 - t) + 0.15f * t, 0.62f * (1 - t) + 0.75f * t, 0.1f * (1 - t) + 0.15f * t, alpha};

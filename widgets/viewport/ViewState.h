@@ -8,6 +8,7 @@
 #include <QImage>
 #include <QMatrix4x4>
 #include <QVector3D>
+#include <limits>
 #include <QVector4D>
 #include <array>
 
@@ -21,8 +22,8 @@ struct FingerItem {
     float capsuleLength = 0.08f;
     bool colliding = false;
     /// Margin over the safety cone's half-angle: < 0 outside it (red), 0 on its
-    /// surface (amber) .. 1 comfortable (green).
-    float marginRatio = 1.0f;
+    /// surface (amber) .. 1 comfortable (green); NaN without a solution (grey).
+    float marginRatio = std::numeric_limits<float>::quiet_NaN();
     bool hasForces = false;
     QVector3D manipulation, internal, final;  ///< newtons, world frame
     bool critical = false;
