@@ -86,8 +86,15 @@ void HandModel::onCommand(const Command& c, std::uint64_t nowUs) {
     }
     overForce_ = false;
     targets_ = c.tipsM;
-    targets_[0] += config_.tipOffsetM;
+    if (config_.tipOffsetM != 0.0f) {
+        if (!blockSet_) {
+            blockX_ = c.tipsM[0] + config_.tipOffsetM;
+            blockSet_ = true;
+        }
+        targets_[0] = config_.tipOffsetM > 0.0f ? std::max(targets_[0], blockX_) : std::min(targets_[0], blockX_);
+    }
     const bool feasible = (c.flags & kFlagFeasible) != 0;
+    if (feasible) ++stats_.forceCommands;
     forces_ = feasible ? c.forcesN : Floats9{};
     if (feasible && !grasping_) {
         grasping_ = true;
@@ -142,6 +149,7 @@ void HandModel::tick(std::uint64_t nowUs) {
     Telemetry t;
     t.tUs = static_cast<std::uint32_t>(nowUs);
     t.tipsM = tips_;
+    if (config_.tipJitterM != 0.0f) t.tipsM[0] += (stats_.telemetrySent % 2 ? 0.5f : -0.5f) * config_.tipJitterM;
     if (tipSensorFault_) t.tipsM[0] = std::numeric_limits<float>::quiet_NaN();
     t.forcesN = forces_;
     t.status = status();

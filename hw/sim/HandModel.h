@@ -29,13 +29,25 @@ struct HandConfig {
     std::string name = "trigrasp-handsim";
     std::uint8_t protocolVersion = kProtocolVersion;  ///< what HELLO_ACK claims (tests of an incompatible hand)
     std::uint8_t fingers = 3;                         ///< what HELLO_ACK claims
-    float tipOffsetM = 0.0f;   ///< finger 1 settles this far off its target along x (blocked by the object)
+    /// Finger 1 is stopped by the object this far short of the first target
+    /// it is ever sent, along x: it cannot cross the plane x = that target's
+    /// x + tipOffsetM from the side it comes from (+x when positive, -x when
+    /// negative), whatever it is sent later, after a new HELLO too (the object
+    /// stays where it is); targets on its own side of the plane it reaches as
+    /// usual. So it holds still when sent where it is (the host following the
+    /// hand), as a blocked finger does.
+    float tipOffsetM = 0.0f;
+    /// A noisy position sensor: TELEMETRY reports finger 1's x alternately
+    /// tipJitterM / 2 above and below where it is (a jump of tipJitterM
+    /// between two frames); the finger itself does not move.
+    float tipJitterM = 0.0f;
     Floats9 restTipsM{0.06f, 0.0f, 0.05f, -0.03f, 0.052f, 0.05f, -0.03f, -0.052f, 0.05f};
 };
 
 struct HandStats {
     std::uint64_t hellos = 0;
     std::uint64_t commands = 0;
+    std::uint64_t forceCommands = 0;  ///< COMMANDs with flags bit0 the hand accepted and applies
     std::uint64_t refused = 0;      ///< over max force
     std::uint64_t lost = 0;         ///< seq gaps of the host's frames
     std::uint64_t watchdogTrips = 0;
@@ -83,6 +95,8 @@ private:
     bool overForce_ = false;
     bool grasping_ = false;
     bool tipSensorFault_ = false;
+    bool blockSet_ = false;  ///< finger 1's blocking plane is set (by the first COMMAND)
+    float blockX_ = 0.0f;    ///< x of that plane
     std::uint64_t lastValidUs_ = 0;
     std::uint64_t lastTickUs_ = 0;
     std::uint64_t nextTelemetryUs_ = 0;

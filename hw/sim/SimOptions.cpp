@@ -16,7 +16,7 @@ bool number(const std::string& s, double lo, double hi, double& out) {
 const char* simUsage() {
     return "Usage: trigrasp-handsim [--pty [--link PATH] | --port PATH [--baud B]]\n"
            "       [--max-force N] [--motion none|lift|sway|turn] [--motion-period S]\n"
-           "       [--protocol-version V] [--fingers N] [--tip-offset-mm MM]\n"
+           "       [--protocol-version V] [--fingers N] [--tip-offset-mm MM] [--tip-jitter-mm MM]\n"
            "       [--telemetry-hz HZ] [--drop P] [--corrupt P] [--stall-ms MS [--stall-at S]]\n"
            "       [--mute-ms MS [--mute-at S]] [--disconnect-after S [--reappear-ms MS]]\n"
            "       [--noread-ms MS [--noread-at S]] [--nan-tip-at S] [--quit-after S] [--seed N]\n"
@@ -26,6 +26,9 @@ const char* simUsage() {
            "--mute-ms: sends nothing but still obeys the host (hand-to-host traffic lost).\n"
            "--noread-ms: reads nothing (the host's output backs up), keeps sending TELEMETRY and\n"
            "holding its command, its watchdog paused.\n"
+           "--tip-offset-mm: finger 1 is blocked by the object MM short of the first target it is sent,\n"
+           "along x (from +x when positive): it never passes that plane, whatever it is sent later.\n"
+           "--tip-jitter-mm: TELEMETRY reports finger 1's x alternately MM/2 above and below (noise).\n"
            "--nan-tip-at: from then on TELEMETRY reports finger 1's x as NaN (a failed sensor).\n"
            "Times of --stall-at, --mute-at, --noread-at, --nan-tip-at and --disconnect-after count\n"
            "from the first HELLO.\n";
@@ -40,7 +43,8 @@ std::optional<SimOptions> parseSimOptions(int argc, char** argv, std::string& er
     };
     double maxForce = o.hand.maxForceN, hz = o.hand.telemetryHz, baud = o.baud, seed = o.seed;
     double period = o.hand.motion.periodS;
-    double version = o.hand.protocolVersion, fingers = o.hand.fingers, tipOffsetMm = 0.0;
+    double version = o.hand.protocolVersion, fingers = o.hand.fingers, tipOffsetMm = 0.0,
+           tipJitterMm = 0.0;
     const Num nums[] = {
         {"--max-force", 0.0, 1e6, &maxForce}, {"--telemetry-hz", 1.0, 5000.0, &hz},
         {"--baud", 50.0, 4e6, &baud},         {"--drop", 0.0, 1.0, &o.dropP},
@@ -51,6 +55,7 @@ std::optional<SimOptions> parseSimOptions(int argc, char** argv, std::string& er
         {"--seed", 0.0, 4e9, &seed},          {"--motion-period", 0.1, 3600.0, &period},
         {"--protocol-version", 0.0, 255.0, &version}, {"--fingers", 0.0, 255.0, &fingers},
         {"--tip-offset-mm", -100.0, 100.0, &tipOffsetMm}, {"--nan-tip-at", 0.0, 3600.0, &o.nanTipAtS},
+        {"--tip-jitter-mm", 0.0, 100.0, &tipJitterMm},
         {"--noread-ms", 0.0, 60000.0, &o.noReadMs}, {"--noread-at", 0.0, 3600.0, &o.noReadAtS},
     };
     for (int i = 1; i < argc; ++i) {
@@ -108,6 +113,7 @@ std::optional<SimOptions> parseSimOptions(int argc, char** argv, std::string& er
     o.hand.protocolVersion = static_cast<std::uint8_t>(version);
     o.hand.fingers = static_cast<std::uint8_t>(fingers);
     o.hand.tipOffsetM = static_cast<float>(tipOffsetMm * 1e-3);
+    o.hand.tipJitterM = static_cast<float>(tipJitterMm * 1e-3);
     o.baud = static_cast<int>(baud);
     o.seed = static_cast<unsigned>(seed);
     return o;

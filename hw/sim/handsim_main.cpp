@@ -73,10 +73,11 @@ bool openLine(const SimOptions& o, SimPort& port) {
 void printStats(const HandModel& hand, const FrameDecoder& dec, const LineSink& sink) {
     const HandStats& s = hand.stats();
     std::fprintf(stderr,
-                 "trigrasp-handsim: hellos=%llu commands=%llu lost=%llu refused=%llu watchdog=%llu "
+                 "trigrasp-handsim: hellos=%llu commands=%llu forces=%llu lost=%llu refused=%llu watchdog=%llu "
                  "estops=%llu telemetry=%llu bad_frames=%llu crc_errors=%llu dropped=%llu corrupted=%llu "
                  "late=%llu median_gap_ms=%llu p90_gap_ms=%llu max_gap_ms=%llu write_failures=%llu\n",
-                 (unsigned long long)s.hellos, (unsigned long long)s.commands, (unsigned long long)s.lost,
+                 (unsigned long long)s.hellos, (unsigned long long)s.commands,
+                 (unsigned long long)s.forceCommands, (unsigned long long)s.lost,
                  (unsigned long long)s.refused, (unsigned long long)s.watchdogTrips,
                  (unsigned long long)s.estops, (unsigned long long)s.telemetrySent,
                  (unsigned long long)dec.stats().badFrames(), (unsigned long long)dec.stats().badCrc,

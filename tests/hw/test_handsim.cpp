@@ -4,6 +4,8 @@
 #include "SimProcess.h"
 
 #include <QTest>
+#include <cmath>
+#include <vector>
 
 using namespace trigrasp::hw;
 
@@ -95,6 +97,68 @@ private slots:
         const auto counters = sim.stop();
         QCOMPARE(counters.value("refused"), 1);
         QCOMPARE(counters.value("lost"), 0);
+    }
+
+    void blockedFingerHoldsWhereItIsSent() {
+        SimProcess sim;
+        RawClient c(sim.start({"--pty", "--tip-offset-mm", "1.5"}));
+        QVERIFY(handshake(c));
+        const Floats9 targets{0.03f, 0.0f, 0.05f, -0.015f, 0.025f, 0.05f, -0.015f, -0.025f, 0.05f};
+        Telemetry last;
+        auto sendFor = [&](const Floats9& tips, const Floats9& forces, bool feasible, int times) {
+            for (int i = 0; i < times; ++i) {
+                c.send(makeCommand(commandAt(tips, forces, feasible)));
+                c.readUntil([&](const Message& m) {
+                    if (m.type == MsgType::Telemetry) last = std::get<Telemetry>(m.body);
+                    return false;
+                }, 10);
+            }
+        };
+        // From rest (x = 60 mm) finger 1 stops 1.5 mm short of its first target; the others reach theirs.
+        sendFor(targets, {}, false, 30);
+        const float blockedX = targets[0] + 0.0015f;
+        QCOMPARE(last.tipsM[0], blockedX);
+        for (int i = 1; i < 9; ++i) QCOMPARE(last.tipsM[i], targets[i]);
+        // Sent where it is, with forces (the host following the hand): it stays.
+        // (An offset added to every target would move it 1.5 mm per COMMAND.)
+        const Floats9 measured = last.tipsM;
+        const Floats9 forces{-0.5f, 0, 0, 0.25f, -0.43f, 0, 0.25f, 0.43f, 0};
+        sendFor(measured, forces, true, 20);
+        QCOMPARE(last.tipsM[0], blockedX);
+        QCOMPARE(last.forcesN[0], forces[0]);
+        // Sent further into the object, it stays at the object; sent back out, it goes.
+        Floats9 deeper = measured, out = measured;
+        deeper[0] = targets[0] - 0.002f;
+        out[0] = blockedX + 0.003f;
+        sendFor(deeper, {}, false, 10);
+        QCOMPARE(last.tipsM[0], blockedX);
+        sendFor(out, {}, false, 10);
+        QCOMPARE(last.tipsM[0], out[0]);
+        // The object stays where it is across a new HELLO: sent deeper first, it stops there again.
+        QVERIFY(handshake(c));
+        sendFor(deeper, {}, false, 10);
+        QCOMPARE(last.tipsM[0], blockedX);
+        const auto counters = sim.stop();
+        QCOMPARE(counters.value("forces"), 20);  // the COMMANDs with flags bit0, no others
+        QCOMPARE(counters.value("commands"), 80);
+    }
+
+    void jitterIsInTheReadingOnly() {
+        SimProcess sim;
+        RawClient c(sim.start({"--pty", "--tip-jitter-mm", "0.2"}));
+        QVERIFY(handshake(c));
+        std::vector<float> x;
+        c.heartbeatFor(100, 20, [&](const Message& m) {
+            if (m.type == MsgType::Telemetry) x.push_back(std::get<Telemetry>(m.body).tipsM[0]);
+        });
+        QVERIFY(x.size() >= 10);  // 200 Hz for 100 ms
+        // Finger 1 rests at 60 mm; its reading alternates 0.1 mm above and below. Float
+        // spacing at 60 mm is 3.7e-9 m: two roundings stay below 2e-8 m.
+        for (std::size_t i = 1; i < x.size(); ++i) {
+            QVERIFY2(std::abs(std::abs(x[i] - x[i - 1]) - 0.0002f) < 2e-8f, qPrintable(QString::number(x[i] - x[i - 1])));
+            QVERIFY(std::abs((x[i] + x[i - 1]) / 2 - 0.06f) < 2e-8f);
+        }
+        sim.stop();
     }
 
     void stallQueuesWhatTheHostSends() {
