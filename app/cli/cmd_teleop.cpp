@@ -27,7 +27,7 @@ const char* kUsage =
     "                           [--log FILE.csv] [--mode follow|drive] [--approach-timeout S]\n"
     "Streams the scene's grasp forces to a hand over a serial line (docs/protocol.md).\n"
     "--rate is lowered to what the baud rate carries (84-byte frames, 10 bits per byte).\n"
-    "--approach-timeout (default 5): seconds the fingers have to reach the grasp.\n"
+    "--approach-timeout (default 5): seconds the fingers have to reach the grasp and come to rest.\n"
     "--duration 0 (the default) runs until SIGINT; SIGINT, SIGTERM and SIGHUP send ESTOP,\n"
     "complete the log and exit with 128 + the signal's number (130, 143, 129).\n"
     "Exit 0 after a run that commanded forces; 1 when none was sent, no hand answered, the hand\n"

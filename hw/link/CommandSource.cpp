@@ -19,6 +19,10 @@ QString CommandSource::explain(const Verdict& v) const {
     case Withheld::NonFinite:
         return QCoreApplication::translate("trigrasp::hw::CommandSource",
                                            "the force solution is not finite");
+    case Withheld::Settling:
+        //: After the approach the fingers get no force until no fingertip moves any more.
+        return QCoreApplication::translate("trigrasp::hw::CommandSource",
+                                           "waiting for the fingertips to settle");
     }
     return {};
 }

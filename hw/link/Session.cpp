@@ -26,6 +26,8 @@ QString Session::stateName(SessionState s) {
     case SessionState::Connecting: return tr("connecting");
     //: Fingers moving to the planned grasp before any force is commanded.
     case SessionState::Approaching: return tr("approaching");
+    //: After the approach: the fingers hold the targets with zero force until they stop moving.
+    case SessionState::Settling: return tr("settling");
     case SessionState::Streaming: return tr("streaming");
     case SessionState::Holding: return tr("holding");
     //: The hand answered but speaks another protocol version, has another finger count or bad force limits.

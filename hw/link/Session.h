@@ -1,5 +1,5 @@
 // The host's protocol state machine over a SerialLink: HELLO and retries,
-// approach, streaming at a rate the baud carries, heartbeats, the host
+// approach, settling, streaming at a rate the baud carries, heartbeats, the host
 // watchdog, ESTOP, reconnecting after the hand or its port disappears.
 #pragma once
 
@@ -21,7 +21,18 @@ struct SessionConfig {
     int baud = 115200;
     int rateHz = 100;                   ///< requested; lowered to what the baud carries
     double approachToleranceM = 0.002;
-    int approachTimeoutMs = 5000;
+    /// After the approach, forces wait until no fingertip moved this far
+    /// between two consecutive TELEMETRY frames; the grasp is then taken
+    /// where the fingertips are. 0.05 mm: 1/25 of what a finger still on its
+    /// way moves (the simulator servos at 0.25 m/s: 1.25 mm per frame at
+    /// 200 Hz); above what a finger at rest reads (position sensing resolves
+    /// about 0.01 mm; binary32 steps are 4e-9 m at 5 cm); and 1/10 of the
+    /// tracker's slip tolerance (1 % of the longest grasp edge, 0.51 mm for
+    /// the 5 cm box), so a finger slowing down geometrically that moved under
+    /// 0.05 mm in its last frame has less than the slip tolerance left to go
+    /// unless it keeps over 90 % of its speed from frame to frame.
+    double settleToleranceM = 0.00005;
+    int approachTimeoutMs = 5000;       ///< for the approach and the settling after it
     int helloAttempts = 3;              ///< 500 ms apart, then "no hand answered"
     bool retryAfterNoHand = true;       ///< keep sending HELLO after "no hand answered" (else close)
     bool streamOnConnect = true;        ///< approach and stream after HELLO_ACK, else hold until stream()
@@ -31,6 +42,7 @@ enum class SessionState {
     Closed,
     Connecting,        ///< HELLO sent, waiting for HELLO_ACK
     Approaching,       ///< commanding targets with zero forces
+    Settling,          ///< approach done: still the targets with zero forces, until the fingertips rest
     Streaming,         ///< commanding forces while the solution is feasible
     Holding,           ///< connected, heartbeats only (not asked to stream, or the approach failed)
     Incompatible,      ///< the HELLO_ACK does not fit this host (version, fingers, max_force): never commands
@@ -75,14 +87,18 @@ public:
     void close();
 
     SessionState state() const { return state_; }
-    bool commanding() const { return state_ == SessionState::Approaching || state_ == SessionState::Streaming; }
+    bool commanding() const {
+        return state_ == SessionState::Approaching || state_ == SessionState::Settling ||
+               state_ == SessionState::Streaming;
+    }
     const LinkStats& stats() const;
     const HandInfo& hand() const { return hand_; }
     /// The last TELEMETRY with finite fingertips (and the status of the very last one).
     const Telemetry& lastTelemetry() const { return lastTelemetry_; }
     int rateHz() const { return rateHz_; }
     const SessionConfig& config() const { return config_; }
-    /// The reason the current solution is withheld (None while it is sent).
+    /// The reason the current solution is withheld (None while it is sent;
+    /// Settling while the fingertips come to rest after the approach).
     const Verdict& withheld() const { return withheld_; }
     /// Why the hand is Incompatible (empty otherwise).
     const QString& incompatibility() const { return incompatibility_; }
@@ -93,7 +109,7 @@ signals:
     void stateChanged(trigrasp::hw::SessionState s);
     void notice(trigrasp::hw::NoticeLevel level, const QString& text);
     void noHandAnswered();
-    /// The approach timed out; the session holds (heartbeats only).
+    /// The approach (or the settling after it) timed out; the session holds (heartbeats only).
     void approachFailed();
     void telemetryReceived(const trigrasp::hw::Telemetry& t, qint64 receivedUs);
     void commandSent(const trigrasp::hw::Command& c, qint64 sentUs);
@@ -108,6 +124,8 @@ private:
     void commandTick();
     void beginApproach(qint64 nowUs);
     void checkApproach(const Telemetry& t, qint64 nowUs);
+    void checkSettled(const Telemetry& t, qint64 nowUs);
+    void failApproach();
     void reportStatus(std::uint8_t status);
     void computeCommand(const Telemetry& t);
     bool commandDue(qint64 nowUs) const;
@@ -149,6 +167,10 @@ private:
     bool wantStream_ = true;
     double worstApproachM_ = 0.0;
     int worstApproachFinger_ = 0;
+    qint64 approachDoneUs_ = 0;
+    Floats9 previousTips_{};            ///< the fingertips of the previous TELEMETRY while settling
+    double worstSettleMoveM_ = 0.0;     ///< the largest fingertip move between the last two of them
+    int worstSettleMoveFinger_ = 0;
     int estopSeq_ = -1;
     /// A COMMAND went out and no ESTOP released it that the user asked for or
     /// the hand acknowledged: the hand may still apply it (spec: HELLO and

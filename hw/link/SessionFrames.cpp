@@ -71,12 +71,14 @@ void Session::onHelloAck(const HelloAck& a, qint64 nowUs) {
 }
 
 void Session::beginApproach(qint64 nowUs) {
+    source_.onApproach();  // every approach aims at the plan, whatever grasp was taken after the last one
     approachStartUs_ = nowUs;
     pending_ = Command{};
     pending_.tipsM = source_.approachTargets();
     pendingValid_ = true;
     nextCommandUs_ = nowUs;
     forcesAnnounced_ = forcesSinceApproach_ = false;
+    withheld_ = Verdict{};
     setState(SessionState::Approaching);
 }
 
@@ -118,6 +120,7 @@ void Session::onTelemetry(const Telemetry& t, qint64 nowUs) {
         say(NoticeLevel::Info, tr("TELEMETRY fingertip positions are finite again"));
     }
     lastTelemetry_ = t;
+    if (state_ == SessionState::Settling) checkSettled(t, nowUs);
     if (state_ == SessionState::Approaching) checkApproach(t, nowUs);
     if (state_ == SessionState::Streaming) {
         computeCommand(t);
@@ -145,26 +148,56 @@ void Session::refuseTelemetry(const Telemetry& t, int index) {
                                                      : (v > 0 ? QStringLiteral("+inf") : QStringLiteral("-inf"))));
 }
 
-void Session::checkApproach(const Telemetry& t, qint64 nowUs) {
-    (void)nowUs;
-    worstApproachM_ = 0.0;
-    worstApproachFinger_ = 0;
+namespace {
+
+/// The largest Euclidean distance of a fingertip in a to the same one in b, and its finger (1..3).
+double worstTipDistance(const Floats9& a, const Floats9& b, int& finger) {
+    double worst = 0.0;
+    finger = 0;
     for (int f = 0; f < 3; ++f) {
         double d2 = 0;
         for (int k = 0; k < 3; ++k) {
-            const double d = double(t.tipsM[3 * f + k]) - double(pending_.tipsM[3 * f + k]);
+            const double d = double(a[3 * f + k]) - double(b[3 * f + k]);
             d2 += d * d;
         }
         const double d = std::sqrt(d2);
-        if (!(d <= worstApproachM_)) {
-            worstApproachM_ = d;
-            worstApproachFinger_ = f + 1;
+        if (!(d <= worst)) {
+            worst = d;
+            finger = f + 1;
         }
     }
+    return worst;
+}
+
+}  // namespace
+
+void Session::checkApproach(const Telemetry& t, qint64 nowUs) {
+    worstApproachM_ = worstTipDistance(t.tipsM, pending_.tipsM, worstApproachFinger_);
     if (worstApproachM_ > config_.approachToleranceM || !std::isfinite(worstApproachM_)) return;
-    setState(SessionState::Streaming);
+    // Within the tolerance is not at rest: an unblocked finger still moves
+    // towards its target. The targets, with zero forces, go on until no
+    // fingertip moves any more (checkSettled).
+    approachDoneUs_ = nowUs;
+    previousTips_ = t.tipsM;
+    worstSettleMoveM_ = 0.0;
+    worstSettleMoveFinger_ = 0;
+    withheld_ = Verdict{Withheld::Settling};
+    setState(SessionState::Settling);
     say(NoticeLevel::Info, tr("approach done: every fingertip within %1 mm of its target")
                                .arg(config_.approachToleranceM * 1000.0));
+}
+
+void Session::checkSettled(const Telemetry& t, qint64 nowUs) {
+    worstSettleMoveM_ = worstTipDistance(t.tipsM, previousTips_, worstSettleMoveFinger_);
+    previousTips_ = t.tipsM;
+    worstApproachM_ = worstTipDistance(t.tipsM, pending_.tipsM, worstApproachFinger_);
+    if (!(worstSettleMoveM_ < config_.settleToleranceM) || !(worstApproachM_ <= config_.approachToleranceM)) return;
+    // Once per approach: the source may take its grasp here (and allocate).
+    const QString taken = source_.onSettled(t);
+    const qint64 ms = (nowUs - approachDoneUs_) / 1000;
+    say(NoticeLevel::Info, taken.isEmpty() ? tr("fingertips settled after %1 ms").arg(ms)
+                                           : tr("fingertips settled after %1 ms: %2").arg(QString::number(ms), taken));
+    setState(SessionState::Streaming);  // forces from this frame on; withheld_ stays Settling until computed
 }
 
 void Session::computeCommand(const Telemetry& t) {

@@ -1,5 +1,5 @@
 // Session: timing — HELLO retries, heartbeats, the host watchdog, the
-// approach timeout, reopening a lost port, and the COMMAND schedule.
+// approach (and settle) timeout, reopening a lost port, and the COMMAND schedule.
 #include "hw/codec/ForceLimit.h"
 #include "hw/link/Clock.h"
 #include "hw/link/Session.h"
@@ -55,6 +55,7 @@ void Session::serviceTick() {
         sendHello();
         return;
     case SessionState::Approaching:
+    case SessionState::Settling:
     case SessionState::Streaming:
     case SessionState::Holding:
         if (now - lastTelemetryUs_ >= kHostWatchdogMs * 1000) {
@@ -66,17 +67,10 @@ void Session::serviceTick() {
                            .arg((now - lastTelemetryUs_) / 1000));
             return;
         }
-        if (state_ == SessionState::Approaching && now - approachStartUs_ >= config_.approachTimeoutMs * 1000LL) {
-            pendingValid_ = false;
-            wantStream_ = false;
-            setState(SessionState::Holding);
-            say(NoticeLevel::Error, tr("approach failed: after %1 s finger %2 is still %3 mm from its target "
-                                       "(tolerance %4 mm); not commanding forces")
-                                        .arg(config_.approachTimeoutMs / 1000.0)
-                                        .arg(worstApproachFinger_)
-                                        .arg(worstApproachM_ * 1000.0, 0, 'f', 1)
-                                        .arg(config_.approachToleranceM * 1000.0));
-            emit approachFailed();
+        // The timeout covers the approach and the settling after it: no forces until both are done.
+        if ((state_ == SessionState::Approaching || state_ == SessionState::Settling) &&
+            now - approachStartUs_ >= config_.approachTimeoutMs * 1000LL) {
+            failApproach();
             return;
         }
         break;
@@ -86,6 +80,31 @@ void Session::serviceTick() {
     }
     if (link_.isOpen() && now - lastSentUs_ >= kHeartbeatMs * 1000 && sendFrame(makeHeartbeat()))
         ++stats_.heartbeatsSent;
+}
+
+void Session::failApproach() {
+    const bool settling = state_ == SessionState::Settling && worstApproachM_ <= config_.approachToleranceM;
+    pendingValid_ = false;
+    wantStream_ = false;
+    withheld_ = Verdict{};
+    setState(SessionState::Holding);
+    if (settling)
+        //: Settle tolerance: how far a fingertip may move between two TELEMETRY frames and count as at rest.
+        say(NoticeLevel::Error, tr("approach failed: after %1 s the fingertips have not settled: finger %2 still "
+                                   "moved %3 mm between two TELEMETRY frames (settle tolerance %4 mm); not "
+                                   "commanding forces")
+                                    .arg(config_.approachTimeoutMs / 1000.0)
+                                    .arg(worstSettleMoveFinger_)
+                                    .arg(worstSettleMoveM_ * 1000.0, 0, 'f', 2)
+                                    .arg(config_.settleToleranceM * 1000.0));
+    else
+        say(NoticeLevel::Error, tr("approach failed: after %1 s finger %2 is still %3 mm from its target "
+                                   "(tolerance %4 mm); not commanding forces")
+                                    .arg(config_.approachTimeoutMs / 1000.0)
+                                    .arg(worstApproachFinger_)
+                                    .arg(worstApproachM_ * 1000.0, 0, 'f', 1)
+                                    .arg(config_.approachToleranceM * 1000.0));
+    emit approachFailed();
 }
 
 bool Session::commandDue(qint64 nowUs) const { return nowUs >= nextCommandUs_ - periodUs_ / 4; }

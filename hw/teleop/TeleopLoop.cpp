@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace trigrasp::hw {
 
@@ -22,7 +23,7 @@ grasp::Triple toTriple(const Floats9& f) {
 }
 
 TeleopLoop::TeleopLoop(const grasp::GraspSpec& spec, const TeleopLoad& load)
-    : tracker_(spec), load_(load), drivenTips_(toFloats(tracker_.tipsInitial())) {
+    : planned_(spec), tracker_(planned_), load_(load), drivenTips_(toFloats(tracker_.tipsInitial())) {
     // Until the hand reports its limits, the scene's (or none: +inf).
     for (int j = 0; j < 3; ++j)
         maxForceN_[j] = spec.maxForceNewton ? static_cast<float>((*spec.maxForceNewton)[j])
@@ -30,15 +31,69 @@ TeleopLoop::TeleopLoop(const grasp::GraspSpec& spec, const TeleopLoad& load)
 }
 
 void TeleopLoop::setDrivenDisplacement(const Eigen::Isometry3d& driven) {
+    driven_ = driven;
+    updateDrivenTips();
+}
+
+void TeleopLoop::updateDrivenTips() {
     grasp::Triple moved;
-    for (int j = 0; j < 3; ++j) moved[j] = driven * tracker_.tipsInitial()[j];
+    for (int j = 0; j < 3; ++j) moved[j] = driven_ * tracker_.tipsInitial()[j];
     drivenTips_ = toFloats(moved);
 }
 
-Floats9 TeleopLoop::approachTargets() const { return toFloats(tracker_.tipsInitial()); }
+Floats9 TeleopLoop::approachTargets() const { return toFloats(planned_.tipsInitial()); }
 
 void TeleopLoop::onConnected(const std::array<float, 3>& handMaxForceN) {
     for (int j = 0; j < 3; ++j) maxForceN_[j] = std::min(maxForceN_[j], handMaxForceN[j]);
+}
+
+void TeleopLoop::onApproach() {
+    if (taken_) tracker_ = planned_;
+    taken_ = false;
+    usable_ = true;
+    unusableReason_.clear();
+    solution_ = grasp::ForceSolution{};
+    updateDrivenTips();
+}
+
+QString TeleopLoop::onSettled(const Telemetry& t) {
+    // The plan's normals (validated, unit), friction, limits; the measured
+    // positions; the initial grasping force solved for them (a given one
+    // belonged to the planned positions).
+    grasp::GraspSpec spec = planned_.spec();
+    const grasp::Triple measured = toTriple(t.tipsM);
+    int worstFinger = 1;
+    double worstM = -1.0;
+    for (int j = 0; j < 3; ++j) {
+        spec.contacts[j].position = measured[j];
+        const double off = (measured[j] - planned_.tipsInitial()[j]).norm();
+        if (off > worstM) {
+            worstM = off;
+            worstFinger = j + 1;
+        }
+    }
+    spec.initialGraspForce.reset();
+    solution_ = grasp::ForceSolution{};  // the last step's displacement was against the old grasp
+    try {
+        grasp::GraspTracker taken(spec);
+        usable_ = taken.initial().feasible;
+        if (!usable_) unusableReason_ = taken.initial().reason;
+        tracker_ = std::move(taken);
+        taken_ = true;
+    } catch (const grasp::InputError& e) {
+        tracker_ = planned_;
+        taken_ = false;
+        usable_ = false;
+        unusableReason_ = e.what();
+    }
+    updateDrivenTips();
+    if (!usable_) return {};  // compute() withholds; explain() says why
+    //: The grasp is rebuilt where the fingertips came to rest; the offset is the largest distance from the planned fingertip.
+    return QCoreApplication::translate("trigrasp::hw::TeleopLoop",
+                                       "grasp taken at the measured fingertips (largest offset from the plan: "
+                                       "finger %1, %2 mm)")
+        .arg(worstFinger)
+        .arg(worstM * 1000.0, 0, 'f', 1);
 }
 
 Verdict TeleopLoop::compute(const Telemetry& t, Command& out) {
@@ -47,6 +102,7 @@ Verdict TeleopLoop::compute(const Telemetry& t, Command& out) {
     const grasp::Wrench wrench = load_.wrenchAt(solution_.displacement.rotation, solution_.displacement.translation);
     tracker_.update(tipsNow_, wrench, solution_);
     out.tipsM = mode_ == TeleopMode::Drive ? drivenTips_ : t.tipsM;
+    if (!usable_) return Verdict{Withheld::Infeasible, kNoGraspAtTips, 0, 0.0, 0.0};
     if (!solution_.feasible)
         return Verdict{Withheld::Infeasible, static_cast<int>(solution_.failure), solution_.failingFinger,
                        solution_.failingForceNewton, 0.0};
@@ -59,6 +115,11 @@ Verdict TeleopLoop::compute(const Telemetry& t, Command& out) {
 
 QString TeleopLoop::explain(const Verdict& v) const {
     if (v.reason != Withheld::Infeasible) return CommandSource::explain(v);
+    if (v.code == kNoGraspAtTips)
+        //: The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why (English).
+        return QCoreApplication::translate("trigrasp::hw::TeleopLoop",
+                                           "the initial grasp is not feasible at the measured fingertips: %1")
+            .arg(QString::fromStdString(unusableReason_));
     switch (static_cast<grasp::StepFailure>(v.code)) {
     case grasp::StepFailure::Slip:
         //: Slip: the fingertips no longer move as one rigid body with the object.

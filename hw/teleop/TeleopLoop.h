@@ -2,6 +2,16 @@
 // same GraspTracker as the viewport; its final forces become the next
 // COMMAND. Nothing is scaled: an infeasible or over-limit solution is
 // withheld with its reason. compute() allocates nothing.
+//
+// Every approach aims at the planned fingertips. A real finger is often
+// stopped by the object a little short of its target (within the approach
+// tolerance, 2 mm, but beyond the tracker's slip tolerance, 1 % of the grasp
+// size): measured against the plan every step would be slip. So once the
+// fingertips have settled, onSettled() takes the grasp where they are: the
+// tracker is rebuilt from the planned spec with the measured contact
+// positions (planned normals, friction and force limits; the initial
+// grasping force solved again). That rebuild allocates and solves; it runs
+// once per approach, never per frame.
 #pragma once
 
 #include "grasp/GraspTracker.h"
@@ -10,6 +20,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <string>
 
 namespace trigrasp::hw {
 
@@ -23,26 +34,53 @@ public:
     /// spec in the hand (task) frame; throws grasp::InputError on a bad spec.
     TeleopLoop(const grasp::GraspSpec& spec, const TeleopLoad& load);
 
+    /// Withheld::Infeasible code of a grasp that could not be taken at the
+    /// measured fingertips (invalid there, or no feasible initial grasp).
+    static constexpr int kNoGraspAtTips = -1;
+
     void setMode(TeleopMode m) { mode_ = m; }
     TeleopMode mode() const { return mode_; }
-    /// Drive mode: objectNow = driven * objectInitial (hand frame).
+    /// Drive mode: objectNow = driven * objectInitial (hand frame). The targets
+    /// are this motion applied to the current grasp's initial fingertips (the
+    /// measured ones once taken); it is kept, so a new grasp moves them too.
     void setDrivenDisplacement(const Eigen::Isometry3d& driven);
 
+    /// The grasp in use: the plan, or the one taken at the settled fingertips.
     const grasp::GraspTracker& tracker() const { return tracker_; }
+    /// The planned grasp, as given (what every approach aims at).
+    const grasp::GraspTracker& planned() const { return planned_; }
+    /// Whether the grasp in use was taken at measured fingertips.
+    bool takenAtMeasuredTips() const { return taken_; }
     /// The solution of the last compute(), feasible or not.
     const grasp::ForceSolution& solution() const { return solution_; }
     /// The limits in force: the hand's, once connected.
     const std::array<float, 3>& maxForceN() const { return maxForceN_; }
 
+    /// The planned fingertips, whatever grasp is in use.
     Floats9 approachTargets() const override;
     void onConnected(const std::array<float, 3>& handMaxForceN) override;
+    /// Back to the planned grasp. Copies a tracker: once per approach.
+    void onApproach() override;
+    /// Takes the grasp at t's fingertips (see the top of this file). Allocates
+    /// and runs the initial-grasp solve: once per approach. When the grasp is
+    /// invalid there (grasp::InputError) or its initial grasp infeasible,
+    /// every compute() until the next approach withholds with kNoGraspAtTips,
+    /// and explain() gives the reason.
+    QString onSettled(const Telemetry& t) override;
     Verdict compute(const Telemetry& t, Command& out) override;
     QString explain(const Verdict& v) const override;
 
 private:
+    void updateDrivenTips();
+
+    grasp::GraspTracker planned_;
     grasp::GraspTracker tracker_;
     TeleopLoad load_;
     TeleopMode mode_ = TeleopMode::FollowHand;
+    bool taken_ = false;           ///< tracker_ was built at measured fingertips
+    bool usable_ = true;           ///< false: no forces from the grasp at the measured fingertips (invalid or infeasible)
+    std::string unusableReason_;   ///< why not (English, from the grasp model)
+    Eigen::Isometry3d driven_ = Eigen::Isometry3d::Identity();
     Floats9 drivenTips_{};
     grasp::ForceSolution solution_;
     grasp::Triple tipsNow_{};

@@ -7,6 +7,7 @@
 
 #include <QComboBox>
 #include <QLabel>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTest>
@@ -56,6 +57,10 @@ private slots:
         QTest::mouseClick(button(panel, "Stream"), Qt::LeftButton);
         QTRY_COMPARE_WITH_TIMEOUT(panel.session()->state(), hw::SessionState::Streaming, 3000);
         QTRY_VERIFY_WITH_TIMEOUT(anyLabelContains(panel, "Link at 100 Hz"), 1000);
+        // The grasp was taken where the fingertips came to rest, and the log says so.
+        const QString log = panel.findChild<QPlainTextEdit*>()->toPlainText();
+        QVERIFY2(log.contains("fingertips settled") && log.contains("grasp taken at the measured fingertips"),
+                 qPrintable(log));
         QTest::keyClick(&panel, Qt::Key_Escape);
         QCOMPARE(panel.session()->state(), hw::SessionState::Stopped);
         QTRY_VERIFY_WITH_TIMEOUT(anyLabelContains(panel, "relaxed"), 1000);

@@ -9,11 +9,13 @@
 #include "hw/link/Session.h"
 
 #include <QDir>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -118,6 +120,106 @@ private slots:
         // Each is the age of the TELEMETRY the forces came from: half of them
         // about 10 ms (written by the timer between two TELEMETRY 20 ms apart).
         QVERIFY2(s.processingUs.max() >= 5'000, qPrintable(QString::number(s.processingUs.max())));
+        session.close();
+        sim.stop();
+    }
+
+    void noForceBeforeTheFingertipsSettle() {
+        SimProcess sim;
+        const QString pty = sim.start({"--pty"});
+        FixedSource source;
+        Session session(source);
+        QList<Telemetry> seen;
+        connect(&session, &Session::telemetryReceived, [&](const Telemetry& t, qint64) { seen << t; });
+        int forces = 0, forcesOutsideStreaming = 0, targetCommands = 0, badTargetCommands = 0;
+        double worstMoveM = 0;
+        connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
+            if (!(c.flags & kFlagFeasible)) {
+                // Approach and settle: the targets with zero forces.
+                ++targetCommands;
+                badTargetCommands += c.tipsM == source.targets && c.forcesN == Floats9{} ? 0 : 1;
+                return;
+            }
+            ++forces;
+            forcesOutsideStreaming += session.state() == SessionState::Streaming ? 0 : 1;
+            // The newest TELEMETRY and the one before: written from the TELEMETRY
+            // handler, the newest is not yet passed on; from the timer, it is.
+            const Telemetry& now = session.lastTelemetry();
+            const bool fromHandler = seen.isEmpty() || seen.last().tUs != now.tUs;
+            if (seen.size() < (fromHandler ? 1 : 2)) {
+                worstMoveM = std::numeric_limits<double>::infinity();
+                return;
+            }
+            const Telemetry& before = fromHandler ? seen.last() : seen[seen.size() - 2];
+            for (int f = 0; f < 3; ++f) {
+                double d2 = 0;
+                for (int k = 0; k < 3; ++k) d2 += std::pow(double(now.tipsM[3 * f + k]) - before.tipsM[3 * f + k], 2);
+                worstMoveM = std::max(worstMoveM, std::sqrt(d2));
+            }
+        });
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        runFor(300);
+        QVERIFY2(forces > 20, qPrintable(QString::number(forces)));
+        QCOMPARE(forcesOutsideStreaming, 0);
+        QVERIFY(targetCommands > 0);
+        QCOMPARE(badTargetCommands, 0);
+        // Forces only once no fingertip moved 0.05 mm (the default settle
+        // tolerance) between two frames. Without the wait the first went out as
+        // the approach ended, the fingers still moving 1.25 mm per frame.
+        QVERIFY2(worstMoveM < 0.05e-3, qPrintable(QString::number(worstMoveM)));
+        session.close();
+        QCOMPARE(sim.stop().value("forces"), forces);
+    }
+
+    void settledOncePerApproach() {
+        // A source that records the hooks around the settle.
+        struct Recorder : FixedSource {
+            Session* session = nullptr;
+            int approaches = 0, settles = 0, computedAtSettle = -1;
+            Telemetry settledAt;
+            void onApproach() override { ++approaches; }
+            QString onSettled(const Telemetry& t) override {
+                ++settles;
+                settledAt = t;
+                computedAtSettle = computed;
+                return QStringLiteral("taken here");
+            }
+        } source;
+        SimProcess sim;
+        const QString pty = sim.start({"--pty"});
+        Session session(source);
+        SessionProbe probe(session);
+        QList<Telemetry> seen;
+        connect(&session, &Session::telemetryReceived, [&](const Telemetry& t, qint64) { seen << t; });
+        Verdict whileSettling;
+        QString explained;
+        connect(&session, &Session::stateChanged, [&](SessionState s) {
+            if (s != SessionState::Settling) return;
+            whileSettling = session.withheld();
+            explained = source.explain(whileSettling);
+        });
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        QCOMPARE(source.approaches, 1);
+        QCOMPARE(source.settles, 1);
+        QCOMPARE(source.computedAtSettle, 0);  // no compute() before the settle
+        QCOMPARE(whileSettling.reason, Withheld::Settling);
+        QCOMPARE(explained, QString("waiting for the fingertips to settle"));
+        QVERIFY2(probe.notices.filter(QRegularExpression("^fingertips settled after \\d+ ms: taken here$")).size() == 1,
+                 qPrintable(probe.notices.join('\n')));
+        // The frame it settled in moved less than the 0.05 mm default from the one before.
+        qsizetype at = -1;
+        for (qsizetype i = 1; i < seen.size() && at < 0; ++i)
+            if (seen[i].tUs == source.settledAt.tUs) at = i;
+        QVERIFY(at > 0);
+        for (int k = 0; k < 9; ++k) QVERIFY(std::abs(double(seen[at].tipsM[k]) - seen[at - 1].tipsM[k]) < 0.05e-3);
+        // A new approach (after ESTOP, stream() again): the hooks once more.
+        session.emergencyStop();
+        session.stream();
+        QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
+        QCOMPARE(source.approaches, 2);
+        QCOMPARE(source.settles, 2);
         session.close();
         sim.stop();
     }

@@ -12,6 +12,7 @@
 
 #include <QElapsedTimer>
 #include <QFile>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
@@ -186,21 +187,190 @@ private slots:
         QCOMPARE(c.value("estops"), 1);  // the approach commanded the fingers: released on exit
     }
 
-    void cliFailsWhenNoForceWasSent() {
+    void cliCommandsAFingerStoppedShort() {
         SimProcess sim;
-        // Finger 1 settles 1.5 mm off its target: within the 2 mm approach
-        // tolerance, outside the tracker's slip tolerance (1 % of the longest
-        // edge, about 0.5 mm here), so every solution is withheld.
+        // Finger 1 is blocked by the object 1.5 mm short of its target: within
+        // the 2 mm approach tolerance, outside the tracker's slip tolerance (1 %
+        // of the longest edge, 0.51 mm here) when measured against the plan.
         const QString pty = sim.start({"--pty", "--tip-offset-mm", "1.5"});
         QProcess p;
         p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--duration", "1.5"});
         QVERIFY(p.waitForFinished(5000));
         const QByteArray err = p.readAllStandardError();
         QVERIFY2(err.contains("approach done"), err.constData());
-        QVERIFY2(!err.contains("commanding forces"), err.constData());  // none went out
-        QVERIFY2(err.contains("no COMMAND with forces was sent in this run: the fingertips slip"), err.constData());
-        QCOMPARE(p.exitCode(), 1);
+        QVERIFY2(err.contains("fingertips settled"), err.constData());
+        QVERIFY2(err.contains("grasp taken at the measured fingertips (largest offset from the plan: finger 1, 1.5 mm)"),
+                 err.constData());
+        QVERIFY2(err.contains("commanding forces"), err.constData());
+        QVERIFY2(!err.contains("slip") && !err.contains("not sending forces"), err.constData());
+        QCOMPARE(p.exitCode(), 0);
+        const auto c = sim.stop();
+        // 100 Hz for 1.5 s less connecting and the approach (31 mm at 0.25 m/s,
+        // 0.13 s): about 135 reach the hand; 100 leaves room for a busy machine.
+        QVERIFY2(c.value("forces") > 100, qPrintable(sim.stderrText()));
+        QCOMPARE(c.value("refused"), 0);
+    }
+
+    void unblockedHandTakesTheGraspWhereItStopped() {
+        SimProcess sim;
+        // TELEMETRY at 500 Hz: a finger on its way moves 0.5 mm per frame at
+        // 0.25 m/s, so the approach ends (the last finger within 2 mm) 1.5 to
+        // 2 mm short and the fingers need four more frames to arrive.
+        const QString pty = sim.start({"--pty", "--telemetry-hz", "500"});
+        TeleopLoop loop(boxGraspSpec(), boxLoad());
+        Session session(loop);
+        SessionProbe probe(session);
+        Telemetry atStreaming;
+        bool streaming = false;
+        connect(&session, &Session::stateChanged, [&](SessionState s) {
+            if (s != SessionState::Streaming || streaming) return;
+            streaming = true;
+            atStreaming = session.lastTelemetry();  // the frame that ended the wait for forces
+        });
+        int withForces = 0;
+        connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
+            withForces += (c.flags & kFlagFeasible) ? 1 : 0;
+        });
+        SessionConfig config = configFor(pty);
+        config.baud = 1000000;  // carries 500 TELEMETRY a second (a pty does not care)
+        QVERIFY(session.start(config));
+        QTRY_VERIFY_WITH_TIMEOUT(streaming, 3000);
+        QTest::qWait(500);
+        QVERIFY2(probe.said("fingertips settled"), qPrintable(probe.notices.join('\n')));
+        // The grasp is taken at the measured fingertips of that frame (float to
+        // double is exact) ...
+        const trigrasp::grasp::Triple measured = toTriple(atStreaming.tipsM);
+        const auto spec = boxGraspSpec();
+        for (int j = 0; j < 3; ++j) {
+            QVERIFY((loop.tracker().tipsInitial()[j] - measured[j]).norm() == 0.0);
+            // ... where the unblocked fingers had come to rest on their targets:
+            // the simulator ends on the binary32 target, within half a float
+            // spacing (1.9e-9 m at 50 mm) of the plan. Taken in the frame that
+            // ended the approach, or any of the next three, the last finger to
+            // arrive would be 0.5 to 2 mm off.
+            const double off = (measured[j] - spec.contacts[j].position).norm();
+            QVERIFY2(off <= 1e-8, qPrintable(QString("finger %1: %2 m").arg(j + 1).arg(off)));
+        }
+        QVERIFY2(withForces > 40, qPrintable(QString::number(withForces)));  // 100 Hz for 0.5 s
+        QVERIFY(loop.solution().feasible);
+        QVERIFY(!probe.said("slip"));
+        session.close();
+        const auto c = sim.stop();
+        QCOMPARE(c.value("forces"), withForces);  // each reached the hand
+    }
+
+    void everyApproachAimsAtThePlan() {
+        SimProcess sim;
+        // Finger 1 blocked 1.5 mm short of its target; the hand goes silent for
+        // 400 ms, 0.6 s after the first HELLO: the host reconnects and approaches again.
+        const QString pty =
+            sim.start({"--pty", "--tip-offset-mm", "1.5", "--stall-at", "0.6", "--stall-ms", "400"});
+        const auto spec = boxGraspSpec();
+        TeleopLoop loop(spec, boxLoad());
+        // Driven 5 mm up: the fingers are away from the plan when the link is
+        // lost, so the new approach has to bring them back.
+        loop.setMode(TeleopMode::Drive);
+        const Eigen::Isometry3d lift(Eigen::Translation3d(0, 0, 0.005));
+        loop.setDrivenDisplacement(lift);
+        const Floats9 planned = toFloats(trigrasp::grasp::Triple{spec.contacts[0].position,
+                                                                 spec.contacts[1].position,
+                                                                 spec.contacts[2].position});
+        Session session(loop);
+        SessionProbe probe(session);
+        bool reconnected = false;
+        int forcesBefore = 0, forcesAfter = 0, approachCommands = 0, offPlan = 0;
+        Floats9 drivenAfter{};
+        connect(&session, &Session::stateChanged, [&](SessionState s) {
+            reconnected = reconnected || s == SessionState::Reconnecting;
+        });
+        connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
+            if (c.flags & kFlagFeasible) {
+                ++(reconnected ? forcesAfter : forcesBefore);
+                if (reconnected) drivenAfter = c.tipsM;
+            } else if (reconnected) {
+                ++approachCommands;  // the new approach and settle: the plan, neither the taken nor the driven tips
+                offPlan += c.tipsM == planned ? 0 : 1;
+            }
+        });
+        QVERIFY(session.start(configFor(pty)));
+        QTRY_VERIFY_WITH_TIMEOUT(forcesBefore > 0, 3000);
+        QTRY_VERIFY_WITH_TIMEOUT(reconnected, 3000);
+        QTRY_VERIFY2_WITH_TIMEOUT(forcesAfter > 20, qPrintable(probe.notices.join('\n')), 4000);
+        QVERIFY(approachCommands > 0);
+        QCOMPARE(offPlan, 0);
+        QCOMPARE(loop.approachTargets(), planned);
+        // Taken again after that approach, at the plan's height (not the driven
+        // one), finger 1 1.5 mm off the plan along x; driven from there.
+        const auto& taken = loop.tracker().tipsInitial();
+        QVERIFY(std::abs(taken[0].x() - (spec.contacts[0].position.x() + 0.0015)) < 1e-6);
+        for (int j = 0; j < 3; ++j) QVERIFY(std::abs(taken[j].z() - spec.contacts[j].position.z()) < 1e-6);
+        trigrasp::grasp::Triple moved = taken;
+        for (auto& p : moved) p = lift * p;
+        QCOMPARE(drivenAfter, toFloats(moved));
+        QVERIFY2(probe.notices.filter("fingertips settled").size() == 2, qPrintable(probe.notices.join('\n')));
+        QVERIFY(!probe.said("slip"));
+        session.close();
         sim.stop();
+    }
+
+    void cliExitsWhenTheFingertipsDoNotSettle() {
+        SimProcess sim;
+        // Finger 1's reading jumps 0.2 mm between frames: four times the settle
+        // tolerance (0.05 mm), under the slip tolerance (0.51 mm).
+        const QString pty = sim.start({"--pty", "--tip-jitter-mm", "0.2"});
+        QProcess p;
+        QElapsedTimer t;
+        t.start();
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--approach-timeout", "1", "--duration", "3"});
+        QVERIFY(p.waitForFinished(5000));
+        QVERIFY2(t.elapsed() < 2500, qPrintable(QString::number(t.elapsed())));  // the timeout, not --duration
+        QCOMPARE(p.exitCode(), 1);
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY2(err.contains("approach done"), err.constData());
+        QVERIFY2(err.contains("approach failed: after 1 s the fingertips have not settled: finger 1 still moved "
+                              "0.20 mm between two TELEMETRY frames (settle tolerance 0.05 mm)"),
+                 err.constData());
+        const auto c = sim.stop();
+        QCOMPARE(c.value("forces"), 0);
+        QCOMPARE(c.value("estops"), 1);  // the targets were commanded: released on exit
+    }
+
+    void cliSettlesWithinTheTolerance() {
+        SimProcess sim;
+        // A jump of 0.03 mm between frames is below the 0.05 mm settle tolerance.
+        // Drive mode keeps the targets still (following the reading would feed its noise back).
+        const QString pty = sim.start({"--pty", "--tip-jitter-mm", "0.03"});
+        QProcess p;
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--mode", "drive", "--duration", "1"});
+        QVERIFY(p.waitForFinished(5000));
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY2(err.contains("fingertips settled"), err.constData());
+        QVERIFY2(err.contains("commanding forces"), err.constData());
+        QVERIFY2(!err.contains("slip") && !err.contains("not sending forces"), err.constData());
+        QCOMPARE(p.exitCode(), 0);
+        const auto c = sim.stop();
+        QVERIFY2(c.value("forces") > 50, qPrintable(sim.stderrText()));  // about 85 in 1 s less the approach
+    }
+
+    void cliFailsWhenNoForceWasSent() {
+        SimProcess sim;
+        // Fingers that carry 0.05 N: below what the box's grasp needs, so every
+        // solution is withheld as over the hand's limit.
+        const QString pty = sim.start({"--pty", "--max-force", "0.05"});
+        QProcess p;
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--duration", "1"});
+        QVERIFY(p.waitForFinished(5000));
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY2(err.contains("approach done"), err.constData());
+        QVERIFY2(err.contains("fingertips settled"), err.constData());
+        QVERIFY2(!err.contains("commanding forces"), err.constData());  // none went out
+        const QRegularExpression why("no COMMAND with forces was sent in this run: finger [123] would need "
+                                     "[0-9.]+ N, above its limit of 0\\.050 N");
+        QVERIFY2(why.match(QString::fromUtf8(err)).hasMatch(), err.constData());
+        QCOMPARE(p.exitCode(), 1);
+        const auto c = sim.stop();
+        QCOMPARE(c.value("forces"), 0);
+        QVERIFY(c.value("commands") > 0);  // the approach's, without forces
     }
 
     void cliSaysNoHandAnswered() {

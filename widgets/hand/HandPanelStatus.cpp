@@ -18,7 +18,8 @@ void HandPanel::updateStatus() {
     }
     const hw::Session& s = *session_;
     QString state = tr("State: %1").arg(hw::Session::stateName(s.state()));
-    if (s.state() == hw::SessionState::Streaming && s.withheld().reason != hw::Withheld::None)
+    if ((s.state() == hw::SessionState::Streaming || s.state() == hw::SessionState::Settling) &&
+        s.withheld().reason != hw::Withheld::None)
         //: Forces are not sent while the solution is infeasible; only HEARTBEAT frames keep the link alive.
         state += tr(" — forces withheld: %1").arg(loop_->explain(s.withheld()));
     state_->setText(state);
