@@ -51,7 +51,7 @@ void TeleopLoop::onApproach() {
     if (taken_) tracker_ = planned_;
     taken_ = false;
     usable_ = true;
-    unusableReason_.clear();
+    unusableReason_ = Text();
     solution_ = grasp::ForceSolution{};
     updateDrivenTips();
 }
@@ -84,7 +84,7 @@ QString TeleopLoop::onSettled(const Telemetry& t) {
         tracker_ = planned_;
         taken_ = false;
         usable_ = false;
-        unusableReason_ = e.what();
+        unusableReason_ = e.text();
     }
     updateDrivenTips();
     if (!usable_) return {};  // compute() withholds; explain() says why
@@ -116,10 +116,12 @@ Verdict TeleopLoop::compute(const Telemetry& t, Command& out) {
 QString TeleopLoop::explain(const Verdict& v) const {
     if (v.reason != Withheld::Infeasible) return CommandSource::explain(v);
     if (v.code == kNoGraspAtTips)
-        //: The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why (English).
+        //: The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why.
         return QCoreApplication::translate("trigrasp::hw::TeleopLoop",
                                            "the initial grasp is not feasible at the measured fingertips: %1")
-            .arg(QString::fromStdString(unusableReason_));
+            .arg(QString::fromStdString(unusableReason_.render([](const char* context, const char* source) {
+                return QCoreApplication::translate(context, source).toStdString();
+            })));
     switch (static_cast<grasp::StepFailure>(v.code)) {
     case grasp::StepFailure::Slip:
         //: Slip: the fingertips no longer move as one rigid body with the object.

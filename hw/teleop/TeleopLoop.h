@@ -79,7 +79,7 @@ private:
     TeleopMode mode_ = TeleopMode::FollowHand;
     bool taken_ = false;           ///< tracker_ was built at measured fingertips
     bool usable_ = true;           ///< false: no forces from the grasp at the measured fingertips (invalid or infeasible)
-    std::string unusableReason_;   ///< why not (English, from the grasp model)
+    Text unusableReason_;          ///< why not (the grasp model's message)
     Eigen::Isometry3d driven_ = Eigen::Isometry3d::Identity();
     Floats9 drivenTips_{};
     grasp::ForceSolution solution_;
