@@ -1,4 +1,4 @@
-// trigrasp-cli mesh FILE [--units auto|mm|cm|m]: size, topology and mass
+// trigrasp-cli mesh FILE [--units auto|mm|cm|m|in]: size, topology and mass
 // properties of a mesh as JSON (SI units after scaling; inertia about the
 // centre of mass for density 1 kg/m^3; both null for a mesh that encloses no
 // volume).
@@ -17,7 +17,7 @@ using namespace trigrasp;
 using cli::jsonVector;
 
 int usage(const char* why) {
-    std::fprintf(stderr, "trigrasp-cli mesh: %s\nUsage: trigrasp-cli mesh FILE [--units auto|mm|cm|m]\n", why);
+    std::fprintf(stderr, "trigrasp-cli mesh: %s\nUsage: trigrasp-cli mesh FILE [--units auto|mm|cm|m|in]\n", why);
     return cli::kBadInput;
 }
 
@@ -26,13 +26,13 @@ int run(const QStringList& args) {
     scene::Units units = scene::Units::Auto;
     for (int i = 0; i < args.size(); ++i) {
         if (args[i] == "--help" || args[i] == "-h") {
-            std::printf("Usage: trigrasp-cli mesh FILE [--units auto|mm|cm|m]\n");
+            std::printf("Usage: trigrasp-cli mesh FILE [--units auto|mm|cm|m|in]\n");
             return cli::kOk;
         }
         if (args[i] == "--units") {
-            if (i + 1 >= args.size()) return usage("--units: expected auto, mm, cm or m, got nothing");
+            if (i + 1 >= args.size()) return usage("--units: expected auto, mm, cm, m or in, got nothing");
             const auto u = scene::parseUnits(args[++i].toStdString());
-            if (!u) return usage(qPrintable("--units: expected auto, mm, cm or m, got '" + args[i] + "'"));
+            if (!u) return usage(qPrintable("--units: expected auto, mm, cm, m or in, got '" + args[i] + "'"));
             units = *u;
         } else if (args[i].startsWith("--")) {
             return usage(qPrintable("unknown option '" + args[i] + "'"));

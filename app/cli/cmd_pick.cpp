@@ -1,4 +1,4 @@
-// trigrasp-cli pick --mesh FILE [--units auto|mm|cm|m] --origin X Y Z
+// trigrasp-cli pick --mesh FILE [--units auto|mm|cm|m|in] --origin X Y Z
 //                   --direction X Y Z [--smooth]: the first surface point along
 // a ray (object frame, metres) with the inward normal, as JSON.
 #include "CliJson.h"
@@ -15,7 +15,7 @@ namespace {
 using namespace trigrasp;
 
 constexpr const char* kUsage =
-    "Usage: trigrasp-cli pick --mesh FILE [--units auto|mm|cm|m] --origin X Y Z --direction X Y Z [--smooth]\n";
+    "Usage: trigrasp-cli pick --mesh FILE [--units auto|mm|cm|m|in] --origin X Y Z --direction X Y Z [--smooth]\n";
 
 using cli::jsonVector;
 
@@ -51,7 +51,7 @@ int run(const QStringList& args) {
             if (a == "--mesh" && i + 1 < args.size()) file = args[++i];
             else if (a == "--units" && i + 1 < args.size()) {
                 const auto u = scene::parseUnits(args[++i].toStdString());
-                if (!u) throw BadInput{"--units: expected auto, mm, cm or m, got '" + args[i].toStdString() + "'"};
+                if (!u) throw BadInput{"--units: expected auto, mm, cm, m or in, got '" + args[i].toStdString() + "'"};
                 units = *u;
             } else if (a == "--origin") origin = three(args, i);
             else if (a == "--direction") direction = three(args, i);

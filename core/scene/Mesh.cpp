@@ -11,4 +11,12 @@ Eigen::Vector3d TriangleMesh::faceNormal(std::size_t t) const {
     return e1.cross(e2).normalized();
 }
 
+MeshPtr rescaledMesh(const TriangleMesh& mesh, double from, double to) {
+    auto out = std::make_shared<TriangleMesh>(mesh);
+    for (Eigen::Vector3d& v : out->vertices) v = rescaled(v, from, to);
+    out->boundsMin = rescaled(mesh.boundsMin, from, to);
+    out->boundsMax = rescaled(mesh.boundsMax, from, to);
+    return out;
+}
+
 }  // namespace trigrasp::scene

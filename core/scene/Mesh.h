@@ -36,4 +36,16 @@ struct TriangleMesh {
 
 using MeshPtr = std::shared_ptr<const TriangleMesh>;
 
+/// A length of the object frame in another unit: (v / FROM) * TO, where FROM
+/// and TO are unit scales (file units to metres). Dividing first gives back
+/// the file's own number, so a mesh rescaled from 0.01 to 0.0254 has, to the
+/// last bit in nearly every coordinate, the vertices of the file loaded at 0.0254.
+inline Eigen::Vector3d rescaled(const Eigen::Vector3d& v, double from, double to) {
+    return (v / from) * to;
+}
+
+/// MESH with every vertex and its bounds rescaled (rescaled()); triangles,
+/// normals and watertightness are those of MESH.
+MeshPtr rescaledMesh(const TriangleMesh& mesh, double from, double to);
+
 }  // namespace trigrasp::scene

@@ -102,9 +102,7 @@ MeshLoadResult MeshLoader::load(const std::string& path, double scale) {
     if (!std::isfinite(scale) || !(scale > 0))
         throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "%1: expected a finite positive number, got %2"),
                                  {std::string("mesh scale"), scaleText(scale)}));
-    Units units = Units::Auto;  // a custom scale has no unit name
-    for (Units u : {Units::Millimetre, Units::Centimetre, Units::Metre})
-        if (unitScale(u) == scale) units = u;
+    const Units units = unitsOfScale(scale).value_or(Units::Auto);  // a custom scale has no unit name
     MeshLoadResult r = loadScaled(path, units == Units::Auto ? Units::Metre : units, scale);
     r.units = units;
     return r;

@@ -56,6 +56,12 @@ private slots:
         QCOMPARE(r.json["bounds"].toObject()["max"].toArray()[2].toDouble(), 0.05);
         QVERIFY(r.json["warnings"].toArray().isEmpty());
         QCOMPARE(cli({"mesh", box_, "--units", "cm"}).json["scale"].toDouble(), 0.01);
+        // Inches, as the window offers them: the 100-unit side is 2.54 m.
+        const Run inches = cli({"mesh", box_, "--units", "in"});
+        QCOMPARE(inches.code, 0);
+        QCOMPARE(inches.json["units"].toString(), QString("in"));
+        QCOMPARE(inches.json["scale"].toDouble(), 0.0254);
+        QCOMPARE(inches.json["bounds"].toObject()["max"].toArray()[2].toDouble(), 50 * 0.0254);
     }
 
     void pickHitsAndMisses() {
