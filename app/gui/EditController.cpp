@@ -37,6 +37,10 @@ void EditController::applyScene(const scene::Scene& scene, const std::function<Q
     record(label, [&] { doc_->setScene(scene); });
 }
 
+void EditController::setUnitScale(double unitScale, const std::function<QString()>& label) {
+    record(label, [&] { doc_->setUnitScale(unitScale); });
+}
+
 void EditController::placeContact(int finger, const grasp::Contact& c) {
     record([finger] { return tr("Place contact %1").arg(finger + 1); }, [&] { doc_->setContact(finger, c); });
 }

@@ -38,6 +38,8 @@ signals:
 
 public slots:
     void applyScene(const trigrasp::scene::Scene& scene, const std::function<QString()>& label);
+    /// The object's unit (GraspDocument::setUnitScale); a refusal is said by editRefused.
+    void setUnitScale(double unitScale, const std::function<QString()>& label);
     void placeContact(int finger, const trigrasp::grasp::Contact& contactObject);
     void clearContacts();
     void resetPose();

@@ -144,6 +144,9 @@ void MainWindow::connectDocument() {
         viewport_->showSceneView(document_->scene().camera);
     });
     connect(parameters_, &widgets::ParametersPanel::sceneEdited, edits_, &EditController::applyScene);
+    connect(parameters_, &widgets::ParametersPanel::unitEdited, edits_, &EditController::setUnitScale);
+    // A unit change makes the object up to 1000 times larger or smaller: framed again.
+    connect(document_, &GraspDocument::objectResized, viewport_, &widgets::Viewport::frameAll);
     connect(edits_, &EditController::editRefused, this, [this](const QString& reason) {
         showParameters();  // the panels show the document as it stayed
         statusBar()->showMessage(reason, 10000);
@@ -283,6 +286,8 @@ void MainWindow::showHighlight(const widgets::ViewOptions& o) {
 
 void MainWindow::showParameters() {
     parameters_->showComputed(document_->massProperties());
+    const scene::MeshPtr& mesh = document_->mesh();
+    parameters_->showObjectSize(mesh ? Eigen::Vector3d(mesh->boundsMax - mesh->boundsMin) : Eigen::Vector3d::Zero());
     parameters_->showScene(document_->scene());
 }
 

@@ -5,14 +5,14 @@
 namespace trigrasp::app {
 
 DocumentSnapshot capture(const widgets::GraspDocument& doc) {
-    return {doc.scene(), doc.worldFromObject(), doc.placedContacts()};
+    return {doc.scene(), doc.worldFromObject(), doc.placedContacts(), doc.mesh()};
 }
 
 void restore(widgets::GraspDocument& doc, const DocumentSnapshot& s) {
     const widgets::GraspDocument::Batch once(doc);  // one solve and one plot point for the whole restore
     if (doc.placedContacts() > s.placed) doc.clearContacts();
     for (int i = doc.placedContacts(); i < s.placed; ++i) doc.setContact(i, s.scene.contacts[i]);
-    doc.setScene(s.scene);  // settings, contacts and the initial pose
+    doc.setSceneAndMesh(s.scene, s.mesh);  // settings, contacts, the initial pose and the unit's mesh
     doc.setPose(s.pose);
 }
 

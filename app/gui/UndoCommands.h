@@ -1,9 +1,10 @@
 // Undo for every edit of the open grasp. A command stores the full document
-// state before and after (scene, current pose, placed contacts), so undo puts
-// back exactly what was there; a pose drag is one command, merged while the
-// drag lasts.
+// state before and after (scene, current pose, placed contacts, the mesh at
+// its unit), so undo puts back exactly what was there; a pose drag is one
+// command, merged while the drag lasts.
 #pragma once
 
+#include "scene/Mesh.h"
 #include "scene/Scene.h"
 
 #include <Eigen/Geometry>
@@ -20,6 +21,7 @@ struct DocumentSnapshot {
     scene::Scene scene;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     int placed = 3;
+    scene::MeshPtr mesh;  ///< shared, not copied: a unit change swaps in a rescaled one
 };
 
 DocumentSnapshot capture(const widgets::GraspDocument& doc);

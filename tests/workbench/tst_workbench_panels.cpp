@@ -11,12 +11,14 @@
 #include "panels/SolutionExport.h"
 #include "panels/SolutionHistory.h"
 
+#include <QComboBox>
 #include <QHeaderView>
 #include <QImageReader>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
 #include <QTableWidget>
+#include <QWheelEvent>
 #include <QtTest>
 
 using namespace trigrasp;
@@ -211,6 +213,51 @@ private slots:
         QCOMPARE(doc_->solution().k, k);
         const Eigen::Vector3d centre = doc_->worldFromObject() * doc_->centreOfMassObject();
         QVERIFY(doc_->pickSurface(centre + Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1)).has_value());
+    }
+
+    // The object's unit is chosen in the Object group: the named units, the
+    // current one selected, and a scene's scale that is none of them shown
+    // as its number in the user's locale, an item only while it is the
+    // scene's. The wheel over the chooser scrolls the column instead of
+    // rescaling the object, unless the chooser has the focus.
+    void unitChooserShowsTheSceneUnit() {
+        widgets::ParametersPanel panel;
+        panel.showScene(doc_->scene());
+        auto* unit = panel.findChild<QComboBox*>("unit");
+        QVERIFY2(unit, "the parameters panel has no unit chooser");
+        QCOMPARE(unit->count(), 4);
+        QCOMPARE(unit->currentData().toDouble(), 0.001);  // the default scene is in millimetres
+        QCOMPARE(unit->currentText(), QStringLiteral("millimetre (mm)"));
+        QList<double> scales;
+        for (int i = 0; i < unit->count(); ++i) scales << unit->itemData(i).toDouble();
+        QCOMPARE(scales, (QList<double>{1.0, 0.0254, 0.01, 0.001}));
+
+        scene::Scene s = doc_->scene();
+        s.object.unitScale = 0.005;
+        panel.showScene(s);
+        QCOMPARE(unit->count(), 5);
+        QCOMPARE(unit->currentText(), QStringLiteral("custom: 0,005 m per unit"));  // German decimals
+        s.object.unitScale = 0.0254;
+        panel.showScene(s);
+        QCOMPARE(unit->count(), 4);
+        QCOMPARE(unit->currentText(), QStringLiteral("inch (in)"));
+
+        int activated = 0;
+        connect(unit, &QComboBox::activated, this, [&] { ++activated; });
+        panel.resize(400, 300);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        const QPoint centre = unit->rect().center();
+        QWheelEvent wheel(centre, unit->mapToGlobal(centre), {}, {0, -120}, Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(unit, &wheel);
+        QCOMPARE(activated, 0);
+        QCOMPARE(unit->currentText(), QStringLiteral("inch (in)"));
+        unit->setFocus();
+        QWheelEvent focused(centre, unit->mapToGlobal(centre), {}, {0, -120}, Qt::NoButton, Qt::NoModifier,
+                            Qt::NoScrollPhase, false);
+        QApplication::sendEvent(unit, &focused);
+        QCOMPARE(activated, 1);  // a wheel turn on the focused chooser is a choice
     }
 
     // A box that moves (not one more or fewer) rebuilds the collision world.

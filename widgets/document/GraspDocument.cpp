@@ -2,7 +2,7 @@
 
 #include "document/CoreText.h"
 #include "document/NumberText.h"
-
+#include "grasp/GraspModel.h"
 #include "scene/BulletMesh.h"
 #include "scene/MeshLoader.h"
 #include "scene/SceneChecks.h"
@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace trigrasp::widgets {
 namespace {
@@ -109,7 +110,10 @@ void GraspDocument::rebuildSceneServices(const scene::Scene& s, const scene::Mes
     collisionWorld_ = std::move(world);
 }
 
-void GraspDocument::setScene(const scene::Scene& s) {
+void GraspDocument::setScene(const scene::Scene& s) { setSceneAndMesh(s, mesh_); }
+
+void GraspDocument::setSceneAndMesh(const scene::Scene& s, scene::MeshPtr mesh) {
+    const bool meshChanged = mesh != mesh_;
     const bool poseChanged = !s.object.worldFromObject.isApprox(scene_.object.worldFromObject);
     bool worldChanged = s.environment.hasTable != scene_.environment.hasTable ||
                         s.environment.tableHeight != scene_.environment.tableHeight ||
@@ -123,10 +127,54 @@ void GraspDocument::setScene(const scene::Scene& s) {
     for (int i = 0; i < 3; ++i)
         fingersChanged |= s.fingers[i].capsuleRadius != scene_.fingers[i].capsuleRadius ||
                           s.fingers[i].capsuleLength != scene_.fingers[i].capsuleLength;
-    if (worldChanged || fingersChanged) rebuildSceneServices(s, mesh_);  // may throw: then nothing has changed
+    if (meshChanged || worldChanged || fingersChanged) rebuildSceneServices(s, mesh);  // may throw: then nothing has changed
     scene_ = s;
+    mesh_ = std::move(mesh);
     if (poseChanged) worldFromObject_ = scene_.object.worldFromObject;
+    resizePending_ = resizePending_ || meshChanged;  // said once the view shows the new size
     rebuildTracker();
+}
+
+void GraspDocument::setUnitScale(double unitScale) {
+    if (!std::isfinite(unitScale) || !(unitScale > 0))
+        throw std::invalid_argument(
+            //: a unit scale is metres per unit of the mesh file; %1 the number given
+            tr("expected a finite unit scale > 0, got %1").arg(QLocale().toString(unitScale)).toStdString());
+    if (!mesh_) throw std::invalid_argument(tr("no object is open").toStdString());
+    const double from = scene_.object.unitScale, to = unitScale;
+    if (to == from) return;
+    scene::Scene next = scene_;
+    next.object.unitScale = to;
+    for (grasp::Contact& c : next.contacts) c.position = scene::rescaled(c.position, from, to);
+    if (next.object.centerOfMassOverride)
+        next.object.centerOfMassOverride = scene::rescaled(*next.object.centerOfMassOverride, from, to);
+    // The point under the bounding box's centre at the object's lowest height
+    // (world, at the scene's pose) stays in place, at this pose and the current one.
+    const Eigen::Isometry3d& initial = scene_.object.worldFromObject;
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& v : mesh_->vertices) box.extend(initial * v);
+    const Eigen::Vector3d anchor = initial.inverse() * Eigen::Vector3d(box.center().x(), box.center().y(), box.min().z());
+    const Eigen::Vector3d anchorMoves = anchor - scene::rescaled(anchor, from, to);  // object frame
+    const auto keepAnchor = [&](Eigen::Isometry3d p) {
+        p.translation() += p.linear() * anchorMoves;
+        return p;
+    };
+    next.object.worldFromObject = keepAnchor(initial);  // same rotation: rotationAsWritten still holds
+    const Eigen::Isometry3d now = keepAnchor(worldFromObject_);
+    if (tracker_) {
+        // A grasp that could be computed stays computable, or the unit is refused.
+        try {
+            grasp::validatedNormals(scene::graspSpec(next));
+        } catch (const std::exception& e) {
+            //: %1 why the grasp model refuses the rescaled contacts
+            throw std::invalid_argument(tr("the grasp could not be computed at that size: %1")
+                                            .arg(errorText(e))
+                                            .toStdString());
+        }
+    }
+    const Batch once(*this);
+    setSceneAndMesh(next, scene::rescaledMesh(*mesh_, from, to));  // may throw: then nothing has changed
+    setPose(now);
 }
 
 Eigen::Vector3d GraspDocument::centreOfMassObject() const {
@@ -191,6 +239,10 @@ void GraspDocument::recompute() {
         collisions_ = &collisionWorld_->query(worldFromObject_, scene::fingerPoses(scene_, worldFromObject_));
     refreshView();
     emit solutionChanged();
+    if (resizePending_) {
+        resizePending_ = false;
+        emit objectResized();
+    }
 }
 
 void GraspDocument::setPose(const Eigen::Isometry3d& p) {

@@ -108,6 +108,23 @@ public slots:
     /// Parameter edits: same mesh, new settings. Throws as the other setScene,
     /// leaving the document unchanged.
     void setScene(const scene::Scene& scene);
+    /// As setScene(SCENE), with MESH in place of the current one: the same
+    /// object at another scale (a unit change undone or redone). The scene
+    /// replaced is not a new one: the history and the undo stack stay.
+    void setSceneAndMesh(const scene::Scene& scene, scene::MeshPtr mesh);
+    /// The object's file in another unit: UNITSCALE file units to metres
+    /// (object.unit_scale). The mesh is scaled about the object frame's origin
+    /// by the ratio of the scales, as loading the file at the new scale would;
+    /// the contacts and a centre-of-mass override are points of the object
+    /// and scale with it (normals unchanged); a mass given in kg stays, one
+    /// from the density follows the volume. Both poses keep their rotation and
+    /// move so that the point under the centre of the object's bounding box,
+    /// at its lowest height (at the scene's pose), stays where it is: an
+    /// object resting on the table still rests on it. Throws std::exception,
+    /// leaving the document unchanged, for a scale that is not finite and
+    /// positive and when a grasp that could be built would no longer be
+    /// (its contacts outside the size range the grasp is computed in).
+    void setUnitScale(double unitScale);
     void setViewOptions(const ViewOptions& options);
     void setViewSize(QSize size);
     /// Redraws the view's legend and banner in the current language and
@@ -123,6 +140,9 @@ signals:
     void graspRebuilt();
     void solutionChanged();
     void viewChanged();
+    /// The mesh was replaced by the same object at another size (a unit
+    /// change, its undo), after the view state shows the new size.
+    void objectResized();
 
 private:
     void rebuildTracker();
@@ -157,6 +177,7 @@ private:
     double overlayScale_ = 1.0;
     int batch_ = 0;                  ///< open Batch scopes
     bool recomputePending_ = false;  ///< a change inside them waits for the end
+    bool resizePending_ = false;     ///< objectResized waits for the recompute that shows it
     QString overlayKey_;
 };
 

@@ -2,8 +2,10 @@
 
 #include "panels/Format.h"
 #include "panels/NumberField.h"
+#include "scene/Units.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -70,6 +72,16 @@ void ParametersPanel::changeEvent(QEvent* e) {
     QWidget::changeEvent(e);
 }
 
+bool ParametersPanel::eventFilter(QObject* watched, QEvent* e) {
+    // The wheel over the unit chooser scrolls the column unless the chooser
+    // has the focus: scrolling past it must not rescale the object.
+    if (watched == unit_ && e->type() == QEvent::Wheel && !unit_->hasFocus()) {
+        e->ignore();  // on to the scroll area
+        return true;
+    }
+    return QWidget::eventFilter(watched, e);
+}
+
 void ParametersPanel::retranslate() {
     friction_->setTitle(tr("Friction"));
     //: mu0: the assumed friction coefficient of the paper (dimensionless)
@@ -78,6 +90,12 @@ void ParametersPanel::retranslate() {
     setCaption("sf", tr("Safety factor sf"));
 
     object_->setTitle(tr("Object"));
+    //: the length unit the mesh file's coordinates are in; changing it rescales the object
+    unitCaption_->setText(tr("Unit of the mesh file"));
+    //: the object's bounding box, in metres
+    sizeCaption_->setText(tr("Size (m)"));
+    showUnit();
+    showObjectSize(extent_);
     showPlaceholders();
     //: mass of the object in kilograms; empty uses the density
     setCaption("mass", tr("Mass (kg)"));
@@ -155,6 +173,26 @@ QWidget* ParametersPanel::frictionGroup() {
 QWidget* ParametersPanel::objectGroup() {
     object_ = new QGroupBox;
     auto* form = new QFormLayout(object_);
+    unit_ = new QComboBox;
+    unit_->setObjectName("unit");
+    unit_->setFocusPolicy(Qt::StrongFocus);  // not taken by the wheel (eventFilter)
+    unit_->installEventFilter(this);
+    for (scene::Units u : scene::kNamedUnits) unit_->addItem(QString(), scene::unitScale(u));
+    unitCaption_ = new QLabel;
+    unitCaption_->setBuddy(unit_);
+    form->addRow(unitCaption_, unit_);
+    // Chosen by the user only: showScene sets the current item without a signal.
+    connect(unit_, &QComboBox::activated, this, [this](int i) {
+        const double scale = unit_->itemData(i).toDouble();
+        if (scale == scene_.object.unitScale) return;
+        //: %1 a unit of length such as "inch (in)"
+        emit unitEdited(scale, [scale] { return tr("Set the unit to %1").arg(unitText(scale)); });
+    });
+    size_ = new QLabel;
+    size_->setObjectName("size");
+    size_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    sizeCaption_ = new QLabel;
+    form->addRow(sizeCaption_, size_);
     bind(form, "mass", new NumberField(NumberField::positive(), 4, true),
          [](const scene::Scene& s) { return s.object.massKg; },
          [](scene::Scene& s, std::optional<double> v) { s.object.massKg = v; });
@@ -268,7 +306,49 @@ void ParametersPanel::showScene(const scene::Scene& s) {
     for (const Binding& b : bindings_) b.field->setValue(b.get(s));
     const QSignalBlocker block(comOverride_);
     comOverride_->setChecked(s.object.centerOfMassOverride.has_value());
+    showUnit();
     showPlaceholders();
+}
+
+QString ParametersPanel::unitText(double unitScale) {
+    if (const auto u = scene::unitsOfScale(unitScale)) switch (*u) {
+            //: a unit of length of the mesh file's coordinates, with its symbol
+            case scene::Units::Metre: return tr("metre (m)");
+            //: a unit of length of the mesh file's coordinates, with its symbol (25.4 mm)
+            case scene::Units::Inch: return tr("inch (in)");
+            //: a unit of length of the mesh file's coordinates, with its symbol
+            case scene::Units::Centimetre: return tr("centimetre (cm)");
+            //: a unit of length of the mesh file's coordinates, with its symbol
+            case scene::Units::Millimetre: return tr("millimetre (mm)");
+            case scene::Units::Auto: break;
+        }
+    //: a scene's unit that is none of the named ones: %1 metres per unit of the mesh file's coordinates
+    return tr("custom: %1 m per unit").arg(shortest(unitScale));
+}
+
+void ParametersPanel::showUnit() {
+    const QSignalBlocker block(unit_);
+    const int named = int(scene::kNamedUnits.size());
+    while (unit_->count() > named) unit_->removeItem(named);
+    const double scale = scene_.object.unitScale;
+    int index = -1;
+    for (int i = 0; i < named; ++i)
+        if (scene::unitScale(scene::kNamedUnits[i]) == scale) index = i;  // exactly: 0.0254 is inches, 0.025 is not
+    if (index < 0) {
+        unit_->addItem(QString(), scale);
+        index = named;
+    }
+    for (int i = 0; i < unit_->count(); ++i) unit_->setItemText(i, unitText(unit_->itemData(i).toDouble()));
+    unit_->setCurrentIndex(index);
+}
+
+void ParametersPanel::showObjectSize(const Eigen::Vector3d& extent) {
+    extent_ = extent;
+    const QLocale loc;
+    //: the object's bounding-box sides along x, y and z, in metres
+    size_->setText(tr("%1 \u00d7 %2 \u00d7 %3")
+                       .arg(loc.toString(extent.x(), 'g', 4), loc.toString(extent.y(), 'g', 4),
+                            loc.toString(extent.z(), 'g', 4)));
 }
 
 void ParametersPanel::showComputed(const scene::MassProperties& props) {
