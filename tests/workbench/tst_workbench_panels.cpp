@@ -17,6 +17,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
+#include <QRegularExpression>
 #include <QTableWidget>
 #include <QWheelEvent>
 #include <QtTest>
@@ -253,7 +254,11 @@ private slots:
         QApplication::sendEvent(unit, &wheel);
         QCOMPARE(activated, 0);
         QCOMPARE(unit->currentText(), QStringLiteral("inch (in)"));
+        // Focus needs an active window (the platform may not activate a new one by itself).
+        panel.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&panel));
         unit->setFocus();
+        QTRY_VERIFY(unit->hasFocus());
         QWheelEvent focused(centre, unit->mapToGlobal(centre), {}, {0, -120}, Qt::NoButton, Qt::NoModifier,
                             Qt::NoScrollPhase, false);
         QApplication::sendEvent(unit, &focused);
@@ -355,9 +360,68 @@ private slots:
         QVERIFY2(panel.detailText().contains("k = " + num(s.k)), qPrintable(panel.detailText()));
         for (int j = 0; j < 3; ++j)
             QVERIFY(panel.detailText().contains(QString("a%1 = %2").arg(j + 1).arg(num(s.kLowerBounds[j], 4))));
+        // The units after c1 and c2 (it read "N\u00c2\u00b2", UTF-8 taken as Latin-1).
+        panel.setCurrentStep(5);
+        QVERIFY2(panel.detailText().contains(QString::fromUtf8("c2_1 = ")) && panel.detailText().contains(QString::fromUtf8(" N²")),
+                 qPrintable(panel.detailText()));
+        QVERIFY(!panel.detailText().contains(QChar(0x00c2)));
         panel.setCurrentStep(1);
         QVERIFY(panel.detailText().contains("eqs 7"));
         QVERIFY(panel.detailText().contains(num(doc_->tracker()->initial().lambda.x(), 5)));
+    }
+
+    // A force over its limit is said with numbers that differ: both rounded
+    // to one decimal, 2.2409 N against a 2.2406 N limit read "needs 2,2 N,
+    // its limit is 2,2 N".
+    void forceLimitNumbersDiffer() {
+        const grasp::ForceSolution& s = doc_->solution();
+        QVERIFY(s.feasible);
+        int j = 0;
+        for (int i = 1; i < 3; ++i)
+            if (s.finalForce[i].norm() > s.finalForce[j].norm()) j = i;
+        const double needed = s.finalForce[j].norm(), limit = needed - 3e-4;
+        scene::Scene sc = doc_->scene();
+        for (auto& f : sc.fingers) f.maxForceNewton = limit;
+        doc_->setScene(sc);
+        QCOMPARE(doc_->solution().failure, grasp::StepFailure::OverForceLimit);
+        widgets::ResultsPanel panel;
+        panel.showDocument(doc_.get());
+        const QString text = panel.summaryText("feasible");
+        const QRegularExpression re("needs ([-0-9,]+) N, its limit is ([-0-9,]+) N");
+        const QRegularExpressionMatch m = re.match(text);
+        QVERIFY2(m.hasMatch(), qPrintable(text));
+        QVERIFY2(m.captured(1) != m.captured(2), qPrintable(text));
+        // Each is its value rounded to the decimals shown.
+        const int decimals = int(m.captured(1).size() - m.captured(1).indexOf(',') - 1);
+        const QLocale de(QLocale::German, QLocale::Germany);
+        QVERIFY(std::abs(de.toDouble(m.captured(1)) - doc_->solution().failingForceNewton) <= 0.5 * std::pow(10, -decimals));
+        QVERIFY(std::abs(de.toDouble(m.captured(2)) - limit) <= 0.5 * std::pow(10, -decimals));
+    }
+
+    // With no feasible initial grasp there is no grasping force: step 2 says
+    // so (it showed lambda = 0 and "objective = 0,000000", a perfect optimum),
+    // and the cones have no margin to colour (they were green, "room to spare").
+    void infeasibleInitialGraspShowsNoNumbers() {
+        scene::Scene sc = doc_->scene();
+        for (auto& c : sc.contacts) {
+            const Eigen::Vector3d flat = c.normalInward.normalized();
+            c.normalInward = (flat + Eigen::Vector3d::UnitZ()).normalized();  // 45 degrees out of the contact plane
+        }
+        sc.friction.mu0 = 0.3;
+        doc_->setScene(sc);
+        QVERIFY(doc_->tracker());
+        QVERIFY(!doc_->tracker()->initial().feasible);
+        widgets::ClassroomPanel panel;
+        panel.showDocument(doc_.get());
+        panel.setCurrentStep(1);
+        const QString detail = panel.detailText();
+        QVERIFY2(detail.contains("no feasible initial grasp"), qPrintable(detail));
+        QVERIFY2(!detail.contains("objective"), qPrintable(detail));
+        for (const auto& f : doc_->viewState().fingers) QVERIFY(std::isnan(f.marginRatio));
+        // Feasible again: every cone has its margin.
+        QString error;
+        QVERIFY(doc_->loadScene(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json", &error));
+        for (const auto& f : doc_->viewState().fingers) QVERIFY(std::isfinite(f.marginRatio));
     }
 
     void comparisonsShowVariantsAndTable1() {
@@ -371,6 +435,14 @@ private slots:
             if (v->item(r, 0)->text() == "k (N)") kRow = r;
         QVERIFY(kRow >= 0);
         QCOMPARE(v->item(kRow, 1)->text(), num(doc_->solution().k));
+        // The times are means of many calls, not one cold call each; the
+        // closed form, far faster, is called more often in the same 2 ms.
+        const QRegularExpression timing("mean of (\\d+) and (\\d+) calls");
+        QRegularExpressionMatch m;
+        for (int r = 0; r < v->rowCount() && !m.hasMatch(); ++r) m = timing.match(v->item(r, 0)->text());
+        QVERIFY(m.hasMatch());
+        QVERIFY2(m.captured(1).toInt() > m.captured(2).toInt() && m.captured(2).toInt() >= 1,
+                 qPrintable(m.captured(0)));
         const QTableWidget* ops = view.operations();
         bool total = false;
         for (int r = 0; r < ops->rowCount(); ++r)
