@@ -167,6 +167,14 @@
         <source>a%1: none</source>
         <translation>a%1: keine</translation>
     </message>
+    <message>
+        <source>no feasible initial grasp: no internal force lies inside all three grasp cones (worst at finger %1)</source>
+        <translation>kein zulässiger Anfangsgriff: keine innere Kraft liegt in allen drei Greifkegeln (am schlechtesten bei Finger %1)</translation>
+    </message>
+    <message>
+        <source>largest smallest grasp-cone margin = %1 (not positive)</source>
+        <translation>größter kleinster Greifkegel-Abstand = %1 (nicht positiv)</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -679,6 +687,11 @@
         <source>the force solution is not finite</source>
         <translation>die Kraftlösung ist nicht endlich</translation>
     </message>
+    <message>
+        <source>waiting for the fingertips to settle</source>
+        <extracomment>After the approach the fingers get no force until no fingertip moves any more.</extracomment>
+        <translation>warte, bis die Fingerspitzen zur Ruhe kommen</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::CsvLog</name>
@@ -875,6 +888,24 @@
         <source>the line is not draining: the previous frame has not left the host, so COMMAND frames are skipped rather than sent late</source>
         <translation>die Leitung leert sich nicht: der vorige Rahmen hat den Host noch nicht verlassen, daher werden COMMAND-Rahmen übersprungen statt verspätet gesendet</translation>
     </message>
+    <message>
+        <source>settling</source>
+        <extracomment>After the approach: the fingers hold the targets with zero force until they stop moving.</extracomment>
+        <translation>kommt zur Ruhe</translation>
+    </message>
+    <message>
+        <source>fingertips settled after %1 ms</source>
+        <translation>Fingerspitzen nach %1 ms zur Ruhe gekommen</translation>
+    </message>
+    <message>
+        <source>fingertips settled after %1 ms: %2</source>
+        <translation>Fingerspitzen nach %1 ms zur Ruhe gekommen: %2</translation>
+    </message>
+    <message>
+        <source>approach failed: after %1 s the fingertips have not settled: finger %2 still moved %3 mm between two TELEMETRY frames (settle tolerance %4 mm); not commanding forces</source>
+        <extracomment>Settle tolerance: how far a fingertip may move between two TELEMETRY frames and count as at rest.</extracomment>
+        <translation>Annäherung fehlgeschlagen: nach %1 s sind die Fingerspitzen nicht zur Ruhe gekommen: Finger %2 bewegte sich zwischen zwei TELEMETRY-Frames noch um %3 mm (Ruhetoleranz %4 mm); es werden keine Kräfte befohlen</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::TeleopLoop</name>
@@ -903,6 +934,16 @@
     <message>
         <source>the forces or distances are too large or too small to compute with</source>
         <translation>die Kräfte oder Abstände sind zu groß oder zu klein, um damit zu rechnen</translation>
+    </message>
+    <message>
+        <source>grasp taken at the measured fingertips (largest offset from the plan: finger %1, %2 mm)</source>
+        <extracomment>The grasp is rebuilt where the fingertips came to rest; the offset is the largest distance from the planned fingertip.</extracomment>
+        <translation>Griff an den gemessenen Fingerspitzen übernommen (größte Abweichung vom Plan: Finger %1, %2 mm)</translation>
+    </message>
+    <message>
+        <source>the initial grasp is not feasible at the measured fingertips: %1</source>
+        <extracomment>The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why.</extracomment>
+        <translation>der Anfangsgriff ist an den gemessenen Fingerspitzen nicht zulässig: %1</translation>
     </message>
 </context>
 <context>
@@ -946,24 +987,24 @@
     </message>
     <message>
         <source>cannot open mesh &apos;%1&apos;: no such file</source>
-        <translation>kann Netz '%1' nicht öffnen: Datei nicht vorhanden</translation>
+        <translation>kann Netz &apos;%1&apos; nicht öffnen: Datei nicht vorhanden</translation>
     </message>
     <message>
         <source>cannot open mesh &apos;%1&apos;: not a regular file</source>
-        <translation>kann Netz '%1' nicht öffnen: keine reguläre Datei</translation>
+        <translation>kann Netz &apos;%1&apos; nicht öffnen: keine reguläre Datei</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: the file is empty (0 bytes)</source>
-        <translation>kann Netz '%1' nicht lesen: die Datei ist leer (0 Byte)</translation>
+        <translation>kann Netz &apos;%1&apos; nicht lesen: die Datei ist leer (0 Byte)</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: expected a mesh file extension (%2), got %3</source>
         <extracomment>%2 lists file extensions, %3 the file&apos;s own (&apos;.txt&apos;) or &quot;no extension&quot;.</extracomment>
-        <translation>kann Netz '%1' nicht lesen: Endung einer Netzdatei erwartet (%2), erhalten: %3</translation>
+        <translation>kann Netz &apos;%1&apos; nicht lesen: Endung einer Netzdatei erwartet (%2), erhalten: %3</translation>
     </message>
     <message>
         <source>&apos;no extension&apos;</source>
-        <translation>'keine Endung'</translation>
+        <translation>&apos;keine Endung&apos;</translation>
     </message>
     <message>
         <source>%1: expected a finite positive number, got %2</source>
@@ -972,12 +1013,12 @@
     <message>
         <source>cannot read mesh &apos;%1&apos;: %2</source>
         <extracomment>%2 is the importer&apos;s own message.</extracomment>
-        <translation>kann Netz '%1' nicht lesen: %2</translation>
+        <translation>kann Netz &apos;%1&apos; nicht lesen: %2</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: expected a valid .%2 file, assimp says: %3</source>
         <extracomment>%2 is a file extension; %3 the importer&apos;s (assimp&apos;s) own message.</extracomment>
-        <translation>kann Netz '%1' nicht lesen: gültige .%2-Datei erwartet, assimp meldet: %3</translation>
+        <translation>kann Netz &apos;%1&apos; nicht lesen: gültige .%2-Datei erwartet, assimp meldet: %3</translation>
     </message>
     <message>
         <source>expected at least one usable triangle, got none</source>
@@ -993,7 +1034,7 @@
     </message>
     <message>
         <source>cannot use mesh &apos;%1&apos;: %2</source>
-        <translation>kann Netz '%1' nicht verwenden: %2</translation>
+        <translation>kann Netz &apos;%1&apos; nicht verwenden: %2</translation>
     </message>
     <message>
         <source>dropped %1 triangles whose vertex indices are out of range</source>
@@ -1161,11 +1202,11 @@
     <message>
         <source>cannot open scene &apos;%1&apos;: %2</source>
         <extracomment>%2 is the system&apos;s reason.</extracomment>
-        <translation>kann Szene '%1' nicht öffnen: %2</translation>
+        <translation>kann Szene &apos;%1&apos; nicht öffnen: %2</translation>
     </message>
     <message>
         <source>cannot write scene &apos;%1&apos;: %2</source>
-        <translation>kann Szene '%1' nicht schreiben: %2</translation>
+        <translation>kann Szene &apos;%1&apos; nicht schreiben: %2</translation>
     </message>
 </context>
 <context>
@@ -1268,11 +1309,6 @@
         <translation>nicht konvergiert</translation>
     </message>
     <message>
-        <source>time (µs), one full step vs the optimum</source>
-        <extracomment>time of one step in microseconds</extracomment>
-        <translation>Zeit (µs), ein voller Schritt gegen das Optimum</translation>
-    </message>
-    <message>
         <source>×%1</source>
         <translation>×%1</translation>
     </message>
@@ -1288,6 +1324,11 @@
     <message>
         <source>none</source>
         <translation>keine</translation>
+    </message>
+    <message>
+        <source>time (µs), one full step vs the optimum (mean of %1 and %2 calls)</source>
+        <extracomment>mean time of one call in microseconds, measured now; %1 and %2 are how many calls were timed</extracomment>
+        <translation>Zeit (µs), ein ganzer Schritt gegen das Optimum (Mittel aus %1 und %2 Aufrufen)</translation>
     </message>
 </context>
 <context>
@@ -1405,6 +1446,20 @@
     <message>
         <source>no contacts were placed automatically (%1): place three with Place Contacts</source>
         <translation>es wurden keine Kontakte automatisch gesetzt (%1): drei mit „Kontakte setzen“ platzieren</translation>
+    </message>
+    <message>
+        <source>expected a finite unit scale &gt; 0, got %1</source>
+        <extracomment>a unit scale is metres per unit of the mesh file; %1 the number given</extracomment>
+        <translation>endlicher Einheitenfaktor &gt; 0 erwartet, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>no object is open</source>
+        <translation>kein Objekt geöffnet</translation>
+    </message>
+    <message>
+        <source>the grasp could not be computed at that size: %1</source>
+        <extracomment>%1 why the grasp model refuses the rescaled contacts</extracomment>
+        <translation>bei dieser Größe kann der Griff nicht berechnet werden: %1</translation>
     </message>
 </context>
 <context>
@@ -1769,6 +1824,51 @@
     <message>
         <source>must be at least twice the capsule radius (%1 m), got %2</source>
         <translation>muss mindestens der doppelte Kapselradius (%1 m) sein, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>Unit of the mesh file</source>
+        <extracomment>the length unit the mesh file&apos;s coordinates are in; changing it rescales the object</extracomment>
+        <translation>Einheit der Netzdatei</translation>
+    </message>
+    <message>
+        <source>Size (m)</source>
+        <extracomment>the object&apos;s bounding box, in metres</extracomment>
+        <translation>Größe (m)</translation>
+    </message>
+    <message>
+        <source>Set the unit to %1</source>
+        <extracomment>%1 a unit of length such as &quot;inch (in)&quot;</extracomment>
+        <translation>Einheit auf %1 setzen</translation>
+    </message>
+    <message>
+        <source>metre (m)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>Meter (m)</translation>
+    </message>
+    <message>
+        <source>inch (in)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol (25.4 mm)</extracomment>
+        <translation>Zoll (in)</translation>
+    </message>
+    <message>
+        <source>centimetre (cm)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>Zentimeter (cm)</translation>
+    </message>
+    <message>
+        <source>millimetre (mm)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>Millimeter (mm)</translation>
+    </message>
+    <message>
+        <source>custom: %1 m per unit</source>
+        <extracomment>a scene&apos;s unit that is none of the named ones: %1 metres per unit of the mesh file&apos;s coordinates</extracomment>
+        <translation>eigene: %1 m pro Einheit</translation>
+    </message>
+    <message>
+        <source>%1 × %2 × %3</source>
+        <extracomment>the object&apos;s bounding-box sides along x, y and z, in metres</extracomment>
+        <translation>%1 × %2 × %3</translation>
     </message>
 </context>
 <context>

@@ -167,6 +167,14 @@
         <source>a%1: none</source>
         <translation>a%1: ninguna</translation>
     </message>
+    <message>
+        <source>no feasible initial grasp: no internal force lies inside all three grasp cones (worst at finger %1)</source>
+        <translation>no hay agarre inicial factible: ninguna fuerza interna queda dentro de los tres conos de agarre (el peor, el dedo %1)</translation>
+    </message>
+    <message>
+        <source>largest smallest grasp-cone margin = %1 (not positive)</source>
+        <translation>mayor margen mínimo respecto a los conos de agarre = %1 (no positivo)</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -679,6 +687,11 @@
         <source>the force solution is not finite</source>
         <translation>la solución de fuerzas no es finita</translation>
     </message>
+    <message>
+        <source>waiting for the fingertips to settle</source>
+        <extracomment>After the approach the fingers get no force until no fingertip moves any more.</extracomment>
+        <translation>esperando a que las yemas se detengan</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::CsvLog</name>
@@ -875,6 +888,24 @@
         <source>the line is not draining: the previous frame has not left the host, so COMMAND frames are skipped rather than sent late</source>
         <translation>la línea no se vacía: la trama anterior no ha salido del host, así que las tramas COMMAND se omiten en lugar de enviarse tarde</translation>
     </message>
+    <message>
+        <source>settling</source>
+        <extracomment>After the approach: the fingers hold the targets with zero force until they stop moving.</extracomment>
+        <translation>deteniéndose</translation>
+    </message>
+    <message>
+        <source>fingertips settled after %1 ms</source>
+        <translation>yemas detenidas tras %1 ms</translation>
+    </message>
+    <message>
+        <source>fingertips settled after %1 ms: %2</source>
+        <translation>yemas detenidas tras %1 ms: %2</translation>
+    </message>
+    <message>
+        <source>approach failed: after %1 s the fingertips have not settled: finger %2 still moved %3 mm between two TELEMETRY frames (settle tolerance %4 mm); not commanding forces</source>
+        <extracomment>Settle tolerance: how far a fingertip may move between two TELEMETRY frames and count as at rest.</extracomment>
+        <translation>aproximación fallida: tras %1 s las yemas no se han detenido: el dedo %2 aún se movió %3 mm entre dos tramas TELEMETRY (tolerancia de reposo %4 mm); no se ordenan fuerzas</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::TeleopLoop</name>
@@ -903,6 +934,16 @@
     <message>
         <source>the forces or distances are too large or too small to compute with</source>
         <translation>las fuerzas o las distancias son demasiado grandes o demasiado pequeñas para calcular</translation>
+    </message>
+    <message>
+        <source>grasp taken at the measured fingertips (largest offset from the plan: finger %1, %2 mm)</source>
+        <extracomment>The grasp is rebuilt where the fingertips came to rest; the offset is the largest distance from the planned fingertip.</extracomment>
+        <translation>agarre tomado en las yemas medidas (mayor desviación del plan: dedo %1, %2 mm)</translation>
+    </message>
+    <message>
+        <source>the initial grasp is not feasible at the measured fingertips: %1</source>
+        <extracomment>The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why.</extracomment>
+        <translation>el agarre inicial no es factible en las yemas medidas: %1</translation>
     </message>
 </context>
 <context>
@@ -946,24 +987,24 @@
     </message>
     <message>
         <source>cannot open mesh &apos;%1&apos;: no such file</source>
-        <translation>no se puede abrir la malla '%1': el archivo no existe</translation>
+        <translation>no se puede abrir la malla &apos;%1&apos;: el archivo no existe</translation>
     </message>
     <message>
         <source>cannot open mesh &apos;%1&apos;: not a regular file</source>
-        <translation>no se puede abrir la malla '%1': no es un archivo normal</translation>
+        <translation>no se puede abrir la malla &apos;%1&apos;: no es un archivo normal</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: the file is empty (0 bytes)</source>
-        <translation>no se puede leer la malla '%1': el archivo está vacío (0 bytes)</translation>
+        <translation>no se puede leer la malla &apos;%1&apos;: el archivo está vacío (0 bytes)</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: expected a mesh file extension (%2), got %3</source>
         <extracomment>%2 lists file extensions, %3 the file&apos;s own (&apos;.txt&apos;) or &quot;no extension&quot;.</extracomment>
-        <translation>no se puede leer la malla '%1': se esperaba una extensión de archivo de malla (%2); se recibió %3</translation>
+        <translation>no se puede leer la malla &apos;%1&apos;: se esperaba una extensión de archivo de malla (%2); se recibió %3</translation>
     </message>
     <message>
         <source>&apos;no extension&apos;</source>
-        <translation>'sin extensión'</translation>
+        <translation>&apos;sin extensión&apos;</translation>
     </message>
     <message>
         <source>%1: expected a finite positive number, got %2</source>
@@ -972,12 +1013,12 @@
     <message>
         <source>cannot read mesh &apos;%1&apos;: %2</source>
         <extracomment>%2 is the importer&apos;s own message.</extracomment>
-        <translation>no se puede leer la malla '%1': %2</translation>
+        <translation>no se puede leer la malla &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: expected a valid .%2 file, assimp says: %3</source>
         <extracomment>%2 is a file extension; %3 the importer&apos;s (assimp&apos;s) own message.</extracomment>
-        <translation>no se puede leer la malla '%1': se esperaba un archivo .%2 válido; assimp dice: %3</translation>
+        <translation>no se puede leer la malla &apos;%1&apos;: se esperaba un archivo .%2 válido; assimp dice: %3</translation>
     </message>
     <message>
         <source>expected at least one usable triangle, got none</source>
@@ -993,7 +1034,7 @@
     </message>
     <message>
         <source>cannot use mesh &apos;%1&apos;: %2</source>
-        <translation>no se puede usar la malla '%1': %2</translation>
+        <translation>no se puede usar la malla &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <source>dropped %1 triangles whose vertex indices are out of range</source>
@@ -1161,11 +1202,11 @@
     <message>
         <source>cannot open scene &apos;%1&apos;: %2</source>
         <extracomment>%2 is the system&apos;s reason.</extracomment>
-        <translation>no se puede abrir la escena '%1': %2</translation>
+        <translation>no se puede abrir la escena &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <source>cannot write scene &apos;%1&apos;: %2</source>
-        <translation>no se puede escribir la escena '%1': %2</translation>
+        <translation>no se puede escribir la escena &apos;%1&apos;: %2</translation>
     </message>
 </context>
 <context>
@@ -1268,11 +1309,6 @@
         <translation>no convergió</translation>
     </message>
     <message>
-        <source>time (µs), one full step vs the optimum</source>
-        <extracomment>time of one step in microseconds</extracomment>
-        <translation>tiempo (µs), un paso completo frente al óptimo</translation>
-    </message>
-    <message>
         <source>×%1</source>
         <translation>×%1</translation>
     </message>
@@ -1288,6 +1324,11 @@
     <message>
         <source>none</source>
         <translation>ninguna</translation>
+    </message>
+    <message>
+        <source>time (µs), one full step vs the optimum (mean of %1 and %2 calls)</source>
+        <extracomment>mean time of one call in microseconds, measured now; %1 and %2 are how many calls were timed</extracomment>
+        <translation>tiempo (µs), un paso completo frente al óptimo (media de %1 y %2 llamadas)</translation>
     </message>
 </context>
 <context>
@@ -1405,6 +1446,20 @@
     <message>
         <source>no contacts were placed automatically (%1): place three with Place Contacts</source>
         <translation>no se colocó ningún contacto automáticamente (%1): coloque tres con «Colocar contactos»</translation>
+    </message>
+    <message>
+        <source>expected a finite unit scale &gt; 0, got %1</source>
+        <extracomment>a unit scale is metres per unit of the mesh file; %1 the number given</extracomment>
+        <translation>se esperaba un factor de unidad finito &gt; 0; se recibió %1</translation>
+    </message>
+    <message>
+        <source>no object is open</source>
+        <translation>no hay ningún objeto abierto</translation>
+    </message>
+    <message>
+        <source>the grasp could not be computed at that size: %1</source>
+        <extracomment>%1 why the grasp model refuses the rescaled contacts</extracomment>
+        <translation>el agarre no podría calcularse con ese tamaño: %1</translation>
     </message>
 </context>
 <context>
@@ -1769,6 +1824,51 @@
     <message>
         <source>must be at least twice the capsule radius (%1 m), got %2</source>
         <translation>debe ser al menos el doble del radio de la cápsula (%1 m); se recibió %2</translation>
+    </message>
+    <message>
+        <source>Unit of the mesh file</source>
+        <extracomment>the length unit the mesh file&apos;s coordinates are in; changing it rescales the object</extracomment>
+        <translation>Unidad del archivo de malla</translation>
+    </message>
+    <message>
+        <source>Size (m)</source>
+        <extracomment>the object&apos;s bounding box, in metres</extracomment>
+        <translation>Tamaño (m)</translation>
+    </message>
+    <message>
+        <source>Set the unit to %1</source>
+        <extracomment>%1 a unit of length such as &quot;inch (in)&quot;</extracomment>
+        <translation>Establecer la unidad en %1</translation>
+    </message>
+    <message>
+        <source>metre (m)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>metro (m)</translation>
+    </message>
+    <message>
+        <source>inch (in)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol (25.4 mm)</extracomment>
+        <translation>pulgada (in)</translation>
+    </message>
+    <message>
+        <source>centimetre (cm)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>centímetro (cm)</translation>
+    </message>
+    <message>
+        <source>millimetre (mm)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>milímetro (mm)</translation>
+    </message>
+    <message>
+        <source>custom: %1 m per unit</source>
+        <extracomment>a scene&apos;s unit that is none of the named ones: %1 metres per unit of the mesh file&apos;s coordinates</extracomment>
+        <translation>personalizada: %1 m por unidad</translation>
+    </message>
+    <message>
+        <source>%1 × %2 × %3</source>
+        <extracomment>the object&apos;s bounding-box sides along x, y and z, in metres</extracomment>
+        <translation>%1 × %2 × %3</translation>
     </message>
 </context>
 <context>

@@ -167,6 +167,14 @@
         <source>a%1: none</source>
         <translation>a%1 : aucune</translation>
     </message>
+    <message>
+        <source>no feasible initial grasp: no internal force lies inside all three grasp cones (worst at finger %1)</source>
+        <translation>aucune prise initiale réalisable : aucune force interne n’est dans les trois cônes de préhension (le pire : doigt %1)</translation>
+    </message>
+    <message>
+        <source>largest smallest grasp-cone margin = %1 (not positive)</source>
+        <translation>plus grande marge minimale aux cônes de préhension = %1 (non positive)</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -679,6 +687,11 @@
         <source>the force solution is not finite</source>
         <translation>la solution de forces n’est pas finie</translation>
     </message>
+    <message>
+        <source>waiting for the fingertips to settle</source>
+        <extracomment>After the approach the fingers get no force until no fingertip moves any more.</extracomment>
+        <translation>attente de l’immobilisation des bouts des doigts</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::CsvLog</name>
@@ -875,6 +888,24 @@
         <source>the line is not draining: the previous frame has not left the host, so COMMAND frames are skipped rather than sent late</source>
         <translation>la ligne ne se vide pas : la trame précédente n’a pas quitté l’hôte, les trames COMMAND sont donc sautées plutôt qu’envoyées en retard</translation>
     </message>
+    <message>
+        <source>settling</source>
+        <extracomment>After the approach: the fingers hold the targets with zero force until they stop moving.</extracomment>
+        <translation>immobilisation</translation>
+    </message>
+    <message>
+        <source>fingertips settled after %1 ms</source>
+        <translation>bouts des doigts immobiles après %1 ms</translation>
+    </message>
+    <message>
+        <source>fingertips settled after %1 ms: %2</source>
+        <translation>bouts des doigts immobiles après %1 ms : %2</translation>
+    </message>
+    <message>
+        <source>approach failed: after %1 s the fingertips have not settled: finger %2 still moved %3 mm between two TELEMETRY frames (settle tolerance %4 mm); not commanding forces</source>
+        <extracomment>Settle tolerance: how far a fingertip may move between two TELEMETRY frames and count as at rest.</extracomment>
+        <translation>échec de l’approche : après %1 s les bouts des doigts ne sont pas immobiles : le doigt %2 a encore bougé de %3 mm entre deux trames TELEMETRY (tolérance d’immobilité %4 mm) ; aucune force n’est commandée</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::TeleopLoop</name>
@@ -903,6 +934,16 @@
     <message>
         <source>the forces or distances are too large or too small to compute with</source>
         <translation>les forces ou les distances sont trop grandes ou trop petites pour le calcul</translation>
+    </message>
+    <message>
+        <source>grasp taken at the measured fingertips (largest offset from the plan: finger %1, %2 mm)</source>
+        <extracomment>The grasp is rebuilt where the fingertips came to rest; the offset is the largest distance from the planned fingertip.</extracomment>
+        <translation>prise adoptée aux bouts des doigts mesurés (plus grand écart au plan : doigt %1, %2 mm)</translation>
+    </message>
+    <message>
+        <source>the initial grasp is not feasible at the measured fingertips: %1</source>
+        <extracomment>The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why.</extracomment>
+        <translation>la prise initiale n’est pas réalisable aux bouts des doigts mesurés : %1</translation>
     </message>
 </context>
 <context>
@@ -946,24 +987,24 @@
     </message>
     <message>
         <source>cannot open mesh &apos;%1&apos;: no such file</source>
-        <translation>impossible d’ouvrir le maillage '%1' : fichier inexistant</translation>
+        <translation>impossible d’ouvrir le maillage &apos;%1&apos; : fichier inexistant</translation>
     </message>
     <message>
         <source>cannot open mesh &apos;%1&apos;: not a regular file</source>
-        <translation>impossible d’ouvrir le maillage '%1' : ce n’est pas un fichier ordinaire</translation>
+        <translation>impossible d’ouvrir le maillage &apos;%1&apos; : ce n’est pas un fichier ordinaire</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: the file is empty (0 bytes)</source>
-        <translation>impossible de lire le maillage '%1' : le fichier est vide (0 octet)</translation>
+        <translation>impossible de lire le maillage &apos;%1&apos; : le fichier est vide (0 octet)</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: expected a mesh file extension (%2), got %3</source>
         <extracomment>%2 lists file extensions, %3 the file&apos;s own (&apos;.txt&apos;) or &quot;no extension&quot;.</extracomment>
-        <translation>impossible de lire le maillage '%1' : extension de fichier de maillage attendue (%2), reçu %3</translation>
+        <translation>impossible de lire le maillage &apos;%1&apos; : extension de fichier de maillage attendue (%2), reçu %3</translation>
     </message>
     <message>
         <source>&apos;no extension&apos;</source>
-        <translation>'sans extension'</translation>
+        <translation>&apos;sans extension&apos;</translation>
     </message>
     <message>
         <source>%1: expected a finite positive number, got %2</source>
@@ -972,12 +1013,12 @@
     <message>
         <source>cannot read mesh &apos;%1&apos;: %2</source>
         <extracomment>%2 is the importer&apos;s own message.</extracomment>
-        <translation>impossible de lire le maillage '%1' : %2</translation>
+        <translation>impossible de lire le maillage &apos;%1&apos; : %2</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: expected a valid .%2 file, assimp says: %3</source>
         <extracomment>%2 is a file extension; %3 the importer&apos;s (assimp&apos;s) own message.</extracomment>
-        <translation>impossible de lire le maillage '%1' : fichier .%2 valide attendu, assimp indique : %3</translation>
+        <translation>impossible de lire le maillage &apos;%1&apos; : fichier .%2 valide attendu, assimp indique : %3</translation>
     </message>
     <message>
         <source>expected at least one usable triangle, got none</source>
@@ -993,7 +1034,7 @@
     </message>
     <message>
         <source>cannot use mesh &apos;%1&apos;: %2</source>
-        <translation>impossible d’utiliser le maillage '%1' : %2</translation>
+        <translation>impossible d’utiliser le maillage &apos;%1&apos; : %2</translation>
     </message>
     <message>
         <source>dropped %1 triangles whose vertex indices are out of range</source>
@@ -1161,11 +1202,11 @@
     <message>
         <source>cannot open scene &apos;%1&apos;: %2</source>
         <extracomment>%2 is the system&apos;s reason.</extracomment>
-        <translation>impossible d’ouvrir la scène '%1' : %2</translation>
+        <translation>impossible d’ouvrir la scène &apos;%1&apos; : %2</translation>
     </message>
     <message>
         <source>cannot write scene &apos;%1&apos;: %2</source>
-        <translation>impossible d’écrire la scène '%1' : %2</translation>
+        <translation>impossible d’écrire la scène &apos;%1&apos; : %2</translation>
     </message>
 </context>
 <context>
@@ -1268,11 +1309,6 @@
         <translation>non convergé</translation>
     </message>
     <message>
-        <source>time (µs), one full step vs the optimum</source>
-        <extracomment>time of one step in microseconds</extracomment>
-        <translation>temps (µs), un pas complet contre l’optimum</translation>
-    </message>
-    <message>
         <source>×%1</source>
         <translation>×%1</translation>
     </message>
@@ -1288,6 +1324,11 @@
     <message>
         <source>none</source>
         <translation>aucune</translation>
+    </message>
+    <message>
+        <source>time (µs), one full step vs the optimum (mean of %1 and %2 calls)</source>
+        <extracomment>mean time of one call in microseconds, measured now; %1 and %2 are how many calls were timed</extracomment>
+        <translation>temps (µs), une étape complète contre l’optimum (moyenne de %1 et %2 appels)</translation>
     </message>
 </context>
 <context>
@@ -1405,6 +1446,20 @@
     <message>
         <source>no contacts were placed automatically (%1): place three with Place Contacts</source>
         <translation>aucun contact n’a été placé automatiquement (%1) : placez-en trois avec « Placer les contacts »</translation>
+    </message>
+    <message>
+        <source>expected a finite unit scale &gt; 0, got %1</source>
+        <extracomment>a unit scale is metres per unit of the mesh file; %1 the number given</extracomment>
+        <translation>facteur d’unité fini &gt; 0 attendu, reçu %1</translation>
+    </message>
+    <message>
+        <source>no object is open</source>
+        <translation>aucun objet n’est ouvert</translation>
+    </message>
+    <message>
+        <source>the grasp could not be computed at that size: %1</source>
+        <extracomment>%1 why the grasp model refuses the rescaled contacts</extracomment>
+        <translation>la prise ne pourrait pas être calculée à cette taille : %1</translation>
     </message>
 </context>
 <context>
@@ -1769,6 +1824,51 @@
     <message>
         <source>must be at least twice the capsule radius (%1 m), got %2</source>
         <translation>doit valoir au moins deux fois le rayon de la capsule (%1 m), reçu %2</translation>
+    </message>
+    <message>
+        <source>Unit of the mesh file</source>
+        <extracomment>the length unit the mesh file&apos;s coordinates are in; changing it rescales the object</extracomment>
+        <translation>Unité du fichier de maillage</translation>
+    </message>
+    <message>
+        <source>Size (m)</source>
+        <extracomment>the object&apos;s bounding box, in metres</extracomment>
+        <translation>Taille (m)</translation>
+    </message>
+    <message>
+        <source>Set the unit to %1</source>
+        <extracomment>%1 a unit of length such as &quot;inch (in)&quot;</extracomment>
+        <translation>Régler l’unité sur %1</translation>
+    </message>
+    <message>
+        <source>metre (m)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>mètre (m)</translation>
+    </message>
+    <message>
+        <source>inch (in)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol (25.4 mm)</extracomment>
+        <translation>pouce (in)</translation>
+    </message>
+    <message>
+        <source>centimetre (cm)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>centimètre (cm)</translation>
+    </message>
+    <message>
+        <source>millimetre (mm)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>millimètre (mm)</translation>
+    </message>
+    <message>
+        <source>custom: %1 m per unit</source>
+        <extracomment>a scene&apos;s unit that is none of the named ones: %1 metres per unit of the mesh file&apos;s coordinates</extracomment>
+        <translation>personnalisée : %1 m par unité</translation>
+    </message>
+    <message>
+        <source>%1 × %2 × %3</source>
+        <extracomment>the object&apos;s bounding-box sides along x, y and z, in metres</extracomment>
+        <translation>%1 × %2 × %3</translation>
     </message>
 </context>
 <context>

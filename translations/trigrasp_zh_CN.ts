@@ -167,6 +167,14 @@
         <source>a%1: none</source>
         <translation>a%1：无</translation>
     </message>
+    <message>
+        <source>no feasible initial grasp: no internal force lies inside all three grasp cones (worst at finger %1)</source>
+        <translation>没有可行的初始抓取：没有内力同时位于三个抓取锥内（最差为手指 %1）</translation>
+    </message>
+    <message>
+        <source>largest smallest grasp-cone margin = %1 (not positive)</source>
+        <translation>抓取锥最小裕度的最大值 = %1（不为正）</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -679,6 +687,11 @@
         <source>the force solution is not finite</source>
         <translation>力解不是有限值</translation>
     </message>
+    <message>
+        <source>waiting for the fingertips to settle</source>
+        <extracomment>After the approach the fingers get no force until no fingertip moves any more.</extracomment>
+        <translation>正在等待指尖静止</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::CsvLog</name>
@@ -875,6 +888,24 @@
         <source>the line is not draining: the previous frame has not left the host, so COMMAND frames are skipped rather than sent late</source>
         <translation>线路未排空：上一帧尚未离开主机，因此跳过 COMMAND 帧，而不是延迟发送</translation>
     </message>
+    <message>
+        <source>settling</source>
+        <extracomment>After the approach: the fingers hold the targets with zero force until they stop moving.</extracomment>
+        <translation>正在静止</translation>
+    </message>
+    <message>
+        <source>fingertips settled after %1 ms</source>
+        <translation>指尖在 %1 ms 后静止</translation>
+    </message>
+    <message>
+        <source>fingertips settled after %1 ms: %2</source>
+        <translation>指尖在 %1 ms 后静止：%2</translation>
+    </message>
+    <message>
+        <source>approach failed: after %1 s the fingertips have not settled: finger %2 still moved %3 mm between two TELEMETRY frames (settle tolerance %4 mm); not commanding forces</source>
+        <extracomment>Settle tolerance: how far a fingertip may move between two TELEMETRY frames and count as at rest.</extracomment>
+        <translation>接近失败：%1 s 后指尖仍未静止：手指 %2 在两帧 TELEMETRY 之间仍移动了 %3 mm（静止容差 %4 mm）；不发送力指令</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::hw::TeleopLoop</name>
@@ -903,6 +934,16 @@
     <message>
         <source>the forces or distances are too large or too small to compute with</source>
         <translation>力或距离过大或过小，无法计算</translation>
+    </message>
+    <message>
+        <source>grasp taken at the measured fingertips (largest offset from the plan: finger %1, %2 mm)</source>
+        <extracomment>The grasp is rebuilt where the fingertips came to rest; the offset is the largest distance from the planned fingertip.</extracomment>
+        <translation>已在测得的指尖位置建立抓取（与计划的最大偏差：手指 %1，%2 mm）</translation>
+    </message>
+    <message>
+        <source>the initial grasp is not feasible at the measured fingertips: %1</source>
+        <extracomment>The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why.</extracomment>
+        <translation>在测得的指尖位置初始抓取不可行：%1</translation>
     </message>
 </context>
 <context>
@@ -946,24 +987,24 @@
     </message>
     <message>
         <source>cannot open mesh &apos;%1&apos;: no such file</source>
-        <translation>无法打开网格 '%1'：文件不存在</translation>
+        <translation>无法打开网格 &apos;%1&apos;：文件不存在</translation>
     </message>
     <message>
         <source>cannot open mesh &apos;%1&apos;: not a regular file</source>
-        <translation>无法打开网格 '%1'：不是常规文件</translation>
+        <translation>无法打开网格 &apos;%1&apos;：不是常规文件</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: the file is empty (0 bytes)</source>
-        <translation>无法读取网格 '%1'：文件为空（0 字节）</translation>
+        <translation>无法读取网格 &apos;%1&apos;：文件为空（0 字节）</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: expected a mesh file extension (%2), got %3</source>
         <extracomment>%2 lists file extensions, %3 the file&apos;s own (&apos;.txt&apos;) or &quot;no extension&quot;.</extracomment>
-        <translation>无法读取网格 '%1'：应为网格文件扩展名（%2），实际为 %3</translation>
+        <translation>无法读取网格 &apos;%1&apos;：应为网格文件扩展名（%2），实际为 %3</translation>
     </message>
     <message>
         <source>&apos;no extension&apos;</source>
-        <translation>'无扩展名'</translation>
+        <translation>&apos;无扩展名&apos;</translation>
     </message>
     <message>
         <source>%1: expected a finite positive number, got %2</source>
@@ -972,12 +1013,12 @@
     <message>
         <source>cannot read mesh &apos;%1&apos;: %2</source>
         <extracomment>%2 is the importer&apos;s own message.</extracomment>
-        <translation>无法读取网格 '%1'：%2</translation>
+        <translation>无法读取网格 &apos;%1&apos;：%2</translation>
     </message>
     <message>
         <source>cannot read mesh &apos;%1&apos;: expected a valid .%2 file, assimp says: %3</source>
         <extracomment>%2 is a file extension; %3 the importer&apos;s (assimp&apos;s) own message.</extracomment>
-        <translation>无法读取网格 '%1'：应为有效的 .%2 文件，assimp 报告：%3</translation>
+        <translation>无法读取网格 &apos;%1&apos;：应为有效的 .%2 文件，assimp 报告：%3</translation>
     </message>
     <message>
         <source>expected at least one usable triangle, got none</source>
@@ -993,7 +1034,7 @@
     </message>
     <message>
         <source>cannot use mesh &apos;%1&apos;: %2</source>
-        <translation>无法使用网格 '%1'：%2</translation>
+        <translation>无法使用网格 &apos;%1&apos;：%2</translation>
     </message>
     <message>
         <source>dropped %1 triangles whose vertex indices are out of range</source>
@@ -1161,11 +1202,11 @@
     <message>
         <source>cannot open scene &apos;%1&apos;: %2</source>
         <extracomment>%2 is the system&apos;s reason.</extracomment>
-        <translation>无法打开场景 '%1'：%2</translation>
+        <translation>无法打开场景 &apos;%1&apos;：%2</translation>
     </message>
     <message>
         <source>cannot write scene &apos;%1&apos;: %2</source>
-        <translation>无法写入场景 '%1'：%2</translation>
+        <translation>无法写入场景 &apos;%1&apos;：%2</translation>
     </message>
 </context>
 <context>
@@ -1268,11 +1309,6 @@
         <translation>未收敛</translation>
     </message>
     <message>
-        <source>time (µs), one full step vs the optimum</source>
-        <extracomment>time of one step in microseconds</extracomment>
-        <translation>时间 (µs)，完整一步与最优解对比</translation>
-    </message>
-    <message>
         <source>×%1</source>
         <translation>×%1</translation>
     </message>
@@ -1288,6 +1324,11 @@
     <message>
         <source>none</source>
         <translation>无</translation>
+    </message>
+    <message>
+        <source>time (µs), one full step vs the optimum (mean of %1 and %2 calls)</source>
+        <extracomment>mean time of one call in microseconds, measured now; %1 and %2 are how many calls were timed</extracomment>
+        <translation>时间（µs），完整一步与最优解对比（%1 次与 %2 次调用的平均）</translation>
     </message>
 </context>
 <context>
@@ -1404,6 +1445,20 @@
     <message>
         <source>no contacts were placed automatically (%1): place three with Place Contacts</source>
         <translation>未能自动放置接触点（%1）：请用“放置接触点”放置三个</translation>
+    </message>
+    <message>
+        <source>expected a finite unit scale &gt; 0, got %1</source>
+        <extracomment>a unit scale is metres per unit of the mesh file; %1 the number given</extracomment>
+        <translation>应为有限且 &gt; 0 的单位比例，实际为 %1</translation>
+    </message>
+    <message>
+        <source>no object is open</source>
+        <translation>没有打开的物体</translation>
+    </message>
+    <message>
+        <source>the grasp could not be computed at that size: %1</source>
+        <extracomment>%1 why the grasp model refuses the rescaled contacts</extracomment>
+        <translation>在该尺寸下无法计算抓取：%1</translation>
     </message>
 </context>
 <context>
@@ -1768,6 +1823,51 @@
     <message>
         <source>must be at least twice the capsule radius (%1 m), got %2</source>
         <translation>至少应为胶囊半径的两倍（%1 m），实际为 %2</translation>
+    </message>
+    <message>
+        <source>Unit of the mesh file</source>
+        <extracomment>the length unit the mesh file&apos;s coordinates are in; changing it rescales the object</extracomment>
+        <translation>网格文件的单位</translation>
+    </message>
+    <message>
+        <source>Size (m)</source>
+        <extracomment>the object&apos;s bounding box, in metres</extracomment>
+        <translation>尺寸（m）</translation>
+    </message>
+    <message>
+        <source>Set the unit to %1</source>
+        <extracomment>%1 a unit of length such as &quot;inch (in)&quot;</extracomment>
+        <translation>将单位设为 %1</translation>
+    </message>
+    <message>
+        <source>metre (m)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>米（m）</translation>
+    </message>
+    <message>
+        <source>inch (in)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol (25.4 mm)</extracomment>
+        <translation>英寸（in）</translation>
+    </message>
+    <message>
+        <source>centimetre (cm)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>厘米（cm）</translation>
+    </message>
+    <message>
+        <source>millimetre (mm)</source>
+        <extracomment>a unit of length of the mesh file&apos;s coordinates, with its symbol</extracomment>
+        <translation>毫米（mm）</translation>
+    </message>
+    <message>
+        <source>custom: %1 m per unit</source>
+        <extracomment>a scene&apos;s unit that is none of the named ones: %1 metres per unit of the mesh file&apos;s coordinates</extracomment>
+        <translation>自定义：每单位 %1 m</translation>
+    </message>
+    <message>
+        <source>%1 × %2 × %3</source>
+        <extracomment>the object&apos;s bounding-box sides along x, y and z, in metres</extracomment>
+        <translation>%1 × %2 × %3</translation>
     </message>
 </context>
 <context>
