@@ -57,6 +57,8 @@ inline QJsonObject stepJson(const grasp::ForceSolution& s, const grasp::GraspSpe
     for (int j = 0; j < 3; ++j) bounds.append(s.hasLowerBound[j] ? QJsonValue(s.kLowerBounds[j]) : QJsonValue());
     o["k_lower_bounds"] = bounds;
     o["critical_finger"] = s.criticalFinger > 0 ? QJsonValue(s.criticalFinger) : QJsonValue(QJsonValue::Null);
+    // Beyond the contract: the finger whose force limit, not a cone, set k (mu0 > 1 only).
+    o["limit_finger"] = s.limitFinger > 0 ? QJsonValue(s.limitFinger) : QJsonValue(QJsonValue::Null);
     o["final_force"] = rows(s.finalForce);
     o["margins_newton"] = arr3(s.marginsNewton);
     o["margins_degree"] = arr3(s.marginsDegree);

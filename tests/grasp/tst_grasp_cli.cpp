@@ -84,6 +84,10 @@ private slots:
             const QJsonArray a = s["k_lower_bounds"].toArray();
             const double amax = std::max({a[0].toDouble(), a[1].toDouble(), a[2].toDouble()});
             if (!prob.contains("max_force")) QVERIFY(std::abs(k - std::max(0.0, amax)) <= 1e-12 * (1 + k));
+            // limit_finger: named exactly when a force limit, not a cone, raised k.
+            const bool raised = k > std::max(0.0, amax) + 1e-12 * (1 + k);
+            QCOMPARE(!s["limit_finger"].isNull(), raised);
+            if (file == "disc-limit-raises-k.problem.json") QVERIFY(raised);
             QCOMPARE(s["critical_finger"].isNull(), k == 0);
             if (k > 0) {  // the largest a_j, the lowest index on a tie (to 1e-9), whatever raised k
                 int largest = 0;

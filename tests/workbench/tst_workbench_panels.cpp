@@ -471,6 +471,19 @@ private slots:
         const QJsonObject json = widgets::solutionToJson(s);
         QCOMPARE(json.value("k").toDouble(), s.k);
         QCOMPARE(json.value("critical_finger").toInt(), s.criticalFinger);
+        QVERIFY(json.value("limit_finger").isNull());  // no force limits here
+        // The keys and nulls of a trigrasp-cli solve step: at rest there is no
+        // axis and no axis point ([0, 0, 0] read as an axis through the origin),
+        // no critical finger when k = 0.
+        grasp::ForceSolution rest = s;
+        rest.displacement.hasAxis = rest.displacement.hasAxisPoint = false;
+        rest.criticalFinger = 0;
+        const QJsonObject atRest = widgets::solutionToJson(rest);
+        const QJsonObject d = atRest.value("displacement").toObject();
+        QVERIFY(d.value("axis").isNull() && d.value("axis_point").isNull());
+        QVERIFY(atRest.value("critical_finger").isNull() && atRest.value("failing_finger").isNull());
+        for (const char* key : {"angle", "translation_along_axis", "case", "rotation"}) QVERIFY2(d.contains(key), key);
+        QCOMPARE(atRest.value("rigidity_residual").toDouble(), s.rigidityResidual);
 
         widgets::SolutionHistory history(2);
         for (int i = 0; i < 3; ++i) history.append(s);

@@ -23,6 +23,9 @@ QJsonArray bounds(const grasp::ForceSolution& s) {
     return out;
 }
 
+/// A finger 1..3, or null for none (a 0 would read as a finger).
+QJsonValue finger(int f) { return f > 0 ? QJsonValue(f) : QJsonValue(); }
+
 const char* failureKey(grasp::StepFailure f) {
     switch (f) {
         case grasp::StepFailure::None: return "none";
@@ -58,8 +61,9 @@ QJsonObject solutionToJson(const grasp::ForceSolution& s) {
         {"k", s.k},
         {"feasible", s.feasible},
         {"failure", failureKey(s.failure)},
-        {"failing_finger", s.failingFinger},
-        {"critical_finger", s.criticalFinger},
+        {"failing_finger", finger(s.failingFinger)},
+        {"critical_finger", finger(s.criticalFinger)},
+        {"limit_finger", finger(s.limitFinger)},
         {"k_lower_bounds", bounds(s)},
         {"manipulation_force", triple(s.manipulationForce)},
         {"grasp_force", triple(s.graspForce)},
@@ -69,15 +73,15 @@ QJsonObject solutionToJson(const grasp::ForceSolution& s) {
         {"margins_newton", three(s.marginsNewton)},
         {"margins_degree", three(s.marginsDegree)},
         {"c0", three(s.c0)}, {"c1", three(s.c1)}, {"c2", three(s.c2)},
-        {"rigidity_residual_m", s.rigidityResidual},
+        {"rigidity_residual", s.rigidityResidual},
         {"slip", s.slip},
         {"displacement", QJsonObject{{"case", caseKey(d.kind)},
                                      {"rotation", rotation},
                                      {"translation", vec(d.translation)},
-                                     {"axis", vec(d.axis)},
-                                     {"angle_rad", d.angleRad},
-                                     {"pitch_m", d.translationAlongAxis},
-                                     {"axis_point", vec(d.axisPoint)}}},
+                                     {"axis", d.hasAxis ? QJsonValue(vec(d.axis)) : QJsonValue()},
+                                     {"angle", d.angleRad},
+                                     {"translation_along_axis", d.translationAlongAxis},
+                                     {"axis_point", d.hasAxisPoint ? QJsonValue(vec(d.axisPoint)) : QJsonValue()}}},
     };
 }
 
