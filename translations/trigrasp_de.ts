@@ -1330,6 +1330,11 @@
         <extracomment>mean time of one call in microseconds, measured now; %1 and %2 are how many calls were timed</extracomment>
         <translation>Zeit (µs), ein ganzer Schritt gegen das Optimum (Mittel aus %1 und %2 Aufrufen)</translation>
     </message>
+    <message>
+        <source>total: the manipulation force, the worst of the paper&apos;s four rotation cases, the grasping force and the internal force, as the paper&apos;s Table 1 adds them. Not in it: rotation_triad (the fallback for tips that are not rigid to round-off, as measured tips are) and diagnostics (screw axis, residual, margins).</source>
+        <extracomment>rotation_triad and diagnostics are row names of the table</extracomment>
+        <translation>total: die Manipulationskraft, der ungünstigste der vier Rotationsfälle des Artikels, die Greifkraft und die innere Kraft, so wie Tabelle 1 des Artikels sie addiert. Nicht enthalten: rotation_triad (der Ausweg für Fingerspitzen, die nicht bis auf Rundungsfehler starr sind, wie gemessene) und diagnostics (Schraubenachse, Residuum, Abstände).</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::GraspDocument</name>

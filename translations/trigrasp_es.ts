@@ -1330,6 +1330,11 @@
         <extracomment>mean time of one call in microseconds, measured now; %1 and %2 are how many calls were timed</extracomment>
         <translation>tiempo (µs), un paso completo frente al óptimo (media de %1 y %2 llamadas)</translation>
     </message>
+    <message>
+        <source>total: the manipulation force, the worst of the paper&apos;s four rotation cases, the grasping force and the internal force, as the paper&apos;s Table 1 adds them. Not in it: rotation_triad (the fallback for tips that are not rigid to round-off, as measured tips are) and diagnostics (screw axis, residual, margins).</source>
+        <extracomment>rotation_triad and diagnostics are row names of the table</extracomment>
+        <translation>total: la fuerza de manipulación, el peor de los cuatro casos de rotación del artículo, la fuerza de agarre y la fuerza interna, como los suma la tabla 1 del artículo. No incluye: rotation_triad (el recurso para yemas que no son rígidas hasta el redondeo, como las medidas) ni diagnostics (eje helicoidal, residuo, márgenes).</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::GraspDocument</name>

@@ -1330,6 +1330,11 @@
         <extracomment>mean time of one call in microseconds, measured now; %1 and %2 are how many calls were timed</extracomment>
         <translation>temps (µs), une étape complète contre l’optimum (moyenne de %1 et %2 appels)</translation>
     </message>
+    <message>
+        <source>total: the manipulation force, the worst of the paper&apos;s four rotation cases, the grasping force and the internal force, as the paper&apos;s Table 1 adds them. Not in it: rotation_triad (the fallback for tips that are not rigid to round-off, as measured tips are) and diagnostics (screw axis, residual, margins).</source>
+        <extracomment>rotation_triad and diagnostics are row names of the table</extracomment>
+        <translation>total : la force de manipulation, le pire des quatre cas de rotation de l’article, la force de serrage et la force interne, comme les additionne le tableau 1 de l’article. N’y figurent pas : rotation_triad (le recours pour des bouts de doigts qui ne sont pas rigides à l’arrondi près, comme ceux mesurés) et diagnostics (axe de vissage, résidu, marges).</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::GraspDocument</name>

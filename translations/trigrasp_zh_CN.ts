@@ -1330,6 +1330,11 @@
         <extracomment>mean time of one call in microseconds, measured now; %1 and %2 are how many calls were timed</extracomment>
         <translation>时间（µs），完整一步与最优解对比（%1 次与 %2 次调用的平均）</translation>
     </message>
+    <message>
+        <source>total: the manipulation force, the worst of the paper&apos;s four rotation cases, the grasping force and the internal force, as the paper&apos;s Table 1 adds them. Not in it: rotation_triad (the fallback for tips that are not rigid to round-off, as measured tips are) and diagnostics (screw axis, residual, margins).</source>
+        <extracomment>rotation_triad and diagnostics are row names of the table</extracomment>
+        <translation>total：操作力、论文四种旋转情形中最差者、抓持力与内力之和，与论文表 1 的加法相同。不包括：rotation_triad（指尖在舍入误差内不刚性时的后备方法，测得的指尖即如此）与 diagnostics（螺旋轴、残差、裕度）。</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::GraspDocument</name>

@@ -57,7 +57,7 @@ int run(const QStringList& args) {
             {"watertight", r.mesh->watertight},
             {"volume", p.volume},
             {"center_of_mass", p.enclosesVolume ? QJsonValue(jsonVector(p.centerOfMass)) : QJsonValue()},
-            {"inertia", p.enclosesVolume ? QJsonValue(inertia) : QJsonValue()},
+            {"inertia_unit_density", p.enclosesVolume ? QJsonValue(inertia) : QJsonValue()},  // m^5: times the density gives kg m^2
             {"units", QString::fromStdString(r.units == scene::Units::Auto ? "custom" : scene::unitName(r.units))},
             {"units_guessed", r.unitsGuessed},
             {"scale", r.scale},

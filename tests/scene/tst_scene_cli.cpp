@@ -52,7 +52,7 @@ private slots:
         QCOMPARE(r.json["scale"].toDouble(), 0.001);
         QVERIFY(r.json["watertight"].toBool());
         QVERIFY(std::abs(r.json["volume"].toDouble() - 3e-4) < 1e-12);
-        QVERIFY(std::abs(r.json["inertia"].toArray()[2].toArray()[2].toDouble() - 3e-4 / 12 * (0.0036 + 0.0025)) < 1e-14);
+        QVERIFY(std::abs(r.json["inertia_unit_density"].toArray()[2].toArray()[2].toDouble() - 3e-4 / 12 * (0.0036 + 0.0025)) < 1e-14);
         QCOMPARE(r.json["bounds"].toObject()["max"].toArray()[2].toDouble(), 0.05);
         QVERIFY(r.json["warnings"].toArray().isEmpty());
         QCOMPARE(cli({"mesh", box_, "--units", "cm"}).json["scale"].toDouble(), 0.01);
@@ -94,7 +94,7 @@ private slots:
         QCOMPARE(r.code, 0);
         QVERIFY(r.json.contains("center_of_mass"));
         QVERIFY(r.json["center_of_mass"].isNull());
-        QVERIFY(r.json["inertia"].isNull());
+        QVERIFY(r.json["inertia_unit_density"].isNull());
         QCOMPARE(r.json["warnings"].toArray(),
                  (QJsonArray{"the mesh is open (3 boundary edges): volume, centre of mass and inertia are not those "
                              "of a solid",

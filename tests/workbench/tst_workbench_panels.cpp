@@ -286,6 +286,20 @@ private slots:
         QVERIFY(touchesBox());
     }
 
+    // A field never shows a value it would refuse: a safety factor of
+    // 0.9996 showed "1,000" (three decimals), outside (0, 1). A value whose
+    // rounding stays inside keeps the field's decimals.
+    void roundingNeverShowsARefusedValue() {
+        scene::Scene s = doc_->scene();
+        s.friction.safetyFactor = 0.9996;
+        widgets::ParametersPanel panel;
+        panel.showScene(s);
+        QCOMPARE(panel.field("sf")->editor()->text(), QString("0,9996"));
+        s.friction.safetyFactor = 0.8996;
+        panel.showScene(s);
+        QCOMPARE(panel.field("sf")->editor()->text(), QString("0,900"));
+    }
+
     // Enter in a field whose text is as shown keeps the exact value: the
     // shown text is rounded (0.41234567 kg shows 0,4123), and reading it
     // back replaced the mass and added an undo step.
@@ -449,6 +463,8 @@ private slots:
             if (ops->item(r, 0)->text() == "total") {
                 total = true;
                 QCOMPARE(ops->item(r, 2)->text(), QString("232 / 215"));  // the paper's Table 1 total
+                // It says what it leaves out: the triad path that measured tips take.
+                QVERIFY(ops->item(r, 0)->toolTip().contains("Not in it: rotation_triad"));
             }
         QVERIFY(total);
     }

@@ -3,6 +3,7 @@
 
 #include "hw/codec/ForceLimit.h"
 
+#include <QLocale>
 #include <QLabel>
 #include <cmath>
 
@@ -24,6 +25,7 @@ void HandPanel::updateStatus() {
         state += tr(" — forces withheld: %1").arg(loop_->explain(s.withheld()));
     state_->setText(state);
 
+    const QLocale loc;
     const std::uint8_t st = s.lastTelemetry().status;
     QStringList bits;
     if (st & hw::kStatusRelaxed) bits << tr("relaxed");
@@ -31,18 +33,19 @@ void HandPanel::updateStatus() {
     if (st & hw::kStatusWatchdog) bits << tr("watchdog tripped");
     if (st & hw::kStatusOverForce) bits << tr("refused an over-force command");
     handStatus_->setText(tr("Hand: %1, max force %2 / %3 / %4 N; status: %5")
-                             .arg(s.hand().name.isEmpty() ? tr("(none yet)") : s.hand().name)
-                             .arg(double(s.hand().maxForceN[0]))
-                             .arg(double(s.hand().maxForceN[1]))
-                             .arg(double(s.hand().maxForceN[2]))
-                             .arg(bits.isEmpty() ? tr("armed") : bits.join(QStringLiteral(", "))));
+                             // One pass in the user's locale: a "%2" in the hand's own name stays as it is.
+                             .arg(s.hand().name.isEmpty() ? tr("(none yet)") : s.hand().name,
+                                  loc.toString(double(s.hand().maxForceN[0]), 'g', 6),
+                                  loc.toString(double(s.hand().maxForceN[1]), 'g', 6),
+                                  loc.toString(double(s.hand().maxForceN[2]), 'g', 6),
+                                  bits.isEmpty() ? tr("armed") : bits.join(QStringLiteral(", "))));
 
     QStringList measured;
     for (int f = 0; f < 3; ++f) {
         const double m = hw::forceMagnitudeN(s.lastTelemetry().forcesN, f);
         //: Magnitude of the force a finger measures, in newtons; "no sensor" when the hand reports NaN.
         measured << (std::isnan(m) ? tr("finger %1: no sensor").arg(f + 1)
-                                   : tr("finger %1: %2 N").arg(f + 1).arg(m, 0, 'f', 2));
+                                   : tr("finger %1: %2 N").arg(f + 1).arg(loc.toString(m, 'f', 2)));
     }
     forces_->setText(tr("Measured forces: %1").arg(measured.join(QStringLiteral(", "))));
 
@@ -61,8 +64,8 @@ void HandPanel::updateStatus() {
                             .arg(k.crcErrors)
                             .arg(k.badFrames)
                             .arg(k.reconnects)
-                            .arg(k.processingUs.median(), 0, 'f', 0)
-                            .arg(k.processingUs.max(), 0, 'f', 0));
+                            .arg(loc.toString(k.processingUs.median(), 'f', 0))
+                            .arg(loc.toString(k.processingUs.max(), 'f', 0)));
 }
 
 }  // namespace trigrasp::widgets

@@ -85,13 +85,25 @@ void ComparisonsView::retranslate() {
     fillOperationCounts();
 }
 
+QString ComparisonsView::totalNote() {
+    //: rotation_triad and diagnostics are row names of the table
+    return tr("total: the manipulation force, the worst of the paper's four rotation cases, the grasping force "
+              "and the internal force, as the paper's Table 1 adds them. Not in it: rotation_triad (the fallback "
+              "for tips that are not rigid to round-off, as measured tips are) and diagnostics (screw axis, "
+              "residual, margins).");
+}
+
 void ComparisonsView::fillOperationCounts() {
     try {
         const std::vector<grasp::StageCount> rows = grasp::measureOperationCounts();
-        for (std::size_t i = 0; i < rows.size(); ++i)
+        for (std::size_t i = 0; i < rows.size(); ++i) {
             setRow(operations_, int(i),
                    {QString::fromStdString(rows[i].stage), counts(rows[i].project),
                     rows[i].paper ? counts(*rows[i].paper) : tr("\u2014")});
+            // What the total adds up, where the eye is when it reads it.
+            if (rows[i].stage == "total")
+                for (int c = 0; c < 3; ++c) operations_->item(int(i), c)->setToolTip(totalNote());
+        }
     } catch (const std::exception& e) {
         setRow(operations_, 0, {tr("unavailable"), errorText(e), QString()});
     }

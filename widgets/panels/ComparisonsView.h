@@ -40,6 +40,8 @@ private:
     QTableWidget* operations_;
     QLabel* variantsTitle_;
     QLabel* operationsTitle_;
+    /// What the operation counts' "total" adds up and what it leaves out.
+    static QString totalNote();
 };
 
 }  // namespace trigrasp::widgets

@@ -74,7 +74,7 @@ void NumberField::retranslate() {
     // German to English, the text was read back as 900 on the next Enter
     // (and "1,5" N as 1500 N). Text the user is still typing is left alone.
     if (edit_->text() == shown_) {
-        shown_ = value_ ? formatNumber(*value_, decimals_) : QString();
+        shown_ = value_ ? textFor(*value_) : QString();
         edit_->setText(shown_);
     }
     edit_->setPlaceholderText(!placeholder_.isEmpty() ? placeholder_ : optional_ ? tr("none") : QString());
@@ -90,9 +90,21 @@ void NumberField::setPlaceholder(const QString& text) {
     retranslate();
 }
 
+QString NumberField::textFor(double value) const {
+    // Rounded to the field's decimals, unless the rounding crosses a bound:
+    // a safety factor of 0.9996 showed "1.000", a value the field refuses.
+    const bool valid = rule_(value).isEmpty();
+    for (int d = decimals_;; ++d) {
+        const QString text = formatNumber(value, d);
+        bool ok = false;
+        const double shown = QLocale().toDouble(text, &ok);
+        if (d >= 9 || !valid || (ok && rule_(shown).isEmpty())) return text;
+    }
+}
+
 void NumberField::setValue(std::optional<double> value) {
     value_ = value;
-    shown_ = value ? formatNumber(*value, decimals_) : QString();
+    shown_ = value ? textFor(*value) : QString();
     edit_->setText(shown_);
     reason_->clear();
     reason_->hide();

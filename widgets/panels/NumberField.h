@@ -45,6 +45,9 @@ private:
     void fitWidth();
     void commit();
 
+    /// The value as shown: the field's decimals, more when fewer would show a
+    /// value the rule refuses.
+    QString textFor(double value) const;
     Rule rule_;
     int decimals_;
     bool optional_;
