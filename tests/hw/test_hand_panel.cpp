@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <QTest>
 
@@ -25,6 +26,12 @@ QPushButton* button(QWidget& w, const QString& text) {
 bool anyLabelContains(QWidget& w, const QString& part) {
     for (QLabel* l : w.findChildren<QLabel*>())
         if (l->text().contains(part)) return true;
+    return false;
+}
+
+bool anyLabelMatches(QWidget& w, const QRegularExpression& re) {
+    for (QLabel* l : w.findChildren<QLabel*>())
+        if (re.match(l->text()).hasMatch()) return true;
     return false;
 }
 
@@ -57,6 +64,10 @@ private slots:
         QTest::mouseClick(button(panel, "Stream"), Qt::LeftButton);
         QTRY_COMPARE_WITH_TIMEOUT(panel.session()->state(), hw::SessionState::Streaming, 3000);
         QTRY_VERIFY_WITH_TIMEOUT(anyLabelContains(panel, "Link at 100 Hz"), 1000);
+        // Numbers in the user's locale (they were C-locale: "1.82" in a German window).
+        QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+        QTRY_VERIFY_WITH_TIMEOUT(anyLabelMatches(panel, QRegularExpression("finger 1: [0-9]+,[0-9]{2} N")), 1000);
+        QLocale::setDefault(QLocale::c());
         // The grasp was taken where the fingertips came to rest, and the log says so.
         const QString log = panel.findChild<QPlainTextEdit*>()->toPlainText();
         QVERIFY2(log.contains("fingertips settled") && log.contains("grasp taken at the measured fingertips"),
