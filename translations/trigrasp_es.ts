@@ -1937,11 +1937,6 @@
         <translation>Eje helicoidal</translation>
     </message>
     <message>
-        <source>Pitch (mm)</source>
-        <extracomment>pitch: translation along the screw axis (eq 28), millimetres</extracomment>
-        <translation>Paso (mm)</translation>
-    </message>
-    <message>
         <source>Rigidity residual (mm)</source>
         <extracomment>largest change of a fingertip distance since the initial grasp, millimetres</extracomment>
         <translation>Residuo de rigidez (mm)</translation>
@@ -2046,14 +2041,6 @@
         <translation>|k·fg| (N)</translation>
     </message>
     <message>
-        <source>axis in the contact plane (eqs 30–33)</source>
-        <translation>eje en el plano de contacto (ecs. 30–33)</translation>
-    </message>
-    <message>
-        <source>axis along an edge (eqs 34–35)</source>
-        <translation>eje a lo largo de una arista (ecs. 34–35)</translation>
-    </message>
-    <message>
         <source>the fingertips lie on one line: no force can hold the object</source>
         <translation>las yemas están alineadas: ninguna fuerza puede sostener el objeto</translation>
     </message>
@@ -2065,6 +2052,19 @@
         <source>none</source>
         <extracomment>no a_j: this finger&apos;s grasping force is outside its safety cone, no k helps</extracomment>
         <translation>ninguna</translation>
+    </message>
+    <message>
+        <source>Along the axis (mm)</source>
+        <extracomment>pitch: translation along the screw axis (eq 28), millimetres the translation along the screw axis (not a pitch per radian)</extracomment>
+        <translation>A lo largo del eje (mm)</translation>
+    </message>
+    <message>
+        <source>axis parallel to the contact plane (eqs 30–33)</source>
+        <translation>eje paralelo al plano de contacto (ecs. 30–33)</translation>
+    </message>
+    <message>
+        <source>axis parallel to an edge (eqs 34–35)</source>
+        <translation>eje paralelo a una arista (ecs. 34–35)</translation>
     </message>
 </context>
 </TS>

@@ -1937,11 +1937,6 @@
         <translation>Axe de vissage</translation>
     </message>
     <message>
-        <source>Pitch (mm)</source>
-        <extracomment>pitch: translation along the screw axis (eq 28), millimetres</extracomment>
-        <translation>Pas de vis (mm)</translation>
-    </message>
-    <message>
         <source>Rigidity residual (mm)</source>
         <extracomment>largest change of a fingertip distance since the initial grasp, millimetres</extracomment>
         <translation>Résidu de rigidité (mm)</translation>
@@ -2046,14 +2041,6 @@
         <translation>|k·fg| (N)</translation>
     </message>
     <message>
-        <source>axis in the contact plane (eqs 30–33)</source>
-        <translation>axe dans le plan des contacts (éq. 30–33)</translation>
-    </message>
-    <message>
-        <source>axis along an edge (eqs 34–35)</source>
-        <translation>axe le long d’une arête (éq. 34–35)</translation>
-    </message>
-    <message>
         <source>the fingertips lie on one line: no force can hold the object</source>
         <translation>les bouts des doigts sont alignés : aucune force ne peut tenir l’objet</translation>
     </message>
@@ -2065,6 +2052,19 @@
         <source>none</source>
         <extracomment>no a_j: this finger&apos;s grasping force is outside its safety cone, no k helps</extracomment>
         <translation>aucune</translation>
+    </message>
+    <message>
+        <source>Along the axis (mm)</source>
+        <extracomment>pitch: translation along the screw axis (eq 28), millimetres the translation along the screw axis (not a pitch per radian)</extracomment>
+        <translation>Le long de l’axe (mm)</translation>
+    </message>
+    <message>
+        <source>axis parallel to the contact plane (eqs 30–33)</source>
+        <translation>axe parallèle au plan des contacts (éq. 30–33)</translation>
+    </message>
+    <message>
+        <source>axis parallel to an edge (eqs 34–35)</source>
+        <translation>axe parallèle à une arête (éq. 34–35)</translation>
     </message>
 </context>
 </TS>

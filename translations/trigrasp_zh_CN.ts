@@ -1936,11 +1936,6 @@
         <translation>螺旋轴</translation>
     </message>
     <message>
-        <source>Pitch (mm)</source>
-        <extracomment>pitch: translation along the screw axis (eq 28), millimetres</extracomment>
-        <translation>螺距 (mm)</translation>
-    </message>
-    <message>
         <source>Rigidity residual (mm)</source>
         <extracomment>largest change of a fingertip distance since the initial grasp, millimetres</extracomment>
         <translation>刚性残差 (mm)</translation>
@@ -2045,14 +2040,6 @@
         <translation>|k·fg| (N)</translation>
     </message>
     <message>
-        <source>axis in the contact plane (eqs 30–33)</source>
-        <translation>轴位于接触平面内（式 30–33）</translation>
-    </message>
-    <message>
-        <source>axis along an edge (eqs 34–35)</source>
-        <translation>轴沿一条边（式 34–35）</translation>
-    </message>
-    <message>
         <source>the fingertips lie on one line: no force can hold the object</source>
         <translation>指尖共线：没有任何力能握住物体</translation>
     </message>
@@ -2064,6 +2051,19 @@
         <source>none</source>
         <extracomment>no a_j: this finger&apos;s grasping force is outside its safety cone, no k helps</extracomment>
         <translation>无</translation>
+    </message>
+    <message>
+        <source>Along the axis (mm)</source>
+        <extracomment>pitch: translation along the screw axis (eq 28), millimetres the translation along the screw axis (not a pitch per radian)</extracomment>
+        <translation>沿轴位移 (mm)</translation>
+    </message>
+    <message>
+        <source>axis parallel to the contact plane (eqs 30–33)</source>
+        <translation>轴平行于接触平面（式 30–33）</translation>
+    </message>
+    <message>
+        <source>axis parallel to an edge (eqs 34–35)</source>
+        <translation>轴平行于一条边（式 34–35）</translation>
     </message>
 </context>
 </TS>

@@ -72,7 +72,8 @@ void ResultsPanel::retranslate() {
     setCaption("angle", tr("Rotation angle (\u00b0)"));
     setCaption("axis", tr("Screw axis"));
     //: pitch: translation along the screw axis (eq 28), millimetres
-    setCaption("pitch", tr("Pitch (mm)"));
+    //: the translation along the screw axis (not a pitch per radian)
+    setCaption("pitch", tr("Along the axis (mm)"));
     //: largest change of a fingertip distance since the initial grasp, millimetres
     setCaption("residual", tr("Rigidity residual (mm)"));
 
@@ -184,8 +185,8 @@ QString ResultsPanel::caseName(grasp::DisplacementCase c) {
     switch (c) {
         case grasp::DisplacementCase::Translation: return tr("translation or none (eq 29)");
         case grasp::DisplacementCase::General: return tr("general (eq 26)");
-        case grasp::DisplacementCase::AxisInPlane: return tr("axis in the contact plane (eqs 30–33)");
-        case grasp::DisplacementCase::AxisAlongEdge: return tr("axis along an edge (eqs 34–35)");
+        case grasp::DisplacementCase::AxisInPlane: return tr("axis parallel to the contact plane (eqs 30–33)");
+        case grasp::DisplacementCase::AxisAlongEdge: return tr("axis parallel to an edge (eqs 34–35)");
         case grasp::DisplacementCase::Triad: return tr("orthonormal triads (robust fallback)");
     }
     return {};
