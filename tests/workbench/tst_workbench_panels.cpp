@@ -109,6 +109,28 @@ private slots:
         QTRY_COMPARE(header->width(), header->sizeHint().width());
     }
 
+    // A light object's forces keep three significant digits: a 0.1 g can
+    // (forces about 3e-4 N) read 0,000 in every cell.
+    void lightObjectForcesKeepTheirDigits() {
+        scene::Scene sc = doc_->scene();
+        sc.object.massKg = 1e-4;
+        doc_->setScene(sc);
+        const grasp::ForceSolution& s = doc_->solution();
+        QVERIFY(s.feasible);
+        widgets::ResultsPanel panel;
+        panel.showDocument(doc_.get());
+        using R = widgets::ResultsPanel;
+        const QLocale de(QLocale::German, QLocale::Germany);
+        for (int j = 0; j < 3; ++j) {
+            const double shown = de.toDouble(panel.table()->item(R::FinalNorm, j)->text());
+            const double norm = s.finalForce[j].norm();
+            QVERIFY2(norm < 1e-2 && std::abs(shown - norm) <= 5e-3 * norm,
+                     qPrintable(panel.table()->item(R::FinalNorm, j)->text()));
+        }
+        QVERIFY(!panel.table()->item(R::Manipulation, 0)->text().startsWith("(0,000;"));
+        QVERIFY(std::abs(de.toDouble(panel.summaryText("k")) - s.k) <= 5e-3 * s.k);
+    }
+
     // A long reason for an infeasible step wraps in the summary and gets the
     // height of its lines (its second line was cut off at 1280 x 800).
     void longReasonIsShownWhole() {

@@ -228,15 +228,21 @@ void ResultsPanel::showDocument(const GraspDocument* doc) {
     }
     const grasp::ForceSolution& s = doc->solution();
     auto set = [this](int row, int col, const QString& text) { table_->item(row, col)->setText(text); };
+    // Forces in newtons with three decimals, more for a light object: the
+    // largest force keeps three significant digits (a 0.1 g object's forces,
+    // about 3e-4 N, read 0,000 in every cell).
+    double largest = 0.0;
+    for (int j = 0; j < 3; ++j) largest = std::max({largest, s.finalForce[j].norm(), s.manipulationForce[j].norm()});
+    const int n = largest > 0 ? std::clamp(2 - int(std::floor(std::log10(largest))), 3, 9) : 3;
     for (int j = 0; j < 3; ++j) {
         const grasp::Vec3 internal = s.k * s.graspForce[j];
-        set(Manipulation, j, formatVector(s.manipulationForce[j]));
-        set(ManipulationNorm, j, formatNumber(s.manipulationForce[j].norm()));
-        set(Internal, j, formatVector(internal));
-        set(InternalNorm, j, formatNumber(internal.norm()));
-        set(Final, j, formatVector(s.finalForce[j]));
-        set(FinalNorm, j, formatNumber(s.finalForce[j].norm()));
-        set(MarginNewton, j, formatNumber(s.marginsNewton[j]));
+        set(Manipulation, j, formatVector(s.manipulationForce[j], n));
+        set(ManipulationNorm, j, formatNumber(s.manipulationForce[j].norm(), n));
+        set(Internal, j, formatVector(internal, n));
+        set(InternalNorm, j, formatNumber(internal.norm(), n));
+        set(Final, j, formatVector(s.finalForce[j], n));
+        set(FinalNorm, j, formatNumber(s.finalForce[j].norm(), n));
+        set(MarginNewton, j, formatNumber(s.marginsNewton[j], n));
         set(MarginDegree, j, formatNumber(s.marginsDegree[j], 2));
         //: no a_j: this finger's grasping force is outside its safety cone, no k helps
         set(LowerBound, j, s.hasLowerBound[j] ? formatNumber(s.kLowerBounds[j]) : tr("none"));
@@ -246,7 +252,7 @@ void ResultsPanel::showDocument(const GraspDocument* doc) {
         for (const auto& [k, label] : summary_)
             if (k == key) label->setText(text);
     };
-    put("k", formatNumber(s.k));
+    put("k", formatNumber(s.k, n));
     const QString feasible = s.feasible ? tr("yes") : tr("no: %1").arg(failureText(s, doc->scene()));
     const bool refit = feasible != summaryText("feasible");
     put("feasible", feasible);
