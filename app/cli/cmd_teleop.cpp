@@ -25,9 +25,12 @@ namespace {
 const char* kUsage =
     "Usage: trigrasp-cli teleop --port PATH --scene FILE [--baud B] [--rate HZ] [--duration S]\n"
     "                           [--log FILE.csv] [--mode follow|drive] [--approach-timeout S]\n"
+    "                           [--settle-tolerance MM]\n"
     "Streams the scene's grasp forces to a hand over a serial line (docs/protocol.md).\n"
     "--rate is lowered to what the baud rate carries (84-byte frames, 10 bits per byte).\n"
     "--approach-timeout (default 5): seconds the fingers have to reach the grasp and come to rest.\n"
+    "--settle-tolerance (default 0.05): how far a fingertip may move between two TELEMETRY frames,\n"
+    "in mm, and count as at rest; raise it for a hand whose position readings are noisier.\n"
     "--duration 0 (the default) runs until SIGINT; SIGINT, SIGTERM and SIGHUP send ESTOP,\n"
     "complete the log and exit with 128 + the signal's number (130, 143, 129).\n"
     "Exit 0 after a run that commanded forces; 1 when none was sent, no hand answered, the hand\n"
@@ -48,6 +51,7 @@ struct Options {
     int baud = 115200, rateHz = 100;
     double durationS = 0.0;
     double approachTimeoutS = 5.0;
+    double settleToleranceMm = 0.05;
     hw::TeleopMode mode = hw::TeleopMode::FollowHand;
 };
 
@@ -76,6 +80,8 @@ bool parseOptions(const QStringList& args, Options& o, QString& error) {
         // At most 2e6 s (23 days): the run's timer counts int milliseconds.
         else if (a == "--duration") { if (!parseNumber(a, v, 0, 2e6, o.durationS, error)) return false; }
         else if (a == "--approach-timeout") { if (!parseNumber(a, v, 0.1, 3600, o.approachTimeoutS, error)) return false; }
+        // At most the approach tolerance (2 mm): a finger moving more is not at rest near its target.
+        else if (a == "--settle-tolerance") { if (!parseNumber(a, v, 0.001, 2, o.settleToleranceMm, error)) return false; }
         else if (a == "--mode") {
             if (v != "follow" && v != "drive") {
                 error = QString("--mode: expected follow or drive, got '%1'").arg(v);
@@ -184,6 +190,7 @@ int run(const QStringList& args) {
     config.rateHz = o.rateHz;
     config.retryAfterNoHand = false;  // exit 1 instead
     config.approachTimeoutMs = static_cast<int>(std::lround(o.approachTimeoutS * 1000.0));
+    config.settleToleranceM = o.settleToleranceMm * 1e-3;
     if (!session.start(config)) return kFailure;
     QCoreApplication::exec();
     session.close();  // ESTOP when still commanding

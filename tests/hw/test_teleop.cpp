@@ -352,6 +352,22 @@ private slots:
         QVERIFY2(c.value("forces") > 50, qPrintable(sim.stderrText()));  // about 85 in 1 s less the approach
     }
 
+    void cliSettleToleranceIsAnOption() {
+        SimProcess sim;
+        // The reading that never settles at 0.05 mm (0.2 mm between frames)
+        // settles with a tolerance of 0.3 mm, and forces go out.
+        const QString pty = sim.start({"--pty", "--tip-jitter-mm", "0.2"});
+        QProcess p;
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--mode", "drive", "--duration", "1",
+                        "--settle-tolerance", "0.3"});
+        QVERIFY(p.waitForFinished(5000));
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY2(err.contains("fingertips settled") && err.contains("commanding forces"), err.constData());
+        QCOMPARE(p.exitCode(), 0);
+        const auto c = sim.stop();
+        QVERIFY2(c.value("forces") > 50, qPrintable(sim.stderrText()));
+    }
+
     void cliFailsWhenNoForceWasSent() {
         SimProcess sim;
         // Fingers that carry 0.05 N: below what the box's grasp needs, so every
@@ -393,6 +409,8 @@ private slots:
         QTest::newRow("duration") << QStringList{"--duration", "3000000"}
                                   << "--duration: expected a number in [0, 2e+06], got '3000000'";
         QTest::newRow("mode") << QStringList{"--mode", "fast"} << "--mode: expected follow or drive, got 'fast'";
+        QTest::newRow("settle") << QStringList{"--settle-tolerance", "3"}
+                                << "--settle-tolerance: expected a number in [0.001, 2], got '3'";
     }
 
     void cliRefusesBadInput() {
