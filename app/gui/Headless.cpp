@@ -1,22 +1,27 @@
 #include "Headless.h"
 
 #include <QCoreApplication>
+#include <QHash>
 #include <QRegularExpression>
 #include <QStringList>
 
 namespace trigrasp::app {
 
 bool parseOptions(const QStringList& args, Options& out, QString& error) {
+    QHash<QString, QString> given;  // each option's value, to refuse a second one
     for (int i = 1; i < args.size(); ++i) {
         const QString a = args[i];
+        if (a.startsWith(QLatin1String("--")) && given.contains(a)) {
+            // The last one silently won; say it instead.
+            error = a == "--classroom" ? QStringLiteral("%1 given twice: expected it once").arg(a)
+                                       : QStringLiteral("%1 given twice: expected one, got '%2' and '%3'")
+                                             .arg(a, given.value(a), args.value(i + 1));
+            return false;
+        }
+        if (a.startsWith(QLatin1String("--"))) given.insert(a, args.value(i + 1));
         auto value = [&](QString& into) {
             if (i + 1 >= args.size()) {
                 error = QStringLiteral("%1 needs a value").arg(a);
-                return false;
-            }
-            if (!into.isEmpty()) {
-                // The last one silently won; say it instead.
-                error = QStringLiteral("%1 given twice: expected one, got '%2' and '%3'").arg(a, into, args[i + 1]);
                 return false;
             }
             into = args[++i];

@@ -77,6 +77,11 @@ private slots:
         QVERIFY2(err.contains("expected --scene or --mesh, got both"), err.constData());
         QCOMPARE(run({"--scene", scene, "--scene", "other.trigrasp.json"}, env, &err), 2);
         QVERIFY2(err.contains("--scene given twice"), err.constData());
+        // Every option, not only the files and jobs: the last --size silently won.
+        QCOMPARE(run({"--scene", scene, "--size", "100x100", "--size", "200x200"}, env, &err), 2);
+        QVERIFY2(err.contains("--size given twice: expected one, got '100x100' and '200x200'"), err.constData());
+        QCOMPARE(run({"--scene", scene, "--bench-frames", "2", "--bench-frames", "3"}, env, &err), 2);
+        QVERIFY2(err.contains("--bench-frames given twice"), err.constData());
         QVERIFY(!QFile::exists(dir.filePath("a.png")) && !QFile::exists(dir.filePath("b.png")));
     }
 
