@@ -101,7 +101,23 @@ Verdict TeleopLoop::compute(const Telemetry& t, Command& out) {
     // The weight's moment follows the object: use the last step's displacement.
     const grasp::Wrench wrench = load_.wrenchAt(solution_.displacement.rotation, solution_.displacement.translation);
     tracker_.update(tipsNow_, wrench, solution_);
-    out.tipsM = mode_ == TeleopMode::Drive ? drivenTips_ : t.tipsM;
+    if (mode_ == TeleopMode::Drive) {
+        out.tipsM = drivenTips_;
+    } else {
+        // Where the grasp is, not where each reading says: the grasp's tips
+        // turned by the fitted rotation about their centroid, which is put
+        // where the measured centroid is. The measured tips sent back fed
+        // each finger's sensor noise to its servo, and the fingers random-
+        // walked apart into slip (half the COMMANDs withheld at 0.2 mm of
+        // noise). Only the non-rigid part of the noise is taken out: the fit's
+        // own translation passes through finger 1, so it is not used.
+        const grasp::Triple& tips0 = tracker_.tipsInitial();
+        const grasp::Vec3 centre0 = (tips0[0] + tips0[1] + tips0[2]) / 3.0;
+        const grasp::Vec3 centre = (tipsNow_[0] + tipsNow_[1] + tipsNow_[2]) / 3.0;
+        for (int j = 0; j < 3; ++j) rigidTips_[j] = solution_.displacement.rotation * (tips0[j] - centre0) + centre;
+        const bool fitted = rigidTips_[0].allFinite() && rigidTips_[1].allFinite() && rigidTips_[2].allFinite();
+        out.tipsM = fitted ? toFloats(rigidTips_) : t.tipsM;
+    }
     if (!usable_) return Verdict{Withheld::Infeasible, kNoGraspAtTips, 0, 0.0, 0.0};
     if (!solution_.feasible)
         return Verdict{Withheld::Infeasible, static_cast<int>(solution_.failure), solution_.failingFinger,

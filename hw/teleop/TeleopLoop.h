@@ -25,7 +25,7 @@
 namespace trigrasp::hw {
 
 enum class TeleopMode {
-    FollowHand,  ///< the object pose comes from the hand's fingertips; targets are where they are
+    FollowHand,  ///< the object pose comes from the hand's fingertips; targets are the grasp at that pose
     Drive,       ///< targets are the initial fingertips moved by the driven object pose
 };
 
@@ -84,6 +84,7 @@ private:
     Floats9 drivenTips_{};
     grasp::ForceSolution solution_;
     grasp::Triple tipsNow_{};
+    grasp::Triple rigidTips_{};  ///< follow mode's targets: the grasp moved by the fitted motion
     std::array<float, 3> maxForceN_{};
 };
 

@@ -355,14 +355,16 @@ private slots:
     void cliSettleToleranceIsAnOption() {
         SimProcess sim;
         // The reading that never settles at 0.05 mm (0.2 mm between frames)
-        // settles with a tolerance of 0.3 mm, and forces go out.
+        // settles with a tolerance of 0.3 mm, and forces go out; in follow
+        // mode (the default) too, whose targets fed the noise back and
+        // withheld about half the COMMANDs as slip.
         const QString pty = sim.start({"--pty", "--tip-jitter-mm", "0.2"});
         QProcess p;
-        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--mode", "drive", "--duration", "1",
-                        "--settle-tolerance", "0.3"});
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--duration", "1.5", "--settle-tolerance", "0.3"});
         QVERIFY(p.waitForFinished(5000));
         const QByteArray err = p.readAllStandardError();
         QVERIFY2(err.contains("fingertips settled") && err.contains("commanding forces"), err.constData());
+        QVERIFY2(!err.contains("slip"), err.constData());
         QCOMPARE(p.exitCode(), 0);
         const auto c = sim.stop();
         QVERIFY2(c.value("forces") > 50, qPrintable(sim.stderrText()));

@@ -216,6 +216,39 @@ private slots:
         QCOMPARE(loop.compute(good, c).reason, Withheld::None);
     }
 
+    // Follow mode sends the grasp where the fingertips put it, not each
+    // reading: a finger's sensor noise is not fed back to its servo (the
+    // fingers random-walked apart into slip), while the grasp follows the
+    // object's motion.
+    void followTargetsKeepTheGraspRigid() {
+        TeleopLoop loop(boxGraspSpec(), boxLoad());
+        loop.onConnected({10.f, 10.f, 10.f});
+        const trigrasp::grasp::Triple tips0 = toTriple(loop.approachTargets());
+        const Eigen::Isometry3d motion = Eigen::Translation3d(0.0, 0.0, 0.001) * Eigen::AngleAxisd(0.05, trigrasp::grasp::Vec3::UnitZ());
+        trigrasp::grasp::Triple moved;
+        for (int j = 0; j < 3; ++j) moved[j] = motion * tips0[j];
+        Telemetry t;
+        t.tipsM = toFloats(moved);
+        Command c;
+        loop.compute(t, c);
+        // Without noise the targets are the moved grasp (float positions: 1e-8 m).
+        for (int j = 0; j < 3; ++j) QVERIFY((toTriple(c.tipsM)[j] - moved[j]).norm() < 1e-7);
+        // Finger 1 reads 0.2 mm off along x.
+        t.tipsM[0] += 2e-4f;
+        loop.compute(t, c);
+        const trigrasp::grasp::Triple sent = toTriple(c.tipsM), read = toTriple(t.tipsM);
+        for (int a = 0; a < 3; ++a)
+            for (int b = a + 1; b < 3; ++b) {
+                // The grasp's own distances (to float rounding), not the reading's.
+                const double d0 = (tips0[a] - tips0[b]).norm();
+                QVERIFY2(std::abs((sent[a] - sent[b]).norm() - d0) < 1e-7,
+                         qPrintable(QString("fingers %1-%2: %3 m off").arg(a + 1).arg(b + 1).arg((sent[a] - sent[b]).norm() - d0)));
+            }
+        // The grasp still follows the object: the sent centroid is the read one.
+        QVERIFY(((sent[0] + sent[1] + sent[2]) - (read[0] + read[1] + read[2])).norm() / 3 < 1e-7);
+        QVERIFY((sent[0] - read[0]).norm() > 1e-4);  // finger 1 is not sent to its reading
+    }
+
     void overLimitIsWithheldNotScaled() {
         TeleopLoop loop(boxGraspSpec(), boxLoad());
         loop.onConnected({10.f, 10.f, 10.f});
