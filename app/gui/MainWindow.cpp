@@ -266,10 +266,10 @@ void MainWindow::showSolutionInStatus() {
     }
     const auto& s = document_->solution();
     //: k is the squeeze in newtons
-    statusSolution_->setText(s.feasible ? tr("k = %1 N, feasible").arg(widgets::formatNumber(s.k))
+    const QString k = widgets::formatNumber(s.k, widgets::GraspDocument::forceDecimals(s));
+    statusSolution_->setText(s.feasible ? tr("k = %1 N, feasible").arg(k)
                                         : tr("k = %1 N, not feasible: %2")
-                                              .arg(widgets::formatNumber(s.k),
-                                                   widgets::ResultsPanel::failureText(s, document_->scene())));
+                                              .arg(k, widgets::ResultsPanel::failureText(s, document_->scene())));
 }
 
 void MainWindow::showHighlight(const widgets::ViewOptions& o) {

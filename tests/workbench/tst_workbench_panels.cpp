@@ -129,6 +129,9 @@ private slots:
         }
         QVERIFY(!panel.table()->item(R::Manipulation, 0)->text().startsWith("(0,000;"));
         QVERIFY(std::abs(de.toDouble(panel.summaryText("k")) - s.k) <= 5e-3 * s.k);
+        // The view's legend too (it read "k = 0.000 N").
+        QCOMPARE(GraspDocument::forceDecimals(s), panel.summaryText("k").size() - panel.summaryText("k").indexOf(',') - 1);
+        QVERIFY(GraspDocument::forceDecimals(s) > 3);
     }
 
     // A long reason for an infeasible step wraps in the summary and gets the

@@ -14,6 +14,7 @@
 #include <QFontMetrics>
 #include <QPainter>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -211,6 +212,12 @@ void GraspDocument::rebuildTracker() {
     }
     emit graspRebuilt();
     recompute();
+}
+
+int GraspDocument::forceDecimals(const grasp::ForceSolution& s) {
+    double largest = std::abs(s.k);
+    for (int j = 0; j < 3; ++j) largest = std::max({largest, s.finalForce[j].norm(), s.manipulationForce[j].norm()});
+    return largest > 0 && std::isfinite(largest) ? std::clamp(2 - int(std::floor(std::log10(largest))), 3, 9) : 3;
 }
 
 QString GraspDocument::graspError() const {
@@ -473,7 +480,7 @@ QString GraspDocument::bannerText() const {
 void GraspDocument::refreshOverlay() {
     const QLocale loc;
     const bool solved = hasSolution();
-    const QString kText = solved ? tr("k = %1 N").arg(loc.toString(solution_.k, 'f', 3)) : QString();
+    const QString kText = solved ? tr("k = %1 N").arg(loc.toString(solution_.k, 'f', forceDecimals(solution_))) : QString();
     QString critical = solved && solution_.criticalFinger > 0
                            ? tr("critical finger: %1").arg(solution_.criticalFinger)
                            : (solved ? tr("no finger is critical") : QString());

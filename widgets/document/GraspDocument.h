@@ -70,6 +70,10 @@ public:
     /// contacts are incomplete or invalid (graspError() says why).
     const grasp::GraspTracker* tracker() const { return tracker_.get(); }
     QString graspError() const;
+    /// Decimals for the solution's forces in newtons: three, more for a light
+    /// object, so that its largest force keeps three significant digits (a
+    /// 0.1 g object's forces, about 3e-4 N, read 0.000 with three).
+    static int forceDecimals(const grasp::ForceSolution& s);
     const grasp::ForceSolution& solution() const { return solution_; }
     bool hasSolution() const { return tracker_ != nullptr && tracker_->initial().feasible; }
 

@@ -228,12 +228,7 @@ void ResultsPanel::showDocument(const GraspDocument* doc) {
     }
     const grasp::ForceSolution& s = doc->solution();
     auto set = [this](int row, int col, const QString& text) { table_->item(row, col)->setText(text); };
-    // Forces in newtons with three decimals, more for a light object: the
-    // largest force keeps three significant digits (a 0.1 g object's forces,
-    // about 3e-4 N, read 0,000 in every cell).
-    double largest = 0.0;
-    for (int j = 0; j < 3; ++j) largest = std::max({largest, s.finalForce[j].norm(), s.manipulationForce[j].norm()});
-    const int n = largest > 0 ? std::clamp(2 - int(std::floor(std::log10(largest))), 3, 9) : 3;
+    const int n = GraspDocument::forceDecimals(s);  // three, more for a light object
     for (int j = 0; j < 3; ++j) {
         const grasp::Vec3 internal = s.k * s.graspForce[j];
         set(Manipulation, j, formatVector(s.manipulationForce[j], n));
