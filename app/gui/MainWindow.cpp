@@ -147,6 +147,8 @@ void MainWindow::connectDocument() {
     connect(parameters_, &widgets::ParametersPanel::unitEdited, edits_, &EditController::setUnitScale);
     // A unit change makes the object up to 1000 times larger or smaller: framed again.
     connect(document_, &GraspDocument::objectResized, viewport_, &widgets::Viewport::frameAll);
+    // "units: cm, guessed from the size" is stale once the unit is set.
+    connect(document_, &GraspDocument::objectResized, statusBar(), &QStatusBar::clearMessage);
     connect(edits_, &EditController::editRefused, this, [this](const QString& reason) {
         showParameters();  // the panels show the document as it stayed
         statusBar()->showMessage(reason, 10000);

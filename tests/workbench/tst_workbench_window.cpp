@@ -292,9 +292,12 @@ private slots:
 
         const int inch = unit->findData(0.0254);
         QVERIFY(inch >= 0);
+        QVERIFY2(w.statusBar()->currentMessage().contains("guessed"), qPrintable(w.statusBar()->currentMessage()));
         unit->setCurrentIndex(inch);
         emit unit->activated(inch);
         QCOMPARE(doc->scene().object.unitScale, 0.0254);
+        // The guess the user just corrected is no longer said (it stayed for its 20 s).
+        QVERIFY2(!w.statusBar()->currentMessage().contains("guessed"), qPrintable(w.statusBar()->currentMessage()));
         QCOMPARE(w.undoStack()->count(), 1);
         QVERIFY2(w.undoStack()->text(0).contains("inch"), qPrintable(w.undoStack()->text(0)));
         QVERIFY(w.files()->isModified());
