@@ -526,7 +526,6 @@
     </message>
     <message>
         <source>k = %1 N, feasible</source>
-        <extracomment>k is the squeeze in newtons</extracomment>
         <translation>k = %1 N, zulässig</translation>
     </message>
     <message>
@@ -647,14 +646,6 @@
         <translation>keine innere Kraft liegt in allen drei Greifkegeln (sf^2*mu0 = %1)</translation>
     </message>
     <message>
-        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle %4, and internal forces lie in that plane</source>
-        <translation>%1; Kontakt %2: seine Kegelachse weicht um %3 Grad von der Kontaktebene ab, mehr als der halbe Öffnungswinkel %4 des Kegels, und innere Kräfte liegen in dieser Ebene</translation>
-    </message>
-    <message>
-        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle %4 of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
-        <translation>%1; Kontakt %2 schneidet am schlechtesten ab (bester Abstand %3 je Einheit Normalkraft): jede Kegelachse liegt innerhalb ihres halben Öffnungswinkels %4 zur Kontaktebene (höchstens %5 Grad außerhalb), aber keine Klemmkraft entlang der Verbindungslinien der Kontakte zeigt gleichzeitig in alle drei Kegel</translation>
-    </message>
-    <message>
         <source>%1: expected finite numbers</source>
         <translation>%1: endliche Zahlen erwartet</translation>
     </message>
@@ -670,6 +661,14 @@
     <message>
         <source>%1: expected a force strictly inside the safety cone (sf*mu0 = %2) of contact %3, got margin %4 N</source>
         <translation>%1: Kraft echt innerhalb des Sicherheitskegels (sf*mu0 = %2) von Kontakt %3 erwartet, erhalten: Abstand %4 N</translation>
+    </message>
+    <message>
+        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle of %4 degrees, and internal forces lie in that plane</source>
+        <translation>%1; Kontakt %2: seine Kegelachse weicht um %3 Grad von der Kontaktebene ab, mehr als der halbe Öffnungswinkel des Kegels von %4 Grad, und innere Kräfte liegen in dieser Ebene</translation>
+    </message>
+    <message>
+        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle (%4 degrees) of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
+        <translation>%1; Kontakt %2 schneidet am schlechtesten ab (bester Abstand %3 je Einheit Normalkraft): jede Kegelachse liegt innerhalb ihres halben Öffnungswinkels (%4 Grad) zur Kontaktebene (höchstens %5 Grad außerhalb), aber keine Klemmkraft entlang der Verbindungslinien der Kontakte zeigt gleichzeitig in alle drei Kegel</translation>
     </message>
 </context>
 <context>

@@ -526,7 +526,6 @@
     </message>
     <message>
         <source>k = %1 N, feasible</source>
-        <extracomment>k is the squeeze in newtons</extracomment>
         <translation>k = %1 N, factible</translation>
     </message>
     <message>
@@ -647,14 +646,6 @@
         <translation>ninguna fuerza interna queda dentro de los tres conos de agarre (sf^2*mu0 = %1)</translation>
     </message>
     <message>
-        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle %4, and internal forces lie in that plane</source>
-        <translation>%1; contacto %2: el eje de su cono se aparta %3 grados del plano de contacto, más que el semiángulo del cono, %4, y las fuerzas internas están en ese plano</translation>
-    </message>
-    <message>
-        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle %4 of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
-        <translation>%1; el contacto %2 es el que peor falla (mejor margen %3 por unidad de fuerza normal): cada eje de cono está a menos de su semiángulo, %4, del plano de contacto (como máximo %5 grados fuera de él), pero ningún apriete a lo largo de las rectas que unen los contactos apunta a la vez hacia el interior de los tres conos</translation>
-    </message>
-    <message>
         <source>%1: expected finite numbers</source>
         <translation>%1: se esperaban números finitos</translation>
     </message>
@@ -670,6 +661,14 @@
     <message>
         <source>%1: expected a force strictly inside the safety cone (sf*mu0 = %2) of contact %3, got margin %4 N</source>
         <translation>%1: se esperaba una fuerza estrictamente dentro del cono de seguridad (sf*mu0 = %2) del contacto %3; se recibió un margen de %4 N</translation>
+    </message>
+    <message>
+        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle of %4 degrees, and internal forces lie in that plane</source>
+        <translation>%1; contacto %2: el eje de su cono se aparta %3 grados del plano de contacto, más que el semiángulo del cono, de %4 grados, y las fuerzas internas están en ese plano</translation>
+    </message>
+    <message>
+        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle (%4 degrees) of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
+        <translation>%1; el contacto %2 es el que peor falla (mejor margen %3 por unidad de fuerza normal): cada eje de cono está a menos de su semiángulo (%4 grados) del plano de contacto (como máximo %5 grados fuera de él), pero ningún apriete a lo largo de las rectas que unen los contactos apunta a la vez hacia el interior de los tres conos</translation>
     </message>
 </context>
 <context>

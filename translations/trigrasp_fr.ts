@@ -526,7 +526,6 @@
     </message>
     <message>
         <source>k = %1 N, feasible</source>
-        <extracomment>k is the squeeze in newtons</extracomment>
         <translation>k = %1 N, réalisable</translation>
     </message>
     <message>
@@ -647,14 +646,6 @@
         <translation>aucune force interne ne se trouve dans les trois cônes de préhension (sf^2*mu0 = %1)</translation>
     </message>
     <message>
-        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle %4, and internal forces lie in that plane</source>
-        <translation>%1 ; contact %2 : l’axe de son cône s’écarte de %3 degrés du plan des contacts, plus que le demi-angle du cône, %4, et les forces internes sont dans ce plan</translation>
-    </message>
-    <message>
-        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle %4 of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
-        <translation>%1 ; le contact %2 échoue le plus nettement (meilleure marge %3 par unité de force normale) : chaque axe de cône est à moins de son demi-angle, %4, du plan des contacts (au plus %5 degrés en dehors), mais aucun serrage le long des droites joignant les contacts ne pointe à la fois dans les trois cônes</translation>
-    </message>
-    <message>
         <source>%1: expected finite numbers</source>
         <translation>%1 : nombres finis attendus</translation>
     </message>
@@ -670,6 +661,14 @@
     <message>
         <source>%1: expected a force strictly inside the safety cone (sf*mu0 = %2) of contact %3, got margin %4 N</source>
         <translation>%1 : force strictement à l’intérieur du cône de sécurité (sf*mu0 = %2) du contact %3 attendue, reçu une marge de %4 N</translation>
+    </message>
+    <message>
+        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle of %4 degrees, and internal forces lie in that plane</source>
+        <translation>%1 ; contact %2 : l’axe de son cône s’écarte de %3 degrés du plan des contacts, plus que le demi-angle du cône, de %4 degrés, et les forces internes sont dans ce plan</translation>
+    </message>
+    <message>
+        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle (%4 degrees) of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
+        <translation>%1 ; le contact %2 échoue le plus nettement (meilleure marge %3 par unité de force normale) : chaque axe de cône est à moins de son demi-angle (%4 degrés) du plan des contacts (au plus %5 degrés en dehors), mais aucun serrage le long des droites joignant les contacts ne pointe à la fois dans les trois cônes</translation>
     </message>
 </context>
 <context>

@@ -526,7 +526,6 @@
     </message>
     <message>
         <source>k = %1 N, feasible</source>
-        <extracomment>k is the squeeze in newtons</extracomment>
         <translation>k = %1 N，可行</translation>
     </message>
     <message>
@@ -647,14 +646,6 @@
         <translation>没有内力同时位于三个抓取锥内（sf^2*mu0 = %1）</translation>
     </message>
     <message>
-        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle %4, and internal forces lie in that plane</source>
-        <translation>%1；接触点 %2：其锥轴偏离接触平面 %3 度，超过锥的半角 %4，而内力位于该平面内</translation>
-    </message>
-    <message>
-        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle %4 of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
-        <translation>%1；接触点 %2 最差（每单位法向力的最佳裕度为 %3）：每个锥轴与接触平面的夹角都在其半角 %4 以内（最多偏离 %5 度），但沿接触点连线的任何夹紧量都无法同时指向三个锥内</translation>
-    </message>
-    <message>
         <source>%1: expected finite numbers</source>
         <translation>%1：应为有限数</translation>
     </message>
@@ -670,6 +661,14 @@
     <message>
         <source>%1: expected a force strictly inside the safety cone (sf*mu0 = %2) of contact %3, got margin %4 N</source>
         <translation>%1：应为严格位于接触点 %3 的安全锥（sf*mu0 = %2）内的力，实际裕度为 %4 N</translation>
+    </message>
+    <message>
+        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle of %4 degrees, and internal forces lie in that plane</source>
+        <translation>%1；接触点 %2：其锥轴偏离接触平面 %3 度，超过锥的半角 %4 度，而内力位于该平面内</translation>
+    </message>
+    <message>
+        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle (%4 degrees) of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
+        <translation>%1；接触点 %2 最差（每单位法向力的最佳裕度为 %3）：每个锥轴与接触平面的夹角都在其半角（%4 度）以内（最多偏离 %5 度），但沿接触点连线的任何夹紧量都无法同时指向三个锥内</translation>
     </message>
 </context>
 <context>

@@ -87,12 +87,13 @@ Text infeasibleReason(const MaxMarginResult& mm, double muG, const Triple& posit
                     {formatSignificant(muG)});
     if (steepestDeg > halfDeg)
         return Text(TG_TEXT("trigrasp::grasp", "%1; contact %2: its cone axis leaves the contact plane by %3 degrees, "
-                                               "more than the cone half-angle %4, and internal forces lie in that plane"),
+                                               "more than the cone half-angle of %4 degrees, and internal forces "
+                                               "lie in that plane"),
                     {none, std::to_string(steepest + 1), formatSignificant(steepestDeg), formatSignificant(halfDeg)});
     return Text(TG_TEXT("trigrasp::grasp", "%1; contact %2 fails worst (best margin %3 per unit normal force): every "
-                                           "cone axis is within its half-angle %4 of the contact plane (at most %5 "
-                                           "degrees out of it), but no squeeze along the lines between the contacts "
-                                           "points into all three cones at once"),
+                                           "cone axis is within its half-angle (%4 degrees) of the contact plane (at "
+                                           "most %5 degrees out of it), but no squeeze along the lines between the "
+                                           "contacts points into all three cones at once"),
                 {none, std::to_string(mm.worstContact), formatSignificant(mm.margins[mm.worstContact - 1]),
                  formatSignificant(halfDeg), formatSignificant(steepestDeg)});
 }

@@ -117,7 +117,7 @@ private slots:
         QVERIFY(sol["reason"].toString().contains("grasp cones"));
         // every normal leans 45 degrees out of the plane, the cones are 9.2 degrees wide
         QVERIFY2(sol["reason"].toString().contains("contact 1: its cone axis leaves the contact plane by 45 degrees, more "
-                                                   "than the cone half-angle 9.2"),
+                                                   "than the cone half-angle of 9.2"),
                  qPrintable(sol["reason"].toString()));
         QVERIFY(sol["steps"].toArray().isEmpty());
         QVERIFY(sol.contains("initial") && sol["initial"].isNull());
@@ -131,7 +131,7 @@ private slots:
         const Run p = solve({"--input", kData + "infeasible-in-plane.problem.json"});
         QCOMPARE(p.code, 0);
         const QString why = QJsonDocument::fromJson(p.out).object()["reason"].toString();
-        QVERIFY2(why.contains("within its half-angle 25.9") && why.contains("at most 0 degrees out of it") &&
+        QVERIFY2(why.contains("within its half-angle (25.9") && why.contains("at most 0 degrees out of it") &&
                      why.contains("all three cones at once"),
                  qPrintable(why));
     }
