@@ -31,11 +31,4 @@ std::string Text::render(const Translator& translate) const {
     return out;
 }
 
-std::vector<std::string> english(const std::vector<Text>& texts) {
-    std::vector<std::string> out;
-    out.reserve(texts.size());
-    for (const Text& t : texts) out.push_back(t.english());
-    return out;
-}
-
 }  // namespace trigrasp

@@ -70,7 +70,4 @@ public:
     explicit TextError(Text text) : std::runtime_error(text.english()), TextCarrier(std::move(text)) {}
 };
 
-/// The English form of each.
-std::vector<std::string> english(const std::vector<Text>& texts);
-
 }  // namespace trigrasp

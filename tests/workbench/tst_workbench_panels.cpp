@@ -482,6 +482,16 @@ private slots:
         QVERIFY(m.hasMatch());
         QVERIFY2(m.captured(1).toInt() > m.captured(2).toInt() && m.captured(2).toInt() >= 1,
                  qPrintable(m.captured(0)));
+        // A drag redraws the view every frame: the timing is not taken again
+        // for each (4 ms of calls a frame), the other rows follow the state.
+        int timingRow = -1;
+        for (int r = 0; r < v->rowCount(); ++r)
+            if (timing.match(v->item(r, 0)->text()).hasMatch()) timingRow = r;
+        const QString timed = v->item(timingRow, 1)->text() + v->item(timingRow, 2)->text();
+        doc_->translate({0.001, 0.0, 0.0});
+        view.showDocument(doc_.get());
+        QCOMPARE(v->item(timingRow, 1)->text() + v->item(timingRow, 2)->text(), timed);
+        QCOMPARE(v->item(kRow, 1)->text(), num(doc_->solution().k));
         const QTableWidget* ops = view.operations();
         bool total = false;
         for (int r = 0; r < ops->rowCount(); ++r)

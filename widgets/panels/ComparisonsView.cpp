@@ -116,6 +116,7 @@ void ComparisonsView::showDocument(const GraspDocument* doc) {
 
 void ComparisonsView::showEvent(QShowEvent* e) {
     QWidget::showEvent(e);
+    timing_.reset();  // measured again for what is now shown
     compute();
 }
 
@@ -147,17 +148,21 @@ void ComparisonsView::compute() {
     setRow(variants_, row++, {tr("k (N)"), formatNumber(s.k), formatNumber(literal.k),
                               std::abs(literal.k - s.k) > 1e-9 * std::max(1.0, s.k) ? tr("differ") : tr("agree")});
 
-    // One cold call measures the cache, not the method: each is repeated,
-    // doubling the count, until the runs take 2 ms in all, and the mean shown.
-    grasp::ForceSolution again;
-    int closedRuns = 0, optimumRuns = 0;
-    const double closedUs = meanMicroseconds([&] { doc->tracker()->update(tips, w, again); }, closedRuns);
-    grasp::FullOptimumResult opt;
-    const double optimumUs = meanMicroseconds(
-        [&] {
-            opt = grasp::fullOptimum(tips, s.manipulationForce, s.normals, mu, s.k * doc->tracker()->initial().lambda);
-        },
-        optimumRuns);
+    const auto optimum = [&] {
+        return grasp::fullOptimum(tips, s.manipulationForce, s.normals, mu, s.k * doc->tracker()->initial().lambda);
+    };
+    grasp::FullOptimumResult opt = optimum();
+    if (!timing_ || timedAt_.elapsed() >= 1000) {
+        // One cold call measures the cache, not the method: each is repeated,
+        // doubling the count, until the runs take 2 ms in all, and the mean shown.
+        Timing t;
+        grasp::ForceSolution again;
+        t.closedUs = meanMicroseconds([&] { doc->tracker()->update(tips, w, again); }, t.closedRuns);
+        t.optimumUs = meanMicroseconds([&] { opt = optimum(); }, t.optimumRuns);
+        timing_ = t;
+        timedAt_.start();
+    }
+    const Timing& t = *timing_;
     //: squeeze: the magnitude of the internal force |N lambda|, newtons
     setRow(variants_, row++, {tr("squeeze |N\u03bb| (N), closed form vs full optimum"),
                               formatNumber(opt.startInternalNorm),
@@ -165,10 +170,10 @@ void ComparisonsView::compute() {
                               formatNumber(opt.startInternalNorm - opt.internalNorm)});
     //: mean time of one call in microseconds, measured now; %1 and %2 are how many calls were timed
     setRow(variants_, row++, {tr("time (\u00b5s), one full step vs the optimum (mean of %1 and %2 calls)")
-                                  .arg(closedRuns)
-                                  .arg(optimumRuns),
-                              formatNumber(closedUs, 3), formatNumber(optimumUs, 1),
-                              tr("\u00d7%1").arg(formatNumber(optimumUs / std::max(closedUs, 1e-6), 0))});
+                                  .arg(t.closedRuns)
+                                  .arg(t.optimumRuns),
+                              formatNumber(t.closedUs, 3), formatNumber(t.optimumUs, 1),
+                              tr("\u00d7%1").arg(formatNumber(t.optimumUs / std::max(t.closedUs, 1e-6), 0))});
 }
 
 }  // namespace trigrasp::widgets

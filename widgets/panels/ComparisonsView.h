@@ -4,7 +4,9 @@
 // and the operation counts beside the paper's Table 1.
 #pragma once
 
+#include <QElapsedTimer>
 #include <QWidget>
+#include <optional>
 
 class QLabel;
 class QTableWidget;
@@ -42,6 +44,16 @@ private:
     QLabel* operationsTitle_;
     /// What the operation counts' "total" adds up and what it leaves out.
     static QString totalNote();
+
+    /// The last timing: each measurement takes 4 ms of repeated calls, so
+    /// it is taken when the view is shown and at most once a second after
+    /// (a drag redraws the table every frame, and kept the view at 4 ms a frame).
+    struct Timing {
+        double closedUs = 0, optimumUs = 0;
+        int closedRuns = 0, optimumRuns = 0;
+    };
+    std::optional<Timing> timing_;
+    QElapsedTimer timedAt_;
 };
 
 }  // namespace trigrasp::widgets
