@@ -1,21 +1,21 @@
 // trigrasp-cli pick --mesh FILE [--units auto|mm|cm|m|in] --origin X Y Z
 //                   --direction X Y Z [--smooth]: the first surface point along
 // a ray (object frame, metres) with the inward normal, as JSON.
-#include "CliJson.h"
-
-#include "scene/MeshLoader.h"
-#include "scene/RayPicker.h"
-
 #include <cmath>
 #include <cstdio>
 #include <optional>
+
+#include "CliJson.h"
+#include "scene/MeshLoader.h"
+#include "scene/RayPicker.h"
 
 namespace {
 
 using namespace trigrasp;
 
 constexpr const char* kUsage =
-    "Usage: trigrasp-cli pick --mesh FILE [--units auto|mm|cm|m|in] --origin X Y Z --direction X Y Z [--smooth]\n";
+    "Usage: trigrasp-cli pick --mesh FILE [--units auto|mm|cm|m|in] --origin X Y Z --direction X Y "
+    "Z [--smooth]\n";
 
 using cli::jsonVector;
 
@@ -31,7 +31,8 @@ Eigen::Vector3d three(const QStringList& args, int& i) {
         bool ok = false;
         v[k] = args[++i].toDouble(&ok);
         if (!ok || !std::isfinite(v[k]))
-            throw BadInput{name.toStdString() + ": expected a finite number, got '" + args[i].toStdString() + "'"};
+            throw BadInput{name.toStdString() + ": expected a finite number, got '" +
+                           args[i].toStdString() + "'"};
     }
     return v;
 }
@@ -48,20 +49,28 @@ int run(const QStringList& args) {
                 std::printf("%s", kUsage);
                 return cli::kOk;
             }
-            if (a == "--mesh" && i + 1 < args.size()) file = args[++i];
+            if (a == "--mesh" && i + 1 < args.size())
+                file = args[++i];
             else if (a == "--units" && i + 1 < args.size()) {
                 const auto u = scene::parseUnits(args[++i].toStdString());
-                if (!u) throw BadInput{"--units: expected auto, mm, cm, m or in, got '" + args[i].toStdString() + "'"};
+                if (!u)
+                    throw BadInput{"--units: expected auto, mm, cm, m or in, got '" +
+                                   args[i].toStdString() + "'"};
                 units = *u;
-            } else if (a == "--origin") origin = three(args, i);
-            else if (a == "--direction") direction = three(args, i);
-            else if (a == "--smooth") mode = scene::NormalMode::Smooth;
-            else throw BadInput{"unexpected argument '" + a.toStdString() + "'"};
+            } else if (a == "--origin")
+                origin = three(args, i);
+            else if (a == "--direction")
+                direction = three(args, i);
+            else if (a == "--smooth")
+                mode = scene::NormalMode::Smooth;
+            else
+                throw BadInput{"unexpected argument '" + a.toStdString() + "'"};
         }
         if (file.isEmpty()) throw BadInput{"--mesh: expected a mesh file, got none"};
         if (!origin) throw BadInput{"--origin: expected three numbers X Y Z, got none"};
         if (!direction) throw BadInput{"--direction: expected three numbers X Y Z, got none"};
-        if (direction->norm() == 0.0) throw BadInput{"--direction: expected a non-zero vector, got 0 0 0"};
+        if (direction->norm() == 0.0)
+            throw BadInput{"--direction: expected a non-zero vector, got 0 0 0"};
         const auto loaded = scene::loadMesh(file.toStdString(), units);
         const scene::RayPicker picker(std::make_shared<scene::BulletMesh>(loaded.mesh));
         const auto hit = picker.pick(*origin, *direction, mode);

@@ -3,12 +3,12 @@
 // work: EditController (undo), FileController (files), Autosave, panels.
 #pragma once
 
-#include "viewport/ViewState.h"
-
 #include <QMainWindow>
 #include <memory>
 #include <optional>
 #include <vector>
+
+#include "viewport/ViewState.h"
 
 class QUndoStack;
 
@@ -49,7 +49,8 @@ public:
 
     widgets::Viewport* viewport() const { return viewport_; }
     widgets::GraspDocument* document() const { return document_; }
-    bool openScene(const QString& path);  ///< scene or mesh; a message box on failure, the warnings after
+    bool openScene(
+        const QString& path);  ///< scene or mesh; a message box on failure, the warnings after
     /// After PATH was opened: the unit guessed for a bare mesh in the status
     /// bar, and the loader's warnings there and in a window that does not wait.
     void showOpenNotes(const QString& path, const QString& unitGuess, const QStringList& warnings);
@@ -83,7 +84,6 @@ protected:
     void dropEvent(QDropEvent* e) override;
 
 private:
-
     /// The view shows O's cones, forces, basis and screw axis; the other options stay.
     void showHighlight(const widgets::ViewOptions& o);
     QLabel* statusSolution_ = nullptr;  ///< the solution line of the status bar
@@ -128,7 +128,7 @@ private:
     QDockWidget* matricesDock_ = nullptr;
     QDockWidget* handDock_ = nullptr;
     std::vector<QDockWidget*> hiddenForProjector_;  ///< the docks projector mode put aside
-    QByteArray layoutBeforeProjector_;  ///< saveState() when projector mode began
+    QByteArray layoutBeforeProjector_;              ///< saveState() when projector mode began
     bool layoutRestored_ = false;  ///< a saved layout was restored, or the default one is applied
     bool classroomMode_ = false;
     /// The view options before the classroom's first highlight, until it is left.

@@ -22,15 +22,17 @@ public:
 };
 
 btVector3 toBt(const Eigen::Vector3d& v) {
-    return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z())};
+    return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()),
+            static_cast<btScalar>(v.z())};
 }
 
 /// Ray parameter and barycentrics (u, v) of the ray's crossing with the
 /// triangle's plane (Moller-Trumbore without the inside test: the BVH chose it).
-bool crossing(const TriangleMesh& m, std::uint32_t t, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-              double& dist, double& u, double& v) {
+bool crossing(const TriangleMesh& m, std::uint32_t t, const Eigen::Vector3d& o,
+              const Eigen::Vector3d& d, double& dist, double& u, double& v) {
     const auto& tri = m.triangles[t];
-    const Eigen::Vector3d a = m.vertices[tri[0]], e1 = m.vertices[tri[1]] - a, e2 = m.vertices[tri[2]] - a;
+    const Eigen::Vector3d a = m.vertices[tri[0]], e1 = m.vertices[tri[1]] - a,
+                          e2 = m.vertices[tri[2]] - a;
     const Eigen::Vector3d p = d.cross(e2);
     const double det = e1.dot(p);
     if (std::abs(det) < 1e-300) return false;
@@ -47,9 +49,10 @@ RayPicker::RayPicker(BulletMeshPtr mesh) : mesh_(std::move(mesh)) {
     if (!mesh_) throw std::invalid_argument("RayPicker: expected a mesh, got none");
 }
 
-std::optional<PickHit> RayPicker::pick(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-                                       NormalMode mode) const {
-    if (!origin.allFinite()) throw std::invalid_argument("pick origin: expected finite coordinates");
+std::optional<PickHit> RayPicker::pick(const Eigen::Vector3d& origin,
+                                       const Eigen::Vector3d& direction, NormalMode mode) const {
+    if (!origin.allFinite())
+        throw std::invalid_argument("pick origin: expected finite coordinates");
     if (!direction.allFinite() || direction.norm() == 0.0)
         throw std::invalid_argument("pick direction: expected a finite non-zero vector");
     const TriangleMesh& m = mesh_->mesh();
@@ -62,7 +65,8 @@ std::optional<PickHit> RayPicker::pick(const Eigen::Vector3d& origin, const Eige
     PickHit hit;
     hit.triangle = static_cast<std::uint32_t>(cb.triangle);
     double dist = 0, u = 0, v = 0;
-    if (!crossing(m, hit.triangle, origin, d, dist, u, v)) {  // ray in the triangle's plane: trust Bullet
+    if (!crossing(m, hit.triangle, origin, d, dist, u,
+                  v)) {  // ray in the triangle's plane: trust Bullet
         dist = cb.m_hitFraction * reach;
         u = v = 1.0 / 3.0;
     }
@@ -78,19 +82,24 @@ std::optional<PickHit> RayPicker::pick(const Eigen::Vector3d& origin, const Eige
         // not a blend of the diagonal corner normals).
         const double weight[3] = {1 - u - v, u, v};
         Eigen::Vector3d s = Eigen::Vector3d::Zero();
-        for (int c = 0; c < 3; ++c) s += weight[c] * (m.smoothAt(outward, tri[c]) ? m.vertexNormals[tri[c]] : outward);
+        for (int c = 0; c < 3; ++c)
+            s += weight[c] * (m.smoothAt(outward, tri[c]) ? m.vertexNormals[tri[c]] : outward);
         if (s.norm() > 1e-9) outward = s.normalized();
     }
     hit.normalInward = -outward;
     return hit;
 }
 
-std::array<grasp::Contact, 3> autoPlaceContacts(const RayPicker& picker, const Eigen::Vector3d& center,
-                                                const Eigen::Vector3d& axis, double phaseRad, NormalMode mode) {
+std::array<grasp::Contact, 3> autoPlaceContacts(const RayPicker& picker,
+                                                const Eigen::Vector3d& center,
+                                                const Eigen::Vector3d& axis, double phaseRad,
+                                                NormalMode mode) {
     if (!center.allFinite() || !axis.allFinite() || axis.norm() == 0.0 || !std::isfinite(phaseRad))
-        throw std::invalid_argument("automatic contacts: expected a finite centre, a non-zero axis and a finite phase");
+        throw std::invalid_argument(
+            "automatic contacts: expected a finite centre, a non-zero axis and a finite phase");
     const Eigen::Vector3d a = axis.normalized();
-    const Eigen::Vector3d ref = std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d ref =
+        std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     const Eigen::Vector3d u = (ref - ref.dot(a) * a).normalized(), w = a.cross(u);
     const TriangleMesh& m = picker.bulletMesh().mesh();
     const double far = (center - 0.5 * (m.boundsMin + m.boundsMax)).norm() + m.diagonal();
@@ -100,8 +109,10 @@ std::array<grasp::Contact, 3> autoPlaceContacts(const RayPicker& picker, const E
         const Eigen::Vector3d dir = std::cos(angle) * u + std::sin(angle) * w;
         const auto hit = picker.pick(center + far * dir, -dir, mode);
         if (!hit)
-            throw TextError(Text(TG_TEXT("trigrasp::scene", "automatic contacts: the ray at %1 degrees misses the object"),
-                                 {std::to_string(angle * 180.0 / std::numbers::pi)}));
+            throw TextError(
+                Text(TG_TEXT("trigrasp::scene",
+                             "automatic contacts: the ray at %1 degrees misses the object"),
+                     {std::to_string(angle * 180.0 / std::numbers::pi)}));
         contacts[k].position = hit->position;
         contacts[k].normalInward = hit->normalInward;
     }

@@ -2,11 +2,11 @@
 // object. Used for --screenshot, baseline tests and the frame benchmark.
 #pragma once
 
-#include "viewport/Renderer.h"
-
 #include <QImage>
 #include <QSize>
 #include <memory>
+
+#include "viewport/Renderer.h"
 
 class QOffscreenSurface;
 class QOpenGLContext;
@@ -42,7 +42,8 @@ public:
 private:
     std::unique_ptr<QOffscreenSurface> surface_;
     std::unique_ptr<QOpenGLContext> context_;
-    std::unique_ptr<QOpenGLFramebufferObject> msaa_, single_;  ///< still target; drag target and resolve
+    std::unique_ptr<QOpenGLFramebufferObject> msaa_,
+        single_;  ///< still target; drag target and resolve
     Renderer renderer_;
     QSize size_;
     QString rendererName_;

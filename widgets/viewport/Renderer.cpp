@@ -1,13 +1,13 @@
 #include "viewport/Renderer.h"
 
-#include "viewport/MeshClusters.h"
-#include "viewport/Palette.h"
-#include "viewport/OffscreenView.h"
-#include "viewport/Primitives.h"
-
 #include <Eigen/Geometry>
 #include <QtMath>
 #include <cmath>
+
+#include "viewport/MeshClusters.h"
+#include "viewport/OffscreenView.h"
+#include "viewport/Palette.h"
+#include "viewport/Primitives.h"
 
 namespace trigrasp::widgets {
 namespace {
@@ -85,10 +85,9 @@ QMatrix4x4 alongAxis(const QVector3D& origin, const QVector3D& dir, float length
     QVector3D helper = std::abs(z.z()) < 0.9f ? QVector3D(0, 0, 1) : QVector3D(1, 0, 0);
     QVector3D x = QVector3D::crossProduct(helper, z).normalized();
     QVector3D y = QVector3D::crossProduct(z, x);
-    QMatrix4x4 m(x.x() * radius, y.x() * radius, z.x() * length, origin.x(),
-                 x.y() * radius, y.y() * radius, z.y() * length, origin.y(),
-                 x.z() * radius, y.z() * radius, z.z() * length, origin.z(),
-                 0, 0, 0, 1);
+    QMatrix4x4 m(x.x() * radius, y.x() * radius, z.x() * length, origin.x(), x.y() * radius,
+                 y.y() * radius, z.y() * length, origin.y(), x.z() * radius, y.z() * radius,
+                 z.z() * length, origin.z(), 0, 0, 0, 1);
     return m;
 }
 
@@ -96,17 +95,20 @@ QMatrix4x4 alongAxis(const QVector3D& origin, const QVector3D& dir, float length
 // finger by design (still inside the friction cone), green with room to
 // spare, red outside the safety cone. Red at the optimum read as slipping.
 QVector4D marginColor(float ratio, float alpha) {
-    if (std::isnan(ratio)) return {0.55f, 0.57f, 0.6f, alpha};  // no solution: neither room nor lack of it
+    if (std::isnan(ratio))
+        return {0.55f, 0.57f, 0.6f, alpha};  // no solution: neither room nor lack of it
     if (ratio < 0) return {0.9f, 0.15f, 0.12f, alpha};
     const float t = std::min(ratio, 1.0f);
-    return {0.95f * (1 - t) + 0.15f * t, 0.62f * (1 - t) + 0.75f * t, 0.1f * (1 - t) + 0.15f * t, alpha};
+    return {0.95f * (1 - t) + 0.15f * t, 0.62f * (1 - t) + 0.75f * t, 0.1f * (1 - t) + 0.15f * t,
+            alpha};
 }
 
 const QVector4D kObjectColor(0.72f, 0.74f, 0.78f, 1.0f);
 const QVector4D kCollidingColor(0.95f, 0.25f, 0.2f, 1.0f);
 
 /// Compiles and links one program; null with the log in *error on failure.
-std::unique_ptr<QOpenGLShaderProgram> buildProgram(const char* vertex, const char* fragment, QString* error) {
+std::unique_ptr<QOpenGLShaderProgram> buildProgram(const char* vertex, const char* fragment,
+                                                   QString* error) {
     auto p = std::make_unique<QOpenGLShaderProgram>();
     if (p->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) &&
         p->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && p->link())
@@ -164,9 +166,10 @@ bool Renderer::initialize(QString* error) {
     // triangle costs front-end time whatever its size on screen.
     const primitives::Geometry geoms[ShapeCount] = {
         primitives::sphere(24, 16), primitives::cylinder(24), primitives::cone(48),
-        primitives::box(), primitives::disc(64), primitives::sphere(16, 10),
-        primitives::cylinder(12), primitives::cone(16)};
-    for (int s = 0; s < ShapeCount; ++s) uploadShape(shapes_[s], geoms[s].vertices, geoms[s].indices);
+        primitives::box(),          primitives::disc(64),     primitives::sphere(16, 10),
+        primitives::cylinder(12),   primitives::cone(16)};
+    for (int s = 0; s < ShapeCount; ++s)
+        uploadShape(shapes_[s], geoms[s].vertices, geoms[s].indices);
 
     linesVao_.create();
     linesVao_.bind();
@@ -241,14 +244,16 @@ void Renderer::uploadMesh(const scene::MeshPtr& mesh) {
     std::vector<unsigned> shared(mesh->vertices.size(), kUnused);
     std::vector<unsigned> idx(mesh->triangles.size() * 3);
     const auto push = [&v](const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
-        v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()), float(n.z())});
+        v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()),
+                           float(n.z())});
         return unsigned(v.size() / 6 - 1);
     };
     for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
         const auto& tri = mesh->triangles[t];
         const Eigen::Vector3d e = (mesh->vertices[tri[1]] - mesh->vertices[tri[0]])
                                       .cross(mesh->vertices[tri[2]] - mesh->vertices[tri[0]]);
-        const Eigen::Vector3d face = e.norm() > 0 ? Eigen::Vector3d(e.normalized()) : Eigen::Vector3d::UnitZ();
+        const Eigen::Vector3d face =
+            e.norm() > 0 ? Eigen::Vector3d(e.normalized()) : Eigen::Vector3d::UnitZ();
         for (int c = 0; c < 3; ++c) {
             const std::uint32_t vi = tri[c];
             const Eigen::Vector3d& smooth = mesh->vertexNormals[vi];
@@ -261,7 +266,8 @@ void Renderer::uploadMesh(const scene::MeshPtr& mesh) {
         }
     }
     std::vector<Eigen::Vector3f> positions(v.size() / 6);
-    for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = {v[6 * i], v[6 * i + 1], v[6 * i + 2]};
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        positions[i] = {v[6 * i], v[6 * i + 1], v[6 * i + 2]};
     ClusteredMesh clustered = clusterTriangles(positions, idx);
     clusters_ = std::move(clustered.clusters);
     drawCounts_.assign(clusters_.size(), 0);
@@ -291,13 +297,15 @@ void Renderer::drawMesh(const ViewState& s, const QVector3D& eyeWorld) {
             drawCounts_[std::size_t(runs - 1)] += GLsizei(c.indexCount);
         } else {
             drawCounts_[std::size_t(runs)] = GLsizei(c.indexCount);
-            drawOffsets_[std::size_t(runs)] = reinterpret_cast<const void*>(std::uintptr_t(c.firstIndex) * sizeof(unsigned));
+            drawOffsets_[std::size_t(runs)] =
+                reinterpret_cast<const void*>(std::uintptr_t(c.firstIndex) * sizeof(unsigned));
             ++runs;
         }
         runEnd = c.firstIndex + c.indexCount;
     }
     glEnable(GL_CULL_FACE);
-    glMultiDrawElements(GL_TRIANGLES, drawCounts_.data(), GL_UNSIGNED_INT, drawOffsets_.data(), runs);
+    glMultiDrawElements(GL_TRIANGLES, drawCounts_.data(), GL_UNSIGNED_INT, drawOffsets_.data(),
+                        runs);
     glDisable(GL_CULL_FACE);
 }
 
@@ -307,7 +315,8 @@ void Renderer::buildGrid() {
     const int n = 10;
     for (int i = -n; i <= n; ++i) {
         const float a = float(i) * gridSpacing_, e = float(n) * gridSpacing_;
-        v.insert(v.end(), {a, -e, 0, 0, 0, 1, a, e, 0, 0, 0, 1, -e, a, 0, 0, 0, 1, e, a, 0, 0, 0, 1});
+        v.insert(v.end(),
+                 {a, -e, 0, 0, 0, 1, a, e, 0, 0, 0, 1, -e, a, 0, 0, 0, 1, e, a, 0, 0, 0, 1});
     }
     if (!grid_.vao.isCreated()) grid_.vao.create();
     grid_.vao.bind();
@@ -331,8 +340,10 @@ void Renderer::use(QOpenGLShaderProgram* program) {
 
 void Renderer::setBlending(bool on) {
     if (on == blending_) return;
-    if (on) glEnable(GL_BLEND);
-    else glDisable(GL_BLEND);
+    if (on)
+        glEnable(GL_BLEND);
+    else
+        glDisable(GL_BLEND);
     blending_ = on;
 }
 
@@ -351,9 +362,12 @@ void Renderer::setFlat(const QMatrix4x4& model, const QVector4D& color) {
     flatProgram_->setUniformValue(uFlatColor_, color);
 }
 
-void Renderer::drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, Surface surface) {
-    if (surface == Surface::Flat) setFlat(model, color);
-    else setLit(model, color);
+void Renderer::drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color,
+                         Surface surface) {
+    if (surface == Surface::Flat)
+        setFlat(model, color);
+    else
+        setLit(model, color);
     // Opaque closed shapes hide their back faces: not rasterising them
     // halves the pixels a sphere or capsule costs.
     if (surface == Surface::LitClosed) glEnable(GL_CULL_FACE);
@@ -381,8 +395,12 @@ void Renderer::drawLines(const QVector3D* points, int count, const QVector4D& co
     const int n = std::min(count, kMaxLinePoints);
     for (int i = 0; i < n; ++i) {
         float* b = buffer + 6 * i;
-        b[0] = points[i].x(); b[1] = points[i].y(); b[2] = points[i].z();
-        b[3] = 0; b[4] = 0; b[5] = 1;
+        b[0] = points[i].x();
+        b[1] = points[i].y();
+        b[2] = points[i].z();
+        b[3] = 0;
+        b[4] = 0;
+        b[5] = 1;
     }
     linesVbo_.bind();
     linesVbo_.write(0, buffer, n * 6 * static_cast<int>(sizeof(float)));
@@ -498,15 +516,16 @@ void Renderer::drawOverlay(const ViewState::Overlay& o, OverlayTexture& t, bool 
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
             t.size = o.image.size();
         } else {
-            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, o.image.width(), o.image.height(), GL_RGBA, GL_UNSIGNED_BYTE,
-                            o.image.constBits());
+            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, o.image.width(), o.image.height(), GL_RGBA,
+                            GL_UNSIGNED_BYTE, o.image.constBits());
         }
         t.version = o.version;
     }
     // Pixel-exact placement: the image keeps its size in framebuffer pixels.
     const float x1 = -1.0f + 2.0f * float(o.image.width()) / float(w);
     const float hy = 2.0f * float(o.image.height()) / float(h);
-    const QVector4D rect = top ? QVector4D(-1.0f, 1.0f - hy, x1, 1.0f) : QVector4D(-1.0f, -1.0f, x1, -1.0f + hy);
+    const QVector4D rect =
+        top ? QVector4D(-1.0f, 1.0f - hy, x1, 1.0f) : QVector4D(-1.0f, -1.0f, x1, -1.0f + hy);
     glDisable(GL_DEPTH_TEST);
     use(overlayProgram_.get());
     setBlending(true);
@@ -552,14 +571,17 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
     for (int i = 0; i < s.boxCount; ++i) {
         QMatrix4x4 m = s.boxes[i].worldFromBox;
         m.scale(s.boxes[i].halfExtents);
-        drawShape(Box, m, s.boxes[i].colliding ? kCollidingColor : QVector4D(0.6f, 0.55f, 0.5f, 1), Surface::LitClosed);
+        drawShape(Box, m, s.boxes[i].colliding ? kCollidingColor : QVector4D(0.6f, 0.55f, 0.5f, 1),
+                  Surface::LitClosed);
     }
     if (s.hasTable) {
         QMatrix4x4 table;
         table.translate(s.tableCentre.x(), s.tableCentre.y(), s.tableZ - 1e-4f * s.objectRadius);
         table.scale(s.objectRadius * 6.0f);
         // Flat colour: the table covers most of the frame.
-        drawShape(Disc, table, s.tableColliding ? kCollidingColor : QVector4D(0.80f, 0.75f, 0.66f, 1), Surface::Flat);
+        drawShape(Disc, table,
+                  s.tableColliding ? kCollidingColor : QVector4D(0.80f, 0.75f, 0.66f, 1),
+                  Surface::Flat);
     }
     if (s.options.grid && gridVertexCount_ > 0) {
         QMatrix4x4 g;

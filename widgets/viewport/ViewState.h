@@ -3,21 +3,21 @@
 // changes, read by Renderer::render.
 #pragma once
 
-#include "scene/Mesh.h"
-
 #include <QImage>
 #include <QMatrix4x4>
 #include <QVector3D>
-#include <limits>
 #include <QVector4D>
 #include <array>
+#include <limits>
+
+#include "scene/Mesh.h"
 
 namespace trigrasp::widgets {
 
 struct FingerItem {
     bool placed = false;
-    QVector3D tip;            ///< world frame
-    QVector3D normalInward;   ///< world frame, unit
+    QVector3D tip;           ///< world frame
+    QVector3D normalInward;  ///< world frame, unit
     float capsuleRadius = 0.008f;
     float capsuleLength = 0.08f;
     bool colliding = false;
@@ -53,12 +53,13 @@ struct ViewState {
     scene::MeshPtr mesh;
     QMatrix4x4 worldFromObject;
     bool objectColliding = false;
-    QVector3D objectCentre;   ///< world, for the trackball gizmo
+    QVector3D objectCentre;  ///< world, for the trackball gizmo
     float objectRadius = 0.1f;
 
     bool hasTable = true;
     float tableZ = 0.0f;
-    QVector3D tableCentre;    ///< under the object at its starting pose; the table stays put during a drag
+    QVector3D
+        tableCentre;  ///< under the object at its starting pose; the table stays put during a drag
     bool tableColliding = false;
     std::array<BoxItem, 8> boxes{};
     int boxCount = 0;
@@ -66,7 +67,7 @@ struct ViewState {
     std::array<FingerItem, 3> fingers{};
     float mu0 = 0.6f;
     float muSafety = 0.54f;
-    float coneHeight = 0.03f;     ///< metres, sized to the object
+    float coneHeight = 0.03f;  ///< metres, sized to the object
     float metresPerNewton = 0.01f;
 
     bool hasScrewAxis = false;
