@@ -47,6 +47,7 @@ target_link_libraries(trigrasp-dxlsim PRIVATE trigrasp_dxlsim_model trigrasp_han
 add_library(trigrasp_hw STATIC
   link/Clock.h link/LinkStats.h
   link/CommandSource.h link/CommandSource.cpp
+  link/TtyPort.h link/TtyPort.cpp link/TtyTermios.cpp
   link/SerialLink.h link/SerialLink.cpp
   link/Session.h link/Session.cpp link/SessionFrames.cpp link/SessionTimers.cpp
   link/TripleBuffer.h link/LinkSnapshot.h
@@ -59,7 +60,7 @@ add_library(trigrasp_hw STATIC
 target_link_libraries(trigrasp_hw PUBLIC trigrasp_hw_codec trigrasp_grasp Qt6::Core Qt6::SerialPort
   PRIVATE trigrasp_options)
 
-# The DYNAMIXEL backend: bus session over QSerialPort, goals from the grasp (QtCore, QtSerialPort).
+# The DYNAMIXEL backend: bus session over a TtyPort, goals from the grasp (QtCore, QtSerialPort).
 add_library(trigrasp_dxl_link STATIC
   dxllink/ServoConfig.h dxllink/ServoKinematics.h
   dxllink/GoalPlanner.h dxllink/GoalPlanner.cpp

@@ -890,10 +890,6 @@
         <source>cannot open %1: %2</source>
         <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
-    <message>
-        <source>cannot set %1 to %2 baud 8N1: %3</source>
-        <translation>%1 kann nicht auf %2 Baud 8N1 gestellt werden: %3</translation>
-    </message>
 </context>
 <context>
     <name>trigrasp::hw::DxlSession</name>
@@ -1040,10 +1036,6 @@
     <message>
         <source>cannot open %1: %2</source>
         <translation>kann %1 nicht öffnen: %2</translation>
-    </message>
-    <message>
-        <source>cannot set %1 to %2 baud 8N1: %3</source>
-        <translation>kann %1 nicht auf %2 Baud 8N1 einstellen: %3</translation>
     </message>
     <message>
         <source>cannot open %1 (as %2): %3</source>
@@ -1258,6 +1250,25 @@
         <source>the initial grasp is not feasible at the measured fingertips: %1</source>
         <extracomment>The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why.</extracomment>
         <translation>der Anfangsgriff ist an den gemessenen Fingerspitzen nicht zulässig: %1</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::TtyPort</name>
+    <message>
+        <source>another program has it open (locked)</source>
+        <translation>ein anderes Programm hat es geöffnet (gesperrt)</translation>
+    </message>
+    <message>
+        <source>not a serial port or terminal</source>
+        <translation>keine serielle Schnittstelle und kein Terminal</translation>
+    </message>
+    <message>
+        <source>the device hung up</source>
+        <translation>das Gerät hat die Verbindung getrennt</translation>
+    </message>
+    <message>
+        <source>cannot set it to %1 baud, 8N1: %2</source>
+        <translation>kann nicht auf %1 Baud, 8N1 eingestellt werden: %2</translation>
     </message>
 </context>
 <context>

@@ -890,10 +890,6 @@
         <source>cannot open %1: %2</source>
         <translation>no se puede abrir %1: %2</translation>
     </message>
-    <message>
-        <source>cannot set %1 to %2 baud 8N1: %3</source>
-        <translation>no se puede configurar %1 a %2 baudios 8N1: %3</translation>
-    </message>
 </context>
 <context>
     <name>trigrasp::hw::DxlSession</name>
@@ -1040,10 +1036,6 @@
     <message>
         <source>cannot open %1: %2</source>
         <translation>no se puede abrir %1: %2</translation>
-    </message>
-    <message>
-        <source>cannot set %1 to %2 baud 8N1: %3</source>
-        <translation>no se puede configurar %1 a %2 baudios 8N1: %3</translation>
     </message>
     <message>
         <source>cannot open %1 (as %2): %3</source>
@@ -1258,6 +1250,25 @@
         <source>the initial grasp is not feasible at the measured fingertips: %1</source>
         <extracomment>The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why.</extracomment>
         <translation>el agarre inicial no es factible en las yemas medidas: %1</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::TtyPort</name>
+    <message>
+        <source>another program has it open (locked)</source>
+        <translation>otro programa lo tiene abierto (bloqueado)</translation>
+    </message>
+    <message>
+        <source>not a serial port or terminal</source>
+        <translation>no es un puerto serie ni un terminal</translation>
+    </message>
+    <message>
+        <source>the device hung up</source>
+        <translation>el dispositivo cortó la conexión</translation>
+    </message>
+    <message>
+        <source>cannot set it to %1 baud, 8N1: %2</source>
+        <translation>no se puede configurar a %1 baudios, 8N1: %2</translation>
     </message>
 </context>
 <context>

@@ -890,10 +890,6 @@
         <source>cannot open %1: %2</source>
         <translation>impossible d’ouvrir %1 : %2</translation>
     </message>
-    <message>
-        <source>cannot set %1 to %2 baud 8N1: %3</source>
-        <translation>impossible de régler %1 sur %2 bauds 8N1 : %3</translation>
-    </message>
 </context>
 <context>
     <name>trigrasp::hw::DxlSession</name>
@@ -1040,10 +1036,6 @@
     <message>
         <source>cannot open %1: %2</source>
         <translation>impossible d’ouvrir %1 : %2</translation>
-    </message>
-    <message>
-        <source>cannot set %1 to %2 baud 8N1: %3</source>
-        <translation>impossible de régler %1 sur %2 bauds 8N1 : %3</translation>
     </message>
     <message>
         <source>cannot open %1 (as %2): %3</source>
@@ -1258,6 +1250,25 @@
         <source>the initial grasp is not feasible at the measured fingertips: %1</source>
         <extracomment>The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why.</extracomment>
         <translation>la prise initiale n’est pas réalisable aux bouts des doigts mesurés : %1</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::TtyPort</name>
+    <message>
+        <source>another program has it open (locked)</source>
+        <translation>un autre programme l’a ouvert (verrouillé)</translation>
+    </message>
+    <message>
+        <source>not a serial port or terminal</source>
+        <translation>ni un port série ni un terminal</translation>
+    </message>
+    <message>
+        <source>the device hung up</source>
+        <translation>le périphérique a coupé la connexion</translation>
+    </message>
+    <message>
+        <source>cannot set it to %1 baud, 8N1: %2</source>
+        <translation>impossible de le régler à %1 bauds, 8N1 : %2</translation>
     </message>
 </context>
 <context>

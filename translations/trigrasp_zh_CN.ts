@@ -890,10 +890,6 @@
         <source>cannot open %1: %2</source>
         <translation>无法打开 %1：%2</translation>
     </message>
-    <message>
-        <source>cannot set %1 to %2 baud 8N1: %3</source>
-        <translation>无法将 %1 设为 %2 波特 8N1：%3</translation>
-    </message>
 </context>
 <context>
     <name>trigrasp::hw::DxlSession</name>
@@ -1039,10 +1035,6 @@
     <message>
         <source>cannot open %1: %2</source>
         <translation>无法打开 %1：%2</translation>
-    </message>
-    <message>
-        <source>cannot set %1 to %2 baud 8N1: %3</source>
-        <translation>无法将 %1 设为 %2 波特 8N1：%3</translation>
     </message>
     <message>
         <source>cannot open %1 (as %2): %3</source>
@@ -1257,6 +1249,25 @@
         <source>the initial grasp is not feasible at the measured fingertips: %1</source>
         <extracomment>The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why.</extracomment>
         <translation>在测得的指尖位置初始抓取不可行：%1</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::hw::TtyPort</name>
+    <message>
+        <source>another program has it open (locked)</source>
+        <translation>另一个程序已打开它（已锁定）</translation>
+    </message>
+    <message>
+        <source>not a serial port or terminal</source>
+        <translation>不是串口或终端</translation>
+    </message>
+    <message>
+        <source>the device hung up</source>
+        <translation>设备已断开连接</translation>
+    </message>
+    <message>
+        <source>cannot set it to %1 baud, 8N1: %2</source>
+        <translation>无法设置为 %1 波特、8N1：%2</translation>
     </message>
 </context>
 <context>

@@ -1,16 +1,13 @@
 #include "hw/dxllink/DxlPort.h"
 
-#include <QElapsedTimer>
-#include <cerrno>
-
 #include "hw/link/Clock.h"
 #include "hw/link/SerialLink.h"
 
 namespace trigrasp::hw {
 
 DxlPort::DxlPort(QObject* parent) : QObject(parent) {
-    connect(&port_, &QSerialPort::readyRead, this, &DxlPort::onReadyRead);
-    connect(&port_, &QSerialPort::errorOccurred, this, &DxlPort::onError);
+    connect(&port_, &TtyPort::received, this, &DxlPort::onReceived);
+    connect(&port_, &TtyPort::lost, this, &DxlPort::deviceLost);
 }
 
 DxlPort::~DxlPort() { close(); }
@@ -24,20 +21,11 @@ bool DxlPort::open(const QString& port, int baud, QString& error) {
                     .arg(kMaxBaud);
         return false;
     }
-    const QString path = SerialLink::devicePath(port);
-    port_.setPortName(path);
-    if (!port_.open(QIODevice::ReadWrite)) {
-        error = tr("cannot open %1: %2").arg(port, port_.errorString());
+    QString why;
+    if (!port_.open(SerialLink::devicePath(port), baud, why)) {
+        error = tr("cannot open %1: %2").arg(port, why);
         return false;
     }
-    if (!(port_.setBaudRate(baud) && port_.setDataBits(QSerialPort::Data8) &&
-          port_.setParity(QSerialPort::NoParity) && port_.setStopBits(QSerialPort::OneStop) &&
-          port_.setFlowControl(QSerialPort::NoFlowControl))) {
-        error = tr("cannot set %1 to %2 baud 8N1: %3").arg(port).arg(baud).arg(port_.errorString());
-        port_.close();
-        return false;
-    }
-    port_.clear();
     decoder_.clear();
     return true;
 }
@@ -47,9 +35,7 @@ void DxlPort::close() {
 }
 
 bool DxlPort::send(const std::uint8_t* bytes, std::size_t n) {
-    if (!port_.isOpen() || n == 0) return false;
-    if (port_.write(reinterpret_cast<const char*>(bytes), qint64(n)) != qint64(n)) return false;
-    port_.flush();
+    if (!port_.isOpen() || n == 0 || !port_.write(bytes, n)) return false;
     bytesSent_ += n;
     return true;
 }
@@ -59,39 +45,18 @@ void DxlPort::drain(int ms) {
 }
 
 void DxlPort::pump(int ms) {
-    if (!port_.isOpen()) return;
-    if (port_.bytesAvailable() > 0 || port_.waitForReadyRead(ms)) onReadyRead();
+    if (port_.isOpen()) port_.waitForReadyRead(ms);
 }
 
-void DxlPort::onReadyRead() {
-    const qint64 atUs = monotonicUs();
-    for (;;) {
-        const qint64 got = port_.read(reinterpret_cast<char*>(rx_.data()), qint64(rx_.size()));
-        if (got <= 0) break;
-        std::size_t used = 0;
-        while (used < std::size_t(got)) {
-            used += decoder_.feed(rx_.data() + used, std::size_t(got) - used);
-            while (decoder_.next(packet_)) {
-                emit packetReceived(packet_, atUs);
-                if (!port_.isOpen()) return;  // a handler closed the port
-            }
+void DxlPort::onReceived(const std::uint8_t* data, std::size_t n, qint64 atUs) {
+    std::size_t used = 0;
+    while (used < n) {
+        used += decoder_.feed(data + used, n - used);
+        while (decoder_.next(packet_)) {
+            emit packetReceived(packet_, atUs);
+            if (!port_.isOpen()) return;  // a handler closed the port
         }
     }
-}
-
-void DxlPort::onError(QSerialPort::SerialPortError e) {
-    if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError) return;
-    if ((e == QSerialPort::ResourceError || e == QSerialPort::WriteError) &&
-        (errno == EAGAIN || errno == EWOULDBLOCK)) {
-        port_.clearError();
-        return;
-    }
-    if (e == QSerialPort::OpenError || e == QSerialPort::DeviceNotFoundError ||
-        e == QSerialPort::PermissionError)
-        return;  // open() says it
-    const QString reason = port_.errorString();
-    close();
-    emit deviceLost(reason);
 }
 
 }  // namespace trigrasp::hw

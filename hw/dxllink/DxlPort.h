@@ -1,14 +1,13 @@
-// The host's end of a DYNAMIXEL bus: a QSerialPort (8N1, no flow control;
-// 57 600 baud to 4 Mbaud) with the Protocol 2.0 stream decoder on its input.
-// Fixed buffers; nothing blocks except drain() at close.
+// The host's end of a DYNAMIXEL bus: a TtyPort (8N1, no flow control;
+// 57 600 baud to 4 Mbaud; why not QSerialPort: hw/link/TtyPort.h) with the Protocol 2.0 stream
+// decoder on its input. Fixed buffers; nothing blocks except drain() at close.
 #pragma once
 
 #include <QObject>
-#include <QSerialPort>
 #include <QString>
-#include <array>
 
 #include "hw/dynamixel/PacketDecoder.h"
+#include "hw/link/TtyPort.h"
 
 namespace trigrasp::hw {
 
@@ -43,13 +42,11 @@ signals:
     void deviceLost(const QString& reason);
 
 private:
-    void onReadyRead();
-    void onError(QSerialPort::SerialPortError e);
+    void onReceived(const std::uint8_t* data, std::size_t n, qint64 atUs);
 
-    QSerialPort port_;
+    TtyPort port_;
     dxl::PacketDecoder decoder_;
     dxl::Packet packet_;
-    std::array<std::uint8_t, 4096> rx_{};
     std::uint64_t bytesSent_ = 0;
 };
 

@@ -1,17 +1,17 @@
-// The host's byte pipe to the hand: a QSerialPort, the frame decoder on its
-// input, the sender's seq counter and the receiver's gap counter. Reading
-// and writing use fixed buffers; nothing blocks except flush().
+// The host's byte pipe to the hand: a TtyPort (not QSerialPort: see
+// TtyPort.h), the frame decoder on its input, the sender's seq counter and
+// the receiver's gap counter. Reading and writing use fixed buffers; nothing
+// blocks except flush().
 #pragma once
 
 #include <QObject>
-#include <QSerialPort>
 #include <QString>
-#include <array>
 #include <cstdint>
 
 #include "hw/codec/FrameDecoder.h"
 #include "hw/codec/GapHistogram.h"
 #include "hw/codec/SeqTracker.h"
+#include "hw/link/TtyPort.h"
 
 namespace trigrasp::hw {
 
@@ -66,11 +66,10 @@ signals:
 
 private:
     bool draining() const;
-    bool osWritable() const;
-    void onReadyRead();
-    void onError(QSerialPort::SerialPortError e);
+    void onReceived(const std::uint8_t* data, std::size_t n, qint64 atUs);
+    void onLost(const QString& reason);
 
-    QSerialPort port_;
+    TtyPort port_;
     QString portName_;
     int baud_ = 0;
     FrameDecoder decoder_;
@@ -81,7 +80,6 @@ private:
     GapHistogram sendGaps_;
     std::int64_t lastSendUs_ = 0;  ///< 0: nothing sent since open()
     bool needDelimiter_ = false;
-    std::array<std::uint8_t, 4096> rx_{};
 };
 
 }  // namespace trigrasp::hw

@@ -29,7 +29,7 @@ trap cleanup EXIT
 counter() { sed -n "s/.* $1=\([0-9]*\).*/\1/p" <<<" $2"; }
 
 start_sim() {  # NAME: prints its stderr file; its pid in SIMPID
-    "$BIN/trigrasp-handsim" --pty --link "$WORK/$1" >"$WORK/$1.out" 2>"$WORK/$1.err" &
+    ${SIM_WRAP:-} "$BIN/trigrasp-handsim" --pty --link "$WORK/$1" >"$WORK/$1.out" 2>"$WORK/$1.err" &
     SIMPID=$!
     PIDS+=("$SIMPID")
     for _ in $(seq 50); do [ -s "$WORK/$1.out" ] && break; sleep 0.1; done
