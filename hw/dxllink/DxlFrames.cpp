@@ -30,8 +30,18 @@ void DxlSession::onPacket(const Packet& p, qint64 receivedUs) {
 
 void DxlSession::frameTick() {
     const qint64 now = monotonicUs();
+    if (awaiting_ && now - readSentUs_ < statusDeadlineUs()) {
+        // Last frame's statuses are still coming (a busy host or bus): that
+        // frame finishes when they are in and this one starts right after it.
+        if (!owed_) ++stats_.lateFrames;
+        owed_ = true;
+        if (now - lastCompleteUs_ > qint64(kMissingMs) * 1000)
+            lose(tr("no complete frame for %1 ms").arg(kMissingMs));
+        return;
+    }
+    owed_ = false;
     if (awaiting_) {
-        // Last frame's statuses are not all in: plan with what came.
+        // Last frame's statuses are not all in by their deadline: plan with what came.
         ++stats_.incompleteFrames;
         int lost = -1;
         for (std::size_t i = 0; i < servos_.size(); ++i) {
@@ -56,7 +66,13 @@ void DxlSession::frameTick() {
     std::fill(got_.begin(), got_.end(), false);
     received_ = 0;
     awaiting_ = true;
+    readSentUs_ = now;
     if (port_.send(out, n)) ++stats_.syncReads;
+}
+
+qint64 DxlSession::statusDeadlineUs() const {
+    return std::max<qint64>(1'000'000 / std::max(1, config_.rateHz),
+                            qint64(kStatusDeadlineMs) * 1000);
 }
 
 void DxlSession::onFrameStatus(const Packet& p, qint64 receivedUs) {
@@ -83,6 +99,7 @@ void DxlSession::onFrameStatus(const Packet& p, qint64 receivedUs) {
     awaiting_ = false;
     lastCompleteUs_ = receivedUs;
     finishFrame(receivedUs);
+    if (owed_ && frameTimer_.isActive()) frameTick();  // the tick that came while waiting
 }
 
 void DxlSession::finishFrame(qint64 nowUs) {

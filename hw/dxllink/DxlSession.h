@@ -16,8 +16,11 @@
 // forward kinematics to TELEMETRY for the command source (approach, settle,
 // stream as with the TriGrasp backend), its targets and forces through
 // GoalPlanner, and one SYNC WRITE of Goal Current to Goal Position (102..119)
-// goes out at once. A frame whose statuses are not all in when the next one
-// is due is planned with the positions it has.
+// goes out at once. A frame whose statuses are still coming when the next
+// one is due delays it (the next SYNC READ goes out as soon as they are in);
+// one whose statuses are not all in after a period or kStatusDeadlineMs,
+// whichever is longer, is planned with the positions it has and its
+// missing statuses are counted.
 //
 // Safety: a status with the alert bit stops force commands (positions only)
 // and its Hardware Error Status is read and shown with the servo's ID and
@@ -65,6 +68,7 @@ struct DxlStats {
     std::uint64_t statuses = 0, missingStatuses = 0, incompleteFrames = 0, errorStatuses = 0;
     std::uint64_t hardwareErrors = 0, reconnects = 0, withheld = 0, unreached = 0;
     std::uint64_t setupRetries = 0;  ///< setup steps sent again for want of an answer
+    std::uint64_t lateFrames = 0;    ///< frames whose statuses came in after the next was due
     LatencyWindow replyToWriteUs;    ///< last SYNC READ status received -> SYNC WRITE written
 };
 
@@ -88,6 +92,10 @@ public:
     static constexpr int kRetryMs = 500;
     static constexpr int kMissingFrames = 3;
     static constexpr int kMissingMs = 100;
+    /// A frame's statuses are missing when not in after this long (or a
+    /// period, if longer): 9 statuses take 2 ms at 1 Mbaud, a loaded host
+    /// may take 10 more to read them.
+    static constexpr int kStatusDeadlineMs = 20;
     /// Verdict codes of this session: a target out of reach, and (minus the
     /// servo's index) a current over its limit.
     static constexpr int kUnreached = -100;
@@ -155,6 +163,7 @@ private:
     void finishFrame(qint64 nowUs);
     void targetsAndForces(qint64 nowUs, bool& withForces);
     void writeGoals(qint64 nowUs);
+    qint64 statusDeadlineUs() const;
     void reportAlert(int servo, std::uint8_t hwError);
     void lose(const QString& why);
     void setState(DxlState s);
@@ -190,6 +199,8 @@ private:
     std::array<std::uint8_t, kMaxServos> idList_{};
     // frames
     bool awaiting_ = false;
+    bool owed_ = false;  ///< a frame tick came while the last frame's statuses were still coming
+    qint64 readSentUs_ = 0;
     int received_ = 0;
     qint64 lastReplyUs_ = 0;
     qint64 lastCompleteUs_ = 0;

@@ -15,6 +15,7 @@
 #include "SimProcess.h"
 #include "ToyHand.h"
 #include "hw/dxllink/DxlSession.h"
+#include "hw/link/Clock.h"
 #include "hw/teleop/TeleopLoop.h"
 
 using namespace trigrasp::hw;
@@ -240,9 +241,28 @@ private slots:
         SimProcess sim("trigrasp-dxlsim");
         Rig rig;
         const QString pty = sim.start(rig.simArgs({"--mute-at", "3.0", "--mute-ms", "1500"}));
+        // The host's times of the last status it read and of each SYNC WRITE.
+        qint64 lastStatusUs = 0, lastWriteUs = 0, reconnectingUs = 0;
+        QObject::connect(&rig.session, &DxlSession::frameWritten, [&](const DxlFrame& f) {
+            lastWriteUs = f.hostUs;
+            // The frame's TELEMETRY time is its last status's (32-bit microseconds).
+            lastStatusUs = f.hostUs - qint64(std::uint32_t(f.hostUs) - f.measured.tUs);
+        });
+        QObject::connect(&rig.session, &DxlSession::stateChanged, [&](DxlState s) {
+            if (s == DxlState::Reconnecting && reconnectingUs == 0) reconnectingUs = monotonicUs();
+        });
         QVERIFY(rig.session.start(rig.config(pty)));
         QTRY_COMPARE_WITH_TIMEOUT(rig.session.state(), DxlState::Streaming, 3000);
         QTRY_COMPARE_WITH_TIMEOUT(rig.session.state(), DxlState::Reconnecting, 5000);
+        // Commands stop within 250 ms of the bus falling silent: no SYNC WRITE
+        // later than that after the last status, and the session gave up on
+        // the bus (every goal stopped) within it.
+        QVERIFY2(lastWriteUs - lastStatusUs <= 250'000,
+                 qPrintable(QString("last SYNC WRITE %1 ms after the last status")
+                                .arg((lastWriteUs - lastStatusUs) / 1000.0)));
+        QVERIFY2(reconnectingUs - lastStatusUs <= 250'000,
+                 qPrintable(QString("goals stopped %1 ms after the last status")
+                                .arg((reconnectingUs - lastStatusUs) / 1000.0)));
         const auto writes = rig.session.stats().syncWrites;
         runFor(500);
         QCOMPARE(rig.session.stats().syncWrites, writes);  // no goal while the servos are silent

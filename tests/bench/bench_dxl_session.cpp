@@ -1,0 +1,157 @@
+// DYNAMIXEL backend benchmark over the simulated bus: the real DxlSession
+// (event loop, TtyPort, decoder, kinematics, the grasp tracker, GoalPlanner,
+// SYNC WRITE) against trigrasp-dxlsim's nine servos, which run on a thread of
+// their own at the other end of a pseudo-terminal. Each iteration is one
+// frame with forces; its time is the session's own: from the moment the
+// last status of a SYNC READ was read off the pty to the SYNC WRITE written
+// (target: median <= 1 ms, docs/dynamixel.md). BM_DxlSyncReadToSyncWrite
+// (bench_dxl.cpp) times the same steps without the session and its event
+// loop: the baseline of the ratio.
+#include <benchmark/benchmark.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <QCoreApplication>
+#include <QEventLoop>
+#include <QTimer>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+#include "../hw/BoxGrasp.h"
+#include "../hw/ToyHand.h"
+#include "hw/dxllink/DxlSession.h"
+#include "hw/dxlsim/ServoBus.h"
+#include "hw/dynamixel/PacketDecoder.h"
+#include "hw/teleop/TeleopLoop.h"
+
+using namespace trigrasp::hw;
+
+namespace {
+
+std::uint64_t busUs() {
+    return std::uint64_t(std::chrono::duration_cast<std::chrono::microseconds>(
+                             std::chrono::steady_clock::now().time_since_epoch())
+                             .count());
+}
+
+/// trigrasp-dxlsim's servo bus on the master side of a pty, served by a thread.
+class SimulatedBus : public dxlsim::ReplySink {
+public:
+    explicit SimulatedBus(const std::vector<dxlsim::ServoSpec>& specs) : bus_(specs, 10.0, 1193) {
+        master_ = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
+        if (master_ < 0 || grantpt(master_) != 0 || unlockpt(master_) != 0) return;
+        path_ = QString::fromLocal8Bit(ptsname(master_));
+        keep_ = ::open(ptsname(master_), O_RDWR | O_NOCTTY | O_NONBLOCK);
+        termios t{};
+        tcgetattr(keep_, &t);
+        cfmakeraw(&t);
+        tcsetattr(keep_, TCSANOW, &t);
+        thread_ = std::thread([this] { run(); });
+    }
+    ~SimulatedBus() override {
+        stop_ = true;
+        if (thread_.joinable()) thread_.join();
+        if (keep_ >= 0) ::close(keep_);
+        if (master_ >= 0) ::close(master_);
+    }
+    QString path() const { return path_; }
+    void reply(const std::uint8_t* b, std::size_t n) override {
+        benchmark::DoNotOptimize(::write(master_, b, n));
+    }
+
+private:
+    void run() {
+        dxl::PacketDecoder decoder;
+        dxl::Packet packet;
+        std::uint8_t in[4096];
+        while (!stop_) {
+            pollfd p{master_, POLLIN, 0};
+            ::poll(&p, 1, 1);
+            const ssize_t got = (p.revents & POLLIN) ? ::read(master_, in, sizeof in) : 0;
+            const std::uint64_t now = busUs();
+            bus_.tick(now);
+            for (std::size_t used = 0; got > 0 && used < std::size_t(got);) {
+                used += decoder.feed(in + used, std::size_t(got) - used);
+                while (decoder.next(packet)) bus_.onPacket(packet, now, *this);
+            }
+        }
+    }
+    dxlsim::ServoBus bus_;
+    int master_ = -1, keep_ = -1;
+    QString path_;
+    std::atomic<bool> stop_{false};
+    std::thread thread_;
+};
+
+void BM_DxlSessionReplyToWrite(benchmark::State& state) {
+    if (!QCoreApplication::instance()) {
+        static int argc = 1;
+        static char name[] = "trigrasp-bench";
+        static char* argv[] = {name, nullptr};
+        new QCoreApplication(argc, argv);  // the process's, kept to its end
+    }
+    const ToyHand hand(boxGraspSpec());
+    const std::vector<ServoChannel> servos = ToyHand::servos();
+    TeleopLoop loop(boxGraspSpec(), boxLoad());
+    loop.setMode(TeleopMode::Drive);
+    double q[9];
+    int bad = -1;
+    hand.reach(loop.planned().tipsInitial(), q, bad);
+    std::vector<dxlsim::ServoSpec> specs;
+    for (const ServoChannel& s : servos)
+        specs.push_back({s.id, s.model, std::int32_t(std::lround(s.ticksOf(q[s.qIndex])))});
+    SimulatedBus bus(specs);
+    DxlSession session(loop, hand, servos);
+    DxlConfig config;
+    config.port = bus.path();
+    config.baud = 1000000;
+    config.rateHz = 200;
+    if (!session.start(config)) {
+        state.SkipWithError("the session did not start");
+        return;
+    }
+    QEventLoop events;
+    double latencyUs = -1.0;
+    QObject::connect(&session, &DxlSession::frameWritten, [&](const DxlFrame& f) {
+        if (!f.forces) return;
+        // The frame's TELEMETRY time is when its last status was read (32-bit microseconds).
+        latencyUs = double(std::uint32_t(f.hostUs) - f.measured.tUs);
+        events.quit();
+    });
+    QTimer::singleShot(10000, &events, &QEventLoop::quit);
+    events.exec();  // connected, approached, settled: the first frame with forces
+    if (latencyUs < 0) {
+        state.SkipWithError("no frame with forces within 10 s");
+        return;
+    }
+    std::vector<double> samples;
+    samples.reserve(1 << 16);
+    QTimer guard;  // a bus that stops answering ends the run instead of hanging it
+    QObject::connect(&guard, &QTimer::timeout, &events, &QEventLoop::quit);
+    for (auto _ : state) {
+        latencyUs = -1.0;
+        guard.start(1000);
+        events.exec();
+        if (latencyUs < 0) {
+            state.SkipWithError("no frame with forces for 1 s");
+            break;
+        }
+        state.SetIterationTime(latencyUs * 1e-6);
+        samples.push_back(latencyUs);
+    }
+    session.close();
+    if (samples.empty()) return;
+    std::sort(samples.begin(), samples.end());
+    state.counters["median_us"] = samples[samples.size() / 2];
+    state.counters["p99_us"] = samples[samples.size() * 99 / 100];
+    state.counters["incomplete_frames"] = double(session.stats().incompleteFrames);
+}
+BENCHMARK(BM_DxlSessionReplyToWrite)->UseManualTime()->MinTime(2.0)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
