@@ -78,7 +78,19 @@ struct TeleopLoop::SettleJob {
 };
 
 TeleopLoop::~TeleopLoop() {
+    // Every settle thread ever started ends here at the latest: none outlives
+    // the loop (a detached one could still be solving while the process exits).
     if (settleThread_.joinable()) settleThread_.join();
+    for (RetiredSettle& r : retired_) r.thread.join();
+}
+
+void TeleopLoop::reapSettleThreads() {
+    // Those whose solve is done end at once; the others are left running.
+    std::erase_if(retired_, [](RetiredSettle& r) {
+        if (!r.job->done.load(std::memory_order_acquire)) return false;
+        r.thread.join();
+        return true;
+    });
 }
 
 QString TeleopLoop::onSettled(const Telemetry& t) {
@@ -103,9 +115,11 @@ void TeleopLoop::beginSettle(const Telemetry& t) {
         }
     }
     job->spec.initialGraspForce.reset();
-    if (settleThread_.joinable())
-        settleThread_.detach();  // an earlier one, dropped: it ends on its own
+    reapSettleThreads();
+    if (settleThread_.joinable())  // an earlier one, dropped: joined once done, or at the end
+        retired_.push_back({std::move(settleThread_), std::move(threadJob_)});
     settle_ = job;
+    threadJob_ = job;
     settleThread_ = std::thread([job] {
         // Not at the link thread's real-time priority (a thread inherits it):
         // the solve must not starve the hand's simulator, the GUI or the

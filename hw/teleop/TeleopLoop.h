@@ -19,6 +19,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "grasp/GraspTracker.h"
 #include "hw/link/CommandSource.h"
@@ -105,9 +106,19 @@ private:
     grasp::Triple tipsNow_{};
     grasp::Triple rigidTips_{};  ///< follow mode's targets: the grasp moved by the fitted motion
     std::array<float, 3> maxForceN_{};
+    void reapSettleThreads();
+
     std::shared_ptr<SettleJob>
-        settle_;  ///< the grasp being taken at the settled fingertips, if any
-    std::thread settleThread_;
+        settle_;                ///< the grasp being taken at the settled fingertips, if any
+    std::thread settleThread_;  ///< the last settle thread started
+    std::shared_ptr<SettleJob> threadJob_;  ///< its job (kept when settle_ is dropped)
+    /// Settle threads whose grasp was dropped, still solving: joined when
+    /// done (at the next settle) or at the end, never detached.
+    struct RetiredSettle {
+        std::thread thread;
+        std::shared_ptr<SettleJob> job;
+    };
+    std::vector<RetiredSettle> retired_;
 };
 
 /// Three fingertips as 9 floats and back.
