@@ -4,6 +4,7 @@ add_executable(trigrasp-cli cli/main.cpp cli/Command.h cli/CliJson.h ${TRIGRASP_
 target_include_directories(trigrasp-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(trigrasp-cli PRIVATE trigrasp_options trigrasp_scene trigrasp_problem trigrasp_json trigrasp_grasp
   trigrasp_hand_file trigrasp_hw trigrasp_dxl_hand Qt6::Core)
-target_sources(trigrasp-cli PRIVATE cli/TeleopDynamixel.h cli/TeleopDynamixel.cpp)
+target_sources(trigrasp-cli PRIVATE cli/TeleopDynamixel.h cli/TeleopDynamixel.cpp
+  cli/TeleopOptions.h cli/TeleopOptions.cpp)
 
 add_subdirectory(gui)

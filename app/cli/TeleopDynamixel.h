@@ -3,14 +3,10 @@
 #pragma once
 
 #include <QStringList>
-#include <functional>
-#include <memory>
 
-#include "hw/teleop/TeleopLoop.h"
+#include "TeleopOptions.h"
 
 namespace trigrasp::cli {
-
-using TeleopLoopFactory = std::function<std::unique_ptr<hw::TeleopLoop>(const QString& scenePath)>;
 
 /// args: every teleop argument but --backend; returns the exit status.
 int runDynamixelTeleop(const QStringList& args, const TeleopLoopFactory& makeLoop);

@@ -5,12 +5,12 @@
 #include <QCoreApplication>
 #include <QTimer>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 
 #include "Command.h"
 #include "TeleopDynamixel.h"
+#include "TeleopOptions.h"
 #include "hw/link/Session.h"
 #include "hw/teleop/CsvLog.h"
 #include "hw/teleop/TeleopLoop.h"
@@ -42,84 +42,6 @@ const char* kUsage =
     "Exit 0 after a run that commanded forces; 1 when none was sent, no hand answered, the hand\n"
     "is incompatible (protocol version, finger count, force limits) or the approach failed;\n"
     "2 on bad input, 128 + N after signal N.\n";
-
-constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
-volatile std::sig_atomic_t gStopSignal = 0;
-void onStopSignal(int sig) { gStopSignal = sig; }
-
-int badInput(const QString& message) {
-    std::fprintf(stderr, "trigrasp-cli teleop: %s\n", qPrintable(message));
-    return kBadInput;
-}
-
-struct Options {
-    QString port, scene, log;
-    int baud = 115200, rateHz = 100;
-    double durationS = 0.0;
-    double approachTimeoutS = 5.0;
-    double settleToleranceMm = 0.05;
-    hw::TeleopMode mode = hw::TeleopMode::FollowHand;
-};
-
-bool parseNumber(const QString& flag, const QString& text, double lo, double hi, double& out,
-                 QString& error) {
-    bool ok = false;
-    out = text.toDouble(&ok);
-    if (ok && out >= lo && out <= hi) return true;
-    error =
-        QString("%1: expected a number in [%2, %3], got '%4'").arg(flag).arg(lo).arg(hi).arg(text);
-    return false;
-}
-
-bool parseOptions(const QStringList& args, Options& o, QString& error) {
-    for (qsizetype i = 0; i < args.size(); ++i) {
-        const QString& a = args[i];
-        if (i + 1 >= args.size()) {
-            error = QString("%1: expected a value after it, got the end of the arguments").arg(a);
-            return false;
-        }
-        const QString v = args[++i];
-        double x = 0;
-        if (a == "--port")
-            o.port = v;
-        else if (a == "--scene")
-            o.scene = v;
-        else if (a == "--log")
-            o.log = v;
-        else if (a == "--baud") {
-            if (!parseNumber(a, v, 50, 4e6, x, error)) return false;
-            o.baud = int(x);
-        } else if (a == "--rate") {
-            if (!parseNumber(a, v, 1, 65535, x, error)) return false;
-            o.rateHz = int(x);
-        }
-        // At most 2e6 s (23 days): the run's timer counts int milliseconds.
-        else if (a == "--duration") {
-            if (!parseNumber(a, v, 0, 2e6, o.durationS, error)) return false;
-        } else if (a == "--approach-timeout") {
-            if (!parseNumber(a, v, 0.1, 3600, o.approachTimeoutS, error)) return false;
-        }
-        // At most the approach tolerance (2 mm): a finger moving more is not at rest near its
-        // target.
-        else if (a == "--settle-tolerance") {
-            if (!parseNumber(a, v, 0.001, 2, o.settleToleranceMm, error)) return false;
-        } else if (a == "--mode") {
-            if (v != "follow" && v != "drive") {
-                error = QString("--mode: expected follow or drive, got '%1'").arg(v);
-                return false;
-            }
-            o.mode = v == "follow" ? hw::TeleopMode::FollowHand : hw::TeleopMode::Drive;
-        } else {
-            error = QString("unexpected argument '%1 %2'; see --help").arg(a, v);
-            return false;
-        }
-    }
-    if (o.port.isEmpty())
-        error = "--port: missing; expected the hand's serial device";
-    else if (o.scene.isEmpty())
-        error = "--scene: missing; expected a *.trigrasp.json file";
-    return error.isEmpty();
-}
 
 /// The scene's grasp and load in the hand frame (the scene's task frame).
 std::unique_ptr<hw::TeleopLoop> makeLoop(const QString& scenePath) {
@@ -162,33 +84,26 @@ int run(const QStringList& allArgs) {
     if (b >= 0) {
         const QString backend = b + 1 < args.size() ? args[b + 1] : QString();
         if (backend != "trigrasp" && backend != "dynamixel")
-            return badInput(
+            return teleopBadInput(
                 QString("--backend: expected trigrasp or dynamixel, got '%1'").arg(backend));
         args.remove(b, 2);
-        if (args.contains("--backend")) return badInput("--backend: given twice");
+        if (args.contains("--backend")) return teleopBadInput("--backend: given twice");
         if (backend == "dynamixel") return runDynamixelTeleop(args, makeLoop);
     }
     if (args.contains("--help") || args.contains("-h")) {
         std::fputs(kUsage, stdout);
         return kOk;
     }
-    Options o;
+    TeleopOptions o;
     QString error;
-    if (!parseOptions(args, o, error)) return badInput(error);
-    std::unique_ptr<hw::TeleopLoop> loop;
-    try {
-        loop = makeLoop(o.scene);
-    } catch (const std::exception& e) {
-        return badInput(QString("--scene %1: %2").arg(o.scene, e.what()));
-    }
-    if (!loop->tracker().initial().feasible)
-        return badInput(
-            QString("--scene %1: the initial grasp is not feasible: %2")
-                .arg(o.scene, QString::fromStdString(loop->tracker().initial().reason.english())));
-    loop->setMode(o.mode);
+    TeleopRules rules;
+    rules.portWanted = "the hand's serial device";
+    if (!parseTeleopOptions(args, rules, o, error)) return teleopBadInput(error);
+    const std::unique_ptr<hw::TeleopLoop> loop = loadTeleopLoop(o, makeLoop, error);
+    if (!loop) return teleopBadInput(error);
     hw::Session session(*loop);
     hw::CsvLog log;
-    if (!o.log.isEmpty() && !log.open(o.log, error)) return badInput("--log: " + error);
+    if (!o.log.isEmpty() && !log.open(o.log, error)) return teleopBadInput("--log: " + error);
     log.attach(session);
     int status = kOk;
     bool forcesSent = false;
@@ -211,12 +126,12 @@ int run(const QStringList& allArgs) {
         status = kFailure;
         QCoreApplication::exit(kFailure);
     });
-    for (int sig : kStopSignals) std::signal(sig, onStopSignal);
+    catchTeleopStopSignals();
     QTimer interruptPoll;
     QObject::connect(&interruptPoll, &QTimer::timeout, [&] {
-        if (!gStopSignal) return;
+        if (!teleopStopSignal()) return;
         session.emergencyStop();  // ESTOP before anything else; the log is closed after the loop
-        status = 128 + gStopSignal;
+        status = 128 + teleopStopSignal();
         QCoreApplication::exit(status);
     });
     interruptPoll.start(5);

@@ -432,7 +432,7 @@ private slots:
         QTest::addColumn<QString>("message");
         // 3e6 s is 3e9 ms, more than the run's int millisecond timer holds.
         QTest::newRow("duration") << QStringList{"--duration", "3000000"}
-                                  << "--duration: expected a number in [0, 2e+06], got '3000000'";
+                                  << "--duration: expected a number in [0, 2000000], got '3000000'";
         QTest::newRow("mode") << QStringList{"--mode", "fast"}
                               << "--mode: expected follow or drive, got 'fast'";
         QTest::newRow("settle") << QStringList{"--settle-tolerance", "3"}
