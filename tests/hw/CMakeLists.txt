@@ -1,9 +1,11 @@
 # hw: the wire codec (unit), and the link against the simulator over a pty (hw).
 trigrasp_add_test(tst_hw_codec SOURCES tst_hw_codec.cpp LIBS trigrasp_hw_codec LABELS unit hw)
 trigrasp_add_test(tst_hw_stream SOURCES tst_hw_stream.cpp LIBS trigrasp_hw_codec LABELS unit hw)
-trigrasp_add_test(tst_hw_session SOURCES tst_hw_session.cpp SimProcess.h FixedSource.h SessionProbe.h
-  LIBS trigrasp_hw LABELS hw)
-add_dependencies(tst_hw_session trigrasp-handsim)
+foreach(t tst_hw_session tst_hw_session_recovery tst_hw_session_line)
+  trigrasp_add_test(${t} SOURCES ${t}.cpp SimProcess.h FixedSource.h SessionProbe.h SessionHelpers.h
+    LIBS trigrasp_hw LABELS hw)
+  add_dependencies(${t} trigrasp-handsim)
+endforeach()
 trigrasp_add_test(tst_hw_handsim SOURCES tst_hw_handsim.cpp RawClient.h SimProcess.h
   LIBS trigrasp_hw LABELS hw)
 add_dependencies(tst_hw_handsim trigrasp-handsim)

@@ -54,9 +54,14 @@ private slots:
     void tripleBufferNeverTearsAndKeepsOrder() {
         static TripleBuffer<Wide> buffer;
         constexpr std::uint64_t kWrites = 300'000;
-        std::atomic<bool> done{false};
+        std::atomic<bool> done{false}, tookOne{false};
         std::thread producer([&] {
             for (std::uint64_t i = 1; i <= kWrites; ++i) {
+                // Halfway, until the consumer has taken a value: on a loaded
+                // machine the producer could otherwise be done before the
+                // consumer first looks, and takes > 1 below would test nothing.
+                if (i == kWrites / 2)
+                    while (!tookOne.load()) std::this_thread::yield();
                 Wide& w = buffer.back();
                 w.serial = i;
                 w.copies.fill(i);
@@ -70,6 +75,7 @@ private slots:
             if (buffer.take()) {
                 const Wide& w = buffer.front();
                 ++takes;
+                tookOne = true;
                 for (std::uint64_t c : w.copies) torn += c != w.serial;
                 backwards += w.serial < last;
                 last = w.serial;
