@@ -9,6 +9,8 @@
 # Prints the simulators' counters for both hosts, the window's JSON line, and
 # whether the window met: 0 watchdog trips, no gap over 50 ms, p99 gap within
 # 1.5x of the CLI's (docs/protocol.md, "The window's hand link").
+# SIM_WRAP, when set, goes in front of each simulator's command line (for
+# example SIM_WRAP="chrt -f 10" runs them at real-time priority).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BIN=${1:-$ROOT/build/bin}
