@@ -1,4 +1,6 @@
 // The trigrasp executable's headless behaviour, run as a separate process.
+#include "../support/ImageCompare.h"
+
 #include <QDir>
 #include <QFile>
 #include <QImage>
@@ -7,7 +9,6 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include "../render/ImageCompare.h"
 
 class AppHeadlessTest : public QObject {
     Q_OBJECT

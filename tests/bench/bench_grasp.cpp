@@ -5,6 +5,7 @@
 #include "grasp/FullOptimum.h"
 #include "grasp/GraspModel.h"
 #include "grasp/GraspTracker.h"
+#include "grasp/InitialGraspSolver.h"
 #include "BenchFrames.h"
 
 #include <Eigen/Geometry>
@@ -117,5 +118,18 @@ void BM_InitialGrasp(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_InitialGrasp);
+
+/// The baseline: the NLopt SLSQP solve alone (max-margin SLSQP, five SLSQP
+/// starts of eqs 8-11) that the fast solver replaced; it leaves out the
+/// tracker's other work, so the ratio to BM_InitialGrasp is a lower bound.
+void BM_InitialGraspNlopt(benchmark::State& state) {
+    const GraspSpec spec = benchSpec();
+    const Triple p = contactPositions(spec), n = validatedNormals(spec);
+    for (auto _ : state) {
+        const InitialGrasp ig = solveInitialGraspNlopt(p, n, spec.friction);
+        benchmark::DoNotOptimize(ig);
+    }
+}
+BENCHMARK(BM_InitialGraspNlopt);
 
 }  // namespace

@@ -9,3 +9,4 @@ trigrasp_add_test(tst_grasp_lanes SOURCES tst_grasp_lanes.cpp LIBS trigrasp_gras
 trigrasp_add_test(tst_grasp_cli SOURCES tst_grasp_cli.cpp LABELS cli)
 add_dependencies(tst_grasp_cli trigrasp-cli)
 trigrasp_add_test(tst_grasp_text SOURCES tst_grasp_text.cpp LIBS trigrasp_grasp LABELS unit)
+trigrasp_add_test(tst_grasp_initial_fast SOURCES tst_grasp_initial_fast.cpp LIBS trigrasp_grasp LABELS unit)
