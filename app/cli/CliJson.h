@@ -2,14 +2,14 @@
 // document on standard output, and one line on standard error for a failure.
 #pragma once
 
-#include "Command.h"
-
 #include <Eigen/Core>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <cstdio>
 #include <exception>
+
+#include "Command.h"
 
 namespace trigrasp::cli {
 

@@ -12,7 +12,7 @@ enum ExitCode { kOk = 0, kFailure = 1, kBadInput = 2 };
 
 struct Command {
     const char* name;
-    const char* summary;  ///< one line for --help
+    const char* summary;                              ///< one line for --help
     std::function<int(const QStringList& args)> run;  ///< args after the subcommand name
 };
 

@@ -1,14 +1,14 @@
 // trigrasp-cli solve: trigrasp.problem/1 in, trigrasp.solution/1 out.
-#include "Command.h"
-#include "problem/Solution.h"
-
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 #include <QJsonDocument>
+#include <QSaveFile>
 #include <cstdio>
 #include <memory>
 #include <optional>
+
+#include "Command.h"
+#include "problem/Solution.h"
 
 namespace trigrasp::cli {
 namespace {
@@ -25,13 +25,15 @@ const char* kUsage =
     "numbers beyond a double's range are bad input too; see docs/cli.md).\n";
 
 int badInput(const QString& message) {
-    std::fprintf(stderr, "trigrasp-cli solve: %s\n", qPrintable(QString(message).replace('\n', ' ')));
+    std::fprintf(stderr, "trigrasp-cli solve: %s\n",
+                 qPrintable(QString(message).replace('\n', ' ')));
     return kBadInput;
 }
 
 bool readAll(const QString& path, QByteArray& out) {
     QFile f;
-    const bool ok = path == "-" ? f.open(stdin, QIODevice::ReadOnly) : (f.setFileName(path), f.open(QIODevice::ReadOnly));
+    const bool ok = path == "-" ? f.open(stdin, QIODevice::ReadOnly)
+                                : (f.setFileName(path), f.open(QIODevice::ReadOnly));
     if (!ok) return false;
     out = f.readAll();
     return true;
@@ -43,21 +45,30 @@ bool readAll(const QString& path, QByteArray& out) {
 // /dev/null, a FIFO, a shell's /dev/fd/63) is written to, never replaced:
 // renaming over it would put a regular file in place of /dev/null. The
 // solution is written as it is computed, a step at a time.
-bool writeSolutionTo(const QString& path, const Problem& problem, const grasp::GraspTracker& tracker, QString& error) {
+bool writeSolutionTo(const QString& path, const Problem& problem,
+                     const grasp::GraspTracker& tracker, QString& error) {
     const QFileInfo info(path);
     std::unique_ptr<QFileDevice> out;
     if (path == "-" || (info.exists() && !info.isFile() && !info.isDir())) {
         auto plain = std::make_unique<QFile>(path);
-        const bool open = path == "-" ? plain->open(stdout, QIODevice::WriteOnly) : plain->open(QIODevice::WriteOnly);
-        if (!open) { error = plain->errorString(); return false; }
+        const bool open = path == "-" ? plain->open(stdout, QIODevice::WriteOnly)
+                                      : plain->open(QIODevice::WriteOnly);
+        if (!open) {
+            error = plain->errorString();
+            return false;
+        }
         out = std::move(plain);
     } else {
         auto file = std::make_unique<QSaveFile>(path);
-        if (!file->open(QIODevice::WriteOnly)) { error = file->errorString(); return false; }
+        if (!file->open(QIODevice::WriteOnly)) {
+            error = file->errorString();
+            return false;
+        }
         out = std::move(file);
     }
-    const bool written =
-        writeSolution(problem, tracker, [&](const QByteArray& piece) { return out->write(piece) == piece.size(); });
+    const bool written = writeSolution(problem, tracker, [&](const QByteArray& piece) {
+        return out->write(piece) == piece.size();
+    });
     auto* save = qobject_cast<QSaveFile*>(out.get());
     const bool ok = written && (save ? save->commit() : out->flush());
     if (!ok) error = out->errorString();
@@ -69,7 +80,10 @@ int run(const QStringList& args) {
     QString input, output = "-";
     bool inputSeen = false, outputSeen = false;
     for (qsizetype i = 0; i < args.size(); ++i) {
-        if (args[i] == "--help" || args[i] == "-h") { std::fputs(kUsage, stdout); return kOk; }
+        if (args[i] == "--help" || args[i] == "-h") {
+            std::fputs(kUsage, stdout);
+            return kOk;
+        }
         const bool isInput = args[i] == "--input";
         if ((isInput || args[i] == "--output") && i + 1 < args.size()) {
             // Given twice, one of the two would be dropped without a word.
@@ -80,11 +94,14 @@ int run(const QStringList& args) {
             if ((isInput ? input : output).isEmpty())
                 return badInput(args[i] + ": expected a file name or -, got an empty name");
             ++i;
-        } else return badInput("unexpected argument '" + args[i] + "'; expected --input FILE|- [--output FILE|-]");
+        } else
+            return badInput("unexpected argument '" + args[i] +
+                            "'; expected --input FILE|- [--output FILE|-]");
     }
     if (input.isEmpty()) return badInput("--input: missing; expected a file name or -");
     QByteArray text;
-    if (!readAll(input, text)) return badInput("--input: expected a readable file, got '" + input + "'");
+    if (!readAll(input, text))
+        return badInput("--input: expected a readable file, got '" + input + "'");
     Problem problem;
     std::optional<grasp::GraspTracker> tracker;
     try {
@@ -97,14 +114,15 @@ int run(const QStringList& args) {
     }
     QString error;
     if (!writeSolutionTo(output, problem, *tracker, error)) {
-        std::fprintf(stderr, "trigrasp-cli solve: --output: cannot write '%s': %s\n", qPrintable(output),
-                     qPrintable(error));
+        std::fprintf(stderr, "trigrasp-cli solve: --output: cannot write '%s': %s\n",
+                     qPrintable(output), qPrintable(error));
         return kFailure;
     }
     return kOk;
 }
 
-const CommandRegistration kRegistration{{"solve", "solve a trigrasp.problem/1 file (JSON in, JSON out)", run}};
+const CommandRegistration kRegistration{
+    {"solve", "solve a trigrasp.problem/1 file (JSON in, JSON out)", run}};
 
 }  // namespace
 }  // namespace trigrasp::cli

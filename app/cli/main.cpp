@@ -1,11 +1,11 @@
 // trigrasp-cli: the scripting interface to the TriGrasp libraries.
-#include "Command.h"
-
 #include <QCoreApplication>
 #include <QTextStream>
 #include <algorithm>
 #include <cstdio>
 #include <vector>
+
+#include "Command.h"
 
 namespace trigrasp::cli {
 
@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
     }
     for (const auto& c : trigrasp::cli::commands())
         if (name == QLatin1String(c.name)) return c.run(args);
-    std::fprintf(stderr, "trigrasp-cli: unknown command '%s'; run 'trigrasp-cli --help' for the list\n",
+    std::fprintf(stderr,
+                 "trigrasp-cli: unknown command '%s'; run 'trigrasp-cli --help' for the list\n",
                  qPrintable(name));
     return trigrasp::cli::kBadInput;
 }

@@ -8,9 +8,12 @@ namespace trigrasp::app {
 
 QString assetsDir() {
     const QString bin = QCoreApplication::applicationDirPath();
-    const QStringList candidates{bin + "/../../assets", bin + "/../assets", bin + "/../share/trigrasp/assets",
+    const QStringList candidates{
+        bin + "/../../assets",
+        bin + "/../assets",
+        bin + "/../share/trigrasp/assets",
 #ifdef TRIGRASP_ASSETS_DIR
-                                 QStringLiteral(TRIGRASP_ASSETS_DIR),
+        QStringLiteral(TRIGRASP_ASSETS_DIR),
 #endif
     };
     for (const QString& c : candidates)
@@ -32,7 +35,8 @@ bool isExampleScene(const QString& path) {
     const QString root = assetsDir();
     if (root.isEmpty() || path.isEmpty()) return false;
     const QString scenes = QFileInfo(root + "/scenes").canonicalFilePath();
-    return !scenes.isEmpty() && QFileInfo(QFileInfo(path).absolutePath()).canonicalFilePath() == scenes;
+    return !scenes.isEmpty() &&
+           QFileInfo(QFileInfo(path).absolutePath()).canonicalFilePath() == scenes;
 }
 
 }  // namespace trigrasp::app

@@ -7,7 +7,7 @@
 
 namespace trigrasp::app {
 
-QString assetsDir();  ///< empty when none is found
+QString assetsDir();          ///< empty when none is found
 QStringList exampleScenes();  ///< absolute paths of assets/scenes/*.trigrasp.json, sorted
 /// Whether PATH is one of the bundled example scenes (saved elsewhere, never over)
 bool isExampleScene(const QString& path);

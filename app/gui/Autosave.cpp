@@ -1,13 +1,5 @@
 #include "Autosave.h"
 
-#include "document/CoreText.h"
-
-#include "FileController.h"
-#include "UndoCommands.h"
-#include "document/GraspDocument.h"
-#include "panels/SolutionExport.h"
-#include "scene/SceneIO.h"
-
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -17,10 +9,22 @@
 #include <QStandardPaths>
 #include <QTimer>
 
+#include "FileController.h"
+#include "UndoCommands.h"
+#include "document/CoreText.h"
+#include "document/GraspDocument.h"
+#include "panels/SolutionExport.h"
+#include "scene/SceneIO.h"
+
 namespace trigrasp::app {
 
-Autosave::Autosave(widgets::GraspDocument* doc, FileController* files, QString folder, QObject* parent)
-    : QObject(parent), doc_(doc), files_(files), folder_(std::move(folder)), timer_(new QTimer(this)) {
+Autosave::Autosave(widgets::GraspDocument* doc, FileController* files, QString folder,
+                   QObject* parent)
+    : QObject(parent),
+      doc_(doc),
+      files_(files),
+      folder_(std::move(folder)),
+      timer_(new QTimer(this)) {
     connect(timer_, &QTimer::timeout, this, &Autosave::tick);
     // A lock held by a process that is gone (a crash) is taken over: that is
     // the case recovery is for. Only a live holder keeps it.
@@ -38,8 +42,10 @@ QString Autosave::defaultFolder() {
 }
 
 void Autosave::setIntervalSeconds(int seconds) {
-    if (seconds <= 0) timer_->stop();
-    else timer_->start(seconds * 1000);
+    if (seconds <= 0)
+        timer_->stop();
+    else
+        timer_->start(seconds * 1000);
 }
 
 int Autosave::intervalSeconds() const { return timer_->isActive() ? timer_->interval() / 1000 : 0; }
@@ -86,7 +92,9 @@ bool Autosave::writeNow(QString* error) {
     return wrote_;
 }
 
-bool Autosave::hasRecovery() const { return owner_ && QFile::exists(scenePath()) && QFile::exists(infoPath()); }
+bool Autosave::hasRecovery() const {
+    return owner_ && QFile::exists(scenePath()) && QFile::exists(infoPath());
+}
 
 QString Autosave::recoveredFrom() const {
     QFile f(infoPath());
@@ -103,7 +111,9 @@ bool Autosave::recover(QString* error) {
     const QJsonObject info = QJsonDocument::fromJson(f.readAll()).object();
     const QJsonArray pose = info.value("world_from_object").toArray();
     if (info.value("format").toString() != "trigrasp.recovery/1" || pose.size() != 16) {
-        if (error) *error = tr("%1: expected a trigrasp.recovery/1 object with a 16-number pose").arg(infoPath());
+        if (error)
+            *error = tr("%1: expected a trigrasp.recovery/1 object with a 16-number pose")
+                         .arg(infoPath());
         return false;
     }
     if (!files_->open(scenePath(), error, FileController::Remember::No)) return false;

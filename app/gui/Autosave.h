@@ -26,18 +26,20 @@ class FileController;
 class Autosave : public QObject {
     Q_OBJECT
 public:
-    Autosave(widgets::GraspDocument* doc, FileController* files, QString folder, QObject* parent = nullptr);
+    Autosave(widgets::GraspDocument* doc, FileController* files, QString folder,
+             QObject* parent = nullptr);
     ~Autosave() override;
 
     /// Whether this instance holds the folder's lock (else it writes,
     /// offers and removes nothing there).
     bool ownsFolder() const { return owner_; }
 
-    static QString defaultFolder();  ///< under the user's application data folder
+    static QString defaultFolder();        ///< under the user's application data folder
     void setIntervalSeconds(int seconds);  ///< 0 turns autosave off
     int intervalSeconds() const;
 
-    bool writeNow(QString* error);  ///< whether or not anything changed; false when another instance owns the folder
+    bool writeNow(QString* error);  ///< whether or not anything changed; false when another
+                                    ///< instance owns the folder
     bool hasRecovery() const;
     QString recoveredFrom() const;  ///< the file the recovery belongs to (may be empty)
     /// Loads the recovery into the document and marks it modified. False with a reason.

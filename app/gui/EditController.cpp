@@ -1,11 +1,10 @@
 #include "EditController.h"
 
-#include "document/CoreText.h"
+#include <QUndoStack>
 
 #include "UndoCommands.h"
+#include "document/CoreText.h"
 #include "document/GraspDocument.h"
-
-#include <QUndoStack>
 
 namespace trigrasp::app {
 
@@ -30,7 +29,8 @@ void EditController::record(EditLabel label, const std::function<void()>& edit) 
 void EditController::retranslate() {
     // Every command on the stack is one of ours, made non-const by push().
     for (int i = 0; i < stack_->count(); ++i)
-        const_cast<LabelledCommand*>(static_cast<const LabelledCommand*>(stack_->command(i)))->retranslate();
+        const_cast<LabelledCommand*>(static_cast<const LabelledCommand*>(stack_->command(i)))
+            ->retranslate();
 }
 
 void EditController::applyScene(const scene::Scene& scene, const std::function<QString()>& label) {
@@ -42,7 +42,8 @@ void EditController::setUnitScale(double unitScale, const std::function<QString(
 }
 
 void EditController::placeContact(int finger, const grasp::Contact& c) {
-    record([finger] { return tr("Place contact %1").arg(finger + 1); }, [&] { doc_->setContact(finger, c); });
+    record([finger] { return tr("Place contact %1").arg(finger + 1); },
+           [&] { doc_->setContact(finger, c); });
 }
 
 void EditController::clearContacts() {
@@ -52,19 +53,22 @@ void EditController::clearContacts() {
 void EditController::resetPose() {
     const Eigen::Isometry3d before = doc_->worldFromObject();
     doc_->resetPose();
-    recordPose(before, [] { return tr("Reset object pose"); }, -1);
+    recordPose(
+        before, [] { return tr("Reset object pose"); }, -1);
 }
 
 void EditController::translate(const Eigen::Vector3d& d) {
     const Eigen::Isometry3d before = doc_->worldFromObject();
     doc_->translate(d);
-    recordPose(before, [] { return tr("Move object"); }, drag_);
+    recordPose(
+        before, [] { return tr("Move object"); }, drag_);
 }
 
 void EditController::rotate(const Eigen::Vector3d& axis, double angle) {
     const Eigen::Isometry3d before = doc_->worldFromObject();
     doc_->rotateAboutCentre(axis, angle);
-    recordPose(before, [] { return tr("Rotate object"); }, drag_);
+    recordPose(
+        before, [] { return tr("Rotate object"); }, drag_);
 }
 
 void EditController::dragFinished() { ++drag_; }

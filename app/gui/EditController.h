@@ -4,14 +4,14 @@
 // widgets::ViewportBinding, for which this is the EditSink.
 #pragma once
 
+#include <Eigen/Geometry>
+#include <QObject>
+#include <functional>
+
 #include "UndoCommands.h"
 #include "document/EditSink.h"
 #include "grasp/GraspTypes.h"
 #include "scene/Scene.h"
-
-#include <Eigen/Geometry>
-#include <QObject>
-#include <functional>
 
 class QUndoStack;
 

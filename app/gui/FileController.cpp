@@ -1,25 +1,29 @@
 #include "FileController.h"
 
-#include "document/CoreText.h"
-
-#include "MeshLoadJob.h"
-#include "RecentFiles.h"
-#include "document/GraspDocument.h"
-#include "scene/SceneIO.h"
-
 #include <QDir>
 #include <QFileInfo>
 #include <QLocale>
 #include <QUndoStack>
 
+#include "MeshLoadJob.h"
+#include "RecentFiles.h"
+#include "document/CoreText.h"
+#include "document/GraspDocument.h"
+#include "scene/SceneIO.h"
+
 namespace trigrasp::app {
 
-FileController::FileController(widgets::GraspDocument* doc, QUndoStack* stack, QWidget* dialogParent,
-                               QObject* parent)
-    : QObject(parent), doc_(doc), stack_(stack), dialogParent_(dialogParent), recent_(new RecentFiles(this)) {
+FileController::FileController(widgets::GraspDocument* doc, QUndoStack* stack,
+                               QWidget* dialogParent, QObject* parent)
+    : QObject(parent),
+      doc_(doc),
+      stack_(stack),
+      dialogParent_(dialogParent),
+      recent_(new RecentFiles(this)) {
     if (!doc_->path().isEmpty()) {
         currentPath_ = QFileInfo(doc_->path()).absoluteFilePath();
-        meshPath_ = QFileInfo(QString::fromStdString(scene::resolveMeshPath(doc_->scene(), doc_->path().toStdString())))
+        meshPath_ = QFileInfo(QString::fromStdString(scene::resolveMeshPath(
+                                  doc_->scene(), doc_->path().toStdString())))
                         .absoluteFilePath();
         handPath_ = absoluteHandPath(doc_->scene(), doc_->path());
     }
@@ -57,7 +61,8 @@ bool FileController::openScene(const QString& path, QString* error) {
     const MeshLoadOutcome loaded = loadMeshInWorker(mesh, s.object.unitScale, dialogParent_);
     if (!loaded.mesh) {
         // named by its field, as trigrasp-cli does (scene::loadSceneMesh)
-        if (error) *error = loaded.cancelled ? QString() : QStringLiteral("object.mesh: ") + loaded.error;
+        if (error)
+            *error = loaded.cancelled ? QString() : QStringLiteral("object.mesh: ") + loaded.error;
         return false;
     }
     doc_->setScene(s, loaded.mesh, path);
@@ -90,19 +95,24 @@ bool FileController::openMesh(const QString& path, QString* error) {
 
 QString FileController::absoluteHandPath(const scene::Scene& s, const QString& scenePath) {
     if (!s.hand) return {};
-    return QFileInfo(QString::fromStdString(scene::resolveHandPath(s, scenePath.toStdString()))).absoluteFilePath();
+    return QFileInfo(QString::fromStdString(scene::resolveHandPath(s, scenePath.toStdString())))
+        .absoluteFilePath();
 }
 
 scene::Scene FileController::sceneFor(const QString& target) const {
     scene::Scene s = doc_->scene();
     if (!meshPath_.isEmpty()) {
-        const QString rel = target.isEmpty() ? meshPath_
-                                             : QFileInfo(target).absoluteDir().relativeFilePath(meshPath_);
+        const QString rel = target.isEmpty()
+                                ? meshPath_
+                                : QFileInfo(target).absoluteDir().relativeFilePath(meshPath_);
         s.object.meshPath = rel.toStdString();
     }
-    if (s.hand && !handPath_.isEmpty())  // the hand file stays the same file wherever the scene goes
-        s.hand->filePath = (target.isEmpty() ? handPath_ : QFileInfo(target).absoluteDir().relativeFilePath(handPath_))
-                               .toStdString();
+    if (s.hand &&
+        !handPath_.isEmpty())  // the hand file stays the same file wherever the scene goes
+        s.hand->filePath =
+            (target.isEmpty() ? handPath_
+                              : QFileInfo(target).absoluteDir().relativeFilePath(handPath_))
+                .toStdString();
     if (camera_) s.camera = camera_();
     return s;
 }

@@ -6,12 +6,12 @@
 // warnings (GraspDocument::openWarnings).
 #pragma once
 
-#include "scene/Scene.h"
-
 #include <QObject>
 #include <QString>
 #include <QStringList>
 #include <functional>
+
+#include "scene/Scene.h"
 
 class QUndoStack;
 class QWidget;
@@ -29,7 +29,8 @@ class FileController : public QObject {
 public:
     /// STACK may be null (trigrasp's start, before the window: nothing to
     /// undo yet); DIALOG_PARENT too (no progress dialog).
-    FileController(widgets::GraspDocument* doc, QUndoStack* stack, QWidget* dialogParent, QObject* parent = nullptr);
+    FileController(widgets::GraspDocument* doc, QUndoStack* stack, QWidget* dialogParent,
+                   QObject* parent = nullptr);
 
     enum class Remember { Yes, No };
     /// A scene or a mesh, by extension. False with the reason in *error

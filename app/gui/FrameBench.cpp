@@ -1,14 +1,14 @@
 #include "FrameBench.h"
 
-#include "document/GraspDocument.h"
-#include "viewport/OffscreenView.h"
-
-#include <QElapsedTimer>
 #include <Eigen/Geometry>
+#include <QElapsedTimer>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
+
+#include "document/GraspDocument.h"
+#include "viewport/OffscreenView.h"
 
 namespace trigrasp::app {
 
@@ -36,9 +36,11 @@ int runFrameBench(widgets::GraspDocument& doc, const Options& o) {
         timer.start();
         // A drag step: a slow rotation about a tilted axis and a small sway.
         const double t = double(i) / std::max(o.benchFrames - 1, 1);
-        Eigen::Isometry3d pose = Eigen::Translation3d(centre + Eigen::Vector3d(0.2 * radius * std::sin(6.28 * t), 0, 0)) *
-                                 Eigen::AngleAxisd(1.2 * t, Eigen::Vector3d(0.3, 0.2, 1).normalized()) *
-                                 Eigen::Translation3d(-centre) * start;
+        Eigen::Isometry3d pose =
+            Eigen::Translation3d(centre +
+                                 Eigen::Vector3d(0.2 * radius * std::sin(6.28 * t), 0, 0)) *
+            Eigen::AngleAxisd(1.2 * t, Eigen::Vector3d(0.3, 0.2, 1).normalized()) *
+            Eigen::Translation3d(-centre) * start;
         doc.setPose(pose);  // tracker update and collision query
         updateMs[std::size_t(i)] = double(timer.nsecsElapsed()) * 1e-6;
         view.render(doc.viewState(), camera, false, widgets::FrameQuality::Drag);
@@ -57,23 +59,26 @@ int runFrameBench(widgets::GraspDocument& doc, const Options& o) {
     std::sort(ms.begin(), ms.end());
     std::sort(updateMs.begin(), updateMs.end());
     const double median = ms[ms.size() / 2];
-    const double p95 = ms[std::min(ms.size() - 1, std::size_t(std::ceil(0.95 * double(ms.size())) - 1))];
+    const double p95 =
+        ms[std::min(ms.size() - 1, std::size_t(std::ceil(0.95 * double(ms.size())) - 1))];
     const std::size_t triangles = doc.mesh() ? doc.mesh()->triangles.size() : 0;
     // update_median_ms: the document part of a drag frame (tracker, collision
     // query, view state); drag_triangles: what a drag frame draws of the
     // object (the decimated copy of a large mesh); drag_msaa_samples: the
     // multisampling of drag frames (0, none, on a software rasteriser);
     // still_*: the anti-aliased full-detail frame drawn at rest.
-    std::printf("{\"frames\": %d, \"triangles\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, "
-                "\"update_median_ms\": %.3f, \"drag_triangles\": %zu, \"drag_msaa_samples\": %d, "
-                "\"still_median_ms\": %.3f, \"still_triangles\": %zu, \"still_msaa_samples\": %d, "
-                "\"renderer\": \"%s\"}\n",
-                o.benchFrames, triangles, median, p95, updateMs[updateMs.size() / 2],
-                view.meshTriangles(widgets::FrameQuality::Drag), view.samples(widgets::FrameQuality::Drag),
-                stillMs[stillMs.size() / 2], view.meshTriangles(widgets::FrameQuality::Still),
-                view.samples(widgets::FrameQuality::Still), qPrintable(QString(view.rendererName())
-                                                 .replace(QLatin1Char('\\'), QLatin1String("\\\\"))
-                                                 .replace(QLatin1Char('"'), QLatin1String("\\\""))));
+    std::printf(
+        "{\"frames\": %d, \"triangles\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, "
+        "\"update_median_ms\": %.3f, \"drag_triangles\": %zu, \"drag_msaa_samples\": %d, "
+        "\"still_median_ms\": %.3f, \"still_triangles\": %zu, \"still_msaa_samples\": %d, "
+        "\"renderer\": \"%s\"}\n",
+        o.benchFrames, triangles, median, p95, updateMs[updateMs.size() / 2],
+        view.meshTriangles(widgets::FrameQuality::Drag), view.samples(widgets::FrameQuality::Drag),
+        stillMs[stillMs.size() / 2], view.meshTriangles(widgets::FrameQuality::Still),
+        view.samples(widgets::FrameQuality::Still),
+        qPrintable(QString(view.rendererName())
+                       .replace(QLatin1Char('\\'), QLatin1String("\\\\"))
+                       .replace(QLatin1Char('"'), QLatin1String("\\\""))));
     return 0;
 }
 

@@ -22,7 +22,8 @@ HandLink::HandLink(widgets::GraspDocument* document, widgets::HandPanel* panel, 
 
 HandLink::~HandLink() {
     if (!panel_) return;
-    disconnect(panel_, nullptr, this, nullptr);  // the document may be going too: no pose from the hand now
+    disconnect(panel_, nullptr, this,
+               nullptr);  // the document may be going too: no pose from the hand now
     panel_->setTeleopLoop(nullptr);
 }
 
@@ -36,14 +37,17 @@ void HandLink::rebuildLoop() {
     }
     hw::TeleopLoad load;
     load.massKg = document_->massKg();
-    load.centerOfMassInitial = document_->scene().object.worldFromObject * document_->centreOfMassObject();
+    load.centerOfMassInitial =
+        document_->scene().object.worldFromObject * document_->centreOfMassObject();
     load.gravity = document_->scene().environment.gravity;
     load.userWrench = document_->scene().externalWrench;
     panel_->setTeleopLoop(std::make_shared<hw::TeleopLoop>(tracker->spec(), load));
 }
 
 void HandLink::sendDrivenPose() {
-    if (applyingHandPose_ || !panel_ || !panel_->hasTeleopLoop() || panel_->mode() != hw::TeleopMode::Drive) return;
+    if (applyingHandPose_ || !panel_ || !panel_->hasTeleopLoop() ||
+        panel_->mode() != hw::TeleopMode::Drive)
+        return;
     panel_->setDrivenDisplacement(document_->worldFromObject() *
                                   document_->scene().object.worldFromObject.inverse());
 }

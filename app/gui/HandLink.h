@@ -18,7 +18,8 @@ namespace trigrasp::app {
 class HandLink : public QObject {
     Q_OBJECT
 public:
-    HandLink(widgets::GraspDocument* document, widgets::HandPanel* panel, QObject* parent = nullptr);
+    HandLink(widgets::GraspDocument* document, widgets::HandPanel* panel,
+             QObject* parent = nullptr);
     ~HandLink() override;
 
 private:

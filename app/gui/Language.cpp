@@ -15,7 +15,8 @@ namespace {
 constexpr auto kSettingsKey = "prefs/language";
 
 QLocale localeFor(const QString& code) {
-    return code == QLatin1String("en") ? QLocale(QLocale::English, QLocale::UnitedStates) : QLocale(code);
+    return code == QLatin1String("en") ? QLocale(QLocale::English, QLocale::UnitedStates)
+                                       : QLocale(code);
 }
 
 // Keeps the Language menu's title in the current language.
@@ -59,7 +60,8 @@ QString Language::nativeName(const QString& code) {
     if (code == QLatin1String("de")) return QStringLiteral("Deutsch");
     if (code == QLatin1String("es")) return QStringLiteral("Espa\u00f1ol");
     if (code == QLatin1String("fr")) return QStringLiteral("Fran\u00e7ais");
-    if (code == QLatin1String("zh_CN")) return QStringLiteral("\u4e2d\u6587\uff08\u7b80\u4f53\uff09");
+    if (code == QLatin1String("zh_CN"))
+        return QStringLiteral("\u4e2d\u6587\uff08\u7b80\u4f53\uff09");
     return code;
 }
 
@@ -90,7 +92,8 @@ bool Language::apply(const QString& code) {
         if (!app->load(QStringLiteral("trigrasp_") + code, directory())) return false;
         qt = std::make_unique<QTranslator>();
         // Qt's own strings (standard dialogs and buttons); absent on some installs, which is fine.
-        if (!qt->load(QStringLiteral("qtbase_") + code, QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        if (!qt->load(QStringLiteral("qtbase_") + code,
+                      QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
             qt.reset();
     }
     QLocale::setDefault(localeFor(code));
@@ -134,7 +137,8 @@ QMenu* Language::createMenu(QWidget* parent) {
         a->setCheckable(true);
         a->setChecked(code == current_);
         group->addAction(a);
-        connect(this, &Language::changed, a, [a, code](const QString& now) { a->setChecked(now == code); });
+        connect(this, &Language::changed, a,
+                [a, code](const QString& now) { a->setChecked(now == code); });
     }
     return menu;
 }

@@ -1,14 +1,28 @@
 #include "MainWindow.h"
 
-#include "HandLink.h"
-#include "hand/HandPanel.h"
-#include "hand/LinkBanner.h"
+#include <Eigen/Geometry>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QGuiApplication>
+#include <QLabel>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QScrollArea>
+#include <QSettings>
+#include <QShowEvent>
+#include <QStatusBar>
+#include <QTimer>
+#include <QUndoStack>
 
 #include "Autosave.h"
 #include "EditController.h"
 #include "FileController.h"
+#include "HandLink.h"
 #include "document/GraspDocument.h"
 #include "document/ViewportBinding.h"
+#include "hand/HandPanel.h"
+#include "hand/LinkBanner.h"
 #include "panels/ClassroomPanel.h"
 #include "panels/ComparisonsView.h"
 #include "panels/Format.h"
@@ -19,28 +33,18 @@
 #include "panels/SolutionHistory.h"
 #include "viewport/Viewport.h"
 
-#include <QCloseEvent>
-#include <QShowEvent>
-#include <QDockWidget>
-#include <QFileInfo>
-#include <QGuiApplication>
-#include <QLabel>
-#include <QMessageBox>
-#include <QMimeData>
-#include <QScrollArea>
-#include <QSettings>
-#include <QStatusBar>
-#include <QTimer>
-#include <QUndoStack>
-#include <Eigen/Geometry>
-
 namespace trigrasp::app {
 
-MainWindow::MainWindow(widgets::GraspDocument* document, QWidget* parent, const QString& recoveryFolder)
-    : QMainWindow(parent), document_(document), viewport_(new widgets::Viewport(this)),
-      stack_(new QUndoStack(this)), edits_(new EditController(document, stack_, this)),
+MainWindow::MainWindow(widgets::GraspDocument* document, QWidget* parent,
+                       const QString& recoveryFolder)
+    : QMainWindow(parent),
+      document_(document),
+      viewport_(new widgets::Viewport(this)),
+      stack_(new QUndoStack(this)),
+      edits_(new EditController(document, stack_, this)),
       files_(new FileController(document, stack_, this, this)),
-      autosave_(new Autosave(document, files_, recoveryFolder.isEmpty() ? Autosave::defaultFolder() : recoveryFolder,
+      autosave_(new Autosave(document, files_,
+                             recoveryFolder.isEmpty() ? Autosave::defaultFolder() : recoveryFolder,
                              this)),
       history_(new widgets::SolutionHistory(5000, this)) {
     setCentralWidget(viewport_);
@@ -54,11 +58,13 @@ MainWindow::MainWindow(widgets::GraspDocument* document, QWidget* parent, const 
     viewport_->showSceneView(document_->scene().camera);
     // Saved scenes keep the view the user left (the scene's camera).
     files_->setCameraSource([this] { return viewport_->camera().saved(); });
-    if (document_->hasSolution() && history_->samples().empty()) history_->append(document_->solution());
+    if (document_->hasSolution() && history_->samples().empty())
+        history_->append(document_->solution());
     refreshPanels();
     refreshTitle();
     // The application's own recovery folder: offer a crashed session's work once the window is up.
-    if (recoveryFolder.isEmpty() && autosave_->hasRecovery()) QTimer::singleShot(0, this, &MainWindow::offerRecovery);
+    if (recoveryFolder.isEmpty() && autosave_->hasRecovery())
+        QTimer::singleShot(0, this, &MainWindow::offerRecovery);
 }
 
 MainWindow::~MainWindow() {
@@ -73,7 +79,8 @@ bool MainWindow::platformCanShowWindow() {
 }
 
 void MainWindow::buildDocks() {
-    auto dock = [this](QWidget* w, const QString& title, const char* name, Qt::DockWidgetArea area) {
+    auto dock = [this](QWidget* w, const QString& title, const char* name,
+                       Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(QString::fromLatin1(name));
         d->setWidget(w);
@@ -115,7 +122,8 @@ void MainWindow::buildHandLink() {
     connect(hand_, &widgets::HandPanel::alarmChanged, banner, &widgets::LinkBanner::showAlarm);
     statusHand_ = new QLabel(this);
     statusHand_->setObjectName("statusHand");
-    statusHand_->setStyleSheet(QStringLiteral("QLabel#statusHand { color: #c62828; font-weight: bold; }"));
+    statusHand_->setStyleSheet(
+        QStringLiteral("QLabel#statusHand { color: #c62828; font-weight: bold; }"));
     statusHand_->hide();
     statusBar()->addPermanentWidget(statusHand_);
     connect(hand_, &widgets::HandPanel::alarmChanged, this, [this](const QString& text) {
@@ -149,7 +157,8 @@ void MainWindow::applyDefaultLayout() {
         classroomDock_->hide();
         if (history_->samples().size() < 2) {
             plotsDock_->hide();
-            connect(history_, &widgets::SolutionHistory::changed, this, &MainWindow::showPlotsOnceThereIsADrag);
+            connect(history_, &widgets::SolutionHistory::changed, this,
+                    &MainWindow::showPlotsOnceThereIsADrag);
         }
     }
     resizeDocks({plotsDock_}, {height() / (classroomMode_ ? 3 : 4)}, Qt::Vertical);
@@ -157,7 +166,8 @@ void MainWindow::applyDefaultLayout() {
 
 void MainWindow::showPlotsOnceThereIsADrag() {
     if (history_->samples().size() < 2) return;
-    disconnect(history_, &widgets::SolutionHistory::changed, this, &MainWindow::showPlotsOnceThereIsADrag);
+    disconnect(history_, &widgets::SolutionHistory::changed, this,
+               &MainWindow::showPlotsOnceThereIsADrag);
     if (!hiddenForProjector_.empty()) {  // projector mode: the plots come with the other docks
         hiddenForProjector_.push_back(plotsDock_);
         return;
@@ -173,8 +183,7 @@ void MainWindow::connectDocument() {
         if (document_->hasSolution()) history_->append(document_->solution());
         refreshPanels();
     });
-    connect(document_, &GraspDocument::graspRebuilt, this,
-            [this] { showParameters(); });
+    connect(document_, &GraspDocument::graspRebuilt, this, [this] { showParameters(); });
     connect(document_, &GraspDocument::sceneReplaced, this, [this] {
         history_->clear();
         // The plots start at the grasp as it stands, not empty.
@@ -182,8 +191,10 @@ void MainWindow::connectDocument() {
         showParameters();
         viewport_->showSceneView(document_->scene().camera);
     });
-    connect(parameters_, &widgets::ParametersPanel::sceneEdited, edits_, &EditController::applyScene);
-    connect(parameters_, &widgets::ParametersPanel::unitEdited, edits_, &EditController::setUnitScale);
+    connect(parameters_, &widgets::ParametersPanel::sceneEdited, edits_,
+            &EditController::applyScene);
+    connect(parameters_, &widgets::ParametersPanel::unitEdited, edits_,
+            &EditController::setUnitScale);
     // A unit change makes the object up to 1000 times larger or smaller: framed again.
     connect(document_, &GraspDocument::objectResized, viewport_, &widgets::Viewport::frameAll);
     // "units: cm, guessed from the size" is stale once the unit is set.
@@ -192,12 +203,15 @@ void MainWindow::connectDocument() {
         showParameters();  // the panels show the document as it stayed
         statusBar()->showMessage(reason, 10000);
     });
-    connect(parameters_, &widgets::ParametersPanel::viewOptionsEdited, document_, &GraspDocument::setViewOptions);
-    connect(classroom_, &widgets::ClassroomPanel::highlightRequested, this, [this](const widgets::ViewOptions& o) {
-        // The user's own options, given back when the classroom is left.
-        if (!optionsBeforeHighlight_) optionsBeforeHighlight_ = document_->viewState().options;
-        showHighlight(o);
-    });
+    connect(parameters_, &widgets::ParametersPanel::viewOptionsEdited, document_,
+            &GraspDocument::setViewOptions);
+    connect(classroom_, &widgets::ClassroomPanel::highlightRequested, this,
+            [this](const widgets::ViewOptions& o) {
+                // The user's own options, given back when the classroom is left.
+                if (!optionsBeforeHighlight_)
+                    optionsBeforeHighlight_ = document_->viewState().options;
+                showHighlight(o);
+            });
     connect(classroomDock_, &QDockWidget::visibilityChanged, this, [this](bool shown) {
         if (!shown && optionsBeforeHighlight_) {
             // The steps' views end with the classroom (cones and forces stayed hidden).
@@ -210,14 +224,16 @@ void MainWindow::connectDocument() {
             classroom_->setCurrentStep(classroom_->currentStep());
         }
     });
-    connect(classroom_, &widgets::ClassroomPanel::projectorModeChanged, this, &MainWindow::setProjectorMode);
+    connect(classroom_, &widgets::ClassroomPanel::projectorModeChanged, this,
+            &MainWindow::setProjectorMode);
     connect(files_, &FileController::fileChanged, this, &MainWindow::refreshTitle);
     showParameters();
     parameters_->showViewOptions(document_->viewState().options);
 }
 
 void MainWindow::connectViewport() {
-    // The view's wiring is the tests' (widgets::ViewportBinding); every edit goes through the undo stack.
+    // The view's wiring is the tests' (widgets::ViewportBinding); every edit goes through the undo
+    // stack.
     binding_ = new widgets::ViewportBinding(viewport_, document_, edits_, this);
     connect(binding_, &widgets::ViewportBinding::pickMissed, this,
             [this] { statusBar()->showMessage(tr("No surface under the cursor"), 3000); });
@@ -235,7 +251,9 @@ void MainWindow::refreshPanels() {
 }
 
 void MainWindow::refreshTitle() {
-    const QString name = files_->currentPath().isEmpty() ? tr("Untitled") : QFileInfo(files_->currentPath()).fileName();
+    const QString name = files_->currentPath().isEmpty()
+                             ? tr("Untitled")
+                             : QFileInfo(files_->currentPath()).fileName();
     setWindowTitle(tr("%1[*] \u2014 TriGrasp").arg(name));
     setWindowModified(files_->isModified());
 }
@@ -244,7 +262,8 @@ bool MainWindow::openScene(const QString& path) {
     QString error;
     if (!files_->open(path, &error)) {
         if (!error.isEmpty())
-            QMessageBox::warning(this, tr("Cannot open"), tr("%1 could not be opened:\n%2").arg(path, error));
+            QMessageBox::warning(this, tr("Cannot open"),
+                                 tr("%1 could not be opened:\n%2").arg(path, error));
         return false;
     }
     showOpenNotes(path, files_->lastUnitGuess(), files_->lastOpenWarnings());
@@ -255,25 +274,29 @@ void MainWindow::showOpenFailure(const QString& path, const QString& error) {
     const QString text = tr("%1 could not be opened:\n%2").arg(path, error);
     statusBar()->showMessage(QString(text).replace(QLatin1Char('\n'), QLatin1Char(' ')));
     // Said in a window that does not wait (as showOpenNotes): the main window is usable behind it.
-    auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot open"), text, QMessageBox::Ok, this);
+    auto* box =
+        new QMessageBox(QMessageBox::Warning, tr("Cannot open"), text, QMessageBox::Ok, this);
     box->setObjectName(QStringLiteral("openFailed"));
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->open();
 }
 
-void MainWindow::showOpenNotes(const QString& path, const QString& unitGuess, const QStringList& warnings) {
+void MainWindow::showOpenNotes(const QString& path, const QString& unitGuess,
+                               const QStringList& warnings) {
     QStringList notes = warnings;
     if (!unitGuess.isEmpty()) notes.prepend(unitGuess);
     if (notes.isEmpty()) return;
     const QString name = QFileInfo(path).fileName();
     //: %1 a file name, %2 what was noticed while opening it
-    statusBar()->showMessage(tr("Opened %1: %2").arg(name, notes.join(QStringLiteral("; "))), 20000);
+    statusBar()->showMessage(tr("Opened %1: %2").arg(name, notes.join(QStringLiteral("; "))),
+                             20000);
     if (warnings.isEmpty()) return;
     // Warnings are about the numbers shown (an open surface has no true
     // volume or mass): said in a window that does not wait, so that nothing
     // (a test, a script) is held up by it.
-    auto* box = new QMessageBox(QMessageBox::Warning, tr("Opened with warnings"),
-                                tr("%1 was opened, with these warnings:").arg(name), QMessageBox::Ok, this);
+    auto* box =
+        new QMessageBox(QMessageBox::Warning, tr("Opened with warnings"),
+                        tr("%1 was opened, with these warnings:").arg(name), QMessageBox::Ok, this);
     box->setObjectName(QStringLiteral("openWarnings"));
     box->setInformativeText(warnings.join(QLatin1Char('\n')));
     box->setAttribute(Qt::WA_DeleteOnClose);
@@ -295,9 +318,9 @@ void MainWindow::showSolutionInStatus() {
     const auto& s = document_->solution();
     //: k is the squeeze in newtons
     const QString k = widgets::formatNumber(s.k, widgets::GraspDocument::forceDecimals(s));
-    statusSolution_->setText(s.feasible ? tr("k = %1 N, feasible").arg(k)
-                                        : tr("k = %1 N, not feasible: %2")
-                                              .arg(k, document_->failureText()));
+    statusSolution_->setText(
+        s.feasible ? tr("k = %1 N, feasible").arg(k)
+                   : tr("k = %1 N, not feasible: %2").arg(k, document_->failureText()));
 }
 
 void MainWindow::showHighlight(const widgets::ViewOptions& o) {
@@ -315,7 +338,8 @@ void MainWindow::showHighlight(const widgets::ViewOptions& o) {
 void MainWindow::showParameters() {
     parameters_->showComputed(document_->massProperties());
     const scene::MeshPtr& mesh = document_->mesh();
-    parameters_->showObjectSize(mesh ? Eigen::Vector3d(mesh->boundsMax - mesh->boundsMin) : Eigen::Vector3d::Zero());
+    parameters_->showObjectSize(mesh ? Eigen::Vector3d(mesh->boundsMax - mesh->boundsMin)
+                                     : Eigen::Vector3d::Zero());
     parameters_->showScene(document_->scene());
 }
 
@@ -332,7 +356,7 @@ void MainWindow::setProjectorMode(bool on) {
         looksBeforeProjector_.take(this);
     }
     setStyleSheet(on ? widgets::ClassroomPanel::projectorStyleSheet() : QString());
-    if (!on) looksBeforeProjector_.restore();  // the hidden docks and the headers too
+    if (!on) looksBeforeProjector_.restore();    // the hidden docks and the headers too
     document_->setOverlayScale(on ? 2.0 : 1.0);  // the view's legend and banner too
     // A projector shows the view and the lesson. In the large font the work
     // docks would make the window far wider than a 1024x768 projector, so
@@ -350,7 +374,8 @@ void MainWindow::setProjectorMode(bool on) {
         classroomDock_->show();
         classroomDock_->raise();
         QTimer::singleShot(0, this, [this] {
-            if (!hiddenForProjector_.empty()) resizeDocks({classroomDock_}, {width() / 2}, Qt::Horizontal);
+            if (!hiddenForProjector_.empty())
+                resizeDocks({classroomDock_}, {width() / 2}, Qt::Horizontal);
         });
     } else if (!on) {
         restoreProjectorDocks();
@@ -369,7 +394,8 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
-    if (e->mimeData()->hasUrls() && e->mimeData()->urls().front().isLocalFile()) e->acceptProposedAction();
+    if (e->mimeData()->hasUrls() && e->mimeData()->urls().front().isLocalFile())
+        e->acceptProposedAction();
 }
 
 void MainWindow::dropEvent(QDropEvent* e) {
@@ -397,7 +423,8 @@ void MainWindow::restoreProjectorDocks() {
     // widths hold the docks wide.
     if (layoutBeforeProjector_.isEmpty()) return;
     QTimer::singleShot(0, this, [this, state = layoutBeforeProjector_] {
-        if (layoutBeforeProjector_ != state || !hiddenForProjector_.empty()) return;  // the mode is back on
+        if (layoutBeforeProjector_ != state || !hiddenForProjector_.empty())
+            return;  // the mode is back on
         restoreState(state);
         layoutBeforeProjector_.clear();
     });
@@ -408,7 +435,8 @@ void MainWindow::saveSettings() {
     // The layout is saved with the work docks in place: projector mode hides
     // them only while it is on, and it is itself a saved preference.
     s.setValue("window/geometry", saveGeometry());
-    s.setValue("window/state", layoutBeforeProjector_.isEmpty() ? saveState() : layoutBeforeProjector_);
+    s.setValue("window/state",
+               layoutBeforeProjector_.isEmpty() ? saveState() : layoutBeforeProjector_);
 }
 
 }  // namespace trigrasp::app

@@ -3,13 +3,13 @@
 // work: EditController (undo), FileController (files), Autosave, panels.
 #pragma once
 
-#include "WidgetLooks.h"
-#include "viewport/ViewState.h"
-
 #include <QMainWindow>
 #include <memory>
 #include <optional>
 #include <vector>
+
+#include "WidgetLooks.h"
+#include "viewport/ViewState.h"
 
 class QUndoStack;
 
@@ -50,7 +50,8 @@ public:
 
     widgets::Viewport* viewport() const { return viewport_; }
     widgets::GraspDocument* document() const { return document_; }
-    bool openScene(const QString& path);  ///< scene or mesh; a message box on failure, the warnings after
+    bool openScene(
+        const QString& path);  ///< scene or mesh; a message box on failure, the warnings after
     /// After PATH was opened: the unit guessed for a bare mesh in the status
     /// bar, and the loader's warnings there and in a window that does not wait.
     /// A file named on the command line that could not be opened: the
@@ -88,7 +89,6 @@ protected:
     void dropEvent(QDropEvent* e) override;
 
 private:
-
     /// The view shows O's cones, forces, basis and screw axis; the other options stay.
     void showHighlight(const widgets::ViewOptions& o);
     QLabel* statusSolution_ = nullptr;  ///< the solution line of the status bar
@@ -134,8 +134,8 @@ private:
     QDockWidget* matricesDock_ = nullptr;
     QDockWidget* handDock_ = nullptr;
     std::vector<QDockWidget*> hiddenForProjector_;  ///< the docks projector mode put aside
-    QByteArray layoutBeforeProjector_;  ///< saveState() when projector mode began
-    WidgetLooks looksBeforeProjector_;  ///< every widget's font and header sizes then
+    QByteArray layoutBeforeProjector_;              ///< saveState() when projector mode began
+    WidgetLooks looksBeforeProjector_;              ///< every widget's font and header sizes then
     bool layoutRestored_ = false;  ///< a saved layout was restored, or the default one is applied
     bool classroomMode_ = false;
     /// The view options before the classroom's first highlight, until it is left.

@@ -1,9 +1,5 @@
 #include "MeshLoadJob.h"
 
-#include "document/CoreText.h"
-
-#include "scene/MeshLoader.h"
-
 #include <QEventLoop>
 #include <QFileInfo>
 #include <QProgressDialog>
@@ -11,6 +7,9 @@
 #include <QTimer>
 #include <atomic>
 #include <memory>
+
+#include "document/CoreText.h"
+#include "scene/MeshLoader.h"
 
 namespace trigrasp::app {
 namespace {
@@ -24,13 +23,15 @@ struct Shared {
 
 }  // namespace
 
-MeshLoadOutcome loadMeshInWorker(const QString& path, std::optional<double> scale, QWidget* parent) {
+MeshLoadOutcome loadMeshInWorker(const QString& path, std::optional<double> scale,
+                                 QWidget* parent) {
     auto shared = std::make_shared<Shared>();
     shared->loader.setProgressCallback(
         [raw = shared.get()](double fraction) { raw->permille.store(int(fraction * 1000.0)); });
     QThread* worker = QThread::create([shared, file = path.toStdString(), scale] {
         try {
-            shared->result = scale ? shared->loader.load(file, *scale) : shared->loader.load(file, scene::Units::Auto);
+            shared->result = scale ? shared->loader.load(file, *scale)
+                                   : shared->loader.load(file, scene::Units::Auto);
         } catch (const scene::MeshLoadCancelled&) {
             // The user cancelled; the outcome says so.
         } catch (const std::exception& e) {
@@ -45,7 +46,8 @@ MeshLoadOutcome loadMeshInWorker(const QString& path, std::optional<double> scal
     std::unique_ptr<QProgressDialog> dialog;
     if (parent) {
         dialog = std::make_unique<QProgressDialog>(
-            QObject::tr("Loading %1\u2026").arg(QFileInfo(path).fileName()), QObject::tr("Cancel"), 0, 1000, parent);
+            QObject::tr("Loading %1\u2026").arg(QFileInfo(path).fileName()), QObject::tr("Cancel"),
+            0, 1000, parent);
         dialog->setWindowModality(Qt::WindowModal);
         dialog->setMinimumDuration(300);
         QObject::connect(dialog.get(), &QProgressDialog::canceled, &loop, [&] {
@@ -54,8 +56,9 @@ MeshLoadOutcome loadMeshInWorker(const QString& path, std::optional<double> scal
             loop.quit();
         });
         auto* poll = new QTimer(dialog.get());
-        QObject::connect(poll, &QTimer::timeout, dialog.get(),
-                         [d = dialog.get(), raw = shared.get()] { d->setValue(raw->permille.load()); });
+        QObject::connect(
+            poll, &QTimer::timeout, dialog.get(),
+            [d = dialog.get(), raw = shared.get()] { d->setValue(raw->permille.load()); });
         poll->start(50);
     }
     worker->start();

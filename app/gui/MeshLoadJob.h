@@ -3,13 +3,13 @@
 // and its result is dropped.
 #pragma once
 
-#include "scene/Mesh.h"
-#include "scene/MeshLoader.h"
-#include "scene/Units.h"
-
 #include <QString>
 #include <QStringList>
 #include <optional>
+
+#include "scene/Mesh.h"
+#include "scene/MeshLoader.h"
+#include "scene/Units.h"
 
 class QWidget;
 

@@ -9,16 +9,21 @@ DocumentSnapshot capture(const widgets::GraspDocument& doc) {
 }
 
 void restore(widgets::GraspDocument& doc, const DocumentSnapshot& s) {
-    const widgets::GraspDocument::Batch once(doc);  // one solve and one plot point for the whole restore
+    const widgets::GraspDocument::Batch once(
+        doc);  // one solve and one plot point for the whole restore
     if (doc.placedContacts() > s.placed) doc.clearContacts();
     for (int i = doc.placedContacts(); i < s.placed; ++i) doc.setContact(i, s.scene.contacts[i]);
-    doc.setSceneAndMesh(s.scene, s.mesh);  // settings, contacts, the initial pose and the unit's mesh
+    doc.setSceneAndMesh(s.scene,
+                        s.mesh);  // settings, contacts, the initial pose and the unit's mesh
     doc.setPose(s.pose);
 }
 
-SnapshotCommand::SnapshotCommand(widgets::GraspDocument* doc, DocumentSnapshot before, DocumentSnapshot after,
-                                 EditLabel label)
-    : LabelledCommand(std::move(label)), doc_(doc), before_(std::move(before)), after_(std::move(after)) {}
+SnapshotCommand::SnapshotCommand(widgets::GraspDocument* doc, DocumentSnapshot before,
+                                 DocumentSnapshot after, EditLabel label)
+    : LabelledCommand(std::move(label)),
+      doc_(doc),
+      before_(std::move(before)),
+      after_(std::move(after)) {}
 
 void SnapshotCommand::undo() { restore(*doc_, before_); }
 

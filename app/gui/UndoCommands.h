@@ -4,12 +4,12 @@
 // command, merged while the drag lasts.
 #pragma once
 
-#include "scene/Mesh.h"
-#include "scene/Scene.h"
-
 #include <Eigen/Geometry>
 #include <QUndoCommand>
 #include <functional>
+
+#include "scene/Mesh.h"
+#include "scene/Scene.h"
 
 namespace trigrasp::widgets {
 class GraspDocument;
@@ -45,7 +45,8 @@ private:
 /// Any edit: before and after snapshots. The edit is already applied when pushed.
 class SnapshotCommand : public LabelledCommand {
 public:
-    SnapshotCommand(widgets::GraspDocument* doc, DocumentSnapshot before, DocumentSnapshot after, EditLabel label);
+    SnapshotCommand(widgets::GraspDocument* doc, DocumentSnapshot before, DocumentSnapshot after,
+                    EditLabel label);
     void undo() override;
     void redo() override;
 
@@ -58,8 +59,8 @@ private:
 /// A pose change; consecutive commands of the same drag merge into one.
 class PoseCommand : public LabelledCommand {
 public:
-    PoseCommand(widgets::GraspDocument* doc, const Eigen::Isometry3d& before, const Eigen::Isometry3d& after,
-                int drag, EditLabel label);
+    PoseCommand(widgets::GraspDocument* doc, const Eigen::Isometry3d& before,
+                const Eigen::Isometry3d& after, int drag, EditLabel label);
     void undo() override;
     void redo() override;
     int id() const override { return 1; }

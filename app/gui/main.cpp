@@ -1,11 +1,20 @@
 // trigrasp: the desktop application, and its headless screenshot and
 // frame-benchmark modes.
+#include <QApplication>
+#include <QDir>
+#include <QOpenGLContext>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QThread>
+#include <QTimer>
+#include <cmath>
+#include <cstdio>
+
 #include "FileController.h"
 #include "FrameBench.h"
 #include "Headless.h"
 #include "Language.h"
 #include "MainWindow.h"
-
 #include "document/GraspDocument.h"
 #include "hand/HandPanel.h"
 #include "hw/link/LinkReport.h"
@@ -13,16 +22,6 @@
 #include "panels/SolutionExport.h"
 #include "viewport/OffscreenView.h"
 #include "viewport/Viewport.h"
-
-#include <QApplication>
-#include <QDir>
-#include <QTemporaryDir>
-#include <QOpenGLContext>
-#include <QSurfaceFormat>
-#include <QThread>
-#include <QTimer>
-#include <cmath>
-#include <cstdio>
 
 namespace {
 
@@ -42,10 +41,11 @@ QStringList argumentList(int argc, char** argv) {
 }
 
 int noOpenGl(const QString& reason) {
-    std::fprintf(stderr,
-                 "trigrasp: %s\nOpenGL 3.3 is needed. On a machine without a display run it "
-                 "under a virtual X server:\n  xvfb-run -a -s \"-screen 0 1280x1024x24\" trigrasp ...\n",
-                 qPrintable(reason));
+    std::fprintf(
+        stderr,
+        "trigrasp: %s\nOpenGL 3.3 is needed. On a machine without a display run it "
+        "under a virtual X server:\n  xvfb-run -a -s \"-screen 0 1280x1024x24\" trigrasp ...\n",
+        qPrintable(reason));
     return 2;
 }
 
@@ -55,7 +55,8 @@ int screenshot(trigrasp::widgets::GraspDocument& doc, const trigrasp::app::Optio
     if (!view.create(o.size, &error)) return noOpenGl(error);
     doc.setViewSize(o.size);
     trigrasp::widgets::Camera camera;  // the scene's saved view, as the window shows it
-    camera.show(doc.scene().camera, doc.viewState().objectCentre, doc.viewState().objectRadius * 1.3f);
+    camera.show(doc.scene().camera, doc.viewState().objectCentre,
+                doc.viewState().objectRadius * 1.3f);
     const QImage image = view.render(doc.viewState(), camera);
     if (!trigrasp::widgets::writeImageFile(image, o.screenshotPath, &error)) {
         std::fprintf(stderr, "trigrasp: %s\n", qPrintable(error));
@@ -95,7 +96,8 @@ int runConnected(trigrasp::app::MainWindow& window, const trigrasp::app::Options
         std::printf("%s\n", trigrasp::hw::linkStatsJson(s).constData());
         std::fflush(stdout);
         status = s.counters.telemetryReceived > 0 ? 0 : 1;
-        QApplication::exit(status);  // the link closes with the window (ESTOP first when commanding)
+        QApplication::exit(
+            status);  // the link closes with the window (ESTOP first when commanding)
     });
     QApplication::exec();
     return status;
@@ -141,7 +143,8 @@ int main(int argc, char** argv) {
         if (!options.screenshotPath.isEmpty() || options.benchFrames > 0) return 2;
     }
     const QStringList warnings = opener.lastOpenWarnings();
-    for (const QString& w : warnings) std::fprintf(stderr, "trigrasp: warning: %s\n", qPrintable(w));
+    for (const QString& w : warnings)
+        std::fprintf(stderr, "trigrasp: warning: %s\n", qPrintable(w));
     if (!options.screenshotPath.isEmpty()) return screenshot(document, options);
     if (options.benchFrames > 0) return app::runFrameBench(document, options);
 
@@ -149,9 +152,11 @@ int main(int argc, char** argv) {
     if (!probe.create()) return noOpenGl(QStringLiteral("no OpenGL context could be created"));
     // The headless modes above render without a window and work on any platform.
     if (!app::MainWindow::platformCanShowWindow())
-        return noOpenGl(QStringLiteral("the window needs a display platform (xcb or wayland), got QT_QPA_PLATFORM=%1; "
-                                       "--screenshot and --bench-frames work on it")
-                            .arg(QGuiApplication::platformName()));
+        return noOpenGl(
+            QStringLiteral(
+                "the window needs a display platform (xcb or wayland), got QT_QPA_PLATFORM=%1; "
+                "--screenshot and --bench-frames work on it")
+                .arg(QGuiApplication::platformName()));
 
     // A window screenshot runs unattended: a recovery folder of its own, so
     // that a crashed session's recovery is not offered in a dialog that would
@@ -160,8 +165,10 @@ int main(int argc, char** argv) {
     const bool unattended = !options.windowScreenshotPath.isEmpty() || options.durationS > 0;
     app::MainWindow window(&document, nullptr, unattended ? ownRecovery.path() : QString());
     window.show();
-    if (!loaded) window.showOpenFailure(path, error);
-    else if (options.windowScreenshotPath.isEmpty())  // the user's window: the warnings printed above, where they are seen
+    if (!loaded)
+        window.showOpenFailure(path, error);
+    else if (options.windowScreenshotPath
+                 .isEmpty())  // the user's window: the warnings printed above, where they are seen
         window.showOpenNotes(path, opener.lastUnitGuess(), warnings);
     if (options.classroom) {
         window.setClassroomMode(true);

@@ -27,13 +27,13 @@ S maxAbs(const V3<S>& a) {
 template <class S>
 struct DisplacementT {
     DisplacementCase kind = DisplacementCase::Translation;
-    Tri<S> body{};                  ///< current u = r-q, v = p-q, w = p-r (shared with the force stages)
-    S len2[3] = {0, 0, 0};          ///< |u|^2, |v|^2, |w|^2 (rigidity test and residual)
+    Tri<S> body{};          ///< current u = r-q, v = p-q, w = p-r (shared with the force stages)
+    S len2[3] = {0, 0, 0};  ///< |u|^2, |v|^2, |w|^2 (rigidity test and residual)
     M3<S> rotation = M3<S>::Identity();
-    S qw = 1;                       ///< quaternion (qw, qv), unnormalised; qw >= 0 after rotationAxisT
+    S qw = 1;  ///< quaternion (qw, qv), unnormalised; qw >= 0 after rotationAxisT
     V3<S> qv = V3<S>::Zero();
-    S qn2 = 0;                      ///< |qv|^2
-    S qnorm = 0;                    ///< |qv|, set by rotationAxisT (display)
+    S qn2 = 0;    ///< |qv|^2
+    S qnorm = 0;  ///< |qv|, set by rotationAxisT (display)
     bool hasAxis = false;
     V3<S> axis = V3<S>::Zero();
     S angle = 0;
@@ -78,8 +78,10 @@ void rotationAxisT(DisplacementT<S>& d) {
     }
     d.qnorm = sqrt(d.qn2);
     d.hasAxis = d.qnorm > S(0);
-    if (d.hasAxis) d.axis = d.qv * (S(1) / d.qnorm);
-    else d.kind = DisplacementCase::Translation;  // (w, 0): R = I exactly, a motion at round-off
+    if (d.hasAxis)
+        d.axis = d.qv * (S(1) / d.qnorm);
+    else
+        d.kind = DisplacementCase::Translation;  // (w, 0): R = I exactly, a motion at round-off
 }
 
 /// Special cases 2 and 3 (eqs 30-35) in homogeneous form: (n.sv, n x dv)
@@ -96,7 +98,8 @@ void rotationAxisT(DisplacementT<S>& d) {
 /// the axis to lie in the plane to round-off (the formulas are exact only
 /// then).
 template <class S>
-bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& dv, const V3<S>& sv, S dv2, S dd2, DisplacementT<S>& d) {
+bool inPlaneCandidate(const FrameModelT<S>& m, const V3<S>& dv, const V3<S>& sv, S dv2, S dd2,
+                      DisplacementT<S>& d) {
     V3<S> nc;
     S dc;
     if (dv2 >= m.edgeSelect * dd2) {
@@ -134,7 +137,7 @@ void triadFit(const FrameModelT<S>& m, DisplacementT<S>& d) {
     // Axis and angle from R, well conditioned near half turns too.
     const M3<S>& r = d.rotation;
     const V3<S> om(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));  // 2 sin(phi) s
-    const S cm1 = r(0, 0) + r(1, 1) + r(2, 2) - S(1);                           // 2 cos(phi)
+    const S cm1 = r(0, 0) + r(1, 1) + r(2, 2) - S(1);                         // 2 cos(phi)
     const S sn = om.norm();
     d.angle = atan2(sn, cm1);
     V3<S> s = om;
@@ -215,7 +218,9 @@ void displacementT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>
         rotationFromQuaternion(den, nb, k, nb2, d);
         return;
     }
-    if (k <= m.planeTol * dd2 && dd2 >= m.inPlaneMinMotion2 && inPlaneCandidate(m, dv, sv, dv2, dd2, d)) return;
+    if (k <= m.planeTol * dd2 && dd2 >= m.inPlaneMinMotion2 &&
+        inPlaneCandidate(m, dv, sv, dv2, dd2, d))
+        return;
     triadFit(m, d);
 }
 

@@ -23,8 +23,8 @@
 // same values (tested bit for bit in tst_grasp_lanes).
 #pragma once
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #if defined(__SSE2__)
@@ -35,24 +35,49 @@ namespace trigrasp::grasp {
 
 namespace fastatan {
 // atan(k/32), k = 0..32, correctly rounded (checked against std::atan in the tests)
-inline constexpr double kAtan[33] = {
-    0.0, 0.031239833430268277, 0.06241880999595735, 0.09347678115858947,
-    0.12435499454676144, 0.15499674192394097, 0.18534794999569476, 0.21535769969773805,
-    0.24497866312686414, 0.2741674511196588, 0.3028848683749714, 0.3310960767041321,
-    0.35877067027057225, 0.38588266939807375, 0.4124104415973873, 0.43833655985795783,
-    0.4636476090008061, 0.48833395105640554, 0.5123894603107377, 0.5358112379604637,
-    0.5585993153435624, 0.5807563535676704, 0.6022873461349642, 0.6231993299340659,
-    0.6435011087932844, 0.6632029927060933, 0.6823165548747481, 0.7008544078844502,
-    0.7188299996216245, 0.7362574289814281, 0.7531512809621944, 0.7695264804056583,
-    0.7853981633974483};
+inline constexpr double kAtan[33] = {0.0,
+                                     0.031239833430268277,
+                                     0.06241880999595735,
+                                     0.09347678115858947,
+                                     0.12435499454676144,
+                                     0.15499674192394097,
+                                     0.18534794999569476,
+                                     0.21535769969773805,
+                                     0.24497866312686414,
+                                     0.2741674511196588,
+                                     0.3028848683749714,
+                                     0.3310960767041321,
+                                     0.35877067027057225,
+                                     0.38588266939807375,
+                                     0.4124104415973873,
+                                     0.43833655985795783,
+                                     0.4636476090008061,
+                                     0.48833395105640554,
+                                     0.5123894603107377,
+                                     0.5358112379604637,
+                                     0.5585993153435624,
+                                     0.5807563535676704,
+                                     0.6022873461349642,
+                                     0.6231993299340659,
+                                     0.6435011087932844,
+                                     0.6632029927060933,
+                                     0.6823165548747481,
+                                     0.7008544078844502,
+                                     0.7188299996216245,
+                                     0.7362574289814281,
+                                     0.7531512809621944,
+                                     0.7695264804056583,
+                                     0.7853981633974483};
 inline constexpr double kPi = 3.141592653589793, kPiLo = 1.2246467991473532e-16;
 inline constexpr double kHalfPi = 1.5707963267948966, kHalfPiLo = 6.123233995736766e-17;
-inline constexpr double kRound = 0x1p52;  ///< (x + 2^52) - 2^52 is x rounded to an integer, 0 <= x < 2^52
+inline constexpr double kRound =
+    0x1p52;  ///< (x + 2^52) - 2^52 is x rounded to an integer, 0 <= x < 2^52
 }  // namespace fastatan
 
 inline double fastAtan2(double y, double x) {
     using namespace fastatan;
-    // octant o = 2 (|y| > |x|) + (x < 0): atan2 = off + sign atan t, off = 0, pi/2 or pi (as two doubles)
+    // octant o = 2 (|y| > |x|) + (x < 0): atan2 = off + sign atan t, off = 0, pi/2 or pi (as two
+    // doubles)
     static constexpr double kOffHi[4] = {0.0, kPi, kHalfPi, kHalfPi};
     static constexpr double kOffLo[4] = {0.0, kPiLo, kHalfPiLo, kHalfPiLo};
     static constexpr double kSign[4] = {1.0, -1.0, -1.0, 1.0};
@@ -109,16 +134,20 @@ inline __m128d atan2Pair(__m128d y, __m128d x) {
     const __m128i k = _mm_cvttpd_epi32(_mm_min_pd(c32, n32));  // std::min(32.0, c32)
     const __m128d u = _mm_div_pd(_mm_sub_pd(t32, c32), _mm_add_pd(n32, _mm_mul_pd(t, c32)));
     const __m128d z = _mm_mul_pd(u, u), z2 = _mm_mul_pd(z, z);
-    auto lin = [&](double a, double b) { return _mm_add_pd(_mm_set1_pd(a), _mm_mul_pd(z, _mm_set1_pd(b))); };
+    auto lin = [&](double a, double b) {
+        return _mm_add_pd(_mm_set1_pd(a), _mm_mul_pd(z, _mm_set1_pd(b)));
+    };
     const __m128d p = _mm_add_pd(lin(-1.0 / 3, 1.0 / 5), _mm_mul_pd(z2, lin(-1.0 / 7, 1.0 / 9)));
     const __m128d table = _mm_loadh_pd(_mm_load_sd(&kAtan[_mm_cvtsi128_si32(k)]),
                                        &kAtan[_mm_cvtsi128_si32(_mm_shuffle_epi32(k, 1))]);
     const __m128d a = _mm_add_pd(table, _mm_add_pd(u, _mm_mul_pd(_mm_mul_pd(u, z), p)));
     // octants: (0, +), (x < 0: pi, -), (steep: pi/2, -), (steep, x < 0: pi/2, +)
     auto pick = [&](double half, double full) {
-        return _mm_or_pd(_mm_and_pd(steep, _mm_set1_pd(half)), _mm_andnot_pd(steep, _mm_and_pd(xneg, _mm_set1_pd(full))));
+        return _mm_or_pd(_mm_and_pd(steep, _mm_set1_pd(half)),
+                         _mm_andnot_pd(steep, _mm_and_pd(xneg, _mm_set1_pd(full))));
     };
-    const __m128d sa = _mm_xor_pd(a, _mm_and_pd(_mm_xor_pd(steep, xneg), signBit));  // exactly -a or a
+    const __m128d sa =
+        _mm_xor_pd(a, _mm_and_pd(_mm_xor_pd(steep, xneg), signBit));  // exactly -a or a
     const __m128d r = _mm_add_pd(_mm_add_pd(pick(kHalfPi, kPi), sa), pick(kHalfPiLo, kPiLo));
     return _mm_or_pd(_mm_andnot_pd(signBit, r), _mm_and_pd(signBit, y));  // std::copysign(r, y)
 }

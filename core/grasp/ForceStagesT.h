@@ -3,11 +3,11 @@
 // (with force-limit intervals), and the final forces. Templated on the scalar.
 #pragma once
 
-#include "grasp/FrameModel.h"
-#include "grasp/GraspTypes.h"
-
 #include <algorithm>
 #include <array>
+
+#include "grasp/FrameModel.h"
+#include "grasp/GraspTypes.h"
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -17,11 +17,13 @@ namespace trigrasp::grasp {
 /// body: the current body vectors u = r3-r2, v = r1-r2, w = r1-r3 of the
 /// displacement stage (the differences N(tips) is made of).
 template <class S>
-void graspForceT(const FrameModelT<S>& m, const Tri<S>& body, const M3<S>& rot, Tri<S>& fg, Tri<S>& n) {
+void graspForceT(const FrameModelT<S>& m, const Tri<S>& body, const M3<S>& rot, Tri<S>& fg,
+                 Tri<S>& n) {
     // fg_1 = l1 e12 + l2 e13, fg_2 = -l1 e12 + l3 e23, fg_3 = -l2 e13 - l3 e23
     // with e12 = -v, e13 = -w, e23 = u: three products, each used by two
     // fingers, the sign of l1 folded into the model, and no negations.
-    const V3<S> p = body[1] * m.lambdaSigned[0], q = body[2] * m.lambdaSigned[1], r = body[0] * m.lambdaSigned[2];
+    const V3<S> p = body[1] * m.lambdaSigned[0], q = body[2] * m.lambdaSigned[1],
+                r = body[0] * m.lambdaSigned[2];
     fg[0] = p - q;
     fg[1] = r - p;
     fg[2] = q - r;
@@ -67,7 +69,8 @@ namespace lanes {
 /// the branch on the sign of c1 made a select.
 inline __m128d lowerBoundPair(__m128d c0, __m128d c1, __m128d c2) {
     const __m128d zero = _mm_setzero_pd();
-    const __m128d disc = _mm_max_pd(zero, _mm_sub_pd(_mm_mul_pd(c1, c1), _mm_mul_pd(c0, c2)));  // NaN stays NaN
+    const __m128d disc =
+        _mm_max_pd(zero, _mm_sub_pd(_mm_mul_pd(c1, c1), _mm_mul_pd(c0, c2)));  // NaN stays NaN
     const __m128d sq = _mm_sqrt_pd(disc);
     const __m128d pos = _mm_cmpge_pd(c1, zero);
     const __m128d absC0 = _mm_andnot_pd(_mm_set1_pd(-0.0), c0);
@@ -80,8 +83,10 @@ inline __m128d lowerBoundPair(__m128d c0, __m128d c1, __m128d c2) {
 /// Two SSE2 registers of lowerBoundK (the fourth lane idle); the same values
 /// bit for bit (tested).
 inline void lowerBoundsK(const double c0[3], const double c1[3], const double c2[3], double a[3]) {
-    const __m128d lo = lanes::lowerBoundPair(_mm_set_pd(c0[1], c0[0]), _mm_set_pd(c1[1], c1[0]), _mm_set_pd(c2[1], c2[0]));
-    const __m128d hi = lanes::lowerBoundPair(_mm_set_pd(-1.0, c0[2]), _mm_set_sd(c1[2]), _mm_set_sd(c2[2]));
+    const __m128d lo = lanes::lowerBoundPair(_mm_set_pd(c0[1], c0[0]), _mm_set_pd(c1[1], c1[0]),
+                                             _mm_set_pd(c2[1], c2[0]));
+    const __m128d hi =
+        lanes::lowerBoundPair(_mm_set_pd(-1.0, c0[2]), _mm_set_sd(c1[2]), _mm_set_sd(c2[2]));
     a[0] = _mm_cvtsd_f64(lo);
     a[1] = _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo));
     a[2] = _mm_cvtsd_f64(hi);
@@ -95,12 +100,19 @@ void applyForceLimits(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& f
     int raisedBy = 0;  // the finger whose limit gives the largest lower end
     bool bounded = false, empty = false;
     for (int j = 0; j < 3; ++j) {
-        const S a = fg[j].squaredNorm(), b = fg[j].dot(fm[j]), c = fm[j].squaredNorm() - m.maxForce2[j];
+        const S a = fg[j].squaredNorm(), b = fg[j].dot(fm[j]),
+                c = fm[j].squaredNorm() - m.maxForce2[j];
         const S disc = b * b - a * c;
-        if (disc < S(0)) { empty = true; continue; }
+        if (disc < S(0)) {
+            empty = true;
+            continue;
+        }
         const S sq = sqrt(disc);
         const S kLo = (-b - sq) / a, kHi = (-b + sq) / a;
-        if (kLo > lo) { lo = kLo; raisedBy = j + 1; }
+        if (kLo > lo) {
+            lo = kLo;
+            raisedBy = j + 1;
+        }
         if (!bounded || kHi < hi) hi = kHi;
         bounded = true;
     }
@@ -112,7 +124,8 @@ void applyForceLimits(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& f
         if (o.k > S(0) && o.criticalFinger == 0) {
             o.criticalFinger = 1;
             for (int j = 1; j < 3; ++j)
-                if (o.kLowerBounds[j] > o.kLowerBounds[o.criticalFinger - 1]) o.criticalFinger = j + 1;
+                if (o.kLowerBounds[j] > o.kLowerBounds[o.criticalFinger - 1])
+                    o.criticalFinger = j + 1;
         }
         return;
     }
@@ -120,13 +133,18 @@ void applyForceLimits(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& f
     S worst = S(-1);  // the finger most over its limit at the smallest cone-feasible k
     for (int j = 0; j < 3; ++j) {
         const S f2 = (fm[j] + fg[j] * o.k).squaredNorm(), over = f2 - m.maxForce2[j];
-        if (over > worst) { worst = over; o.failingFinger = j + 1; o.failingForceNewton = sqrt(f2); }
+        if (over > worst) {
+            worst = over;
+            o.failingFinger = j + 1;
+            o.failingForceNewton = sqrt(f2);
+        }
     }
 }
 
 /// Out: InternalT<S>, or ForceSolution for S = double.
 template <class S, class Out>
-void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, const Tri<S>& n, Out& o) {
+void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg, const Tri<S>& n,
+                    Out& o) {
     o.failure = StepFailure::None;
     o.failingFinger = 0;
     o.k = S(0);
@@ -152,7 +170,10 @@ void internalForceT(const FrameModelT<S>& m, const Tri<S>& fm, const Tri<S>& fg,
         if (!(c0[j] < S(0) && fgn[j] > S(0))) {  // fg not strictly inside the safety cone
             o.kLowerBounds[j] = S(0);
             o.hasLowerBound[j] = false;
-            if (o.failure == StepFailure::None) { o.failure = StepFailure::NoFiniteK; o.failingFinger = j + 1; }
+            if (o.failure == StepFailure::None) {
+                o.failure = StepFailure::NoFiniteK;
+                o.failingFinger = j + 1;
+            }
             continue;
         }
         o.kLowerBounds[j] = a[j];
@@ -200,7 +221,8 @@ bool thinTriangleT(const FrameModelT<S>& m, const S (&len2)[3]) {
     if (len2[2] > longest) longest = len2[2];
     const S c = len2[0] + len2[1] - len2[2];
     const S area16 = S(4) * len2[0] * len2[1] - c * c;
-    return !(area16 > m.minShape2x4 * (longest * longest));  // (2 area / longest^2)^2 > kMinTriangleShape^2
+    return !(area16 >
+             m.minShape2x4 * (longest * longest));  // (2 area / longest^2)^2 > kMinTriangleShape^2
 }
 
 /// Largest change of a pairwise fingertip distance (metres), from the

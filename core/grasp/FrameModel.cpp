@@ -1,9 +1,9 @@
-#include "grasp/GraspTracker.h"
-#include "grasp/GraspModel.h"
-
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+
+#include "grasp/GraspModel.h"
+#include "grasp/GraspTracker.h"
 
 namespace trigrasp::grasp {
 namespace {
@@ -44,7 +44,8 @@ M3<double> triad(const Vec3& v, const Vec3& u) {
 
 }  // namespace
 
-FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& normals, const InitialGrasp& initial) {
+FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& normals,
+                                   const InitialGrasp& initial) {
     FrameModelT<double> m;
     for (int j = 0; j < 3; ++j) {
         m.tips0[j] = spec.contacts[j].position;
@@ -84,7 +85,8 @@ FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& normals,
     // in-plane formulas make a half turn. A quarter of that bound, for margin.
     m.inPlaneMinMotion2 = kInPlaneMinSin2 * m.plane0.squaredNorm() / (u2 + v2);
     m.hasLimits = spec.maxForceNewton.has_value();
-    for (int j = 0; j < 3; ++j) m.maxForce2[j] = m.hasLimits ? (*spec.maxForceNewton)[j] * (*spec.maxForceNewton)[j] : 0;
+    for (int j = 0; j < 3; ++j)
+        m.maxForce2[j] = m.hasLimits ? (*spec.maxForceNewton)[j] * (*spec.maxForceNewton)[j] : 0;
     m.minShape2x4 = 4 * kMinTriangleShape * kMinTriangleShape;
     m.slipTol = kSlipFraction * std::max({m.edge0[0], m.edge0[1], m.edge0[2]});
     return m;

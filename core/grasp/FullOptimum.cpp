@@ -1,8 +1,8 @@
 #include "grasp/FullOptimum.h"
 
-#include "grasp/GraspModel.h"
-
 #include <nlopt.hpp>
+
+#include "grasp/GraspModel.h"
 
 namespace trigrasp::grasp {
 namespace {
@@ -19,7 +19,8 @@ double objective(unsigned, const double* x, double* g, void* p) {
     ++d.evaluations;
     const Vec3 l(x[0], x[1], x[2]);
     const Eigen::Matrix3d gram = d.basis.transpose() * d.basis;
-    if (g) for (int i = 0; i < 3; ++i) g[i] = 2 * (gram * l)[i] / d.scale2;
+    if (g)
+        for (int i = 0; i < 3; ++i) g[i] = 2 * (gram * l)[i] / d.scale2;
     return l.dot(gram * l) / d.scale2;
 }
 
@@ -53,8 +54,8 @@ bool inCones(const Data& d, const Vec3& l) {
 
 }  // namespace
 
-FullOptimumResult fullOptimum(const Triple& tips, const Triple& fm, const Triple& normals, double mu,
-                              const Vec3& lambdaStart) {
+FullOptimumResult fullOptimum(const Triple& tips, const Triple& fm, const Triple& normals,
+                              double mu, const Vec3& lambdaStart) {
     Data d{nullBasis(tips), fm, normals, 1 + mu * mu, 1, 0};
     double scale = 0;
     const Triple start = internalForces(d.basis, lambdaStart);

@@ -10,7 +10,8 @@ namespace {
 
 void requireFinite(const Vec3& v, const std::string& field) {
     if (!v.allFinite())
-        throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected finite numbers, got %2"), {field, formatVector(v)}));
+        throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected finite numbers, got %2"),
+                              {field, formatVector(v)}));
 }
 
 Vec3 unitNormal(const Vec3& n, const std::string& field) {
@@ -18,7 +19,8 @@ Vec3 unitNormal(const Vec3& n, const std::string& field) {
     const double len = n.stableNorm();
     const Vec3 unit = n / len;
     if (!(len > 0.0) || !unit.allFinite())
-        throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected a non-zero vector, got %2"), {field, formatVector(n)}));
+        throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected a non-zero vector, got %2"),
+                              {field, formatVector(n)}));
     return unit;
 }
 
@@ -39,7 +41,11 @@ std::string formatNumber(double v) {
 std::string formatVector(const Vec3& v) {
     // Appended in place: GCC 12 at -O3 warns (-Wrestrict) on "[" + std::string&&.
     std::string out = "[";
-    out.append(formatNumber(v.x())).append(", ").append(formatNumber(v.y())).append(", ").append(formatNumber(v.z()));
+    out.append(formatNumber(v.x()))
+        .append(", ")
+        .append(formatNumber(v.y()))
+        .append(", ")
+        .append(formatNumber(v.z()));
     return out.append("]");
 }
 
@@ -56,29 +62,37 @@ double triangleShape(const Triple& p) {
 void checkNonCollinear(const Triple& p, const char* field) {
     const double shape = triangleShape(p);
     if (!std::isfinite(shape))
-        throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected points whose distances a double can hold, got "
-                                                         "points too far apart (their squared distances overflow)"),
+        throw InputError(Text(TG_TEXT("trigrasp::grasp",
+                                      "%1: expected points whose distances a double can hold, got "
+                                      "points too far apart (their squared distances overflow)"),
                               {std::string(field)}));
     if (!(shape > kMinTriangleShape))
         //: %2 and %3 are numbers; 2*area/longest_edge^2 is a formula, keep it as it is.
-        throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected three non-collinear, distinct points, got collinear "
-                                                         "or coincident ones (2*area/longest_edge^2 = %2, needs > %3)"),
-                              {std::string(field), formatSignificant(shape), formatSignificant(kMinTriangleShape)}));
+        throw InputError(Text(
+            TG_TEXT("trigrasp::grasp",
+                    "%1: expected three non-collinear, distinct points, got collinear "
+                    "or coincident ones (2*area/longest_edge^2 = %2, needs > %3)"),
+            {std::string(field), formatSignificant(shape), formatSignificant(kMinTriangleShape)}));
 }
 
 void checkGraspSize(const Triple& p, const char* field) {
-    const double longest = std::max({(p[1] - p[0]).stableNorm(), (p[2] - p[0]).stableNorm(), (p[2] - p[1]).stableNorm()});
+    const double longest = std::max(
+        {(p[1] - p[0]).stableNorm(), (p[2] - p[0]).stableNorm(), (p[2] - p[1]).stableNorm()});
     if (!(longest >= kMinGraspSize && longest <= kMaxGraspSize))
-        throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected points between %2 and %3 m apart, got a longest "
-                                                         "distance of %4 m"),
-                              {std::string(field), formatSignificant(kMinGraspSize), formatSignificant(kMaxGraspSize), formatSignificant(longest)}));
+        throw InputError(
+            Text(TG_TEXT("trigrasp::grasp",
+                         "%1: expected points between %2 and %3 m apart, got a longest "
+                         "distance of %4 m"),
+                 {std::string(field), formatSignificant(kMinGraspSize),
+                  formatSignificant(kMaxGraspSize), formatSignificant(longest)}));
 }
 
 Triple validatedNormals(const GraspSpec& spec) {
     const double mu0 = spec.friction.mu0, sf = spec.friction.safetyFactor;
     if (!std::isfinite(mu0) || !(mu0 > 0.0))
-        throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected a finite number > 0, got %2"),
-                              {std::string("friction.mu0"), formatNumber(mu0)}));
+        throw InputError(
+            Text(TG_TEXT("trigrasp::grasp", "%1: expected a finite number > 0, got %2"),
+                 {std::string("friction.mu0"), formatNumber(mu0)}));
     if (!std::isfinite(sf) || !(sf > 0.0 && sf < 1.0))
         throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected a number in (0, 1), got %2"),
                               {std::string("friction.safety_factor"), formatNumber(sf)}));
@@ -86,8 +100,9 @@ Triple validatedNormals(const GraspSpec& spec) {
         for (int j = 0; j < 3; ++j) {
             const double f = (*spec.maxForceNewton)[j];
             if (!std::isfinite(f) || !(f > 0.0))
-                throw InputError(Text(TG_TEXT("trigrasp::grasp", "%1: expected a finite force > 0 N, got %2"),
-                                      {"max_force[" + std::to_string(j) + "]", formatNumber(f)}));
+                throw InputError(
+                    Text(TG_TEXT("trigrasp::grasp", "%1: expected a finite force > 0 N, got %2"),
+                         {"max_force[" + std::to_string(j) + "]", formatNumber(f)}));
         }
     Triple normals;
     for (int j = 0; j < 3; ++j) {

@@ -2,9 +2,9 @@
 // matrix W and the internal-force basis N1..N3.
 #pragma once
 
-#include "grasp/GraspTypes.h"
-
 #include <Eigen/Core>
+
+#include "grasp/GraspTypes.h"
 
 namespace trigrasp::grasp {
 

@@ -4,13 +4,13 @@
 #include "grasp/InitialGraspSolver.h"
 // The stage templates, compiled here so that update() inlines them and
 // schedules across stage boundaries.
+#include <cmath>
+
 #include "grasp/DiagnosticsT.h"
 #include "grasp/DisplacementT.h"
 #include "grasp/ForceStagesT.h"
 #include "grasp/ManipulationForceT.h"
 #include "grasp/ScrewT.h"
-
-#include <cmath>
 
 namespace trigrasp::grasp {
 
@@ -82,13 +82,14 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     // (the end of the forces' dependency chain) are still in flight. The
     // rotation axis comes before the margins, as the angle is the fourth lane
     // of their atan2.
-    manipulationForceT<double>(tipsNow, d.body, d.len2, wrench.head<3>(), wrench.tail<3>(), out.manipulationForce);
+    manipulationForceT<double>(tipsNow, d.body, d.len2, wrench.head<3>(), wrench.tail<3>(),
+                               out.manipulationForce);
     graspForceT(frame_, d.body, d.rotation, out.graspForce, out.normals);
     internalForceT(frame_, out.manipulationForce, out.graspForce, out.normals, out);
     resolveCriticalTie(out.kLowerBounds, out.criticalFinger);
     rotationAxisT(d);
-    diagnosticsT(frame_, out.manipulationForce, out.graspForce, out.k, out.normals, d, out.marginsNewton.data(),
-                 out.marginsDegree.data());
+    diagnosticsT(frame_, out.manipulationForce, out.graspForce, out.k, out.normals, d,
+                 out.marginsNewton.data(), out.marginsDegree.data());
     ScrewT<double> screw;
     screwParametersT(frame_, tipsNow, d, screw);
     copyDisplacement(d, screw, out.displacement);
@@ -108,7 +109,8 @@ void GraspTracker::update(const Triple& tipsNow, const Wrench& wrench, ForceSolu
     // |fm|^2 and c0 |fg|^2 (c1 = fg.fm - ... stays below the larger of the
     // two), the margins k fg: with those and k finite, so is every number of
     // the step. (A non-finite fm gives a NaN c2.)
-    if (!(allFinite(out.c0) & allFinite(out.c2) & allFinite(out.marginsNewton) & std::isfinite(out.k))) {
+    if (!(allFinite(out.c0) & allFinite(out.c2) & allFinite(out.marginsNewton) &
+          std::isfinite(out.k))) {
         out = ForceSolution{};
         out.failure = StepFailure::OutOfRange;
         out.feasible = false;

@@ -36,6 +36,7 @@ private:
 
 /// The per-frame constants of a validated spec and initial grasp (for the
 /// operation counter, the benchmarks and the paper-variant comparisons).
-FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& unitNormals, const InitialGrasp& initial);
+FrameModelT<double> makeFrameModel(const GraspSpec& spec, const Triple& unitNormals,
+                                   const InitialGrasp& initial);
 
 }  // namespace trigrasp::grasp

@@ -4,13 +4,13 @@
 // preallocated ForceSolution without allocating.
 #pragma once
 
-#include "grasp/Text.h"
-
 #include <Eigen/Core>
 #include <array>
 #include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "grasp/Text.h"
 
 namespace trigrasp::grasp {
 
@@ -28,7 +28,8 @@ inline Triple zeroTriple() { return {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}; 
 /// reader's messages, which only the command line shows).
 class InputError : public std::invalid_argument, public TextCarrier {
 public:
-    explicit InputError(Text text) : std::invalid_argument(text.english()), TextCarrier(std::move(text)) {}
+    explicit InputError(Text text)
+        : std::invalid_argument(text.english()), TextCarrier(std::move(text)) {}
 };
 
 /// A number as an error message shows it: the shortest text that reads back
@@ -46,8 +47,8 @@ struct Friction {
 };
 
 struct Contact {
-    Vec3 position = Vec3::Zero();      ///< task frame, metres
-    Vec3 normalInward = Vec3::UnitZ(); ///< into the object; normalised by the model
+    Vec3 position = Vec3::Zero();       ///< task frame, metres
+    Vec3 normalInward = Vec3::UnitZ();  ///< into the object; normalised by the model
 };
 
 /// What the user describes: three contacts at the initial grasp and the
@@ -62,51 +63,52 @@ struct GraspSpec {
 /// Result of the once-per-grasp optimisation (docs/algorithm.md section 2).
 struct InitialGrasp {
     bool feasible = false;
-    Text reason;                  ///< why not, when !feasible (english() for logs and the CLI)
-    int worstContact = 0;         ///< 1..3 when infeasible, 0 otherwise
-    Vec3 lambda = Vec3::Zero();   ///< Fg = N lambda, |Fg| = 1
-    Triple graspForce = zeroTriple();          ///< fg_j at the initial grasp
-    double objective = 0.0;       ///< eq 8 at lambda
-    double maxMargin = 0.0;       ///< optimum of the convex max-margin problem
+    Text reason;                       ///< why not, when !feasible (english() for logs and the CLI)
+    int worstContact = 0;              ///< 1..3 when infeasible, 0 otherwise
+    Vec3 lambda = Vec3::Zero();        ///< Fg = N lambda, |Fg| = 1
+    Triple graspForce = zeroTriple();  ///< fg_j at the initial grasp
+    double objective = 0.0;            ///< eq 8 at lambda
+    double maxMargin = 0.0;            ///< optimum of the convex max-margin problem
 };
 
 enum class DisplacementCase {
-    Translation,     ///< pure translation or no motion (eq 29)
-    General,         ///< eq 26
-    AxisInPlane,     ///< eqs 30-33
-    AxisAlongEdge,   ///< eqs 34-35
-    Triad,           ///< robust fallback: orthonormal triads (half turns, ill-conditioned screws)
+    Translation,    ///< pure translation or no motion (eq 29)
+    General,        ///< eq 26
+    AxisInPlane,    ///< eqs 30-33
+    AxisAlongEdge,  ///< eqs 34-35
+    Triad,          ///< robust fallback: orthonormal triads (half turns, ill-conditioned screws)
 };
 
 struct Displacement {
     DisplacementCase kind = DisplacementCase::Translation;
     Mat3 rotation = Mat3::Identity();  ///< objectNow = R * objectInitial + t
     Vec3 translation = Vec3::Zero();
-    bool hasAxis = false;              ///< false when stationary
-    Vec3 axis = Vec3::Zero();          ///< unit rotation axis, or unit translation direction for Translation
-    double angleRad = 0.0;             ///< in [0, pi]
-    double translationAlongAxis = 0.0; ///< screw pitch d (eq 28), metres
+    bool hasAxis = false;  ///< false when stationary
+    Vec3 axis =
+        Vec3::Zero();       ///< unit rotation axis, or unit translation direction for Translation
+    double angleRad = 0.0;  ///< in [0, pi]
+    double translationAlongAxis = 0.0;  ///< screw pitch d (eq 28), metres
     bool hasAxisPoint = false;
-    Vec3 axisPoint = Vec3::Zero();     ///< foot of the axis (eq 27)
+    Vec3 axisPoint = Vec3::Zero();  ///< foot of the axis (eq 27)
 };
 
 /// Why a step is not feasible. Text is made outside the per-frame path.
 enum class StepFailure {
     None,
-    Slip,           ///< fingertips not rigid beyond tolerance
-    NoFiniteK,      ///< a finger has no k that puts its force in the safety cone
-    OverForceLimit, ///< the force limits leave no k
-    Degenerate,     ///< fingertips collinear or coincident: no manipulation force
-    OutOfRange,     ///< a square or product of the step's forces or lengths left the double range
+    Slip,            ///< fingertips not rigid beyond tolerance
+    NoFiniteK,       ///< a finger has no k that puts its force in the safety cone
+    OverForceLimit,  ///< the force limits leave no k
+    Degenerate,      ///< fingertips collinear or coincident: no manipulation force
+    OutOfRange,      ///< a square or product of the step's forces or lengths left the double range
 };
 
 struct ForceSolution {
     Displacement displacement;
     double rigidityResidual = 0.0;  ///< largest change of a pairwise tip distance, metres
     bool slip = false;
-    Triple graspForce = zeroTriple();          ///< N(tips) lambda
-    Triple normals = zeroTriple();             ///< R n_initial
-    Triple manipulationForce = zeroTriple();   ///< exact interaction-free Fm (eq 13)
+    Triple graspForce = zeroTriple();         ///< N(tips) lambda
+    Triple normals = zeroTriple();            ///< R n_initial
+    Triple manipulationForce = zeroTriple();  ///< exact interaction-free Fm (eq 13)
     std::array<double, 3> c0{}, c1{}, c2{};
     std::array<double, 3> kLowerBounds{};  ///< raw a_j (0 where there is none)
     /// false where fg is not strictly inside the safety cone: no k puts that
@@ -124,7 +126,7 @@ struct ForceSolution {
     std::array<double, 3> marginsDegree{};
     bool feasible = false;
     StepFailure failure = StepFailure::None;
-    int failingFinger = 0;        ///< 1..3 for the failure, 0 when none
+    int failingFinger = 0;            ///< 1..3 for the failure, 0 when none
     double failingForceNewton = 0.0;  ///< for OverForceLimit: the force the finger would need
 };
 

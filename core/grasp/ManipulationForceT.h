@@ -27,8 +27,8 @@
 namespace trigrasp::grasp {
 
 template <class S>
-void manipulationForceT(const Tri<S>& tips, const Tri<S>& body, const S (&len2)[3], const V3<S>& force,
-                        const V3<S>& moment, Tri<S>& fm) {
+void manipulationForceT(const Tri<S>& tips, const Tri<S>& body, const S (&len2)[3],
+                        const V3<S>& force, const V3<S>& moment, Tri<S>& fm) {
     const V3<S>& u = body[0];
     const V3<S>& v = body[1];
     const V3<S>& w = body[2];
@@ -36,7 +36,7 @@ void manipulationForceT(const Tri<S>& tips, const Tri<S>& body, const S (&len2)[
     const V3<S> f3 = force * third;
     const V3<S> tipSum = tips[0] + tips[1] + tips[2];
     const V3<S> mc = moment - tipSum.cross(f3);  // c x F = (r1 + r2 + r3) x F/3
-    const V3<S> n = u.cross(v);  // 2 area times the unit normal
+    const V3<S> n = u.cross(v);                  // 2 area times the unit normal
     const S n2 = n.squaredNorm();
     const S trace = len2[0] + len2[1] + len2[2];
     // Two reciprocals, not one of |c|^2 tr S: that is a sixth power of the

@@ -1,16 +1,16 @@
 #include "grasp/OpCount.h"
 
-#include "grasp/GraspTracker.h"
-#include "grasp/PaperReducedT.h"
-#include "grasp/DiagnosticsT.h"
-#include "grasp/DisplacementT.h"
-#include "grasp/ForceStagesT.h"
-#include "grasp/ManipulationForceT.h"
-#include "grasp/ScrewT.h"
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <stdexcept>
+
+#include "grasp/DiagnosticsT.h"
+#include "grasp/DisplacementT.h"
+#include "grasp/ForceStagesT.h"
+#include "grasp/GraspTracker.h"
+#include "grasp/ManipulationForceT.h"
+#include "grasp/PaperReducedT.h"
+#include "grasp/ScrewT.h"
 
 namespace trigrasp::grasp {
 namespace {
@@ -48,17 +48,22 @@ OpCounts rotationCount(const FrameModelT<C>& m, const Tri<C>& tips, Displacement
     DisplacementT<C> d;
     const OpCounts c = count([&] { displacementT(m, tips, d); });
     if (d.kind != expected)
-        throw std::logic_error("opcount: the input for displacement case " + std::to_string(int(expected)) +
-                               " took case " + std::to_string(int(d.kind)));
+        throw std::logic_error("opcount: the input for displacement case " +
+                               std::to_string(int(expected)) + " took case " +
+                               std::to_string(int(d.kind)));
     return c;
 }
 
 const std::vector<std::pair<std::string, OpCounts>>& paperTable() {
     static const std::vector<std::pair<std::string, OpCounts>> t = {
-        {"manipulation_force", {67, 69, 0, 0, 1}},       {"rotation_general", {35, 41, 1, 3, 1}},
-        {"rotation_translation", {5, 23, 0, 0, 7}},      {"rotation_axis_in_plane", {47, 55, 1, 3, 8}},
-        {"rotation_axis_along_edge", {53, 63, 1, 3, 8}}, {"grasping_force", {27, 18, 0, 0, 0}},
-        {"internal_force", {85, 65, 3, 0, 10}},          {"total", {232, 215, 4, 3, 19}}};
+        {"manipulation_force", {67, 69, 0, 0, 1}},
+        {"rotation_general", {35, 41, 1, 3, 1}},
+        {"rotation_translation", {5, 23, 0, 0, 7}},
+        {"rotation_axis_in_plane", {47, 55, 1, 3, 8}},
+        {"rotation_axis_along_edge", {53, 63, 1, 3, 8}},
+        {"grasping_force", {27, 18, 0, 0, 0}},
+        {"internal_force", {85, 65, 3, 0, 10}},
+        {"total", {232, 215, 4, 3, 19}}};
     return t;
 }
 
@@ -66,11 +71,14 @@ const std::vector<std::pair<std::string, OpCounts>>& paperTable() {
 
 std::vector<StageCount> measureOperationCounts() {
     const GraspTracker tracker(countingSpec());
-    const FrameModelT<C> m = castFrameModel<C>(makeFrameModel(tracker.spec(), [&] {
-        Triple n;
-        for (int j = 0; j < 3; ++j) n[j] = tracker.spec().contacts[j].normalInward;
-        return n;
-    }(), tracker.initial()));
+    const FrameModelT<C> m = castFrameModel<C>(makeFrameModel(
+        tracker.spec(),
+        [&] {
+            Triple n;
+            for (int j = 0; j < 3; ++j) n[j] = tracker.spec().contacts[j].normalInward;
+            return n;
+        }(),
+        tracker.initial()));
     const Triple& t0 = tracker.tipsInitial();
     const Vec3 plane = (t0[0] - t0[1]).cross(t0[2] - t0[1]).normalized();
     const Vec3 edge = (t0[0] - t0[1]).normalized(), inPlane = (t0[2] - t0[1]).normalized();
@@ -86,15 +94,24 @@ std::vector<StageCount> measureOperationCounts() {
     displacementT(m, general, d);
     // The force stages reuse the body vectors u, v, w the displacement formed
     // and their squared lengths (counted in every rotation row).
-    rows.push_back({"manipulation_force", count([&] { manipulationForceT(general, d.body, d.len2, f, mo, fm); }), {}});
+    rows.push_back({"manipulation_force",
+                    count([&] { manipulationForceT(general, d.body, d.len2, f, mo, fm); }),
+                    {}});
     rows.push_back({"rotation_general", rotationCount(m, general, DisplacementCase::General), {}});
     rows.push_back({"rotation_translation",
-                    rotationCount(m, moved(tracker, plane, 0, Vec3(0.01, 0.02, 0.03)), DisplacementCase::Translation), {}});
+                    rotationCount(m, moved(tracker, plane, 0, Vec3(0.01, 0.02, 0.03)),
+                                  DisplacementCase::Translation),
+                    {}});
     rows.push_back({"rotation_axis_in_plane",
-                    rotationCount(m, moved(tracker, inPlane + 0.3 * edge, 0.6, Vec3::Zero()), DisplacementCase::AxisInPlane), {}});
+                    rotationCount(m, moved(tracker, inPlane + 0.3 * edge, 0.6, Vec3::Zero()),
+                                  DisplacementCase::AxisInPlane),
+                    {}});
     rows.push_back({"rotation_axis_along_edge",
-                    rotationCount(m, moved(tracker, edge, 0.6, Vec3(0, 0.01, 0)), DisplacementCase::AxisAlongEdge), {}});
-    rows.push_back({"grasping_force", count([&] { graspForceT(m, d.body, d.rotation, fg, n); }), {}});
+                    rotationCount(m, moved(tracker, edge, 0.6, Vec3(0, 0.01, 0)),
+                                  DisplacementCase::AxisAlongEdge),
+                    {}});
+    rows.push_back(
+        {"grasping_force", count([&] { graspForceT(m, d.body, d.rotation, fg, n); }), {}});
     InternalT<C> in;
     rows.push_back({"internal_force", count([&] { internalForceT(m, fm, fg, n, in); }), {}});
     // Each figure of the costliest rotation case, taken separately over the
@@ -106,9 +123,11 @@ std::vector<StageCount> measureOperationCounts() {
                          std::max(worstRotation.sqrt, r.sqrt), std::max(worstRotation.trig, r.trig),
                          std::max(worstRotation.cmp, r.cmp)};
     }
-    rows.push_back({"total", rows[0].project + worstRotation + rows[5].project + rows[6].project, {}});
+    rows.push_back(
+        {"total", rows[0].project + worstRotation + rows[5].project + rows[6].project, {}});
     rows.push_back({"rotation_triad", rotationCount(m, nearPlane, DisplacementCase::Triad), {}});
-    rows.push_back({"diagnostics", count([&] {
+    rows.push_back({"diagnostics",
+                    count([&] {
                         resolveCriticalTie(in.kLowerBounds, in.criticalFinger);
                         rotationAxisT(d);
                         C mn[3], md[3];
@@ -117,10 +136,12 @@ std::vector<StageCount> measureOperationCounts() {
                         screwParametersT(m, general, d, sc);
                         (void)rigidityResidualT(m, d.len2);
                         (void)thinTriangleT(m, d.len2);
-                    }), {}});
+                    }),
+                    {}});
     Tri<C> fmPaper;
     rows.push_back({"paper_reduced_manipulation_force",
-                    count([&] { paperReducedManipulationT(general, f, mo, fmPaper); }), {}});
+                    count([&] { paperReducedManipulationT(general, f, mo, fmPaper); }),
+                    {}});
     for (auto& r : rows)
         for (const auto& [name, c] : paperTable())
             if (r.stage == name) r.paper = c;

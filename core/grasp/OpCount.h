@@ -2,18 +2,18 @@
 // counting scalar (docs/algorithm.md, operation counts), beside the paper's Table 1.
 #pragma once
 
-#include "grasp/CountingScalar.h"
-
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "grasp/CountingScalar.h"
+
 namespace trigrasp::grasp {
 
 struct StageCount {
-    std::string stage;             ///< manipulation_force, rotation_general, ..., total
-    OpCounts project;              ///< measured on this project's code
-    std::optional<OpCounts> paper; ///< Table 1, where the paper has the row
+    std::string stage;              ///< manipulation_force, rotation_general, ..., total
+    OpCounts project;               ///< measured on this project's code
+    std::optional<OpCounts> paper;  ///< Table 1, where the paper has the row
 };
 
 /// Rows in order: manipulation_force, rotation_general, rotation_translation,

@@ -1,11 +1,11 @@
-#include "grasp/PaperReducedT.h"
-
 #include <cmath>
+
+#include "grasp/PaperReducedT.h"
 
 namespace trigrasp::grasp {
 
-template void paperReducedManipulationT<double>(const Tri<double>&, const V3<double>&, const V3<double>&,
-                                                Tri<double>&);
+template void paperReducedManipulationT<double>(const Tri<double>&, const V3<double>&,
+                                                const V3<double>&, Tri<double>&);
 
 PaperK paperLiteralK(const Triple& fm, const Triple& fg, const Triple& n, double mu) {
     const double m = 1 + mu * mu;
@@ -15,8 +15,9 @@ PaperK paperLiteralK(const Triple& fm, const Triple& fg, const Triple& n, double
         const double c0 = fg[j].squaredNorm() - m * fgn * fgn;
         const double c1 = fg[j].dot(fm[j]) - m * fgn * fmn;
         const double c2 = fm[j].squaredNorm() - m * fmn * fmn;
-        r.bounds[j] = c2 < 0 ? 0.0 : (c1 + std::sqrt(std::max(0.0, c1 * c1 - c0 * c2))) / (-c0);  // eq 41
-        r.k = std::max({r.k, r.bounds[j], -fmn / fgn});                                            // eq 40
+        r.bounds[j] =
+            c2 < 0 ? 0.0 : (c1 + std::sqrt(std::max(0.0, c1 * c1 - c0 * c2))) / (-c0);  // eq 41
+        r.k = std::max({r.k, r.bounds[j], -fmn / fgn});                                 // eq 40
     }
     return r;
 }
@@ -26,9 +27,10 @@ namespace {
 Mat3 appendixB(const Vec3& s, double phi) {  // Rodrigues with sin and cos
     const double c = std::cos(phi), sn = std::sin(phi), v = 1 - c;
     Mat3 r;
-    r << (s.x() * s.x() - 1) * v + 1, s.x() * s.y() * v - s.z() * sn, s.x() * s.z() * v + s.y() * sn,
-        s.y() * s.x() * v + s.z() * sn, (s.y() * s.y() - 1) * v + 1, s.y() * s.z() * v - s.x() * sn,
-        s.z() * s.x() * v - s.y() * sn, s.z() * s.y() * v + s.x() * sn, (s.z() * s.z() - 1) * v + 1;
+    r << (s.x() * s.x() - 1) * v + 1, s.x() * s.y() * v - s.z() * sn,
+        s.x() * s.z() * v + s.y() * sn, s.y() * s.x() * v + s.z() * sn, (s.y() * s.y() - 1) * v + 1,
+        s.y() * s.z() * v - s.x() * sn, s.z() * s.x() * v - s.y() * sn,
+        s.z() * s.y() * v + s.x() * sn, (s.z() * s.z() - 1) * v + 1;
     return r;
 }
 
@@ -39,7 +41,8 @@ Displacement paperScrewDisplacement(const Triple& t0, const Triple& t, double ab
     const Vec3 u1 = t0[2] - t0[1], v1 = t0[0] - t0[1], u2 = t[2] - t[1], v2 = t[0] - t[1];
     const Vec3 du = u2 - u1, dv = v2 - v1, sv = v2 + v1, su = u2 + u1;
     d.translation = t[0] - t0[0];
-    if (du.cwiseAbs().maxCoeff() <= absEps && dv.cwiseAbs().maxCoeff() <= absEps) return d;  // eq 29
+    if (du.cwiseAbs().maxCoeff() <= absEps && dv.cwiseAbs().maxCoeff() <= absEps)
+        return d;  // eq 29
     Vec3 b;
     const double den = du.dot(sv);
     const Vec3 n = v1.cross(u1);

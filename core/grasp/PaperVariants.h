@@ -11,7 +11,8 @@ namespace trigrasp::grasp {
 /// Paper reduced scheme (eqs 21-24, Appendix A eq A1, A2 when R is singular):
 /// in equilibrium with Fe but generally carrying internal force.
 template <class S>
-void paperReducedManipulationT(const Tri<S>& tips, const V3<S>& force, const V3<S>& moment, Tri<S>& fm);
+void paperReducedManipulationT(const Tri<S>& tips, const V3<S>& force, const V3<S>& moment,
+                               Tri<S>& fm);
 
 struct PaperK {
     double k = 0;
@@ -24,9 +25,10 @@ PaperK paperLiteralK(const Triple& fm, const Triple& fg, const Triple& normals, 
 
 /// Paper screw formulas (eqs 26-35, Appendix B) dispatched by testing
 /// denominators against an absolute epsilon, without the robust fallback.
-Displacement paperScrewDisplacement(const Triple& tipsInitial, const Triple& tipsNow, double absEps = 1e-10);
+Displacement paperScrewDisplacement(const Triple& tipsInitial, const Triple& tipsNow,
+                                    double absEps = 1e-10);
 
-extern template void paperReducedManipulationT<double>(const Tri<double>&, const V3<double>&, const V3<double>&,
-                                                       Tri<double>&);
+extern template void paperReducedManipulationT<double>(const Tri<double>&, const V3<double>&,
+                                                       const V3<double>&, Tri<double>&);
 
 }  // namespace trigrasp::grasp

@@ -17,7 +17,8 @@ struct ScrewT {
 
 /// Needs rotationAxisT(d) first.
 template <class S>
-void screwParametersT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d, ScrewT<S>& sc) {
+void screwParametersT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT<S>& d,
+                      ScrewT<S>& sc) {
     const V3<S>& p1 = m.tips0[0];
     const V3<S>& p2 = tips[0];
     const V3<S> dp = p2 - p1;
@@ -31,7 +32,10 @@ void screwParametersT(const FrameModelT<S>& m, const Tri<S>& tips, DisplacementT
     }
     sc.translation = p2 - d.rotation * p1;
     sc.hasAxisPoint = d.hasAxis;
-    if (!d.hasAxis) { sc.pitch = S(0); return; }
+    if (!d.hasAxis) {
+        sc.pitch = S(0);
+        return;
+    }
     const V3<S>& s = d.axis;
     sc.pitch = s.dot(dp);
     const V3<S> sp = p2 + p1;

@@ -21,7 +21,8 @@ std::string fixedC(double value, int decimals) {
     char buf[64];
     const int n = std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
     if (n < 0) return {};
-    if (static_cast<std::size_t>(n) < sizeof buf) return std::string(buf, static_cast<std::size_t>(n));
+    if (static_cast<std::size_t>(n) < sizeof buf)
+        return std::string(buf, static_cast<std::size_t>(n));
     std::string big(static_cast<std::size_t>(n) + 1, '\0');  // a number past 1e60
     std::snprintf(big.data(), big.size(), "%.*f", decimals, value);
     big.resize(static_cast<std::size_t>(n));
@@ -35,7 +36,8 @@ std::string Text::english() const {
 }
 
 std::string Text::render(const Translator& translate, const NumberFormat& formatNumber) const {
-    if (decimals_ >= 0) return formatNumber ? formatNumber(number_, decimals_) : fixedC(number_, decimals_);
+    if (decimals_ >= 0)
+        return formatNumber ? formatNumber(number_, decimals_) : fixedC(number_, decimals_);
     if (verbatim()) return verbatim_;
     const std::string pattern = translate(source_.context, source_.text);
     // One pass, so that an argument's own "%2" is never taken for a placeholder.

@@ -40,7 +40,8 @@ public:
     /// A template and its arguments, %1 the first.
     Text(TextSource source, std::vector<Text> args = {});
     /// Verbatim: shown as it is in every language.
-    Text(std::string verbatim);  // NOLINT(google-explicit-constructor): arguments read as {name, formatNumber(x)}
+    Text(std::string verbatim);  // NOLINT(google-explicit-constructor): arguments read as {name,
+                                 // formatNumber(x)}
 
     /// A number in fixed notation with DECIMALS decimals, in the reader's
     /// notation when rendered with a number format ("." in english()).
@@ -78,7 +79,8 @@ private:
 /// their own.
 class TextError : public std::runtime_error, public TextCarrier {
 public:
-    explicit TextError(Text text) : std::runtime_error(text.english()), TextCarrier(std::move(text)) {}
+    explicit TextError(Text text)
+        : std::runtime_error(text.english()), TextCarrier(std::move(text)) {}
 };
 
 }  // namespace trigrasp

@@ -71,7 +71,8 @@ void collectTriangles(const aiScene& scene, RawMesh& out, CollectCounts& counts)
             if (index < scene.mNumMeshes && scene.mMeshes[index] != nullptr)
                 appendMesh(*scene.mMeshes[index], world, out, welder, remap, counts);
         }
-        for (unsigned c = 0; c < node->mNumChildren; ++c) stack.emplace_back(node->mChildren[c], world);
+        for (unsigned c = 0; c < node->mNumChildren; ++c)
+            stack.emplace_back(node->mChildren[c], world);
     }
 }
 

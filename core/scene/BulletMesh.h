@@ -3,11 +3,11 @@
 // with the double-precision box tree the collision world's exact queries use.
 #pragma once
 
-#include "scene/Mesh.h"
-#include "scene/MeshTree.h"
-
 #include <memory>
 #include <vector>
+
+#include "scene/Mesh.h"
+#include "scene/MeshTree.h"
 
 class btBvhTriangleMeshShape;
 class btTriangleIndexVertexArray;

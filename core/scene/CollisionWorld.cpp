@@ -2,10 +2,10 @@
 
 #include <btBulletCollisionCommon.h>
 
-#include "scene/Distance.h"
-
 #include <cmath>
 #include <stdexcept>
+
+#include "scene/Distance.h"
 
 namespace trigrasp::scene {
 namespace {
@@ -13,7 +13,8 @@ namespace {
 enum Group : int { kObjectGroup = 1, kEnvGroup = 2, kFingerGroup = 4 };
 
 btVector3 toBt(const Eigen::Vector3d& v) {
-    return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z())};
+    return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()),
+            static_cast<btScalar>(v.z())};
 }
 
 Eigen::Vector3d fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -30,7 +31,8 @@ btTransform toBt(const Eigen::Isometry3d& p) {
 Eigen::Isometry3d capsulePose(const FingerPose& f, double radius, double segment) {
     Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
     const Eigen::Vector3d out = f.outward.normalized();
-    p.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), out).toRotationMatrix();
+    p.linear() =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), out).toRotationMatrix();
     p.translation() = f.tip + (radius + 0.5 * segment) * out;
     return p;
 }
@@ -43,10 +45,14 @@ BodyId bodyOf(const btCollisionObject* o) {
 
 std::string describe(BodyId body) {
     switch (body.kind) {
-        case BodyKind::Object: return "object";
-        case BodyKind::Table: return "table";
-        case BodyKind::Box: return "box " + std::to_string(body.index);
-        case BodyKind::Finger: return "finger " + std::to_string(body.index);
+        case BodyKind::Object:
+            return "object";
+        case BodyKind::Table:
+            return "table";
+        case BodyKind::Box:
+            return "box " + std::to_string(body.index);
+        case BodyKind::Finger:
+            return "finger " + std::to_string(body.index);
     }
     return "?";
 }
@@ -72,9 +78,10 @@ struct CollisionWorld::Impl {
     bool exact = true;
     bool bulletNeeded = true;  ///< exact method: only boxes go through Bullet
 
-    /// Core segment of finger I (the capsule without its rounded ends) for a tip and outward direction.
-    void core(int i, const Eigen::Vector3d& tip, const Eigen::Vector3d& outward, Eigen::Vector3d& p0,
-              Eigen::Vector3d& p1) const {
+    /// Core segment of finger I (the capsule without its rounded ends) for a tip and outward
+    /// direction.
+    void core(int i, const Eigen::Vector3d& tip, const Eigen::Vector3d& outward,
+              Eigen::Vector3d& p0, Eigen::Vector3d& p1) const {
         const FingerDesc& d = fingerDesc[i];
         const Eigen::Vector3d out = outward.normalized();
         p0 = tip + d.capsuleRadius * out;
@@ -111,7 +118,10 @@ struct CollisionWorld::Impl {
             if (depth > best) best = depth, bestPoint = onTriangle;
         }
         if (best > 0)
-            pairs.push_back({{BodyKind::Object, 0}, {BodyKind::Finger, i + 1}, best, worldFromObject * bestPoint});
+            pairs.push_back({{BodyKind::Object, 0},
+                             {BodyKind::Finger, i + 1},
+                             best,
+                             worldFromObject * bestPoint});
     }
 
     /// Fingers against the table and each other, in the world frame (capsules: exact, analytic).
@@ -124,21 +134,28 @@ struct CollisionWorld::Impl {
                 const Eigen::Vector3d& low = p0[i].z() <= p1[i].z() ? p0[i] : p1[i];
                 const double depth = env.tableHeight - (low.z() - fingerDesc[i].capsuleRadius);
                 if (depth > tol)
-                    pairs.push_back({{BodyKind::Table, 0}, {BodyKind::Finger, i + 1}, depth,
+                    pairs.push_back({{BodyKind::Table, 0},
+                                     {BodyKind::Finger, i + 1},
+                                     depth,
                                      Eigen::Vector3d(low.x(), low.y(), env.tableHeight)});
             }
         for (int i = 0; i < 3; ++i)
             for (int j = i + 1; j < 3; ++j) {
                 Eigen::Vector3d ci, cj;
-                const double d = std::sqrt(geom::closestSegmentSegment(p0[i], p1[i], p0[j], p1[j], ci, cj));
-                const double ri = fingerDesc[i].capsuleRadius, depth = ri + fingerDesc[j].capsuleRadius - d;
+                const double d =
+                    std::sqrt(geom::closestSegmentSegment(p0[i], p1[i], p0[j], p1[j], ci, cj));
+                const double ri = fingerDesc[i].capsuleRadius,
+                             depth = ri + fingerDesc[j].capsuleRadius - d;
                 if (depth > tol)
-                    pairs.push_back({{BodyKind::Finger, i + 1}, {BodyKind::Finger, j + 1}, depth,
+                    pairs.push_back({{BodyKind::Finger, i + 1},
+                                     {BodyKind::Finger, j + 1},
+                                     depth,
                                      d > 0 ? Eigen::Vector3d(ci + ri * (cj - ci) / d) : ci});
             }
     }
 
-    void add(btCollisionObject& o, btCollisionShape* shape, BodyKind kind, int index, int group, int mask) {
+    void add(btCollisionObject& o, btCollisionShape* shape, BodyKind kind, int index, int group,
+             int mask) {
         o.setCollisionShape(shape);
         o.setUserIndex(static_cast<int>(kind));
         o.setUserIndex2(index);
@@ -156,20 +173,28 @@ struct CollisionWorld::Impl {
     /// triangle, so the convex-concave test cannot see it. Depth as for a
     /// buried finger: the box's smallest half extent plus its centre's
     /// distance to the surface.
-    void buriedBoxes(const Eigen::Isometry3d& objectFromWorld, const Eigen::Isometry3d& worldFromObject) {
+    void buriedBoxes(const Eigen::Isometry3d& objectFromWorld,
+                     const Eigen::Isometry3d& worldFromObject) {
         if (!mesh->mesh().watertight) return;
         for (std::size_t i = 0; i < env.boxes.size(); ++i) {
             const int index = static_cast<int>(i + 1);
             bool found = false;
             for (const auto& p : pairs)
-                found = found || ((p.a.kind == BodyKind::Box && p.a.index == index && p.b.kind == BodyKind::Object) ||
-                                  (p.b.kind == BodyKind::Box && p.b.index == index && p.a.kind == BodyKind::Object));
-            const Eigen::Vector3d centre = objectFromWorld * env.boxes[i].worldFromBox.translation();
+                found = found || ((p.a.kind == BodyKind::Box && p.a.index == index &&
+                                   p.b.kind == BodyKind::Object) ||
+                                  (p.b.kind == BodyKind::Box && p.b.index == index &&
+                                   p.a.kind == BodyKind::Object));
+            const Eigen::Vector3d centre =
+                objectFromWorld * env.boxes[i].worldFromBox.translation();
             if (found || !mesh->tree().contains(centre)) continue;
             Eigen::Vector3d onSegment, onTriangle;
-            const double depth = env.boxes[i].halfExtents.minCoeff() +
-                                 mesh->tree().nearestToSegment(centre, centre, onSegment, onTriangle);
-            pairs.push_back({{BodyKind::Object, 0}, {BodyKind::Box, index}, depth, worldFromObject * onTriangle});
+            const double depth =
+                env.boxes[i].halfExtents.minCoeff() +
+                mesh->tree().nearestToSegment(centre, centre, onSegment, onTriangle);
+            pairs.push_back({{BodyKind::Object, 0},
+                             {BodyKind::Box, index},
+                             depth,
+                             worldFromObject * onTriangle});
         }
     }
 
@@ -180,14 +205,16 @@ struct CollisionWorld::Impl {
         if (!env.hasTable) return;
         const auto& verts = mesh->mesh().vertices;
         const Eigen::RowVector3d zRow = worldFromObject.linear().row(2);
-        const double cutoff = env.tableHeight - worldFromObject.translation().z() - settings.touchToleranceM;
+        const double cutoff =
+            env.tableHeight - worldFromObject.translation().z() - settings.touchToleranceM;
         double lowest = 0;
         std::uint32_t at = 0;
         const double slack = 1e-9 * (1.0 + std::abs(cutoff) + mesh->mesh().diagonal());
         if (!mesh->tree().lowestBelow(zRow, cutoff + slack, lowest, at)) return;
         const double depth = env.tableHeight - (lowest + worldFromObject.translation().z());
         if (depth > settings.touchToleranceM)
-            pairs.push_back({{BodyKind::Object, 0}, {BodyKind::Table, 0}, depth, worldFromObject * verts[at]});
+            pairs.push_back(
+                {{BodyKind::Object, 0}, {BodyKind::Table, 0}, depth, worldFromObject * verts[at]});
     }
 };
 
@@ -204,24 +231,30 @@ CollisionWorld::CollisionWorld(BulletMeshPtr object, const EnvironmentDesc& envi
     w.bulletNeeded = !w.exact || !environment.boxes.empty();
     // Exact: Bullet sees the object and the fingers against boxes only.
     const int fingerMask = w.exact ? kEnvGroup : kObjectGroup | kEnvGroup | kFingerGroup;
-    w.add(w.object, w.mesh->shape(), BodyKind::Object, 0, kObjectGroup, w.exact ? kEnvGroup : kEnvGroup | kFingerGroup);
-    if (environment.hasTable && !w.exact) w.add(w.table, &w.tableShape, BodyKind::Table, 0, kEnvGroup, kFingerGroup);
+    w.add(w.object, w.mesh->shape(), BodyKind::Object, 0, kObjectGroup,
+          w.exact ? kEnvGroup : kEnvGroup | kFingerGroup);
+    if (environment.hasTable && !w.exact)
+        w.add(w.table, &w.tableShape, BodyKind::Table, 0, kEnvGroup, kFingerGroup);
     for (std::size_t i = 0; i < environment.boxes.size(); ++i) {
         const Eigen::Vector3d h = environment.boxes[i].halfExtents;
-        if (!(h.minCoeff() > 0)) throw std::invalid_argument("environment.boxes: expected positive half extents");
+        if (!(h.minCoeff() > 0))
+            throw std::invalid_argument("environment.boxes: expected positive half extents");
         w.boxShapes.push_back(std::make_unique<btBoxShape>(toBt(h)));
         w.boxShapes.back()->setMargin(static_cast<btScalar>(std::min(1e-3, 0.1 * h.minCoeff())));
         w.boxes.push_back(std::make_unique<btCollisionObject>());
-        w.add(*w.boxes.back(), w.boxShapes.back().get(), BodyKind::Box, static_cast<int>(i + 1), kEnvGroup,
-              kObjectGroup | kFingerGroup);
+        w.add(*w.boxes.back(), w.boxShapes.back().get(), BodyKind::Box, static_cast<int>(i + 1),
+              kEnvGroup, kObjectGroup | kFingerGroup);
     }
     for (int i = 0; i < 3; ++i) {
         const double r = fingers[i].capsuleRadius, len = fingers[i].capsuleLength;
         if (!(r > 0) || !(len >= 2 * r))
-            throw std::invalid_argument("fingers[" + std::to_string(i) +
-                                        "]: expected capsule_radius > 0 and capsule_length >= 2 * capsule_radius");
-        w.capsuleShapes[i] = std::make_unique<btCapsuleShapeZ>(static_cast<btScalar>(r), static_cast<btScalar>(len - 2 * r));
-        w.add(w.capsules[i], w.capsuleShapes[i].get(), BodyKind::Finger, i + 1, kFingerGroup, fingerMask);
+            throw std::invalid_argument(
+                "fingers[" + std::to_string(i) +
+                "]: expected capsule_radius > 0 and capsule_length >= 2 * capsule_radius");
+        w.capsuleShapes[i] = std::make_unique<btCapsuleShapeZ>(static_cast<btScalar>(r),
+                                                               static_cast<btScalar>(len - 2 * r));
+        w.add(w.capsules[i], w.capsuleShapes[i].get(), BodyKind::Finger, i + 1, kFingerGroup,
+              fingerMask);
     }
     const std::size_t bodies = 2 + environment.boxes.size() + 3;
     w.pairs.reserve(bodies * bodies);
@@ -245,31 +278,38 @@ const std::vector<CollisionPair>& CollisionWorld::query(const Eigen::Isometry3d&
         w.boxes[i]->setWorldTransform(toBt(objectFromWorld * w.env.boxes[i].worldFromBox));
     for (int i = 0; i < 3; ++i) {
         const FingerDesc& d = w.fingerDesc[i];
-        const FingerPose local{objectFromWorld * fingers[i].tip, objectFromWorld.linear() * fingers[i].outward};
+        const FingerPose local{objectFromWorld * fingers[i].tip,
+                               objectFromWorld.linear() * fingers[i].outward};
         w.tipsObject[i] = local.tip;
-        w.capsules[i].setWorldTransform(toBt(capsulePose(local, d.capsuleRadius, d.capsuleLength - 2 * d.capsuleRadius)));
+        w.capsules[i].setWorldTransform(
+            toBt(capsulePose(local, d.capsuleRadius, d.capsuleLength - 2 * d.capsuleRadius)));
     }
     w.objectOnTable(worldFromObject);
     if (w.exact) {
         for (int i = 0; i < 3; ++i)
-            w.fingerObject(i, w.tipsObject[i], objectFromWorld.linear() * fingers[i].outward, worldFromObject);
+            w.fingerObject(i, w.tipsObject[i], objectFromWorld.linear() * fingers[i].outward,
+                           worldFromObject);
         w.fingersWorld(fingers);
     }
     if (!w.bulletNeeded) return w.pairs;
-    for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) w.dispatcher.getManifoldByIndexInternal(i)->clearManifold();
+    for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i)
+        w.dispatcher.getManifoldByIndexInternal(i)->clearManifold();
     w.world.performDiscreteCollisionDetection();
 
     for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) {
         const btPersistentManifold* m = w.dispatcher.getManifoldByIndexInternal(i);
         CollisionPair pair{bodyOf(m->getBody0()), bodyOf(m->getBody1()), 0.0, {}};
-        const bool fingerObject = (pair.a.kind == BodyKind::Object) != (pair.b.kind == BodyKind::Object) &&
-                                  (pair.a.kind == BodyKind::Finger || pair.b.kind == BodyKind::Finger);
+        const bool fingerObject =
+            (pair.a.kind == BodyKind::Object) != (pair.b.kind == BodyKind::Object) &&
+            (pair.a.kind == BodyKind::Finger || pair.b.kind == BodyKind::Finger);
         for (int k = 0; k < m->getNumContacts(); ++k) {
             const btManifoldPoint& pt = m->getContactPoint(k);
             CollisionPair candidate = pair;
             candidate.depth = -pt.getDistance();
-            if (candidate.depth <= w.settings.touchToleranceM || candidate.depth <= pair.depth) continue;
-            const btVector3& onObject = pair.a.kind == BodyKind::Object ? pt.m_positionWorldOnA : pt.m_positionWorldOnB;
+            if (candidate.depth <= w.settings.touchToleranceM || candidate.depth <= pair.depth)
+                continue;
+            const btVector3& onObject =
+                pair.a.kind == BodyKind::Object ? pt.m_positionWorldOnA : pt.m_positionWorldOnB;
             if (fingerObject && w.ownContact(candidate, fromBt(onObject))) continue;
             pair.depth = candidate.depth;
             pair.pointWorld = worldFromObject * fromBt(pt.m_positionWorldOnA);
@@ -280,7 +320,8 @@ const std::vector<CollisionPair>& CollisionWorld::query(const Eigen::Isometry3d&
     return w.pairs;
 }
 
-std::array<FingerPose, 3> fingerPoses(const Scene& scene, const Eigen::Isometry3d& worldFromObject) {
+std::array<FingerPose, 3> fingerPoses(const Scene& scene,
+                                      const Eigen::Isometry3d& worldFromObject) {
     std::array<FingerPose, 3> f;
     for (int i = 0; i < 3; ++i) {
         f[i].tip = worldFromObject * scene.contacts[i].position;

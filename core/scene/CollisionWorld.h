@@ -8,14 +8,14 @@
 // Bullet handles the boxes, and the same ray parity finds a box buried inside.
 #pragma once
 
-#include "scene/BulletMesh.h"
-#include "scene/Scene.h"
-
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "scene/BulletMesh.h"
+#include "scene/Scene.h"
 
 namespace trigrasp::scene {
 
@@ -31,8 +31,8 @@ std::string describe(BodyId body);  ///< "object", "table", "box 2", "finger 1"
 
 struct CollisionPair {
     BodyId a, b;
-    double depth = 0.0;                                       ///< penetration, m, > tolerance
-    Eigen::Vector3d pointWorld = Eigen::Vector3d::Zero();     ///< deepest point found, on body a
+    double depth = 0.0;                                    ///< penetration, m, > tolerance
+    Eigen::Vector3d pointWorld = Eigen::Vector3d::Zero();  ///< deepest point found, on body a
 };
 
 /// A fingertip in the world frame and the direction its finger comes from.
@@ -43,8 +43,10 @@ struct FingerPose {
 
 /// How the finger-object, finger-table and finger-finger pairs are computed.
 enum class CollisionMethod {
-    Exact,   ///< double precision over the mesh's box tree (MeshTree), analytic for the table and fingers
-    Bullet,  ///< Bullet's broadphase and narrowphase for every pair but object-table (the reference)
+    Exact,   ///< double precision over the mesh's box tree (MeshTree), analytic for the table and
+             ///< fingers
+    Bullet,  ///< Bullet's broadphase and narrowphase for every pair but object-table (the
+             ///< reference)
 };
 
 struct CollisionSettings {
@@ -56,8 +58,8 @@ struct CollisionSettings {
 class CollisionWorld {
 public:
     /// Object mesh (object frame, metres), environment and finger capsules from the scene.
-    CollisionWorld(BulletMeshPtr object, const EnvironmentDesc& environment, const std::array<FingerDesc, 3>& fingers,
-                   CollisionSettings settings = {});
+    CollisionWorld(BulletMeshPtr object, const EnvironmentDesc& environment,
+                   const std::array<FingerDesc, 3>& fingers, CollisionSettings settings = {});
     ~CollisionWorld();
     CollisionWorld(const CollisionWorld&) = delete;
     CollisionWorld& operator=(const CollisionWorld&) = delete;

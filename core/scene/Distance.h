@@ -30,13 +30,15 @@ inline Vec closestOnTriangle(const Vec& p, const Vec& a, const Vec& b, const Vec
     const double vb = d5 * d2 - d1 * d6;
     if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
     const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+        return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
     const double denom = 1.0 / (va + vb + vc);
     return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
 /// Closest points of segments P0P1 and Q0Q1 (either may be a point); returns the squared distance.
-inline double closestSegmentSegment(const Vec& p0, const Vec& p1, const Vec& q0, const Vec& q1, Vec& onP, Vec& onQ) {
+inline double closestSegmentSegment(const Vec& p0, const Vec& p1, const Vec& q0, const Vec& q1,
+                                    Vec& onP, Vec& onQ) {
     const Vec d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
     const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
     constexpr double tiny = 1e-300;
@@ -68,7 +70,8 @@ inline double closestSegmentSegment(const Vec& p0, const Vec& p1, const Vec& q0,
 }
 
 /// Where segment P0P1 crosses triangle ABC (closed), if it does.
-inline bool segmentCrossesTriangle(const Vec& p0, const Vec& p1, const Vec& a, const Vec& b, const Vec& c, Vec& at) {
+inline bool segmentCrossesTriangle(const Vec& p0, const Vec& p1, const Vec& a, const Vec& b,
+                                   const Vec& c, Vec& at) {
     const Vec d = p1 - p0, e1 = b - a, e2 = c - a;
     const Vec n = e1.cross(e2);
     const double s0 = n.dot(p0 - a), s1 = n.dot(p1 - a);
@@ -78,7 +81,8 @@ inline bool segmentCrossesTriangle(const Vec& p0, const Vec& p1, const Vec& a, c
     at = p0 + t * d;
     // Inside test with the edge normals in the triangle's plane.
     const Vec q = at - a;
-    const double d00 = e1.dot(e1), d01 = e1.dot(e2), d11 = e2.dot(e2), d20 = q.dot(e1), d21 = q.dot(e2);
+    const double d00 = e1.dot(e1), d01 = e1.dot(e2), d11 = e2.dot(e2), d20 = q.dot(e1),
+                 d21 = q.dot(e2);
     const double den = d00 * d11 - d01 * d01;
     if (!(den > 0)) return false;
     const double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
@@ -86,13 +90,14 @@ inline bool segmentCrossesTriangle(const Vec& p0, const Vec& p1, const Vec& a, c
 }
 
 struct SegmentTriangle {
-    double distance = 0;  ///< between the segment and the triangle, 0 when they cross
-    double coreDepth = 0; ///< when they cross: the smallest translation that separates them
+    double distance = 0;   ///< between the segment and the triangle, 0 when they cross
+    double coreDepth = 0;  ///< when they cross: the smallest translation that separates them
     Vec onSegment = Vec::Zero(), onTriangle = Vec::Zero();
 };
 
 /// Separating-axis overlap of segment and triangle along AXIS (unit).
-inline double overlapAlong(const Vec& axis, const Vec& p0, const Vec& p1, const Vec& a, const Vec& b, const Vec& c) {
+inline double overlapAlong(const Vec& axis, const Vec& p0, const Vec& p1, const Vec& a,
+                           const Vec& b, const Vec& c) {
     const double s0 = axis.dot(p0), s1 = axis.dot(p1);
     const double ta = axis.dot(a), tb = axis.dot(b), tc = axis.dot(c);
     const double smin = std::min(s0, s1), smax = std::max(s0, s1);
@@ -104,7 +109,8 @@ inline double overlapAlong(const Vec& axis, const Vec& p0, const Vec& p1, const 
 /// when they cross, the penetration depth of the segment in the triangle (the
 /// smallest overlap over the face normals of their Minkowski difference: the
 /// triangle's normal and the segment crossed with each edge).
-inline SegmentTriangle segmentTriangle(const Vec& p0, const Vec& p1, const Vec& a, const Vec& b, const Vec& c) {
+inline SegmentTriangle segmentTriangle(const Vec& p0, const Vec& p1, const Vec& a, const Vec& b,
+                                       const Vec& c) {
     SegmentTriangle r;
     Vec at;
     if (segmentCrossesTriangle(p0, p1, a, b, c, at)) {
@@ -118,7 +124,8 @@ inline SegmentTriangle segmentTriangle(const Vec& p0, const Vec& p1, const Vec& 
         for (const Vec& e : edges) {
             const Vec axis = d.cross(e);
             const double len = axis.norm();
-            if (len > 1e-12 * d.norm() * e.norm()) depth = std::min(depth, overlapAlong(axis / len, p0, p1, a, b, c));
+            if (len > 1e-12 * d.norm() * e.norm())
+                depth = std::min(depth, overlapAlong(axis / len, p0, p1, a, b, c));
         }
         r.coreDepth = std::max(0.0, std::isfinite(depth) ? depth : 0.0);
         return r;
@@ -165,8 +172,10 @@ inline double segmentBoxDistanceSquared(const Vec& a, const Vec& d, const Vec& l
         bool active[3] = {false, false, false};
         for (int i = 0; i < 3; ++i) {
             const double p = a[i] + mid * d[i];
-            if (p < lo[i]) off[i] = a[i] - lo[i], active[i] = true;
-            else if (p > hi[i]) off[i] = a[i] - hi[i], active[i] = true;
+            if (p < lo[i])
+                off[i] = a[i] - lo[i], active[i] = true;
+            else if (p > hi[i])
+                off[i] = a[i] - hi[i], active[i] = true;
             if (active[i]) sdd += d[i] * d[i], sdo += d[i] * off[i];
         }
         const double t = sdd > 0 ? std::clamp(-sdo / sdd, t0, t1) : t0;
@@ -179,7 +188,8 @@ inline double segmentBoxDistanceSquared(const Vec& a, const Vec& d, const Vec& l
     return best;
 }
 
-/// Ray O + t D (t > 0) against triangle ABC (Moller-Trumbore); the hit parameter or a negative number.
+/// Ray O + t D (t > 0) against triangle ABC (Moller-Trumbore); the hit parameter or a negative
+/// number.
 inline double rayTriangle(const Vec& o, const Vec& d, const Vec& a, const Vec& b, const Vec& c) {
     const Vec e1 = b - a, e2 = c - a, p = d.cross(e2);
     const double det = e1.dot(p);

@@ -3,19 +3,19 @@
 // wrench that follows from them (docs/algorithm.md).
 #pragma once
 
-#include "grasp/GraspTypes.h"
-#include "scene/Mesh.h"
-#include "scene/Scene.h"
-
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
+#include "grasp/GraspTypes.h"
+#include "scene/Mesh.h"
+#include "scene/Scene.h"
+
 namespace trigrasp::scene {
 
 struct MassProperties {
-    double volume = 0.0;                                      ///< m^3
-    Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();   ///< object frame, m
+    double volume = 0.0;                                     ///< m^3
+    Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();  ///< object frame, m
     /// Inertia tensor about the centre of mass for density 1 kg/m^3 (kg m^2);
     /// scale by the density for a real object.
     Eigen::Matrix3d inertiaUnitDensity = Eigen::Matrix3d::Zero();
@@ -27,7 +27,9 @@ struct MassProperties {
     /// Why the numbers may not describe a solid (open, non-manifold, no volume).
     std::vector<Text> warnings;
 
-    Eigen::Matrix3d inertia(double densityKgPerM3) const { return densityKgPerM3 * inertiaUnitDensity; }
+    Eigen::Matrix3d inertia(double densityKgPerM3) const {
+        return densityKgPerM3 * inertiaUnitDensity;
+    }
 };
 
 MassProperties computeMassProperties(const TriangleMesh& mesh);
@@ -46,7 +48,8 @@ Eigen::Vector3d objectCenterOfMass(const ObjectDesc& object, const MassPropertie
 
 /// Fe = [F; M] the fingers must apply: F = -m g + F_user, M = -x_c x (m g) + M_user,
 /// everything in one frame (x_c and the moment about that frame's origin).
-grasp::Wrench weightWrench(double massKg, const Eigen::Vector3d& centerOfMass, const Eigen::Vector3d& gravity,
+grasp::Wrench weightWrench(double massKg, const Eigen::Vector3d& centerOfMass,
+                           const Eigen::Vector3d& gravity,
                            const grasp::Wrench& userWrench = grasp::Wrench::Zero());
 
 /// The scene's wrench in the world frame: the object at its pose, weight plus external wrench.

@@ -1,12 +1,12 @@
 #include "scene/MeshCleanup.h"
 
-#include "scene/Distance.h"
-
 #include <Eigen/Geometry>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
+
+#include "scene/Distance.h"
 
 namespace trigrasp::scene {
 namespace {
@@ -62,7 +62,8 @@ struct Topology {
 Topology analyse(const std::vector<std::array<std::uint32_t, 3>>& tris, std::size_t vertexCount,
                  CleanupReport& report) {
     const VertexFaces around(vertexCount, tris);
-    Topology topo{std::vector<std::uint32_t>(3 * tris.size(), kNone), std::vector<bool>(tris.size(), true)};
+    Topology topo{std::vector<std::uint32_t>(3 * tris.size(), kNone),
+                  std::vector<bool>(tris.size(), true)};
     for (std::uint32_t f = 0; f < tris.size(); ++f) {
         for (int e = 0; e < 3; ++e) {
             const std::uint32_t a = tris[f][e], b = tris[f][(e + 1) % 3];
@@ -79,8 +80,10 @@ Topology analyse(const std::vector<std::array<std::uint32_t, 3>>& tris, std::siz
                 continue;
             }
             topo.manifoldClosed[f] = false;
-            if (users == 1) ++report.boundaryEdges;
-            else if (smallest == f) ++report.nonManifoldEdges;
+            if (users == 1)
+                ++report.boundaryEdges;
+            else if (smallest == f)
+                ++report.nonManifoldEdges;
         }
     }
     return topo;
@@ -92,7 +95,8 @@ bool sameDirection(const std::array<std::uint32_t, 3>& g, std::uint32_t a, std::
     return g[(ca + 1) % 3] == b;
 }
 
-double signedVolume(const std::vector<std::uint32_t>& faces, const std::vector<std::array<std::uint32_t, 3>>& tris,
+double signedVolume(const std::vector<std::uint32_t>& faces,
+                    const std::vector<std::array<std::uint32_t, 3>>& tris,
                     const std::vector<std::uint8_t>& flip, const std::vector<Eigen::Vector3d>& v) {
     double six = 0;
     for (auto f : faces) {
@@ -109,7 +113,8 @@ struct Shell {
     Eigen::Vector3d lo, hi;
 };
 
-Shell shellOf(std::vector<std::uint32_t> faces, const std::vector<std::array<std::uint32_t, 3>>& tris,
+Shell shellOf(std::vector<std::uint32_t> faces,
+              const std::vector<std::array<std::uint32_t, 3>>& tris,
               const std::vector<Eigen::Vector3d>& v) {
     Shell s;
     s.faces = std::move(faces);
@@ -124,7 +129,8 @@ Shell shellOf(std::vector<std::uint32_t> faces, const std::vector<std::array<std
 
 /// Is POINT inside closed shell OUTER? Ray parity in three fixed general
 /// directions, majority vote (a ray grazing an edge cannot decide alone).
-bool insideShell(const Eigen::Vector3d& point, const Shell& outer, const std::vector<std::array<std::uint32_t, 3>>& tris,
+bool insideShell(const Eigen::Vector3d& point, const Shell& outer,
+                 const std::vector<std::array<std::uint32_t, 3>>& tris,
                  const std::vector<Eigen::Vector3d>& v) {
     static const Eigen::Vector3d dirs[3] = {Eigen::Vector3d(0.5773, 0.6412, 0.5064).normalized(),
                                             Eigen::Vector3d(-0.7123, 0.2987, -0.6352).normalized(),
@@ -133,7 +139,8 @@ bool insideShell(const Eigen::Vector3d& point, const Shell& outer, const std::ve
     for (const auto& d : dirs) {
         int hits = 0;
         for (auto f : outer.faces)
-            if (geom::rayTriangle(point, d, v[tris[f][0]], v[tris[f][1]], v[tris[f][2]]) > 0) ++hits;
+            if (geom::rayTriangle(point, d, v[tris[f][0]], v[tris[f][1]], v[tris[f][2]]) > 0)
+                ++hits;
         odd += hits % 2;
     }
     return odd >= 2;
@@ -141,7 +148,8 @@ bool insideShell(const Eigen::Vector3d& point, const Shell& outer, const std::ve
 
 /// How many other closed shells enclose shell A: those whose bounding box
 /// strictly contains A's and that contain the centroid of A's first triangle.
-int nestingDepth(std::size_t a, const std::vector<Shell>& shells, const std::vector<std::array<std::uint32_t, 3>>& tris,
+int nestingDepth(std::size_t a, const std::vector<Shell>& shells,
+                 const std::vector<std::array<std::uint32_t, 3>>& tris,
                  const std::vector<Eigen::Vector3d>& v) {
     const auto& t = tris[shells[a].faces.front()];
     const Eigen::Vector3d probe = (v[t[0]] + v[t[1]] + v[t[2]]) / 3.0;
@@ -149,7 +157,9 @@ int nestingDepth(std::size_t a, const std::vector<Shell>& shells, const std::vec
     for (std::size_t b = 0; b < shells.size(); ++b) {
         if (b == a) continue;
         const Shell& o = shells[b];
-        if ((shells[a].lo.array() <= o.lo.array()).any() || (shells[a].hi.array() >= o.hi.array()).any()) continue;
+        if ((shells[a].lo.array() <= o.lo.array()).any() ||
+            (shells[a].hi.array() >= o.hi.array()).any())
+            continue;
         if (insideShell(probe, o, tris, v)) ++depth;
     }
     return depth;
@@ -217,7 +227,8 @@ void orient(std::vector<std::array<std::uint32_t, 3>>& tris, const std::vector<E
 // Open addressing, kept at most half full. The table starts at a quarter of
 // the expected input, as files that repeat corners (STL) share each about six
 // times, and grows when needed: a small table stays in cache.
-PositionWelder::PositionWelder(std::vector<Eigen::Vector3d>& out, std::size_t expectedInput) : out_(out) {
+PositionWelder::PositionWelder(std::vector<Eigen::Vector3d>& out, std::size_t expectedInput)
+    : out_(out) {
     table_.assign(std::bit_ceil(std::max<std::size_t>(64, expectedInput / 4)), kNone);
     mask_ = table_.size() - 1;
     for (std::uint32_t i = 0; i < out_.size(); ++i) {
@@ -259,24 +270,34 @@ std::vector<Text> CleanupReport::warnings() const {
     std::vector<Text> w;
     const std::string of = std::to_string(inputTriangles);
     if (nonFiniteTriangles)
-        w.emplace_back(TG_TEXT("trigrasp::scene", "dropped %1 of %2 triangles with a NaN or infinite coordinate"),
+        w.emplace_back(TG_TEXT("trigrasp::scene",
+                               "dropped %1 of %2 triangles with a NaN or infinite coordinate"),
                        std::vector<Text>{std::to_string(nonFiniteTriangles), of});
     if (degenerateTriangles)
-        w.emplace_back(TG_TEXT("trigrasp::scene", "dropped %1 of %2 degenerate triangles (zero area)"),
-                       std::vector<Text>{std::to_string(degenerateTriangles), of});
+        w.emplace_back(
+            TG_TEXT("trigrasp::scene", "dropped %1 of %2 degenerate triangles (zero area)"),
+            std::vector<Text>{std::to_string(degenerateTriangles), of});
     if (boundaryEdges)
-        w.emplace_back(TG_TEXT("trigrasp::scene", "the mesh is open (%1 boundary edges): volume, centre of mass and inertia are "
-                                                "not those of a solid"),
-                       std::vector<Text>{std::to_string(boundaryEdges)});
+        w.emplace_back(
+            TG_TEXT("trigrasp::scene",
+                    "the mesh is open (%1 boundary edges): volume, centre of mass and inertia are "
+                    "not those of a solid"),
+            std::vector<Text>{std::to_string(boundaryEdges)});
     if (nonManifoldEdges)
-        w.emplace_back(TG_TEXT("trigrasp::scene", "%1 non-manifold edges (shared by three or more triangles): mass properties are "
-                                                "unreliable"),
-                       std::vector<Text>{std::to_string(nonManifoldEdges)});
+        w.emplace_back(
+            TG_TEXT(
+                "trigrasp::scene",
+                "%1 non-manifold edges (shared by three or more triangles): mass properties are "
+                "unreliable"),
+            std::vector<Text>{std::to_string(nonManifoldEdges)});
     if (!orientable)
-        w.emplace_back(TG_TEXT("trigrasp::scene", "the surface has no consistent winding: mass properties are unreliable"));
+        w.emplace_back(
+            TG_TEXT("trigrasp::scene",
+                    "the surface has no consistent winding: mass properties are unreliable"));
     if (flippedTriangles)
-        w.emplace_back(TG_TEXT("trigrasp::scene", "re-wound %1 triangles to a consistent outward winding"),
-                       std::vector<Text>{std::to_string(flippedTriangles)});
+        w.emplace_back(
+            TG_TEXT("trigrasp::scene", "re-wound %1 triangles to a consistent outward winding"),
+            std::vector<Text>{std::to_string(flippedTriangles)});
     return w;
 }
 
@@ -308,9 +329,12 @@ TriangleMesh cleanupMesh(RawMesh raw, CleanupReport& report) {
             m[c] = t[c] < remap.size() ? remap[t[c]] : kNone;
             finite = finite && m[c] != kNone;
         }
-        if (!finite) ++report.nonFiniteTriangles;
-        else if (degenerate(m, welded)) ++report.degenerateTriangles;
-        else kept[keep++] = m;
+        if (!finite)
+            ++report.nonFiniteTriangles;
+        else if (degenerate(m, welded))
+            ++report.degenerateTriangles;
+        else
+            kept[keep++] = m;
     }
     kept.resize(keep);
     raw.triangles = {};
@@ -335,7 +359,8 @@ TriangleMesh cleanupMesh(RawMesh raw, CleanupReport& report) {
 }
 
 void finishMesh(TriangleMesh& mesh) {
-    mesh.boundsMin = mesh.boundsMax = mesh.vertices.empty() ? Eigen::Vector3d::Zero() : mesh.vertices.front();
+    mesh.boundsMin = mesh.boundsMax =
+        mesh.vertices.empty() ? Eigen::Vector3d::Zero() : mesh.vertices.front();
     for (const auto& v : mesh.vertices) {
         mesh.boundsMin = mesh.boundsMin.cwiseMin(v);
         mesh.boundsMax = mesh.boundsMax.cwiseMax(v);

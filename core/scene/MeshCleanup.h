@@ -5,12 +5,12 @@
 // what it found (boundary and non-manifold edges, what was dropped).
 #pragma once
 
-#include "grasp/Text.h"
-#include "scene/Mesh.h"
-
 #include <cstddef>
 #include <string>
 #include <vector>
+
+#include "grasp/Text.h"
+#include "scene/Mesh.h"
 
 namespace trigrasp::scene {
 
@@ -42,10 +42,11 @@ struct CleanupReport {
     std::size_t degenerateTriangles = 0;  ///< two corners at one point, or zero area
     std::size_t boundaryEdges = 0;        ///< used by one triangle: the mesh is open
     std::size_t nonManifoldEdges = 0;     ///< used by three or more triangles
-    std::size_t flippedTriangles = 0;     ///< re-wound to agree with their neighbours / face out of the solid
-    std::size_t components = 0;           ///< edge-connected parts
-    std::size_t cavities = 0;             ///< closed parts inside an odd number of others: wound inward
-    bool orientable = true;               ///< false when no consistent winding exists (Moebius-like)
+    std::size_t flippedTriangles =
+        0;  ///< re-wound to agree with their neighbours / face out of the solid
+    std::size_t components = 0;  ///< edge-connected parts
+    std::size_t cavities = 0;    ///< closed parts inside an odd number of others: wound inward
+    bool orientable = true;      ///< false when no consistent winding exists (Moebius-like)
     bool watertight() const { return boundaryEdges == 0 && nonManifoldEdges == 0 && orientable; }
     std::size_t droppedTriangles() const { return nonFiniteTriangles + degenerateTriangles; }
     /// Human-readable warnings, one per finding; empty for a clean closed mesh.

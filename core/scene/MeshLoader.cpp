@@ -1,19 +1,19 @@
 #include "scene/MeshLoader.h"
 
-#include "scene/AssimpScene.h"
-
-#include <assimp/Importer.hpp>
-#include <assimp/ProgressHandler.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <assimp/Importer.hpp>
+#include <assimp/ProgressHandler.hpp>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <system_error>
+
+#include "scene/AssimpScene.h"
 
 namespace trigrasp::scene {
 namespace {
@@ -36,7 +36,8 @@ private:
 std::string lowerExtension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     if (!ext.empty()) ext.erase(0, 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext;
 }
 
@@ -50,18 +51,26 @@ void checkFile(const std::string& path) {
     namespace fs = std::filesystem;
     std::error_code ec;
     const auto status = fs::status(path, ec);
-    if (ec || !fs::exists(status)) throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot open mesh '%1': no such file"), {path}));
+    if (ec || !fs::exists(status))
+        throw MeshLoadError(
+            Text(TG_TEXT("trigrasp::scene", "cannot open mesh '%1': no such file"), {path}));
     if (!fs::is_regular_file(status))
-        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot open mesh '%1': not a regular file"), {path}));
+        throw MeshLoadError(
+            Text(TG_TEXT("trigrasp::scene", "cannot open mesh '%1': not a regular file"), {path}));
     if (fs::file_size(path, ec) == 0 && !ec)
-        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot read mesh '%1': the file is empty (0 bytes)"), {path}));
+        throw MeshLoadError(
+            Text(TG_TEXT("trigrasp::scene", "cannot read mesh '%1': the file is empty (0 bytes)"),
+                 {path}));
     const std::string ext = lowerExtension(path);
     const auto known = supportedMeshExtensions();
     if (std::find(known.begin(), known.end(), ext) == known.end())
         //: %2 lists file extensions, %3 the file's own ('.txt') or "no extension".
-        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot read mesh '%1': expected a mesh file extension (%2), got %3"),
-                                 {path, joined({"obj", "stl", "ply", "off", "gltf", "glb", "3mf", "dae", "..."}),
-                                  ext.empty() ? Text(TG_TEXT("trigrasp::scene", "'no extension'")) : Text("'." + ext + "'")}));
+        throw MeshLoadError(
+            Text(TG_TEXT("trigrasp::scene",
+                         "cannot read mesh '%1': expected a mesh file extension (%2), got %3"),
+                 {path, joined({"obj", "stl", "ply", "off", "gltf", "glb", "3mf", "dae", "..."}),
+                  ext.empty() ? Text(TG_TEXT("trigrasp::scene", "'no extension'"))
+                              : Text("'." + ext + "'")}));
 }
 
 std::string scaleText(double s) {
@@ -100,9 +109,11 @@ MeshLoadResult MeshLoader::load(const std::string& path, Units units) {
 
 MeshLoadResult MeshLoader::load(const std::string& path, double scale) {
     if (!std::isfinite(scale) || !(scale > 0))
-        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "%1: expected a finite positive number, got %2"),
-                                 {std::string("mesh scale"), scaleText(scale)}));
-    const Units units = unitsOfScale(scale).value_or(Units::Auto);  // a custom scale has no unit name
+        throw MeshLoadError(
+            Text(TG_TEXT("trigrasp::scene", "%1: expected a finite positive number, got %2"),
+                 {std::string("mesh scale"), scaleText(scale)}));
+    const Units units =
+        unitsOfScale(scale).value_or(Units::Auto);  // a custom scale has no unit name
     MeshLoadResult r = loadScaled(path, units == Units::Auto ? Units::Metre : units, scale);
     r.units = units;
     return r;
@@ -121,17 +132,21 @@ MeshLoadResult MeshLoader::loadScaled(const std::string& path, Units units, doub
         s = importer.ReadFile(path, 0);
         bool polygons = false;
         for (unsigned m = 0; s && m < s->mNumMeshes; ++m)
-            polygons = polygons || (s->mMeshes[m] && (s->mMeshes[m]->mPrimitiveTypes & aiPrimitiveType_POLYGON));
+            polygons = polygons || (s->mMeshes[m] &&
+                                    (s->mMeshes[m]->mPrimitiveTypes & aiPrimitiveType_POLYGON));
         if (polygons) s = importer.ApplyPostProcessing(aiProcess_Triangulate);
     } catch (const std::exception& e) {
         //: %2 is the importer's own message.
-        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot read mesh '%1': %2"), {path, std::string(e.what())}));
+        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot read mesh '%1': %2"),
+                                 {path, std::string(e.what())}));
     }
     checkCancelled();
     if (!s || !s->mRootNode)
         //: %2 is a file extension; %3 the importer's (assimp's) own message.
-        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot read mesh '%1': expected a valid .%2 file, assimp says: %3"),
-                                 {path, lowerExtension(path), std::string(importer.GetErrorString())}));
+        throw MeshLoadError(
+            Text(TG_TEXT("trigrasp::scene",
+                         "cannot read mesh '%1': expected a valid .%2 file, assimp says: %3"),
+                 {path, lowerExtension(path), std::string(importer.GetErrorString())}));
     RawMesh raw;
     CollectCounts counts;
     collectTriangles(*s, raw, counts);
@@ -148,8 +163,10 @@ MeshLoadResult MeshLoader::loadScaled(const std::string& path, Units units, doub
             why = Text(TG_TEXT("trigrasp::scene", "%1 (all %2 were degenerate or non-finite)"),
                        {why, std::to_string(result.report.inputTriangles)});
         if (counts.otherPrimitives)
-            why = Text(TG_TEXT("trigrasp::scene", "%1 (%2 points/lines ignored)"), {why, std::to_string(counts.otherPrimitives)});
-        throw MeshLoadError(Text(TG_TEXT("trigrasp::scene", "cannot use mesh '%1': %2"), {path, why}));
+            why = Text(TG_TEXT("trigrasp::scene", "%1 (%2 points/lines ignored)"),
+                       {why, std::to_string(counts.otherPrimitives)});
+        throw MeshLoadError(
+            Text(TG_TEXT("trigrasp::scene", "cannot use mesh '%1': %2"), {path, why}));
     }
     const Eigen::Vector3d extent = mesh->boundsMax - mesh->boundsMin;
     result.fileExtent = extent.maxCoeff();
@@ -166,19 +183,26 @@ MeshLoadResult MeshLoader::loadScaled(const std::string& path, Units units, doub
         mesh->boundsMax *= scale;
     }
     if (counts.badIndices)
-        result.warnings.emplace_back(TG_TEXT("trigrasp::scene", "dropped %1 triangles whose vertex indices are out of range"),
-                                     std::vector<Text>{std::to_string(counts.badIndices)});
+        result.warnings.emplace_back(
+            TG_TEXT("trigrasp::scene",
+                    "dropped %1 triangles whose vertex indices are out of range"),
+            std::vector<Text>{std::to_string(counts.badIndices)});
     if (counts.otherPrimitives)
-        result.warnings.emplace_back(TG_TEXT("trigrasp::scene", "ignored %1 point and line primitives"),
-                                     std::vector<Text>{std::to_string(counts.otherPrimitives)});
+        result.warnings.emplace_back(
+            TG_TEXT("trigrasp::scene", "ignored %1 point and line primitives"),
+            std::vector<Text>{std::to_string(counts.otherPrimitives)});
     for (auto& w : result.report.warnings()) result.warnings.push_back(std::move(w));
     result.mesh = std::move(mesh);
     report(1.0);
     return result;
 }
 
-MeshLoadResult loadMesh(const std::string& path, double scale) { return MeshLoader().load(path, scale); }
+MeshLoadResult loadMesh(const std::string& path, double scale) {
+    return MeshLoader().load(path, scale);
+}
 
-MeshLoadResult loadMesh(const std::string& path, Units units) { return MeshLoader().load(path, units); }
+MeshLoadResult loadMesh(const std::string& path, Units units) {
+    return MeshLoader().load(path, units);
+}
 
 }  // namespace trigrasp::scene

@@ -2,21 +2,22 @@
 // mesh in the object frame, cleaned (MeshCleanup.h) and scaled to metres.
 #pragma once
 
-#include "scene/Mesh.h"
-#include "scene/MeshCleanup.h"
-#include "scene/Units.h"
-
 #include <atomic>
 #include <functional>
 #include <stdexcept>
 #include <string>
+
+#include "scene/Mesh.h"
+#include "scene/MeshCleanup.h"
+#include "scene/Units.h"
 
 namespace trigrasp::scene {
 
 /// what() is English; text() the same message for translation.
 class MeshLoadError : public std::runtime_error, public TextCarrier {
 public:
-    explicit MeshLoadError(Text text) : std::runtime_error(text.english()), TextCarrier(std::move(text)) {}
+    explicit MeshLoadError(Text text)
+        : std::runtime_error(text.english()), TextCarrier(std::move(text)) {}
 };
 
 /// Thrown by MeshLoader::load after cancel().
@@ -26,12 +27,12 @@ public:
 };
 
 struct MeshLoadResult {
-    MeshPtr mesh;                       ///< metres, immutable, shared with the renderer
-    std::vector<Text> warnings;         ///< dropped triangles, open or non-manifold surface, ...
-    Units units = Units::Metre;         ///< the unit used (guessed when Auto was asked)
+    MeshPtr mesh;                ///< metres, immutable, shared with the renderer
+    std::vector<Text> warnings;  ///< dropped triangles, open or non-manifold surface, ...
+    Units units = Units::Metre;  ///< the unit used (guessed when Auto was asked)
     bool unitsGuessed = false;
-    double scale = 1.0;                 ///< file units to metres, already applied
-    double fileExtent = 0.0;            ///< largest bounding-box side in file units
+    double scale = 1.0;       ///< file units to metres, already applied
+    double fileExtent = 0.0;  ///< largest bounding-box side in file units
     CleanupReport report;
 };
 

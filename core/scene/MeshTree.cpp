@@ -17,10 +17,12 @@ constexpr std::uint32_t kLeafSize = 4;
 /// depth about log2(count / kLeafSize), far below kMaxDepth. Nodes are laid out
 /// depth first: a left child follows its parent.
 std::uint32_t MeshTree::build(const TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& centre,
-                              std::vector<std::uint32_t>& order, std::uint32_t begin, std::uint32_t end, int depth) {
+                              std::vector<std::uint32_t>& order, std::uint32_t begin,
+                              std::uint32_t end, int depth) {
     const auto index = static_cast<std::uint32_t>(nodes_.size());
     nodes_.emplace_back();
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),
+                    hi = -lo;
     Eigen::Vector3d clo = lo, chi = hi;
     for (std::uint32_t k = begin; k < end; ++k) {
         for (auto v : mesh.triangles[order[k]]) {
@@ -40,8 +42,9 @@ std::uint32_t MeshTree::build(const TriangleMesh& mesh, const std::vector<Eigen:
     int axis = 0;
     (chi - clo).maxCoeff(&axis);
     const std::uint32_t mid = begin + (end - begin) / 2;
-    std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
-                     [&](std::uint32_t x, std::uint32_t y) { return centre[x][axis] < centre[y][axis]; });
+    std::nth_element(
+        order.begin() + begin, order.begin() + mid, order.begin() + end,
+        [&](std::uint32_t x, std::uint32_t y) { return centre[x][axis] < centre[y][axis]; });
     build(mesh, centre, order, begin, mid, depth + 1);
     const std::uint32_t right = build(mesh, centre, order, mid, end, depth + 1);
     nodes_[index].first = right;
@@ -74,13 +77,15 @@ MeshTree::MeshTree(const TriangleMesh& mesh) : mesh_(&mesh) {
         if (!used[v]) looseVertices_.push_back(v);
 }
 
-bool MeshTree::lowestBelow(const Eigen::RowVector3d& dir, double cutoff, double& value, std::uint32_t& vertex) const {
+bool MeshTree::lowestBelow(const Eigen::RowVector3d& dir, double cutoff, double& value,
+                           std::uint32_t& vertex) const {
     const auto& verts = mesh_->vertices;
     double best = cutoff;
     std::uint32_t at = std::numeric_limits<std::uint32_t>::max();
     auto consider = [&](std::uint32_t v) {
         const double z = dir.dot(verts[v]);  // the same expression a linear scan evaluates
-        if (z < best || (z == best && at != std::numeric_limits<std::uint32_t>::max() && v < at)) best = z, at = v;
+        if (z < best || (z == best && at != std::numeric_limits<std::uint32_t>::max() && v < at))
+            best = z, at = v;
     };
     for (auto v : looseVertices_) consider(v);
     const Eigen::Array3d absDir = dir.transpose().cwiseAbs().array();
@@ -152,8 +157,8 @@ bool MeshTree::contains(const Eigen::Vector3d& point) const {
     return inside >= 2;
 }
 
-double MeshTree::nearestToSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, Eigen::Vector3d& onSegment,
-                                  Eigen::Vector3d& onTriangle) const {
+double MeshTree::nearestToSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                                  Eigen::Vector3d& onSegment, Eigen::Vector3d& onTriangle) const {
     const Eigen::Vector3d d = p1 - p0;
     double best2 = std::numeric_limits<double>::infinity();
     std::uint32_t stack[kMaxDepth];

@@ -2,20 +2,20 @@
 // everything the application saves about an object and its grasp.
 #pragma once
 
-#include "grasp/GraspTypes.h"
-#include "scene/SmoothNormals.h"
-
 #include <Eigen/Geometry>
 #include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "grasp/GraspTypes.h"
+#include "scene/SmoothNormals.h"
+
 namespace trigrasp::scene {
 
 struct ObjectDesc {
-    std::string meshPath;        ///< as written in the file: relative to the scene file
-    double unitScale = 1.0;      ///< file units to metres
+    std::string meshPath;    ///< as written in the file: relative to the scene file
+    double unitScale = 1.0;  ///< file units to metres
     Eigen::Isometry3d worldFromObject = Eigen::Isometry3d::Identity();  ///< initial pose
     /// The pose's rotation as the file wrote it, [x, y, z, angle_rad]. Saving
     /// writes these four numbers back while worldFromObject's rotation is

@@ -1,11 +1,11 @@
 #include "scene/SceneChecks.h"
 
-#include "scene/Distance.h"
-
 #include <charconv>
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+#include "scene/Distance.h"
 
 namespace trigrasp::scene {
 namespace {
@@ -14,8 +14,9 @@ namespace {
 /// a size in a warning, not a value to read back.
 std::string twoDigits(double v) {
     char buf[32];
-    const auto r = std::abs(v) >= 10 ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 0)
-                                     : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 2);
+    const auto r = std::abs(v) >= 10
+                       ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 0)
+                       : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 2);
     return std::string(buf, r.ptr);
 }
 
@@ -34,21 +35,26 @@ std::vector<Text> meshWarnings(const MeshLoadResult& load, const MassProperties&
     return w;
 }
 
-std::vector<Text> checkContacts(const Scene& scene, const BulletMesh& bullet, const ContactCheckSettings& settings) {
+std::vector<Text> checkContacts(const Scene& scene, const BulletMesh& bullet,
+                                const ContactCheckSettings& settings) {
     const TriangleMesh& mesh = bullet.mesh();
     const MeshTree& tree = bullet.tree();
     const double size = mesh.diagonal(), allowed = settings.maxDistanceFraction * size;
     std::vector<Text> warnings;
     for (int i = 0; i < 3; ++i) {
         // The finger as the window numbers it, and the scene file's path.
-        const std::string finger = std::to_string(i + 1), field = "contacts[" + std::to_string(i) + "]";
+        const std::string finger = std::to_string(i + 1),
+                          field = "contacts[" + std::to_string(i) + "]";
         const Eigen::Vector3d p = scene.contacts[i].position;
         Eigen::Vector3d onSegment, onTriangle;
         const double distance = tree.nearestToSegment(p, p, onSegment, onTriangle);
         if (distance > allowed) {
-            warnings.emplace_back(TG_TEXT("trigrasp::scene", "finger %1 (%2.position): expected a point on the surface (within %3 m, %4% of the "
-                                                           "object's size), got one %5 m from it"),
-                                  std::vector<Text>{finger, field, twoDigits(allowed), twoDigits(100 * settings.maxDistanceFraction),
+            warnings.emplace_back(TG_TEXT("trigrasp::scene",
+                                          "finger %1 (%2.position): expected a point on the "
+                                          "surface (within %3 m, %4% of the "
+                                          "object's size), got one %5 m from it"),
+                                  std::vector<Text>{finger, field, twoDigits(allowed),
+                                                    twoDigits(100 * settings.maxDistanceFraction),
                                                     twoDigits(distance)});
             continue;
         }
@@ -65,13 +71,19 @@ std::vector<Text> checkContacts(const Scene& scene, const BulletMesh& bullet, co
         if (!std::isfinite(bestCos)) continue;
         const double angle = std::acos(std::clamp(bestCos, -1.0, 1.0));
         if (angle > std::numbers::pi / 2)
-            warnings.emplace_back(TG_TEXT("trigrasp::scene", "finger %1 (%2.normal): expected a normal pointing into the object, got one pointing "
-                                                           "out of it (%3 degrees from the surface normal)"),
+            warnings.emplace_back(TG_TEXT("trigrasp::scene",
+                                          "finger %1 (%2.normal): expected a normal pointing into "
+                                          "the object, got one pointing "
+                                          "out of it (%3 degrees from the surface normal)"),
                                   std::vector<Text>{finger, field, degrees(angle)});
         else if (angle > settings.maxNormalAngleDeg * std::numbers::pi / 180.0)
-            warnings.emplace_back(TG_TEXT("trigrasp::scene", "finger %1 (%2.normal): expected a normal within %3 degrees of the surface normal, got "
-                                                           "one %4 degrees from it"),
-                                  std::vector<Text>{finger, field, twoDigits(settings.maxNormalAngleDeg), degrees(angle)});
+            warnings.emplace_back(
+                TG_TEXT("trigrasp::scene",
+                        "finger %1 (%2.normal): expected a normal within %3 degrees of the surface "
+                        "normal, got "
+                        "one %4 degrees from it"),
+                std::vector<Text>{finger, field, twoDigits(settings.maxNormalAngleDeg),
+                                  degrees(angle)});
     }
     return warnings;
 }

@@ -3,13 +3,13 @@
 // prints these warnings; the window should show them.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "scene/BulletMesh.h"
 #include "scene/MassProperties.h"
 #include "scene/MeshLoader.h"
 #include "scene/Scene.h"
-
-#include <string>
-#include <vector>
 
 namespace trigrasp::scene {
 
@@ -45,6 +45,6 @@ struct ContactCheckSettings {
 /// normal is checked only for a contact on the surface of a watertight mesh
 /// (an open mesh's winding, and so its inward side, is a guess).
 std::vector<Text> checkContacts(const Scene& scene, const BulletMesh& mesh,
-                                       const ContactCheckSettings& settings = {});
+                                const ContactCheckSettings& settings = {});
 
 }  // namespace trigrasp::scene

@@ -12,7 +12,8 @@ grasp::GraspSpec graspSpec(const Scene& s) {
     spec.friction = s.friction;
     const auto& f = s.fingers;
     if (f[0].maxForceNewton && f[1].maxForceNewton && f[2].maxForceNewton)
-        spec.maxForceNewton = std::array<double, 3>{*f[0].maxForceNewton, *f[1].maxForceNewton, *f[2].maxForceNewton};
+        spec.maxForceNewton =
+            std::array<double, 3>{*f[0].maxForceNewton, *f[1].maxForceNewton, *f[2].maxForceNewton};
     return spec;
 }
 

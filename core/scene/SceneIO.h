@@ -1,19 +1,20 @@
 // Reading and writing the scene document; see docs/scene-format.md.
 #pragma once
 
+#include <stdexcept>
+#include <string>
+
 #include "grasp/Text.h"
 #include "scene/MeshLoader.h"
 #include "scene/Scene.h"
-
-#include <stdexcept>
-#include <string>
 
 namespace trigrasp::scene {
 
 /// what() is English; text() the same message for translation.
 class SceneError : public std::runtime_error, public TextCarrier {
 public:
-    explicit SceneError(Text text) : std::runtime_error(text.english()), TextCarrier(std::move(text)) {}
+    explicit SceneError(Text text)
+        : std::runtime_error(text.english()), TextCarrier(std::move(text)) {}
 };
 
 /// Parses and validates; errors name the field, what was expected and what came.

@@ -4,22 +4,31 @@ namespace trigrasp::scene {
 
 double unitScale(Units u) {
     switch (u) {
-        case Units::Millimetre: return 0.001;
-        case Units::Centimetre: return 0.01;
-        case Units::Inch: return 0.0254;
+        case Units::Millimetre:
+            return 0.001;
+        case Units::Centimetre:
+            return 0.01;
+        case Units::Inch:
+            return 0.0254;
         case Units::Metre:
-        case Units::Auto: return 1.0;
+        case Units::Auto:
+            return 1.0;
     }
     return 1.0;
 }
 
 std::string unitName(Units u) {
     switch (u) {
-        case Units::Auto: return "auto";
-        case Units::Millimetre: return "mm";
-        case Units::Centimetre: return "cm";
-        case Units::Metre: return "m";
-        case Units::Inch: return "in";
+        case Units::Auto:
+            return "auto";
+        case Units::Millimetre:
+            return "mm";
+        case Units::Centimetre:
+            return "cm";
+        case Units::Metre:
+            return "m";
+        case Units::Inch:
+            return "in";
     }
     return "auto";
 }

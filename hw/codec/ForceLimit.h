@@ -3,10 +3,10 @@
 // its max_force (NaN or infinite never passes).
 #pragma once
 
-#include "hw/codec/Messages.h"
-
 #include <array>
 #include <cmath>
+
+#include "hw/codec/Messages.h"
 
 namespace trigrasp::hw {
 

@@ -32,16 +32,24 @@ void FrameDecoder::finishFrame() {
     if (len == 0) return;  // empty frames are ignored
     lastError_ = decodeFrame(buffer_.data(), len, message_);
     switch (lastError_) {
-    case DecodeError::None:
-        ++stats_.frames;
-        hasFrame_ = true;
-        break;
-    case DecodeError::BadCobs: ++stats_.badCobs; break;
-    case DecodeError::BadCrc: ++stats_.badCrc; break;
-    case DecodeError::UnknownType: ++stats_.unknownType; break;
-    case DecodeError::TooLong:
-    case DecodeError::TooShort:
-    case DecodeError::BadLength: ++stats_.badLength; break;
+        case DecodeError::None:
+            ++stats_.frames;
+            hasFrame_ = true;
+            break;
+        case DecodeError::BadCobs:
+            ++stats_.badCobs;
+            break;
+        case DecodeError::BadCrc:
+            ++stats_.badCrc;
+            break;
+        case DecodeError::UnknownType:
+            ++stats_.unknownType;
+            break;
+        case DecodeError::TooLong:
+        case DecodeError::TooShort:
+        case DecodeError::BadLength:
+            ++stats_.badLength;
+            break;
     }
 }
 

@@ -2,22 +2,24 @@
 // counts what it drops. Fixed buffers; survives arbitrary input.
 #pragma once
 
-#include "hw/codec/Wire.h"
-
 #include <array>
 #include <cstddef>
 #include <cstdint>
 
+#include "hw/codec/Wire.h"
+
 namespace trigrasp::hw {
 
 struct DecoderStats {
-    std::uint64_t frames = 0;       ///< valid frames
+    std::uint64_t frames = 0;  ///< valid frames
     std::uint64_t badCobs = 0;
     std::uint64_t badCrc = 0;
     std::uint64_t unknownType = 0;
-    std::uint64_t badLength = 0;    ///< wrong body length, too short or too long
-    std::uint64_t oversize = 0;     ///< more than kMaxEncoded bytes before a delimiter
-    std::uint64_t badFrames() const { return badCobs + badCrc + unknownType + badLength + oversize; }
+    std::uint64_t badLength = 0;  ///< wrong body length, too short or too long
+    std::uint64_t oversize = 0;   ///< more than kMaxEncoded bytes before a delimiter
+    std::uint64_t badFrames() const {
+        return badCobs + badCrc + unknownType + badLength + oversize;
+    }
 };
 
 class FrameDecoder {

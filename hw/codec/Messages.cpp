@@ -6,21 +6,31 @@ namespace trigrasp::hw {
 
 int fixedBodyLength(std::uint8_t type) {
     switch (static_cast<MsgType>(type)) {
-    case MsgType::Hello: return 3;
-    case MsgType::Command: return 77;
-    case MsgType::Heartbeat: return 0;
-    case MsgType::Estop: return 0;
-    case MsgType::HelloAck: return 15;
-    case MsgType::Telemetry: return 77;
-    case MsgType::Ack: return 2;
-    case MsgType::Error: return 2;
+        case MsgType::Hello:
+            return 3;
+        case MsgType::Command:
+            return 77;
+        case MsgType::Heartbeat:
+            return 0;
+        case MsgType::Estop:
+            return 0;
+        case MsgType::HelloAck:
+            return 15;
+        case MsgType::Telemetry:
+            return 77;
+        case MsgType::Ack:
+            return 2;
+        case MsgType::Error:
+            return 2;
     }
     return -1;
 }
 
 Message makeHeartbeat() { return Message{MsgType::Heartbeat, 0, Empty{}}; }
 Message makeEstop() { return Message{MsgType::Estop, 0, Empty{}}; }
-Message makeHello(std::uint16_t rateHz) { return Message{MsgType::Hello, 0, Hello{kProtocolVersion, rateHz}}; }
+Message makeHello(std::uint16_t rateHz) {
+    return Message{MsgType::Hello, 0, Hello{kProtocolVersion, rateHz}};
+}
 Message makeCommand(const Command& c) { return Message{MsgType::Command, 0, c}; }
 Message makeTelemetry(const Telemetry& t) { return Message{MsgType::Telemetry, 0, t}; }
 Message makeAck(std::uint16_t ackedSeq) { return Message{MsgType::Ack, 0, Ack{ackedSeq}}; }
@@ -43,14 +53,22 @@ Message makeError(std::uint8_t code, const char* text, std::size_t textLen) {
 
 const char* typeName(MsgType t) {
     switch (t) {
-    case MsgType::Hello: return "HELLO";
-    case MsgType::Command: return "COMMAND";
-    case MsgType::Heartbeat: return "HEARTBEAT";
-    case MsgType::Estop: return "ESTOP";
-    case MsgType::HelloAck: return "HELLO_ACK";
-    case MsgType::Telemetry: return "TELEMETRY";
-    case MsgType::Ack: return "ACK";
-    case MsgType::Error: return "ERROR";
+        case MsgType::Hello:
+            return "HELLO";
+        case MsgType::Command:
+            return "COMMAND";
+        case MsgType::Heartbeat:
+            return "HEARTBEAT";
+        case MsgType::Estop:
+            return "ESTOP";
+        case MsgType::HelloAck:
+            return "HELLO_ACK";
+        case MsgType::Telemetry:
+            return "TELEMETRY";
+        case MsgType::Ack:
+            return "ACK";
+        case MsgType::Error:
+            return "ERROR";
     }
     return "unknown";
 }

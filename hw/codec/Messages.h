@@ -51,14 +51,14 @@ struct HelloAck {
     std::uint8_t version = kProtocolVersion;
     std::uint8_t fingers = 3;
     std::array<float, 3> maxForceN{};
-    std::uint8_t nameLen = 0;  ///< <= kMaxHandName
+    std::uint8_t nameLen = 0;               ///< <= kMaxHandName
     std::array<char, kMaxHandName> name{};  ///< UTF-8, not terminated
 };
 
 struct Telemetry {
-    std::uint32_t tUs = 0;  ///< hand clock
-    Floats9 tipsM{};        ///< measured fingertip positions
-    Floats9 forcesN{};      ///< measured forces; NaN without a sensor
+    std::uint32_t tUs = 0;    ///< hand clock
+    Floats9 tipsM{};          ///< measured fingertip positions
+    Floats9 forcesN{};        ///< measured forces; NaN without a sensor
     std::uint8_t status = 0;  ///< kStatus* bits
 };
 

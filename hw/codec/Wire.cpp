@@ -1,9 +1,9 @@
 #include "hw/codec/Wire.h"
 
-#include "hw/codec/Crc16.h"
-
 #include <cstring>
 #include <type_traits>
+
+#include "hw/codec/Crc16.h"
 
 namespace trigrasp::hw {
 namespace {
@@ -74,99 +74,108 @@ private:
 
 void writeBody(Writer& w, const Message& m) {
     switch (m.type) {
-    case MsgType::Heartbeat:
-    case MsgType::Estop: break;
-    case MsgType::Hello: {
-        const auto& h = std::get<Hello>(m.body);
-        w.u8(h.version);
-        w.u16(h.rateHz);
-        break;
-    }
-    case MsgType::Command: {
-        const auto& c = std::get<Command>(m.body);
-        w.u32(c.tUs);
-        w.floats(c.tipsM);
-        w.floats(c.forcesN);
-        w.u8(c.flags);
-        break;
-    }
-    case MsgType::Telemetry: {
-        const auto& t = std::get<Telemetry>(m.body);
-        w.u32(t.tUs);
-        w.floats(t.tipsM);
-        w.floats(t.forcesN);
-        w.u8(t.status);
-        break;
-    }
-    case MsgType::HelloAck: {
-        const auto& a = std::get<HelloAck>(m.body);
-        w.u8(a.version);
-        w.u8(a.fingers);
-        w.floats(a.maxForceN);
-        w.u8(a.nameLen);
-        w.bytes(a.name.data(), a.nameLen);
-        break;
-    }
-    case MsgType::Ack: w.u16(std::get<Ack>(m.body).ackedSeq); break;
-    case MsgType::Error: {
-        const auto& e = std::get<ErrorMsg>(m.body);
-        w.u8(e.code);
-        w.u8(e.textLen);
-        w.bytes(e.text.data(), e.textLen);
-        break;
-    }
+        case MsgType::Heartbeat:
+        case MsgType::Estop:
+            break;
+        case MsgType::Hello: {
+            const auto& h = std::get<Hello>(m.body);
+            w.u8(h.version);
+            w.u16(h.rateHz);
+            break;
+        }
+        case MsgType::Command: {
+            const auto& c = std::get<Command>(m.body);
+            w.u32(c.tUs);
+            w.floats(c.tipsM);
+            w.floats(c.forcesN);
+            w.u8(c.flags);
+            break;
+        }
+        case MsgType::Telemetry: {
+            const auto& t = std::get<Telemetry>(m.body);
+            w.u32(t.tUs);
+            w.floats(t.tipsM);
+            w.floats(t.forcesN);
+            w.u8(t.status);
+            break;
+        }
+        case MsgType::HelloAck: {
+            const auto& a = std::get<HelloAck>(m.body);
+            w.u8(a.version);
+            w.u8(a.fingers);
+            w.floats(a.maxForceN);
+            w.u8(a.nameLen);
+            w.bytes(a.name.data(), a.nameLen);
+            break;
+        }
+        case MsgType::Ack:
+            w.u16(std::get<Ack>(m.body).ackedSeq);
+            break;
+        case MsgType::Error: {
+            const auto& e = std::get<ErrorMsg>(m.body);
+            w.u8(e.code);
+            w.u8(e.textLen);
+            w.bytes(e.text.data(), e.textLen);
+            break;
+        }
     }
 }
 
 // Reads a body of exactly bodyLen bytes; BadLength when its length fields disagree.
 DecodeError readBody(Reader& r, MsgType type, std::size_t bodyLen, Message& m) {
     switch (type) {
-    case MsgType::Heartbeat:
-    case MsgType::Estop: m.body = Empty{}; break;
-    case MsgType::Hello: {
-        Hello h;
-        h.version = r.u8();
-        h.rateHz = r.u16();
-        m.body = h;
-        break;
-    }
-    case MsgType::Command: {
-        Command c;
-        c.tUs = r.u32();
-        r.floats(c.tipsM);
-        r.floats(c.forcesN);
-        c.flags = r.u8();
-        m.body = c;
-        break;
-    }
-    case MsgType::Telemetry: {
-        Telemetry t;
-        t.tUs = r.u32();
-        r.floats(t.tipsM);
-        r.floats(t.forcesN);
-        t.status = r.u8();
-        m.body = t;
-        break;
-    }
-    case MsgType::HelloAck: {
-        auto& a = m.body.emplace<HelloAck>();
-        a.version = r.u8();
-        a.fingers = r.u8();
-        r.floats(a.maxForceN);
-        a.nameLen = r.u8();
-        if (a.nameLen > kMaxHandName || bodyLen != 15u + a.nameLen) return DecodeError::BadLength;
-        r.bytes(a.name.data(), a.nameLen);
-        break;
-    }
-    case MsgType::Ack: m.body = Ack{r.u16()}; break;
-    case MsgType::Error: {
-        auto& e = m.body.emplace<ErrorMsg>();
-        e.code = r.u8();
-        e.textLen = r.u8();
-        if (e.textLen > kMaxErrorText || bodyLen != 2u + e.textLen) return DecodeError::BadLength;
-        r.bytes(e.text.data(), e.textLen);
-        break;
-    }
+        case MsgType::Heartbeat:
+        case MsgType::Estop:
+            m.body = Empty{};
+            break;
+        case MsgType::Hello: {
+            Hello h;
+            h.version = r.u8();
+            h.rateHz = r.u16();
+            m.body = h;
+            break;
+        }
+        case MsgType::Command: {
+            Command c;
+            c.tUs = r.u32();
+            r.floats(c.tipsM);
+            r.floats(c.forcesN);
+            c.flags = r.u8();
+            m.body = c;
+            break;
+        }
+        case MsgType::Telemetry: {
+            Telemetry t;
+            t.tUs = r.u32();
+            r.floats(t.tipsM);
+            r.floats(t.forcesN);
+            t.status = r.u8();
+            m.body = t;
+            break;
+        }
+        case MsgType::HelloAck: {
+            auto& a = m.body.emplace<HelloAck>();
+            a.version = r.u8();
+            a.fingers = r.u8();
+            r.floats(a.maxForceN);
+            a.nameLen = r.u8();
+            if (a.nameLen > kMaxHandName || bodyLen != 15u + a.nameLen)
+                return DecodeError::BadLength;
+            r.bytes(a.name.data(), a.nameLen);
+            break;
+        }
+        case MsgType::Ack:
+            m.body = Ack{r.u16()};
+            break;
+        case MsgType::Error: {
+            auto& e = m.body.emplace<ErrorMsg>();
+            e.code = r.u8();
+            e.textLen = r.u8();
+            if (e.textLen > kMaxErrorText || bodyLen != 2u + e.textLen)
+                return DecodeError::BadLength;
+            r.bytes(e.text.data(), e.textLen);
+            break;
+        }
     }
     return DecodeError::None;
 }
@@ -177,13 +186,20 @@ bool hasLengthField(MsgType t) { return t == MsgType::HelloAck || t == MsgType::
 
 const char* decodeErrorName(DecodeError e) {
     switch (e) {
-    case DecodeError::None: return "none";
-    case DecodeError::BadCobs: return "bad COBS code";
-    case DecodeError::TooLong: return "payload longer than 254 bytes";
-    case DecodeError::TooShort: return "payload shorter than 5 bytes";
-    case DecodeError::BadCrc: return "CRC mismatch";
-    case DecodeError::UnknownType: return "unknown type";
-    case DecodeError::BadLength: return "body length does not match its type";
+        case DecodeError::None:
+            return "none";
+        case DecodeError::BadCobs:
+            return "bad COBS code";
+        case DecodeError::TooLong:
+            return "payload longer than 254 bytes";
+        case DecodeError::TooShort:
+            return "payload shorter than 5 bytes";
+        case DecodeError::BadCrc:
+            return "CRC mismatch";
+        case DecodeError::UnknownType:
+            return "unknown type";
+        case DecodeError::BadLength:
+            return "body length does not match its type";
     }
     return "unknown error";
 }
@@ -228,9 +244,12 @@ DecodeError decodeFrame(const std::uint8_t* encoded, std::size_t n, Message& out
     std::uint8_t payload[kMaxPayload];
     std::size_t len = 0;
     switch (cobsDecode(encoded, n, payload, len)) {
-    case CobsResult::BadCode: return DecodeError::BadCobs;
-    case CobsResult::TooLong: return DecodeError::TooLong;
-    case CobsResult::Ok: break;
+        case CobsResult::BadCode:
+            return DecodeError::BadCobs;
+        case CobsResult::TooLong:
+            return DecodeError::TooLong;
+        case CobsResult::Ok:
+            break;
     }
     return decodePayload(payload, len, out);
 }

@@ -2,11 +2,11 @@
 // (COBS of the payload, then 0x00).
 #pragma once
 
-#include "hw/codec/Cobs.h"
-#include "hw/codec/Messages.h"
-
 #include <cstddef>
 #include <cstdint>
+
+#include "hw/codec/Cobs.h"
+#include "hw/codec/Messages.h"
 
 namespace trigrasp::hw {
 
@@ -18,12 +18,12 @@ constexpr std::size_t kStreamWireBytes = 84;
 
 enum class DecodeError {
     None,
-    BadCobs,      ///< zero or overrunning COBS code
-    TooLong,      ///< more than 254 payload bytes
-    TooShort,     ///< fewer than type + seq + crc
+    BadCobs,   ///< zero or overrunning COBS code
+    TooLong,   ///< more than 254 payload bytes
+    TooShort,  ///< fewer than type + seq + crc
     BadCrc,
     UnknownType,
-    BadLength,    ///< body length is not the one its type defines
+    BadLength,  ///< body length is not the one its type defines
 };
 
 const char* decodeErrorName(DecodeError e);

@@ -3,11 +3,11 @@
 // the grasp it takes once the fingertips have settled after the approach.
 #pragma once
 
-#include "hw/codec/Messages.h"
-
 #include <QString>
 #include <array>
 #include <utility>
+
+#include "hw/codec/Messages.h"
 
 namespace trigrasp::hw {
 
@@ -21,8 +21,8 @@ enum class Withheld {
 
 struct Verdict {
     Withheld reason = Withheld::None;
-    int code = 0;        ///< source-specific failure code, for explain()
-    int finger = 0;      ///< 1..3 when one finger is to blame
+    int code = 0;    ///< source-specific failure code, for explain()
+    int finger = 0;  ///< 1..3 when one finger is to blame
     double valueN = 0.0;
     double limitN = 0.0;
     bool operator==(const Verdict&) const = default;

@@ -41,17 +41,19 @@ struct LinkStats {
     std::uint64_t heartbeatsSent = 0;
     std::uint64_t hellosSent = 0;
     std::uint64_t estopsSent = 0;
-    std::uint64_t framesReceived = 0;   ///< valid frames from the hand
+    std::uint64_t framesReceived = 0;  ///< valid frames from the hand
     std::uint64_t telemetryReceived = 0;
     std::uint64_t telemetryRefused = 0;  ///< non-finite fingertips: not used, not passed on
-    std::uint64_t lost = 0;             ///< seq gaps in the hand's frames
+    std::uint64_t lost = 0;              ///< seq gaps in the hand's frames
     std::uint64_t crcErrors = 0;
-    std::uint64_t badFrames = 0;        ///< every dropped frame, CRC errors included
-    std::uint64_t commandsWithheld = 0; ///< solutions not sent (infeasible, over limit)
-    std::uint64_t commandsSkipped = 0;  ///< COMMANDs due while the previous frame had not left the host
+    std::uint64_t badFrames = 0;         ///< every dropped frame, CRC errors included
+    std::uint64_t commandsWithheld = 0;  ///< solutions not sent (infeasible, over limit)
+    std::uint64_t commandsSkipped =
+        0;  ///< COMMANDs due while the previous frame had not left the host
     std::uint64_t reconnects = 0;
-    std::uint64_t handWatchdogTrips = 0;  ///< TELEMETRY status bit1 rising: the hand's watchdog relaxed it
-    LatencyWindow processingUs;         ///< per COMMAND with forces: its TELEMETRY received -> it written
+    std::uint64_t handWatchdogTrips =
+        0;                       ///< TELEMETRY status bit1 rising: the hand's watchdog relaxed it
+    LatencyWindow processingUs;  ///< per COMMAND with forces: its TELEMETRY received -> it written
 };
 
 }  // namespace trigrasp::hw

@@ -1,11 +1,12 @@
 #include "hw/link/SerialLink.h"
 
-#include "hw/link/Clock.h"
+#include <poll.h>
+#include <sys/ioctl.h>
 
 #include <QFileInfo>
 #include <cerrno>
-#include <poll.h>
-#include <sys/ioctl.h>
+
+#include "hw/link/Clock.h"
 
 namespace trigrasp::hw {
 
@@ -31,9 +32,10 @@ bool SerialLink::open(const QString& port, int baud, QString& error) {
     const QString path = devicePath(port);
     port_.setPortName(path);
     if (!port_.open(QIODevice::ReadWrite)) {
-        error = path == port ? tr("cannot open %1: %2").arg(port, port_.errorString())
-                             //: %1 the port as given, %2 the path opened for it.
-                             : tr("cannot open %1 (as %2): %3").arg(port, path, port_.errorString());
+        error = path == port
+                    ? tr("cannot open %1: %2").arg(port, port_.errorString())
+                    //: %1 the port as given, %2 the path opened for it.
+                    : tr("cannot open %1 (as %2): %3").arg(port, path, port_.errorString());
         return false;
     }
     const bool configured = port_.setBaudRate(baud) && port_.setDataBits(QSerialPort::Data8) &&
@@ -90,7 +92,8 @@ int SerialLink::send(const Message& m) {
     const std::size_t lead = needDelimiter_ ? 1 : 0;
     const std::uint16_t seq = txSeq_.take();
     const std::size_t n = lead + encodeFrame(m, seq, buf + 1);
-    if (port_.write(reinterpret_cast<const char*>(buf + 1 - lead), static_cast<qint64>(n)) != static_cast<qint64>(n))
+    if (port_.write(reinterpret_cast<const char*>(buf + 1 - lead), static_cast<qint64>(n)) !=
+        static_cast<qint64>(n))
         return kClosed;
     needDelimiter_ = false;
     // Hand the bytes to the OS now when it takes them (a full OS buffer
@@ -110,7 +113,8 @@ void SerialLink::flush(int ms) {
 void SerialLink::onReadyRead() {
     const qint64 atUs = monotonicUs();
     for (;;) {
-        const qint64 got = port_.read(reinterpret_cast<char*>(rx_.data()), static_cast<qint64>(rx_.size()));
+        const qint64 got =
+            port_.read(reinterpret_cast<char*>(rx_.data()), static_cast<qint64>(rx_.size()));
         if (got <= 0) break;
         const std::uint8_t* p = rx_.data();
         std::size_t left = static_cast<std::size_t>(got);
@@ -130,7 +134,8 @@ void SerialLink::onReadyRead() {
 
 void SerialLink::onError(QSerialPort::SerialPortError e) {
     if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError) return;
-    if ((e == QSerialPort::ResourceError || e == QSerialPort::WriteError) && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+    if ((e == QSerialPort::ResourceError || e == QSerialPort::WriteError) &&
+        (errno == EAGAIN || errno == EWOULDBLOCK)) {
         // The OS buffer is full: the line is slow, not gone. The bytes stay
         // queued and go when it drains.
         port_.clearError();

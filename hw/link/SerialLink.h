@@ -3,15 +3,15 @@
 // and writing use fixed buffers; nothing blocks except flush().
 #pragma once
 
-#include "hw/codec/FrameDecoder.h"
-#include "hw/codec/GapHistogram.h"
-#include "hw/codec/SeqTracker.h"
-
 #include <QObject>
 #include <QSerialPort>
 #include <QString>
 #include <array>
 #include <cstdint>
+
+#include "hw/codec/FrameDecoder.h"
+#include "hw/codec/GapHistogram.h"
+#include "hw/codec/SeqTracker.h"
 
 namespace trigrasp::hw {
 
@@ -31,8 +31,9 @@ public:
     QString portName() const { return portName_; }
     int baud() const { return baud_; }
 
-    static constexpr int kClosed = -1;       ///< send(): the port is closed or refused the bytes
-    static constexpr int kNotDraining = -2;  ///< send(): the previous frame has not left; nothing queued
+    static constexpr int kClosed = -1;  ///< send(): the port is closed or refused the bytes
+    static constexpr int kNotDraining =
+        -2;  ///< send(): the previous frame has not left; nothing queued
 
     /// Encodes with the next seq and queues it; returns the seq used, or
     /// kClosed, or kNotDraining when output from before is still waiting (in

@@ -1,11 +1,11 @@
 #include "hw/link/Session.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "hw/codec/ForceLimit.h"
 #include "hw/codec/Throughput.h"
 #include "hw/link/Clock.h"
-
-#include <algorithm>
-#include <cmath>
 
 namespace trigrasp::hw {
 
@@ -22,19 +22,30 @@ Session::~Session() { close(); }
 
 QString Session::stateName(SessionState s) {
     switch (s) {
-    case SessionState::Closed: return tr("closed");
-    case SessionState::Connecting: return tr("connecting");
-    //: Fingers moving to the planned grasp before any force is commanded.
-    case SessionState::Approaching: return tr("approaching");
-    //: After the approach: the fingers hold the targets with zero force until they stop moving.
-    case SessionState::Settling: return tr("settling");
-    case SessionState::Streaming: return tr("streaming");
-    case SessionState::Holding: return tr("holding");
-    //: The hand answered but speaks another protocol version, has another finger count or bad force limits.
-    case SessionState::Incompatible: return tr("incompatible hand");
-    case SessionState::Stopped: return tr("emergency stopped");
-    case SessionState::Reconnecting: return tr("reconnecting");
-    case SessionState::WaitingForDevice: return tr("waiting for the port");
+        case SessionState::Closed:
+            return tr("closed");
+        case SessionState::Connecting:
+            return tr("connecting");
+        //: Fingers moving to the planned grasp before any force is commanded.
+        case SessionState::Approaching:
+            return tr("approaching");
+        //: After the approach: the fingers hold the targets with zero force until they stop moving.
+        case SessionState::Settling:
+            return tr("settling");
+        case SessionState::Streaming:
+            return tr("streaming");
+        case SessionState::Holding:
+            return tr("holding");
+        //: The hand answered but speaks another protocol version, has another finger count or bad
+        //: force limits.
+        case SessionState::Incompatible:
+            return tr("incompatible hand");
+        case SessionState::Stopped:
+            return tr("emergency stopped");
+        case SessionState::Reconnecting:
+            return tr("reconnecting");
+        case SessionState::WaitingForDevice:
+            return tr("waiting for the port");
     }
     return {};
 }
@@ -53,7 +64,8 @@ bool Session::start(const SessionConfig& config) {
     close();
     config_ = config;
     if (config.rateHz <= 0) {
-        say(NoticeLevel::Error, tr("rate must be a positive number of commands per second, got %1").arg(config.rateHz));
+        say(NoticeLevel::Error,
+            tr("rate must be a positive number of commands per second, got %1").arg(config.rateHz));
         return false;
     }
     const RateChoice rate = chooseRate(config.rateHz, config.baud);
@@ -62,7 +74,8 @@ bool Session::start(const SessionConfig& config) {
     if (rate.capped)
         say(NoticeLevel::Warning,
             //: Frames of the hand link; "baud" is the serial line speed in bits per second.
-            tr("rate lowered from %1 Hz to %2 Hz: at %3 baud one direction carries at most %2 frames "
+            tr("rate lowered from %1 Hz to %2 Hz: at %3 baud one direction carries at most %2 "
+               "frames "
                "of 84 bytes per second (10 bits per byte)")
                 .arg(config.rateHz)
                 .arg(rateHz_)
@@ -119,7 +132,8 @@ void Session::emergencyStop() {
     sendEstop();
     handMayHoldCommand_ = false;
     setState(SessionState::Stopped);
-    say(NoticeLevel::Warning, tr("emergency stop sent: the hand relaxes and stays relaxed until the next HELLO"));
+    say(NoticeLevel::Warning,
+        tr("emergency stop sent: the hand relaxes and stays relaxed until the next HELLO"));
 }
 
 void Session::close() {
@@ -183,9 +197,10 @@ void Session::holdAfterLoss() {
 }
 
 void Session::onDeviceLost(const QString& reason) {
-    say(NoticeLevel::Error, tr("lost the port %1 (%2): stopped commanding; reopening it every %3 ms")
-                                .arg(config_.port, reason)
-                                .arg(kReopenMs));
+    say(NoticeLevel::Error,
+        tr("lost the port %1 (%2): stopped commanding; reopening it every %3 ms")
+            .arg(config_.port, reason)
+            .arg(kReopenMs));
     pendingValid_ = false;
     holdAfterLoss();
     resumeAfterReopen_ = state_ != SessionState::Stopped;

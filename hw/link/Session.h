@@ -4,23 +4,23 @@
 // then holding: no force until stream() is asked for again).
 #pragma once
 
-#include "hw/codec/Messages.h"
-#include "hw/link/CommandSource.h"
-#include "hw/link/LinkStats.h"
-#include "hw/link/SerialLink.h"
-
 #include <QObject>
 #include <QString>
 #include <QTimer>
 #include <array>
 #include <cstdint>
 
+#include "hw/codec/Messages.h"
+#include "hw/link/CommandSource.h"
+#include "hw/link/LinkStats.h"
+#include "hw/link/SerialLink.h"
+
 namespace trigrasp::hw {
 
 struct SessionConfig {
     QString port;
     int baud = 115200;
-    int rateHz = 100;                   ///< requested; lowered to what the baud carries
+    int rateHz = 100;  ///< requested; lowered to what the baud carries
     double approachToleranceM = 0.002;
     /// After the approach, forces wait until no fingertip moved this far
     /// between two consecutive TELEMETRY frames; the grasp is then taken
@@ -33,22 +33,23 @@ struct SessionConfig {
     /// 0.05 mm in its last frame has less than the slip tolerance left to go
     /// unless it keeps over 90 % of its speed from frame to frame.
     double settleToleranceM = 0.00005;
-    int approachTimeoutMs = 5000;       ///< for the approach and the settling after it
-    int helloAttempts = 3;              ///< 500 ms apart, then "no hand answered"
-    bool retryAfterNoHand = true;       ///< keep sending HELLO after "no hand answered" (else close)
-    bool streamOnConnect = true;        ///< approach and stream after HELLO_ACK, else hold until stream()
+    int approachTimeoutMs = 5000;  ///< for the approach and the settling after it
+    int helloAttempts = 3;         ///< 500 ms apart, then "no hand answered"
+    bool retryAfterNoHand = true;  ///< keep sending HELLO after "no hand answered" (else close)
+    bool streamOnConnect = true;  ///< approach and stream after HELLO_ACK, else hold until stream()
 };
 
 enum class SessionState {
     Closed,
-    Connecting,        ///< HELLO sent, waiting for HELLO_ACK
-    Approaching,       ///< commanding targets with zero forces
-    Settling,          ///< approach done: still the targets with zero forces, until the fingertips rest
-    Streaming,         ///< commanding forces while the solution is feasible
-    Holding,           ///< connected, heartbeats only (not asked to stream, or the approach failed)
-    Incompatible,      ///< the HELLO_ACK does not fit this host (version, fingers, max_force): never commands
-    Stopped,           ///< ESTOP sent; the hand stays relaxed until restart()
-    Reconnecting,      ///< lost the hand: HELLO every 500 ms until it answers, then Holding
+    Connecting,    ///< HELLO sent, waiting for HELLO_ACK
+    Approaching,   ///< commanding targets with zero forces
+    Settling,      ///< approach done: still the targets with zero forces, until the fingertips rest
+    Streaming,     ///< commanding forces while the solution is feasible
+    Holding,       ///< connected, heartbeats only (not asked to stream, or the approach failed)
+    Incompatible,  ///< the HELLO_ACK does not fit this host (version, fingers, max_force): never
+                   ///< commands
+    Stopped,       ///< ESTOP sent; the hand stays relaxed until restart()
+    Reconnecting,  ///< lost the hand: HELLO every 500 ms until it answers, then Holding
     WaitingForDevice,  ///< the port went away: reopening every 500 ms, then Reconnecting
 };
 
@@ -99,7 +100,8 @@ public:
     const Telemetry& lastTelemetry() const { return lastTelemetry_; }
     /// monotonicUs() when the last TELEMETRY came; 0 before the first.
     qint64 lastTelemetryAtUs() const { return lastTelemetryAtUs_; }
-    /// hand().name as the HELLO_ACK sent it (UTF-8, handNameLength() bytes): copied without allocating.
+    /// hand().name as the HELLO_ACK sent it (UTF-8, handNameLength() bytes): copied without
+    /// allocating.
     const std::array<char, kMaxHandName>& handNameBytes() const { return handName_; }
     std::uint8_t handNameLength() const { return handNameLen_; }
     int rateHz() const { return rateHz_; }
@@ -176,7 +178,8 @@ private:
     qint64 lastTelemetryAtUs_ = 0;
     std::array<char, kMaxHandName> handName_{};
     std::uint8_t handNameLen_ = 0;
-    qint64 pendingTelemetryUs_ = 0;  ///< receipt of the TELEMETRY pending_'s forces were computed from
+    qint64 pendingTelemetryUs_ =
+        0;  ///< receipt of the TELEMETRY pending_'s forces were computed from
     qint64 approachStartUs_ = 0;
     qint64 nextReopenUs_ = 0;
     qint64 nextCommandUs_ = 0;
@@ -186,21 +189,24 @@ private:
     double worstApproachM_ = 0.0;
     int worstApproachFinger_ = 0;
     qint64 approachDoneUs_ = 0;
-    Floats9 previousTips_{};            ///< the fingertips of the previous TELEMETRY while settling
-    double worstSettleMoveM_ = 0.0;     ///< the largest fingertip move between the last two of them
+    Floats9 previousTips_{};         ///< the fingertips of the previous TELEMETRY while settling
+    double worstSettleMoveM_ = 0.0;  ///< the largest fingertip move between the last two of them
     int worstSettleMoveFinger_ = 0;
-    bool settlePending_ = false;        ///< beginSettle() went out, finishSettle() not yet
-    qint64 settledAtUs_ = 0;            ///< the frame in which the fingertips came to rest
+    bool settlePending_ = false;  ///< beginSettle() went out, finishSettle() not yet
+    qint64 settledAtUs_ = 0;      ///< the frame in which the fingertips came to rest
     int estopSeq_ = -1;
     /// A COMMAND went out and no ESTOP released it that the user asked for or
     /// the hand acknowledged: the hand may still apply it (spec: HELLO and
     /// HEARTBEAT do not cancel a COMMAND).
     bool handMayHoldCommand_ = false;
     std::uint8_t lastStatus_ = 0;
-    bool forcesAnnounced_ = false;      ///< "commanding forces" said since the approach or the last withheld notice
+    bool forcesAnnounced_ =
+        false;  ///< "commanding forces" said since the approach or the last withheld notice
     bool forcesSinceApproach_ = false;  ///< a COMMAND with forces went out since the approach began
-    bool lineStalled_ = false;  ///< COMMANDs are being skipped: the line is not draining (said once per stall)
-    bool tipsRefused_ = false;  ///< the last TELEMETRY had a non-finite fingertip (said once per run)
+    bool lineStalled_ =
+        false;  ///< COMMANDs are being skipped: the line is not draining (said once per stall)
+    bool tipsRefused_ =
+        false;  ///< the last TELEMETRY had a non-finite fingertip (said once per run)
     mutable LinkStats stats_;
 };
 

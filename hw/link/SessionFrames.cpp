@@ -1,31 +1,37 @@
 // Session: what the host does with each frame from the hand.
+#include <cmath>
+
 #include "hw/codec/ForceLimit.h"
 #include "hw/link/Clock.h"
 #include "hw/link/Session.h"
-
-#include <cmath>
 
 namespace trigrasp::hw {
 
 void Session::onFrame(const Message& m, qint64 receivedUs) {
     switch (m.type) {
-    case MsgType::Telemetry: onTelemetry(std::get<Telemetry>(m.body), receivedUs); break;
-    case MsgType::HelloAck: onHelloAck(std::get<HelloAck>(m.body), receivedUs); break;
-    case MsgType::Ack:
-        if (estopSeq_ >= 0 && std::get<Ack>(m.body).ackedSeq == estopSeq_) {
-            if (state_ == SessionState::Stopped) say(NoticeLevel::Info, tr("the hand acknowledged the emergency stop"));
-            handMayHoldCommand_ = false;
-            estopSeq_ = -1;
+        case MsgType::Telemetry:
+            onTelemetry(std::get<Telemetry>(m.body), receivedUs);
+            break;
+        case MsgType::HelloAck:
+            onHelloAck(std::get<HelloAck>(m.body), receivedUs);
+            break;
+        case MsgType::Ack:
+            if (estopSeq_ >= 0 && std::get<Ack>(m.body).ackedSeq == estopSeq_) {
+                if (state_ == SessionState::Stopped)
+                    say(NoticeLevel::Info, tr("the hand acknowledged the emergency stop"));
+                handMayHoldCommand_ = false;
+                estopSeq_ = -1;
+            }
+            break;
+        case MsgType::Error: {
+            const auto& e = std::get<ErrorMsg>(m.body);
+            say(NoticeLevel::Warning, tr("the hand reports error %1: %2")
+                                          .arg(e.code)
+                                          .arg(QString::fromUtf8(e.text.data(), e.textLen)));
+            break;
         }
-        break;
-    case MsgType::Error: {
-        const auto& e = std::get<ErrorMsg>(m.body);
-        say(NoticeLevel::Warning, tr("the hand reports error %1: %2")
-                                      .arg(e.code)
-                                      .arg(QString::fromUtf8(e.text.data(), e.textLen)));
-        break;
-    }
-    default: break;  // host-to-hand types from the hand are ignored
+        default:
+            break;  // host-to-hand types from the hand are ignored
     }
 }
 
@@ -33,15 +39,18 @@ void Session::onHelloAck(const HelloAck& a, qint64 nowUs) {
     if (state_ != SessionState::Connecting && state_ != SessionState::Reconnecting) return;
     QString problem;
     if (a.version != kProtocolVersion)
-        problem = tr("the hand speaks protocol version %1, expected %2").arg(a.version).arg(kProtocolVersion);
+        problem = tr("the hand speaks protocol version %1, expected %2")
+                      .arg(a.version)
+                      .arg(kProtocolVersion);
     else if (a.fingers != 3)
         problem = tr("the hand reports %1 fingers, expected 3").arg(a.fingers);
     for (int f = 0; f < 3 && problem.isEmpty(); ++f)
         if (!std::isfinite(a.maxForceN[f]) || a.maxForceN[f] <= 0.0f)
             //: max_force is the largest force (newtons) a finger may be commanded to apply.
-            problem = tr("the hand reports max_force %1 N for finger %2, expected a positive number")
-                          .arg(double(a.maxForceN[f]))
-                          .arg(f + 1);
+            problem =
+                tr("the hand reports max_force %1 N for finger %2, expected a positive number")
+                    .arg(double(a.maxForceN[f]))
+                    .arg(f + 1);
     if (!problem.isEmpty()) {
         incompatibility_ = problem;
         say(NoticeLevel::Error, problem);
@@ -70,13 +79,15 @@ void Session::onHelloAck(const HelloAck& a, qint64 nowUs) {
             .arg(double(a.maxForceN[1]))
             .arg(double(a.maxForceN[2]))
             .arg(wantStream_      ? tr("approaching the grasp at %1 Hz").arg(rateHz_)
-                 : heldAfterLoss_ ? tr("held after the lost link: heartbeats only, no force until asked to stream "
+                 : heldAfterLoss_ ? tr("held after the lost link: heartbeats only, no force until "
+                                       "asked to stream "
                                        "again")
                                   : tr("holding until asked to stream")));
 }
 
 void Session::beginApproach(qint64 nowUs) {
-    source_.onApproach();  // every approach aims at the plan, whatever grasp was taken after the last one
+    source_.onApproach();  // every approach aims at the plan, whatever grasp was taken after the
+                           // last one
     approachStartUs_ = nowUs;
     pending_ = Command{};
     pending_.tipsM = source_.approachTargets();
@@ -93,7 +104,8 @@ void Session::reportStatus(std::uint8_t status) {
     lastStatus_ = status;
     if (rising & kStatusWatchdog) ++stats_.handWatchdogTrips;
     if (rising & kStatusWatchdog)
-        say(NoticeLevel::Warning, tr("the hand's watchdog tripped: it got no frame for 100 ms and relaxed"));
+        say(NoticeLevel::Warning,
+            tr("the hand's watchdog tripped: it got no frame for 100 ms and relaxed"));
     if (rising & kStatusOverForce)
         say(NoticeLevel::Warning, tr("the hand refused a command above its force limit"));
 }
@@ -114,7 +126,8 @@ void Session::onTelemetry(const Telemetry& t, qint64 nowUs) {
     lastTelemetryUs_ = lastTelemetryAtUs_ = nowUs;  // the hand is alive, whatever its tips say
     reportStatus(t.status);
     if (commanding() && (t.status & kStatusRelaxed))
-        lose(tr("the hand relaxed on its own (status 0x%1): re-arming it with HELLO, then holding without "
+        lose(tr("the hand relaxed on its own (status 0x%1): re-arming it with HELLO, then holding "
+                "without "
                 "forces until asked to stream again")
                  .arg(t.status, 2, 16, QLatin1Char('0')));
     // Checked at the door: the approach, the tracker and the listeners see finite tips only.
@@ -141,19 +154,21 @@ void Session::refuseTelemetry(const Telemetry& t, int index) {
     ++stats_.telemetryRefused;
     lastTelemetry_.status = t.status;
     if (state_ == SessionState::Streaming && pendingValid_) {
-        pendingValid_ = false;  // computed from older tips: not sent while the current ones are unknown
+        pendingValid_ =
+            false;  // computed from older tips: not sent while the current ones are unknown
         ++stats_.commandsWithheld;
     }
     if (tipsRefused_) return;
     tipsRefused_ = true;
     const float v = t.tipsM[index];
     //: %1 finger number, %2 coordinate (x, y or z), %3 NaN, +inf or -inf.
-    say(NoticeLevel::Warning, tr("TELEMETRY finger %1 %2 is %3: expected finite fingertip positions (m); "
-                                 "ignoring such frames and sending no forces until they are finite")
-                                  .arg(index / 3 + 1)
-                                  .arg(QLatin1Char("xyz"[index % 3]))
-                                  .arg(std::isnan(v) ? QStringLiteral("NaN")
-                                                     : (v > 0 ? QStringLiteral("+inf") : QStringLiteral("-inf"))));
+    say(NoticeLevel::Warning,
+        tr("TELEMETRY finger %1 %2 is %3: expected finite fingertip positions (m); "
+           "ignoring such frames and sending no forces until they are finite")
+            .arg(index / 3 + 1)
+            .arg(QLatin1Char("xyz"[index % 3]))
+            .arg(std::isnan(v) ? QStringLiteral("NaN")
+                               : (v > 0 ? QStringLiteral("+inf") : QStringLiteral("-inf"))));
 }
 
 namespace {
@@ -199,7 +214,9 @@ void Session::checkSettled(const Telemetry& t, qint64 nowUs) {
     worstSettleMoveM_ = worstTipDistance(t.tipsM, previousTips_, worstSettleMoveFinger_);
     previousTips_ = t.tipsM;
     worstApproachM_ = worstTipDistance(t.tipsM, pending_.tipsM, worstApproachFinger_);
-    if (!(worstSettleMoveM_ < config_.settleToleranceM) || !(worstApproachM_ <= config_.approachToleranceM)) return;
+    if (!(worstSettleMoveM_ < config_.settleToleranceM) ||
+        !(worstApproachM_ <= config_.approachToleranceM))
+        return;
     // Once per approach: the source takes its grasp here (it may solve and
     // allocate, off this thread); the targets go on until it is done.
     settlePending_ = true;
@@ -213,9 +230,11 @@ void Session::adoptSettle() {
     settlePending_ = false;
     const QString taken = source_.finishSettle();
     const qint64 ms = (settledAtUs_ - approachDoneUs_) / 1000;
-    say(NoticeLevel::Info, taken.isEmpty() ? tr("fingertips settled after %1 ms").arg(ms)
-                                           : tr("fingertips settled after %1 ms: %2").arg(QString::number(ms), taken));
-    setState(SessionState::Streaming);  // forces from the next frame on; withheld_ stays Settling until computed
+    say(NoticeLevel::Info,
+        taken.isEmpty() ? tr("fingertips settled after %1 ms").arg(ms)
+                        : tr("fingertips settled after %1 ms: %2").arg(QString::number(ms), taken));
+    setState(SessionState::Streaming);  // forces from the next frame on; withheld_ stays Settling
+                                        // until computed
 }
 
 void Session::computeCommand(const Telemetry& t) {
@@ -229,17 +248,21 @@ void Session::computeCommand(const Telemetry& t) {
     }
     if (v.reason == Withheld::None) {
         const int f = firstFingerOverLimit(pending_.forcesN, hand_.maxForceN);
-        if (f >= 0) v = Verdict{Withheld::OverLimit, 0, f + 1, forceMagnitudeN(pending_.forcesN, f), hand_.maxForceN[f]};
+        if (f >= 0)
+            v = Verdict{Withheld::OverLimit, 0, f + 1, forceMagnitudeN(pending_.forcesN, f),
+                        hand_.maxForceN[f]};
     }
     pendingValid_ = v.reason == Withheld::None;
     pending_.flags = pendingValid_ ? kFlagFeasible : 0;
     if (!pendingValid_) ++stats_.commandsWithheld;
-    const bool changed = v.reason != withheld_.reason || v.code != withheld_.code || v.finger != withheld_.finger;
+    const bool changed =
+        v.reason != withheld_.reason || v.code != withheld_.code || v.finger != withheld_.finger;
     withheld_ = v;
     // "commanding forces" is said by writeCommand(), once a COMMAND with forces is out.
     if (!changed || pendingValid_) return;
     forcesAnnounced_ = false;
-    say(NoticeLevel::Warning, tr("not sending forces, staying on HEARTBEAT: %1").arg(source_.explain(v)));
+    say(NoticeLevel::Warning,
+        tr("not sending forces, staying on HEARTBEAT: %1").arg(source_.explain(v)));
 }
 
 }  // namespace trigrasp::hw

@@ -29,13 +29,16 @@ void HandModel::onFrame(const Message& m, std::uint64_t nowUs) {
     if (!session_) return;
     stats_.lost += hostSeq_.observe(m.seq);
     switch (m.type) {
-    case MsgType::Command: onCommand(std::get<Command>(m.body), nowUs); break;
-    case MsgType::Estop:
-        ++stats_.estops;
-        relax();
-        send(makeAck(m.seq));
-        break;
-    default: break;  // HEARTBEAT keeps the watchdog fed; hand-to-host types are ignored
+        case MsgType::Command:
+            onCommand(std::get<Command>(m.body), nowUs);
+            break;
+        case MsgType::Estop:
+            ++stats_.estops;
+            relax();
+            send(makeAck(m.seq));
+            break;
+        default:
+            break;  // HEARTBEAT keeps the watchdog fed; hand-to-host types are ignored
     }
 }
 
@@ -45,8 +48,8 @@ void HandModel::onHello(const Message& m, std::uint64_t nowUs) {
     hostSeq_.observe(m.seq);
     send(makeAck(m.seq));
     seq_.reset();
-    Message ack = makeHelloAck({config_.maxForceN, config_.maxForceN, config_.maxForceN}, config_.name.data(),
-                               config_.name.size());
+    Message ack = makeHelloAck({config_.maxForceN, config_.maxForceN, config_.maxForceN},
+                               config_.name.data(), config_.name.size());
     std::get<HelloAck>(ack.body).version = config_.protocolVersion;
     std::get<HelloAck>(ack.body).fingers = config_.fingers;
     send(ack);
@@ -76,7 +79,8 @@ void HandModel::onCommand(const Command& c, std::uint64_t nowUs) {
             blockX_ = c.tipsM[0] + config_.tipOffsetM;
             blockSet_ = true;
         }
-        targets_[0] = config_.tipOffsetM > 0.0f ? std::max(targets_[0], blockX_) : std::min(targets_[0], blockX_);
+        targets_[0] = config_.tipOffsetM > 0.0f ? std::max(targets_[0], blockX_)
+                                                : std::min(targets_[0], blockX_);
     }
     const bool feasible = (c.flags & kFlagFeasible) != 0;
     if (feasible) ++stats_.forceCommands;
@@ -134,7 +138,8 @@ void HandModel::tick(std::uint64_t nowUs) {
     Telemetry t;
     t.tUs = static_cast<std::uint32_t>(nowUs);
     t.tipsM = tips_;
-    if (config_.tipJitterM != 0.0f) t.tipsM[0] += (stats_.telemetrySent % 2 ? 0.5f : -0.5f) * config_.tipJitterM;
+    if (config_.tipJitterM != 0.0f)
+        t.tipsM[0] += (stats_.telemetrySent % 2 ? 0.5f : -0.5f) * config_.tipJitterM;
     if (tipSensorFault_) t.tipsM[0] = std::numeric_limits<float>::quiet_NaN();
     t.forcesN = forces_;
     t.status = status();

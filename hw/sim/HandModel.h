@@ -3,15 +3,15 @@
 // its own 100 ms watchdog and force limit. No I/O here.
 #pragma once
 
+#include <array>
+#include <cstdint>
+#include <string>
+
 #include "hw/codec/ForceLimit.h"
 #include "hw/codec/GapHistogram.h"
 #include "hw/codec/Messages.h"
 #include "hw/codec/SeqTracker.h"
 #include "hw/sim/RigidMotion.h"
-
-#include <array>
-#include <cstdint>
-#include <string>
 
 namespace trigrasp::hw::sim {
 
@@ -23,13 +23,14 @@ public:
 };
 
 struct HandConfig {
-    float maxForceN = 10.0f;       ///< per finger
+    float maxForceN = 10.0f;  ///< per finger
     double telemetryHz = 200.0;
-    double tipSpeedMps = 0.25;     ///< servo speed towards the targets
+    double tipSpeedMps = 0.25;  ///< servo speed towards the targets
     RigidMotion motion;
     std::string name = "trigrasp-handsim";
-    std::uint8_t protocolVersion = kProtocolVersion;  ///< what HELLO_ACK claims (tests of an incompatible hand)
-    std::uint8_t fingers = 3;                         ///< what HELLO_ACK claims
+    std::uint8_t protocolVersion =
+        kProtocolVersion;      ///< what HELLO_ACK claims (tests of an incompatible hand)
+    std::uint8_t fingers = 3;  ///< what HELLO_ACK claims
     /// Finger 1 is stopped by the object this far short of the first target
     /// it is ever sent, along x: it cannot cross the plane x = that target's
     /// x + tipOffsetM from the side it comes from (+x when positive, -x when
@@ -49,8 +50,8 @@ struct HandStats {
     std::uint64_t hellos = 0;
     std::uint64_t commands = 0;
     std::uint64_t forceCommands = 0;  ///< COMMANDs with flags bit0 the hand accepted and applies
-    std::uint64_t refused = 0;      ///< over max force
-    std::uint64_t lost = 0;         ///< seq gaps of the host's frames
+    std::uint64_t refused = 0;        ///< over max force
+    std::uint64_t lost = 0;           ///< seq gaps of the host's frames
     std::uint64_t watchdogTrips = 0;
     std::uint64_t estops = 0;
     std::uint64_t telemetrySent = 0;
@@ -87,7 +88,7 @@ private:
     FrameSink& sink_;
     SeqCounter seq_;
     SeqTracker hostSeq_;
-    bool session_ = false;   ///< a HELLO has come
+    bool session_ = false;  ///< a HELLO has come
     bool relaxed_ = true;
     bool watchdogTripped_ = false;
     bool overForce_ = false;

@@ -17,10 +17,17 @@ Floats9 RigidMotion::apply(const Floats9& start, double tS) const {
     const double phase = 2.0 * std::numbers::pi * tS / periodS;
     double dx = 0, dz = 0, angle = 0;
     switch (kind) {
-    case MotionKind::None: return start;
-    case MotionKind::Lift: dz = 0.010 * (1.0 - std::cos(phase)); break;
-    case MotionKind::Sway: dx = 0.010 * std::sin(phase); break;
-    case MotionKind::Turn: angle = (10.0 * std::numbers::pi / 180.0) * std::sin(phase); break;
+        case MotionKind::None:
+            return start;
+        case MotionKind::Lift:
+            dz = 0.010 * (1.0 - std::cos(phase));
+            break;
+        case MotionKind::Sway:
+            dx = 0.010 * std::sin(phase);
+            break;
+        case MotionKind::Turn:
+            angle = (10.0 * std::numbers::pi / 180.0) * std::sin(phase);
+            break;
     }
     double cx = 0, cy = 0;
     for (int f = 0; f < 3; ++f) {

@@ -2,18 +2,18 @@
 // fingertips follow worldNow = R(t) (p - c) + c + d(t), c their centroid.
 #pragma once
 
-#include "hw/codec/Messages.h"
-
 #include <optional>
 #include <string>
+
+#include "hw/codec/Messages.h"
 
 namespace trigrasp::hw::sim {
 
 enum class MotionKind {
-    None,   ///< fingertips stay on their commanded targets
-    Lift,   ///< up 20 mm and back, along +z
-    Sway,   ///< +-10 mm along x
-    Turn,   ///< +-10 degrees about the vertical through the centroid
+    None,  ///< fingertips stay on their commanded targets
+    Lift,  ///< up 20 mm and back, along +z
+    Sway,  ///< +-10 mm along x
+    Turn,  ///< +-10 degrees about the vertical through the centroid
 };
 
 struct RigidMotion {

@@ -26,11 +26,15 @@ const char* simUsage() {
            "--mute-ms: sends nothing but still obeys the host (hand-to-host traffic lost).\n"
            "--noread-ms: reads nothing (the host's output backs up), keeps sending TELEMETRY and\n"
            "holding its command, its watchdog paused.\n"
-           "--tip-offset-mm: finger 1 is blocked by the object MM short of the first target it is sent,\n"
-           "along x (from +x when positive): it never passes that plane, whatever it is sent later.\n"
-           "--tip-jitter-mm: TELEMETRY reports finger 1's x alternately MM/2 above and below (noise).\n"
+           "--tip-offset-mm: finger 1 is blocked by the object MM short of the first target it is "
+           "sent,\n"
+           "along x (from +x when positive): it never passes that plane, whatever it is sent "
+           "later.\n"
+           "--tip-jitter-mm: TELEMETRY reports finger 1's x alternately MM/2 above and below "
+           "(noise).\n"
            "--nan-tip-at: from then on TELEMETRY reports finger 1's x as NaN (a failed sensor).\n"
-           "Times of --stall-at, --mute-at, --noread-at, --nan-tip-at and --disconnect-after count\n"
+           "Times of --stall-at, --mute-at, --noread-at, --nan-tip-at and --disconnect-after "
+           "count\n"
            "from the first HELLO.\n";
 }
 
@@ -46,17 +50,27 @@ std::optional<SimOptions> parseSimOptions(int argc, char** argv, std::string& er
     double version = o.hand.protocolVersion, fingers = o.hand.fingers, tipOffsetMm = 0.0,
            tipJitterMm = 0.0;
     const Num nums[] = {
-        {"--max-force", 0.0, 1e6, &maxForce}, {"--telemetry-hz", 1.0, 5000.0, &hz},
-        {"--baud", 50.0, 4e6, &baud},         {"--drop", 0.0, 1.0, &o.dropP},
-        {"--corrupt", 0.0, 1.0, &o.corruptP}, {"--stall-ms", 0.0, 60000.0, &o.stallMs},
-        {"--stall-at", 0.0, 3600.0, &o.stallAtS}, {"--mute-ms", 0.0, 60000.0, &o.muteMs},
-        {"--mute-at", 0.0, 3600.0, &o.muteAtS},   {"--disconnect-after", 0.0, 3600.0, &o.disconnectAfterS},
-        {"--reappear-ms", 0.0, 60000.0, &o.reappearMs}, {"--quit-after", 0.0, 1e6, &o.quitAfterS},
-        {"--seed", 0.0, 4e9, &seed},          {"--motion-period", 0.1, 3600.0, &period},
-        {"--protocol-version", 0.0, 255.0, &version}, {"--fingers", 0.0, 255.0, &fingers},
-        {"--tip-offset-mm", -100.0, 100.0, &tipOffsetMm}, {"--nan-tip-at", 0.0, 3600.0, &o.nanTipAtS},
+        {"--max-force", 0.0, 1e6, &maxForce},
+        {"--telemetry-hz", 1.0, 5000.0, &hz},
+        {"--baud", 50.0, 4e6, &baud},
+        {"--drop", 0.0, 1.0, &o.dropP},
+        {"--corrupt", 0.0, 1.0, &o.corruptP},
+        {"--stall-ms", 0.0, 60000.0, &o.stallMs},
+        {"--stall-at", 0.0, 3600.0, &o.stallAtS},
+        {"--mute-ms", 0.0, 60000.0, &o.muteMs},
+        {"--mute-at", 0.0, 3600.0, &o.muteAtS},
+        {"--disconnect-after", 0.0, 3600.0, &o.disconnectAfterS},
+        {"--reappear-ms", 0.0, 60000.0, &o.reappearMs},
+        {"--quit-after", 0.0, 1e6, &o.quitAfterS},
+        {"--seed", 0.0, 4e9, &seed},
+        {"--motion-period", 0.1, 3600.0, &period},
+        {"--protocol-version", 0.0, 255.0, &version},
+        {"--fingers", 0.0, 255.0, &fingers},
+        {"--tip-offset-mm", -100.0, 100.0, &tipOffsetMm},
+        {"--nan-tip-at", 0.0, 3600.0, &o.nanTipAtS},
         {"--tip-jitter-mm", 0.0, 100.0, &tipJitterMm},
-        {"--noread-ms", 0.0, 60000.0, &o.noReadMs}, {"--noread-at", 0.0, 3600.0, &o.noReadAtS},
+        {"--noread-ms", 0.0, 60000.0, &o.noReadMs},
+        {"--noread-at", 0.0, 3600.0, &o.noReadAtS},
     };
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -85,7 +99,8 @@ std::optional<SimOptions> parseSimOptions(int argc, char** argv, std::string& er
         if (a == "--motion") {
             const auto kind = RigidMotion::parse(argv[++i]);
             if (!kind) {
-                error = std::string("--motion expects none, lift, sway or turn, got '") + argv[i] + "'";
+                error =
+                    std::string("--motion expects none, lift, sway or turn, got '") + argv[i] + "'";
                 return std::nullopt;
             }
             o.hand.motion.kind = *kind;
@@ -96,8 +111,8 @@ std::optional<SimOptions> parseSimOptions(int argc, char** argv, std::string& er
             if (a != n.flag) continue;
             matched = true;
             if (!hasValue || !number(argv[i + 1], n.lo, n.hi, *n.out)) {
-                error = a + " expects a number in [" + std::to_string(n.lo) + ", " + std::to_string(n.hi) +
-                        "], got '" + (hasValue ? argv[i + 1] : "") + "'";
+                error = a + " expects a number in [" + std::to_string(n.lo) + ", " +
+                        std::to_string(n.hi) + "], got '" + (hasValue ? argv[i + 1] : "") + "'";
                 return std::nullopt;
             }
             ++i;

@@ -1,21 +1,22 @@
 // trigrasp-handsim: a simulated hand on a pseudo-terminal or serial device,
 // for developing and testing the host without hardware.
-#include "hw/codec/FrameDecoder.h"
-#include "hw/sim/HandModel.h"
-#include "hw/sim/SimOptions.h"
-#include "hw/sim/SimPort.h"
+#include <poll.h>
+#include <pthread.h>
+#include <sched.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <poll.h>
-#include <pthread.h>
-#include <sched.h>
 #include <random>
 #include <thread>
-#include <unistd.h>
+
+#include "hw/codec/FrameDecoder.h"
+#include "hw/sim/HandModel.h"
+#include "hw/sim/SimOptions.h"
+#include "hw/sim/SimPort.h"
 
 using namespace trigrasp::hw;
 using namespace trigrasp::hw::sim;
@@ -27,8 +28,9 @@ void onSignal(int) { gStop = 1; }
 
 std::uint64_t nowUs() {
     static const auto start = std::chrono::steady_clock::now();
-    return static_cast<std::uint64_t>(
-        std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start).count());
+    return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                          std::chrono::steady_clock::now() - start)
+                                          .count());
 }
 
 /// Encodes frames onto the line, dropping or corrupting some when asked.
@@ -45,7 +47,8 @@ public:
         }
         if (o_.corruptP > 0 && chance_(rng_) < o_.corruptP) {
             const std::size_t at = std::uniform_int_distribution<std::size_t>(0, n - 2)(rng_);
-            buf[at] ^= static_cast<std::uint8_t>(1u << std::uniform_int_distribution<int>(0, 7)(rng_));
+            buf[at] ^=
+                static_cast<std::uint8_t>(1u << std::uniform_int_distribution<int>(0, 7)(rng_));
             ++corrupted;
         }
         const ssize_t w = ::write(port_.fd(), buf, n);
@@ -74,19 +77,22 @@ bool openLine(const SimOptions& o, SimPort& port) {
 
 void printStats(const HandModel& hand, const FrameDecoder& dec, const LineSink& sink) {
     const HandStats& s = hand.stats();
-    std::fprintf(stderr,
-                 "trigrasp-handsim: hellos=%llu commands=%llu forces=%llu lost=%llu refused=%llu watchdog=%llu "
-                 "estops=%llu telemetry=%llu bad_frames=%llu crc_errors=%llu dropped=%llu corrupted=%llu "
-                 "late=%llu median_gap_ms=%llu p90_gap_ms=%llu p99_gap_ms=%llu max_gap_ms=%llu write_failures=%llu\n",
-                 (unsigned long long)s.hellos, (unsigned long long)s.commands,
-                 (unsigned long long)s.forceCommands, (unsigned long long)s.lost,
-                 (unsigned long long)s.refused, (unsigned long long)s.watchdogTrips,
-                 (unsigned long long)s.estops, (unsigned long long)s.telemetrySent,
-                 (unsigned long long)dec.stats().badFrames(), (unsigned long long)dec.stats().badCrc,
-                 (unsigned long long)sink.dropped, (unsigned long long)sink.corrupted,
-                 (unsigned long long)s.gaps.late(), (unsigned long long)s.gaps.quantileMs(0.5),
-                 (unsigned long long)s.gaps.quantileMs(0.9), (unsigned long long)s.gaps.quantileMs(0.99),
-                 (unsigned long long)(s.gaps.maxUs() / 1000), (unsigned long long)sink.writeFailures);
+    std::fprintf(
+        stderr,
+        "trigrasp-handsim: hellos=%llu commands=%llu forces=%llu lost=%llu refused=%llu "
+        "watchdog=%llu "
+        "estops=%llu telemetry=%llu bad_frames=%llu crc_errors=%llu dropped=%llu corrupted=%llu "
+        "late=%llu median_gap_ms=%llu p90_gap_ms=%llu p99_gap_ms=%llu max_gap_ms=%llu "
+        "write_failures=%llu\n",
+        (unsigned long long)s.hellos, (unsigned long long)s.commands,
+        (unsigned long long)s.forceCommands, (unsigned long long)s.lost,
+        (unsigned long long)s.refused, (unsigned long long)s.watchdogTrips,
+        (unsigned long long)s.estops, (unsigned long long)s.telemetrySent,
+        (unsigned long long)dec.stats().badFrames(), (unsigned long long)dec.stats().badCrc,
+        (unsigned long long)sink.dropped, (unsigned long long)sink.corrupted,
+        (unsigned long long)s.gaps.late(), (unsigned long long)s.gaps.quantileMs(0.5),
+        (unsigned long long)s.gaps.quantileMs(0.9), (unsigned long long)s.gaps.quantileMs(0.99),
+        (unsigned long long)(s.gaps.maxUs() / 1000), (unsigned long long)sink.writeFailures);
 }
 
 }  // namespace
@@ -112,15 +118,19 @@ int main(int argc, char** argv) {
     sched_param rt{};
     rt.sched_priority = 10;
     if (const int e = ::pthread_setschedparam(::pthread_self(), SCHED_FIFO, &rt); e != 0)
-        std::fprintf(stderr, "trigrasp-handsim: normal priority (SCHED_FIFO: %s): the gaps it counts include its "
-                             "own scheduling delays\n", std::strerror(e));
+        std::fprintf(
+            stderr,
+            "trigrasp-handsim: normal priority (SCHED_FIFO: %s): the gaps it counts include its "
+            "own scheduling delays\n",
+            std::strerror(e));
     SimPort port;
     if (!openLine(*opts, port)) return 1;
     LineSink sink(*opts, port);
     HandModel hand(opts->hand, sink);
     FrameDecoder decoder;
     std::uint64_t firstHelloUs = 0;
-    bool stalled = false, muted = false, stoppedReading = false, disconnected = false, wasStalling = false;
+    bool stalled = false, muted = false, stoppedReading = false, disconnected = false,
+         wasStalling = false;
     std::uint8_t in[4096];
     while (!gStop) {
         const std::uint64_t now = nowUs();
@@ -129,11 +139,13 @@ int main(int argc, char** argv) {
         const double sinceHelloS = firstHelloUs ? double(now - firstHelloUs) * 1e-6 : -1.0;
         const bool stalling = opts->stallMs > 0 && sinceHelloS >= opts->stallAtS &&
                               sinceHelloS < opts->stallAtS + opts->stallMs * 1e-3;
-        if (stalling && !stalled) std::fprintf(stderr, "trigrasp-handsim: stalling %.0f ms\n", opts->stallMs);
+        if (stalling && !stalled)
+            std::fprintf(stderr, "trigrasp-handsim: stalling %.0f ms\n", opts->stallMs);
         stalled = stalled || stalling;
         const bool muting = opts->muteMs > 0 && sinceHelloS >= opts->muteAtS &&
                             sinceHelloS < opts->muteAtS + opts->muteMs * 1e-3;
-        if (muting && !muted) std::fprintf(stderr, "trigrasp-handsim: muted for %.0f ms\n", opts->muteMs);
+        if (muting && !muted)
+            std::fprintf(stderr, "trigrasp-handsim: muted for %.0f ms\n", opts->muteMs);
         muted = muted || muting;
         const bool notReading = opts->noReadMs > 0 && sinceHelloS >= opts->noReadAtS &&
                                 sinceHelloS < opts->noReadAtS + opts->noReadMs * 1e-3;
@@ -145,7 +157,8 @@ int main(int argc, char** argv) {
             disconnected = true;
             std::fprintf(stderr, "trigrasp-handsim: disconnecting for %.0f ms\n", opts->reappearMs);
             port.close();
-            std::this_thread::sleep_for(std::chrono::microseconds(std::int64_t(opts->reappearMs * 1e3)));
+            std::this_thread::sleep_for(
+                std::chrono::microseconds(std::int64_t(opts->reappearMs * 1e3)));
             if (!openLine(*opts, port)) return 1;
             continue;
         }

@@ -1,9 +1,9 @@
 #include "hw/teleop/CsvLog.h"
 
-#include "hw/link/Clock.h"
-
 #include <cerrno>
 #include <cstring>
+
+#include "hw/link/Clock.h"
 
 namespace trigrasp::hw {
 
@@ -14,7 +14,8 @@ CsvLog::CsvLog(QObject* parent) : QObject(parent) {
 CsvLog::~CsvLog() { close(); }
 
 const char* CsvLog::header() {
-    return "host_us,frame,frame_us,bits,tip1_x,tip1_y,tip1_z,tip2_x,tip2_y,tip2_z,tip3_x,tip3_y,tip3_z,"
+    return "host_us,frame,frame_us,bits,tip1_x,tip1_y,tip1_z,tip2_x,tip2_y,tip2_z,tip3_x,tip3_y,"
+           "tip3_z,"
            "f1_x,f1_y,f1_z,f2_x,f2_y,f2_z,f3_x,f3_y,f3_z\n";
 }
 
@@ -22,7 +23,8 @@ bool CsvLog::open(const QString& path, QString& error) {
     close();
     file_ = std::fopen(path.toLocal8Bit().constData(), "w");
     if (!file_) {
-        error = tr("cannot write the log %1: %2").arg(path, QString::fromLocal8Bit(std::strerror(errno)));
+        error = tr("cannot write the log %1: %2")
+                    .arg(path, QString::fromLocal8Bit(std::strerror(errno)));
         return false;
     }
     std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
@@ -41,14 +43,16 @@ void CsvLog::attach(Session& session) {
     });
 }
 
-void CsvLog::write(const char* kind, qint64 hostUs, std::uint32_t frameUs, unsigned bits, const Floats9& tips,
-                   const Floats9& forces) {
+void CsvLog::write(const char* kind, qint64 hostUs, std::uint32_t frameUs, unsigned bits,
+                   const Floats9& tips, const Floats9& forces) {
     if (!file_) return;
     char line[640];
-    int n = std::snprintf(line, sizeof line, "%lld,%s,%u,%u", static_cast<long long>(hostUs - startUs_), kind,
-                          frameUs, bits);
-    for (float v : tips) n += std::snprintf(line + n, sizeof line - std::size_t(n), ",%.9g", double(v));
-    for (float v : forces) n += std::snprintf(line + n, sizeof line - std::size_t(n), ",%.9g", double(v));
+    int n = std::snprintf(line, sizeof line, "%lld,%s,%u,%u",
+                          static_cast<long long>(hostUs - startUs_), kind, frameUs, bits);
+    for (float v : tips)
+        n += std::snprintf(line + n, sizeof line - std::size_t(n), ",%.9g", double(v));
+    for (float v : forces)
+        n += std::snprintf(line + n, sizeof line - std::size_t(n), ",%.9g", double(v));
     line[n++] = '\n';
     std::fwrite(line, 1, std::size_t(n), file_);
     ++lines_;

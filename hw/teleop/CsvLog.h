@@ -4,12 +4,12 @@
 // 100 ms and on close, so an interrupted run loses nothing already logged.
 #pragma once
 
-#include "hw/link/Session.h"
-
 #include <QObject>
 #include <QString>
 #include <QTimer>
 #include <cstdio>
+
+#include "hw/link/Session.h"
 
 namespace trigrasp::hw {
 
@@ -29,8 +29,8 @@ public:
     static const char* header();
 
 private:
-    void write(const char* kind, qint64 hostUs, std::uint32_t frameUs, unsigned bits, const Floats9& tips,
-               const Floats9& forces);
+    void write(const char* kind, qint64 hostUs, std::uint32_t frameUs, unsigned bits,
+               const Floats9& tips, const Floats9& forces);
 
     std::FILE* file_ = nullptr;
     QTimer flushTimer_;

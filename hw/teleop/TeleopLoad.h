@@ -11,7 +11,7 @@ namespace trigrasp::hw {
 struct TeleopLoad {
     double massKg = 0.0;
     grasp::Vec3 centerOfMassInitial = grasp::Vec3::Zero();  ///< task frame, at the initial grasp
-    grasp::Vec3 gravity{0.0, 0.0, -9.81};                    ///< task frame, m/s^2
+    grasp::Vec3 gravity{0.0, 0.0, -9.81};                   ///< task frame, m/s^2
     grasp::Wrench userWrench = grasp::Wrench::Zero();
 
     /// The wrench with the centre of mass moved by objectNow = R objectInitial + t.

@@ -1,17 +1,18 @@
 #include "hw/teleop/TeleopLoop.h"
 
-#include "hw/codec/ForceLimit.h"
-#include "grasp/FailureText.h"
-#include "widgets/document/CoreText.h"
+#include <pthread.h>
+#include <sched.h>
 
 #include <QCoreApplication>
 #include <atomic>
 #include <cmath>
-#include <optional>
-#include <pthread.h>
-#include <sched.h>
 #include <limits>
+#include <optional>
 #include <utility>
+
+#include "grasp/FailureText.h"
+#include "hw/codec/ForceLimit.h"
+#include "widgets/document/CoreText.h"
 
 namespace trigrasp::hw {
 
@@ -29,7 +30,10 @@ grasp::Triple toTriple(const Floats9& f) {
 }
 
 TeleopLoop::TeleopLoop(const grasp::GraspSpec& spec, const TeleopLoad& load)
-    : planned_(spec), tracker_(planned_), load_(load), drivenTips_(toFloats(tracker_.tipsInitial())) {
+    : planned_(spec),
+      tracker_(planned_),
+      load_(load),
+      drivenTips_(toFloats(tracker_.tipsInitial())) {
     // Until the hand reports its limits, the scene's (or none: +inf).
     for (int j = 0; j < 3; ++j)
         maxForceN_[j] = spec.maxForceNewton ? static_cast<float>((*spec.maxForceNewton)[j])
@@ -99,7 +103,8 @@ void TeleopLoop::beginSettle(const Telemetry& t) {
         }
     }
     job->spec.initialGraspForce.reset();
-    if (settleThread_.joinable()) settleThread_.detach();  // an earlier one, dropped: it ends on its own
+    if (settleThread_.joinable())
+        settleThread_.detach();  // an earlier one, dropped: it ends on its own
     settle_ = job;
     settleThread_ = std::thread([job] {
         // Not at the link thread's real-time priority (a thread inherits it):
@@ -138,18 +143,22 @@ QString TeleopLoop::finishSettle() {
     }
     updateDrivenTips();
     if (!usable_) return {};  // compute() withholds; explain() says why
-    //: The grasp is rebuilt where the fingertips came to rest; the offset is the largest distance from the planned fingertip.
-    return QCoreApplication::translate("trigrasp::hw::TeleopLoop",
-                                       "grasp taken at the measured fingertips (largest offset from the plan: "
-                                       "finger %1, %2 mm)")
+    //: The grasp is rebuilt where the fingertips came to rest; the offset is the largest distance
+    //: from the planned fingertip.
+    return QCoreApplication::translate(
+               "trigrasp::hw::TeleopLoop",
+               "grasp taken at the measured fingertips (largest offset from the plan: "
+               "finger %1, %2 mm)")
         .arg(job->worstFinger)
         .arg(job->worstM * 1000.0, 0, 'f', 1);
 }
 
 Verdict TeleopLoop::compute(const Telemetry& t, Command& out) {
-    for (int j = 0; j < 3; ++j) tipsNow_[j] = grasp::Vec3(t.tipsM[3 * j], t.tipsM[3 * j + 1], t.tipsM[3 * j + 2]);
+    for (int j = 0; j < 3; ++j)
+        tipsNow_[j] = grasp::Vec3(t.tipsM[3 * j], t.tipsM[3 * j + 1], t.tipsM[3 * j + 2]);
     // The weight's moment follows the object: use the last step's displacement.
-    const grasp::Wrench wrench = load_.wrenchAt(solution_.displacement.rotation, solution_.displacement.translation);
+    const grasp::Wrench wrench =
+        load_.wrenchAt(solution_.displacement.rotation, solution_.displacement.translation);
     tracker_.update(tipsNow_, wrench, solution_);
     if (mode_ == TeleopMode::Drive) {
         out.tipsM = drivenTips_;
@@ -164,36 +173,44 @@ Verdict TeleopLoop::compute(const Telemetry& t, Command& out) {
         const grasp::Triple& tips0 = tracker_.tipsInitial();
         const grasp::Vec3 centre0 = (tips0[0] + tips0[1] + tips0[2]) / 3.0;
         const grasp::Vec3 centre = (tipsNow_[0] + tipsNow_[1] + tipsNow_[2]) / 3.0;
-        for (int j = 0; j < 3; ++j) rigidTips_[j] = solution_.displacement.rotation * (tips0[j] - centre0) + centre;
-        const bool fitted = rigidTips_[0].allFinite() && rigidTips_[1].allFinite() && rigidTips_[2].allFinite();
+        for (int j = 0; j < 3; ++j)
+            rigidTips_[j] = solution_.displacement.rotation * (tips0[j] - centre0) + centre;
+        const bool fitted =
+            rigidTips_[0].allFinite() && rigidTips_[1].allFinite() && rigidTips_[2].allFinite();
         out.tipsM = fitted ? toFloats(rigidTips_) : t.tipsM;
     }
     if (!usable_) return Verdict{Withheld::Infeasible, kNoGraspAtTips, 0, 0.0, 0.0};
     if (!solution_.feasible)
-        return Verdict{Withheld::Infeasible, static_cast<int>(solution_.failure), solution_.failingFinger,
+        return Verdict{Withheld::Infeasible, static_cast<int>(solution_.failure),
+                       solution_.failingFinger,
                        solution_.failure == grasp::StepFailure::Slip ? solution_.rigidityResidual
                                                                      : solution_.failingForceNewton,
                        0.0};
     out.forcesN = toFloats(solution_.finalForce);
     const int over = firstFingerOverLimit(out.forcesN, maxForceN_);
     if (over >= 0)
-        return Verdict{Withheld::OverLimit, 0, over + 1, forceMagnitudeN(out.forcesN, over), maxForceN_[over]};
+        return Verdict{Withheld::OverLimit, 0, over + 1, forceMagnitudeN(out.forcesN, over),
+                       maxForceN_[over]};
     return {};
 }
 
 QString TeleopLoop::explain(const Verdict& v) const {
     if (v.reason != Withheld::Infeasible) return CommandSource::explain(v);
     if (v.code == kNoGraspAtTips)
-        //: The grasp rebuilt where the fingertips came to rest is invalid or has no feasible grasping force; %1 says why.
-        return QCoreApplication::translate("trigrasp::hw::TeleopLoop",
-                                           "the initial grasp is not feasible at the measured fingertips: %1")
+        //: The grasp rebuilt where the fingertips came to rest is invalid or has no feasible
+        //: grasping force; %1 says why.
+        return QCoreApplication::translate(
+                   "trigrasp::hw::TeleopLoop",
+                   "the initial grasp is not feasible at the measured fingertips: %1")
             .arg(widgets::toQt(unusableReason_));
     // The step's failure as the window and the command line say it.
     grasp::ForceSolution s;
     s.failure = static_cast<grasp::StepFailure>(v.code);
     s.failingFinger = v.finger;
-    if (s.failure == grasp::StepFailure::Slip) s.rigidityResidual = v.valueN;
-    else s.failingForceNewton = v.valueN;
+    if (s.failure == grasp::StepFailure::Slip)
+        s.rigidityResidual = v.valueN;
+    else
+        s.failingForceNewton = v.valueN;
     return widgets::toQt(grasp::explainFailure(s, tracker_.spec()));
 }
 

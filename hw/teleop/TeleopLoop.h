@@ -14,20 +14,21 @@
 // once per approach, never per frame.
 #pragma once
 
-#include "grasp/GraspTracker.h"
-#include "hw/link/CommandSource.h"
-#include "hw/teleop/TeleopLoad.h"
-
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
 #include <string>
 #include <thread>
 
+#include "grasp/GraspTracker.h"
+#include "hw/link/CommandSource.h"
+#include "hw/teleop/TeleopLoad.h"
+
 namespace trigrasp::hw {
 
 enum class TeleopMode {
-    FollowHand,  ///< the object pose comes from the hand's fingertips; targets are the grasp at that pose
+    FollowHand,  ///< the object pose comes from the hand's fingertips; targets are the grasp at
+                 ///< that pose
     Drive,       ///< targets are the initial fingertips moved by the driven object pose
 };
 
@@ -94,16 +95,18 @@ private:
     grasp::GraspTracker tracker_;
     TeleopLoad load_;
     TeleopMode mode_ = TeleopMode::FollowHand;
-    bool taken_ = false;           ///< tracker_ was built at measured fingertips
-    bool usable_ = true;           ///< false: no forces from the grasp at the measured fingertips (invalid or infeasible)
-    Text unusableReason_;          ///< why not (the grasp model's message)
+    bool taken_ = false;   ///< tracker_ was built at measured fingertips
+    bool usable_ = true;   ///< false: no forces from the grasp at the measured fingertips (invalid
+                           ///< or infeasible)
+    Text unusableReason_;  ///< why not (the grasp model's message)
     Eigen::Isometry3d driven_ = Eigen::Isometry3d::Identity();
     Floats9 drivenTips_{};
     grasp::ForceSolution solution_;
     grasp::Triple tipsNow_{};
     grasp::Triple rigidTips_{};  ///< follow mode's targets: the grasp moved by the fitted motion
     std::array<float, 3> maxForceN_{};
-    std::shared_ptr<SettleJob> settle_;  ///< the grasp being taken at the settled fingertips, if any
+    std::shared_ptr<SettleJob>
+        settle_;  ///< the grasp being taken at the settled fingertips, if any
     std::thread settleThread_;
 };
 

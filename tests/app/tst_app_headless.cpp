@@ -1,6 +1,4 @@
 // The trigrasp executable's headless behaviour, run as a separate process.
-#include "../support/ImageCompare.h"
-
 #include <QDir>
 #include <QFile>
 #include <QImage>
@@ -9,6 +7,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "../support/ImageCompare.h"
 
 class AppHeadlessTest : public QObject {
     Q_OBJECT

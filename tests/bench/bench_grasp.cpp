@@ -2,17 +2,18 @@
 // the same results through generic dense methods, the full optimum and the
 // initial grasp (issue 3 targets: update <= 150 ns, >= 10x dense, >= 1000x full,
 // the full optimum started without the closed-form answer).
-#include "grasp/FullOptimum.h"
-#include "grasp/GraspModel.h"
-#include "grasp/GraspTracker.h"
-#include "grasp/InitialGraspSolver.h"
-#include "BenchFrames.h"
+#include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <Eigen/SVD>
-#include <benchmark/benchmark.h>
 #include <algorithm>
+
+#include "BenchFrames.h"
+#include "grasp/FullOptimum.h"
+#include "grasp/GraspModel.h"
+#include "grasp/GraspTracker.h"
+#include "grasp/InitialGraspSolver.h"
 
 using namespace trigrasp::grasp;
 using trigrasp::bench::benchSpec;
@@ -36,9 +37,11 @@ BENCHMARK(BM_TrackerUpdate);
 
 /// The same step through generic dense methods: SVD pseudo-inverse of W,
 /// SVD rotation fit (Kabsch), and a bisection search for k.
-void denseUpdate(const GraspTracker& t, const Triple& tips, const Wrench& w, Triple& ff, double& kOut) {
+void denseUpdate(const GraspTracker& t, const Triple& tips, const Wrench& w, Triple& ff,
+                 double& kOut) {
     const Eigen::MatrixXd wm = graspMatrix(tips);
-    const Eigen::VectorXd fm = wm.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(Eigen::VectorXd(w));
+    const Eigen::VectorXd fm =
+        wm.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(Eigen::VectorXd(w));
     Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
     const Triple& t0 = t.tipsInitial();
     const Vec3 c0 = (t0[0] + t0[1] + t0[2]) / 3, c1 = (tips[0] + tips[1] + tips[2]) / 3;
@@ -51,7 +54,9 @@ void denseUpdate(const GraspTracker& t, const Triple& tips, const Wrench& w, Tri
     const double mu = t.spec().friction.safetyFactor * t.spec().friction.mu0;
     auto ok = [&](double k) {
         for (int j = 0; j < 3; ++j)
-            if (coneMargin(fm.segment<3>(3 * j) + k * fg[j], r * t.spec().contacts[j].normalInward, mu) < 0) return false;
+            if (coneMargin(fm.segment<3>(3 * j) + k * fg[j], r * t.spec().contacts[j].normalInward,
+                           mu) < 0)
+                return false;
         return true;
     };
     double lo = 0, hi = 1;

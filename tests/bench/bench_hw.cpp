@@ -1,18 +1,19 @@
 // Hand link benchmarks: host processing from TELEMETRY bytes received to
 // COMMAND bytes written to a pseudo-terminal (target: median <= 1 ms), and
 // codec throughput. The 60 s line test is hw/tools/throughput-run.sh.
-#include "hw/codec/FrameDecoder.h"
-#include "hw/teleop/TeleopLoop.h"
-
-#include <algorithm>
 #include <benchmark/benchmark.h>
-#include <chrono>
-#include <cmath>
-#include <cstdlib>
 #include <fcntl.h>
 #include <termios.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <vector>
+
+#include "hw/codec/FrameDecoder.h"
+#include "hw/teleop/TeleopLoop.h"
 
 using namespace trigrasp::hw;
 
@@ -80,7 +81,8 @@ void BM_HwTelemetryToCommand(benchmark::State& state) {
     std::vector<std::vector<std::uint8_t>> frames(256);
     for (int i = 0; i < 256; ++i) {
         frames[i].resize(kMaxWireFrame);
-        frames[i].resize(encodeFrame(makeTelemetry(turnedTelemetry(tips0, i)), std::uint16_t(i), frames[i].data()));
+        frames[i].resize(encodeFrame(makeTelemetry(turnedTelemetry(tips0, i)), std::uint16_t(i),
+                                     frames[i].data()));
     }
     std::vector<double> samplesUs;
     samplesUs.reserve(1 << 20);
@@ -99,7 +101,9 @@ void BM_HwTelemetryToCommand(benchmark::State& state) {
         } else {
             ++withheld;
         }
-        samplesUs.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+        samplesUs.push_back(
+            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
+                .count());
         if ((i & 31) == 0) pty.drain();
     }
     std::sort(samplesUs.begin(), samplesUs.end());

@@ -1,17 +1,11 @@
 // Scene benchmarks: a collision query on a 100k-triangle object (target
-// <= 2 ms; exact method, and Bullet's narrowphase as the reference), and loading a 1M-triangle binary STL against assimp's own
-// ReadFile of the same file (target ratio <= 1.5).
-#include "scene/CollisionWorld.h"
-#include "scene/MassProperties.h"
-#include "scene/MeshCleanup.h"
-#include "scene/MeshLoader.h"
-#include "scene/RayPicker.h"
-
+// <= 2 ms; exact method, and Bullet's narrowphase as the reference), and loading a 1M-triangle
+// binary STL against assimp's own ReadFile of the same file (target ratio <= 1.5).
 #include <LinearMath/btAlignedAllocator.h>
-#include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 #include <benchmark/benchmark.h>
 
+#include <assimp/Importer.hpp>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +15,12 @@
 #include <fstream>
 #include <numbers>
 
+#include "scene/CollisionWorld.h"
+#include "scene/MassProperties.h"
+#include "scene/MeshCleanup.h"
+#include "scene/MeshLoader.h"
+#include "scene/RayPicker.h"
+
 namespace {
 
 using namespace trigrasp::scene;
@@ -29,16 +29,21 @@ using namespace trigrasp::scene;
 RawMesh bumpySphere(int n, int rings) {
     RawMesh m;
     const double pi = std::numbers::pi;
-    auto radius = [&](double phi, double a) { return 0.04 + 0.002 * std::sin(7 * a) * std::sin(5 * phi); };
+    auto radius = [&](double phi, double a) {
+        return 0.04 + 0.002 * std::sin(7 * a) * std::sin(5 * phi);
+    };
     m.positions.emplace_back(0, 0, -0.04);
     for (int i = 1; i < rings; ++i)
         for (int k = 0; k < n; ++k) {
             const double phi = pi * i / rings, a = 2 * pi * k / n, r = radius(phi, a);
-            m.positions.emplace_back(r * std::sin(phi) * std::cos(a), r * std::sin(phi) * std::sin(a), -r * std::cos(phi));
+            m.positions.emplace_back(r * std::sin(phi) * std::cos(a),
+                                     r * std::sin(phi) * std::sin(a), -r * std::cos(phi));
         }
     m.positions.emplace_back(0, 0, 0.04);
     const auto top = static_cast<std::uint32_t>(m.positions.size() - 1);
-    auto at = [n](int ring, int k) { return static_cast<std::uint32_t>(1 + (ring - 1) * n + (k % n)); };
+    auto at = [n](int ring, int k) {
+        return static_cast<std::uint32_t>(1 + (ring - 1) * n + (k % n));
+    };
     for (int k = 0; k < n; ++k) {
         m.triangles.push_back({0, at(1, k + 1), at(1, k)});
         m.triangles.push_back({top, at(rings - 1, k), at(rings - 1, k + 1)});
@@ -67,8 +72,9 @@ void BM_CollisionQuery100k(benchmark::State& state) {
     finishMesh(*mesh);
     auto bullet = std::make_shared<BulletMesh>(mesh);
     Scene scene;
-    const auto contacts = autoPlaceContacts(RayPicker(bullet), computeMassProperties(*mesh).centerOfMass,
-                                            Eigen::Vector3d::UnitZ(), 0.1);
+    const auto contacts =
+        autoPlaceContacts(RayPicker(bullet), computeMassProperties(*mesh).centerOfMass,
+                          Eigen::Vector3d::UnitZ(), 0.1);
     for (int k = 0; k < 3; ++k) scene.contacts[k] = contacts[k];
     BoxDesc box;
     box.worldFromBox.translation() = Eigen::Vector3d(0.2, 0.0, 0.05);
@@ -88,16 +94,19 @@ void BM_CollisionQuery100k(benchmark::State& state) {
         pairs += static_cast<long>(world.query(pose, fingerPoses(scene, pose)).size());
     }
     state.counters["triangles"] = static_cast<double>(mesh->triangles.size());
-    state.counters["pairs_per_query"] = static_cast<double>(pairs) / static_cast<double>(state.iterations());
+    state.counters["pairs_per_query"] =
+        static_cast<double>(pairs) / static_cast<double>(state.iterations());
     state.counters["bullet_allocs_per_query"] =
-        static_cast<double>(bulletAllocations.load() - before) / static_cast<double>(state.iterations());
+        static_cast<double>(bulletAllocations.load() - before) /
+        static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_CollisionQuery100k)->ArgName("bullet")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 /// A 1M-triangle binary STL written once into the temporary directory.
 const std::string& millionTriangleStl() {
     static const std::string path = [] {
-        const std::string p = (std::filesystem::temp_directory_path() / "trigrasp-bench-1m.stl").string();
+        const std::string p =
+            (std::filesystem::temp_directory_path() / "trigrasp-bench-1m.stl").string();
         const RawMesh m = bumpySphere(708, 707);  // 2 * 708 * 706 = 999,696 triangles
         std::ofstream f(p, std::ios::binary);
         char header[80] = "TriGrasp benchmark sphere";
@@ -107,7 +116,8 @@ const std::string& millionTriangleStl() {
         for (const auto& t : m.triangles) {
             float rec[12] = {};
             for (int c = 0; c < 3; ++c)
-                for (int k = 0; k < 3; ++k) rec[3 + 3 * c + k] = static_cast<float>(m.positions[t[c]][k]);
+                for (int k = 0; k < 3; ++k)
+                    rec[3 + 3 * c + k] = static_cast<float>(m.positions[t[c]][k]);
             f.write(reinterpret_cast<const char*>(rec), 48);
             f.write("\0\0", 2);
         }

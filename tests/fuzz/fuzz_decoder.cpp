@@ -4,13 +4,13 @@
 // CRC, so the input is also taken as a payload with its CRC made right:
 // that reaches the type and length checks and the message parsers, and a
 // payload they accept must come back unchanged through a wire frame.
-#include "hw/codec/Crc16.h"
-#include "hw/codec/FrameDecoder.h"
-#include "hw/codec/Wire.h"
-
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+
+#include "hw/codec/Crc16.h"
+#include "hw/codec/FrameDecoder.h"
+#include "hw/codec/Wire.h"
 
 using namespace trigrasp::hw;
 
@@ -61,7 +61,8 @@ void checkPayloadWithCrc(const std::uint8_t* data, std::size_t size) {
     const std::size_t n = size + 2;
     Message m;
     const DecodeError e = decodePayload(payload, n, m);
-    if (e == DecodeError::BadCrc || e == DecodeError::TooShort) std::abort();  // the CRC is right, the length enough
+    if (e == DecodeError::BadCrc || e == DecodeError::TooShort)
+        std::abort();  // the CRC is right, the length enough
     if (e != DecodeError::None) return;
     // An accepted payload is the canonical encoding of its message.
     std::uint8_t again[kMaxPayload];
@@ -75,7 +76,8 @@ void checkPayloadWithCrc(const std::uint8_t* data, std::size_t size) {
     bool got = false;
     while (used < w + 1) {
         const std::size_t step = d.feed(wire + used, w + 1 - used);
-        if (step == 0 || step > w + 1 - used) std::abort();  // as in feedAll: progress, within the input
+        if (step == 0 || step > w + 1 - used)
+            std::abort();  // as in feedAll: progress, within the input
         used += step;
         got |= d.hasFrame();
     }

@@ -3,12 +3,12 @@
 // is one line naming a field and what was expected; a parsed problem's grasp is
 // either built and its steps solved with finite or flagged results, or
 // rejected the same way. Nothing else may escape, crash or hang.
-#include "grasp/GraspTracker.h"
-#include "problem/Problem.h"
-
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+
+#include "grasp/GraspTracker.h"
+#include "problem/Problem.h"
 
 using namespace trigrasp;
 
@@ -19,7 +19,8 @@ namespace {
 void checkMessage(const grasp::InputError& e) {
     const std::string m = e.what();
     if (m.empty() || m.find('\n') != std::string::npos) std::abort();
-    if (m.find(": expected") == std::string::npos && m.find(": missing") == std::string::npos) std::abort();
+    if (m.find(": expected") == std::string::npos && m.find(": missing") == std::string::npos)
+        std::abort();
 }
 
 }  // namespace

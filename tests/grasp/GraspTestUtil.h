@@ -1,10 +1,10 @@
 // Shared helpers of the grasp tests: random grasps and rigid motions.
 #pragma once
 
-#include "grasp/GraspTracker.h"
-
 #include <Eigen/Geometry>
 #include <random>
+
+#include "grasp/GraspTracker.h"
 
 namespace trigrasp::grasp::test {
 
@@ -14,7 +14,9 @@ inline Mat3 randomRotation(std::mt19937& g, double maxAngle = M_PI) {
     return Eigen::AngleAxisd(a(g), axis.normalized()).toRotationMatrix();
 }
 
-inline Mat3 rotation(const Vec3& axis, double angle) { return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix(); }
+inline Mat3 rotation(const Vec3& axis, double angle) {
+    return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
 
 /// Three contacts near the equator of a sphere of the given radius (normals
 /// towards the centre, tilted a little), arbitrarily placed and oriented.

@@ -1,13 +1,12 @@
 // GraspTracker::update allocates nothing: global operator new is replaced
 // in this test binary and counted around the calls.
-#include "GraspTestUtil.h"
-
-#include "../support/AllocationCounter.h"
-
 #include <QtTest>
 #include <atomic>
 #include <cstdlib>
 #include <new>
+
+#include "../support/AllocationCounter.h"
+#include "GraspTestUtil.h"
 
 namespace {
 std::atomic<long>& gAllocations = trigrasp::test::allocations;
@@ -28,9 +27,10 @@ private slots:
         std::vector<Wrench> wrenches;
         for (int i = 0; i < 200; ++i) {  // every displacement case and failure path
             const double angle = i % 4 == 0 ? M_PI : (i % 4 == 1 ? 0.0 : 0.7);
-            tips.push_back(moved(t.tipsInitial(), rotation(Vec3(i % 3, 1, 2), angle), Vec3(0.01 * i, 0, 0)));
-            if (i % 7 == 0) tips.back()[1].x() += 0.01;  // slip
-            if (i % 11 == 0) tips.back()[2].y() += 1e-7;   // not rigid to round-off: the triad fit
+            tips.push_back(
+                moved(t.tipsInitial(), rotation(Vec3(i % 3, 1, 2), angle), Vec3(0.01 * i, 0, 0)));
+            if (i % 7 == 0) tips.back()[1].x() += 0.01;   // slip
+            if (i % 11 == 0) tips.back()[2].y() += 1e-7;  // not rigid to round-off: the triad fit
             if (i % 13 == 0) tips.back()[2] = 0.5 * (tips.back()[0] + tips.back()[1]);  // collinear
             wrenches.push_back(randomWrench(g, i % 5 == 0 ? 100.0 : 5.0));
         }

@@ -1,14 +1,14 @@
 // The inline atan2 of the per-frame diagnostics (grasp/FastAtan.h) against
 // std::atan2: at most 2 ulp apart over every quadrant and scale, the same
 // signed zeros and axes, NaN propagated.
-#include "AtanTestUtil.h"
-#include "grasp/FastAtan.h"
-
 #include <QtTest>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
+
+#include "AtanTestUtil.h"
+#include "grasp/FastAtan.h"
 
 using namespace trigrasp::grasp;
 using trigrasp::grasp::test::atan2Arguments;
@@ -24,7 +24,9 @@ private slots:
             const auto [y, x] = atan2Arguments(g, i);
             const int64_t d = ulps(fastAtan2(y, x), std::atan2(y, x));
             worst = std::max(worst, d);
-            if (d > 2) QFAIL(qPrintable(QString("atan2(%1, %2): %3 ulp").arg(y, 0, 'g', 17).arg(x, 0, 'g', 17).arg(d)));
+            if (d > 2)
+                QFAIL(qPrintable(
+                    QString("atan2(%1, %2): %3 ulp").arg(y, 0, 'g', 17).arg(x, 0, 'g', 17).arg(d)));
         }
         qInfo("largest difference to std::atan2: %lld ulp", static_cast<long long>(worst));
     }
@@ -36,9 +38,12 @@ private slots:
         std::mt19937 g(5);
         std::uniform_real_distribution<double> u(-1, 1), e(-323, -290);
         for (int i = 0; i < 200000; ++i) {
-            const double y = u(g) * std::pow(10.0, e(g)), x = (i % 3 == 0 ? u(g) : u(g) * std::pow(10.0, e(g)));
+            const double y = u(g) * std::pow(10.0, e(g)),
+                         x = (i % 3 == 0 ? u(g) : u(g) * std::pow(10.0, e(g)));
             const int64_t d = ulps(fastAtan2(y, x), std::atan2(y, x));
-            if (d > 2) QFAIL(qPrintable(QString("atan2(%1, %2): %3 ulp").arg(y, 0, 'g', 17).arg(x, 0, 'g', 17).arg(d)));
+            if (d > 2)
+                QFAIL(qPrintable(
+                    QString("atan2(%1, %2): %3 ulp").arg(y, 0, 'g', 17).arg(x, 0, 'g', 17).arg(d)));
         }
         QCOMPARE(fastAtan2(1e-310, 2e-310), std::atan2(1e-310, 2e-310));
     }
@@ -52,8 +57,9 @@ private slots:
         for (double y : {z, nz, 1.0, -1.0, 1e-300, -1e300})
             for (double x : {z, nz, 1.0, -1.0, 1e-300, -1e300}) {
                 const double a = fastAtan2(y, x), b = std::atan2(y, x);
-                QVERIFY2(ulps(a, b) <= 2 && std::signbit(a) == std::signbit(b),
-                         qPrintable(QString("atan2(%1, %2) = %3, std %4").arg(y).arg(x).arg(a).arg(b)));
+                QVERIFY2(
+                    ulps(a, b) <= 2 && std::signbit(a) == std::signbit(b),
+                    qPrintable(QString("atan2(%1, %2) = %3, std %4").arg(y).arg(x).arg(a).arg(b)));
             }
         for (double other : {1.0, 0.0, -0.0, -1e-310}) {
             QVERIFY(std::isnan(fastAtan2(nan, other)));

@@ -44,10 +44,10 @@ private slots:
         std::mt19937 g(7);
         const double nan = std::numeric_limits<double>::quiet_NaN();
         // special values first, then random ones, near octant edges and table points too
-        std::vector<double> ys = {0.0,    -0.0, 1.0, -1.0, 0.0,  -0.0,   1e-300,
-                                  -1e300, nan,  1.0, 3.0,  -3.0, 1e-310, -3e-320, nan, 0.0, nan, -0.0};
-        std::vector<double> xs = {0.0,   0.0, -0.0, -0.0, 1.0,  -1.0,   -1e-300,
-                                  1e300, 1.0, nan,  3.0,  -3.0, 2e-310, -2e-320, 0.0, nan, -0.0, nan};
+        std::vector<double> ys = {0.0, -0.0, 1.0,  -1.0,   0.0,     -0.0, 1e-300, -1e300, nan,
+                                  1.0, 3.0,  -3.0, 1e-310, -3e-320, nan,  0.0,    nan,    -0.0};
+        std::vector<double> xs = {0.0, 0.0, -0.0, -0.0,   1.0,     -1.0, -1e-300, 1e300, 1.0,
+                                  nan, 3.0, -3.0, 2e-310, -2e-320, 0.0,  nan,     -0.0,  nan};
         for (int i = 0; i < 400000; ++i) {
             const auto [y, x] = atan2Arguments(g, i);
             ys.push_back(y);

@@ -1,11 +1,11 @@
 // Grasp model: validation at the door, W and its null space, the initial
 // grasping force (gradients, feasibility, user-given forces).
+#include <QtTest>
+#include <limits>
+
 #include "GraspTestUtil.h"
 #include "grasp/GraspModel.h"
 #include "grasp/InitialGraspSolver.h"
-
-#include <QtTest>
-#include <limits>
 
 using namespace trigrasp::grasp;
 using namespace trigrasp::grasp::test;
@@ -55,18 +55,39 @@ private slots:
         QFETCH(int, which);
         QFETCH(QString, field);
         GraspSpec s = disc();
-        const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+        const double nan = std::numeric_limits<double>::quiet_NaN(),
+                     inf = std::numeric_limits<double>::infinity();
         switch (which) {
-        case 0: s.contacts[1].normalInward = Vec3::Zero(); break;
-        case 1: s.friction.mu0 = 0; break;
-        case 2: s.friction.mu0 = -0.5; break;
-        case 3: s.friction.safetyFactor = 1; break;
-        case 4: s.friction.safetyFactor = 0; break;
-        case 5: s.contacts[0].position.y() = nan; break;
-        case 6: s.contacts[2].normalInward.x() = inf; break;
-        case 7: s.contacts[2].position = 0.5 * (s.contacts[0].position + s.contacts[1].position); break;
-        case 8: s.contacts[2].position = s.contacts[1].position; break;
-        case 9: s.maxForceNewton = std::array<double, 3>{10, 10, -1}; break;
+            case 0:
+                s.contacts[1].normalInward = Vec3::Zero();
+                break;
+            case 1:
+                s.friction.mu0 = 0;
+                break;
+            case 2:
+                s.friction.mu0 = -0.5;
+                break;
+            case 3:
+                s.friction.safetyFactor = 1;
+                break;
+            case 4:
+                s.friction.safetyFactor = 0;
+                break;
+            case 5:
+                s.contacts[0].position.y() = nan;
+                break;
+            case 6:
+                s.contacts[2].normalInward.x() = inf;
+                break;
+            case 7:
+                s.contacts[2].position = 0.5 * (s.contacts[0].position + s.contacts[1].position);
+                break;
+            case 8:
+                s.contacts[2].position = s.contacts[1].position;
+                break;
+            case 9:
+                s.maxForceNewton = std::array<double, 3>{10, 10, -1};
+                break;
         }
         const QString msg = errorOf(s);
         QVERIFY2(msg.startsWith(field + ":"), qPrintable(msg));
@@ -76,8 +97,9 @@ private slots:
     void collinearTestIsScaleFree() {
         for (double scale : {1e-3, 1.0, 1e3}) {
             GraspSpec nearly = disc(scale);  // a triangle 1e-7 thin: collinear at every scale
-            nearly.contacts[2].position = 0.5 * (nearly.contacts[0].position + nearly.contacts[1].position) +
-                                          Vec3(0, 0, 1e-7 * 0.05 * scale);
+            nearly.contacts[2].position =
+                0.5 * (nearly.contacts[0].position + nearly.contacts[1].position) +
+                Vec3(0, 0, 1e-7 * 0.05 * scale);
             QVERIFY(errorOf(nearly).startsWith("contacts:"));
             QVERIFY(errorOf(disc(scale)).isEmpty());
         }
@@ -100,7 +122,8 @@ private slots:
         }
         for (double scale : {1e-80, 1e80}) {
             const QString msg = errorOf(disc(scale));
-            QVERIFY2(msg.startsWith("contacts: expected points between 1e-70 and 1e+70 m apart, got a longest distance of "),
+            QVERIFY2(msg.startsWith("contacts: expected points between 1e-70 and 1e+70 m apart, "
+                                    "got a longest distance of "),
                      qPrintable(msg));
             QVERIFY2(!msg.contains("collinear"), qPrintable(msg));
         }
@@ -143,10 +166,12 @@ private slots:
             for (int k = 0; k < 3; ++k) {
                 Vec3 e = Vec3::Zero();
                 e[k] = h;
-                const double fd = (p.objective(l + e, nullptr) - p.objective(l - e, nullptr)) / (2 * h);
+                const double fd =
+                    (p.objective(l + e, nullptr) - p.objective(l - e, nullptr)) / (2 * h);
                 // central differences: truncation ~h^2 f''' and rounding ~eps f / h, both
                 // below 1e-7 of the gradient scale for these smooth functions.
-                QVERIFY2(std::abs(fd - grad[k]) <= 1e-6 * (1 + grad.norm()), qPrintable(QString::number(fd - grad[k])));
+                QVERIFY2(std::abs(fd - grad[k]) <= 1e-6 * (1 + grad.norm()),
+                         qPrintable(QString::number(fd - grad[k])));
                 p.constraints(l + e, cp, nullptr);
                 p.constraints(l - e, cm, nullptr);
                 for (int r = 0; r < 7; ++r) {
@@ -182,7 +207,8 @@ private slots:
             QVERIFY(f.norm() < 1e-14 && m.norm() < 1e-14);  // N lambda is internal by construction
             const MaxMarginResult mm = maxMargin(p, validatedNormals(s), muG);
             const Triple start = internalForces(nullBasis(p), mm.lambda);
-            const double start2 = start[0].squaredNorm() + start[1].squaredNorm() + start[2].squaredNorm();
+            const double start2 =
+                start[0].squaredNorm() + start[1].squaredNorm() + start[2].squaredNorm();
             // the best feasible start is kept, so SLSQP never ends worse than the max-margin point
             QVERIFY(ig.objective <= equalityObjective(start) / start2 + 1e-15);
         }
@@ -211,7 +237,8 @@ private slots:
             s.friction.safetyFactor = sf(g);
             const Vec3 centre = 4 * r * Vec3(u(g), u(g), u(g));
             for (auto& c : s.contacts) c.position = centre + r * Vec3(u(g), u(g), u(g));
-            const Vec3 mid = (s.contacts[0].position + s.contacts[1].position + s.contacts[2].position) / 3;
+            const Vec3 mid =
+                (s.contacts[0].position + s.contacts[1].position + s.contacts[2].position) / 3;
             for (auto& c : s.contacts)
                 c.normalInward = (mid - c.position).normalized() + 0.7 * Vec3(u(g), u(g), u(g));
             try {
@@ -233,7 +260,8 @@ private slots:
                     const Triple f = internalForces(n, lambda);
                     bool inside = true;
                     for (int j = 0; j < 3; ++j)
-                        inside = inside && inCone(f[j], t.spec().contacts[j].normalInward, muG, 0.0);
+                        inside =
+                            inside && inCone(f[j], t.spec().contacts[j].normalInward, muG, 0.0);
                     if (!inside) continue;
                     const double lower = ig.objective - equalityObjective(f);
                     worst = std::max(worst, lower);
@@ -242,8 +270,11 @@ private slots:
             worse += found;
         }
         QVERIFY2(feasible >= 100, qPrintable(QString::number(feasible)));
-        QVERIFY2(worse == 0, qPrintable(QStringLiteral("%1 of %2 grasps have a feasible descent (largest %3)")
-                                            .arg(worse).arg(feasible).arg(worst)));
+        QVERIFY2(worse == 0,
+                 qPrintable(QStringLiteral("%1 of %2 grasps have a feasible descent (largest %3)")
+                                .arg(worse)
+                                .arg(feasible)
+                                .arg(worst)));
     }
 
     // Regression: assets/scenes/screwdriver.trigrasp.json (identity pose, so
@@ -261,7 +292,8 @@ private slots:
         const Triple hand = internalForces(nullBasis(p), Vec3(1, 1, 4));
         double sumFn = 0, handWorst = 1e300;
         for (int j = 0; j < 3; ++j) sumFn += hand[j].dot(n[j]);
-        for (int j = 0; j < 3; ++j) handWorst = std::min(handWorst, coneMargin(hand[j], n[j], muG) / sumFn);
+        for (int j = 0; j < 3; ++j)
+            handWorst = std::min(handWorst, coneMargin(hand[j], n[j], muG) / sumFn);
         QVERIFY(handWorst > 0.028);  // 0.01099 N / 0.3846 N
         const MaxMarginResult mm = maxMargin(p, n, muG);
         QVERIFY(mm.margin >= handWorst);
@@ -290,12 +322,14 @@ private slots:
                 double sumFn = 0, worst = 1e300;
                 for (int j = 0; j < 3; ++j) sumFn += f[j].dot(n[j]);
                 if (!(sumFn > 0)) continue;
-                for (int j = 0; j < 3; ++j) worst = std::min(worst, coneMargin(f[j], n[j], muG) / sumFn);
+                for (int j = 0; j < 3; ++j)
+                    worst = std::min(worst, coneMargin(f[j], n[j], muG) / sumFn);
                 best = std::max(best, worst);
             }
             const MaxMarginResult mm = maxMargin(p, n, muG);
             // margins per unit normal force are O(1); SLSQP stops within 1e-12 of the optimum
-            QVERIFY2(mm.margin >= best - 1e-12, qPrintable(QString("grasp %1: %2 < %3").arg(i).arg(mm.margin).arg(best)));
+            QVERIFY2(mm.margin >= best - 1e-12,
+                     qPrintable(QString("grasp %1: %2 < %3").arg(i).arg(mm.margin).arg(best)));
         }
     }
 
@@ -322,7 +356,8 @@ private slots:
         given.initialGraspForce = solved.initial().graspForce;
         const GraspTracker adopted(given);
         // N lambda = Fg solved by normal equations: error ~ eps cond(N)^2 / |N|.
-        QVERIFY((adopted.initial().lambda - solved.initial().lambda).norm() <= 1e-9 * solved.initial().lambda.norm());
+        QVERIFY((adopted.initial().lambda - solved.initial().lambda).norm() <=
+                1e-9 * solved.initial().lambda.norm());
         QVERIFY(std::abs(adopted.initial().objective - solved.initial().objective) < 1e-12);
         GraspSpec unbalanced = given;
         (*unbalanced.initialGraspForce)[0] *= 1.01;
@@ -344,12 +379,14 @@ private slots:
             spec.contacts[j].position = Vec3(0.05 * std::cos(a), 0.05 * std::sin(a), 0);
             spec.contacts[j].normalInward = Vec3(-std::cos(a), -std::sin(a), 0);
         }
-        spec.contacts[0].normalInward = Vec3(-std::cos(M_PI / 6), 0, std::sin(M_PI / 6));  // 30 degrees out
+        spec.contacts[0].normalInward =
+            Vec3(-std::cos(M_PI / 6), 0, std::sin(M_PI / 6));  // 30 degrees out
         Triple tips;
         for (int j = 0; j < 3; ++j) tips[j] = spec.contacts[j].position;
         const InitialGrasp g = solveInitialGrasp(tips, validatedNormals(spec), spec.friction);
         QVERIFY(!g.feasible);
-        QVERIFY2(g.reason.english().find("finger 1: its cone axis leaves the contact plane by 30 degrees") !=
+        QVERIFY2(g.reason.english().find(
+                     "finger 1: its cone axis leaves the contact plane by 30 degrees") !=
                      std::string::npos,
                  g.reason.english().c_str());
         QCOMPARE(g.worstContact, 1);

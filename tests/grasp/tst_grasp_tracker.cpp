@@ -1,14 +1,14 @@
 // GraspTracker::update: properties on random grasps, the manipulation force
 // against a dense pseudo-inverse, k and the force limits against a search.
 // The displacement and the failing steps: tst_grasp_displacement.cpp.
+#include <Eigen/QR>
+#include <QtTest>
+
 #include "GraspTestUtil.h"
 #include "grasp/DiagnosticsT.h"
 #include "grasp/FailureText.h"
-#include "grasp/ManipulationForceT.h"
 #include "grasp/GraspModel.h"
-
-#include <Eigen/QR>
-#include <QtTest>
+#include "grasp/ManipulationForceT.h"
 
 using namespace trigrasp::grasp;
 using namespace trigrasp::grasp::test;
@@ -20,7 +20,8 @@ bool allInCones(const GraspTracker& t, const ForceSolution& s, double k, double 
     for (int j = 0; j < 3; ++j) {
         const Vec3 f = s.manipulationForce[j] + k * s.graspForce[j];
         if (!inCone(f, s.normals[j], mu, relTol)) return false;
-        if (t.spec().maxForceNewton && f.norm() > (*t.spec().maxForceNewton)[j] * (1 + relTol)) return false;
+        if (t.spec().maxForceNewton && f.norm() > (*t.spec().maxForceNewton)[j] * (1 + relTol))
+            return false;
     }
     return true;
 }
@@ -31,7 +32,10 @@ double searchK(const GraspTracker& t, const ForceSolution& s, double kMax) {
     double prev = 0;
     for (int i = 0; i <= n; ++i) {
         const double k = kMax * i / n;
-        if (!allInCones(t, s, k, 0)) { prev = k; continue; }
+        if (!allInCones(t, s, k, 0)) {
+            prev = k;
+            continue;
+        }
         if (i == 0) return 0;
         double lo = prev, hi = k;
         for (int it = 0; it < 200; ++it) {
@@ -69,7 +73,8 @@ private slots:
             QVERIFY((m - w.tail<3>()).norm() <= 1e-13 * scale * 0.3);
             for (int a = 0; a < 3; ++a) {  // no interaction component (eqs 18-20)
                 const int b = (a + 1) % 3;
-                const double inter = (s.manipulationForce[a] - s.manipulationForce[b]).dot(tips[a] - tips[b]);
+                const double inter =
+                    (s.manipulationForce[a] - s.manipulationForce[b]).dot(tips[a] - tips[b]);
                 QVERIFY(std::abs(inter) <= 1e-14 * scale);
             }
             QVERIFY(allInCones(t, s, s.k, 1e-12));  // boundary finger sits on the cone to round-off
@@ -77,7 +82,8 @@ private slots:
                 ++withK;
                 QVERIFY(!allInCones(t, s, s.k * (1 - 1e-7), 0));  // and no smaller k works
                 const double ks = searchK(t, s, 2 * s.k + 1);
-                QVERIFY2(std::abs(ks - s.k) <= 1e-9 * (1 + s.k), qPrintable(QString("%1 vs %2").arg(ks).arg(s.k)));
+                QVERIFY2(std::abs(ks - s.k) <= 1e-9 * (1 + s.k),
+                         qPrintable(QString("%1 vs %2").arg(ks).arg(s.k)));
             } else {
                 QCOMPARE(s.criticalFinger, 0);
             }
@@ -142,11 +148,13 @@ private slots:
             ForceSolution s;
             t.update(tips, randomWrench(g), s);
             if (s.failure == StepFailure::Degenerate) continue;
-            const double m = 1 + std::pow(t.spec().friction.mu0 * t.spec().friction.safetyFactor, 2);
+            const double m =
+                1 + std::pow(t.spec().friction.mu0 * t.spec().friction.safetyFactor, 2);
             for (int j = 0; j < 3; ++j) {
                 const double fgn = s.graspForce[j].dot(s.normals[j]);
                 const bool inside = s.graspForce[j].squaredNorm() - m * fgn * fgn < 0 && fgn > 0;
-                if (std::abs(s.graspForce[j].squaredNorm() - m * fgn * fgn) < 1e-9 * s.graspForce[j].squaredNorm())
+                if (std::abs(s.graspForce[j].squaredNorm() - m * fgn * fgn) <
+                    1e-9 * s.graspForce[j].squaredNorm())
                     continue;  // on the cone to round-off: either answer
                 QCOMPARE(s.hasLowerBound[j], inside);
                 (inside ? with : without) += 1;
@@ -156,7 +164,8 @@ private slots:
                 }
             }
         }
-        QVERIFY2(without > 20 && with > 20, qPrintable(QString("%1 without, %2 with").arg(without).arg(with)));
+        QVERIFY2(without > 20 && with > 20,
+                 qPrintable(QString("%1 without, %2 with").arg(without).arg(with)));
     }
 
     // In a thin contact triangle (height h, longest edge L) the manipulation
@@ -176,7 +185,8 @@ private slots:
                 const Triple tips = moved(flat, randomRotation(g), Vec3(0.2, -0.1, 0.3));
                 const Wrench w = randomWrench(g);
                 Tri<double> body{tips[2] - tips[1], tips[0] - tips[1], tips[0] - tips[2]};
-                const double len2[3] = {body[0].squaredNorm(), body[1].squaredNorm(), body[2].squaredNorm()};
+                const double len2[3] = {body[0].squaredNorm(), body[1].squaredNorm(),
+                                        body[2].squaredNorm()};
                 Tri<double> fm;
                 manipulationForceT<double>(tips, body, len2, w.head<3>(), w.tail<3>(), fm);
                 const LMat W = graspMatrix(tips).cast<long double>();
@@ -192,7 +202,8 @@ private slots:
                 worst = std::max(worst, rel * ratio);
                 // eps L/h: measured at most 2.0e-16 / ratio over these 100
                 // triangles; 2e-15 / ratio leaves a factor 10
-                QVERIFY2(rel <= 2e-15 / ratio, qPrintable(QString("h/L = %1: %2").arg(ratio).arg(rel)));
+                QVERIFY2(rel <= 2e-15 / ratio,
+                         qPrintable(QString("h/L = %1: %2").arg(ratio).arg(rel)));
             }
         }
         QVERIFY(worst > 0);  // the comparison sees round-off at all
@@ -211,7 +222,8 @@ private slots:
             Eigen::VectorXd fast(9);
             fast << s.manipulationForce[0], s.manipulationForce[1], s.manipulationForce[2];
             // both solve a system with cond(W W^T) ~ (reach/edge)^2 ~ 1e2: 1e-12 is ~1e2 x 1e2 eps
-            QVERIFY2((fast - dense).norm() <= 1e-12 * dense.norm(), qPrintable(QString::number((fast - dense).norm())));
+            QVERIFY2((fast - dense).norm() <= 1e-12 * dense.norm(),
+                     qPrintable(QString::number((fast - dense).norm())));
         }
     }
 
@@ -223,7 +235,8 @@ private slots:
             ForceSolution s;
             t.update(moved(t.tipsInitial(), r, Vec3(0.1, 0.2, 0.3)), Wrench::Zero(), s);
             // moved tips carry round-off ~eps |tip|; R loses at most ~1/delta = 1e3 of it
-            QVERIFY2(rotationError(s.displacement.rotation, r) < 1e-12, qPrintable(QString::number(i)));
+            QVERIFY2(rotationError(s.displacement.rotation, r) < 1e-12,
+                     qPrintable(QString::number(i)));
             QVERIFY(!s.slip);
             const Eigen::AngleAxisd aa(r);
             QVERIFY(std::abs(s.displacement.angleRad - aa.angle()) < 1e-11);
@@ -255,10 +268,16 @@ private slots:
                 const double ft = tangential[j] * scale, fn = scale;
                 QVERIFY2(std::abs(mn[j] - (m.coneMu * fn - ft)) <= 4e-16 * scale,
                          qPrintable(QString("scale %1 finger %2: margin %3 N, exact %4")
-                                        .arg(scale).arg(j).arg(mn[j], 0, 'g', 17).arg(m.coneMu * fn - ft, 0, 'g', 17)));
+                                        .arg(scale)
+                                        .arg(j)
+                                        .arg(mn[j], 0, 'g', 17)
+                                        .arg(m.coneMu * fn - ft, 0, 'g', 17)));
                 const double deg = (std::atan(m.coneMu) - std::atan(ft / fn)) * 180 / M_PI;
                 QVERIFY2(std::abs(md[j] - deg) <= 1e-13,
-                         qPrintable(QString("finger %1: %2 deg, exact %3").arg(j).arg(md[j], 0, 'g', 17).arg(deg, 0, 'g', 17)));
+                         qPrintable(QString("finger %1: %2 deg, exact %3")
+                                        .arg(j)
+                                        .arg(md[j], 0, 'g', 17)
+                                        .arg(deg, 0, 'g', 17)));
             }
         }
     }
@@ -270,7 +289,8 @@ private slots:
         for (int i = 0; i < 300; ++i) {
             GraspSpec spec = feasibleGrasp(g, 0.05, i % 2 ? 2.0 : 0.8);  // mu = sf mu0 > 1 on odd i
             const Wrench w = randomWrench(g);
-            const Triple tips = moved(GraspTracker(spec).tipsInitial(), randomRotation(g, 1.0), Vec3::Zero());
+            const Triple tips =
+                moved(GraspTracker(spec).tipsInitial(), randomRotation(g, 1.0), Vec3::Zero());
             ForceSolution free;
             GraspTracker(spec).update(tips, w, free);
             spec.maxForceNewton = std::array<double, 3>{lim(g), lim(g), lim(g)};
@@ -279,7 +299,8 @@ private slots:
             t.update(tips, w, s);
             const double ks = searchK(t, s, 4 * free.k + 20);
             if (s.feasible) {
-                QVERIFY2(std::abs(ks - s.k) <= 1e-8 * (1 + s.k), qPrintable(QString("%1 vs %2").arg(ks).arg(s.k)));
+                QVERIFY2(std::abs(ks - s.k) <= 1e-8 * (1 + s.k),
+                         qPrintable(QString("%1 vs %2").arg(ks).arg(s.k)));
                 ++agreedFeasible;
             } else {
                 QCOMPARE(s.failure, StepFailure::OverForceLimit);
@@ -323,7 +344,8 @@ private slots:
         QVERIFY(s.feasible);
         QVERIFY(s.k > free.k + 1e-6 * kMin);
         QVERIFY(std::abs(searchK(t, s, kMin + 1) - s.k) <= 1e-9 * kMin);
-        QVERIFY(std::abs(s.finalForce[2].norm() - (*spec.maxForceNewton)[2]) < 1e-12);  // on the limit
+        QVERIFY(std::abs(s.finalForce[2].norm() - (*spec.maxForceNewton)[2]) <
+                1e-12);              // on the limit
         QCOMPARE(s.limitFinger, 3);  // finger 3's limit, not a cone, set k
         QCOMPARE(free.limitFinger, 0);
     }
@@ -338,13 +360,15 @@ private slots:
         for (int i = 0; i < 600; ++i) {
             GraspSpec spec = feasibleGrasp(g, 0.05, 2.0);
             const Wrench w = randomWrench(g);
-            const Triple tips = moved(GraspTracker(spec).tipsInitial(), randomRotation(g, 1.0), Vec3::Zero());
+            const Triple tips =
+                moved(GraspTracker(spec).tipsInitial(), randomRotation(g, 1.0), Vec3::Zero());
             spec.maxForceNewton = std::array<double, 3>{lim(g), lim(g), lim(g)};
             const GraspTracker t(spec);
             ForceSolution s;
             t.update(tips, w, s);
             if (!s.feasible) continue;
-            const double kStar = std::max({0.0, s.kLowerBounds[0], s.kLowerBounds[1], s.kLowerBounds[2]});
+            const double kStar =
+                std::max({0.0, s.kLowerBounds[0], s.kLowerBounds[1], s.kLowerBounds[2]});
             if (s.limitFinger == 0) {
                 QCOMPARE(s.k, kStar);
                 ++byCones;
@@ -357,7 +381,8 @@ private slots:
             QVERIFY2(std::abs(s.finalForce[j].norm() - limit) <= 1e-9 * limit,
                      qPrintable(QString("%1 vs %2").arg(s.finalForce[j].norm()).arg(limit)));
         }
-        QVERIFY2(byCones >= 200, qPrintable(QString("%1 raised, %2 by cones").arg(raised).arg(byCones)));
+        QVERIFY2(byCones >= 200,
+                 qPrintable(QString("%1 raised, %2 by cones").arg(raised).arg(byCones)));
     }
 };
 

@@ -2,8 +2,8 @@
 // (object at the origin), and its weight.
 #pragma once
 
-#include "hw/teleop/TeleopLoad.h"
 #include "grasp/GraspTypes.h"
+#include "hw/teleop/TeleopLoad.h"
 
 inline trigrasp::grasp::GraspSpec boxGraspSpec() {
     using trigrasp::grasp::Vec3;

@@ -2,15 +2,16 @@
 // so the hand's behaviour is observed without the host session.
 #pragma once
 
-#include "hw/codec/FrameDecoder.h"
-#include "hw/link/Clock.h"
-
-#include <QString>
 #include <fcntl.h>
-#include <functional>
 #include <poll.h>
 #include <termios.h>
 #include <unistd.h>
+
+#include <QString>
+#include <functional>
+
+#include "hw/codec/FrameDecoder.h"
+#include "hw/link/Clock.h"
 
 class RawClient {
 public:
@@ -54,11 +55,17 @@ public:
         return false;
     }
     /// Keeps the hand fed with HEARTBEAT every periodMs for durationMs, reading along.
-    void heartbeatFor(int durationMs, int periodMs, const std::function<void(const trigrasp::hw::Message&)>& seen) {
+    void heartbeatFor(int durationMs, int periodMs,
+                      const std::function<void(const trigrasp::hw::Message&)>& seen) {
         const qint64 end = trigrasp::hw::monotonicUs() + durationMs * 1000LL;
         while (trigrasp::hw::monotonicUs() < end) {
             send(trigrasp::hw::makeHeartbeat());
-            readUntil([&](const trigrasp::hw::Message& m) { seen(m); return false; }, periodMs);
+            readUntil(
+                [&](const trigrasp::hw::Message& m) {
+                    seen(m);
+                    return false;
+                },
+                periodMs);
         }
     }
     int writeFailures = 0;

@@ -1,24 +1,26 @@
 // Test helper: records a session's notices and state changes with times.
 #pragma once
 
-#include "hw/link/Clock.h"
-#include "hw/link/Session.h"
-
 #include <QList>
 #include <QObject>
 #include <QPair>
 #include <QStringList>
 
+#include "hw/link/Clock.h"
+#include "hw/link/Session.h"
+
 struct SessionProbe {
     explicit SessionProbe(trigrasp::hw::Session& s) {
-        c_[0] = QObject::connect(&s, &trigrasp::hw::Session::notice, [this](trigrasp::hw::NoticeLevel, const QString& t) {
-            notices << t;
-        });
-        c_[1] = QObject::connect(&s, &trigrasp::hw::Session::stateChanged, [this](trigrasp::hw::SessionState st) {
-            states.append({st, trigrasp::hw::monotonicUs()});
-        });
-        c_[2] = QObject::connect(&s, &trigrasp::hw::Session::telemetryReceived,
-                         [this](const trigrasp::hw::Telemetry&, qint64 at) { lastTelemetryUs = at; });
+        c_[0] =
+            QObject::connect(&s, &trigrasp::hw::Session::notice,
+                             [this](trigrasp::hw::NoticeLevel, const QString& t) { notices << t; });
+        c_[1] = QObject::connect(&s, &trigrasp::hw::Session::stateChanged,
+                                 [this](trigrasp::hw::SessionState st) {
+                                     states.append({st, trigrasp::hw::monotonicUs()});
+                                 });
+        c_[2] = QObject::connect(
+            &s, &trigrasp::hw::Session::telemetryReceived,
+            [this](const trigrasp::hw::Telemetry&, qint64 at) { lastTelemetryUs = at; });
     }
     ~SessionProbe() {
         for (auto& c : c_) QObject::disconnect(c);

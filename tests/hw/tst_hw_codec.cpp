@@ -1,16 +1,16 @@
 // Known vectors and round trips of the wire codec; every malformed payload
 // is rejected with the right reason.
-#include "hw/codec/Cobs.h"
-#include "hw/codec/Crc16.h"
-#include "hw/codec/Wire.h"
-
 #include <QTest>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
-#include <cstring>
 #include <vector>
+
+#include "hw/codec/Cobs.h"
+#include "hw/codec/Crc16.h"
+#include "hw/codec/Wire.h"
 
 using namespace trigrasp::hw;
 
@@ -91,7 +91,8 @@ class TestCodec : public QObject {
 private slots:
     void crcCheckValue() {
         const char* s = "123456789";
-        QCOMPARE(crc16CcittFalse(reinterpret_cast<const std::uint8_t*>(s), 9), std::uint16_t(0x29B1));
+        QCOMPARE(crc16CcittFalse(reinterpret_cast<const std::uint8_t*>(s), 9),
+                 std::uint16_t(0x29B1));
     }
     void crcContinues() {
         const std::uint8_t a[] = {'1', '2', '3', '4'}, b[] = {'5', '6', '7', '8', '9'};
@@ -106,13 +107,17 @@ private slots:
         QTest::newRow("empty") << Bytes{} << Bytes{0x01};
         QTest::newRow("zero") << Bytes{0x00} << Bytes{0x01, 0x01};
         QTest::newRow("two zeros") << Bytes{0x00, 0x00} << Bytes{0x01, 0x01, 0x01};
-        QTest::newRow("inner zero") << Bytes{0x11, 0x22, 0x00, 0x33} << Bytes{0x03, 0x11, 0x22, 0x02, 0x33};
-        QTest::newRow("no zero") << Bytes{0x11, 0x22, 0x33, 0x44} << Bytes{0x05, 0x11, 0x22, 0x33, 0x44};
-        QTest::newRow("trailing zeros") << Bytes{0x11, 0x00, 0x00, 0x00} << Bytes{0x02, 0x11, 0x01, 0x01, 0x01};
+        QTest::newRow("inner zero")
+            << Bytes{0x11, 0x22, 0x00, 0x33} << Bytes{0x03, 0x11, 0x22, 0x02, 0x33};
+        QTest::newRow("no zero") << Bytes{0x11, 0x22, 0x33, 0x44}
+                                 << Bytes{0x05, 0x11, 0x22, 0x33, 0x44};
+        QTest::newRow("trailing zeros")
+            << Bytes{0x11, 0x00, 0x00, 0x00} << Bytes{0x02, 0x11, 0x01, 0x01, 0x01};
         const Bytes b254 = seqBytes(1, 254), b253 = seqBytes(1, 253);
         QTest::newRow("254 non-zero, canonical") << b254 << (Bytes{0xFF} + b254);
         QTest::newRow("zero then 253") << (Bytes{0x00} + b253) << (Bytes{0x01, 0xFE} + b253);
-        QTest::newRow("253 then zero") << (b253 + Bytes{0x00}) << (Bytes{0xFE} + b253 + Bytes{0x01});
+        QTest::newRow("253 then zero")
+            << (b253 + Bytes{0x00}) << (Bytes{0xFE} + b253 + Bytes{0x01});
     }
     void cobsExamples() {
         QFETCH(Bytes, raw);
@@ -133,7 +138,8 @@ private slots:
     void cobsRoundTripAllLengths() {
         for (std::size_t n = 0; n <= kMaxPayload; ++n) {
             Bytes raw(n);
-            for (std::size_t i = 0; i < n; ++i) raw[i] = static_cast<std::uint8_t>((i * 37 + n) % 7 == 0 ? 0 : i * 13 + 1);
+            for (std::size_t i = 0; i < n; ++i)
+                raw[i] = static_cast<std::uint8_t>((i * 37 + n) % 7 == 0 ? 0 : i * 13 + 1);
             const Bytes enc = cobs(raw);
             QVERIFY2(enc.size() <= n + 1, "canonical COBS adds one byte at most below 255");
             QVERIFY(std::find(enc.begin(), enc.end(), 0) == enc.end());
@@ -232,7 +238,8 @@ private slots:
     void rejectsWrongBodyLength() {
         QFETCH(int, type);
         QFETCH(int, length);
-        QCOMPARE(decode(rawPayload(std::uint8_t(type), Bytes(std::size_t(length), 0x00))), DecodeError::BadLength);
+        QCOMPARE(decode(rawPayload(std::uint8_t(type), Bytes(std::size_t(length), 0x00))),
+                 DecodeError::BadLength);
     }
     void rejectsLengthFieldMismatch() {
         Bytes ack(15, 0x00);
@@ -241,7 +248,8 @@ private slots:
         ack[14] = 4;  // name_len 4, no name bytes
         QCOMPARE(decode(rawPayload(0x81, ack)), DecodeError::BadLength);
         QCOMPARE(decode(rawPayload(0x81, ack + Bytes{'a', 'b', 'c', 'd'})), DecodeError::None);
-        QCOMPARE(decode(rawPayload(0x81, ack + Bytes{'a', 'b', 'c', 'd', 'e'})), DecodeError::BadLength);
+        QCOMPARE(decode(rawPayload(0x81, ack + Bytes{'a', 'b', 'c', 'd', 'e'})),
+                 DecodeError::BadLength);
         Bytes big(15, 0x00);
         big[14] = 235;  // above the 234 limit, body length consistent
         QCOMPARE(decode(rawPayload(0x81, big + Bytes(235, 'x'))), DecodeError::TooLong);

@@ -1,14 +1,14 @@
 // docs/protocol.md shows frames in hex for firmware authors; each example is
 // checked here against the codec, so the page cannot drift from the code.
 // An example is a line "<!-- frame: NAME -->" followed by a ``` block of hex.
-#include "hw/codec/Wire.h"
-
 #include <QFile>
 #include <QMap>
 #include <QRegularExpression>
 #include <QTest>
 #include <cmath>
 #include <limits>
+
+#include "hw/codec/Wire.h"
 
 using namespace trigrasp::hw;
 
@@ -57,7 +57,8 @@ private slots:
         QFile f(TRIGRASP_SOURCE_DIR "/docs/protocol.md");
         QVERIFY2(f.open(QIODevice::ReadOnly), "docs/protocol.md is missing");
         const QString doc = QString::fromUtf8(f.readAll());
-        const QRegularExpression block("<!-- frame: ([a-z-]+) -->\\s*```[a-z]*\\n([0-9a-f \\n]+)```");
+        const QRegularExpression block(
+            "<!-- frame: ([a-z-]+) -->\\s*```[a-z]*\\n([0-9a-f \\n]+)```");
         const auto want = examples();
         QStringList seen;
         for (auto it = block.globalMatch(doc); it.hasNext();) {
@@ -65,13 +66,15 @@ private slots:
             const QString name = m.captured(1);
             const QString got = m.captured(2).simplified();
             QVERIFY2(want.contains(name), qPrintable("unknown example " + name));
-            QVERIFY2(got == want[name], qPrintable(QString("example %1: the page says\n%2\nthe codec writes\n%3")
-                                                       .arg(name, got, want[name])));
+            QVERIFY2(got == want[name],
+                     qPrintable(QString("example %1: the page says\n%2\nthe codec writes\n%3")
+                                    .arg(name, got, want[name])));
             seen << name;
         }
         QString missing;
         for (const QString& name : want.keys())
-            if (!seen.contains(name)) missing += QString("\n<!-- frame: %1 -->\n%2").arg(name, want[name]);
+            if (!seen.contains(name))
+                missing += QString("\n<!-- frame: %1 -->\n%2").arg(name, want[name]);
         QVERIFY2(missing.isEmpty(), qPrintable("docs/protocol.md lacks examples:" + missing));
     }
 };

@@ -1,12 +1,8 @@
 // The host session against trigrasp-handsim over a pseudo-terminal:
 // handshake, approach, streaming, rate cap, host watchdog, reconnect, ESTOP,
 // faults counted and survived, over-limit forces never sent.
-#include "FixedSource.h"
-#include "SessionProbe.h"
-#include "SimProcess.h"
-
-#include "hw/codec/ForceLimit.h"
-#include "hw/link/Session.h"
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <QDir>
 #include <QRegularExpression>
@@ -16,8 +12,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <fcntl.h>
-#include <unistd.h>
+
+#include "FixedSource.h"
+#include "SessionProbe.h"
+#include "SimProcess.h"
+#include "hw/codec/ForceLimit.h"
+#include "hw/link/Session.h"
 
 using namespace trigrasp::hw;
 
@@ -82,7 +82,8 @@ private slots:
         FixedSource source;
         Session session(source);
         SessionConfig config = configFor(pty);
-        config.streamOnConnect = false;  // heartbeats only: the case with no COMMAND to fill the gaps
+        config.streamOnConnect =
+            false;  // heartbeats only: the case with no COMMAND to fill the gaps
         QVERIFY(session.start(config));
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Holding, 2000);
         runFor(2000);
@@ -130,7 +131,8 @@ private slots:
         FixedSource source;
         Session session(source);
         QList<Telemetry> seen;
-        connect(&session, &Session::telemetryReceived, [&](const Telemetry& t, qint64) { seen << t; });
+        connect(&session, &Session::telemetryReceived,
+                [&](const Telemetry& t, qint64) { seen << t; });
         int forces = 0, forcesOutsideStreaming = 0, targetCommands = 0, badTargetCommands = 0;
         double worstMoveM = 0;
         connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
@@ -153,7 +155,8 @@ private slots:
             const Telemetry& before = fromHandler ? seen.last() : seen[seen.size() - 2];
             for (int f = 0; f < 3; ++f) {
                 double d2 = 0;
-                for (int k = 0; k < 3; ++k) d2 += std::pow(double(now.tipsM[3 * f + k]) - before.tipsM[3 * f + k], 2);
+                for (int k = 0; k < 3; ++k)
+                    d2 += std::pow(double(now.tipsM[3 * f + k]) - before.tipsM[3 * f + k], 2);
                 worstMoveM = std::max(worstMoveM, std::sqrt(d2));
             }
         });
@@ -191,7 +194,8 @@ private slots:
         Session session(source);
         SessionProbe probe(session);
         QList<Telemetry> seen;
-        connect(&session, &Session::telemetryReceived, [&](const Telemetry& t, qint64) { seen << t; });
+        connect(&session, &Session::telemetryReceived,
+                [&](const Telemetry& t, qint64) { seen << t; });
         Verdict whileSettling;
         QString explained;
         connect(&session, &Session::stateChanged, [&](SessionState s) {
@@ -206,14 +210,18 @@ private slots:
         QCOMPARE(source.computedAtSettle, 0);  // no compute() before the settle
         QCOMPARE(whileSettling.reason, Withheld::Settling);
         QCOMPARE(explained, QString("waiting for the fingertips to settle"));
-        QVERIFY2(probe.notices.filter(QRegularExpression("^fingertips settled after \\d+ ms: taken here$")).size() == 1,
-                 qPrintable(probe.notices.join('\n')));
+        QVERIFY2(
+            probe.notices
+                    .filter(QRegularExpression("^fingertips settled after \\d+ ms: taken here$"))
+                    .size() == 1,
+            qPrintable(probe.notices.join('\n')));
         // The frame it settled in moved less than the 0.05 mm default from the one before.
         qsizetype at = -1;
         for (qsizetype i = 1; i < seen.size() && at < 0; ++i)
             if (seen[i].tUs == source.settledAt.tUs) at = i;
         QVERIFY(at > 0);
-        for (int k = 0; k < 9; ++k) QVERIFY(std::abs(double(seen[at].tipsM[k]) - seen[at - 1].tipsM[k]) < 0.05e-3);
+        for (int k = 0; k < 9; ++k)
+            QVERIFY(std::abs(double(seen[at].tipsM[k]) - seen[at - 1].tipsM[k]) < 0.05e-3);
         // A new approach (after ESTOP, stream() again): the hooks once more.
         session.emergencyStop();
         session.stream();
@@ -249,7 +257,8 @@ private slots:
         QVERIFY(session.start(configFor(pty)));
         QVERIFY(spy.wait(4000));
         // Three HELLOs 500 ms apart, then the report: 1.5 s, with slack for a busy machine.
-        QVERIFY2(t.elapsed() >= 1400 && t.elapsed() <= 2500, qPrintable(QString::number(t.elapsed())));
+        QVERIFY2(t.elapsed() >= 1400 && t.elapsed() <= 2500,
+                 qPrintable(QString::number(t.elapsed())));
         QCOMPARE(session.stats().hellosSent, std::uint64_t(4));  // the fourth keeps trying
         QCOMPARE(session.state(), SessionState::Reconnecting);
         session.close();
@@ -306,9 +315,11 @@ private slots:
     void incompatibleHandRefusesToStream_data() {
         QTest::addColumn<QStringList>("simArgs");
         QTest::addColumn<QString>("reason");
-        QTest::newRow("version") << QStringList{"--protocol-version", "2"} << "protocol version 2, expected 1";
+        QTest::newRow("version") << QStringList{"--protocol-version", "2"}
+                                 << "protocol version 2, expected 1";
         QTest::newRow("fingers") << QStringList{"--fingers", "4"} << "4 fingers, expected 3";
-        QTest::newRow("max_force") << QStringList{"--max-force", "0"} << "max_force 0 N for finger 1";
+        QTest::newRow("max_force")
+            << QStringList{"--max-force", "0"} << "max_force 0 N for finger 1";
     }
 
     void incompatibleHandRefusesToStream() {
@@ -390,7 +401,8 @@ private slots:
             got = true;
         });
         QTRY_VERIFY_WITH_TIMEOUT(got, 2000);
-        for (int i = 0; i < 9; ++i) QVERIFY2(first.forcesN[i] == 0.0f, qPrintable(QString::number(first.forcesN[i])));
+        for (int i = 0; i < 9; ++i)
+            QVERIFY2(first.forcesN[i] == 0.0f, qPrintable(QString::number(first.forcesN[i])));
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Holding, 3000);
         session.stream();
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
@@ -419,7 +431,9 @@ private slots:
         QTemporaryDir dir;
         const QString link = dir.filePath("hand");
         SimProcess sim;
-        QCOMPARE(sim.start({"--pty", "--link", link, "--disconnect-after", "0.6", "--reappear-ms", "400"}), link);
+        QCOMPARE(sim.start({"--pty", "--link", link, "--disconnect-after", "0.6", "--reappear-ms",
+                            "400"}),
+                 link);
         FixedSource source;
         Session session(source);
         SessionProbe probe(session);
@@ -457,7 +471,8 @@ private slots:
         sim.stop();
         // Nothing by that name here: the error says what was tried.
         QVERIFY(!session.start(configFor("no-such-hand")));
-        QVERIFY2(probe.said("cannot open no-such-hand (as /dev/no-such-hand): "), qPrintable(probe.notices.join('\n')));
+        QVERIFY2(probe.said("cannot open no-such-hand (as /dev/no-such-hand): "),
+                 qPrintable(probe.notices.join('\n')));
     }
 
     void aLineThatDoesNotDrainSkipsCommands() {
@@ -537,7 +552,8 @@ private slots:
         QByteArray expected(1, '\0');
         std::uint8_t buf[kMaxWireFrame];
         for (std::uint16_t seq : {0, 1})
-            expected.append(reinterpret_cast<const char*>(buf), qsizetype(encodeFrame(makeHeartbeat(), seq, buf)));
+            expected.append(reinterpret_cast<const char*>(buf),
+                            qsizetype(encodeFrame(makeHeartbeat(), seq, buf)));
         QCOMPARE(readAll().toHex(' '), expected.toHex(' '));
         // On a line that drains ESTOP discards nothing and needs no delimiter.
         QVERIFY(link.send(makeEstop()) >= 0);
@@ -550,7 +566,8 @@ private slots:
 
     void faultsCountedAndSurvived() {
         SimProcess sim;
-        const QString pty = sim.start({"--pty", "--corrupt", "0.05", "--drop", "0.05", "--seed", "3"});
+        const QString pty =
+            sim.start({"--pty", "--corrupt", "0.05", "--drop", "0.05", "--seed", "3"});
         FixedSource source;
         Session session(source);
         QVERIFY(session.start(configFor(pty)));
@@ -573,7 +590,8 @@ private slots:
         SimProcess sim;
         const QString pty = sim.start({"--pty", "--max-force", "2"});
         FixedSource source;
-        source.forces = {1.0f, 0.0f, 0.0f, 0.0f, 2.5f, 0.0f, 0.0f, 0.0f, 1.0f};  // finger 2 over 2 N
+        source.forces = {1.0f, 0.0f, 0.0f, 0.0f, 2.5f,
+                         0.0f, 0.0f, 0.0f, 1.0f};  // finger 2 over 2 N
         Session session(source);
         SessionProbe probe(session);
         int forceCommands = 0;
@@ -591,10 +609,12 @@ private slots:
         QVERIFY(probe.said("finger 2"));
         QVERIFY(probe.said("HEARTBEAT"));
         // Just above the limit once rounded to binary32: still withheld, never scaled.
-        source.forces = {0.0f, 0.0f, 0.0f, 0.0f, std::nextafter(2.0f, 3.0f), 0.0f, 0.0f, 0.0f, 0.0f};
+        source.forces = {0.0f, 0.0f, 0.0f, 0.0f, std::nextafter(2.0f, 3.0f),
+                         0.0f, 0.0f, 0.0f, 0.0f};
         runFor(200);
         QCOMPARE(forceCommands, 0);
-        source.forces = {0.0f, 0.0f, 0.0f, 0.0f, 2.0f, 0.0f, 0.0f, 0.0f, 0.0f};  // exactly at the limit: sent
+        source.forces = {0.0f, 0.0f, 0.0f, 0.0f, 2.0f,
+                         0.0f, 0.0f, 0.0f, 0.0f};  // exactly at the limit: sent
         QTRY_VERIFY_WITH_TIMEOUT(forceCommands > 5, 1000);
         session.close();
         const auto c = sim.stop();

@@ -1,12 +1,12 @@
 // The streaming decoder resynchronises after garbage, counts every dropped
 // frame by reason, and the seq rules count gaps and restarts.
-#include "hw/codec/FrameDecoder.h"
-#include "hw/codec/SeqTracker.h"
-#include "hw/codec/Throughput.h"
-
 #include <QTest>
 #include <random>
 #include <vector>
+
+#include "hw/codec/FrameDecoder.h"
+#include "hw/codec/SeqTracker.h"
+#include "hw/codec/Throughput.h"
 
 using namespace trigrasp::hw;
 
@@ -43,7 +43,8 @@ class TestStreamDecoder : public QObject {
 private slots:
     void splitsAnyChunking() {
         Bytes s;
-        for (std::uint16_t i = 0; i < 20; ++i) append(s, i % 2 ? makeHeartbeat() : makeTelemetry({}), i);
+        for (std::uint16_t i = 0; i < 20; ++i)
+            append(s, i % 2 ? makeHeartbeat() : makeTelemetry({}), i);
         for (std::size_t chunk : {std::size_t(1), std::size_t(7), std::size_t(84), s.size()}) {
             FrameDecoder d;
             const auto seqs = run(d, s, chunk);
@@ -54,7 +55,7 @@ private slots:
     }
     void resynchronisesAfterGarbage() {
         Bytes s{0x13, 0x37, 0xFF, 0x42};  // garbage merges with what follows up to the next 0x00
-        append(s, makeHeartbeat(), 0);   // so this frame is lost with it
+        append(s, makeHeartbeat(), 0);    // so this frame is lost with it
         append(s, makeHeartbeat(), 1);
         s.insert(s.end(), {0x00, 0x00, 0x00});  // empty frames are ignored
         s.insert(s.end(), {0x05, 0x11, 0x00});  // bad COBS code
@@ -95,7 +96,8 @@ private slots:
         }
         FrameDecoder d;
         const auto seqs = run(d, s, 17);
-        QCOMPARE(seqs.size(), std::size_t(200));  // every valid frame after a delimiter comes through
+        QCOMPARE(seqs.size(),
+                 std::size_t(200));  // every valid frame after a delimiter comes through
     }
     void seqGapsAndRestarts() {
         SeqTracker t;
@@ -105,7 +107,7 @@ private slots:
         QCOMPARE(t.observe(0), 0u);  // a jump of 65522 forward is a restart
         QCOMPARE(t.restarts(), std::uint64_t(1));
         QCOMPARE(t.observe(65535 - 0), 0u);  // backwards by one: restart too
-        QCOMPARE(t.observe(1), 1u);  // 65535 -> 0 -> 1: wraps, seq 0 lost
+        QCOMPARE(t.observe(1), 1u);          // 65535 -> 0 -> 1: wraps, seq 0 lost
         QCOMPARE(t.lost(), std::uint64_t(3));
         t.reset();
         QCOMPARE(t.observe(500), 0u);

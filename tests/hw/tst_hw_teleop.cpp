@@ -1,14 +1,8 @@
 // Teleoperation against the simulator: the GraspTracker's forces reach the
 // hand while it moves; a hand too weak for the solution gets none of them;
 // trigrasp-cli teleop logs every frame and sends ESTOP on SIGINT, SIGTERM, SIGHUP.
-#include "BoxGrasp.h"
-#include "SessionProbe.h"
-#include "SimProcess.h"
-
-#include "hw/codec/ForceLimit.h"
-#include "hw/link/Session.h"
-#include "hw/teleop/CsvLog.h"
-#include "hw/teleop/TeleopLoop.h"
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <QElapsedTimer>
 #include <QFile>
@@ -19,8 +13,14 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
-#include <fcntl.h>
-#include <unistd.h>
+
+#include "BoxGrasp.h"
+#include "SessionProbe.h"
+#include "SimProcess.h"
+#include "hw/codec/ForceLimit.h"
+#include "hw/link/Session.h"
+#include "hw/teleop/CsvLog.h"
+#include "hw/teleop/TeleopLoop.h"
 
 using namespace trigrasp::hw;
 
@@ -33,7 +33,9 @@ SessionConfig configFor(const QString& port) {
 }
 
 QString cli() { return QStringLiteral(TRIGRASP_BINARY_DIR "/bin/trigrasp-cli"); }
-QString boxScene() { return QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/box.trigrasp.json"); }
+QString boxScene() {
+    return QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/box.trigrasp.json");
+}
 
 }  // namespace
 
@@ -109,7 +111,8 @@ private slots:
         QVERIFY(session.start(configFor(pty)));
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
         QTest::qWait(1200);  // NaN from 0.6 s after HELLO: at least 0.5 s of it
-        QVERIFY2(!probe.said("friction cone") && !probe.said("finger 0"), qPrintable(probe.notices.join('\n')));
+        QVERIFY2(!probe.said("friction cone") && !probe.said("finger 0"),
+                 qPrintable(probe.notices.join('\n')));
         QVERIFY(probe.said("TELEMETRY finger 1 x is NaN: expected finite fingertip positions (m)"));
         QVERIFY(session.stats().telemetryRefused > 50);  // 200 Hz for 0.5 s or more, each counted
         QCOMPARE(nonFiniteSeen, 0);                      // none passed on
@@ -134,10 +137,12 @@ private slots:
         SimProcess sim;
         const QString pty = sim.start({"--pty"});
         QProcess p;
-        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--log", csv, "--rate", "200"});
+        p.start(cli(),
+                {"teleop", "--port", pty, "--scene", boxScene(), "--log", csv, "--rate", "200"});
         QVERIFY(p.waitForStarted());
         QByteArray err;
-        QTRY_VERIFY_WITH_TIMEOUT((err += p.readAllStandardError()).contains("commanding forces"), 4000);
+        QTRY_VERIFY_WITH_TIMEOUT((err += p.readAllStandardError()).contains("commanding forces"),
+                                 4000);
         QTest::qWait(1000);
         ::kill(pid_t(p.processId()), signal);
         QVERIFY(p.waitForFinished(3000));
@@ -154,7 +159,8 @@ private slots:
             commands += l.contains(",COMMAND,") ? 1 : 0;
             telemetry += l.contains(",TELEMETRY,") ? 1 : 0;
         }
-        QVERIFY2(commands > 100 && telemetry > 150, qPrintable(QString("%1 %2").arg(commands).arg(telemetry)));
+        QVERIFY2(commands > 100 && telemetry > 150,
+                 qPrintable(QString("%1 %2").arg(commands).arg(telemetry)));
         const auto c = sim.stop();
         QCOMPARE(c.value("estops"), 1);
         QCOMPARE(c.value("commands"), commands);  // every command sent is in the log
@@ -183,7 +189,8 @@ private slots:
         QVERIFY2(t.elapsed() < 3000, qPrintable(QString::number(t.elapsed())));
         QCOMPARE(p.exitCode(), 1);
         const QByteArray err = p.readAllStandardError();
-        QVERIFY2(err.contains("approach failed: after 1 s finger 1 is still 5.0 mm"), err.constData());
+        QVERIFY2(err.contains("approach failed: after 1 s finger 1 is still 5.0 mm"),
+                 err.constData());
         const auto c = sim.stop();
         QCOMPARE(c.value("estops"), 1);  // the approach commanded the fingers: released on exit
     }
@@ -200,7 +207,8 @@ private slots:
         const QByteArray err = p.readAllStandardError();
         QVERIFY2(err.contains("approach done"), err.constData());
         QVERIFY2(err.contains("fingertips settled"), err.constData());
-        QVERIFY2(err.contains("grasp taken at the measured fingertips (largest offset from the plan: finger 1, 1.5 mm)"),
+        QVERIFY2(err.contains("grasp taken at the measured fingertips (largest offset from the "
+                              "plan: finger 1, 1.5 mm)"),
                  err.constData());
         QVERIFY2(err.contains("commanding forces"), err.constData());
         QVERIFY2(!err.contains("slip") && !err.contains("not sending forces"), err.constData());
@@ -229,9 +237,8 @@ private slots:
             atStreaming = session.lastTelemetry();  // the frame that ended the wait for forces
         });
         int withForces = 0;
-        connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
-            withForces += (c.flags & kFlagFeasible) ? 1 : 0;
-        });
+        connect(&session, &Session::commandSent,
+                [&](const Command& c, qint64) { withForces += (c.flags & kFlagFeasible) ? 1 : 0; });
         SessionConfig config = configFor(pty);
         config.baud = 1000000;  // carries 500 TELEMETRY a second (a pty does not care)
         QVERIFY(session.start(config));
@@ -264,8 +271,8 @@ private slots:
         SimProcess sim;
         // Finger 1 blocked 1.5 mm short of its target; the hand goes silent for
         // 400 ms, 0.6 s after the first HELLO: the host reconnects and approaches again.
-        const QString pty =
-            sim.start({"--pty", "--tip-offset-mm", "1.5", "--stall-at", "0.6", "--stall-ms", "400"});
+        const QString pty = sim.start(
+            {"--pty", "--tip-offset-mm", "1.5", "--stall-at", "0.6", "--stall-ms", "400"});
         const auto spec = boxGraspSpec();
         TeleopLoop loop(spec, boxLoad());
         // Driven 5 mm up: the fingers are away from the plan when the link is
@@ -273,9 +280,8 @@ private slots:
         loop.setMode(TeleopMode::Drive);
         const Eigen::Isometry3d lift(Eigen::Translation3d(0, 0, 0.005));
         loop.setDrivenDisplacement(lift);
-        const Floats9 planned = toFloats(trigrasp::grasp::Triple{spec.contacts[0].position,
-                                                                 spec.contacts[1].position,
-                                                                 spec.contacts[2].position});
+        const Floats9 planned = toFloats(trigrasp::grasp::Triple{
+            spec.contacts[0].position, spec.contacts[1].position, spec.contacts[2].position});
         Session session(loop);
         SessionProbe probe(session);
         bool reconnected = false;
@@ -284,14 +290,16 @@ private slots:
         connect(&session, &Session::stateChanged, [&](SessionState s) {
             reconnected = reconnected || s == SessionState::Reconnecting;
             // Held after the loss: streamed again as the user would, by asking.
-            if (reconnected && s == SessionState::Holding) QTimer::singleShot(0, &session, [&] { session.stream(); });
+            if (reconnected && s == SessionState::Holding)
+                QTimer::singleShot(0, &session, [&] { session.stream(); });
         });
         connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
             if (c.flags & kFlagFeasible) {
                 ++(reconnected ? forcesAfter : forcesBefore);
                 if (reconnected) drivenAfter = c.tipsM;
             } else if (reconnected) {
-                ++approachCommands;  // the new approach and settle: the plan, neither the taken nor the driven tips
+                ++approachCommands;  // the new approach and settle: the plan, neither the taken nor
+                                     // the driven tips
                 offPlan += c.tipsM == planned ? 0 : 1;
             }
         });
@@ -306,11 +314,13 @@ private slots:
         // one), finger 1 1.5 mm off the plan along x; driven from there.
         const auto& taken = loop.tracker().tipsInitial();
         QVERIFY(std::abs(taken[0].x() - (spec.contacts[0].position.x() + 0.0015)) < 1e-6);
-        for (int j = 0; j < 3; ++j) QVERIFY(std::abs(taken[j].z() - spec.contacts[j].position.z()) < 1e-6);
+        for (int j = 0; j < 3; ++j)
+            QVERIFY(std::abs(taken[j].z() - spec.contacts[j].position.z()) < 1e-6);
         trigrasp::grasp::Triple moved = taken;
         for (auto& p : moved) p = lift * p;
         QCOMPARE(drivenAfter, toFloats(moved));
-        QVERIFY2(probe.notices.filter("fingertips settled").size() == 2, qPrintable(probe.notices.join('\n')));
+        QVERIFY2(probe.notices.filter("fingertips settled").size() == 2,
+                 qPrintable(probe.notices.join('\n')));
         QVERIFY(!probe.said("slip"));
         session.close();
         sim.stop();
@@ -324,15 +334,19 @@ private slots:
         QProcess p;
         QElapsedTimer t;
         t.start();
-        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--approach-timeout", "1", "--duration", "3"});
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--approach-timeout", "1",
+                        "--duration", "3"});
         QVERIFY(p.waitForFinished(5000));
-        QVERIFY2(t.elapsed() < 2500, qPrintable(QString::number(t.elapsed())));  // the timeout, not --duration
+        QVERIFY2(t.elapsed() < 2500,
+                 qPrintable(QString::number(t.elapsed())));  // the timeout, not --duration
         QCOMPARE(p.exitCode(), 1);
         const QByteArray err = p.readAllStandardError();
         QVERIFY2(err.contains("approach done"), err.constData());
-        QVERIFY2(err.contains("approach failed: after 1 s the fingertips have not settled: finger 1 still moved "
-                              "0.20 mm between two TELEMETRY frames (settle tolerance 0.05 mm)"),
-                 err.constData());
+        QVERIFY2(
+            err.contains(
+                "approach failed: after 1 s the fingertips have not settled: finger 1 still moved "
+                "0.20 mm between two TELEMETRY frames (settle tolerance 0.05 mm)"),
+            err.constData());
         const auto c = sim.stop();
         QCOMPARE(c.value("forces"), 0);
         QCOMPARE(c.value("estops"), 1);  // the targets were commanded: released on exit
@@ -344,7 +358,8 @@ private slots:
         // Drive mode keeps the targets still (following the reading would feed its noise back).
         const QString pty = sim.start({"--pty", "--tip-jitter-mm", "0.03"});
         QProcess p;
-        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--mode", "drive", "--duration", "1"});
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--mode", "drive",
+                        "--duration", "1"});
         QVERIFY(p.waitForFinished(5000));
         const QByteArray err = p.readAllStandardError();
         QVERIFY2(err.contains("fingertips settled"), err.constData());
@@ -352,7 +367,8 @@ private slots:
         QVERIFY2(!err.contains("slip") && !err.contains("not sending forces"), err.constData());
         QCOMPARE(p.exitCode(), 0);
         const auto c = sim.stop();
-        QVERIFY2(c.value("forces") > 50, qPrintable(sim.stderrText()));  // about 85 in 1 s less the approach
+        QVERIFY2(c.value("forces") > 50,
+                 qPrintable(sim.stderrText()));  // about 85 in 1 s less the approach
     }
 
     void cliSettleToleranceIsAnOption() {
@@ -363,10 +379,12 @@ private slots:
         // withheld about half the COMMANDs as slip.
         const QString pty = sim.start({"--pty", "--tip-jitter-mm", "0.2"});
         QProcess p;
-        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--duration", "1.5", "--settle-tolerance", "0.3"});
+        p.start(cli(), {"teleop", "--port", pty, "--scene", boxScene(), "--duration", "1.5",
+                        "--settle-tolerance", "0.3"});
         QVERIFY(p.waitForFinished(5000));
         const QByteArray err = p.readAllStandardError();
-        QVERIFY2(err.contains("fingertips settled") && err.contains("commanding forces"), err.constData());
+        QVERIFY2(err.contains("fingertips settled") && err.contains("commanding forces"),
+                 err.constData());
         QVERIFY2(!err.contains("slip"), err.constData());
         QCOMPARE(p.exitCode(), 0);
         const auto c = sim.stop();
@@ -385,8 +403,9 @@ private slots:
         QVERIFY2(err.contains("approach done"), err.constData());
         QVERIFY2(err.contains("fingertips settled"), err.constData());
         QVERIFY2(!err.contains("commanding forces"), err.constData());  // none went out
-        const QRegularExpression why("no COMMAND with forces was sent in this run: finger [123] would need "
-                                     "[0-9.]+ N, above its limit of 0\\.050 N");
+        const QRegularExpression why(
+            "no COMMAND with forces was sent in this run: finger [123] would need "
+            "[0-9.]+ N, above its limit of 0\\.050 N");
         QVERIFY2(why.match(QString::fromUtf8(err)).hasMatch(), err.constData());
         QCOMPARE(p.exitCode(), 1);
         const auto c = sim.stop();
@@ -398,7 +417,8 @@ private slots:
         const int master = posix_openpt(O_RDWR | O_NOCTTY);
         QVERIFY(master >= 0 && grantpt(master) == 0 && unlockpt(master) == 0);
         QProcess p;
-        p.start(cli(), {"teleop", "--port", QString::fromLocal8Bit(ptsname(master)), "--scene", boxScene()});
+        p.start(cli(), {"teleop", "--port", QString::fromLocal8Bit(ptsname(master)), "--scene",
+                        boxScene()});
         QVERIFY(p.waitForFinished(5000));
         QCOMPARE(p.exitCode(), 1);
         const QByteArray err = p.readAllStandardError();
@@ -413,7 +433,8 @@ private slots:
         // 3e6 s is 3e9 ms, more than the run's int millisecond timer holds.
         QTest::newRow("duration") << QStringList{"--duration", "3000000"}
                                   << "--duration: expected a number in [0, 2e+06], got '3000000'";
-        QTest::newRow("mode") << QStringList{"--mode", "fast"} << "--mode: expected follow or drive, got 'fast'";
+        QTest::newRow("mode") << QStringList{"--mode", "fast"}
+                              << "--mode: expected follow or drive, got 'fast'";
         QTest::newRow("settle") << QStringList{"--settle-tolerance", "3"}
                                 << "--settle-tolerance: expected a number in [0.001, 2], got '3'";
     }
@@ -424,7 +445,8 @@ private slots:
         const int master = posix_openpt(O_RDWR | O_NOCTTY);
         QVERIFY(master >= 0 && grantpt(master) == 0 && unlockpt(master) == 0);
         QProcess p;
-        p.start(cli(), QStringList{"teleop", "--port", QString::fromLocal8Bit(ptsname(master)), "--scene", boxScene()} +
+        p.start(cli(), QStringList{"teleop", "--port", QString::fromLocal8Bit(ptsname(master)),
+                                   "--scene", boxScene()} +
                            args);
         QVERIFY(p.waitForFinished(5000));
         const QByteArray err = p.readAllStandardError();

@@ -3,20 +3,18 @@
 // was taken at the settled fingertips. Counted by replacing the global
 // operator new in this test binary. And the loop's grasp: taken where the
 // fingertips settled, the plan kept for every approach.
-#include "BoxGrasp.h"
-
-#include "hw/codec/ForceLimit.h"
-#include "hw/codec/FrameDecoder.h"
-#include "hw/teleop/TeleopLoop.h"
-
-#include "../support/AllocationCounter.h"
-
-#include <QTest>
 #include <Eigen/Geometry>
+#include <QTest>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <new>
+
+#include "../support/AllocationCounter.h"
+#include "BoxGrasp.h"
+#include "hw/codec/ForceLimit.h"
+#include "hw/codec/FrameDecoder.h"
+#include "hw/teleop/TeleopLoop.h"
 
 namespace {
 std::atomic<long>& gAllocations = trigrasp::test::allocations;
@@ -41,7 +39,8 @@ bool turnStep(TeleopLoop& loop, const Floats9& tips0, int i, FrameDecoder& decod
     const std::size_t n = encodeFrame(makeTelemetry(t), static_cast<std::uint16_t>(i), wire);
     decoder.feed(wire, n);
     if (!decoder.hasFrame()) return false;
-    if (loop.compute(std::get<Telemetry>(decoder.frame().body), c).reason != Withheld::None) return false;
+    if (loop.compute(std::get<Telemetry>(decoder.frame().body), c).reason != Withheld::None)
+        return false;
     encodeFrame(makeCommand(c), static_cast<std::uint16_t>(i), out);
     return true;
 }
@@ -76,9 +75,11 @@ private slots:
             const Floats9 tips0 = loop.approachTargets();
             for (int f = 0; f < 3; ++f) {
                 t.tipsM[3 * f] = float(std::cos(a) * tips0[3 * f] - std::sin(a) * tips0[3 * f + 1]);
-                t.tipsM[3 * f + 1] = float(std::sin(a) * tips0[3 * f] + std::cos(a) * tips0[3 * f + 1]);
+                t.tipsM[3 * f + 1] =
+                    float(std::sin(a) * tips0[3 * f] + std::cos(a) * tips0[3 * f + 1]);
             }
-            const std::size_t n = encodeFrame(makeTelemetry(t), static_cast<std::uint16_t>(i), wire);
+            const std::size_t n =
+                encodeFrame(makeTelemetry(t), static_cast<std::uint16_t>(i), wire);
             decoder.feed(wire, n);
             if (!decoder.hasFrame()) return;
             const Verdict v = loop.compute(std::get<Telemetry>(decoder.frame().body), c);
@@ -110,11 +111,13 @@ private slots:
         int sent = 0;
         turnStep(loop, settled.tipsM, 0, decoder, c);  // warm-up outside the count
         const long before = gAllocations.load();
-        for (int i = 1; i <= 1000; ++i) sent += turnStep(loop, settled.tipsM, i, decoder, c) ? 1 : 0;
+        for (int i = 1; i <= 1000; ++i)
+            sent += turnStep(loop, settled.tipsM, i, decoder, c) ? 1 : 0;
         // Drive mode too, the dragged pose set every frame as the viewport does.
         loop.setMode(TeleopMode::Drive);
         for (int i = 1001; i <= 2000; ++i) {
-            loop.setDrivenDisplacement(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 1e-5 * (i - 1000))));
+            loop.setDrivenDisplacement(
+                Eigen::Isometry3d(Eigen::Translation3d(0, 0, 1e-5 * (i - 1000))));
             sent += turnStep(loop, settled.tipsM, i, decoder, c) ? 1 : 0;
         }
         QCOMPARE(gAllocations.load() - before, 0L);
@@ -132,14 +135,16 @@ private slots:
         QVERIFY(loop.solution().slip);
         QVERIFY(loop.tracker().slipToleranceMetres() < 0.0015 / 2);
         const QString said = loop.onSettled(t);
-        QVERIFY2(said.contains("grasp taken at the measured fingertips (largest offset from the plan: finger 1, 1.5 mm)"),
+        QVERIFY2(said.contains("grasp taken at the measured fingertips (largest offset from the "
+                               "plan: finger 1, 1.5 mm)"),
                  qPrintable(said));
         QVERIFY(loop.takenAtMeasuredTips());
         const trigrasp::grasp::Triple measured = toTriple(t.tipsM);
         for (int j = 0; j < 3; ++j) {
             QVERIFY(loop.tracker().tipsInitial()[j] == measured[j]);
             // The plan's normals and friction, not the positions.
-            QVERIFY(loop.tracker().spec().contacts[j].normalInward == loop.planned().spec().contacts[j].normalInward);
+            QVERIFY(loop.tracker().spec().contacts[j].normalInward ==
+                    loop.planned().spec().contacts[j].normalInward);
         }
         QCOMPARE(loop.tracker().spec().friction.mu0, loop.planned().spec().friction.mu0);
         QVERIFY(loop.tracker().initial().feasible);
@@ -152,7 +157,8 @@ private slots:
         // A new approach: the plan again, until the next settle.
         loop.onApproach();
         QVERIFY(!loop.takenAtMeasuredTips());
-        for (int j = 0; j < 3; ++j) QVERIFY(loop.tracker().tipsInitial()[j] == loop.planned().tipsInitial()[j]);
+        for (int j = 0; j < 3; ++j)
+            QVERIFY(loop.tracker().tipsInitial()[j] == loop.planned().tipsInitial()[j]);
         QCOMPARE(loop.compute(t, c).reason, Withheld::Infeasible);
         QCOMPARE(loop.approachTargets(), planned);
     }
@@ -190,8 +196,9 @@ private slots:
         // of the three tips, which is then 48.6 degrees off finger 1's normal
         // (-x), wider than its cone (atan(0.9^2 * 0.8) = 33 degrees): the spec
         // is valid, its initial grasp infeasible.
-        QTest::newRow("infeasible") << Floats9{0.03f, 0, 0.10f, -0.014434f, 0.025f, 0.05f, -0.014434f, -0.025f, 0.05f}
-                                    << "finger 1: its cone axis leaves the contact plane";
+        QTest::newRow("infeasible")
+            << Floats9{0.03f, 0, 0.10f, -0.014434f, 0.025f, 0.05f, -0.014434f, -0.025f, 0.05f}
+            << "finger 1: its cone axis leaves the contact plane";
     }
 
     void aGraspThatCannotBeTakenIsWithheld() {
@@ -207,8 +214,10 @@ private slots:
         QCOMPARE(v.reason, Withheld::Infeasible);
         QCOMPARE(v.code, TeleopLoop::kNoGraspAtTips);
         const QString text = loop.explain(v);
-        QVERIFY2(text.startsWith("the initial grasp is not feasible at the measured fingertips: "), qPrintable(text));
-        QVERIFY2(text.size() > 64 && text.contains(reason), qPrintable(text));  // with the model's reason
+        QVERIFY2(text.startsWith("the initial grasp is not feasible at the measured fingertips: "),
+                 qPrintable(text));
+        QVERIFY2(text.size() > 64 && text.contains(reason),
+                 qPrintable(text));  // with the model's reason
         // The next approach and settle where the fingertips belong: sent again.
         loop.onApproach();
         const Telemetry good = stoppedShort(loop);
@@ -224,7 +233,8 @@ private slots:
         TeleopLoop loop(boxGraspSpec(), boxLoad());
         loop.onConnected({10.f, 10.f, 10.f});
         const trigrasp::grasp::Triple tips0 = toTriple(loop.approachTargets());
-        const Eigen::Isometry3d motion = Eigen::Translation3d(0.0, 0.0, 0.001) * Eigen::AngleAxisd(0.05, trigrasp::grasp::Vec3::UnitZ());
+        const Eigen::Isometry3d motion = Eigen::Translation3d(0.0, 0.0, 0.001) *
+                                         Eigen::AngleAxisd(0.05, trigrasp::grasp::Vec3::UnitZ());
         trigrasp::grasp::Triple moved;
         for (int j = 0; j < 3; ++j) moved[j] = motion * tips0[j];
         Telemetry t;
@@ -242,7 +252,10 @@ private slots:
                 // The grasp's own distances (to float rounding), not the reading's.
                 const double d0 = (tips0[a] - tips0[b]).norm();
                 QVERIFY2(std::abs((sent[a] - sent[b]).norm() - d0) < 1e-7,
-                         qPrintable(QString("fingers %1-%2: %3 m off").arg(a + 1).arg(b + 1).arg((sent[a] - sent[b]).norm() - d0)));
+                         qPrintable(QString("fingers %1-%2: %3 m off")
+                                        .arg(a + 1)
+                                        .arg(b + 1)
+                                        .arg((sent[a] - sent[b]).norm() - d0)));
             }
         // The grasp still follows the object: the sent centroid is the read one.
         QVERIFY(((sent[0] + sent[1] + sent[2]) - (read[0] + read[1] + read[2])).norm() / 3 < 1e-7);
@@ -271,8 +284,6 @@ private slots:
         QVERIFY(tight.explain(v).contains(QString("finger %1").arg(v.finger)));
     }
 };
-
-
 
 QTEST_APPLESS_MAIN(TestTeleopAlloc)
 #include "tst_hw_teleop_alloc.moc"

@@ -1,11 +1,11 @@
 // A scene saved while the GUI runs in German (decimal comma) reads back under
 // the C locale with exactly the same numbers: files never use the GUI locale.
-#include "scene/SceneIO.h"
-
 #include <QLocale>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <clocale>
+
+#include "scene/SceneIO.h"
 
 using namespace trigrasp;
 
@@ -24,7 +24,8 @@ private slots:
         const std::string path = tmp.filePath("de.trigrasp.json").toStdString();
 
         QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
-        QCOMPARE(QLocale().toString(1.5, 'f', 1), QStringLiteral("1,5"));  // the GUI locale is really German
+        QCOMPARE(QLocale().toString(1.5, 'f', 1),
+                 QStringLiteral("1,5"));        // the GUI locale is really German
         std::setlocale(LC_ALL, "de_DE.UTF-8");  // also the C library's, where installed
         scene::saveScene(s, path);
         const std::string text = scene::serializeScene(s);

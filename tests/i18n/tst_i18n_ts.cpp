@@ -34,14 +34,18 @@ QList<Entry> readTs(const QString& path, QString* error) {
         if (xml.isEndElement() && xml.name() == QLatin1String("message")) out << e;
         if (!xml.isStartElement()) continue;
         const auto name = xml.name();
-        if (name == QLatin1String("name")) context = xml.readElementText();
+        if (name == QLatin1String("name"))
+            context = xml.readElementText();
         else if (name == QLatin1String("message"))
-            e = Entry{context, {}, {}, {}, xml.attributes().value("numerus") == QLatin1String("yes")};
-        else if (name == QLatin1String("source")) e.source = xml.readElementText();
+            e = Entry{
+                context, {}, {}, {}, xml.attributes().value("numerus") == QLatin1String("yes")};
+        else if (name == QLatin1String("source"))
+            e.source = xml.readElementText();
         else if (name == QLatin1String("translation")) {
             e.type = xml.attributes().value("type").toString();
             if (!e.numerus) e.forms << xml.readElementText();
-        } else if (name == QLatin1String("numerusform")) e.forms << xml.readElementText();
+        } else if (name == QLatin1String("numerusform"))
+            e.forms << xml.readElementText();
     }
     if (xml.hasError()) *error = xml.errorString();
     return out;
@@ -81,11 +85,13 @@ private slots:
             QVERIFY2(e.type.isEmpty(), qPrintable(e.type + QStringLiteral(" entry ") + where));
             if (e.numerus) QVERIFY2(e.forms.size() == forms, qPrintable(where));
             for (const QString& t : e.forms) {
-                QVERIFY2(!t.trimmed().isEmpty(), qPrintable(QStringLiteral("empty translation of ") + where));
+                QVERIFY2(!t.trimmed().isEmpty(),
+                         qPrintable(QStringLiteral("empty translation of ") + where));
                 QCOMPARE(placeholders(t), placeholders(e.source));
                 // An accelerator in the source needs one in the translation.
                 if (e.source.contains(QRegularExpression(QStringLiteral("&[^&\\s]"))))
-                    QVERIFY2(t.contains(QLatin1Char('&')), qPrintable(QStringLiteral("no accelerator: ") + where));
+                    QVERIFY2(t.contains(QLatin1Char('&')),
+                             qPrintable(QStringLiteral("no accelerator: ") + where));
             }
         }
     }
@@ -94,22 +100,44 @@ private slots:
         QTest::addColumn<QString>("lang");
         QTest::addColumn<QString>("source");
         QTest::addColumn<QString>("expected");
-        QTest::newRow("de cone") << "de" << "Friction cones" << "Reibkegel";
-        QTest::newRow("fr cone") << "fr" << "Friction cones" << QString::fromUtf8("Cônes de frottement");
-        QTest::newRow("es cone") << "es" << "Friction cones" << QString::fromUtf8("Conos de fricción");
-        QTest::newRow("zh cone") << "zh_CN" << "Friction cones" << QString::fromUtf8("摩擦锥");
-        QTest::newRow("de W") << "de" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:") << "Greifmatrix";
-        QTest::newRow("fr W") << "fr" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:") << QString::fromUtf8("matrice de préhension");
-        QTest::newRow("es W") << "es" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:") << "matriz de agarre";
-        QTest::newRow("zh W") << "zh_CN" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:") << QString::fromUtf8("抓取矩阵");
-        QTest::newRow("de internal") << "de" << "Internal forces" << QString::fromUtf8("Innere Kräfte");
-        QTest::newRow("fr internal") << "fr" << "Internal forces" << "Forces internes";
-        QTest::newRow("es internal") << "es" << "Internal forces" << "Fuerzas internas";
-        QTest::newRow("zh internal") << "zh_CN" << "Internal forces" << QString::fromUtf8("内力");
-        QTest::newRow("de screw") << "de" << "Screw axis" << "Schraubenachse";
-        QTest::newRow("fr screw") << "fr" << "Screw axis" << "Axe de vissage";
-        QTest::newRow("es screw") << "es" << "Screw axis" << "Eje helicoidal";
-        QTest::newRow("zh screw") << "zh_CN" << "Screw axis" << QString::fromUtf8("螺旋轴");
+        QTest::newRow("de cone") << "de"
+                                 << "Friction cones"
+                                 << "Reibkegel";
+        QTest::newRow("fr cone") << "fr"
+                                 << "Friction cones" << QString::fromUtf8("Cônes de frottement");
+        QTest::newRow("es cone") << "es"
+                                 << "Friction cones" << QString::fromUtf8("Conos de fricción");
+        QTest::newRow("zh cone") << "zh_CN"
+                                 << "Friction cones" << QString::fromUtf8("摩擦锥");
+        QTest::newRow("de W") << "de" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:")
+                              << "Greifmatrix";
+        QTest::newRow("fr W") << "fr" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:")
+                              << QString::fromUtf8("matrice de préhension");
+        QTest::newRow("es W") << "es" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:")
+                              << "matriz de agarre";
+        QTest::newRow("zh W") << "zh_CN" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:")
+                              << QString::fromUtf8("抓取矩阵");
+        QTest::newRow("de internal") << "de"
+                                     << "Internal forces" << QString::fromUtf8("Innere Kräfte");
+        QTest::newRow("fr internal") << "fr"
+                                     << "Internal forces"
+                                     << "Forces internes";
+        QTest::newRow("es internal") << "es"
+                                     << "Internal forces"
+                                     << "Fuerzas internas";
+        QTest::newRow("zh internal") << "zh_CN"
+                                     << "Internal forces" << QString::fromUtf8("内力");
+        QTest::newRow("de screw") << "de"
+                                  << "Screw axis"
+                                  << "Schraubenachse";
+        QTest::newRow("fr screw") << "fr"
+                                  << "Screw axis"
+                                  << "Axe de vissage";
+        QTest::newRow("es screw") << "es"
+                                  << "Screw axis"
+                                  << "Eje helicoidal";
+        QTest::newRow("zh screw") << "zh_CN"
+                                  << "Screw axis" << QString::fromUtf8("螺旋轴");
     }
     void vocabulary() {
         QFETCH(QString, lang);
@@ -133,15 +161,18 @@ private slots:
         QVERIFY(QFile::copy(tsPath(lang), copy));
         // The options and directories of the update_translations target.
         QStringList args = QStringLiteral(TRIGRASP_LUPDATE_OPTIONS).split('|', Qt::SkipEmptyParts);
-        for (const QString& inc : QStringLiteral(TRIGRASP_I18N_INCLUDES).split('|', Qt::SkipEmptyParts))
+        for (const QString& inc :
+             QStringLiteral(TRIGRASP_I18N_INCLUDES).split('|', Qt::SkipEmptyParts))
             args << QStringLiteral("-I") + inc;
         args << "-recursive";
-        for (const char* dir : {"core", "app", "widgets", "hw"}) args << QStringLiteral(TRIGRASP_SOURCE_DIR "/") + dir;
+        for (const char* dir : {"core", "app", "widgets", "hw"})
+            args << QStringLiteral(TRIGRASP_SOURCE_DIR "/") + dir;
         args << "-ts" << copy;
         QProcess lupdate;
         lupdate.start(QStringLiteral(TRIGRASP_LUPDATE), args);
         QVERIFY(lupdate.waitForFinished(120000));
-        const QString log = QString::fromLocal8Bit(lupdate.readAllStandardOutput() + lupdate.readAllStandardError());
+        const QString log = QString::fromLocal8Bit(lupdate.readAllStandardOutput() +
+                                                   lupdate.readAllStandardError());
         QVERIFY2(lupdate.exitCode() == 0, qPrintable(log));
         QString error;
         const QList<Entry> before = readTs(tsPath(lang), &error);
@@ -157,8 +188,10 @@ private slots:
         }
         for (const QString& k : b)
             if (!a.contains(k)) dropped << k;
-        QVERIFY2(added.isEmpty(), qPrintable(QStringLiteral("not translated yet:\n") + added.join('\n')));
-        QVERIFY2(dropped.isEmpty(), qPrintable(QStringLiteral("no longer in the sources:\n") + dropped.join('\n')));
+        QVERIFY2(added.isEmpty(),
+                 qPrintable(QStringLiteral("not translated yet:\n") + added.join('\n')));
+        QVERIFY2(dropped.isEmpty(),
+                 qPrintable(QStringLiteral("no longer in the sources:\n") + dropped.join('\n')));
         QCOMPARE(after.size(), before.size());
     }
 };

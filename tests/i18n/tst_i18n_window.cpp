@@ -1,25 +1,13 @@
 // The main window in German and in Chinese: menu titles, dock titles and the
 // panels' labels are translated, Qt's own strings too, numbers use the
 // language's locale, and switching at run time retranslates the open window.
-#include "EditController.h"
-#include "Language.h"
-#include "MainWindow.h"
-#include "document/GraspDocument.h"
-#include "hand/HandPanel.h"
-#include "panels/Format.h"
-#include "panels/NumberField.h"
-#include "panels/ParametersPanel.h"
-#include "panels/ResultsPanel.h"
-#include "viewport/OffscreenView.h"
-#include "../support/WindowFixture.h"
-
 #include <QCheckBox>
 #include <QDockWidget>
 #include <QFormLayout>
+#include <QGroupBox>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
@@ -31,6 +19,18 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
+
+#include "../support/WindowFixture.h"
+#include "EditController.h"
+#include "Language.h"
+#include "MainWindow.h"
+#include "document/GraspDocument.h"
+#include "hand/HandPanel.h"
+#include "panels/Format.h"
+#include "panels/NumberField.h"
+#include "panels/ParametersPanel.h"
+#include "panels/ResultsPanel.h"
+#include "viewport/OffscreenView.h"
 
 using namespace trigrasp;
 using app::Language;
@@ -98,7 +98,10 @@ QStringList actionTexts(const QMainWindow& w, const char* menu) {
 QChar accelerator(const QString& text) {
     for (int i = 0; i + 1 < text.size(); ++i) {
         if (text[i] != QLatin1Char('&')) continue;
-        if (text[i + 1] == QLatin1Char('&')) { ++i; continue; }
+        if (text[i + 1] == QLatin1Char('&')) {
+            ++i;
+            continue;
+        }
         return text[i + 1].toLower();
     }
     return QChar();
@@ -112,8 +115,11 @@ QStringList acceleratorClashes(const QMenu* menu) {
         if (a->isSeparator() || !a->isVisible()) continue;
         const QChar c = accelerator(a->text());
         if (!c.isNull()) {
-            if (seen.contains(c)) out << QStringLiteral("%1: '%2' used by %3 and %4").arg(menu->title(), c, seen[c], a->text());
-            else seen.insert(c, a->text());
+            if (seen.contains(c))
+                out << QStringLiteral("%1: '%2' used by %3 and %4")
+                           .arg(menu->title(), c, seen[c], a->text());
+            else
+                seen.insert(c, a->text());
         }
         if (a->menu()) out << acceleratorClashes(a->menu());
     }
@@ -140,9 +146,11 @@ private slots:
         QCOMPARE(Language::pick(QLocale(QLocale::German, QLocale::Austria)), QStringLiteral("de"));
         QCOMPARE(Language::pick(QLocale(QLocale::French, QLocale::Canada)), QStringLiteral("fr"));
         QCOMPARE(Language::pick(QLocale(QLocale::Spanish, QLocale::Mexico)), QStringLiteral("es"));
-        QCOMPARE(Language::pick(QLocale(QLocale::Chinese, QLocale::SimplifiedHanScript, QLocale::China)),
-                 QStringLiteral("zh_CN"));
-        QCOMPARE(Language::pick(QLocale(QLocale::Chinese, QLocale::TraditionalHanScript, QLocale::Taiwan)),
+        QCOMPARE(
+            Language::pick(QLocale(QLocale::Chinese, QLocale::SimplifiedHanScript, QLocale::China)),
+            QStringLiteral("zh_CN"));
+        QCOMPARE(Language::pick(
+                     QLocale(QLocale::Chinese, QLocale::TraditionalHanScript, QLocale::Taiwan)),
                  QStringLiteral("en"));
         QCOMPARE(Language::pick(QLocale(QLocale::Japanese, QLocale::Japan)), QStringLiteral("en"));
         QVERIFY(!Language::instance().apply(QStringLiteral("xx")));
@@ -168,7 +176,8 @@ private slots:
         QCOMPARE(rowHeader(w.results(), 0), QStringLiteral("Manipulationskraft fm (N)"));
         QCOMPARE(rowHeader(w.results(), 2), QString::fromUtf8("Greifkraft k·fg (N)"));
         // Qt's own translations are loaded too.
-        QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QStringLiteral("Abbrechen"));
+        QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"),
+                 QStringLiteral("Abbrechen"));
         // Numbers: decimal comma on screen, and the fields take it.
         QCOMPARE(widgets::formatNumber(1.5, 2), QStringLiteral("1,50"));
         QLineEdit* mu = w.parameters()->field("mu0")->editor();
@@ -204,12 +213,14 @@ private slots:
         QCOMPARE(w.parameters()->toggle("cones")->text(), QString::fromUtf8("摩擦锥"));
         QCOMPARE(w.parameters()->toggle("internalForces")->text(), QString::fromUtf8("内力"));
         QCOMPARE(rowHeader(w.results(), 0), QString::fromUtf8("操作力 fm (N)"));
-        QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QString::fromUtf8("取消"));
+        QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"),
+                 QString::fromUtf8("取消"));
 
         // Back to English: the source texts return.
         QVERIFY(Language::instance().choose(QStringLiteral("en")));
         settle();
-        QVERIFY2(menuTitles(w).contains(QStringLiteral("&File")), qPrintable(menuTitles(w).join(", ")));
+        QVERIFY2(menuTitles(w).contains(QStringLiteral("&File")),
+                 qPrintable(menuTitles(w).join(", ")));
         QCOMPARE(dockTitle(w, "parametersDock"), QStringLiteral("Parameters"));
         QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QStringLiteral("Cancel"));
         w.undoStack()->setClean();
@@ -219,7 +230,8 @@ private slots:
     // panels' own texts set at construction, not only menus and docks.
     void acceleratorsAreUniqueInEveryMenu_data() {
         QTest::addColumn<QString>("language");
-        for (const char* l : {"en", "de", "es", "fr", "zh_CN"}) QTest::newRow(l) << QString::fromLatin1(l);
+        for (const char* l : {"en", "de", "es", "fr", "zh_CN"})
+            QTest::newRow(l) << QString::fromLatin1(l);
     }
     void acceleratorsAreUniqueInEveryMenu() {
         QFETCH(QString, language);
@@ -263,8 +275,9 @@ private slots:
         w.edits()->dragFinished();
         QCOMPARE(w.undoStack()->count(), 2);
         const QString germanFz = w.undoStack()->text(0);
-        QVERIFY2(germanFz.contains(QStringLiteral("Fz")) && germanFz != QStringLiteral("Change Fz (N)"),
-                 qPrintable(germanFz));
+        QVERIFY2(
+            germanFz.contains(QStringLiteral("Fz")) && germanFz != QStringLiteral("Change Fz (N)"),
+            qPrintable(germanFz));
 
         QVERIFY(Language::instance().choose(QStringLiteral("en")));
         settle();
@@ -277,7 +290,8 @@ private slots:
         settle();
         QCOMPARE(doc->scene().externalWrench[2], 1.5);
         QVERIFY(fz->reason().isEmpty());
-        QVERIFY2(doc->viewState().legend.version != legend, "the legend kept its German text and decimals");
+        QVERIFY2(doc->viewState().legend.version != legend,
+                 "the legend kept its German text and decimals");
         w.undoStack()->undo();
         settle();
         QCOMPARE(actionTexts(w, "editMenu").first(), QStringLiteral("&Undo Change Fz (N)"));
@@ -295,9 +309,11 @@ private slots:
         QVERIFY(hand);
         QCOMPARE(fieldCaption(w.parameters(), "mass"), QStringLiteral("Mass (kg)"));
         QCOMPARE(rowHeader(w.results(), 0), QStringLiteral("Manipulation force fm (N)"));
-        QVERIFY2(buttonTexts(hand).contains(QStringLiteral("Stream")), qPrintable(buttonTexts(hand).join(", ")));
-        QVERIFY2(actionTexts(w, "editMenu").contains(QStringLiteral("Place Contacts &Automatically")),
-                 qPrintable(actionTexts(w, "editMenu").join(", ")));
+        QVERIFY2(buttonTexts(hand).contains(QStringLiteral("Stream")),
+                 qPrintable(buttonTexts(hand).join(", ")));
+        QVERIFY2(
+            actionTexts(w, "editMenu").contains(QStringLiteral("Place Contacts &Automatically")),
+            qPrintable(actionTexts(w, "editMenu").join(", ")));
 
         QVERIFY(Language::instance().choose(QStringLiteral("de")));
         settle();
@@ -305,27 +321,32 @@ private slots:
         QVERIFY2(groupTitles(w.parameters()).contains(QStringLiteral("Reibung")),
                  qPrintable(groupTitles(w.parameters()).join(", ")));
         QCOMPARE(fieldCaption(w.parameters(), "mass"), QStringLiteral("Masse (kg)"));
-        QCOMPARE(w.parameters()->findChild<QCheckBox*>("comOverride")->text(), QStringLiteral("Schwerpunkt vorgeben"));
+        QCOMPARE(w.parameters()->findChild<QCheckBox*>("comOverride")->text(),
+                 QStringLiteral("Schwerpunkt vorgeben"));
         QCOMPARE(w.parameters()->toggle("cones")->text(), QStringLiteral("Reibkegel"));
-        QCOMPARE(w.parameters()->field("mass")->editor()->placeholderText(), QStringLiteral("keine"));
+        QCOMPARE(w.parameters()->field("mass")->editor()->placeholderText(),
+                 QStringLiteral("keine"));
         // Results: table headers and the summary captions.
         QCOMPARE(rowHeader(w.results(), 0), QStringLiteral("Manipulationskraft fm (N)"));
         QCOMPARE(rowHeader(w.results(), 2), QString::fromUtf8("Greifkraft k·fg (N)"));
         QCOMPARE(columnHeader(w.results(), 0), QStringLiteral("Finger 1"));
         const QStringList captions = texts(w.results()->findChildren<QLabel*>());
-        QVERIFY2(captions.contains(QStringLiteral("Klemmkraft k (N)")), qPrintable(captions.join(", ")));
+        QVERIFY2(captions.contains(QStringLiteral("Klemmkraft k (N)")),
+                 qPrintable(captions.join(", ")));
         // Hand panel: buttons, including the one whose text follows the connection state.
         const QStringList buttons = buttonTexts(hand);
         for (const char* t : {"Senden", "Verbinden", "NOT-HALT (Esc)", "Aktualisieren"})
             QVERIFY2(buttons.contains(QString::fromUtf8(t)), qPrintable(buttons.join(", ")));
         // The Edit menu's automatic placement.
-        QVERIFY2(actionTexts(w, "editMenu").contains(QStringLiteral("Kontakte &automatisch platzieren")),
-                 qPrintable(actionTexts(w, "editMenu").join(", ")));
+        QVERIFY2(
+            actionTexts(w, "editMenu").contains(QStringLiteral("Kontakte &automatisch platzieren")),
+            qPrintable(actionTexts(w, "editMenu").join(", ")));
 
         QVERIFY(Language::instance().choose(QStringLiteral("en")));
         settle();
         QCOMPARE(fieldCaption(w.parameters(), "mass"), QStringLiteral("Mass (kg)"));
-        QVERIFY2(buttonTexts(hand).contains(QStringLiteral("Stream")), qPrintable(buttonTexts(hand).join(", ")));
+        QVERIFY2(buttonTexts(hand).contains(QStringLiteral("Stream")),
+                 qPrintable(buttonTexts(hand).join(", ")));
         w.undoStack()->setClean();
     }
     // The core's messages (scene reader, grasp checks, contact warnings) are
@@ -340,7 +361,8 @@ private slots:
         root["object"] = object;
         auto write = [&](const QString& name, const QJsonObject& o) {
             QFile out(tmp_.filePath(name));
-            if (!out.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(out.fileName()));
+            if (!out.open(QIODevice::WriteOnly))
+                qFatal("cannot write %s", qPrintable(out.fileName()));
             out.write(QJsonDocument(o).toJson());
             return out.fileName();
         };
@@ -352,8 +374,10 @@ private slots:
         QJsonObject line = root;
         QJsonArray contacts;
         for (double x : {0.035, 0.0, -0.035})
-            contacts.append(QJsonObject{{"position", QJsonArray{x, 0.0, 0.06}}, {"normal", QJsonArray{-x, 0.0, 0.0}}});
-        contacts[1] = QJsonObject{{"position", QJsonArray{0.0, 0.0, 0.06}}, {"normal", QJsonArray{0.0, 1.0, 0.0}}};
+            contacts.append(QJsonObject{{"position", QJsonArray{x, 0.0, 0.06}},
+                                        {"normal", QJsonArray{-x, 0.0, 0.0}}});
+        contacts[1] = QJsonObject{{"position", QJsonArray{0.0, 0.0, 0.06}},
+                                  {"normal", QJsonArray{0.0, 1.0, 0.0}}};
         line["contacts"] = contacts;
         const QString linePath = write("collinear.json", line);
 
@@ -364,17 +388,24 @@ private slots:
         QCOMPARE(error, QString::fromUtf8("friction.mu0: positive Zahl erwartet, erhalten: -1"));
         QStringList warnings;
         QVERIFY2(doc.loadScene(linePath, &error, &warnings), qPrintable(error));
-        QCOMPARE(warnings.value(0), QString::fromUtf8("Finger 2 (contacts[1].position): Punkt auf der Oberfläche erwartet (innerhalb von "
-                                                       "0.0016 m, 1% der Objektgröße), erhalten: ein Punkt 0.035 m "
-                                                       "davon entfernt"));
-        QCOMPARE(doc.graspError(),
-                 QString::fromUtf8("contacts: drei verschiedene Punkte erwartet, die nicht auf einer Geraden liegen, "
-                                   "erhalten: Punkte auf einer Geraden oder zusammenfallende Punkte "
-                                   "(2*area/longest_edge^2 = 0, benötigt > 1e-06)"));
+        QCOMPARE(
+            warnings.value(0),
+            QString::fromUtf8(
+                "Finger 2 (contacts[1].position): Punkt auf der Oberfläche erwartet (innerhalb von "
+                "0.0016 m, 1% der Objektgröße), erhalten: ein Punkt 0.035 m "
+                "davon entfernt"));
+        QCOMPARE(
+            doc.graspError(),
+            QString::fromUtf8(
+                "contacts: drei verschiedene Punkte erwartet, die nicht auf einer Geraden liegen, "
+                "erhalten: Punkte auf einer Geraden oder zusammenfallende Punkte "
+                "(2*area/longest_edge^2 = 0, benötigt > 1e-06)"));
 
         QVERIFY(Language::instance().choose(QStringLiteral("en")));
-        QCOMPARE(doc.graspError(), QStringLiteral("contacts: expected three non-collinear, distinct points, got collinear "
-                                                  "or coincident ones (2*area/longest_edge^2 = 0, needs > 1e-06)"));
+        QCOMPARE(
+            doc.graspError(),
+            QStringLiteral("contacts: expected three non-collinear, distinct points, got collinear "
+                           "or coincident ones (2*area/longest_edge^2 = 0, needs > 1e-06)"));
         QVERIFY(!doc.loadScene(badPath, &error));
         QCOMPARE(error, QStringLiteral("friction.mu0: expected a positive number, got -1"));
     }

@@ -1,13 +1,12 @@
 // Baseline-image tests of the offscreen renderer (run under Xvfb).
-#include "../support/ImageCompare.h"
-#include "../support/AllocationCounter.h"
-
-#include "document/GraspDocument.h"
-#include "viewport/OffscreenView.h"
-
 #include <QGuiApplication>
 #include <QSurfaceFormat>
 #include <QtTest>
+
+#include "../support/AllocationCounter.h"
+#include "../support/ImageCompare.h"
+#include "document/GraspDocument.h"
+#include "viewport/OffscreenView.h"
 
 using namespace trigrasp;
 
@@ -30,7 +29,8 @@ private:
     }
     bool load(widgets::GraspDocument& doc, const char* scene) {
         QString error;
-        const bool ok = doc.loadScene(QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/") + scene, &error);
+        const bool ok =
+            doc.loadScene(QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/") + scene, &error);
         if (!ok) qWarning("%s", qPrintable(error));
         return ok;
     }
@@ -93,9 +93,7 @@ private slots:
         QVERIFY2(failure.isEmpty(), qPrintable(failure));
     }
     void basisOnly() { overlayBaseline(&widgets::ViewOptions::basis, "basis", false); }
-    void screwAxisOnly() {
-        overlayBaseline(&widgets::ViewOptions::screwAxis, "screw-axis", true);
-    }
+    void screwAxisOnly() { overlayBaseline(&widgets::ViewOptions::screwAxis, "screw-axis", true); }
 
     void infeasibleBanner() {
         // Finger limits far below the weight: the banner names the finger and its limit.
@@ -153,7 +151,8 @@ private slots:
         doc.setViewSize(QSize(330, 330));
         const QImage narrow = doc.viewState().legend.image;
         QVERIFY(!wide.isNull() && !narrow.isNull());
-        QVERIFY2(wide.width() > 330, qPrintable(QString::number(wide.width())));  // the long lines need more
+        QVERIFY2(wide.width() > 330,
+                 qPrintable(QString::number(wide.width())));  // the long lines need more
         QVERIFY(narrow.width() <= 330);
         QVERIFY2(narrow.height() > wide.height(),
                  qPrintable(QString("%1 against %2").arg(narrow.height()).arg(wide.height())));
@@ -178,7 +177,7 @@ private slots:
             // single-sampled target and the cluster culling path).
             const auto quality = i % 2 ? widgets::FrameQuality::Drag : widgets::FrameQuality::Still;
             doc.rotateAboutCentre(Eigen::Vector3d(1, 0, 0), 0.01);  // outside the paint path
-            view.render(doc.viewState(), camera, false, quality);  // uploads the new legend once
+            view.render(doc.viewState(), camera, false, quality);   // uploads the new legend once
             const long before = test::allocations.load();
             view.render(doc.viewState(), camera, false, quality);
             during += test::allocations.load() - before;
@@ -208,7 +207,8 @@ private slots:
                 colours.insert(img.pixel(x, y));
                 if (img.pixel(x, y) != background) ++differing;
             }
-        QVERIFY2(differing > img.width() * img.height() / 20, "object covers less than 5% of the frame");
+        QVERIFY2(differing > img.width() * img.height() / 20,
+                 "object covers less than 5% of the frame");
         QVERIFY2(colours.size() > 50, "frame is nearly flat: the object is not lit");
     }
 };

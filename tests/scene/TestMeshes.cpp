@@ -55,13 +55,17 @@ std::string gltfJson(const Soup& s, const std::string& uri, std::size_t bytes) {
     const std::size_t pos = 12 * s.v.size();
     o << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
       << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":4}]}],)"
-      << R"("buffers":[{"byteLength":)" << bytes << (uri.empty() ? "" : R"(,"uri":")" + uri + "\"") << "}],"
-      << R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":)" << pos << R"(,"target":34962},)"
-      << R"({"buffer":0,"byteOffset":)" << pos << R"(,"byteLength":)" << 12 * s.t.size() << R"(,"target":34963}],)"
+      << R"("buffers":[{"byteLength":)" << bytes << (uri.empty() ? "" : R"(,"uri":")" + uri + "\"")
+      << "}],"
+      << R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":)" << pos
+      << R"(,"target":34962},)"
+      << R"({"buffer":0,"byteOffset":)" << pos << R"(,"byteLength":)" << 12 * s.t.size()
+      << R"(,"target":34963}],)"
       << R"("accessors":[{"bufferView":0,"componentType":5126,"count":)" << s.v.size()
-      << R"(,"type":"VEC3","min":[)" << lo.x() << "," << lo.y() << "," << lo.z() << "],\"max\":[" << hi.x() << ","
-      << hi.y() << "," << hi.z() << "]},"
-      << R"({"bufferView":1,"componentType":5125,"count":)" << 3 * s.t.size() << R"(,"type":"SCALAR"}]})";
+      << R"(,"type":"VEC3","min":[)" << lo.x() << "," << lo.y() << "," << lo.z() << "],\"max\":["
+      << hi.x() << "," << hi.y() << "," << hi.z() << "]},"
+      << R"({"bufferView":1,"componentType":5125,"count":)" << 3 * s.t.size()
+      << R"(,"type":"SCALAR"}]})";
     return o.str();
 }
 
@@ -83,7 +87,8 @@ std::string zipStored(const std::vector<std::pair<std::string, std::string>>& fi
         auto header = [&](std::string& h, bool isCentral) {
             put<std::uint32_t>(h, isCentral ? 0x02014b50u : 0x04034b50u);
             if (isCentral) put<std::uint16_t>(h, 20);
-            for (std::uint16_t v : {20, 0, 0, 0, 0}) put(h, v);  // version, flags, method, time, date
+            for (std::uint16_t v : {20, 0, 0, 0, 0})
+                put(h, v);  // version, flags, method, time, date
             put(h, crc), put(h, size), put(h, size);
             put<std::uint16_t>(h, static_cast<std::uint16_t>(name.size()));
             put<std::uint16_t>(h, 0);
@@ -113,26 +118,29 @@ std::string text(const Soup& s, Format f) {
     std::ostringstream o;
     o.precision(9);
     auto facets = [&](auto&& each) {
-        for (const auto& t : s.t) each(t, (s.v[t[1]] - s.v[t[0]]).cross(s.v[t[2]] - s.v[t[0]]).normalized());
+        for (const auto& t : s.t)
+            each(t, (s.v[t[1]] - s.v[t[0]]).cross(s.v[t[2]] - s.v[t[0]]).normalized());
     };
     switch (f) {
         case Format::Obj:
             for (const auto& p : s.v) o << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-            for (const auto& t : s.t) o << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+            for (const auto& t : s.t)
+                o << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
             break;
         case Format::StlAscii:
             o << "solid test\n";
             facets([&](const auto& t, const Eigen::Vector3d& n) {
                 o << "facet normal " << n.x() << ' ' << n.y() << ' ' << n.z() << "\nouter loop\n";
-                for (auto i : t) o << "vertex " << s.v[i].x() << ' ' << s.v[i].y() << ' ' << s.v[i].z() << '\n';
+                for (auto i : t)
+                    o << "vertex " << s.v[i].x() << ' ' << s.v[i].y() << ' ' << s.v[i].z() << '\n';
                 o << "endloop\nendfacet\n";
             });
             o << "endsolid test\n";
             break;
         case Format::PlyAscii:
             o << "ply\nformat ascii 1.0\nelement vertex " << s.v.size()
-              << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << s.t.size()
-              << "\nproperty list uchar int vertex_indices\nend_header\n";
+              << "\nproperty float x\nproperty float y\nproperty float z\nelement face "
+              << s.t.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
             for (const auto& p : s.v) o << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
             for (const auto& t : s.t) o << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
             break;
@@ -159,7 +167,8 @@ std::string text(const Soup& s, Format f) {
 )";
             break;
         }
-        default: throw std::logic_error("not a text format");
+        default:
+            throw std::logic_error("not a text format");
     }
     return o.str();
 }
@@ -170,9 +179,11 @@ std::string threeMfModel(const Soup& s) {
     o << R"(<?xml version="1.0" encoding="UTF-8"?>
 <model unit="millimeter" xml:lang="en-US" xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02">
 <resources><object id="1" type="model"><mesh><vertices>)";
-    for (const auto& p : s.v) o << "<vertex x=\"" << p.x() << "\" y=\"" << p.y() << "\" z=\"" << p.z() << "\"/>";
+    for (const auto& p : s.v)
+        o << "<vertex x=\"" << p.x() << "\" y=\"" << p.y() << "\" z=\"" << p.z() << "\"/>";
     o << "</vertices><triangles>";
-    for (const auto& t : s.t) o << "<triangle v1=\"" << t[0] << "\" v2=\"" << t[1] << "\" v3=\"" << t[2] << "\"/>";
+    for (const auto& t : s.t)
+        o << "<triangle v1=\"" << t[0] << "\" v2=\"" << t[1] << "\" v3=\"" << t[2] << "\"/>";
     o << "</triangles></mesh></object></resources><build><item objectid=\"1\"/></build></model>\n";
     return o.str();
 }
@@ -182,7 +193,8 @@ std::string threeMfModel(const Soup& s) {
 Soup box(const Eigen::Vector3d& size) {
     Soup s;
     for (int i = 0; i < 8; ++i)
-        s.v.push_back(0.5 * Eigen::Vector3d((i & 1 ? 1 : -1) * size.x(), (i & 2 ? 1 : -1) * size.y(),
+        s.v.push_back(0.5 * Eigen::Vector3d((i & 1 ? 1 : -1) * size.x(),
+                                            (i & 2 ? 1 : -1) * size.y(),
                                             (i & 4 ? 1 : -1) * size.z()));
     quad(s, 0, 2, 3, 1), quad(s, 4, 5, 7, 6);  // -z, +z
     quad(s, 0, 1, 5, 4), quad(s, 2, 6, 7, 3);  // -y, +y
@@ -201,7 +213,8 @@ Soup cylinder(double radius, double height, int n) {
     s.v.emplace_back(0, 0, 0);
     s.v.emplace_back(0, 0, height);
     for (int k = 0; k < n; ++k) {
-        const auto a = static_cast<std::uint32_t>(2 * k), b = static_cast<std::uint32_t>(2 * ((k + 1) % n));
+        const auto a = static_cast<std::uint32_t>(2 * k),
+                   b = static_cast<std::uint32_t>(2 * ((k + 1) % n));
         quad(s, a, b, b + 1, a + 1);
         s.t.push_back({bottom, b, a});
         s.t.push_back({bottom + 1, a + 1, b + 1});
@@ -216,30 +229,34 @@ Soup uvSphere(double radius, int n, int rings) {
         const double phi = std::numbers::pi * i / rings;
         for (int k = 0; k < n; ++k) {
             const double a = 2 * std::numbers::pi * k / n;
-            s.v.emplace_back(radius * std::sin(phi) * std::cos(a), radius * std::sin(phi) * std::sin(a),
-                             -radius * std::cos(phi));
+            s.v.emplace_back(radius * std::sin(phi) * std::cos(a),
+                             radius * std::sin(phi) * std::sin(a), -radius * std::cos(phi));
         }
     }
     s.v.emplace_back(0, 0, radius);
     const auto top = static_cast<std::uint32_t>(s.v.size() - 1);
-    auto at = [n](int ring, int k) { return static_cast<std::uint32_t>(1 + (ring - 1) * n + (k % n)); };
+    auto at = [n](int ring, int k) {
+        return static_cast<std::uint32_t>(1 + (ring - 1) * n + (k % n));
+    };
     for (int k = 0; k < n; ++k) {
         s.t.push_back({0, at(1, k + 1), at(1, k)});
         s.t.push_back({top, at(rings - 1, k), at(rings - 1, k + 1)});
-        for (int i = 1; i < rings - 1; ++i) quad(s, at(i, k), at(i, k + 1), at(i + 1, k + 1), at(i + 1, k));
+        for (int i = 1; i < rings - 1; ++i)
+            quad(s, at(i, k), at(i, k + 1), at(i + 1, k + 1), at(i + 1, k));
     }
     return s;
 }
 
 std::vector<Format> allFormats() {
-    return {Format::Obj,          Format::StlAscii,     Format::StlBinary, Format::PlyAscii,
-            Format::PlyBinary,    Format::Off,          Format::GltfEmbedded, Format::GltfExternal,
-            Format::Glb,          Format::ThreeMf,      Format::Collada};
+    return {Format::Obj,       Format::StlAscii, Format::StlBinary,    Format::PlyAscii,
+            Format::PlyBinary, Format::Off,      Format::GltfEmbedded, Format::GltfExternal,
+            Format::Glb,       Format::ThreeMf,  Format::Collada};
 }
 
 std::string formatName(Format f) {
-    static const char* names[] = {"obj", "stl-ascii", "stl-binary", "ply-ascii", "ply-binary", "off",
-                                  "gltf-embedded", "gltf-external", "glb", "3mf", "collada"};
+    static const char* names[] = {"obj",        "stl-ascii", "stl-binary",    "ply-ascii",
+                                  "ply-binary", "off",       "gltf-embedded", "gltf-external",
+                                  "glb",        "3mf",       "collada"};
     return names[static_cast<int>(f)];
 }
 
@@ -252,16 +269,27 @@ void writeBytes(const std::string& path, const std::string& bytes) {
 std::string write(const Soup& s, Format f, const std::string& dir, const std::string& base) {
     const std::string stem = dir + "/" + base;
     switch (f) {
-        case Format::Obj: writeBytes(stem + ".obj", text(s, f)); return stem + ".obj";
-        case Format::StlAscii: writeBytes(stem + ".stl", text(s, f)); return stem + ".stl";
-        case Format::PlyAscii: writeBytes(stem + ".ply", text(s, f)); return stem + ".ply";
-        case Format::Off: writeBytes(stem + ".off", text(s, f)); return stem + ".off";
-        case Format::Collada: writeBytes(stem + ".dae", text(s, f)); return stem + ".dae";
+        case Format::Obj:
+            writeBytes(stem + ".obj", text(s, f));
+            return stem + ".obj";
+        case Format::StlAscii:
+            writeBytes(stem + ".stl", text(s, f));
+            return stem + ".stl";
+        case Format::PlyAscii:
+            writeBytes(stem + ".ply", text(s, f));
+            return stem + ".ply";
+        case Format::Off:
+            writeBytes(stem + ".off", text(s, f));
+            return stem + ".off";
+        case Format::Collada:
+            writeBytes(stem + ".dae", text(s, f));
+            return stem + ".dae";
         case Format::StlBinary: {
             std::string b(80, ' ');
             put(b, static_cast<std::uint32_t>(s.t.size()));
             for (const auto& t : s.t) {
-                const Eigen::Vector3d n = (s.v[t[1]] - s.v[t[0]]).cross(s.v[t[2]] - s.v[t[0]]).normalized();
+                const Eigen::Vector3d n =
+                    (s.v[t[1]] - s.v[t[0]]).cross(s.v[t[2]] - s.v[t[0]]).normalized();
                 for (int k = 0; k < 3; ++k) put(b, static_cast<float>(n[k]));
                 for (auto i : t)
                     for (int k = 0; k < 3; ++k) put(b, static_cast<float>(s.v[i][k]));
@@ -271,9 +299,12 @@ std::string write(const Soup& s, Format f, const std::string& dir, const std::st
             return stem + ".stl";
         }
         case Format::PlyBinary: {
-            std::string b = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(s.v.size()) +
-                            "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-                            std::to_string(s.t.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+            std::string b =
+                "ply\nformat binary_little_endian 1.0\nelement vertex " +
+                std::to_string(s.v.size()) +
+                "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                std::to_string(s.t.size()) +
+                "\nproperty list uchar int vertex_indices\nend_header\n";
             for (const auto& p : s.v)
                 for (int k = 0; k < 3; ++k) put(b, static_cast<float>(p[k]));
             for (const auto& t : s.t) {
@@ -285,7 +316,9 @@ std::string write(const Soup& s, Format f, const std::string& dir, const std::st
         }
         case Format::GltfEmbedded: {
             const std::string buf = binaryBuffer(s);
-            writeBytes(stem + ".gltf", gltfJson(s, "data:application/octet-stream;base64," + base64(buf), buf.size()));
+            writeBytes(
+                stem + ".gltf",
+                gltfJson(s, "data:application/octet-stream;base64," + base64(buf), buf.size()));
             return stem + ".gltf";
         }
         case Format::GltfExternal: {
@@ -313,7 +346,8 @@ std::string write(const Soup& s, Format f, const std::string& dir, const std::st
 <Types xmlns="http://schemas.openxmlformats.org/package/2006/content-types"><Default Extension="rels" ContentType="application/vnd.openxmlformats-package.relationships+xml"/><Default Extension="model" ContentType="application/vnd.ms-package.3dmanufacturing-3dmodel+xml"/></Types>)";
             const std::string rels = R"(<?xml version="1.0" encoding="UTF-8"?>
 <Relationships xmlns="http://schemas.openxmlformats.org/package/2006/relationships"><Relationship Target="/3D/3dmodel.model" Id="rel0" Type="http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel"/></Relationships>)";
-            writeBytes(stem + ".3mf", zipStored({{"[Content_Types].xml", types}, {"_rels/.rels", rels},
+            writeBytes(stem + ".3mf", zipStored({{"[Content_Types].xml", types},
+                                                 {"_rels/.rels", rels},
                                                  {"3D/3dmodel.model", threeMfModel(s)}}));
             return stem + ".3mf";
         }

@@ -15,11 +15,25 @@ struct Soup {
     std::vector<std::array<std::uint32_t, 3>> t;  ///< outward, counter-clockwise
 };
 
-Soup box(const Eigen::Vector3d& size);                     ///< centred on the origin
-Soup cylinder(double radius, double height, int segments);  ///< axis z, base at z = 0, inscribed polygon
-Soup uvSphere(double radius, int segments, int rings);      ///< centred on the origin, vertices on the sphere
+Soup box(const Eigen::Vector3d& size);  ///< centred on the origin
+Soup cylinder(double radius, double height,
+              int segments);  ///< axis z, base at z = 0, inscribed polygon
+Soup uvSphere(double radius, int segments,
+              int rings);  ///< centred on the origin, vertices on the sphere
 
-enum class Format { Obj, StlAscii, StlBinary, PlyAscii, PlyBinary, Off, GltfEmbedded, GltfExternal, Glb, ThreeMf, Collada };
+enum class Format {
+    Obj,
+    StlAscii,
+    StlBinary,
+    PlyAscii,
+    PlyBinary,
+    Off,
+    GltfEmbedded,
+    GltfExternal,
+    Glb,
+    ThreeMf,
+    Collada
+};
 std::vector<Format> allFormats();
 std::string formatName(Format f);
 /// Writes SOUP as DIR/BASENAME.<ext>; returns the path.

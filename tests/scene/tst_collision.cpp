@@ -2,14 +2,14 @@
 // the table, object against a box, and a clear grasp; the exact primitives
 // against sampling, the exact method against Bullet's, a buried finger, a
 // box inside, outside and across the wall.
+#include <QtTest>
+#include <random>
+
 #include "TestMeshes.h"
 #include "scene/CollisionWorld.h"
 #include "scene/Distance.h"
 #include "scene/MeshCleanup.h"
 #include "scene/RayPicker.h"
-
-#include <QtTest>
-#include <random>
 
 using namespace trigrasp::scene;
 namespace t = trigrasp::scene::test;
@@ -19,7 +19,8 @@ class TestCollision : public QObject {
     BulletMeshPtr can_;
     Scene scene_;
 
-    static bool has(const std::vector<CollisionPair>& pairs, BodyId a, BodyId b, double* depth = nullptr) {
+    static bool has(const std::vector<CollisionPair>& pairs, BodyId a, BodyId b,
+                    double* depth = nullptr) {
         for (const auto& p : pairs)
             if ((p.a == a && p.b == b) || (p.a == b && p.b == a)) {
                 if (depth) *depth = p.depth;
@@ -31,7 +32,8 @@ class TestCollision : public QObject {
 private slots:
     void initTestCase() {
         CleanupReport r;
-        auto mesh = std::make_shared<TriangleMesh>(cleanupMesh(RawMesh{t::cylinder(0.035, 0.12, 64).v, t::cylinder(0.035, 0.12, 64).t}, r));
+        auto mesh = std::make_shared<TriangleMesh>(cleanupMesh(
+            RawMesh{t::cylinder(0.035, 0.12, 64).v, t::cylinder(0.035, 0.12, 64).t}, r));
         can_ = std::make_shared<BulletMesh>(mesh);
         const RayPicker picker(can_);
         const auto c = autoPlaceContacts(picker, {0, 0, 0.06}, Eigen::Vector3d::UnitZ(), 0.05);
@@ -40,8 +42,10 @@ private slots:
 
     void clearGraspHasNoPairs() {
         CollisionWorld world(can_, scene_.environment, scene_.fingers);
-        const auto& pairs = world.query(Eigen::Isometry3d::Identity(), fingerPoses(scene_, Eigen::Isometry3d::Identity()));
-        for (const auto& p : pairs) qInfo("%s - %s %.6f", describe(p.a).c_str(), describe(p.b).c_str(), p.depth);
+        const auto& pairs = world.query(Eigen::Isometry3d::Identity(),
+                                        fingerPoses(scene_, Eigen::Isometry3d::Identity()));
+        for (const auto& p : pairs)
+            qInfo("%s - %s %.6f", describe(p.a).c_str(), describe(p.b).c_str(), p.depth);
         QVERIFY(pairs.empty());
     }
 
@@ -49,7 +53,8 @@ private slots:
         CollisionWorld world(can_, scene_.environment, scene_.fingers);
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         pose.translation() = Eigen::Vector3d(0.1, -0.05, 0.03);
-        pose.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+        pose.linear() =
+            Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
         QVERIFY(world.query(pose, fingerPoses(scene_, pose)).empty());
     }
 
@@ -78,7 +83,8 @@ private slots:
     void fingerIntoTheTable() {
         CollisionWorld world(can_, scene_.environment, scene_.fingers);
         auto fingers = fingerPoses(scene_, Eigen::Isometry3d::Identity());
-        fingers[1].outward = Eigen::Vector3d(fingers[1].outward.x(), fingers[1].outward.y(), -1.5).normalized();
+        fingers[1].outward =
+            Eigen::Vector3d(fingers[1].outward.x(), fingers[1].outward.y(), -1.5).normalized();
         const auto& pairs = world.query(Eigen::Isometry3d::Identity(), fingers);
         QVERIFY(has(pairs, {BodyKind::Finger, 2}, {BodyKind::Table, 0}));
     }
@@ -87,10 +93,12 @@ private slots:
         EnvironmentDesc env = scene_.environment;
         BoxDesc box;
         box.halfExtents = {0.02, 0.02, 0.02};
-        box.worldFromBox.translation() = Eigen::Vector3d(0.0, 0.05, 0.10);  // overlaps the can's rim by 5 mm
+        box.worldFromBox.translation() =
+            Eigen::Vector3d(0.0, 0.05, 0.10);  // overlaps the can's rim by 5 mm
         env.boxes.push_back(box);
         CollisionWorld world(can_, env, scene_.fingers);
-        const auto& pairs = world.query(Eigen::Isometry3d::Identity(), fingerPoses(scene_, Eigen::Isometry3d::Identity()));
+        const auto& pairs = world.query(Eigen::Isometry3d::Identity(),
+                                        fingerPoses(scene_, Eigen::Isometry3d::Identity()));
         double depth = 0;
         QVERIFY(has(pairs, {BodyKind::Object, 0}, {BodyKind::Box, 1}, &depth));
         QVERIFY(depth > 0.002);
@@ -115,9 +123,11 @@ private slots:
         const Eigen::Vector3d centre(x, y, z);
         QFETCH(bool, colliding);
         QFETCH(double, depth);
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // the object moved: the box follows it
+        Eigen::Isometry3d pose =
+            Eigen::Isometry3d::Identity();  // the object moved: the box follows it
         pose.translation() = Eigen::Vector3d(0.2, -0.1, 0.05);
-        pose.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 2).normalized()).toRotationMatrix();
+        pose.linear() =
+            Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 2).normalized()).toRotationMatrix();
         EnvironmentDesc env = scene_.environment;
         env.hasTable = false;
         BoxDesc box;
@@ -132,7 +142,8 @@ private slots:
             const auto& pairs = world.query(pose, fingerPoses(scene_, pose));
             double found = 0;
             QCOMPARE(has(pairs, {BodyKind::Object, 0}, {BodyKind::Box, 1}, &found), colliding);
-            if (colliding && depth > 0) QVERIFY2(std::abs(found - depth) < 1e-12, QByteArray::number(found, 'g', 17));
+            if (colliding && depth > 0)
+                QVERIFY2(std::abs(found - depth) < 1e-12, QByteArray::number(found, 'g', 17));
             if (colliding && depth == 0) QVERIFY(found > 0.002);
         }
     }
@@ -166,9 +177,11 @@ private slots:
             }
             for (int i = 0; i <= n; ++i)
                 for (int j = 0; i + j <= n; ++j) {
-                    const Eigen::Vector3d q = a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n);
+                    const Eigen::Vector3d q =
+                        a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n);
                     Eigen::Vector3d s, t;
-                    sampled = std::min(sampled, std::sqrt(geom::closestSegmentSegment(p0, p1, q, q, s, t)));
+                    sampled = std::min(sampled,
+                                       std::sqrt(geom::closestSegmentSegment(p0, p1, q, q, s, t)));
                 }
             QVERIFY2(st.distance <= sampled + 1e-12, qPrintable(QString("trial %1").arg(trial)));
             QVERIFY2(sampled - st.distance < 0.05, qPrintable(QString("trial %1").arg(trial)));
@@ -179,7 +192,8 @@ private slots:
         const Eigen::Vector3d a(-1, -1, 0), b(1, -1, 0), c(0, 1, 0);
         const auto st = geom::segmentTriangle({0, 0, -0.3}, {0, 0, 0.5}, a, b, c);
         QCOMPARE(st.distance, 0.0);
-        QVERIFY(std::abs(st.coreDepth - 0.3) < 1e-12);  // pushed out along the normal, the shorter way
+        QVERIFY(std::abs(st.coreDepth - 0.3) <
+                1e-12);  // pushed out along the normal, the shorter way
         QVERIFY(st.onTriangle.norm() < 1e-12);
     }
 
@@ -217,7 +231,8 @@ private slots:
             QVERIFY(tree.lowestBelow(dir, INFINITY, value, vertex));
             QCOMPARE(value, lowest);
             QCOMPARE(vertex, at);
-            QVERIFY(!tree.lowestBelow(dir, lowest, value, vertex));  // nothing strictly below the lowest
+            QVERIFY(!tree.lowestBelow(dir, lowest, value,
+                                      vertex));  // nothing strictly below the lowest
         }
     }
 
@@ -240,18 +255,23 @@ private slots:
         env.boxes.push_back(box);
         CollisionSettings bulletSettings;
         bulletSettings.method = CollisionMethod::Bullet;
-        CollisionWorld exact(can_, env, scene_.fingers), bullet(can_, env, scene_.fingers, bulletSettings);
+        CollisionWorld exact(can_, env, scene_.fingers),
+            bullet(can_, env, scene_.fingers, bulletSettings);
         std::mt19937 rng(5);
         std::uniform_real_distribution<double> u(-1, 1);
         int compared = 0, colliding = 0, deeper = 0, extra = 0, buried = 0;
         for (int trial = 0; trial < 400; ++trial) {
             Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-            pose.translation() = Eigen::Vector3d(0.01 * u(rng), 0.01 * u(rng), 0.005 * u(rng) + 0.002);
-            pose.linear() = Eigen::AngleAxisd(0.3 * u(rng), Eigen::Vector3d(u(rng), u(rng), 1).normalized()).toRotationMatrix();
+            pose.translation() =
+                Eigen::Vector3d(0.01 * u(rng), 0.01 * u(rng), 0.005 * u(rng) + 0.002);
+            pose.linear() =
+                Eigen::AngleAxisd(0.3 * u(rng), Eigen::Vector3d(u(rng), u(rng), 1).normalized())
+                    .toRotationMatrix();
             auto fingers = fingerPoses(scene_, pose);
             for (auto& f : fingers) {
                 f.tip += 0.012 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-                f.outward = (f.outward + 0.8 * Eigen::Vector3d(u(rng), u(rng), u(rng))).normalized();
+                f.outward =
+                    (f.outward + 0.8 * Eigen::Vector3d(u(rng), u(rng), u(rng))).normalized();
             }
             const auto a = exact.query(pose, fingers);
             const auto& b = bullet.query(pose, fingers);
@@ -272,18 +292,35 @@ private slots:
             for (const auto& p : b) {
                 double depth = 0;
                 QVERIFY2(has(a, p.a, p.b, &depth),
-                         qPrintable(QString("trial %1: %2 - %3 only in Bullet").arg(trial).arg(describe(p.a).c_str()).arg(describe(p.b).c_str())));
+                         qPrintable(QString("trial %1: %2 - %3 only in Bullet")
+                                        .arg(trial)
+                                        .arg(describe(p.a).c_str())
+                                        .arg(describe(p.b).c_str())));
                 // Bullet's persistent manifold merges points closer than its breaking
                 // threshold (about 1 mm here) and keeps the later one, so it can report
                 // a shallower finger-object depth than its deepest triangle; it never
                 // reports a deeper one. Every other pair agrees to single precision.
-                const bool fingerObject = p.a.kind == BodyKind::Object || p.b.kind == BodyKind::Object;
-                const bool isFingerObject = fingerObject && (p.a.kind == BodyKind::Finger || p.b.kind == BodyKind::Finger);
+                const bool fingerObject =
+                    p.a.kind == BodyKind::Object || p.b.kind == BodyKind::Object;
+                const bool isFingerObject =
+                    fingerObject && (p.a.kind == BodyKind::Finger || p.b.kind == BodyKind::Finger);
                 if (isFingerObject) {
                     deeper += depth > p.depth + 1e-5;
-                    QVERIFY2(depth > p.depth - 1e-5, qPrintable(QString("trial %1: %2 - %3 depth %4 vs Bullet %5").arg(trial).arg(describe(p.a).c_str()).arg(describe(p.b).c_str()).arg(depth).arg(p.depth)));
+                    QVERIFY2(depth > p.depth - 1e-5,
+                             qPrintable(QString("trial %1: %2 - %3 depth %4 vs Bullet %5")
+                                            .arg(trial)
+                                            .arg(describe(p.a).c_str())
+                                            .arg(describe(p.b).c_str())
+                                            .arg(depth)
+                                            .arg(p.depth)));
                 } else {
-                    QVERIFY2(std::abs(depth - p.depth) < 1e-5, qPrintable(QString("trial %1: %2 - %3 depth %4 vs Bullet %5").arg(trial).arg(describe(p.a).c_str()).arg(describe(p.b).c_str()).arg(depth).arg(p.depth)));
+                    QVERIFY2(std::abs(depth - p.depth) < 1e-5,
+                             qPrintable(QString("trial %1: %2 - %3 depth %4 vs Bullet %5")
+                                            .arg(trial)
+                                            .arg(describe(p.a).c_str())
+                                            .arg(describe(p.b).c_str())
+                                            .arg(depth)
+                                            .arg(p.depth)));
                 }
             }
             for (const auto& p : a) {
@@ -291,34 +328,44 @@ private slots:
                 // Only a finger-object pair whose deepest triangle Bullet's manifold merged away.
                 ++extra;
                 QVERIFY2(p.a.kind == BodyKind::Object && p.b.kind == BodyKind::Finger,
-                         qPrintable(QString("trial %1: %2 - %3 only in the exact method").arg(trial).arg(describe(p.a).c_str()).arg(describe(p.b).c_str())));
+                         qPrintable(QString("trial %1: %2 - %3 only in the exact method")
+                                        .arg(trial)
+                                        .arg(describe(p.a).c_str())
+                                        .arg(describe(p.b).c_str())));
             }
             // The tree finds the deepest triangle a scan of all triangles finds.
             for (const auto& p : a)
                 if (p.a.kind == BodyKind::Object && p.b.kind == BodyKind::Finger) {
                     const int i = p.b.index - 1;
                     const Eigen::Isometry3d inv = pose.inverse();
-                    const Eigen::Vector3d tip = inv * fingers[i].tip, out = (inv.linear() * fingers[i].outward).normalized();
+                    const Eigen::Vector3d tip = inv * fingers[i].tip,
+                                          out = (inv.linear() * fingers[i].outward).normalized();
                     const double r = scene_.fingers[i].capsuleRadius;
-                    const Eigen::Vector3d p0 = tip + r * out, p1 = tip + (scene_.fingers[i].capsuleLength - r) * out;
+                    const Eigen::Vector3d p0 = tip + r * out,
+                                          p1 = tip + (scene_.fingers[i].capsuleLength - r) * out;
                     double scan = 0, nearest = INFINITY;
                     bool crossed = false;
                     const auto& m = can_->mesh();
                     for (const auto& t : m.triangles) {
-                        const auto st = geom::segmentTriangle(p0, p1, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
+                        const auto st = geom::segmentTriangle(p0, p1, m.vertices[t[0]],
+                                                              m.vertices[t[1]], m.vertices[t[2]]);
                         nearest = std::min(nearest, st.distance);
                         crossed = crossed || st.distance == 0;
                         const double d = st.distance == 0 ? r + st.coreDepth : r - st.distance;
-                        if (d <= 2e-4 || ((st.onTriangle - tip).norm() < r && d < 0.5 * r)) continue;
+                        if (d <= 2e-4 || ((st.onTriangle - tip).norm() < r && d < 0.5 * r))
+                            continue;
                         scan = std::max(scan, d);
                     }
-                    if (!crossed && can_->tree().contains(p1)) scan = std::max(scan, r + nearest);  // buried
+                    if (!crossed && can_->tree().contains(p1))
+                        scan = std::max(scan, r + nearest);  // buried
                     buried += !crossed && can_->tree().contains(p1);
                     QCOMPARE(p.depth, scan);
                 }
         }
-        qInfo("compared %d poses, %d with collisions; exact deeper than Bullet in %d pairs, %d pairs only exact, %d buried",
-              compared, colliding, deeper, extra, buried);
+        qInfo(
+            "compared %d poses, %d with collisions; exact deeper than Bullet in %d pairs, %d pairs "
+            "only exact, %d buried",
+            compared, colliding, deeper, extra, buried);
         QVERIFY(compared > 200);
         QVERIFY(colliding > 50);
     }
@@ -340,7 +387,8 @@ private slots:
         CollisionSettings bulletSettings;
         bulletSettings.method = CollisionMethod::Bullet;
         CollisionWorld reference(can_, scene_.environment, desc, bulletSettings);
-        QVERIFY(!has(reference.query(Eigen::Isometry3d::Identity(), fingers), {BodyKind::Finger, 1}, {BodyKind::Object, 0}));
+        QVERIFY(!has(reference.query(Eigen::Isometry3d::Identity(), fingers), {BodyKind::Finger, 1},
+                     {BodyKind::Object, 0}));
     }
 
     void fingersAgainstEachOther() {
@@ -349,7 +397,8 @@ private slots:
         fingers[1].outward = fingers[0].outward;  // parallel, 12 mm apart: 4 mm overlap
         CollisionWorld world(can_, scene_.environment, scene_.fingers);
         double depth = 0;
-        QVERIFY(has(world.query(Eigen::Isometry3d::Identity(), fingers), {BodyKind::Finger, 1}, {BodyKind::Finger, 2}, &depth));
+        QVERIFY(has(world.query(Eigen::Isometry3d::Identity(), fingers), {BodyKind::Finger, 1},
+                    {BodyKind::Finger, 2}, &depth));
         QVERIFY(std::abs(depth - 0.004) < 1e-12);
     }
 };

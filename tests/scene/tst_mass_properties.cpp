@@ -2,12 +2,12 @@
 // shapes are bounded by the solids they contain and are contained in: an
 // inscribed polygon/polyhedron lies between its inner and outer solid, and
 // volume and inertia about the common centre are monotone under inclusion.
+#include <QtTest>
+#include <numbers>
+
 #include "TestMeshes.h"
 #include "scene/MassProperties.h"
 #include "scene/MeshCleanup.h"
-
-#include <QtTest>
-#include <numbers>
 
 using namespace trigrasp::scene;
 using trigrasp::scene::test::Soup;
@@ -38,9 +38,10 @@ private slots:
         // Double arithmetic over 12 triangles: rounding ~1e-16 relative per term.
         QVERIFY(std::abs(p.volume - V) < 1e-13);
         QVERIFY((p.centerOfMass - Eigen::Vector3d(0.2, -0.1, 0.05)).norm() < 1e-14);
-        const Eigen::Vector3d I = V / 12.0 * Eigen::Vector3d(size.y() * size.y() + size.z() * size.z(),
-                                                             size.x() * size.x() + size.z() * size.z(),
-                                                             size.x() * size.x() + size.y() * size.y());
+        const Eigen::Vector3d I = V / 12.0 *
+                                  Eigen::Vector3d(size.y() * size.y() + size.z() * size.z(),
+                                                  size.x() * size.x() + size.z() * size.z(),
+                                                  size.x() * size.x() + size.y() * size.y());
         QVERIFY((p.inertiaUnitDensity - Eigen::Matrix3d(I.asDiagonal())).norm() < 1e-12 * I.norm());
         QVERIFY(std::abs(p.inertia(600.0)(2, 2) - 600.0 * I.z()) < 1e-12);
     }
@@ -82,8 +83,8 @@ private slots:
         for (int k = 0; k < 3; ++k)
             QVERIFY(I(rIn) <= p.inertiaUnitDensity(k, k) && p.inertiaUnitDensity(k, k) <= I(R));
         QVERIFY(p.centerOfMass.norm() < 1e-14);
-        qInfo("sphere 48x24: volume %.4f %% below the sphere, bound %.4f %%", 100 * (1 - p.volume / V(R)),
-              100 * (1 - V(rIn) / V(R)));
+        qInfo("sphere 48x24: volume %.4f %% below the sphere, bound %.4f %%",
+              100 * (1 - p.volume / V(R)), 100 * (1 - V(rIn) / V(R)));
     }
 
     void openMeshWarns() {

@@ -1,11 +1,11 @@
 // The same object in every format gives the same numbers; units are guessed
 // from the size; merged meshes, winding repair, progress and cancel.
+#include <QTemporaryDir>
+#include <QtTest>
+
 #include "TestMeshes.h"
 #include "scene/MassProperties.h"
 #include "scene/MeshLoader.h"
-
-#include <QTemporaryDir>
-#include <QtTest>
 
 using namespace trigrasp::scene;
 namespace t = trigrasp::scene::test;
@@ -18,7 +18,8 @@ class TestMeshImport : public QObject {
 private slots:
     void everyFormatSameNumbers_data() {
         QTest::addColumn<int>("format");
-        for (auto f : t::allFormats()) QTest::newRow(t::formatName(f).c_str()) << static_cast<int>(f);
+        for (auto f : t::allFormats())
+            QTest::newRow(t::formatName(f).c_str()) << static_cast<int>(f);
     }
     void everyFormatSameNumbers() {
         QFETCH(int, format);
@@ -34,7 +35,8 @@ private slots:
         QCOMPARE(r.mesh->triangles.size(), s.t.size());
         QCOMPARE(r.mesh->vertices.size(), s.v.size());
         QVERIFY2(r.mesh->watertight, path.c_str());
-        QVERIFY2(r.warnings.empty(), r.warnings.empty() ? "" : r.warnings.front().english().c_str());
+        QVERIFY2(r.warnings.empty(),
+                 r.warnings.empty() ? "" : r.warnings.front().english().c_str());
         const MassProperties p = computeMassProperties(*r.mesh);
         const double prism = 0.5 * 64 * 0.035 * 0.035 * std::sin(2 * M_PI / 64) * 0.12;
         // Files store float32 (relative 6e-8) or 9 digits: volume (cubic) and
@@ -42,7 +44,8 @@ private slots:
         QVERIFY2(std::abs(p.volume / prism - 1) < 1e-6, QByteArray::number(p.volume / prism - 1));
         QVERIFY((p.centerOfMass - Eigen::Vector3d(0.010, -0.005, 0.060)).norm() < 1e-8);
         const double izz = 0.5 * prism * 0.035 * 0.035;
-        QVERIFY(std::abs(p.inertiaUnitDensity(2, 2) / izz - 1) < 0.003);  // prism vs circle, 1 - cos^2(pi/64)
+        QVERIFY(std::abs(p.inertiaUnitDensity(2, 2) / izz - 1) <
+                0.003);  // prism vs circle, 1 - cos^2(pi/64)
     }
 
     void unitsGuessedFromSize_data() {
@@ -57,12 +60,13 @@ private slots:
     void unitsGuessedFromSize() {
         QFETCH(double, size);
         QFETCH(int, units);
-        const std::string path = t::write(t::box({size, size / 2, size / 3}), t::Format::StlBinary, dir(),
-                                          "box" + std::to_string(size));
+        const std::string path = t::write(t::box({size, size / 2, size / 3}), t::Format::StlBinary,
+                                          dir(), "box" + std::to_string(size));
         const auto r = loadMesh(path, Units::Auto);
         QCOMPARE(int(r.units), units);
         QVERIFY(std::abs(r.fileExtent - size) < 1e-6 * size);  // stored as float32
-        QVERIFY(std::abs(r.mesh->diagonal() - r.scale * Eigen::Vector3d(size, size / 2, size / 3).norm()) < 1e-6 * size);
+        QVERIFY(std::abs(r.mesh->diagonal() -
+                         r.scale * Eigen::Vector3d(size, size / 2, size / 3).norm()) < 1e-6 * size);
         const auto asCm = loadMesh(path, Units::Centimetre);
         QCOMPARE(asCm.units, Units::Centimetre);
         QVERIFY(!asCm.unitsGuessed);
@@ -107,8 +111,10 @@ private slots:
         QCOMPARE(r.report.flippedTriangles, std::size_t(flipped));
         QVERIFY(p.centerOfMass.norm() < 1e-15);  // both boxes centred on the origin
         // Inertia about z: the outer box's minus the cavity's, (a^2 + b^2) V / 12.
-        const double izz = (0.04 * 0.04 + 0.03 * 0.03) * 2.4e-5 / 12 - (0.02 * 0.02 + 0.01 * 0.01) * 2e-6 / 12;
-        QVERIFY2(std::abs(p.inertiaUnitDensity(2, 2) / izz - 1) < 1e-12, QByteArray::number(p.inertiaUnitDensity(2, 2)));
+        const double izz =
+            (0.04 * 0.04 + 0.03 * 0.03) * 2.4e-5 / 12 - (0.02 * 0.02 + 0.01 * 0.01) * 2e-6 / 12;
+        QVERIFY2(std::abs(p.inertiaUnitDensity(2, 2) / izz - 1) < 1e-12,
+                 QByteArray::number(p.inertiaUnitDensity(2, 2)));
     }
 
     void nestedShellsAlternate() {
@@ -120,7 +126,8 @@ private slots:
             const t::Soup b = t::box({side, side, side});
             const auto base = static_cast<std::uint32_t>(s.v.size());
             s.v.insert(s.v.end(), b.v.begin(), b.v.end());
-            for (const auto& tri : b.t) s.t.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+            for (const auto& tri : b.t)
+                s.t.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
         }
         const auto r = loadMesh(t::write(s, t::Format::Obj, dir(), "nested"), Units::Millimetre);
         const double v = computeMassProperties(*r.mesh).volume;
@@ -146,22 +153,36 @@ private slots:
     void mixedWindingIsMadeConsistent() {
         t::Soup s = t::uvSphere(40, 24, 12);
         for (std::size_t i = 0; i < s.t.size(); i += 3) std::swap(s.t[i][1], s.t[i][2]);
-        const auto r = loadMesh(t::write(s, t::Format::PlyBinary, dir(), "mixed"), Units::Millimetre);
+        const auto r =
+            loadMesh(t::write(s, t::Format::PlyBinary, dir(), "mixed"), Units::Millimetre);
         QVERIFY(r.mesh->watertight);
         QVERIFY(r.report.flippedTriangles > 0);
-        QVERIFY(std::abs(computeMassProperties(*r.mesh).volume - computeMassProperties(*loadMesh(
-            t::write(t::uvSphere(40, 24, 12), t::Format::PlyBinary, dir(), "clean"), Units::Millimetre).mesh).volume) < 1e-12);
+        QVERIFY(
+            std::abs(computeMassProperties(*r.mesh).volume -
+                     computeMassProperties(*loadMesh(t::write(t::uvSphere(40, 24, 12),
+                                                              t::Format::PlyBinary, dir(), "clean"),
+                                                     Units::Millimetre)
+                                                .mesh)
+                         .volume) < 1e-12);
     }
 
     void severalMeshesMerge() {
         // Two boxes as two OBJ groups: one mesh with both, two closed parts.
         t::Soup a = t::box({10, 10, 10}), b = t::box({10, 10, 10});
         std::string obj = "o first\n";
-        for (const auto& v : a.v) obj += "v " + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + "\n";
-        for (const auto& v : b.v) obj += "v " + std::to_string(v.x() + 30) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + "\n";
-        for (const auto& f : a.t) obj += "f " + std::to_string(f[0] + 1) + " " + std::to_string(f[1] + 1) + " " + std::to_string(f[2] + 1) + "\n";
+        for (const auto& v : a.v)
+            obj += "v " + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " +
+                   std::to_string(v.z()) + "\n";
+        for (const auto& v : b.v)
+            obj += "v " + std::to_string(v.x() + 30) + " " + std::to_string(v.y()) + " " +
+                   std::to_string(v.z()) + "\n";
+        for (const auto& f : a.t)
+            obj += "f " + std::to_string(f[0] + 1) + " " + std::to_string(f[1] + 1) + " " +
+                   std::to_string(f[2] + 1) + "\n";
         obj += "o second\n";
-        for (const auto& f : b.t) obj += "f " + std::to_string(f[0] + 9) + " " + std::to_string(f[1] + 9) + " " + std::to_string(f[2] + 9) + "\n";
+        for (const auto& f : b.t)
+            obj += "f " + std::to_string(f[0] + 9) + " " + std::to_string(f[1] + 9) + " " +
+                   std::to_string(f[2] + 9) + "\n";
         t::writeBytes(dir() + "/two.obj", obj);
         const auto r = loadMesh(dir() + "/two.obj", Units::Millimetre);
         QCOMPARE(r.mesh->triangles.size(), std::size_t(24));
@@ -171,7 +192,8 @@ private slots:
     }
 
     void progressAndCancel() {
-        const std::string path = t::write(t::uvSphere(40, 96, 48), t::Format::StlBinary, dir(), "progress");
+        const std::string path =
+            t::write(t::uvSphere(40, 96, 48), t::Format::StlBinary, dir(), "progress");
         MeshLoader loader;
         std::vector<double> seen;
         loader.setProgressCallback([&](double f) { seen.push_back(f); });
@@ -197,15 +219,18 @@ private slots:
             for (auto i : tri) corners.positions.push_back(box.v[i]);
             corners.triangles.push_back({base, base + 1, base + 2});
         }
-        corners.positions.push_back({NAN, 0, 0});  // a non-finite corner drops its triangle either way
-        corners.triangles.push_back({0, 1, static_cast<std::uint32_t>(corners.positions.size() - 1)});
+        corners.positions.push_back(
+            {NAN, 0, 0});  // a non-finite corner drops its triangle either way
+        corners.triangles.push_back(
+            {0, 1, static_cast<std::uint32_t>(corners.positions.size() - 1)});
         RawMesh welded;
         welded.welded = true;
         {
             PositionWelder w(welded.positions, corners.positions.size());
             std::vector<std::uint32_t> map;
             for (const auto& p : corners.positions) map.push_back(w.add(p));
-            for (const auto& tri : corners.triangles) welded.triangles.push_back({map[tri[0]], map[tri[1]], map[tri[2]]});
+            for (const auto& tri : corners.triangles)
+                welded.triangles.push_back({map[tri[0]], map[tri[1]], map[tri[2]]});
         }
         QCOMPARE(welded.positions.size(), std::size_t(9));  // 8 corners and the NaN kept apart
         CleanupReport ra, rb;
@@ -220,13 +245,16 @@ private slots:
     void assetsLoadClosed_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<int>("units");
-        for (const char* f : {"can.obj", "box.stl", "sphere.ply", "torus.stl", "bracket.off"}) QTest::newRow(f) << f << int(Units::Millimetre);
-        for (const char* f : {"mug.gltf", "screwdriver.glb"}) QTest::newRow(f) << f << int(Units::Metre);
+        for (const char* f : {"can.obj", "box.stl", "sphere.ply", "torus.stl", "bracket.off"})
+            QTest::newRow(f) << f << int(Units::Millimetre);
+        for (const char* f : {"mug.gltf", "screwdriver.glb"})
+            QTest::newRow(f) << f << int(Units::Metre);
     }
     void assetsLoadClosed() {
         QFETCH(QString, file);
         QFETCH(int, units);
-        const auto r = loadMesh(std::string(TRIGRASP_SOURCE_DIR) + "/assets/meshes/" + file.toStdString(), Units::Auto);
+        const auto r = loadMesh(
+            std::string(TRIGRASP_SOURCE_DIR) + "/assets/meshes/" + file.toStdString(), Units::Auto);
         QCOMPARE(int(r.units), units);
         QVERIFY(r.mesh->watertight);
         QVERIFY(r.warnings.empty());

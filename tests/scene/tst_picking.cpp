@@ -1,13 +1,13 @@
 // Picking on known geometry: hit point, inward normal, triangle, miss; and
 // the automatic three-contact placement.
+#include <QtTest>
+#include <numbers>
+
 #include "TestMeshes.h"
 #include "grasp/GraspTracker.h"
 #include "scene/MassProperties.h"
 #include "scene/MeshCleanup.h"
 #include "scene/RayPicker.h"
-
-#include <QtTest>
-#include <numbers>
 
 using namespace trigrasp::scene;
 namespace t = trigrasp::scene::test;
@@ -16,7 +16,8 @@ namespace {
 
 BulletMeshPtr bulletOf(const t::Soup& s) {
     CleanupReport r;
-    return std::make_shared<BulletMesh>(std::make_shared<TriangleMesh>(cleanupMesh(RawMesh{s.v, s.t}, r)));
+    return std::make_shared<BulletMesh>(
+        std::make_shared<TriangleMesh>(cleanupMesh(RawMesh{s.v, s.t}, r)));
 }
 
 }  // namespace
@@ -70,14 +71,17 @@ private slots:
         const t::Soup cavity = t::box({0.02, 0.01, 0.01});
         const auto base = static_cast<std::uint32_t>(s.v.size());
         s.v.insert(s.v.end(), cavity.v.begin(), cavity.v.end());
-        for (const auto& tri : cavity.t) s.t.push_back({tri[0] + base, tri[2] + base, tri[1] + base});
+        for (const auto& tri : cavity.t)
+            s.t.push_back({tri[0] + base, tri[2] + base, tri[1] + base});
         const RayPicker picker(bulletOf(s));
         for (auto mode : {NormalMode::Flat, NormalMode::Smooth}) {
             const auto hit = picker.pick({0, 0.001, 0.002}, {1, 0, 0}, mode);
             QVERIFY(hit);
             QVERIFY(std::abs(hit->position.x() - 0.01) < 1e-15);
-            QVERIFY(hit->normalInward.x() > 0.5);  // smooth: the cavity's corner normals lean, but stay +x
-            if (mode == NormalMode::Flat) QVERIFY((hit->normalInward - Eigen::Vector3d::UnitX()).norm() < 1e-15);
+            QVERIFY(hit->normalInward.x() >
+                    0.5);  // smooth: the cavity's corner normals lean, but stay +x
+            if (mode == NormalMode::Flat)
+                QVERIFY((hit->normalInward - Eigen::Vector3d::UnitX()).norm() < 1e-15);
         }
         // From outside, the outer face still has its inward normal.
         const auto outer = picker.pick({0.1, 0.001, 0.002}, {-1, 0, 0});
@@ -96,11 +100,14 @@ private slots:
         const Eigen::Vector3d toCentre = -flat->position.normalized();
         // A face of the 48x24 sphere spans 7.5 degrees: its normal is within
         // that of the radial direction; the interpolated normal much closer.
-        const double flatDeg = std::acos(std::min(1.0, flat->normalInward.dot(toCentre))) * 180 / std::numbers::pi;
-        const double smoothDeg = std::acos(std::min(1.0, smooth->normalInward.dot(toCentre))) * 180 / std::numbers::pi;
+        const double flatDeg =
+            std::acos(std::min(1.0, flat->normalInward.dot(toCentre))) * 180 / std::numbers::pi;
+        const double smoothDeg =
+            std::acos(std::min(1.0, smooth->normalInward.dot(toCentre))) * 180 / std::numbers::pi;
         QVERIFY2(flatDeg < 7.5, QByteArray::number(flatDeg));
         QVERIFY2(smoothDeg < 1.0, QByteArray::number(smoothDeg));
-        QVERIFY(std::abs(flat->position.norm() - 0.04) < 0.04 * (1 - std::cos(7.5 * std::numbers::pi / 180)));
+        QVERIFY(std::abs(flat->position.norm() - 0.04) <
+                0.04 * (1 - std::cos(7.5 * std::numbers::pi / 180)));
     }
 
     // Smooth normals keep the creases the view shades: a click on a box face
@@ -109,12 +116,16 @@ private slots:
     // the side stays smooth and its flat caps stay flat.
     void smoothNormalsKeepCreases() {
         const RayPicker box(bulletOf(t::box({0.06, 0.05, 0.10})));
-        for (const Eigen::Vector3d& at : {Eigen::Vector3d(0.01, 0.01, 0.2), Eigen::Vector3d(-0.02, 0.015, 0.2),
-                                          Eigen::Vector3d(0.029, -0.024, 0.2)}) {
+        for (const Eigen::Vector3d& at :
+             {Eigen::Vector3d(0.01, 0.01, 0.2), Eigen::Vector3d(-0.02, 0.015, 0.2),
+              Eigen::Vector3d(0.029, -0.024, 0.2)}) {
             const auto hit = box.pick(at, {0, 0, -1}, NormalMode::Smooth);
             QVERIFY(hit);
             QVERIFY2((hit->normalInward - Eigen::Vector3d(0, 0, -1)).norm() < 1e-15,
-                     qPrintable(QString("%1 %2 %3").arg(hit->normalInward.x()).arg(hit->normalInward.y()).arg(hit->normalInward.z())));
+                     qPrintable(QString("%1 %2 %3")
+                                    .arg(hit->normalInward.x())
+                                    .arg(hit->normalInward.y())
+                                    .arg(hit->normalInward.z())));
         }
         const RayPicker can(bulletOf(t::cylinder(0.035, 0.12, 64)));
         const auto top = can.pick({0.01, 0.02, 0.3}, {0, 0, -1}, NormalMode::Smooth);
@@ -126,26 +137,31 @@ private slots:
         const double at = 0.2 * 2 * std::numbers::pi / 64;
         const Eigen::Vector3d radial(std::cos(at), std::sin(at), 0);
         const Eigen::Vector3d from = 0.2 * radial + Eigen::Vector3d(0, 0, 0.06);
-        const auto side = can.pick(from, -radial, NormalMode::Smooth), flat = can.pick(from, -radial);
+        const auto side = can.pick(from, -radial, NormalMode::Smooth),
+                   flat = can.pick(from, -radial);
         QVERIFY(side && flat);
         const auto degreesOff = [&](const Eigen::Vector3d& n) {
             return std::acos(std::min(1.0, -n.dot(radial))) * 180 / std::numbers::pi;
         };
-        QVERIFY2(degreesOff(flat->normalInward) > 1.6, QByteArray::number(degreesOff(flat->normalInward)));
-        QVERIFY2(degreesOff(side->normalInward) < 0.05, QByteArray::number(degreesOff(side->normalInward)));
+        QVERIFY2(degreesOff(flat->normalInward) > 1.6,
+                 QByteArray::number(degreesOff(flat->normalInward)));
+        QVERIFY2(degreesOff(side->normalInward) < 0.05,
+                 QByteArray::number(degreesOff(side->normalInward)));
     }
 
     void autoPlacementIsAFeasibleGrasp() {
         const auto mesh = bulletOf(t::cylinder(0.035, 0.12, 64));
         const RayPicker picker(mesh);
         const MassProperties props = computeMassProperties(mesh->mesh());
-        const auto contacts = autoPlaceContacts(picker, props.centerOfMass, Eigen::Vector3d::UnitZ(), 0.1);
+        const auto contacts =
+            autoPlaceContacts(picker, props.centerOfMass, Eigen::Vector3d::UnitZ(), 0.1);
         for (int k = 0; k < 3; ++k) {
             QVERIFY(std::abs(contacts[k].position.z() - 0.06) < 1e-12);
             QVERIFY(std::abs(contacts[k].normalInward.z()) < 1e-12);
             QVERIFY(contacts[k].normalInward.dot(contacts[k].position - props.centerOfMass) < 0);
             const double angle = std::atan2(contacts[k].position.y(), contacts[k].position.x());
-            const double want = std::remainder(0.1 + 2 * std::numbers::pi * k / 3, 2 * std::numbers::pi);
+            const double want =
+                std::remainder(0.1 + 2 * std::numbers::pi * k / 3, 2 * std::numbers::pi);
             QVERIFY(std::abs(std::remainder(angle - want, 2 * std::numbers::pi)) < 1e-9);
         }
         trigrasp::grasp::GraspSpec spec;

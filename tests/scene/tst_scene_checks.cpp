@@ -1,13 +1,13 @@
 // A scene's contacts against its mesh: on the surface (relative to the
 // object's size), normals into the object (against the nearest faces, edges
 // and corners included, cavities too); the scene's mesh names object.mesh.
+#include <QtTest>
+#include <cmath>
+
 #include "TestMeshes.h"
 #include "scene/MeshCleanup.h"
 #include "scene/SceneChecks.h"
 #include "scene/SceneIO.h"
-
-#include <QtTest>
-#include <cmath>
 
 using namespace trigrasp::scene;
 namespace t = trigrasp::scene::test;
@@ -16,7 +16,8 @@ namespace {
 
 BulletMeshPtr bulletOf(const t::Soup& s) {
     CleanupReport r;
-    return std::make_shared<BulletMesh>(std::make_shared<TriangleMesh>(cleanupMesh(RawMesh{s.v, s.t}, r)));
+    return std::make_shared<BulletMesh>(
+        std::make_shared<TriangleMesh>(cleanupMesh(RawMesh{s.v, s.t}, r)));
 }
 
 /// 60 x 50 x 100 mm box centred on the origin (diagonal 0.1269 m: 1 % is 1.27 mm),
@@ -42,16 +43,20 @@ class TestSceneChecks : public QObject {
     BulletMeshPtr box_ = bulletOf(t::box({0.06, 0.05, 0.10}));
 
 private slots:
-    void contactsOnTheSurfaceAreQuiet() { QCOMPARE(toList(checkContacts(boxScene(), *box_)), QStringList()); }
+    void contactsOnTheSurfaceAreQuiet() {
+        QCOMPARE(toList(checkContacts(boxScene(), *box_)), QStringList());
+    }
 
     void contactOffTheSurface() {
         Scene s = boxScene();
-        s.contacts[0].position = {0.5, 0.5, 0.5};  // 0.806 m from the corner (0.03, 0.025, 0.05)
+        s.contacts[0].position = {0.5, 0.5, 0.5};     // 0.806 m from the corner (0.03, 0.025, 0.05)
         s.contacts[2].position = {0.02, 0.01, 0.02};  // inside, 10 mm behind the +x face
         QCOMPARE(toList(checkContacts(s, *box_)),
-                 QStringList({"finger 1 (contacts[0].position): expected a point on the surface (within 0.0013 m, 1% of the "
+                 QStringList({"finger 1 (contacts[0].position): expected a point on the surface "
+                              "(within 0.0013 m, 1% of the "
                               "object's size), got one 0.81 m from it",
-                              "finger 3 (contacts[2].position): expected a point on the surface (within 0.0013 m, 1% of the "
+                              "finger 3 (contacts[2].position): expected a point on the surface "
+                              "(within 0.0013 m, 1% of the "
                               "object's size), got one 0.01 m from it"}));
     }
 
@@ -61,7 +66,8 @@ private slots:
         QCOMPARE(toList(checkContacts(s, *box_)), QStringList());
         s.contacts[0].position.x() = 0.032;  // 2 mm, above 1.27 mm
         QCOMPARE(toList(checkContacts(s, *box_)),
-                 QStringList({"finger 1 (contacts[0].position): expected a point on the surface (within 0.0013 m, 1% of the "
+                 QStringList({"finger 1 (contacts[0].position): expected a point on the surface "
+                              "(within 0.0013 m, 1% of the "
                               "object's size), got one 0.002 m from it"}));
     }
 
@@ -70,8 +76,12 @@ private slots:
         for (auto& c : s.contacts) c.normalInward = -c.normalInward;
         QStringList expected;
         for (int i = 0; i < 3; ++i)
-            expected << QString("finger %2 (contacts[%1].normal): expected a normal pointing into the object, got one pointing out "
-                                "of it (180 degrees from the surface normal)").arg(i).arg(i + 1);
+            expected << QString(
+                            "finger %2 (contacts[%1].normal): expected a normal pointing into the "
+                            "object, got one pointing out "
+                            "of it (180 degrees from the surface normal)")
+                            .arg(i)
+                            .arg(i + 1);
         QCOMPARE(toList(checkContacts(s, *box_)), expected);
     }
 
@@ -80,7 +90,8 @@ private slots:
         const double a = 75 * M_PI / 180;
         s.contacts[2].normalInward = {0, -std::cos(a), std::sin(a)};
         QCOMPARE(toList(checkContacts(s, *box_)),
-                 QStringList({"finger 3 (contacts[2].normal): expected a normal within 60 degrees of the surface normal, got one "
+                 QStringList({"finger 3 (contacts[2].normal): expected a normal within 60 degrees "
+                              "of the surface normal, got one "
                               "75 degrees from it"}));
         const double b = 59 * M_PI / 180;
         s.contacts[2].normalInward = {0, -std::cos(b), std::sin(b)};
@@ -89,14 +100,18 @@ private slots:
 
     void edgesAndCornersTakeTheirFacesNormals() {
         Scene s = boxScene();
-        s.contacts[1] = {{0.03, 0.025, 0.0}, Eigen::Vector3d(-1, -1, 0).normalized()};      // an edge, the bisector
-        s.contacts[2] = {{-0.03, -0.025, 0.05}, Eigen::Vector3d(1, 1, -1).normalized()};   // a corner, its diagonal
+        s.contacts[1] = {{0.03, 0.025, 0.0},
+                         Eigen::Vector3d(-1, -1, 0).normalized()};  // an edge, the bisector
+        s.contacts[2] = {{-0.03, -0.025, 0.05},
+                         Eigen::Vector3d(1, 1, -1).normalized()};  // a corner, its diagonal
         QCOMPARE(toList(checkContacts(s, *box_)), QStringList());
-        s.contacts[1].normalInward = Eigen::Vector3d(1, -1, 0).normalized();  // out of the +x face, 45 deg from +y's
+        s.contacts[1].normalInward =
+            Eigen::Vector3d(1, -1, 0).normalized();  // out of the +x face, 45 deg from +y's
         QCOMPARE(toList(checkContacts(s, *box_)), QStringList());
-        s.contacts[1].normalInward = Eigen::Vector3d(1, 1, 0).normalized();   // out of both faces
+        s.contacts[1].normalInward = Eigen::Vector3d(1, 1, 0).normalized();  // out of both faces
         QCOMPARE(toList(checkContacts(s, *box_)),
-                 QStringList({"finger 2 (contacts[1].normal): expected a normal pointing into the object, got one pointing out "
+                 QStringList({"finger 2 (contacts[1].normal): expected a normal pointing into the "
+                              "object, got one pointing out "
                               "of it (135 degrees from the surface normal)"}));
     }
 
@@ -106,16 +121,19 @@ private slots:
         const t::Soup cavity = t::box({0.02, 0.01, 0.01});
         const auto base = static_cast<std::uint32_t>(s.v.size());
         s.v.insert(s.v.end(), cavity.v.begin(), cavity.v.end());
-        for (const auto& tri : cavity.t) s.t.push_back({tri[0] + base, tri[2] + base, tri[1] + base});
+        for (const auto& tri : cavity.t)
+            s.t.push_back({tri[0] + base, tri[2] + base, tri[1] + base});
         const BulletMeshPtr hollow = bulletOf(s);
         Scene scene;
         scene.contacts[0] = {{0.02, 0.0, 0.0}, {-1, 0, 0}};
         scene.contacts[1] = {{-0.02, 0.0, 0.0}, {1, 0, 0}};
-        scene.contacts[2] = {{0.01, 0.001, 0.002}, {1, 0, 0}};  // on the cavity's +x wall, pushing into the material
+        scene.contacts[2] = {{0.01, 0.001, 0.002},
+                             {1, 0, 0}};  // on the cavity's +x wall, pushing into the material
         QCOMPARE(toList(checkContacts(scene, *hollow)), QStringList());
         scene.contacts[2].normalInward = {-1, 0, 0};  // into the cavity
         QCOMPARE(toList(checkContacts(scene, *hollow)),
-                 QStringList({"finger 3 (contacts[2].normal): expected a normal pointing into the object, got one pointing out "
+                 QStringList({"finger 3 (contacts[2].normal): expected a normal pointing into the "
+                              "object, got one pointing out "
                               "of it (180 degrees from the surface normal)"}));
     }
 
@@ -126,7 +144,9 @@ private slots:
             loadSceneMesh(s, "/nonexistent-dir/a.trigrasp.json");
             QFAIL("expected a MeshLoadError");
         } catch (const MeshLoadError& e) {
-            QCOMPARE(QString(e.what()), QString("object.mesh: cannot open mesh '/nonexistent-dir/gone.obj': no such file"));
+            QCOMPARE(
+                QString(e.what()),
+                QString("object.mesh: cannot open mesh '/nonexistent-dir/gone.obj': no such file"));
         }
     }
 };

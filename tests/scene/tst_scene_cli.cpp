@@ -1,14 +1,14 @@
 // trigrasp-cli mesh, pick and collide: JSON on stdout, exit 2 with a message
 // on stderr for unusable input.
-#include "TestMeshes.h"
-
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include "TestMeshes.h"
 
 namespace t = trigrasp::scene::test;
 
@@ -40,7 +40,8 @@ class TestSceneCli : public QObject {
 
 private slots:
     void initTestCase() {
-        box_ = QString::fromStdString(t::write(t::box({60, 50, 100}), t::Format::StlBinary, dir_.path().toStdString(), "box"));
+        box_ = QString::fromStdString(t::write(t::box({60, 50, 100}), t::Format::StlBinary,
+                                               dir_.path().toStdString(), "box"));
     }
 
     void meshReportsSiNumbers() {
@@ -52,7 +53,8 @@ private slots:
         QCOMPARE(r.json["scale"].toDouble(), 0.001);
         QVERIFY(r.json["watertight"].toBool());
         QVERIFY(std::abs(r.json["volume"].toDouble() - 3e-4) < 1e-12);
-        QVERIFY(std::abs(r.json["inertia_unit_density"].toArray()[2].toArray()[2].toDouble() - 3e-4 / 12 * (0.0036 + 0.0025)) < 1e-14);
+        QVERIFY(std::abs(r.json["inertia_unit_density"].toArray()[2].toArray()[2].toDouble() -
+                         3e-4 / 12 * (0.0036 + 0.0025)) < 1e-14);
         QCOMPARE(r.json["bounds"].toObject()["max"].toArray()[2].toDouble(), 0.05);
         QVERIFY(r.json["warnings"].toArray().isEmpty());
         QCOMPARE(cli({"mesh", box_, "--units", "cm"}).json["scale"].toDouble(), 0.01);
@@ -65,13 +67,15 @@ private slots:
     }
 
     void pickHitsAndMisses() {
-        const Run hit = cli({"pick", "--mesh", box_, "--origin", "0.1", "0", "0.01", "--direction", "-1", "0", "0"});
+        const Run hit = cli({"pick", "--mesh", box_, "--origin", "0.1", "0", "0.01", "--direction",
+                             "-1", "0", "0"});
         QCOMPARE(hit.code, 0);
         QVERIFY(hit.json["hit"].toBool());
         QVERIFY(std::abs(hit.json["position"].toArray()[0].toDouble() - 0.03) < 1e-9);
         QCOMPARE(hit.json["normal"].toArray()[0].toDouble(), -1.0);
         QVERIFY(std::abs(hit.json["distance"].toDouble() - 0.07) < 1e-9);
-        const Run miss = cli({"pick", "--mesh", box_, "--origin", "0.1", "1", "0", "--direction", "-1", "0", "0"});
+        const Run miss = cli(
+            {"pick", "--mesh", box_, "--origin", "0.1", "1", "0", "--direction", "-1", "0", "0"});
         QCOMPARE(miss.code, 0);
         QCOMPARE(miss.json, QJsonObject({{"hit", false}}));
     }
@@ -80,7 +84,8 @@ private slots:
     // horizontal normal; it leaned 9.2 degrees); --crease 100 smooths across it.
     void pickSmoothKeepsCreasesUnlessTold() {
         const QString can = QString(TRIGRASP_SOURCE_DIR) + "/assets/meshes/can.obj";
-        const QStringList ray{"pick", "--mesh", can, "--origin", "0.3", "0.001", "0.01", "--direction", "-1", "0", "0"};
+        const QStringList ray{"pick", "--mesh",      can,  "--origin", "0.3", "0.001",
+                              "0.01", "--direction", "-1", "0",        "0"};
         const Run smooth = cli(ray + QStringList{"--smooth"});
         QCOMPARE(smooth.code, 0);
         QVERIFY(std::abs(smooth.json["normal"].toArray()[2].toDouble()) < 1e-9);
@@ -91,7 +96,8 @@ private slots:
     }
 
     void collideDefaultSceneIsClear() {
-        const Run r = cli({"collide", "--scene", QString(TRIGRASP_SOURCE_DIR) + "/assets/scenes/default.trigrasp.json"});
+        const Run r = cli({"collide", "--scene",
+                           QString(TRIGRASP_SOURCE_DIR) + "/assets/scenes/default.trigrasp.json"});
         QCOMPARE(r.code, 0);
         QCOMPARE(r.json["colliding"].toBool(), false);
     }
@@ -110,11 +116,13 @@ private slots:
         QVERIFY(r.json["center_of_mass"].isNull());
         QVERIFY(r.json["inertia_unit_density"].isNull());
         QCOMPARE(r.json["warnings"].toArray(),
-                 (QJsonArray{"the mesh is open (3 boundary edges): volume, centre of mass and inertia are not those "
+                 (QJsonArray{"the mesh is open (3 boundary edges): volume, centre of mass and "
+                             "inertia are not those "
                              "of a solid",
                              "the mesh encloses no volume: no centre of mass or inertia"}));
         QVERIFY(r.json["center_of_mass"].isNull());
-        QCOMPARE(cli({"mesh", box_}).json["center_of_mass"].toArray(), (QJsonArray{0, 0, 0}));  // a solid keeps it
+        QCOMPARE(cli({"mesh", box_}).json["center_of_mass"].toArray(),
+                 (QJsonArray{0, 0, 0}));  // a solid keeps it
     }
 
     void collideWarnsAboutContacts() {
@@ -123,11 +131,16 @@ private slots:
         const QJsonArray pose{0, 0, 1, 0};
         QJsonObject scene{
             {"format", "trigrasp.scene/1"},
-            {"object", QJsonObject{{"mesh", "box.stl"}, {"unit_scale", 0.001},
-                                   {"pose", QJsonObject{{"position", QJsonArray{0, 0, 0.05}}, {"rotation_axis_angle", pose}}}}},
-            {"contacts", QJsonArray{QJsonObject{{"position", QJsonArray{0.5, 0.5, 0.5}}, {"normal", QJsonArray{-1, 0, 0}}},
-                                    QJsonObject{{"position", QJsonArray{-0.03, 0, 0}}, {"normal", QJsonArray{1, 0, 0}}},
-                                    QJsonObject{{"position", QJsonArray{0, 0.025, 0}}, {"normal", QJsonArray{0, 1, 0}}}}},
+            {"object", QJsonObject{{"mesh", "box.stl"},
+                                   {"unit_scale", 0.001},
+                                   {"pose", QJsonObject{{"position", QJsonArray{0, 0, 0.05}},
+                                                        {"rotation_axis_angle", pose}}}}},
+            {"contacts", QJsonArray{QJsonObject{{"position", QJsonArray{0.5, 0.5, 0.5}},
+                                                {"normal", QJsonArray{-1, 0, 0}}},
+                                    QJsonObject{{"position", QJsonArray{-0.03, 0, 0}},
+                                                {"normal", QJsonArray{1, 0, 0}}},
+                                    QJsonObject{{"position", QJsonArray{0, 0.025, 0}},
+                                                {"normal", QJsonArray{0, 1, 0}}}}},
             {"friction", QJsonObject{{"mu0", 0.8}, {"safety_factor", 0.9}}}};
         const QString path = dir_.filePath("warn.trigrasp.json");
         QFile f(path);
@@ -138,12 +151,17 @@ private slots:
         QCOMPARE(r.code, 0);
         // 60 x 50 x 100 mm: 1 % of the 0.127 m diagonal; (0.5, 0.5, 0.5) is 0.81 m from the corner.
         QCOMPARE(r.json["warnings"].toArray(),
-                 (QJsonArray{"finger 1 (contacts[0].position): expected a point on the surface (within 0.0013 m, 1% of the "
+                 (QJsonArray{"finger 1 (contacts[0].position): expected a point on the surface "
+                             "(within 0.0013 m, 1% of the "
                              "object's size), got one 0.81 m from it",
-                             "finger 3 (contacts[2].normal): expected a normal pointing into the object, got one pointing out of "
+                             "finger 3 (contacts[2].normal): expected a normal pointing into the "
+                             "object, got one pointing out of "
                              "it (180 degrees from the surface normal)"}));
-        QCOMPARE(cli({"collide", "--scene", QString(TRIGRASP_SOURCE_DIR) + "/assets/scenes/default.trigrasp.json"})
-                     .json["warnings"].toArray(), QJsonArray());
+        QCOMPARE(cli({"collide", "--scene",
+                      QString(TRIGRASP_SOURCE_DIR) + "/assets/scenes/default.trigrasp.json"})
+                     .json["warnings"]
+                     .toArray(),
+                 QJsonArray());
     }
 
     void collideNamesTheMeshField() {
@@ -160,8 +178,8 @@ private slots:
         f.close();
         const Run r = cli({"collide", "--scene", path});
         QCOMPARE(r.code, 2);
-        QCOMPARE(r.err, "trigrasp-cli collide: object.mesh: cannot open mesh '" + dir_.filePath("gone.obj") +
-                            "': no such file\n");
+        QCOMPARE(r.err, "trigrasp-cli collide: object.mesh: cannot open mesh '" +
+                            dir_.filePath("gone.obj") + "': no such file\n");
     }
 
     void unusableInputExitsTwo_data() {
@@ -169,12 +187,21 @@ private slots:
         QTest::newRow("mesh missing") << QStringList{"mesh", "/nonexistent.stl"};
         QTest::newRow("mesh no file") << QStringList{"mesh"};
         QTest::newRow("mesh bad units") << QStringList{"mesh", "x.stl", "--units", "inch"};
-        QTest::newRow("pick no direction") << QStringList{"pick", "--mesh", "x.stl", "--origin", "0", "0", "0"};
-        QTest::newRow("pick bad number") << QStringList{"pick", "--mesh", "x.stl", "--origin", "0", "a", "0", "--direction", "1", "0", "0"};
-        QTest::newRow("pick crease too wide") << QStringList{"pick", "--mesh", "x.stl", "--origin", "0", "0", "0", "--direction", "1", "0", "0", "--smooth", "--crease", "200"};
-        QTest::newRow("pick crease not a number") << QStringList{"pick", "--mesh", "x.stl", "--origin", "0", "0", "0", "--direction", "1", "0", "0", "--smooth", "--crease", "wide"};
-        QTest::newRow("pick crease without smooth") << QStringList{"pick", "--mesh", "x.stl", "--origin", "0", "0", "0", "--direction", "1", "0", "0", "--crease", "40"};
-        QTest::newRow("pick zero direction") << QStringList{"pick", "--mesh", "x.stl", "--origin", "0", "0", "0", "--direction", "0", "0", "0"};
+        QTest::newRow("pick no direction")
+            << QStringList{"pick", "--mesh", "x.stl", "--origin", "0", "0", "0"};
+        QTest::newRow("pick bad number") << QStringList{
+            "pick", "--mesh", "x.stl", "--origin", "0", "a", "0", "--direction", "1", "0", "0"};
+        QTest::newRow("pick crease too wide") << QStringList{
+            "pick",        "--mesh", "x.stl", "--origin", "0",        "0",        "0",
+            "--direction", "1",      "0",     "0",        "--smooth", "--crease", "200"};
+        QTest::newRow("pick crease not a number") << QStringList{
+            "pick",        "--mesh", "x.stl", "--origin", "0",        "0",        "0",
+            "--direction", "1",      "0",     "0",        "--smooth", "--crease", "wide"};
+        QTest::newRow("pick crease without smooth")
+            << QStringList{"pick",        "--mesh", "x.stl", "--origin", "0",        "0", "0",
+                           "--direction", "1",      "0",     "0",        "--crease", "40"};
+        QTest::newRow("pick zero direction") << QStringList{
+            "pick", "--mesh", "x.stl", "--origin", "0", "0", "0", "--direction", "0", "0", "0"};
         QTest::newRow("collide no scene") << QStringList{"collide"};
         QTest::newRow("collide missing") << QStringList{"collide", "--scene", "/nonexistent.json"};
     }

@@ -1,16 +1,16 @@
 // Interaction tests on the real Viewport widget (under Xvfb): contacts placed
 // by clicks, the object dragged with the mouse, and the solution shown
 // checked against core/grasp for the same pose.
-#include "document/GraspDocument.h"
-#include "document/EditSink.h"
-#include "document/ViewportBinding.h"
-#include "viewport/OffscreenView.h"
-#include "viewport/Viewport.h"
-
 #include <QApplication>
 #include <QMouseEvent>
 #include <QSurfaceFormat>
 #include <QtTest>
+
+#include "document/EditSink.h"
+#include "document/GraspDocument.h"
+#include "document/ViewportBinding.h"
+#include "viewport/OffscreenView.h"
+#include "viewport/Viewport.h"
 
 using namespace trigrasp;
 
@@ -25,8 +25,7 @@ QPointF project(const widgets::Viewport& v, const QVector3D& world) {
 
 void sendMouse(QWidget* w, QEvent::Type type, const QPointF& pos, Qt::MouseButtons buttons,
                Qt::KeyboardModifiers mods = Qt::NoModifier) {
-    const Qt::MouseButton button =
-        type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
+    const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
     QMouseEvent e(type, pos, w->mapToGlobal(pos), button, buttons, mods);
     QApplication::sendEvent(w, &e);
 }
@@ -43,8 +42,10 @@ class ViewportTest : public QObject {
 private slots:
     void init() {
         QString error;
-        QVERIFY2(doc.loadScene(QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json"), &error),
-                 qPrintable(error));
+        QVERIFY2(
+            doc.loadScene(
+                QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json"), &error),
+            qPrintable(error));
         view = std::make_unique<widgets::Viewport>();
         edits = std::make_unique<widgets::DirectEdits>(doc);
         binding = std::make_unique<widgets::ViewportBinding>(view.get(), &doc, edits.get());
@@ -73,7 +74,8 @@ private slots:
         for (int i = 0; i < 3; ++i) {
             const QVector3D p(centre.x() + float(r * std::cos(angles[i])),
                               centre.y() + float(r * std::sin(angles[i])), centre.z());
-            QTest::mouseClick(view.get(), Qt::LeftButton, Qt::NoModifier, project(*view, p).toPoint());
+            QTest::mouseClick(view.get(), Qt::LeftButton, Qt::NoModifier,
+                              project(*view, p).toPoint());
             QCOMPARE(doc.placedContacts(), i + 1);
             const auto& c = doc.scene().contacts[i];
             // On the cylinder's side: radius 35 mm to within the tessellation
@@ -113,8 +115,8 @@ private slots:
     void dragFramesAtDragQualityStillFrameAntialiased() {
         // On llvmpipe (the test machine) a drag frame is single-sampled and
         // the frame after the release multisampled; on a GPU both are.
-        const bool software = widgets::isSoftwareRenderer(
-            (view->makeCurrent(), widgets::currentRendererName()));
+        const bool software =
+            widgets::isSoftwareRenderer((view->makeCurrent(), widgets::currentRendererName()));
         view->doneCurrent();
         QVERIFY2(software, "the tests run under Mesa llvmpipe");
         view->setMode(widgets::Viewport::Mode::MoveObject);
@@ -132,8 +134,8 @@ private slots:
         QVERIFY(view->lastFrameSamples() > 0);
         QVERIFY(!still.isNull());
         // A wheel zoom is a short interaction that ends by itself.
-        QWheelEvent wheel(QPointF(400, 300), view->mapToGlobal(QPointF(400, 300)), QPoint(), QPoint(0, 120),
-                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QWheelEvent wheel(QPointF(400, 300), view->mapToGlobal(QPointF(400, 300)), QPoint(),
+                          QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(view.get(), &wheel);
         QVERIFY(view->interacting());
         QTRY_VERIFY_WITH_TIMEOUT(!view->interacting(), 2000);

@@ -1,10 +1,6 @@
 // The classroom step-through shows the same numbers as `trigrasp-cli solve`
 // for the same state: the document's grasp, tilted and lifted, written as a
 // trigrasp.problem/1 file and solved by the command-line tool.
-#include "document/GraspDocument.h"
-#include "panels/Format.h"
-#include "panels/PipelineSteps.h"
-
 #include <QApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -12,6 +8,10 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include "document/GraspDocument.h"
+#include "panels/Format.h"
+#include "panels/PipelineSteps.h"
 
 using namespace trigrasp;
 
@@ -32,8 +32,10 @@ private slots:
     void stepThroughMatchesSolve() {
         widgets::GraspDocument doc;
         QString error;
-        QVERIFY2(doc.loadScene(QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json"), &error),
-                 qPrintable(error));
+        QVERIFY2(
+            doc.loadScene(
+                QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json"), &error),
+            qPrintable(error));
         doc.translate(Eigen::Vector3d(0, 0, 0.04));
         doc.rotateAboutCentre(Eigen::Vector3d(1, 0.5, 0).normalized(), 0.6);
         QVERIFY(doc.hasSolution());
@@ -41,13 +43,15 @@ private slots:
 
         QJsonArray contacts, tips, wrench;
         for (const auto& c : spec.contacts)
-            contacts.append(QJsonObject{{"position", json(c.position)}, {"normal", json(c.normalInward)}});
+            contacts.append(
+                QJsonObject{{"position", json(c.position)}, {"normal", json(c.normalInward)}});
         for (const auto& t : doc.tipsNow()) tips.append(json(t));
         const grasp::Wrench w = doc.requiredWrench();
         for (int i = 0; i < 6; ++i) wrench.append(w[i]);
         const QJsonObject problem{
             {"format", "trigrasp.problem/1"},
-            {"friction", QJsonObject{{"mu0", spec.friction.mu0}, {"safety_factor", spec.friction.safetyFactor}}},
+            {"friction", QJsonObject{{"mu0", spec.friction.mu0},
+                                     {"safety_factor", spec.friction.safetyFactor}}},
             {"contacts", contacts},
             {"steps", QJsonArray{QJsonObject{{"fingertips", tips}, {"wrench", wrench}}}}};
         QTemporaryDir dir;
@@ -58,34 +62,43 @@ private slots:
         f.close();
 
         QProcess cli;
-        cli.start(QStringLiteral(TRIGRASP_BINARY_DIR "/bin/trigrasp-cli"), {"solve", "--input", input});
+        cli.start(QStringLiteral(TRIGRASP_BINARY_DIR "/bin/trigrasp-cli"),
+                  {"solve", "--input", input});
         QVERIFY(cli.waitForFinished(60000));
         QCOMPARE(cli.exitCode(), 0);
         const QJsonObject solution = QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
         QVERIFY(solution["feasible"].toBool());
         const QJsonObject step = solution["steps"].toArray()[0].toObject();
 
-        widgets::PipelineState state{doc.tracker(), doc.tipsNow(), doc.requiredWrench(), &doc.solution()};
+        widgets::PipelineState state{doc.tracker(), doc.tipsNow(), doc.requiredWrench(),
+                                     &doc.solution()};
         const auto steps = widgets::pipelineSteps(state);
         QVERIFY(steps.size() >= 7);
         const QString squeeze = steps[6].numbers.join('\n');
         const QString bounds = steps[5].numbers.join('\n');
         const QString manipulation = steps[2].numbers.join('\n');
         // The solve output, formatted as the step-through formats its numbers.
-        QVERIFY2(squeeze.contains(QStringLiteral("k = %1 N").arg(widgets::formatNumber(step["k"].toDouble()))),
+        QVERIFY2(squeeze.contains(
+                     QStringLiteral("k = %1 N").arg(widgets::formatNumber(step["k"].toDouble()))),
                  qPrintable(squeeze));
-        const QJsonArray ff = step["final_force"].toArray(), fm = step["manipulation_force"].toArray();
+        const QJsonArray ff = step["final_force"].toArray(),
+                         fm = step["manipulation_force"].toArray();
         const QJsonArray a = step["k_lower_bounds"].toArray();
         for (int j = 0; j < 3; ++j) {
             QVERIFY2(squeeze.contains(widgets::formatVector(vec(ff[j]), 4)), qPrintable(squeeze));
-            QVERIFY2(manipulation.contains(widgets::formatVector(vec(fm[j]), 4)), qPrintable(manipulation));
-            QVERIFY2(bounds.contains(QStringLiteral("a%1 = %2").arg(j + 1).arg(widgets::formatNumber(a[j].toDouble(), 4))),
+            QVERIFY2(manipulation.contains(widgets::formatVector(vec(fm[j]), 4)),
+                     qPrintable(manipulation));
+            QVERIFY2(bounds.contains(QStringLiteral("a%1 = %2")
+                                         .arg(j + 1)
+                                         .arg(widgets::formatNumber(a[j].toDouble(), 4))),
                      qPrintable(bounds));
         }
         // Not a vacuous match: the tilted state's k differs from the untilted grasp's.
         widgets::GraspDocument upright;
-        QVERIFY(upright.loadScene(QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json"), &error));
-        QVERIFY(widgets::formatNumber(upright.solution().k) != widgets::formatNumber(step["k"].toDouble()));
+        QVERIFY(upright.loadScene(
+            QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json"), &error));
+        QVERIFY(widgets::formatNumber(upright.solution().k) !=
+                widgets::formatNumber(step["k"].toDouble()));
     }
 };
 

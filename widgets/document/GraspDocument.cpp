@@ -1,6 +1,5 @@
 #include "document/GraspDocument.h"
 
-#include "scene/AutoPlacement.h"
 #include <Eigen/Geometry>
 #include <QFileInfo>
 #include <QLocale>
@@ -13,6 +12,7 @@
 #include "document/ViewStateBuilder.h"
 #include "grasp/FailureText.h"
 #include "grasp/GraspModel.h"
+#include "scene/AutoPlacement.h"
 #include "scene/BulletMesh.h"
 #include "scene/MeshLoader.h"
 #include "scene/SceneChecks.h"
@@ -294,8 +294,10 @@ bool GraspDocument::placeContact(int finger, const Eigen::Vector3d& o, const Eig
 
 bool GraspDocument::autoPlaceContacts(QString* error) {
     if (!picker_ || !collisionWorld_) return false;
-    scene::PlacementRequest request{scene_, worldFromObject_, centreOfMassObject(), requiredWrench()};
-    const scene::PlacementOutcome found = scene::searchPlacement(request, *picker_, *collisionWorld_);
+    scene::PlacementRequest request{scene_, worldFromObject_, centreOfMassObject(),
+                                    requiredWrench()};
+    const scene::PlacementOutcome found =
+        scene::searchPlacement(request, *picker_, *collisionWorld_);
     if (!found.contacts) {
         if (error) *error = placementFailure(found);
         recompute();  // the search reused the collision world's buffer
@@ -312,9 +314,12 @@ QString GraspDocument::placementFailure(const scene::PlacementOutcome& o) {
     if (o.tried == 0)
         //: automatic placement; %1 the number of planes tried
         return tr("in each of the %1 planes tried a ray misses the object").arg(o.missed);
-    const QString first = o.firstCollision ? collisionText(*o.firstCollision) : toQt(o.firstInfeasible);
-    //: automatic placement; %1 placements tried, %2 of them infeasible, %3 colliding, %4 the first problem met
-    return tr("none of the %1 placements tried works: %2 have no feasible grasp, %3 collide (first: %4)")
+    const QString first =
+        o.firstCollision ? collisionText(*o.firstCollision) : toQt(o.firstInfeasible);
+    //: automatic placement; %1 placements tried, %2 of them infeasible, %3 colliding, %4 the first
+    //: problem met
+    return tr("none of the %1 placements tried works: %2 have no feasible grasp, %3 collide "
+              "(first: %4)")
         .arg(o.tried)
         .arg(o.infeasible)
         .arg(o.colliding)
@@ -378,12 +383,14 @@ QString GraspDocument::bodyName(const scene::BodyId& b) {
 }
 
 scene::CollisionPair GraspDocument::fingerFirst(scene::CollisionPair c) {
-    if (c.b.kind == scene::BodyKind::Finger && c.a.kind != scene::BodyKind::Finger) std::swap(c.a, c.b);
+    if (c.b.kind == scene::BodyKind::Finger && c.a.kind != scene::BodyKind::Finger)
+        std::swap(c.a, c.b);
     return c;
 }
 
 QString GraspDocument::collisionText(const scene::CollisionPair& pair) {
-    const scene::CollisionPair c = fingerFirst(pair);  // "Finger 1 collides with box 1", not the other way
+    const scene::CollisionPair c =
+        fingerFirst(pair);  // "Finger 1 collides with box 1", not the other way
     const QString a = bodyName(c.a), b = bodyName(c.b);
     //: %1 and %2 are bodies such as "finger 3" and "the table"; %3 the penetration depth
     return tr("%1 collides with %2 (%3 mm deep)")
@@ -405,7 +412,8 @@ QString GraspDocument::bannerText() const {
 
 void GraspDocument::refreshOverlay() {
     // The fingers' number labels: sized as the legend's text, larger in projector mode.
-    view_.labelPixels = float(overlayScale_ * std::max(18, std::min(viewSize_.height(), viewSize_.width()) / 28));
+    view_.labelPixels =
+        float(overlayScale_ * std::max(18, std::min(viewSize_.height(), viewSize_.width()) / 28));
     OverlayText text = OverlayText::of(*this);
     if (overlayValid_ && text == overlay_) return;
     overlay_ = std::move(text);

@@ -4,23 +4,23 @@
 // so what is shown is always a field of one ForceSolution.
 #pragma once
 
-#include "grasp/GraspTracker.h"
-#include "scene/AutoPlacement.h"
-#include "scene/CollisionWorld.h"
-#include "scene/MassProperties.h"
-#include "scene/MeshLoader.h"
-#include "scene/Mesh.h"
-#include "scene/RayPicker.h"
-#include "scene/Scene.h"
-#include "document/OverlayText.h"
-#include "viewport/ViewState.h"
-
 #include <QObject>
 #include <QSize>
 #include <QString>
 #include <QStringList>
 #include <memory>
 #include <optional>
+
+#include "document/OverlayText.h"
+#include "grasp/GraspTracker.h"
+#include "scene/AutoPlacement.h"
+#include "scene/CollisionWorld.h"
+#include "scene/MassProperties.h"
+#include "scene/Mesh.h"
+#include "scene/MeshLoader.h"
+#include "scene/RayPicker.h"
+#include "scene/Scene.h"
+#include "viewport/ViewState.h"
 
 namespace trigrasp::widgets {
 
@@ -92,7 +92,8 @@ public:
 
     Eigen::Isometry3d worldFromObject() const { return worldFromObject_; }
     grasp::Triple tipsNow() const;
-    grasp::Wrench requiredWrench() const;  ///< weight plus the external wrench, about the world origin
+    grasp::Wrench requiredWrench()
+        const;  ///< weight plus the external wrench, about the world origin
     Eigen::Vector3d centreOfMassObject() const;
     double massKg() const;
 
@@ -118,7 +119,8 @@ public slots:
     bool autoPlaceContacts(QString* error = nullptr);
     /// Picks the object surface along a world ray and puts contact `finger`
     /// there (object frame, inward normal). False when the ray misses.
-    bool placeContact(int finger, const Eigen::Vector3d& originWorld, const Eigen::Vector3d& directionWorld);
+    bool placeContact(int finger, const Eigen::Vector3d& originWorld,
+                      const Eigen::Vector3d& directionWorld);
     /// The surface point (object frame, inward smoothed normal) along a world
     /// ray at the current pose, without changing anything.
     std::optional<grasp::Contact> pickSurface(const Eigen::Vector3d& originWorld,
@@ -183,7 +185,6 @@ public:
     static QString placementFailure(const scene::PlacementOutcome& outcome);
 
 private:
-
     scene::Scene scene_;
     scene::MeshPtr mesh_;
     QString path_;
@@ -203,8 +204,8 @@ private:
     int batch_ = 0;                  ///< open Batch scopes
     bool recomputePending_ = false;  ///< a change inside them waits for the end
     bool resizePending_ = false;     ///< objectResized waits for the recompute that shows it
-    OverlayText overlay_;        ///< what the legend and banner images show
-    bool overlayValid_ = false;  ///< false: paint them again
+    OverlayText overlay_;            ///< what the legend and banner images show
+    bool overlayValid_ = false;      ///< false: paint them again
 };
 
 }  // namespace trigrasp::widgets

@@ -1,7 +1,5 @@
 #include "hand/HandPanel.h"
 
-#include "hw/codec/Throughput.h"
-
 #include <QComboBox>
 #include <QEvent>
 #include <QFormLayout>
@@ -15,6 +13,8 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "hw/codec/Throughput.h"
+
 namespace trigrasp::widgets {
 
 HandPanel::HandPanel(QWidget* parent) : QWidget(parent), link_(std::make_unique<hw::LinkThread>()) {
@@ -24,7 +24,8 @@ HandPanel::HandPanel(QWidget* parent) : QWidget(parent), link_(std::make_unique<
         updateButtons();
         updateStatus();
     });
-    connect(link_.get(), &hw::LinkThread::withheldExplained, this, [this](const QString& text) { withheldText_ = text; });
+    connect(link_.get(), &hw::LinkThread::withheldExplained, this,
+            [this](const QString& text) { withheldText_ = text; });
     connect(link_.get(), &hw::LinkThread::closed, this, [this] {
         connected_ = false;
         updateButtons();
@@ -75,7 +76,8 @@ void HandPanel::buildUi() {
 
     baud_ = new QComboBox(this);
     baud_->setEditable(true);
-    for (int b : {115200, 230400, 460800, 921600, 1000000, 2000000, 4000000}) baud_->addItem(QString::number(b));
+    for (int b : {115200, 230400, 460800, 921600, 1000000, 2000000, 4000000})
+        baud_->addItem(QString::number(b));
     connect(baud_, &QComboBox::currentTextChanged, this, &HandPanel::updateRateLimit);
 
     rate_ = new QSpinBox(this);
@@ -102,7 +104,8 @@ void HandPanel::buildUi() {
 
     estop_ = new QPushButton(this);
     estop_->setMinimumHeight(72);
-    estop_->setStyleSheet("QPushButton { background: #c62828; color: white; font-size: 20px; font-weight: bold; }");
+    estop_->setStyleSheet(
+        "QPushButton { background: #c62828; color: white; font-size: 20px; font-weight: bold; }");
     connect(estop_, &QPushButton::clicked, this, &HandPanel::emergencyStop);
     auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
     esc->setContext(Qt::ApplicationShortcut);
@@ -167,7 +170,9 @@ void HandPanel::setTeleopLoop(std::shared_ptr<hw::TeleopLoop> loop) {
     updateAlarm();
 }
 
-hw::TeleopMode HandPanel::mode() const { return static_cast<hw::TeleopMode>(mode_->currentData().toInt()); }
+hw::TeleopMode HandPanel::mode() const {
+    return static_cast<hw::TeleopMode>(mode_->currentData().toInt());
+}
 
 void HandPanel::setDrivenDisplacement(const Eigen::Isometry3d& driven) {
     driven_ = driven;
@@ -189,10 +194,13 @@ void HandPanel::poll() {
     telemetrySeen_ = s.telemetryCount;
     if (s.telemetryCount == 0) return;
     emit telemetryReceived(s.telemetry);
-    if (!s.hasDisplacement || mode() != hw::TeleopMode::FollowHand || s.telemetryUs - lastPoseEmitUs_ < 16'000) return;
+    if (!s.hasDisplacement || mode() != hw::TeleopMode::FollowHand ||
+        s.telemetryUs - lastPoseEmitUs_ < 16'000)
+        return;
     lastPoseEmitUs_ = s.telemetryUs;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(s.rotation.data());
+    pose.linear() =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(s.rotation.data());
     pose.translation() = Eigen::Map<const Eigen::Vector3d>(s.translation.data());
     emit objectDisplacementFromHand(pose);
 }
@@ -209,14 +217,16 @@ int HandPanel::baud() const { return baud_->currentText().toInt(); }
 
 void HandPanel::updateRateLimit() {
     const hw::RateChoice c = hw::chooseRate(rate_->value(), baud());
-    rateLimit_->setText(c.capped
-                            //: 84 bytes is one COMMAND frame on the wire; 10 bits per byte with start and stop bits.
-                            ? tr("At %1 baud the line carries at most %2 commands/s (84-byte frames, "
-                                 "10 bits per byte): %3 Hz will be lowered to %2 Hz.")
-                                  .arg(baud())
-                                  .arg(c.maxRateHz)
-                                  .arg(rate_->value())
-                            : tr("At %1 baud the line carries up to %2 commands/s.").arg(baud()).arg(c.maxRateHz));
+    rateLimit_->setText(
+        c.capped
+            //: 84 bytes is one COMMAND frame on the wire; 10 bits per byte with start and stop
+            //: bits.
+            ? tr("At %1 baud the line carries at most %2 commands/s (84-byte frames, "
+                 "10 bits per byte): %3 Hz will be lowered to %2 Hz.")
+                  .arg(baud())
+                  .arg(c.maxRateHz)
+                  .arg(rate_->value())
+            : tr("At %1 baud the line carries up to %2 commands/s.").arg(baud()).arg(c.maxRateHz));
 }
 
 void HandPanel::toggleConnect() {

@@ -1,17 +1,17 @@
 #include "panels/ClassroomPanel.h"
 
-#include "document/GraspDocument.h"
-
 #include <QCheckBox>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QListWidget>
-#include <QScrollBar>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTextBrowser>
 #include <QVBoxLayout>
+
+#include "document/GraspDocument.h"
 
 namespace trigrasp::widgets {
 namespace {
@@ -22,16 +22,23 @@ QString stepHtml(const PipelineStep& s) {
         for (const QString& i : items) out += QStringLiteral("<li>%1</li>").arg(i.toHtmlEscaped());
         return out + QStringLiteral("</ul>");
     };
-    return QStringLiteral("<h2>%1</h2><p><i>%2</i></p><p><code>%3</code></p><h3>%4</h3>%5<h3>%6</h3>%7")
+    return QStringLiteral(
+               "<h2>%1</h2><p><i>%2</i></p><p><code>%3</code></p><h3>%4</h3>%5<h3>%6</h3>%7")
         .arg(s.title.toHtmlEscaped(), s.equations.toHtmlEscaped(), s.formula.toHtmlEscaped(),
-             ClassroomPanel::tr("Inputs"), list(s.inputs), ClassroomPanel::tr("Numbers"), list(s.numbers));
+             ClassroomPanel::tr("Inputs"), list(s.inputs), ClassroomPanel::tr("Numbers"),
+             list(s.numbers));
 }
 
 }  // namespace
 
 ClassroomPanel::ClassroomPanel(QWidget* parent)
-    : QWidget(parent), tabs_(new QTabWidget(this)), list_(new QListWidget), detail_(new QTextBrowser),
-      prev_(new QPushButton), next_(new QPushButton), projector_(new QCheckBox) {
+    : QWidget(parent),
+      tabs_(new QTabWidget(this)),
+      list_(new QListWidget),
+      detail_(new QTextBrowser),
+      prev_(new QPushButton),
+      next_(new QPushButton),
+      projector_(new QCheckBox) {
     list_->setObjectName("classroomSteps");
     list_->setWordWrap(true);
     list_->setTextElideMode(Qt::ElideNone);
@@ -150,7 +157,8 @@ void ClassroomPanel::setProjectorMode(bool on) {
     emit projectorModeChanged(on);
     // The view shows what the highlighted step is about from the start (it
     // showed every force until Next and Previous were pressed).
-    if (on && current_ >= 0 && current_ < int(steps_.size())) emit highlightRequested(steps_[current_].highlight);
+    if (on && current_ >= 0 && current_ < int(steps_.size()))
+        emit highlightRequested(steps_[current_].highlight);
 }
 
 // The list's and the text's widths, set once the panel is shown with its
@@ -182,8 +190,10 @@ QString ClassroomPanel::projectorStyleSheet() {
         // disabled controls (Undo with nothing to undo) look disabled: they
         // were as white as the enabled ones
         "QWidget:disabled { color: #7a7a7a; }"
-        "QTextBrowser, QListWidget, QTableWidget, QPlainTextEdit, QLineEdit { background: #000000; color: #ffff66; }"
-        "QListWidget::item:selected, QTableWidget::item:selected { background: #ffff66; color: #000000; }"
+        "QTextBrowser, QListWidget, QTableWidget, QPlainTextEdit, QLineEdit { background: #000000; "
+        "color: #ffff66; }"
+        "QListWidget::item:selected, QTableWidget::item:selected { background: #ffff66; color: "
+        "#000000; }"
         "QPushButton { border: 2px solid #ffffff; padding: 6px; }"
         "QHeaderView::section { background: #202020; color: #ffffff; }"
         // the whole tool bar on a 1024 px projector, in every language

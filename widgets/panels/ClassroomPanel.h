@@ -4,9 +4,9 @@
 // type.
 #pragma once
 
-#include "panels/PipelineSteps.h"
-
 #include <QWidget>
+
+#include "panels/PipelineSteps.h"
 
 class QCheckBox;
 class QListWidget;
@@ -60,7 +60,8 @@ private:
     QTabWidget* tabs_;
     QSplitter* split_ = nullptr;
     QList<int> splitBeforeProjector_;  ///< the list and text widths when projector mode began
-    bool splitPending_ = true;  ///< the list and text widths are set once the panel is shown, and on a projector toggle
+    bool splitPending_ = true;  ///< the list and text widths are set once the panel is shown, and
+                                ///< on a projector toggle
     QListWidget* list_;
     QTextBrowser* detail_;
     QPushButton* prev_;

@@ -1,21 +1,20 @@
 #include "panels/ComparisonsView.h"
 
-#include "document/CoreText.h"
+#include <QElapsedTimer>
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <tuple>
 
+#include "document/CoreText.h"
 #include "document/GraspDocument.h"
 #include "grasp/FullOptimum.h"
 #include "grasp/OpCount.h"
 #include "grasp/PaperVariants.h"
 #include "panels/Format.h"
-
-#include <QElapsedTimer>
-#include <QEvent>
-#include <QHeaderView>
-#include <QLabel>
-#include <QTableWidget>
-#include <QHBoxLayout>
-#include <QVBoxLayout>
-#include <tuple>
 
 namespace trigrasp::widgets {
 namespace {
@@ -49,8 +48,11 @@ double meanMicroseconds(Call&& call, int& runs) {
 }  // namespace
 
 ComparisonsView::ComparisonsView(QWidget* parent)
-    : QWidget(parent), variants_(new QTableWidget(0, 4, this)), operations_(new QTableWidget(0, 3, this)),
-      variantsTitle_(new QLabel(this)), operationsTitle_(new QLabel(this)) {
+    : QWidget(parent),
+      variants_(new QTableWidget(0, 4, this)),
+      operations_(new QTableWidget(0, 3, this)),
+      variantsTitle_(new QLabel(this)),
+      operationsTitle_(new QLabel(this)) {
     variants_->setObjectName("variantsTable");
     operations_->setObjectName("operationsTable");
     for (QTableWidget* t : {variants_, operations_}) {
@@ -65,7 +67,8 @@ ComparisonsView::ComparisonsView(QWidget* parent)
     // Side by side, each table the panel's full height: stacked in the
     // bottom dock they showed one row at a time, even at 1600x1000.
     auto* layout = new QHBoxLayout(this);
-    for (auto [title, table, stretch] : {std::tuple{variantsTitle_, variants_, 3}, std::tuple{operationsTitle_, operations_, 2}}) {
+    for (auto [title, table, stretch] :
+         {std::tuple{variantsTitle_, variants_, 3}, std::tuple{operationsTitle_, operations_, 2}}) {
         auto* column = new QVBoxLayout;
         column->addWidget(title);
         column->addWidget(table, 1);
@@ -83,20 +86,27 @@ void ComparisonsView::changeEvent(QEvent* e) {
 }
 
 void ComparisonsView::retranslate() {
-    variants_->setHorizontalHeaderLabels({tr("Quantity"), tr("Exact / closed form"), tr("Paper literal / full optimum"), tr("Difference")});
+    variants_->setHorizontalHeaderLabels({tr("Quantity"), tr("Exact / closed form"),
+                                          tr("Paper literal / full optimum"), tr("Difference")});
     //: multiplications / additions, as in the paper's Table 1
-    operations_->setHorizontalHeaderLabels({tr("Stage"), tr("Measured (mul / add)"), tr("Paper Table 1 (mul / add)")});
-    variantsTitle_->setText(tr("The paper's literal variants and the full optimum, for the current state"));
+    operations_->setHorizontalHeaderLabels(
+        {tr("Stage"), tr("Measured (mul / add)"), tr("Paper Table 1 (mul / add)")});
+    variantsTitle_->setText(
+        tr("The paper's literal variants and the full optimum, for the current state"));
     operationsTitle_->setText(tr("Operation counts per frame, measured on a counting scalar"));
     fillOperationCounts();
 }
 
 QString ComparisonsView::totalNote() {
     //: rotation_triad and diagnostics are row names of the table
-    return tr("total: the manipulation force, the worst of the paper's four rotation cases, the grasping force "
-              "and the internal force, as the paper's Table 1 adds them. Not in it: rotation_triad (the fallback "
-              "for tips that are not rigid to round-off, as measured tips are) and diagnostics (screw axis, "
-              "residual, margins).");
+    return tr(
+        "total: the manipulation force, the worst of the paper's four rotation cases, the grasping "
+        "force "
+        "and the internal force, as the paper's Table 1 adds them. Not in it: rotation_triad (the "
+        "fallback "
+        "for tips that are not rigid to round-off, as measured tips are) and diagnostics (screw "
+        "axis, "
+        "residual, margins).");
 }
 
 void ComparisonsView::fillOperationCounts() {
@@ -142,20 +152,26 @@ void ComparisonsView::compute() {
         const double exact = s.manipulationForce[j].norm();
         const double rel = (reduced[j] - s.manipulationForce[j]).norm() / std::max(exact, 1e-12);
         //: fm: manipulation force; the paper's reduced scheme is eqs 21-24
-        setRow(variants_, row++, {tr("|fm%1| (N), eq 13 vs reduced eqs 21–24").arg(j + 1), formatNumber(exact),
-                                  formatNumber(reduced[j].norm()), tr("%1 %").arg(formatNumber(100 * rel, 1))});
+        setRow(variants_, row++,
+               {tr("|fm%1| (N), eq 13 vs reduced eqs 21–24").arg(j + 1), formatNumber(exact),
+                formatNumber(reduced[j].norm()), tr("%1 %").arg(formatNumber(100 * rel, 1))});
     }
-    const grasp::PaperK literal = grasp::paperLiteralK(s.manipulationForce, s.graspForce, s.normals, mu);
+    const grasp::PaperK literal =
+        grasp::paperLiteralK(s.manipulationForce, s.graspForce, s.normals, mu);
     for (int j = 0; j < 3; ++j)
-        setRow(variants_, row++, {tr("bound a%1 (N), eqs 39–41").arg(j + 1),
-                                  s.hasLowerBound[j] ? formatNumber(s.kLowerBounds[j]) : tr("none"),
-                                  formatNumber(literal.bounds[j]),
-                                  s.hasLowerBound[j] ? formatNumber(literal.bounds[j] - s.kLowerBounds[j]) : tr("\u2014")});
-    setRow(variants_, row++, {tr("k (N)"), formatNumber(s.k), formatNumber(literal.k),
-                              std::abs(literal.k - s.k) > 1e-9 * std::max(1.0, s.k) ? tr("differ") : tr("agree")});
+        setRow(variants_, row++,
+               {tr("bound a%1 (N), eqs 39–41").arg(j + 1),
+                s.hasLowerBound[j] ? formatNumber(s.kLowerBounds[j]) : tr("none"),
+                formatNumber(literal.bounds[j]),
+                s.hasLowerBound[j] ? formatNumber(literal.bounds[j] - s.kLowerBounds[j])
+                                   : tr("\u2014")});
+    setRow(variants_, row++,
+           {tr("k (N)"), formatNumber(s.k), formatNumber(literal.k),
+            std::abs(literal.k - s.k) > 1e-9 * std::max(1.0, s.k) ? tr("differ") : tr("agree")});
 
     const auto optimum = [&] {
-        return grasp::fullOptimum(tips, s.manipulationForce, s.normals, mu, s.k * doc->tracker()->initial().lambda);
+        return grasp::fullOptimum(tips, s.manipulationForce, s.normals, mu,
+                                  s.k * doc->tracker()->initial().lambda);
     };
     grasp::FullOptimumResult opt = optimum();
     if (!timing_ || timedAt_.elapsed() >= 1000) {
@@ -163,23 +179,26 @@ void ComparisonsView::compute() {
         // doubling the count, until the runs take 2 ms in all, and the mean shown.
         Timing t;
         grasp::ForceSolution again;
-        t.closedUs = meanMicroseconds([&] { doc->tracker()->update(tips, w, again); }, t.closedRuns);
+        t.closedUs =
+            meanMicroseconds([&] { doc->tracker()->update(tips, w, again); }, t.closedRuns);
         t.optimumUs = meanMicroseconds([&] { opt = optimum(); }, t.optimumRuns);
         timing_ = t;
         timedAt_.start();
     }
     const Timing& t = *timing_;
     //: squeeze: the magnitude of the internal force |N lambda|, newtons
-    setRow(variants_, row++, {tr("squeeze |N\u03bb| (N), closed form vs full optimum"),
-                              formatNumber(opt.startInternalNorm),
-                              opt.converged ? formatNumber(opt.internalNorm) : tr("not converged"),
-                              formatNumber(opt.startInternalNorm - opt.internalNorm)});
+    setRow(variants_, row++,
+           {tr("squeeze |N\u03bb| (N), closed form vs full optimum"),
+            formatNumber(opt.startInternalNorm),
+            opt.converged ? formatNumber(opt.internalNorm) : tr("not converged"),
+            formatNumber(opt.startInternalNorm - opt.internalNorm)});
     //: mean time of one call in microseconds, measured now; %1 and %2 are how many calls were timed
-    setRow(variants_, row++, {tr("time (\u00b5s), one full step vs the optimum (mean of %1 and %2 calls)")
-                                  .arg(t.closedRuns)
-                                  .arg(t.optimumRuns),
-                              formatNumber(t.closedUs, 3), formatNumber(t.optimumUs, 1),
-                              tr("\u00d7%1").arg(formatNumber(t.optimumUs / std::max(t.closedUs, 1e-6), 0))});
+    setRow(variants_, row++,
+           {tr("time (\u00b5s), one full step vs the optimum (mean of %1 and %2 calls)")
+                .arg(t.closedRuns)
+                .arg(t.optimumRuns),
+            formatNumber(t.closedUs, 3), formatNumber(t.optimumUs, 1),
+            tr("\u00d7%1").arg(formatNumber(t.optimumUs / std::max(t.closedUs, 1e-6), 0))});
 }
 
 }  // namespace trigrasp::widgets

@@ -17,7 +17,8 @@ QString formatNumber(double value, int decimals) {
 QString formatVector(const Eigen::Vector3d& v, int decimals) {
     //: a 3-vector as shown in the panels; %1, %2, %3 are the x, y, z components
     return QObject::tr("(%1; %2; %3)")
-        .arg(formatNumber(v.x(), decimals), formatNumber(v.y(), decimals), formatNumber(v.z(), decimals));
+        .arg(formatNumber(v.x(), decimals), formatNumber(v.y(), decimals),
+             formatNumber(v.z(), decimals));
 }
 
 QString formatMatrix(const Eigen::MatrixXd& m, int decimals) {

@@ -1,12 +1,12 @@
 #include "panels/MatricesView.h"
 
-#include "document/GraspDocument.h"
-#include "grasp/GraspModel.h"
-#include "panels/Format.h"
-
 #include <QFontDatabase>
 #include <QPlainTextEdit>
 #include <QVBoxLayout>
+
+#include "document/GraspDocument.h"
+#include "grasp/GraspModel.h"
+#include "panels/Format.h"
 
 namespace trigrasp::widgets {
 
@@ -30,13 +30,15 @@ void MatricesView::showDocument(const GraspDocument* doc) {
     const grasp::Triple tips = doc->tipsNow();
     QString out;
     //: W: the grasp matrix of eq 1, fingertip positions in metres
-    out += tr("W, grasp matrix (eq 1), 6×9:") + '\n' + formatMatrix(grasp::graspMatrix(tips), 4) + '\n';
+    out += tr("W, grasp matrix (eq 1), 6×9:") + '\n' + formatMatrix(grasp::graspMatrix(tips), 4) +
+           '\n';
     //: N: the internal-force basis of eq 5
     out += tr("N = [N1 N2 N3], internal-force basis (eq 5), 9×3 (m):") + '\n' +
            formatMatrix(grasp::nullBasis(tips), 4) + '\n';
     if (doc->hasSolution()) {
-        out += tr("\u03bb, internal-force coefficients (eq 6, |N\u03bb| = 1 at the initial grasp):") + '\n' +
-               formatMatrix(doc->tracker()->initial().lambda.transpose(), 4) + '\n';
+        out +=
+            tr("\u03bb, internal-force coefficients (eq 6, |N\u03bb| = 1 at the initial grasp):") +
+            '\n' + formatMatrix(doc->tracker()->initial().lambda.transpose(), 4) + '\n';
         out += tr("R, rotation since the initial grasp (Appendix B):") + '\n' +
                formatMatrix(doc->solution().displacement.rotation, 5);
     } else {

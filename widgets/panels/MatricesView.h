@@ -3,9 +3,9 @@
 // matrices are the grasp model's own (grasp/GraspModel.h).
 #pragma once
 
-#include "grasp/GraspTypes.h"
-
 #include <QWidget>
+
+#include "grasp/GraspTypes.h"
 
 class QPlainTextEdit;
 

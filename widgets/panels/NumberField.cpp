@@ -1,7 +1,5 @@
 #include "panels/NumberField.h"
 
-#include "panels/Format.h"
-
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QKeyEvent>
@@ -10,6 +8,8 @@
 #include <QLocale>
 #include <algorithm>
 #include <cmath>
+
+#include "panels/Format.h"
 
 namespace trigrasp::widgets {
 namespace {
@@ -24,7 +24,8 @@ public:
     using QLineEdit::QLineEdit;
     QSize minimumSizeHint() const override {
         const QFontMetrics fm = fontMetrics();
-        const int text = std::max(fm.horizontalAdvance(QStringLiteral("-0000.0000")), fm.horizontalAdvance(placeholderText()));
+        const int text = std::max(fm.horizontalAdvance(QStringLiteral("-0000.0000")),
+                                  fm.horizontalAdvance(placeholderText()));
         const QSize base = QLineEdit::minimumSizeHint();
         return {std::max(base.width(), text + 2 * fm.averageCharWidth()), base.height()};
     }
@@ -34,8 +35,12 @@ public:
 }  // namespace
 
 NumberField::NumberField(Rule rule, int decimals, bool optional, QWidget* parent)
-    : QWidget(parent), rule_(std::move(rule)), decimals_(decimals), optional_(optional),
-      edit_(new FieldEdit(this)), reason_(new QLabel(this)) {
+    : QWidget(parent),
+      rule_(std::move(rule)),
+      decimals_(decimals),
+      optional_(optional),
+      edit_(new FieldEdit(this)),
+      reason_(new QLabel(this)) {
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(edit_, 1);
@@ -55,7 +60,8 @@ NumberField::NumberField(Rule rule, int decimals, bool optional, QWidget* parent
 bool NumberField::eventFilter(QObject* watched, QEvent* e) {
     if (watched == edit_ && e->type() == QEvent::ShortcutOverride) {
         auto* key = static_cast<QKeyEvent*>(e);
-        if ((key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo)) && edit_->text() == shown_) {
+        if ((key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo)) &&
+            edit_->text() == shown_) {
             e->ignore();  // not the field's: the window's Undo and Redo take the keys
             return true;
         }
@@ -77,7 +83,9 @@ void NumberField::retranslate() {
         shown_ = value_ ? textFor(*value_) : QString();
         edit_->setText(shown_);
     }
-    edit_->setPlaceholderText(!placeholder_.isEmpty() ? placeholder_ : optional_ ? tr("none") : QString());
+    edit_->setPlaceholderText(!placeholder_.isEmpty() ? placeholder_
+                              : optional_             ? tr("none")
+                                                      : QString());
     fitWidth();
 }
 
@@ -128,9 +136,12 @@ void NumberField::commit() {
     } else {
         bool ok = false;
         const double v = QLocale().toDouble(text, &ok);
-        if (!ok || !std::isfinite(v)) why = tr("expected a number, got \u201c%1\u201d").arg(text);
-        else if (const QString r = rule_(v); !r.isEmpty()) why = r;
-        else parsed = v;
+        if (!ok || !std::isfinite(v))
+            why = tr("expected a number, got \u201c%1\u201d").arg(text);
+        else if (const QString r = rule_(v); !r.isEmpty())
+            why = r;
+        else
+            parsed = v;
     }
     reason_->setText(why);
     reason_->setVisible(!why.isEmpty());
@@ -142,20 +153,25 @@ void NumberField::commit() {
 }
 
 NumberField::Rule NumberField::positive() {
-    return [](double v) { return v > 0 ? QString() : tr("must be greater than 0, got %1").arg(formatNumber(v)); };
+    return [](double v) {
+        return v > 0 ? QString() : tr("must be greater than 0, got %1").arg(formatNumber(v));
+    };
 }
 
 NumberField::Rule NumberField::range(double lo, double hi) {
     return [lo, hi](double v) {
-        return v > lo && v < hi ? QString()
-                                : tr("must lie strictly between %1 and %2, got %3")
-                                      .arg(formatNumber(lo, 2), formatNumber(hi, 2), formatNumber(v));
+        return v > lo && v < hi
+                   ? QString()
+                   : tr("must lie strictly between %1 and %2, got %3")
+                         .arg(formatNumber(lo, 2), formatNumber(hi, 2), formatNumber(v));
     };
 }
 
 NumberField::Rule NumberField::atLeast(double low) {
     return [low](double v) {
-        return v >= low ? QString() : tr("must be at least %1, got %2").arg(formatNumber(low, 2), formatNumber(v));
+        return v >= low
+                   ? QString()
+                   : tr("must be at least %1, got %2").arg(formatNumber(low, 2), formatNumber(v));
     };
 }
 

@@ -24,7 +24,7 @@ public:
     /// Shown when the field is empty (for an optional field, instead of "none").
     void setPlaceholder(const QString& text);
     std::optional<double> value() const { return value_; }
-    QString reason() const;                       ///< the refusal shown, or empty
+    QString reason() const;  ///< the refusal shown, or empty
     QLineEdit* editor() const { return edit_; }
 
     /// Common rules, with translated reasons.

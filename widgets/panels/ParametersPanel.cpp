@@ -1,9 +1,5 @@
 #include "panels/ParametersPanel.h"
 
-#include "panels/Format.h"
-#include "panels/NumberField.h"
-#include "scene/Units.h"
-
 #include <QCheckBox>
 #include <QComboBox>
 #include <QEvent>
@@ -16,6 +12,10 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QVBoxLayout>
+
+#include "panels/Format.h"
+#include "panels/NumberField.h"
+#include "scene/Units.h"
 
 namespace trigrasp::widgets {
 namespace {
@@ -34,10 +34,13 @@ public:
     QSize minimumSizeHint() const override {
         const QSize base = QScrollArea::minimumSizeHint();
         if (!widget()) return base;
-        return {widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() + 2 * frameWidth(),
+        return {widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() +
+                    2 * frameWidth(),
                 base.height()};
     }
-    QSize sizeHint() const override { return QScrollArea::sizeHint().expandedTo(minimumSizeHint()); }
+    QSize sizeHint() const override {
+        return QScrollArea::sizeHint().expandedTo(minimumSizeHint());
+    }
 
 protected:
     bool eventFilter(QObject* o, QEvent* e) override {
@@ -109,9 +112,10 @@ void ParametersPanel::retranslate() {
     //: a wrench the fingers apply to the object besides the force that holds its weight
     wrench_->setTitle(tr("Extra wrench from the fingers"));
     //: below the extra-wrench title: what the wrench is and its frame
-    wrenchNote_->setText(tr("Applied besides the force that holds the weight, in the world frame."));
+    wrenchNote_->setText(
+        tr("Applied besides the force that holds the weight, in the world frame."));
     //: components of the extra force (N) and moment (N·m) in the world frame
-    const QString labels[] = {tr("Fx (N)"), tr("Fy (N)"), tr("Fz (N)"),
+    const QString labels[] = {tr("Fx (N)"),        tr("Fy (N)"),        tr("Fz (N)"),
                               tr("Mx (N\u00b7m)"), tr("My (N\u00b7m)"), tr("Mz (N\u00b7m)")};
     for (int i = 0; i < 6; ++i) setCaption(QStringLiteral("wrench.%1").arg(i), labels[i]);
 
@@ -126,11 +130,16 @@ void ParametersPanel::retranslate() {
 
     display_->setTitle(tr("Display"));
     const std::pair<const char*, QString> entries[] = {
-        {"cones", tr("Friction cones")},          {"manipulationForces", tr("Manipulation forces")},
-        {"internalForces", tr("Internal forces")}, {"finalForces", tr("Final forces")},
-        {"basis", tr("Internal-force basis")},     {"screwAxis", tr("Screw axis")},
-        {"grid", tr("Ground grid")},               {"axes", tr("Axes")},
-        {"fingers", tr("Finger capsules")},        {"gizmo", tr("Rotation gizmo")}};
+        {"cones", tr("Friction cones")},
+        {"manipulationForces", tr("Manipulation forces")},
+        {"internalForces", tr("Internal forces")},
+        {"finalForces", tr("Final forces")},
+        {"basis", tr("Internal-force basis")},
+        {"screwAxis", tr("Screw axis")},
+        {"grid", tr("Ground grid")},
+        {"axes", tr("Axes")},
+        {"fingers", tr("Finger capsules")},
+        {"gizmo", tr("Rotation gizmo")}};
     for (const auto& [key, label] : entries)
         if (QCheckBox* c = toggle(QString::fromLatin1(key))) c->setText(label);
 }
@@ -140,7 +149,8 @@ void ParametersPanel::setCaption(const QString& key, const QString& text) {
         if (b.key == key) b.caption->setText(text);
 }
 
-NumberField* ParametersPanel::bind(QFormLayout* form, const QString& key, NumberField* f, Get get, Set set) {
+NumberField* ParametersPanel::bind(QFormLayout* form, const QString& key, NumberField* f, Get get,
+                                   Set set) {
     f->setObjectName(key);
     auto* caption = new QLabel;
     caption->setBuddy(f->editor());
@@ -150,7 +160,8 @@ NumberField* ParametersPanel::bind(QFormLayout* form, const QString& key, Number
         scene::Scene next = scene_;
         set(next, v);
         scene_ = next;
-        // The caption is retranslated with the panel; it lives as long as the window and its history.
+        // The caption is retranslated with the panel; it lives as long as the window and its
+        // history.
         emit sceneEdited(next, [caption = QPointer<QLabel>(caption)] {
             return tr("Change %1").arg(caption ? caption->text() : QString());
         });
@@ -161,12 +172,14 @@ NumberField* ParametersPanel::bind(QFormLayout* form, const QString& key, Number
 QWidget* ParametersPanel::frictionGroup() {
     friction_ = new QGroupBox;
     auto* form = new QFormLayout(friction_);
-    bind(form, "mu0", new NumberField(NumberField::range(0.0, 10.0), 3, false),
-         [](const scene::Scene& s) { return std::optional(s.friction.mu0); },
-         [](scene::Scene& s, std::optional<double> v) { s.friction.mu0 = *v; });
-    bind(form, "sf", new NumberField(NumberField::range(0.0, 1.0), 3, false),
-         [](const scene::Scene& s) { return std::optional(s.friction.safetyFactor); },
-         [](scene::Scene& s, std::optional<double> v) { s.friction.safetyFactor = *v; });
+    bind(
+        form, "mu0", new NumberField(NumberField::range(0.0, 10.0), 3, false),
+        [](const scene::Scene& s) { return std::optional(s.friction.mu0); },
+        [](scene::Scene& s, std::optional<double> v) { s.friction.mu0 = *v; });
+    bind(
+        form, "sf", new NumberField(NumberField::range(0.0, 1.0), 3, false),
+        [](const scene::Scene& s) { return std::optional(s.friction.safetyFactor); },
+        [](scene::Scene& s, std::optional<double> v) { s.friction.safetyFactor = *v; });
     return friction_;
 }
 
@@ -193,35 +206,43 @@ QWidget* ParametersPanel::objectGroup() {
     size_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     sizeCaption_ = new QLabel;
     form->addRow(sizeCaption_, size_);
-    bind(form, "mass", new NumberField(NumberField::positive(), 4, true),
-         [](const scene::Scene& s) { return s.object.massKg; },
-         [](scene::Scene& s, std::optional<double> v) { s.object.massKg = v; });
-    bind(form, "density", new NumberField(NumberField::positive(), 1, true),
-         [](const scene::Scene& s) { return s.object.densityKgPerM3; },
-         [](scene::Scene& s, std::optional<double> v) { s.object.densityKgPerM3 = v; });
+    bind(
+        form, "mass", new NumberField(NumberField::positive(), 4, true),
+        [](const scene::Scene& s) { return s.object.massKg; },
+        [](scene::Scene& s, std::optional<double> v) { s.object.massKg = v; });
+    bind(
+        form, "density", new NumberField(NumberField::positive(), 1, true),
+        [](const scene::Scene& s) { return s.object.densityKgPerM3; },
+        [](scene::Scene& s, std::optional<double> v) { s.object.densityKgPerM3 = v; });
     comOverride_ = new QCheckBox;
     comOverride_->setObjectName("comOverride");
     form->addRow(comOverride_);
     connect(comOverride_, &QCheckBox::toggled, this, [this](bool on) {
         if (on == scene_.object.centerOfMassOverride.has_value()) return;
         scene::Scene next = scene_;
-        if (on) next.object.centerOfMassOverride = computed_.centerOfMass;  // from where it is now
-        else next.object.centerOfMassOverride.reset();
+        if (on)
+            next.object.centerOfMassOverride = computed_.centerOfMass;  // from where it is now
+        else
+            next.object.centerOfMassOverride.reset();
         scene_ = next;
         emit sceneEdited(next, [] { return tr("Change the centre of mass"); });
     });
     const char* axes[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {
-        bind(form, QStringLiteral("com.%1").arg(axes[i]), new NumberField(NumberField::any(), 4, false),
-             [i](const scene::Scene& s) {
-                 // empty without an override: the placeholder shows the computed one
-                 return s.object.centerOfMassOverride ? std::optional((*s.object.centerOfMassOverride)[i])
-                                                      : std::optional<double>();
-             },
-             [this, i](scene::Scene& s, std::optional<double> v) {
-                 if (!s.object.centerOfMassOverride) s.object.centerOfMassOverride = computed_.centerOfMass;
-                 (*s.object.centerOfMassOverride)[i] = *v;
-             });
+        bind(
+            form, QStringLiteral("com.%1").arg(axes[i]),
+            new NumberField(NumberField::any(), 4, false),
+            [i](const scene::Scene& s) {
+                // empty without an override: the placeholder shows the computed one
+                return s.object.centerOfMassOverride
+                           ? std::optional((*s.object.centerOfMassOverride)[i])
+                           : std::optional<double>();
+            },
+            [this, i](scene::Scene& s, std::optional<double> v) {
+                if (!s.object.centerOfMassOverride)
+                    s.object.centerOfMassOverride = computed_.centerOfMass;
+                (*s.object.centerOfMassOverride)[i] = *v;
+            });
     }
     return object_;
 }
@@ -233,9 +254,10 @@ QWidget* ParametersPanel::wrenchGroup() {
     wrenchNote_->setWordWrap(true);
     form->addRow(wrenchNote_);
     for (int i = 0; i < 6; ++i)
-        bind(form, QStringLiteral("wrench.%1").arg(i), new NumberField(NumberField::any(), 3, false),
-             [i](const scene::Scene& s) { return std::optional(s.externalWrench[i]); },
-             [i](scene::Scene& s, std::optional<double> v) { s.externalWrench[i] = *v; });
+        bind(
+            form, QStringLiteral("wrench.%1").arg(i), new NumberField(NumberField::any(), 3, false),
+            [i](const scene::Scene& s) { return std::optional(s.externalWrench[i]); },
+            [i](scene::Scene& s, std::optional<double> v) { s.externalWrench[i] = *v; });
     return wrench_;
 }
 
@@ -244,36 +266,41 @@ QWidget* ParametersPanel::fingersGroup() {
     auto* form = new QFormLayout(fingers_);
     for (int j = 0; j < 3; ++j) {
         const QString k = QStringLiteral("finger%1.").arg(j + 1);
-        bind(form, k + "maxForce", new NumberField(NumberField::positive(), 2, true),
-             [j](const scene::Scene& s) { return s.fingers[j].maxForceNewton; },
-             [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].maxForceNewton = v; });
+        bind(
+            form, k + "maxForce", new NumberField(NumberField::positive(), 2, true),
+            [j](const scene::Scene& s) { return s.fingers[j].maxForceNewton; },
+            [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].maxForceNewton = v; });
         // A capsule is at least as long as its two end caps (length >= 2 radius),
         // checked against the other field's committed value.
         const NumberField::Rule positive = NumberField::positive();
-        bind(form, k + "radius",
-             new NumberField(
-                 [this, j, positive](double v) {
-                     if (QString why = positive(v); !why.isEmpty()) return why;
-                     const double length = scene_.fingers[j].capsuleLength;
-                     return 2 * v <= length ? QString()
-                                            : tr("must be at most half the capsule length (%1 m), got %2")
-                                                  .arg(shortest(length / 2), shortest(v));
-                 },
-                 4, false),
-             [j](const scene::Scene& s) { return std::optional(s.fingers[j].capsuleRadius); },
-             [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].capsuleRadius = *v; });
-        bind(form, k + "length",
-             new NumberField(
-                 [this, j, positive](double v) {
-                     if (QString why = positive(v); !why.isEmpty()) return why;
-                     const double radius = scene_.fingers[j].capsuleRadius;
-                     return v >= 2 * radius ? QString()
-                                            : tr("must be at least twice the capsule radius (%1 m), got %2")
-                                                  .arg(shortest(2 * radius), shortest(v));
-                 },
-                 4, false),
-             [j](const scene::Scene& s) { return std::optional(s.fingers[j].capsuleLength); },
-             [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].capsuleLength = *v; });
+        bind(
+            form, k + "radius",
+            new NumberField(
+                [this, j, positive](double v) {
+                    if (QString why = positive(v); !why.isEmpty()) return why;
+                    const double length = scene_.fingers[j].capsuleLength;
+                    return 2 * v <= length
+                               ? QString()
+                               : tr("must be at most half the capsule length (%1 m), got %2")
+                                     .arg(shortest(length / 2), shortest(v));
+                },
+                4, false),
+            [j](const scene::Scene& s) { return std::optional(s.fingers[j].capsuleRadius); },
+            [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].capsuleRadius = *v; });
+        bind(
+            form, k + "length",
+            new NumberField(
+                [this, j, positive](double v) {
+                    if (QString why = positive(v); !why.isEmpty()) return why;
+                    const double radius = scene_.fingers[j].capsuleRadius;
+                    return v >= 2 * radius
+                               ? QString()
+                               : tr("must be at least twice the capsule radius (%1 m), got %2")
+                                     .arg(shortest(2 * radius), shortest(v));
+                },
+                4, false),
+            [j](const scene::Scene& s) { return std::optional(s.fingers[j].capsuleLength); },
+            [j](scene::Scene& s, std::optional<double> v) { s.fingers[j].capsuleLength = *v; });
     }
     return fingers_;
 }
@@ -282,8 +309,11 @@ QWidget* ParametersPanel::displayGroup() {
     display_ = new QGroupBox;
     auto* column = new QVBoxLayout(display_);
     // The order of ViewOptions' flags below; the texts are set in retranslate().
-    const char* keys[] = {"cones", "manipulationForces", "internalForces", "finalForces", "basis",
-                          "screwAxis", "grid", "axes", "fingers", "gizmo"};
+    const char* keys[] = {"cones",          "manipulationForces",
+                          "internalForces", "finalForces",
+                          "basis",          "screwAxis",
+                          "grid",           "axes",
+                          "fingers",        "gizmo"};
     for (const char* key : keys) {
         auto* c = new QCheckBox;
         c->setObjectName(QString::fromLatin1(key));
@@ -291,9 +321,13 @@ QWidget* ParametersPanel::displayGroup() {
         toggles_.emplace_back(QString::fromLatin1(key), c);
         connect(c, &QCheckBox::toggled, this, [this] {
             ViewOptions o;
-            bool* flags[] = {&o.cones, &o.manipulationForces, &o.internalForces, &o.finalForces, &o.basis,
-                             &o.screwAxis, &o.grid, &o.axes, &o.fingers, &o.gizmo};
-            for (std::size_t i = 0; i < toggles_.size(); ++i) *flags[i] = toggles_[i].second->isChecked();
+            bool* flags[] = {&o.cones,          &o.manipulationForces,
+                             &o.internalForces, &o.finalForces,
+                             &o.basis,          &o.screwAxis,
+                             &o.grid,           &o.axes,
+                             &o.fingers,        &o.gizmo};
+            for (std::size_t i = 0; i < toggles_.size(); ++i)
+                *flags[i] = toggles_[i].second->isChecked();
             options_ = o;
             emit viewOptionsEdited(o);
         });
@@ -313,16 +347,22 @@ void ParametersPanel::showScene(const scene::Scene& s) {
 QString ParametersPanel::unitText(double unitScale) {
     if (const auto u = scene::unitsOfScale(unitScale)) switch (*u) {
             //: a unit of length of the mesh file's coordinates, with its symbol
-            case scene::Units::Metre: return tr("metre (m)");
+            case scene::Units::Metre:
+                return tr("metre (m)");
             //: a unit of length of the mesh file's coordinates, with its symbol (25.4 mm)
-            case scene::Units::Inch: return tr("inch (in)");
+            case scene::Units::Inch:
+                return tr("inch (in)");
             //: a unit of length of the mesh file's coordinates, with its symbol
-            case scene::Units::Centimetre: return tr("centimetre (cm)");
+            case scene::Units::Centimetre:
+                return tr("centimetre (cm)");
             //: a unit of length of the mesh file's coordinates, with its symbol
-            case scene::Units::Millimetre: return tr("millimetre (mm)");
-            case scene::Units::Auto: break;
+            case scene::Units::Millimetre:
+                return tr("millimetre (mm)");
+            case scene::Units::Auto:
+                break;
         }
-    //: a scene's unit that is none of the named ones: %1 metres per unit of the mesh file's coordinates
+    //: a scene's unit that is none of the named ones: %1 metres per unit of the mesh file's
+    //: coordinates
     return tr("custom: %1 m per unit").arg(shortest(unitScale));
 }
 
@@ -333,12 +373,14 @@ void ParametersPanel::showUnit() {
     const double scale = scene_.object.unitScale;
     int index = -1;
     for (int i = 0; i < named; ++i)
-        if (scene::unitScale(scene::kNamedUnits[i]) == scale) index = i;  // exactly: 0.0254 is inches, 0.025 is not
+        if (scene::unitScale(scene::kNamedUnits[i]) == scale)
+            index = i;  // exactly: 0.0254 is inches, 0.025 is not
     if (index < 0) {
         unit_->addItem(QString(), scale);
         index = named;
     }
-    for (int i = 0; i < unit_->count(); ++i) unit_->setItemText(i, unitText(unit_->itemData(i).toDouble()));
+    for (int i = 0; i < unit_->count(); ++i)
+        unit_->setItemText(i, unitText(unit_->itemData(i).toDouble()));
     unit_->setCurrentIndex(index);
 }
 
@@ -359,10 +401,14 @@ void ParametersPanel::showComputed(const scene::MassProperties& props) {
 void ParametersPanel::showPlaceholders() {
     const scene::ObjectDesc& o = scene_.object;
     //: the mass the object gets from its density and volume, in kg
-    field("mass")->setPlaceholder(o.massKg ? QString() : tr("%1 from the density").arg(formatNumber(scene::objectMass(o, computed_), 4)));
+    field("mass")->setPlaceholder(
+        o.massKg ? QString()
+                 : tr("%1 from the density").arg(formatNumber(scene::objectMass(o, computed_), 4)));
     //: the density used when neither mass nor density is given, in kg/m³
-    field("density")->setPlaceholder(o.massKg || o.densityKgPerM3 ? QString()
-                                         : tr("%1 (default)").arg(formatNumber(scene::kDefaultDensityKgPerM3, 1)));
+    field("density")->setPlaceholder(
+        o.massKg || o.densityKgPerM3
+            ? QString()
+            : tr("%1 (default)").arg(formatNumber(scene::kDefaultDensityKgPerM3, 1)));
     const char* axes[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i)
         //: the centre-of-mass coordinate computed from the mesh, in metres
@@ -372,8 +418,11 @@ void ParametersPanel::showPlaceholders() {
 
 void ParametersPanel::showViewOptions(const ViewOptions& o) {
     options_ = o;
-    const bool flags[] = {o.cones, o.manipulationForces, o.internalForces, o.finalForces, o.basis,
-                          o.screwAxis, o.grid, o.axes, o.fingers, o.gizmo};
+    const bool flags[] = {o.cones,          o.manipulationForces,
+                          o.internalForces, o.finalForces,
+                          o.basis,          o.screwAxis,
+                          o.grid,           o.axes,
+                          o.fingers,        o.gizmo};
     for (std::size_t i = 0; i < toggles_.size(); ++i) {
         const QSignalBlocker block(toggles_[i].second);
         toggles_[i].second->setChecked(flags[i]);

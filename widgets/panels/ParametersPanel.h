@@ -6,14 +6,14 @@
 // the field.
 #pragma once
 
-#include "scene/MassProperties.h"
-#include "scene/Scene.h"
-#include "viewport/ViewState.h"
-
 #include <QWidget>
 #include <functional>
 #include <optional>
 #include <vector>
+
+#include "scene/MassProperties.h"
+#include "scene/Scene.h"
+#include "viewport/ViewState.h"
 
 class QCheckBox;
 class QComboBox;

@@ -4,12 +4,12 @@
 // here but the display of W's inputs).
 #pragma once
 
-#include "grasp/GraspTracker.h"
-#include "viewport/ViewState.h"
-
 #include <QString>
 #include <QStringList>
 #include <vector>
+
+#include "grasp/GraspTracker.h"
+#include "viewport/ViewState.h"
 
 namespace trigrasp::widgets {
 

@@ -1,22 +1,21 @@
 #include "panels/PlotsPanel.h"
 
-#include "viewport/FingerStyle.h"
+#include <QChart>
+#include <QChartView>
+#include <QEvent>
+#include <QGraphicsLayout>
+#include <QHBoxLayout>
+#include <QLineSeries>
+#include <QLocale>
+#include <QPainter>
+#include <QPen>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
 
 #include "panels/SolutionExport.h"
 #include "panels/SolutionHistory.h"
-
-#include <QChart>
-#include <QLocale>
-#include <QChartView>
-#include <QEvent>
-#include <QLineSeries>
-#include <QPen>
-#include <QPainter>
-#include <QValueAxis>
-#include <QGraphicsLayout>
-#include <QHBoxLayout>
-#include <algorithm>
-#include <cmath>
+#include "viewport/FingerStyle.h"
 
 namespace trigrasp::widgets {
 
@@ -141,9 +140,12 @@ void PlotsPanel::refresh() {
     // Steps are integers: ticks at whole steps, 1, 2 or 5 times a power of
     // ten apart, at most about six of them (a fixed tick count put labels
     // such as 0, 0, 0, 1 under a range of one step).
-    const double raw = (x1 - x0) / 5, decade = std::pow(10.0, std::floor(std::log10(std::max(raw, 1.0))));
-    const double stepTick = raw <= decade ? decade : raw <= 2 * decade ? 2 * decade : raw <= 5 * decade ? 5 * decade
-                                                                                                       : 10 * decade;
+    const double raw = (x1 - x0) / 5,
+                 decade = std::pow(10.0, std::floor(std::log10(std::max(raw, 1.0))));
+    const double stepTick = raw <= decade       ? decade
+                            : raw <= 2 * decade ? 2 * decade
+                            : raw <= 5 * decade ? 5 * decade
+                                                : 10 * decade;
     for (QChartView* v : {forcesView_, marginsView_}) {
         auto* x = static_cast<QValueAxis*>(v->chart()->axes(Qt::Horizontal).front());
         x->setRange(x0, x1);
@@ -152,8 +154,8 @@ void PlotsPanel::refresh() {
         x->setTickInterval(stepTick);
     }
     // Round tick values on the force and margin axes.
-    const std::pair<QChartView*, std::pair<double, double>> vertical[] = {{forcesView_, {lo, hi}},
-                                                                          {marginsView_, {mlo, mhi}}};
+    const std::pair<QChartView*, std::pair<double, double>> vertical[] = {
+        {forcesView_, {lo, hi}}, {marginsView_, {mlo, mhi}}};
     for (const auto& [v, range] : vertical) {
         auto* y = static_cast<QValueAxis*>(v->chart()->axes(Qt::Vertical).front());
         y->setRange(range.first, range.second * 1.05);

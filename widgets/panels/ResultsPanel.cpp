@@ -1,9 +1,5 @@
 #include "panels/ResultsPanel.h"
 
-#include "document/GraspDocument.h"
-#include "panels/Format.h"
-#include "viewport/FingerStyle.h"
-
 #include <QEvent>
 #include <QFormLayout>
 #include <QHeaderView>
@@ -15,6 +11,10 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+
+#include "document/GraspDocument.h"
+#include "panels/Format.h"
+#include "viewport/FingerStyle.h"
 
 namespace trigrasp::widgets {
 
@@ -33,7 +33,8 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     table_->setWordWrap(true);
     // In a narrow dock the row captions wrap (fitCaptions) and leave the
     // finger columns their numbers.
-    table_->verticalHeader()->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter | Qt::Alignment(Qt::TextWordWrap));
+    table_->verticalHeader()->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter |
+                                                  Qt::Alignment(Qt::TextWordWrap));
     table_->installEventFilter(this);
     table_->verticalHeader()->installEventFilter(this);
     for (const auto& [key, label] : summary_) label->installEventFilter(this);
@@ -58,9 +59,12 @@ void ResultsPanel::changeEvent(QEvent* e) {
 // captions kept the other font's sizes.
 bool ResultsPanel::eventFilter(QObject* watched, QEvent* e) {
     const bool font = e->type() == QEvent::FontChange || e->type() == QEvent::StyleChange;
-    if (e->type() == QEvent::Resize && watched != table_ && watched != table_->verticalHeader()) fitSummary();
-    if (watched == table_ && e->type() == QEvent::Resize) fitCaptions();
-    else if ((watched == table_ || watched == table_->verticalHeader()) && font) sizeVectorRows();
+    if (e->type() == QEvent::Resize && watched != table_ && watched != table_->verticalHeader())
+        fitSummary();
+    if (watched == table_ && e->type() == QEvent::Resize)
+        fitCaptions();
+    else if ((watched == table_ || watched == table_->verticalHeader()) && font)
+        sizeVectorRows();
     return QWidget::eventFilter(watched, e);
 }
 
@@ -85,15 +89,14 @@ void ResultsPanel::retranslate() {
         bold.setBold(true);
         h->setFont(bold);
     }
-    table_->setVerticalHeaderLabels({
-        tr("Manipulation force fm (N)"), tr("|fm| (N)"),
-        //: the internal (grasping) force k·fg at this finger
-        tr("Grasping force k·fg (N)"), tr("|k·fg| (N)"),
-        tr("Final force ff (N)"), tr("|ff| (N)"),
-        //: distance of the final force from the safety cone's surface
-        tr("Cone margin (N)"), tr("Cone margin (\u00b0)"),
-        //: a_j: the smallest k that puts this finger's force in its safety cone
-        tr("Lower bound a\u2c7c (N)"), tr("Critical")});
+    table_->setVerticalHeaderLabels(
+        {tr("Manipulation force fm (N)"), tr("|fm| (N)"),
+         //: the internal (grasping) force k·fg at this finger
+         tr("Grasping force k·fg (N)"), tr("|k·fg| (N)"), tr("Final force ff (N)"), tr("|ff| (N)"),
+         //: distance of the final force from the safety cone's surface
+         tr("Cone margin (N)"), tr("Cone margin (\u00b0)"),
+         //: a_j: the smallest k that puts this finger's force in its safety cone
+         tr("Lower bound a\u2c7c (N)"), tr("Critical")});
     sizeVectorRows();  // the headers' widths follow the language
 }
 
@@ -111,9 +114,11 @@ void ResultsPanel::sizeVectorRows() {
             column = std::max(column, fm.horizontalAdvance(h->text()) + 16);
     fingerColumn_ = column;
     table_->verticalHeader()->ensurePolished();
-    const int margins = layout() ? layout()->contentsMargins().left() + layout()->contentsMargins().right() : 0;
-    preferredWidth_ = table_->verticalHeader()->sizeHint().width() + 3 * column + 2 * table_->frameWidth() +
-                      table_->verticalScrollBar()->sizeHint().width() + margins;
+    const int margins =
+        layout() ? layout()->contentsMargins().left() + layout()->contentsMargins().right() : 0;
+    preferredWidth_ = table_->verticalHeader()->sizeHint().width() + 3 * column +
+                      2 * table_->frameWidth() + table_->verticalScrollBar()->sizeHint().width() +
+                      margins;
     updateGeometry();
     fitCaptions();
 }
@@ -128,17 +133,22 @@ void ResultsPanel::fitCaptions() {
     QHeaderView* header = table_->verticalHeader();
     const int natural = header->sizeHint().width();
     const QFontMetrics fm = header->fontMetrics();
-    const int room = table_->width() - 2 * table_->frameWidth() - table_->verticalScrollBar()->sizeHint().width() -
-                     3 * fingerColumn_;
+    const int room = table_->width() - 2 * table_->frameWidth() -
+                     table_->verticalScrollBar()->sizeHint().width() - 3 * fingerColumn_;
     const int width = std::clamp(room, std::min(natural, 10 * fm.averageCharWidth()), natural);
     header->setMaximumWidth(width);
-    const int textWidth = width - 2 * style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, header) - 4;
+    const int textWidth =
+        width - 2 * style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, header) - 4;
     const int vectorHeight = 3 * table_->fontMetrics().lineSpacing() + 8;
     for (int r = 0; r < RowCount; ++r) {
         const QTableWidgetItem* item = table_->verticalHeaderItem(r);
-        const int text = item ? fm.boundingRect(QRect(0, 0, textWidth, 1 << 20), Qt::TextWordWrap, item->text()).height() : 0;
+        const int text =
+            item ? fm.boundingRect(QRect(0, 0, textWidth, 1 << 20), Qt::TextWordWrap, item->text())
+                       .height()
+                 : 0;
         const bool vector = r == Manipulation || r == Internal || r == Final;
-        table_->setRowHeight(r, std::max(vector ? vectorHeight : header->defaultSectionSize(), text + 8));
+        table_->setRowHeight(
+            r, std::max(vector ? vectorHeight : header->defaultSectionSize(), text + 8));
     }
 }
 
@@ -152,9 +162,10 @@ void ResultsPanel::fitSummary() {
     for (const auto& [key, label] : summary_) {
         const QRect text = label->contentsRect();
         if (text.width() <= 0) continue;
-        const int lines = label->fontMetrics()
-                              .boundingRect(QRect(0, 0, text.width(), 1 << 20), Qt::TextWordWrap, label->text())
-                              .height();
+        const int lines =
+            label->fontMetrics()
+                .boundingRect(QRect(0, 0, text.width(), 1 << 20), Qt::TextWordWrap, label->text())
+                .height();
         const int height = lines + (label->height() - text.height());
         if (height != label->minimumHeight()) label->setMinimumHeight(height);
     }
@@ -190,17 +201,23 @@ QString ResultsPanel::summaryText(const QString& key) const {
 
 QString ResultsPanel::caseName(grasp::DisplacementCase c) {
     switch (c) {
-        case grasp::DisplacementCase::Translation: return tr("translation or none (eq 29)");
-        case grasp::DisplacementCase::General: return tr("general (eq 26)");
-        case grasp::DisplacementCase::AxisInPlane: return tr("axis parallel to the contact plane (eqs 30–33)");
-        case grasp::DisplacementCase::AxisAlongEdge: return tr("axis parallel to an edge (eqs 34–35)");
-        case grasp::DisplacementCase::Triad: return tr("orthonormal triads (robust fallback)");
+        case grasp::DisplacementCase::Translation:
+            return tr("translation or none (eq 29)");
+        case grasp::DisplacementCase::General:
+            return tr("general (eq 26)");
+        case grasp::DisplacementCase::AxisInPlane:
+            return tr("axis parallel to the contact plane (eqs 30–33)");
+        case grasp::DisplacementCase::AxisAlongEdge:
+            return tr("axis parallel to an edge (eqs 34–35)");
+        case grasp::DisplacementCase::Triad:
+            return tr("orthonormal triads (robust fallback)");
     }
     return {};
 }
 
 void ResultsPanel::clear(const QString& reason) {
-    for (const auto& [key, label] : summary_) label->setText(key == "feasible" ? reason : tr("\u2014"));
+    for (const auto& [key, label] : summary_)
+        label->setText(key == "feasible" ? reason : tr("\u2014"));
     for (int r = 0; r < RowCount; ++r)
         for (int c = 0; c < 3; ++c) table_->item(r, c)->setText(QString());
     fitSummary();
@@ -212,7 +229,9 @@ void ResultsPanel::showDocument(const GraspDocument* doc) {
         return;
     }
     const grasp::ForceSolution& s = doc->solution();
-    auto set = [this](int row, int col, const QString& text) { table_->item(row, col)->setText(text); };
+    auto set = [this](int row, int col, const QString& text) {
+        table_->item(row, col)->setText(text);
+    };
     const int n = GraspDocument::forceDecimals(s);  // three, more for a light object
     for (int j = 0; j < 3; ++j) {
         const grasp::Vec3 internal = s.k * s.graspForce[j];
@@ -236,7 +255,8 @@ void ResultsPanel::showDocument(const GraspDocument* doc) {
     QString feasible = s.feasible ? tr("yes") : tr("no: %1").arg(doc->failureText());
     if (s.feasible && !doc->collisions().empty()) {
         const scene::CollisionPair c = GraspDocument::fingerFirst(doc->collisions().front());
-        //: the forces are feasible but two bodies overlap: %1, %2 such as "finger 1", "the object"; %3 the depth
+        //: the forces are feasible but two bodies overlap: %1, %2 such as "finger 1", "the object";
+        //: %3 the depth
         feasible = tr("yes, but %1 collides with %2 (%3 mm deep)")
                        .arg(GraspDocument::bodyName(c.a), GraspDocument::bodyName(c.b))
                        .arg(QLocale().toString(c.depth * 1e3, 'f', 1));

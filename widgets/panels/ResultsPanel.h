@@ -3,10 +3,10 @@
 // k, feasibility and its reason, the displacement and the rigidity residual.
 #pragma once
 
+#include <QWidget>
+
 #include "grasp/GraspTypes.h"
 #include "scene/Scene.h"
-
-#include <QWidget>
 
 class QFormLayout;
 class QLabel;
@@ -21,15 +21,25 @@ class ResultsPanel : public QWidget {
 public:
     /// Rows of the per-finger table; the columns are fingers 1, 2, 3.
     enum Row {
-        Manipulation, ManipulationNorm, Internal, InternalNorm, Final, FinalNorm,
-        MarginNewton, MarginDegree, LowerBound, Critical, RowCount
+        Manipulation,
+        ManipulationNorm,
+        Internal,
+        InternalNorm,
+        Final,
+        FinalNorm,
+        MarginNewton,
+        MarginDegree,
+        LowerBound,
+        Critical,
+        RowCount
     };
     explicit ResultsPanel(QWidget* parent = nullptr);
     /// Wide enough for every finger column's numbers; the window may give less.
     QSize sizeHint() const override;
 
     QTableWidget* table() const { return table_; }
-    QString summaryText(const QString& key) const;  ///< "k", "feasible", "case", "angle", "axis", "pitch", "residual"
+    QString summaryText(const QString& key)
+        const;  ///< "k", "feasible", "case", "angle", "axis", "pitch", "residual"
 
     /// Translated name of a displacement case.
     static QString caseName(grasp::DisplacementCase c);

@@ -2,11 +2,11 @@
 // in the C locale whatever the user's locale is.
 #pragma once
 
-#include "grasp/GraspTypes.h"
-
-#include <QJsonObject>
 #include <QImage>
+#include <QJsonObject>
 #include <QString>
+
+#include "grasp/GraspTypes.h"
 
 namespace trigrasp::widgets {
 

@@ -2,7 +2,8 @@
 
 namespace trigrasp::widgets {
 
-SolutionHistory::SolutionHistory(std::size_t capacity, QObject* parent) : QObject(parent), capacity_(capacity) {}
+SolutionHistory::SolutionHistory(std::size_t capacity, QObject* parent)
+    : QObject(parent), capacity_(capacity) {}
 
 void SolutionHistory::append(const grasp::ForceSolution& s) {
     HistorySample h;
@@ -27,7 +28,8 @@ void SolutionHistory::clear() {
 
 QString SolutionHistory::toCsv() const {
     QString out = QStringLiteral(
-        "step,k_N,feasible,ff1_N,ff2_N,ff3_N,margin1_N,margin2_N,margin3_N,margin1_deg,margin2_deg,margin3_deg\n");
+        "step,k_N,feasible,ff1_N,ff2_N,ff3_N,margin1_N,margin2_N,margin3_N,margin1_deg,margin2_deg,"
+        "margin3_deg\n");
     auto num = [](double v) { return QString::number(v, 'g', 12); };
     for (const HistorySample& h : samples_) {
         out += QString::number(h.step) + ',' + num(h.k) + ',' + (h.feasible ? "1" : "0");

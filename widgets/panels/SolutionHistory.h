@@ -2,12 +2,12 @@
 // for the plots and the history CSV. Bounded, oldest dropped first.
 #pragma once
 
-#include "grasp/GraspTypes.h"
-
 #include <QObject>
 #include <QString>
 #include <array>
 #include <deque>
+
+#include "grasp/GraspTypes.h"
 
 namespace trigrasp::widgets {
 

@@ -22,8 +22,8 @@ QMatrix4x4 Camera::view() const {
     QMatrix4x4 m;
     const float pitch = qDegreesToRadians(pitchDeg);
     // Up vector that stays valid when looking straight down or up.
-    const QVector3D worldUp = std::abs(std::cos(pitch)) < 1e-4f ? -right().normalized()
-                                                                 : QVector3D(0, 0, 1);
+    const QVector3D worldUp =
+        std::abs(std::cos(pitch)) < 1e-4f ? -right().normalized() : QVector3D(0, 0, 1);
     m.lookAt(eye(), target, std::cos(pitch) < 0 ? -worldUp : worldUp);
     return m;
 }
@@ -81,13 +81,34 @@ scene::CameraDesc Camera::saved() const {
 
 void Camera::setStandardView(View v) {
     switch (v) {
-        case View::Front: yawDeg = -90; pitchDeg = 0; break;
-        case View::Back: yawDeg = 90; pitchDeg = 0; break;
-        case View::Left: yawDeg = 180; pitchDeg = 0; break;
-        case View::Right: yawDeg = 0; pitchDeg = 0; break;
-        case View::Top: yawDeg = -90; pitchDeg = 89.5f; break;
-        case View::Bottom: yawDeg = -90; pitchDeg = -89.5f; break;
-        case View::Iso: yawDeg = -60; pitchDeg = 30; break;
+        case View::Front:
+            yawDeg = -90;
+            pitchDeg = 0;
+            break;
+        case View::Back:
+            yawDeg = 90;
+            pitchDeg = 0;
+            break;
+        case View::Left:
+            yawDeg = 180;
+            pitchDeg = 0;
+            break;
+        case View::Right:
+            yawDeg = 0;
+            pitchDeg = 0;
+            break;
+        case View::Top:
+            yawDeg = -90;
+            pitchDeg = 89.5f;
+            break;
+        case View::Bottom:
+            yawDeg = -90;
+            pitchDeg = -89.5f;
+            break;
+        case View::Iso:
+            yawDeg = -60;
+            pitchDeg = 30;
+            break;
     }
 }
 

@@ -1,16 +1,16 @@
 // Orbit camera around a target: yaw about world z, pitch above the horizon.
 #pragma once
 
-#include "scene/Scene.h"
-
 #include <QMatrix4x4>
 #include <QVector3D>
+
+#include "scene/Scene.h"
 
 namespace trigrasp::widgets {
 
 struct Camera {
     QVector3D target{0, 0, 0};
-    float distance = 0.4f;   ///< metres from the target
+    float distance = 0.4f;  ///< metres from the target
     float yawDeg = 30.0f;
     float pitchDeg = 25.0f;
     float fovYDeg = 35.0f;

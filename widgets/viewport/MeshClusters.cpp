@@ -26,7 +26,9 @@ int normalBin(const Eigen::Vector3d& n) {
     n.cwiseAbs().maxCoeff(&major);
     const double m = std::abs(n[major]);
     const double u = n[(major + 1) % 3] / m, v = n[(major + 2) % 3] / m;
-    const auto cell = [](double t) { return std::clamp(int((t + 1.0) * 0.5 * kGrid), 0, kGrid - 1); };
+    const auto cell = [](double t) {
+        return std::clamp(int((t + 1.0) * 0.5 * kGrid), 0, kGrid - 1);
+    };
     const int face = 2 * major + (n[major] < 0 ? 1 : 0);
     return (face * kGrid + cell(u)) * kGrid + cell(v);
 }
@@ -39,7 +41,8 @@ MeshCluster boundCluster(const std::vector<Triangle>& tris, std::size_t begin, s
     Eigen::Vector3d normalSum = Eigen::Vector3d::Zero();
     bool anyFace = false;
     for (std::size_t i = begin; i < end; ++i) {
-        for (int k = 0; k < 3; ++k) box.extend(positions[indices[3 * tris[i].index + k]].cast<double>());
+        for (int k = 0; k < 3; ++k)
+            box.extend(positions[indices[3 * tris[i].index + k]].cast<double>());
         normalSum += tris[i].normal;
         anyFace |= !tris[i].normal.isZero();
     }
@@ -47,7 +50,9 @@ MeshCluster boundCluster(const std::vector<Triangle>& tris, std::size_t begin, s
     double r2 = 0.0;
     for (std::size_t i = begin; i < end; ++i)
         for (int k = 0; k < 3; ++k)
-            r2 = std::max(r2, (positions[indices[3 * tris[i].index + k]].cast<double>() - centre).squaredNorm());
+            r2 = std::max(
+                r2,
+                (positions[indices[3 * tris[i].index + k]].cast<double>() - centre).squaredNorm());
     c.centre = centre.cast<float>();
     // Rounding to float must not shrink the sphere below the vertices.
     c.radius = float(std::sqrt(r2) * (1.0 + 1e-5) + 1e-6 * (centre.norm() + 1.0));
@@ -81,11 +86,13 @@ ClusteredMesh clusterTriangles(const std::vector<Eigen::Vector3f>& positions,
         const Eigen::Vector3d c = positions[indices[3 * t + 2]].cast<double>();
         const Eigen::Vector3d n = (b - a).cross(c - a);
         const double len = n.norm();
-        tris[t] = {(a + b + c) / 3.0, len > 0.0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero(),
-                   std::uint32_t(t), 0};
+        tris[t] = {(a + b + c) / 3.0,
+                   len > 0.0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero(), std::uint32_t(t),
+                   0};
         tris[t].bin = normalBin(tris[t].normal);
     }
-    std::stable_sort(tris.begin(), tris.end(), [](const Triangle& x, const Triangle& y) { return x.bin < y.bin; });
+    std::stable_sort(tris.begin(), tris.end(),
+                     [](const Triangle& x, const Triangle& y) { return x.bin < y.bin; });
 
     ClusteredMesh out;
     out.indices.reserve(indices.size());
@@ -106,8 +113,10 @@ ClusteredMesh clusterTriangles(const std::vector<Eigen::Vector3f>& positions,
                 int axis = 0;
                 box.sizes().maxCoeff(&axis);
                 const std::size_t mid = begin + (end - begin) / 2;
-                std::nth_element(tris.begin() + std::ptrdiff_t(begin), tris.begin() + std::ptrdiff_t(mid),
-                                 tris.begin() + std::ptrdiff_t(end), [axis](const Triangle& x, const Triangle& y) {
+                std::nth_element(tris.begin() + std::ptrdiff_t(begin),
+                                 tris.begin() + std::ptrdiff_t(mid),
+                                 tris.begin() + std::ptrdiff_t(end),
+                                 [axis](const Triangle& x, const Triangle& y) {
                                      return x.centroid[axis] < y.centroid[axis];
                                  });
                 stack.emplace_back(mid, end);

@@ -18,11 +18,11 @@ struct MeshCluster {
     std::uint32_t firstIndex = 0;  ///< into the reordered index list
     std::uint32_t indexCount = 0;  ///< three per triangle
     Eigen::Vector3f centre = Eigen::Vector3f::Zero();
-    float radius = 0.0f;           ///< every vertex of the cluster lies within
+    float radius = 0.0f;  ///< every vertex of the cluster lies within
     Eigen::Vector3f axis = Eigen::Vector3f::UnitZ();
-    float cosHalfAngle = -1.0f;    ///< every face normal n has n·axis >= this
+    float cosHalfAngle = -1.0f;  ///< every face normal n has n·axis >= this
     float sinHalfAngle = 0.0f;
-    bool cullable = false;         ///< false when the normals span 90 degrees or more
+    bool cullable = false;  ///< false when the normals span 90 degrees or more
 };
 
 struct ClusteredMesh {

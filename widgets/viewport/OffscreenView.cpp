@@ -25,13 +25,15 @@ bool isSoftwareRenderer(const QString& r) {
 }
 
 int dragSamples(bool softwareRenderer) {
-    return samplesFromEnvironment("TRIGRASP_DRAG_MSAA", softwareRenderer ? 0 : antialiasingSamples());
+    return samplesFromEnvironment("TRIGRASP_DRAG_MSAA",
+                                  softwareRenderer ? 0 : antialiasingSamples());
 }
 
 QString currentRendererName() {
     QOpenGLContext* c = QOpenGLContext::currentContext();
     if (!c) return {};
-    return QString::fromLatin1(reinterpret_cast<const char*>(c->functions()->glGetString(GL_RENDERER)));
+    return QString::fromLatin1(
+        reinterpret_cast<const char*>(c->functions()->glGetString(GL_RENDERER)));
 }
 
 QSurfaceFormat defaultSurfaceFormat() {
@@ -84,7 +86,10 @@ bool OffscreenView::create(QSize size, QString* error) {
         msaa_ = std::make_unique<QOpenGLFramebufferObject>(size, format);
     }
     if (!single_->isValid() || (msaa_ && !msaa_->isValid())) {
-        if (error) *error = QStringLiteral("cannot create a %1x%2 framebuffer").arg(size.width()).arg(size.height());
+        if (error)
+            *error = QStringLiteral("cannot create a %1x%2 framebuffer")
+                         .arg(size.width())
+                         .arg(size.height());
         return false;
     }
     return renderer_.initialize(error);
@@ -94,14 +99,16 @@ int OffscreenView::samples(FrameQuality quality) const {
     return quality == FrameQuality::Drag ? dragSamples_ : stillSamples_;
 }
 
-QImage OffscreenView::render(const ViewState& state, const Camera& camera, bool grab, FrameQuality quality) {
+QImage OffscreenView::render(const ViewState& state, const Camera& camera, bool grab,
+                             FrameQuality quality) {
     context_->makeCurrent(surface_.get());
     // The multisampled target exists for still frames; a drag frame on a
     // GPU (dragSamples() > 0) uses it too.
     QOpenGLFramebufferObject* target = samples(quality) > 0 && msaa_ ? msaa_.get() : single_.get();
     target->bind();
-    renderer_.render(state, camera, size_.width(), size_.height(),
-                     quality == FrameQuality::Drag ? Renderer::Detail::Drag : Renderer::Detail::Full);
+    renderer_.render(
+        state, camera, size_.width(), size_.height(),
+        quality == FrameQuality::Drag ? Renderer::Detail::Drag : Renderer::Detail::Full);
     target->release();
     if (!grab) return {};
     if (target != single_.get()) QOpenGLFramebufferObject::blitFramebuffer(single_.get(), target);

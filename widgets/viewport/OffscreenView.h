@@ -2,11 +2,11 @@
 // object. Used for --screenshot, baseline tests and the frame benchmark.
 #pragma once
 
-#include "viewport/Renderer.h"
-
 #include <QImage>
 #include <QSize>
 #include <memory>
+
+#include "viewport/Renderer.h"
 
 class QOffscreenSurface;
 class QOpenGLContext;
@@ -36,7 +36,8 @@ public:
     int samples(FrameQuality quality) const;
     /// Triangles of the object a frame of QUALITY draws (after a render).
     std::size_t meshTriangles(FrameQuality quality) const {
-        return renderer_.meshTriangles(quality == FrameQuality::Drag ? Renderer::Detail::Drag : Renderer::Detail::Full);
+        return renderer_.meshTriangles(quality == FrameQuality::Drag ? Renderer::Detail::Drag
+                                                                     : Renderer::Detail::Full);
     }
     /// GL_RENDERER of the context (after create()).
     QString rendererName() const { return rendererName_; }
@@ -47,7 +48,8 @@ public:
 private:
     std::unique_ptr<QOffscreenSurface> surface_;
     std::unique_ptr<QOpenGLContext> context_;
-    std::unique_ptr<QOpenGLFramebufferObject> msaa_, single_;  ///< still target; drag target and resolve
+    std::unique_ptr<QOpenGLFramebufferObject> msaa_,
+        single_;  ///< still target; drag target and resolve
     Renderer renderer_;
     QSize size_;
     QString rendererName_;

@@ -26,8 +26,10 @@ void cap(Geometry& g, int slices, float z, float nz) {
     }
     for (int i = 0; i < slices; ++i) {
         const unsigned p = centre + 1 + i, q = centre + 2 + i;
-        if (nz > 0) g.indices.insert(g.indices.end(), {centre, p, q});
-        else g.indices.insert(g.indices.end(), {centre, q, p});
+        if (nz > 0)
+            g.indices.insert(g.indices.end(), {centre, p, q});
+        else
+            g.indices.insert(g.indices.end(), {centre, q, p});
     }
 }
 
@@ -77,7 +79,8 @@ Geometry cone(int slices) {
         vertex(g, c, s, 1, c * k, s * k, -k);
     }
     for (int i = 0; i < slices; ++i)
-        g.indices.insert(g.indices.end(), {unsigned(2 * i), unsigned(2 * i + 3), unsigned(2 * i + 1)});
+        g.indices.insert(g.indices.end(),
+                         {unsigned(2 * i), unsigned(2 * i + 3), unsigned(2 * i + 1)});
     cap(g, slices, 1, 1);
     return g;
 }
@@ -88,8 +91,12 @@ Geometry box() {
     for (const auto& f : n) {
         // Two axes spanning the face, ordered so that u x v = n.
         float u[3] = {f[1] != 0 || f[2] != 0 ? 1.f : 0.f, f[0] != 0 ? 1.f : 0.f, 0};
-        if (f[2] != 0) { u[0] = 1; u[1] = 0; }
-        float v[3] = {f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2], f[0] * u[1] - f[1] * u[0]};
+        if (f[2] != 0) {
+            u[0] = 1;
+            u[1] = 0;
+        }
+        float v[3] = {f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2],
+                      f[0] * u[1] - f[1] * u[0]};
         const unsigned base = count(g);
         const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
         for (const auto& c : corners)

@@ -1,16 +1,15 @@
 #include "viewport/Renderer.h"
 
-#include "scene/Decimate.h"
-#include "scene/SmoothNormals.h"
-
-#include "viewport/MeshClusters.h"
-#include "viewport/Palette.h"
-#include "viewport/OffscreenView.h"
-#include "viewport/Primitives.h"
-
 #include <Eigen/Geometry>
 #include <QtMath>
 #include <cmath>
+
+#include "scene/Decimate.h"
+#include "scene/SmoothNormals.h"
+#include "viewport/MeshClusters.h"
+#include "viewport/OffscreenView.h"
+#include "viewport/Palette.h"
+#include "viewport/Primitives.h"
 
 namespace trigrasp::widgets {
 namespace {
@@ -88,10 +87,9 @@ QMatrix4x4 alongAxis(const QVector3D& origin, const QVector3D& dir, float length
     QVector3D helper = std::abs(z.z()) < 0.9f ? QVector3D(0, 0, 1) : QVector3D(1, 0, 0);
     QVector3D x = QVector3D::crossProduct(helper, z).normalized();
     QVector3D y = QVector3D::crossProduct(z, x);
-    QMatrix4x4 m(x.x() * radius, y.x() * radius, z.x() * length, origin.x(),
-                 x.y() * radius, y.y() * radius, z.y() * length, origin.y(),
-                 x.z() * radius, y.z() * radius, z.z() * length, origin.z(),
-                 0, 0, 0, 1);
+    QMatrix4x4 m(x.x() * radius, y.x() * radius, z.x() * length, origin.x(), x.y() * radius,
+                 y.y() * radius, z.y() * length, origin.y(), x.z() * radius, y.z() * radius,
+                 z.z() * length, origin.z(), 0, 0, 0, 1);
     return m;
 }
 
@@ -99,17 +97,20 @@ QMatrix4x4 alongAxis(const QVector3D& origin, const QVector3D& dir, float length
 // finger by design (still inside the friction cone), green with room to
 // spare, red outside the safety cone. Red at the optimum read as slipping.
 QVector4D marginColor(float ratio, float alpha) {
-    if (std::isnan(ratio)) return {0.55f, 0.57f, 0.6f, alpha};  // no solution: neither room nor lack of it
+    if (std::isnan(ratio))
+        return {0.55f, 0.57f, 0.6f, alpha};  // no solution: neither room nor lack of it
     if (ratio < 0) return {0.9f, 0.15f, 0.12f, alpha};
     const float t = std::min(ratio, 1.0f);
-    return {0.95f * (1 - t) + 0.15f * t, 0.62f * (1 - t) + 0.75f * t, 0.1f * (1 - t) + 0.15f * t, alpha};
+    return {0.95f * (1 - t) + 0.15f * t, 0.62f * (1 - t) + 0.75f * t, 0.1f * (1 - t) + 0.15f * t,
+            alpha};
 }
 
 const QVector4D kObjectColor(0.72f, 0.74f, 0.78f, 1.0f);
 const QVector4D kCollidingColor(0.95f, 0.25f, 0.2f, 1.0f);
 
 /// Compiles and links one program; null with the log in *error on failure.
-std::unique_ptr<QOpenGLShaderProgram> buildProgram(const char* vertex, const char* fragment, QString* error) {
+std::unique_ptr<QOpenGLShaderProgram> buildProgram(const char* vertex, const char* fragment,
+                                                   QString* error) {
     auto p = std::make_unique<QOpenGLShaderProgram>();
     if (p->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) &&
         p->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && p->link())
@@ -167,9 +168,10 @@ bool Renderer::initialize(QString* error) {
     // triangle costs front-end time whatever its size on screen.
     const primitives::Geometry geoms[ShapeCount] = {
         primitives::sphere(24, 16), primitives::cylinder(24), primitives::cone(48),
-        primitives::box(), primitives::disc(64), primitives::sphere(16, 10),
-        primitives::cylinder(12), primitives::cone(16)};
-    for (int s = 0; s < ShapeCount; ++s) uploadShape(shapes_[s], geoms[s].vertices, geoms[s].indices);
+        primitives::box(),          primitives::disc(64),     primitives::sphere(16, 10),
+        primitives::cylinder(12),   primitives::cone(16)};
+    for (int s = 0; s < ShapeCount; ++s)
+        uploadShape(shapes_[s], geoms[s].vertices, geoms[s].indices);
 
     linesVao_.create();
     linesVao_.bind();
@@ -198,7 +200,8 @@ bool Renderer::initialize(QString* error) {
     flushBeforeObject_ = isSoftwareRenderer(currentRendererName());
     legendTexture_.texture = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
     bannerTexture_.texture = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
-    for (OverlayTexture& t : labelTextures_) t.texture = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
+    for (OverlayTexture& t : labelTextures_)
+        t.texture = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
     initialized_ = true;
     return true;
 }
@@ -245,8 +248,10 @@ void Renderer::uploadMesh(const scene::MeshPtr& mesh, double creaseDeg) {
     // The drag-time copy (scene/Decimate.h), made once per mesh; a mesh no
     // larger than it is drawn in full while dragging too.
     const scene::Decimated coarse = scene::decimate(mesh, kDragTriangles);
-    if (coarse.mesh != mesh) uploadSurface(surfaces_[1], coarse.mesh, creaseDeg);
-    else surfaces_[1].triangles = 0;
+    if (coarse.mesh != mesh)
+        uploadSurface(surfaces_[1], coarse.mesh, creaseDeg);
+    else
+        surfaces_[1].triangles = 0;
 }
 
 void Renderer::uploadSurface(Surface3d& out, const scene::MeshPtr& mesh, double creaseDeg) {
@@ -265,18 +270,22 @@ void Renderer::uploadSurface(Surface3d& out, const scene::MeshPtr& mesh, double 
         v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z()), n.x(), n.y(), n.z()});
         return unsigned(v.size() / 6 - 1);
     };
-    const auto normalOf = [&v](unsigned i) { return Eigen::Vector3f(v[6 * i + 3], v[6 * i + 4], v[6 * i + 5]); };
+    const auto normalOf = [&v](unsigned i) {
+        return Eigen::Vector3f(v[6 * i + 3], v[6 * i + 4], v[6 * i + 5]);
+    };
     for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
         const auto& tri = mesh->triangles[t];
         for (int c = 0; c < 3; ++c) {
             const std::uint32_t vi = tri[c];
-            const Eigen::Vector3f n = normals.corner(static_cast<std::uint32_t>(t), c, creaseDeg).cast<float>();
+            const Eigen::Vector3f n =
+                normals.corner(static_cast<std::uint32_t>(t), c, creaseDeg).cast<float>();
             if (shared[vi] == kUnused) shared[vi] = push(mesh->vertices[vi], n);
             idx[3 * t + c] = normalOf(shared[vi]) == n ? shared[vi] : push(mesh->vertices[vi], n);
         }
     }
     std::vector<Eigen::Vector3f> positions(v.size() / 6);
-    for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = {v[6 * i], v[6 * i + 1], v[6 * i + 2]};
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        positions[i] = {v[6 * i], v[6 * i + 1], v[6 * i + 2]};
     ClusteredMesh clustered = clusterTriangles(positions, idx);
     out.clusters = std::move(clustered.clusters);
     out.triangles = mesh->triangles.size();
@@ -286,11 +295,13 @@ void Renderer::uploadSurface(Surface3d& out, const scene::MeshPtr& mesh, double 
 }
 
 std::size_t Renderer::meshTriangles(Detail detail) const {
-    return detail == Detail::Drag && surfaces_[1].triangles > 0 ? surfaces_[1].triangles : surfaces_[0].triangles;
+    return detail == Detail::Drag && surfaces_[1].triangles > 0 ? surfaces_[1].triangles
+                                                                : surfaces_[0].triangles;
 }
 
 void Renderer::drawMesh(const ViewState& s, const QVector3D& eyeWorld, Detail detail) {
-    Surface3d& surface = detail == Detail::Drag && surfaces_[1].triangles > 0 ? surfaces_[1] : surfaces_[0];
+    Surface3d& surface =
+        detail == Detail::Drag && surfaces_[1].triangles > 0 ? surfaces_[1] : surfaces_[0];
     surface.shape.vao.bind();
     // A rigid pose keeps facing; a mirroring or degenerate one would not.
     const bool cull = meshCulled_ && s.worldFromObject.determinant() > 0.0;
@@ -312,13 +323,15 @@ void Renderer::drawMesh(const ViewState& s, const QVector3D& eyeWorld, Detail de
             drawCounts_[std::size_t(runs - 1)] += GLsizei(c.indexCount);
         } else {
             drawCounts_[std::size_t(runs)] = GLsizei(c.indexCount);
-            drawOffsets_[std::size_t(runs)] = reinterpret_cast<const void*>(std::uintptr_t(c.firstIndex) * sizeof(unsigned));
+            drawOffsets_[std::size_t(runs)] =
+                reinterpret_cast<const void*>(std::uintptr_t(c.firstIndex) * sizeof(unsigned));
             ++runs;
         }
         runEnd = c.firstIndex + c.indexCount;
     }
     glEnable(GL_CULL_FACE);
-    glMultiDrawElements(GL_TRIANGLES, drawCounts_.data(), GL_UNSIGNED_INT, drawOffsets_.data(), runs);
+    glMultiDrawElements(GL_TRIANGLES, drawCounts_.data(), GL_UNSIGNED_INT, drawOffsets_.data(),
+                        runs);
     glDisable(GL_CULL_FACE);
 }
 
@@ -328,7 +341,8 @@ void Renderer::buildGrid() {
     const int n = 10;
     for (int i = -n; i <= n; ++i) {
         const float a = float(i) * gridSpacing_, e = float(n) * gridSpacing_;
-        v.insert(v.end(), {a, -e, 0, 0, 0, 1, a, e, 0, 0, 0, 1, -e, a, 0, 0, 0, 1, e, a, 0, 0, 0, 1});
+        v.insert(v.end(),
+                 {a, -e, 0, 0, 0, 1, a, e, 0, 0, 0, 1, -e, a, 0, 0, 0, 1, e, a, 0, 0, 0, 1});
     }
     if (!grid_.vao.isCreated()) grid_.vao.create();
     grid_.vao.bind();
@@ -352,8 +366,10 @@ void Renderer::use(QOpenGLShaderProgram* program) {
 
 void Renderer::setBlending(bool on) {
     if (on == blending_) return;
-    if (on) glEnable(GL_BLEND);
-    else glDisable(GL_BLEND);
+    if (on)
+        glEnable(GL_BLEND);
+    else
+        glDisable(GL_BLEND);
     blending_ = on;
 }
 
@@ -372,9 +388,12 @@ void Renderer::setFlat(const QMatrix4x4& model, const QVector4D& color) {
     flatProgram_->setUniformValue(uFlatColor_, color);
 }
 
-void Renderer::drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, Surface surface) {
-    if (surface == Surface::Flat) setFlat(model, color);
-    else setLit(model, color);
+void Renderer::drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color,
+                         Surface surface) {
+    if (surface == Surface::Flat)
+        setFlat(model, color);
+    else
+        setLit(model, color);
     // Opaque closed shapes hide their back faces: not rasterising them
     // halves the pixels a sphere or capsule costs.
     if (surface == Surface::LitClosed) glEnable(GL_CULL_FACE);
@@ -402,8 +421,12 @@ void Renderer::drawLines(const QVector3D* points, int count, const QVector4D& co
     const int n = std::min(count, kMaxLinePoints);
     for (int i = 0; i < n; ++i) {
         float* b = buffer + 6 * i;
-        b[0] = points[i].x(); b[1] = points[i].y(); b[2] = points[i].z();
-        b[3] = 0; b[4] = 0; b[5] = 1;
+        b[0] = points[i].x();
+        b[1] = points[i].y();
+        b[2] = points[i].z();
+        b[3] = 0;
+        b[4] = 0;
+        b[5] = 1;
     }
     linesVbo_.bind();
     linesVbo_.write(0, buffer, n * 6 * static_cast<int>(sizeof(float)));
@@ -519,15 +542,16 @@ void Renderer::drawOverlay(const ViewState::Overlay& o, OverlayTexture& t, bool 
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
             t.size = o.image.size();
         } else {
-            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, o.image.width(), o.image.height(), GL_RGBA, GL_UNSIGNED_BYTE,
-                            o.image.constBits());
+            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, o.image.width(), o.image.height(), GL_RGBA,
+                            GL_UNSIGNED_BYTE, o.image.constBits());
         }
         t.version = o.version;
     }
     // Pixel-exact placement: the image keeps its size in framebuffer pixels.
     const float x1 = -1.0f + 2.0f * float(o.image.width()) / float(w);
     const float hy = 2.0f * float(o.image.height()) / float(h);
-    const QVector4D rect = top ? QVector4D(-1.0f, 1.0f - hy, x1, 1.0f) : QVector4D(-1.0f, -1.0f, x1, -1.0f + hy);
+    const QVector4D rect =
+        top ? QVector4D(-1.0f, 1.0f - hy, x1, 1.0f) : QVector4D(-1.0f, -1.0f, x1, -1.0f + hy);
     drawTexturedRect(t, rect);
 }
 
@@ -557,7 +581,8 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h, De
     blending_ = true;
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
-    if (s.mesh.get() != uploadedMesh_ || s.creaseDeg != uploadedCrease_) uploadMesh(s.mesh, s.creaseDeg);
+    if (s.mesh.get() != uploadedMesh_ || s.creaseDeg != uploadedCrease_)
+        uploadMesh(s.mesh, s.creaseDeg);
     const float spacing = std::pow(10.0f, std::floor(std::log10(std::max(s.objectRadius, 1e-4f))));
     if (spacing != gridSpacing_) {
         gridSpacing_ = spacing;
@@ -577,14 +602,17 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h, De
     for (int i = 0; i < s.boxCount; ++i) {
         QMatrix4x4 m = s.boxes[i].worldFromBox;
         m.scale(s.boxes[i].halfExtents);
-        drawShape(Box, m, s.boxes[i].colliding ? kCollidingColor : QVector4D(0.6f, 0.55f, 0.5f, 1), Surface::LitClosed);
+        drawShape(Box, m, s.boxes[i].colliding ? kCollidingColor : QVector4D(0.6f, 0.55f, 0.5f, 1),
+                  Surface::LitClosed);
     }
     if (s.hasTable) {
         QMatrix4x4 table;
         table.translate(s.tableCentre.x(), s.tableCentre.y(), s.tableZ - 1e-4f * s.objectRadius);
         table.scale(s.objectRadius * 6.0f);
         // Flat colour: the table covers most of the frame.
-        drawShape(Disc, table, s.tableColliding ? kCollidingColor : QVector4D(0.80f, 0.75f, 0.66f, 1), Surface::Flat);
+        drawShape(Disc, table,
+                  s.tableColliding ? kCollidingColor : QVector4D(0.80f, 0.75f, 0.66f, 1),
+                  Surface::Flat);
     }
     if (s.options.grid && gridVertexCount_ > 0) {
         QMatrix4x4 g;

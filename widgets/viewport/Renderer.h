@@ -3,10 +3,6 @@
 // current context. GL objects live from initialize() to release().
 #pragma once
 
-#include "viewport/Camera.h"
-#include "viewport/MeshClusters.h"
-#include "viewport/ViewState.h"
-
 #include <QOpenGLBuffer>
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLShaderProgram>
@@ -14,6 +10,10 @@
 #include <QOpenGLVertexArrayObject>
 #include <array>
 #include <memory>
+
+#include "viewport/Camera.h"
+#include "viewport/MeshClusters.h"
+#include "viewport/ViewState.h"
 
 namespace trigrasp::widgets {
 
@@ -47,7 +47,17 @@ private:
         QOpenGLBuffer ibo{QOpenGLBuffer::IndexBuffer};
         int indexCount = 0;
     };
-    enum ShapeId { Sphere, Cylinder, Cone, Box, Disc, SmallSphere, ArrowShaft, ArrowHead, ShapeCount };
+    enum ShapeId {
+        Sphere,
+        Cylinder,
+        Cone,
+        Box,
+        Disc,
+        SmallSphere,
+        ArrowShaft,
+        ArrowHead,
+        ShapeCount
+    };
 
     void uploadShape(Shape& shape, const std::vector<float>& v, const std::vector<unsigned>& i);
     /// The object's triangles on the GPU, with their culling clusters.
@@ -67,9 +77,12 @@ private:
     void setBlending(bool on);
     void setLit(const QMatrix4x4& model, const QVector4D& color);
     void setFlat(const QMatrix4x4& model, const QVector4D& color);
-    void drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color, Surface surface = Surface::Lit);
-    void drawArrow(const QVector3D& tip, const QVector3D& vec, float radius, const QVector4D& color);
-    void drawLines(const QVector3D* points, int count, const QVector4D& color, GLenum mode = GL_LINES);
+    void drawShape(ShapeId id, const QMatrix4x4& model, const QVector4D& color,
+                   Surface surface = Surface::Lit);
+    void drawArrow(const QVector3D& tip, const QVector3D& vec, float radius,
+                   const QVector4D& color);
+    void drawLines(const QVector3D* points, int count, const QVector4D& color,
+                   GLenum mode = GL_LINES);
     void drawFingers(const ViewState& s);
     static bool capsulesSeeThrough(const ViewState& s);
     void drawCapsule(const FingerItem& f, float alpha);
@@ -91,7 +104,8 @@ private:
     std::unique_ptr<QOpenGLShaderProgram> program_, flatProgram_, overlayProgram_;
     QOpenGLShaderProgram* current_ = nullptr;  ///< bound program, to skip redundant binds
     bool blending_ = true;
-    bool flushBeforeObject_ = false;  ///< software rasteriser: overlap the surroundings' pixels with the object's front end
+    bool flushBeforeObject_ = false;  ///< software rasteriser: overlap the surroundings' pixels
+                                      ///< with the object's front end
     int uModel_ = -1, uViewProj_ = -1, uNormal_ = -1, uColor_ = -1, uEye_ = -1;
     int uFlatMvp_ = -1, uFlatColor_ = -1;
     std::array<Shape, ShapeCount> shapes_;
@@ -99,7 +113,7 @@ private:
     const scene::TriangleMesh* uploadedMesh_ = nullptr;
     double uploadedCrease_ = 0.0;
     bool meshCulled_ = false;
-    std::vector<GLsizei> drawCounts_;        ///< per-frame multi-draw ranges, sized at upload
+    std::vector<GLsizei> drawCounts_;  ///< per-frame multi-draw ranges, sized at upload
     std::vector<const void*> drawOffsets_;
     Shape grid_;
     int gridVertexCount_ = 0;

@@ -3,22 +3,22 @@
 // changes, read by Renderer::render.
 #pragma once
 
-#include "scene/Mesh.h"
-#include "scene/SmoothNormals.h"
-
 #include <QImage>
 #include <QMatrix4x4>
 #include <QVector3D>
-#include <limits>
 #include <QVector4D>
 #include <array>
+#include <limits>
+
+#include "scene/Mesh.h"
+#include "scene/SmoothNormals.h"
 
 namespace trigrasp::widgets {
 
 struct FingerItem {
     bool placed = false;
-    QVector3D tip;            ///< world frame
-    QVector3D normalInward;   ///< world frame, unit
+    QVector3D tip;           ///< world frame
+    QVector3D normalInward;  ///< world frame, unit
     float capsuleRadius = 0.008f;
     float capsuleLength = 0.08f;
     bool colliding = false;
@@ -52,15 +52,17 @@ struct ViewOptions {
 
 struct ViewState {
     scene::MeshPtr mesh;
-    double creaseDeg = scene::kDefaultCreaseDeg;  ///< smooth shading keeps creases sharper than this (scene/SmoothNormals.h)
+    double creaseDeg = scene::kDefaultCreaseDeg;  ///< smooth shading keeps creases sharper than
+                                                  ///< this (scene/SmoothNormals.h)
     QMatrix4x4 worldFromObject;
     bool objectColliding = false;
-    QVector3D objectCentre;   ///< world, for the trackball gizmo
+    QVector3D objectCentre;  ///< world, for the trackball gizmo
     float objectRadius = 0.1f;
 
     bool hasTable = true;
     float tableZ = 0.0f;
-    QVector3D tableCentre;    ///< under the object at its starting pose; the table stays put during a drag
+    QVector3D
+        tableCentre;  ///< under the object at its starting pose; the table stays put during a drag
     bool tableColliding = false;
     std::array<BoxItem, 8> boxes{};
     int boxCount = 0;
@@ -68,9 +70,9 @@ struct ViewState {
     std::array<FingerItem, 3> fingers{};
     float mu0 = 0.6f;
     float muSafety = 0.54f;
-    float coneHeight = 0.03f;     ///< metres, sized to the object
+    float coneHeight = 0.03f;  ///< metres, sized to the object
     float metresPerNewton = 0.01f;
-    float labelPixels = 22.0f;    ///< the fingers' number labels, framebuffer pixels across
+    float labelPixels = 22.0f;  ///< the fingers' number labels, framebuffer pixels across
 
     bool hasScrewAxis = false;
     QVector3D screwPoint, screwDirection;

@@ -1,7 +1,5 @@
 #include "viewport/Viewport.h"
 
-#include "viewport/OffscreenView.h"
-
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -10,6 +8,8 @@
 #include <QWheelEvent>
 #include <QtMath>
 #include <cmath>
+
+#include "viewport/OffscreenView.h"
 
 namespace trigrasp::widgets {
 
@@ -28,8 +28,10 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
 
 void Viewport::beginInteraction(bool untilRelease) {
     interacting_ = true;
-    if (untilRelease) stillTimer_.stop();
-    else if (dragButton_ == Qt::NoButton) stillTimer_.start();
+    if (untilRelease)
+        stillTimer_.stop();
+    else if (dragButton_ == Qt::NoButton)
+        stillTimer_.start();
 }
 
 void Viewport::endInteraction() {
@@ -45,7 +47,8 @@ Viewport::~Viewport() {
     doneCurrent();
     // QOpenGLWidget's destructor destroys the context, whose aboutToBeDestroyed
     // would call releaseGL on a Viewport that is no longer one (Qt asserts it).
-    if (context()) disconnect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::releaseGL);
+    if (context())
+        disconnect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::releaseGL);
 }
 
 void Viewport::setViewState(const ViewState* state) {
@@ -122,8 +125,8 @@ void Viewport::paintGL() {
     QOpenGLExtraFunctions* gl = context()->extraFunctions();
     gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_->handle());
     gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-    gl->glBlitFramebuffer(0, 0, px.width(), px.height(), 0, 0, px.width(), px.height(), GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
+    gl->glBlitFramebuffer(0, 0, px.width(), px.height(), 0, 0, px.width(), px.height(),
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
     gl->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
     lastFrameSamples_ = samples;
 }
@@ -235,22 +238,51 @@ void Viewport::keyPressEvent(QKeyEvent* e) {
     const float step = state_ ? state_->objectRadius * 0.02f : 0.002f;
     const bool fine = e->modifiers() & Qt::ShiftModifier;
     const float s = fine ? step * 0.1f : step;
-    if (e->key() == Qt::Key_Left || e->key() == Qt::Key_Right || e->key() == Qt::Key_Up || e->key() == Qt::Key_Down ||
-        e->key() == Qt::Key_PageUp || e->key() == Qt::Key_PageDown)
+    if (e->key() == Qt::Key_Left || e->key() == Qt::Key_Right || e->key() == Qt::Key_Up ||
+        e->key() == Qt::Key_Down || e->key() == Qt::Key_PageUp || e->key() == Qt::Key_PageDown)
         beginInteraction(false);  // held arrow keys repeat: a drag by keyboard
     switch (e->key()) {
-        case Qt::Key_F: frameAll(); return;
-        case Qt::Key_1: setStandardView(Camera::View::Front); return;
-        case Qt::Key_3: setStandardView(Camera::View::Right); return;
-        case Qt::Key_7: setStandardView(Camera::View::Top); return;
-        case Qt::Key_0: setStandardView(Camera::View::Iso); return;
-        case Qt::Key_Left: emit objectTranslated(-s * camera_.right().normalized()); emit dragFinished(); return;
-        case Qt::Key_Right: emit objectTranslated(s * camera_.right().normalized()); emit dragFinished(); return;
-        case Qt::Key_Up: emit objectTranslated(s * camera_.up().normalized()); emit dragFinished(); return;
-        case Qt::Key_Down: emit objectTranslated(-s * camera_.up().normalized()); emit dragFinished(); return;
-        case Qt::Key_PageUp: emit objectRotated(camera_.forward(), fine ? 0.1f * 0.0175f : 0.0175f); emit dragFinished(); return;
-        case Qt::Key_PageDown: emit objectRotated(camera_.forward(), fine ? -0.1f * 0.0175f : -0.0175f); emit dragFinished(); return;
-        default: QOpenGLWidget::keyPressEvent(e);
+        case Qt::Key_F:
+            frameAll();
+            return;
+        case Qt::Key_1:
+            setStandardView(Camera::View::Front);
+            return;
+        case Qt::Key_3:
+            setStandardView(Camera::View::Right);
+            return;
+        case Qt::Key_7:
+            setStandardView(Camera::View::Top);
+            return;
+        case Qt::Key_0:
+            setStandardView(Camera::View::Iso);
+            return;
+        case Qt::Key_Left:
+            emit objectTranslated(-s * camera_.right().normalized());
+            emit dragFinished();
+            return;
+        case Qt::Key_Right:
+            emit objectTranslated(s * camera_.right().normalized());
+            emit dragFinished();
+            return;
+        case Qt::Key_Up:
+            emit objectTranslated(s * camera_.up().normalized());
+            emit dragFinished();
+            return;
+        case Qt::Key_Down:
+            emit objectTranslated(-s * camera_.up().normalized());
+            emit dragFinished();
+            return;
+        case Qt::Key_PageUp:
+            emit objectRotated(camera_.forward(), fine ? 0.1f * 0.0175f : 0.0175f);
+            emit dragFinished();
+            return;
+        case Qt::Key_PageDown:
+            emit objectRotated(camera_.forward(), fine ? -0.1f * 0.0175f : -0.0175f);
+            emit dragFinished();
+            return;
+        default:
+            QOpenGLWidget::keyPressEvent(e);
     }
 }
 

@@ -3,13 +3,13 @@
 // what the user does through signals; the document computes the grasp.
 #pragma once
 
-#include "viewport/Camera.h"
-#include "viewport/Renderer.h"
-
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <QTimer>
 #include <memory>
+
+#include "viewport/Camera.h"
+#include "viewport/Renderer.h"
 
 class QOpenGLFramebufferObject;
 
@@ -87,10 +87,12 @@ private:
     bool objectDrag_ = false;
     QString glError_;
     bool interacting_ = false;
-    int stillSamples_ = 0, dragSamples_ = 0;  ///< from the context and the environment, at initializeGL
+    int stillSamples_ = 0,
+        dragSamples_ = 0;  ///< from the context and the environment, at initializeGL
     int lastFrameSamples_ = -1;
     QTimer stillTimer_;
-    std::unique_ptr<QOpenGLFramebufferObject> msaa_;  ///< still frames, resolved into the widget's framebuffer
+    std::unique_ptr<QOpenGLFramebufferObject>
+        msaa_;  ///< still frames, resolved into the widget's framebuffer
 };
 
 }  // namespace trigrasp::widgets
