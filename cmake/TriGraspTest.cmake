@@ -32,6 +32,9 @@ foreach(d IN LISTS _font_dirs)
   string(APPEND TRIGRASP_FONT_DIRS_XML "  <dir>${d}</dir>\n")
 endforeach()
 configure_file(${PROJECT_SOURCE_DIR}/tests/fonts/fonts.conf.in ${TRIGRASP_FONTCONFIG_FILE} @ONLY)
+# Where tests put what they write besides their home: failed comparisons'
+# actual images, temporary settings (tests/support/Baselines.h).
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-output)
 
 # trigrasp_add_test(NAME SOURCES a.cpp b.cpp LIBS lib... LABELS unit|render|cli|hw [ENV K=V ...])
 # One QtTest executable registered with CTest under the given labels.

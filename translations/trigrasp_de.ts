@@ -599,6 +599,10 @@
         <extracomment>the Redo tool bar button; its tooltip names the edit</extracomment>
         <translation>Wiederholen</translation>
     </message>
+    <message>
+        <source>&amp;Legend Explanations</source>
+        <translation>&amp;Legendenerklärungen</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -2075,21 +2079,6 @@
         <translation>magenta: Endkraft</translation>
     </message>
     <message>
-        <source>arrow scale: 1 N = %1 mm</source>
-        <extracomment>length of a force arrow on screen per newton of force</extracomment>
-        <translation>Pfeilmaßstab: 1 N = %1 mm</translation>
-    </message>
-    <message>
-        <source>cones: green room to spare, amber on the safety limit, red outside</source>
-        <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
-        <translation>Kegel: grün mit Reserve, bernsteinfarben an der Sicherheitsgrenze, rot außerhalb</translation>
-    </message>
-    <message>
-        <source>internal-force basis N1, N2, N3: λ = (%1, %2, %3)</source>
-        <extracomment>lambda are the coefficients of the internal force on the basis N1, N2, N3 (eq 6)</extracomment>
-        <translation>Basis der inneren Kräfte N1, N2, N3: λ = (%1, %2, %3)</translation>
-    </message>
-    <message>
         <source>screw axis: %1°, %2 mm along the axis</source>
         <extracomment>screw displacement of the object: rotation angle and translation along the axis (pitch)</extracomment>
         <translation>Schraubenachse: %1°, %2 mm entlang der Achse</translation>
@@ -2098,6 +2087,21 @@
         <source>red tip: finger %1, named below</source>
         <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
         <translation>rote Spitze: Finger %1, unten genannt</translation>
+    </message>
+    <message>
+        <source>arrows end at the contact they push on; 1 N = %1 mm</source>
+        <extracomment>force arrows are drawn pointing at the contact they act on; the scale is on-screen length per newton of force</extracomment>
+        <translation>Pfeile enden am Kontakt, auf den sie drücken; 1 N = %1 mm</translation>
+    </message>
+    <message>
+        <source>cones open outward: green room to spare, amber on the safety limit, red outside</source>
+        <extracomment>the friction cones open away from the object; their colour is each finger&apos;s margin</extracomment>
+        <translation>Kegel öffnen sich nach außen: grün mit Reserve, bernsteinfarben an der Sicherheitsgrenze, rot außerhalb</translation>
+    </message>
+    <message>
+        <source>teal triangle: internal-force basis N1, N2, N3, λ = (%1, %2, %3)</source>
+        <extracomment>the teal triangle joins the contacts; lambda are the coefficients of the internal force on the basis N1, N2, N3 along its edges (eq 6)</extracomment>
+        <translation>blaugrünes Dreieck: Basis der inneren Kräfte N1, N2, N3, λ = (%1, %2, %3)</translation>
     </message>
 </context>
 <context>
@@ -2310,6 +2314,11 @@
         <source>%1 × %2 × %3</source>
         <extracomment>the object&apos;s bounding-box sides along x, y and z, in metres</extracomment>
         <translation>%1 × %2 × %3</translation>
+    </message>
+    <message>
+        <source>Legend explanations</source>
+        <extracomment>the legend over the 3D view: when off, only its first line (k) is shown</extracomment>
+        <translation>Erklärungen in der Legende</translation>
     </message>
 </context>
 <context>

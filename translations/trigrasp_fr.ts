@@ -599,6 +599,10 @@
         <extracomment>the Redo tool bar button; its tooltip names the edit</extracomment>
         <translation>Rétablir</translation>
     </message>
+    <message>
+        <source>&amp;Legend Explanations</source>
+        <translation>Explications de la &amp;légende</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -2075,21 +2079,6 @@
         <translation>magenta : force finale</translation>
     </message>
     <message>
-        <source>arrow scale: 1 N = %1 mm</source>
-        <extracomment>length of a force arrow on screen per newton of force</extracomment>
-        <translation>échelle des flèches : 1 N = %1 mm</translation>
-    </message>
-    <message>
-        <source>cones: green room to spare, amber on the safety limit, red outside</source>
-        <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
-        <translation>cônes : vert avec de la marge, ambre à la limite de sécurité, rouge au-delà</translation>
-    </message>
-    <message>
-        <source>internal-force basis N1, N2, N3: λ = (%1, %2, %3)</source>
-        <extracomment>lambda are the coefficients of the internal force on the basis N1, N2, N3 (eq 6)</extracomment>
-        <translation>base des forces internes N1, N2, N3 : λ = (%1, %2, %3)</translation>
-    </message>
-    <message>
         <source>screw axis: %1°, %2 mm along the axis</source>
         <extracomment>screw displacement of the object: rotation angle and translation along the axis (pitch)</extracomment>
         <translation>axe de vissage : %1°, %2 mm le long de l’axe</translation>
@@ -2098,6 +2087,21 @@
         <source>red tip: finger %1, named below</source>
         <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
         <translation>pointe rouge : doigt %1, nommé ci-dessous</translation>
+    </message>
+    <message>
+        <source>arrows end at the contact they push on; 1 N = %1 mm</source>
+        <extracomment>force arrows are drawn pointing at the contact they act on; the scale is on-screen length per newton of force</extracomment>
+        <translation>les flèches se terminent au contact sur lequel elles poussent ; 1 N = %1 mm</translation>
+    </message>
+    <message>
+        <source>cones open outward: green room to spare, amber on the safety limit, red outside</source>
+        <extracomment>the friction cones open away from the object; their colour is each finger&apos;s margin</extracomment>
+        <translation>les cônes s’ouvrent vers l’extérieur : vert avec de la marge, ambre à la limite de sécurité, rouge au-delà</translation>
+    </message>
+    <message>
+        <source>teal triangle: internal-force basis N1, N2, N3, λ = (%1, %2, %3)</source>
+        <extracomment>the teal triangle joins the contacts; lambda are the coefficients of the internal force on the basis N1, N2, N3 along its edges (eq 6)</extracomment>
+        <translation>triangle bleu-vert : base des forces internes N1, N2, N3, λ = (%1, %2, %3)</translation>
     </message>
 </context>
 <context>
@@ -2310,6 +2314,11 @@
         <source>%1 × %2 × %3</source>
         <extracomment>the object&apos;s bounding-box sides along x, y and z, in metres</extracomment>
         <translation>%1 × %2 × %3</translation>
+    </message>
+    <message>
+        <source>Legend explanations</source>
+        <extracomment>the legend over the 3D view: when off, only its first line (k) is shown</extracomment>
+        <translation>Explications de la légende</translation>
     </message>
 </context>
 <context>

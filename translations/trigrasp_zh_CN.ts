@@ -599,6 +599,10 @@
         <extracomment>the Redo tool bar button; its tooltip names the edit</extracomment>
         <translation>重做</translation>
     </message>
+    <message>
+        <source>&amp;Legend Explanations</source>
+        <translation>图例说明(&amp;L)</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -2073,21 +2077,6 @@
         <translation>品红：最终力</translation>
     </message>
     <message>
-        <source>arrow scale: 1 N = %1 mm</source>
-        <extracomment>length of a force arrow on screen per newton of force</extracomment>
-        <translation>箭头比例：1 N = %1 mm</translation>
-    </message>
-    <message>
-        <source>cones: green room to spare, amber on the safety limit, red outside</source>
-        <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
-        <translation>锥：绿色有余量，琥珀色在安全极限上，红色在外</translation>
-    </message>
-    <message>
-        <source>internal-force basis N1, N2, N3: λ = (%1, %2, %3)</source>
-        <extracomment>lambda are the coefficients of the internal force on the basis N1, N2, N3 (eq 6)</extracomment>
-        <translation>内力基 N1、N2、N3：λ = (%1, %2, %3)</translation>
-    </message>
-    <message>
         <source>screw axis: %1°, %2 mm along the axis</source>
         <extracomment>screw displacement of the object: rotation angle and translation along the axis (pitch)</extracomment>
         <translation>螺旋轴：%1°，沿轴 %2 mm</translation>
@@ -2096,6 +2085,21 @@
         <source>red tip: finger %1, named below</source>
         <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
         <translation>红色指尖：手指 %1，原因见下方</translation>
+    </message>
+    <message>
+        <source>arrows end at the contact they push on; 1 N = %1 mm</source>
+        <extracomment>force arrows are drawn pointing at the contact they act on; the scale is on-screen length per newton of force</extracomment>
+        <translation>箭头止于其推压的接触点；1 N = %1 mm</translation>
+    </message>
+    <message>
+        <source>cones open outward: green room to spare, amber on the safety limit, red outside</source>
+        <extracomment>the friction cones open away from the object; their colour is each finger&apos;s margin</extracomment>
+        <translation>锥向外张开：绿色有余量，琥珀色在安全极限上，红色在外</translation>
+    </message>
+    <message>
+        <source>teal triangle: internal-force basis N1, N2, N3, λ = (%1, %2, %3)</source>
+        <extracomment>the teal triangle joins the contacts; lambda are the coefficients of the internal force on the basis N1, N2, N3 along its edges (eq 6)</extracomment>
+        <translation>青色三角形：内力基 N1、N2、N3，λ = (%1, %2, %3)</translation>
     </message>
 </context>
 <context>
@@ -2308,6 +2312,11 @@
         <source>%1 × %2 × %3</source>
         <extracomment>the object&apos;s bounding-box sides along x, y and z, in metres</extracomment>
         <translation>%1 × %2 × %3</translation>
+    </message>
+    <message>
+        <source>Legend explanations</source>
+        <extracomment>the legend over the 3D view: when off, only its first line (k) is shown</extracomment>
+        <translation>图例说明</translation>
     </message>
 </context>
 <context>

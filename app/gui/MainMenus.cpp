@@ -29,6 +29,7 @@
 #include "document/GraspDocument.h"
 #include "panels/ClassroomPanel.h"
 #include "panels/ComparisonsView.h"
+#include "panels/ParametersPanel.h"
 #include "panels/PlotsPanel.h"
 #include "panels/SolutionExport.h"
 #include "panels/SolutionHistory.h"
@@ -203,6 +204,24 @@ void MainWindow::buildMenus() {
     projector->setCheckable(true);
     connect(classroom_, &widgets::ClassroomPanel::projectorModeChanged, projector,
             &QAction::setChecked);
+    // The legend collapses to its first line (k) and opens again; the same
+    // flag as Parameters > Display > Legend explanations.
+    QAction* legend = named(this,
+                            view->addAction(QString(), this,
+                                            [this](bool on) {
+                                                widgets::ViewOptions o =
+                                                    document_->viewState().options;
+                                                o.legendDetails = on;
+                                                document_->setViewOptions(o);
+                                                parameters_->showViewOptions(o);
+                                            }),
+                            [] { return tr("&Legend Explanations"); });
+    legend->setObjectName("legendAction");
+    legend->setCheckable(true);
+    legend->setChecked(document_->viewState().options.legendDetails);
+    legend->setShortcut(Qt::Key_L);
+    connect(parameters_, &widgets::ParametersPanel::viewOptionsEdited, legend,
+            [legend](const widgets::ViewOptions& o) { legend->setChecked(o.legendDetails); });
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
     menuBar()->addMenu(Language::instance().createMenu(this));

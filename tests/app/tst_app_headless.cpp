@@ -7,6 +7,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "../support/ChildEnvironment.h"
 #include "../support/ImageCompare.h"
 
 class AppHeadlessTest : public QObject {
@@ -126,10 +127,7 @@ private slots:
     void brokenFileOpensTheWindowWithTheError() {
         if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
         QTemporaryDir home;
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        env.insert("HOME", home.path());
-        env.insert("XDG_CONFIG_HOME", home.filePath("config"));
-        env.insert("XDG_DATA_HOME", home.filePath("data"));
+        QProcessEnvironment env = trigrasp::test::childEnvironment(home.path());
         const QString missing = home.filePath("missing.obj");
         QByteArray err;
         QCOMPARE(run({missing, "--screenshot", home.filePath("s.png")}, env, &err), 2);
@@ -171,13 +169,7 @@ private slots:
         // from fresh settings so that no saved layout or recovery file leaks in.
         if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
         QTemporaryDir home;
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        env.insert("HOME", home.path());
-        env.insert("XDG_CONFIG_HOME", home.filePath("config"));
-        env.insert("XDG_DATA_HOME", home.filePath("data"));
-        env.insert("XDG_CACHE_HOME", home.filePath("cache"));
-        env.insert("LANG", "C.UTF-8");
-        env.insert("LC_ALL", "C.UTF-8");
+        QProcessEnvironment env = trigrasp::test::childEnvironment(home.path());
         // A crashed session's recovery is waiting: an unattended screenshot
         // must not stop at the dialog that offers it (it waited for a click),
         // and leaves it for the next interactive start.

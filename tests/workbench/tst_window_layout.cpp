@@ -1,7 +1,9 @@
 // The main window's layout: tool bar buttons that keep their places, a broken
-// file that still opens the window.
+// file that still opens the window, a legend that explains and collapses.
 #include <QAbstractItemView>
 #include <QAbstractSpinBox>
+#include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QHeaderView>
@@ -20,7 +22,9 @@
 #include "EditController.h"
 #include "MainWindow.h"
 #include "document/GraspDocument.h"
+#include "document/OverlayText.h"
 #include "panels/ClassroomPanel.h"
+#include "panels/ParametersPanel.h"
 
 using namespace trigrasp;
 using widgets::GraspDocument;
@@ -171,6 +175,46 @@ private slots:
         QCOMPARE(shown.basis, step.highlight.basis);
         // Step 1 is about the grasp cones: not every force is drawn.
         QVERIFY(!(shown.manipulationForces && shown.internalForces && shown.finalForces));
+    }
+
+    // The legend covered a third of the view and left a newcomer guessing
+    // which end of an arrow is the contact, which way a cone opens and what
+    // the teal triangle is. It says so, and View > Legend Explanations (L)
+    // collapses it to its first line and opens it again.
+    void legendExplainsAndCollapses() {
+        auto doc = loadDefault();
+        app::MainWindow w(doc.get(), nullptr, tmp_.filePath("legend"));
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(doc->solution().feasible);
+        const auto texts = [&] {
+            QStringList out;
+            for (const auto& line : widgets::OverlayText::of(*doc).legend) out << line.text;
+            return out;
+        };
+        const QStringList open = texts();
+        QVERIFY2(open.filter("arrows end at the contact").size() == 1, qPrintable(open.join('|')));
+        QVERIFY2(open.filter("cones open outward").size() == 1, qPrintable(open.join('|')));
+        QVERIFY2(open.filter("teal triangle: internal-force basis").size() == 1,
+                 qPrintable(open.join('|')));
+        QVERIFY(open.first().startsWith("k = ") && open.first().contains("critical finger"));
+        const int openHeight = doc->viewState().legend.image.height();
+        auto* action = w.findChild<QAction*>("legendAction");
+        QVERIFY(action && action->isCheckable() && action->isChecked());
+        QCOMPARE(action->shortcut(), QKeySequence(Qt::Key_L));
+        action->trigger();
+        QVERIFY(!doc->viewState().options.legendDetails);
+        QCOMPARE(texts(), QStringList{open.first()});
+        QVERIFY2(doc->viewState().legend.image.height() * 3 < openHeight,
+                 qPrintable(QString("collapsed %1 px, open %2 px")
+                                .arg(doc->viewState().legend.image.height())
+                                .arg(openHeight)));
+        QVERIFY(!w.parameters()->toggle("legendDetails")->isChecked());
+        w.parameters()->toggle("legendDetails")->setChecked(true);  // and back from the panel
+        QVERIFY(action->isChecked());
+        QCOMPARE(texts(), open);
+        QCOMPARE(doc->viewState().legend.image.height(), openHeight);
     }
 };
 

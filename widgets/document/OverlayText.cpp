@@ -18,40 +18,49 @@ OverlayText OverlayText::of(const GraspDocument& doc) {
     auto add = [&](const QString& t, const QColor& c) {
         if (!t.isEmpty()) out.legend.push_back({t, c});
     };
-    add(tr("k = %1 N").arg(loc.toString(s.k, 'f', GraspDocument::forceDecimals(s))),
-        palette::kLegendText);
-    QString critical = s.criticalFinger > 0 ? tr("critical finger: %1").arg(s.criticalFinger)
-                                            : tr("no finger is critical");
+    QString head = tr("k = %1 N").arg(loc.toString(s.k, 'f', GraspDocument::forceDecimals(s)));
+    head += QStringLiteral(", ") + (s.criticalFinger > 0
+                                        ? tr("critical finger: %1").arg(s.criticalFinger)
+                                        : tr("no finger is critical"));
     if (s.feasible && s.limitFinger > 0)
         //: k is raised above the cones' bound by this finger's force limit (possible for mu0 > 1)
-        critical += tr(" (k set by the force limit of finger %1)").arg(s.limitFinger);
-    add(critical, palette::kLegendText);
-    if (o.manipulationForces) add(tr("blue: manipulation force"), palette::kManipulation.color());
-    if (o.internalForces) add(tr("orange: internal force k·fg"), palette::kInternal.color());
-    if (o.finalForces) add(tr("magenta: final force"), palette::kFinal.color());
-    if (o.manipulationForces || o.internalForces || o.finalForces)
-        //: length of a force arrow on screen per newton of force
-        add(tr("arrow scale: 1 N = %1 mm")
-                .arg(loc.toString(doc.viewState().metresPerNewton * 1e3, 'g', 3)),
-            palette::kLegendNote);
-    //: colours of the safety cones by each finger's margin
-    if (o.cones)
-        add(tr("cones: green room to spare, amber on the safety limit, red outside"),
-            palette::kLegendNote);
-    if (o.basis) {
-        const auto& l = doc.tracker()->initial().lambda;
-        //: lambda are the coefficients of the internal force on the basis N1, N2, N3 (eq 6)
-        add(tr("internal-force basis N1, N2, N3: \u03bb = (%1, %2, %3)")
-                .arg(loc.toString(l[0], 'f', 3), loc.toString(l[1], 'f', 3),
-                     loc.toString(l[2], 'f', 3)),
-            palette::kBasis.text);
+        head += tr(" (k set by the force limit of finger %1)").arg(s.limitFinger);
+    add(head, palette::kLegendText);
+    // Collapsed, the legend keeps its first line (and the failing finger's,
+    // below): the object is then in full view on a small screen.
+    if (o.legendDetails) {
+        if (o.manipulationForces)
+            add(tr("blue: manipulation force"), palette::kManipulation.color());
+        if (o.internalForces) add(tr("orange: internal force k·fg"), palette::kInternal.color());
+        if (o.finalForces) add(tr("magenta: final force"), palette::kFinal.color());
+        if (o.manipulationForces || o.internalForces || o.finalForces)
+            //: force arrows are drawn pointing at the contact they act on; the scale is on-screen
+            //: length per newton of force
+            add(tr("arrows end at the contact they push on; 1 N = %1 mm")
+                    .arg(loc.toString(doc.viewState().metresPerNewton * 1e3, 'g', 3)),
+                palette::kLegendNote);
+        //: the friction cones open away from the object; their colour is each finger's margin
+        if (o.cones)
+            add(tr("cones open outward: green room to spare, amber on the safety limit, red "
+                   "outside"),
+                palette::kLegendNote);
+        if (o.basis) {
+            const auto& l = doc.tracker()->initial().lambda;
+            //: the teal triangle joins the contacts; lambda are the coefficients of the internal
+            //: force on the basis N1, N2, N3 along its edges (eq 6)
+            add(tr("teal triangle: internal-force basis N1, N2, N3, \u03bb = (%1, %2, %3)")
+                    .arg(loc.toString(l[0], 'f', 3), loc.toString(l[1], 'f', 3),
+                         loc.toString(l[2], 'f', 3)),
+                palette::kBasis.text);
+        }
+        if (o.screwAxis && s.displacement.hasAxisPoint)
+            //: screw displacement of the object: rotation angle and translation along the axis
+            //: (pitch)
+            add(tr("screw axis: %1\u00b0, %2 mm along the axis")
+                    .arg(loc.toString(s.displacement.angleRad * 180.0 / M_PI, 'f', 1),
+                         loc.toString(s.displacement.translationAlongAxis * 1e3, 'f', 1)),
+                palette::kScrewAxis.text);
     }
-    if (o.screwAxis && s.displacement.hasAxisPoint)
-        //: screw displacement of the object: rotation angle and translation along the axis (pitch)
-        add(tr("screw axis: %1\u00b0, %2 mm along the axis")
-                .arg(loc.toString(s.displacement.angleRad * 180.0 / M_PI, 'f', 1),
-                     loc.toString(s.displacement.translationAlongAxis * 1e3, 'f', 1)),
-            palette::kScrewAxis.text);
     if (!s.feasible && s.failingFinger > 0)
         //: the failing finger's tip is drawn larger and red; the banner below says why
         add(tr("red tip: finger %1, named below").arg(s.failingFinger), palette::kFailingTip.text);

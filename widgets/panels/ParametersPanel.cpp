@@ -139,7 +139,9 @@ void ParametersPanel::retranslate() {
         {"grid", tr("Ground grid")},
         {"axes", tr("Axes")},
         {"fingers", tr("Finger capsules")},
-        {"gizmo", tr("Rotation gizmo")}};
+        {"gizmo", tr("Rotation gizmo")},
+        //: the legend over the 3D view: when off, only its first line (k) is shown
+        {"legendDetails", tr("Legend explanations")}};
     for (const auto& [key, label] : entries)
         if (QCheckBox* c = toggle(QString::fromLatin1(key))) c->setText(label);
 }
@@ -313,7 +315,8 @@ QWidget* ParametersPanel::displayGroup() {
                           "internalForces", "finalForces",
                           "basis",          "screwAxis",
                           "grid",           "axes",
-                          "fingers",        "gizmo"};
+                          "fingers",        "gizmo",
+                          "legendDetails"};
     for (const char* key : keys) {
         auto* c = new QCheckBox;
         c->setObjectName(QString::fromLatin1(key));
@@ -325,7 +328,8 @@ QWidget* ParametersPanel::displayGroup() {
                              &o.internalForces, &o.finalForces,
                              &o.basis,          &o.screwAxis,
                              &o.grid,           &o.axes,
-                             &o.fingers,        &o.gizmo};
+                             &o.fingers,        &o.gizmo,
+                             &o.legendDetails};
             for (std::size_t i = 0; i < toggles_.size(); ++i)
                 *flags[i] = toggles_[i].second->isChecked();
             options_ = o;
@@ -422,7 +426,8 @@ void ParametersPanel::showViewOptions(const ViewOptions& o) {
                           o.internalForces, o.finalForces,
                           o.basis,          o.screwAxis,
                           o.grid,           o.axes,
-                          o.fingers,        o.gizmo};
+                          o.fingers,        o.gizmo,
+                          o.legendDetails};
     for (std::size_t i = 0; i < toggles_.size(); ++i) {
         const QSignalBlocker block(toggles_[i].second);
         toggles_[i].second->setChecked(flags[i]);

@@ -5,7 +5,7 @@ add_library(trigrasp_viewport STATIC
   Primitives.h Primitives.cpp
   MeshClusters.h MeshClusters.cpp
   ViewState.h Palette.h
-  Renderer.h Renderer.cpp RendererMarks.cpp
+  Renderer.h Renderer.cpp RendererSetup.cpp RendererMarks.cpp
   FingerStyle.h FingerStyle.cpp
   OffscreenView.h OffscreenView.cpp
   OverlayPainter.h OverlayPainter.cpp

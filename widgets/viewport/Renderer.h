@@ -59,6 +59,7 @@ private:
         ShapeCount
     };
 
+    void setPositionNormalLayout();  ///< for the bound VAO and VBO
     void uploadShape(Shape& shape, const std::vector<float>& v, const std::vector<unsigned>& i);
     /// The object's triangles on the GPU, with their culling clusters.
     struct Surface3d {

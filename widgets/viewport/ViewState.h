@@ -48,6 +48,7 @@ struct ViewOptions {
     bool axes = true;
     bool fingers = true;
     bool gizmo = false;
+    bool legendDetails = true;  ///< the legend's colour and shape explanations, not only k
 };
 
 struct ViewState {
