@@ -70,7 +70,5 @@ add_library(trigrasp_dxl_link STATIC
 target_link_libraries(trigrasp_dxl_link PUBLIC trigrasp_dxl_codec trigrasp_hw PRIVATE trigrasp_options)
 
 # The DYNAMIXEL backend on the URDF hand: servo channels from the hand file, kinematics (QtCore for its JSON).
-if(TARGET trigrasp_hand_file)
-  add_library(trigrasp_dxl_hand STATIC dxlhand/HandServos.h dxlhand/HandServos.cpp)
-  target_link_libraries(trigrasp_dxl_hand PUBLIC trigrasp_dxl_link trigrasp_hand_file Qt6::Core PRIVATE trigrasp_options)
-endif()
+add_library(trigrasp_dxl_hand STATIC dxlhand/HandServos.h dxlhand/HandServos.cpp)
+target_link_libraries(trigrasp_dxl_hand PUBLIC trigrasp_dxl_link trigrasp_hand_file Qt6::Core PRIVATE trigrasp_options)
