@@ -16,17 +16,24 @@
 namespace trigrasp::widgets {
 namespace {
 
-QString stepHtml(const PipelineStep& s) {
+// In projector mode the step's title is the highlighted line of the list
+// just above, so the text leaves it out and gives its lines to the formula
+// and the numbers, which a 1024x768 projector then shows without scrolling.
+QString stepHtml(const PipelineStep& s, bool projector) {
     auto list = [](const QStringList& items) {
         QString out = QStringLiteral("<ul>");
         for (const QString& i : items) out += QStringLiteral("<li>%1</li>").arg(i.toHtmlEscaped());
         return out + QStringLiteral("</ul>");
     };
-    return QStringLiteral(
-               "<h2>%1</h2><p><i>%2</i></p><p><code>%3</code></p><h3>%4</h3>%5<h3>%6</h3>%7")
-        .arg(s.title.toHtmlEscaped(), s.equations.toHtmlEscaped(), s.formula.toHtmlEscaped(),
-             ClassroomPanel::tr("Inputs"), list(s.inputs), ClassroomPanel::tr("Numbers"),
-             list(s.numbers));
+    const QString title =
+        projector ? QString() : QStringLiteral("<h2>%1</h2>").arg(s.title.toHtmlEscaped());
+    const QString heading =
+        projector ? QStringLiteral("<p><b>%1</b></p>") : QStringLiteral("<h3>%1</h3>");
+    return title +
+           QStringLiteral("<p><i>%1</i></p><p><code>%2</code></p>")
+               .arg(s.equations.toHtmlEscaped(), s.formula.toHtmlEscaped()) +
+           heading.arg(ClassroomPanel::tr("Inputs")) + list(s.inputs) +
+           heading.arg(ClassroomPanel::tr("Numbers")) + list(s.numbers);
 }
 
 }  // namespace
@@ -105,7 +112,7 @@ void ClassroomPanel::showDocument(const GraspDocument* doc) {
                            list_->verticalScrollBar()->sizeHint().width());
     current_ = std::clamp(current_, 0, int(steps_.size()) - 1);
     list_->setCurrentRow(current_);
-    detail_->setHtml(stepHtml(steps_[current_]));
+    detail_->setHtml(stepHtml(steps_[current_], projector_->isChecked()));
     prev_->setEnabled(current_ > 0);
     next_->setEnabled(current_ + 1 < int(steps_.size()));
 }
@@ -121,7 +128,7 @@ void ClassroomPanel::showCurrent() {
         const QSignalBlocker block(list_);
         list_->setCurrentRow(current_);
     }
-    detail_->setHtml(stepHtml(steps_[current_]));
+    detail_->setHtml(stepHtml(steps_[current_], projector_->isChecked()));
     prev_->setEnabled(current_ > 0);
     next_->setEnabled(current_ + 1 < int(steps_.size()));
     emit highlightRequested(steps_[current_].highlight);
@@ -154,6 +161,8 @@ void ClassroomPanel::setProjectorMode(bool on) {
         splitPending_ = true;
         fitSplit();
     }
+    if (current_ >= 0 && current_ < int(steps_.size()))
+        detail_->setHtml(stepHtml(steps_[current_], on));
     emit projectorModeChanged(on);
     // The view shows what the highlighted step is about from the start (it
     // showed every force until Next and Previous were pressed).
@@ -195,6 +204,8 @@ QString ClassroomPanel::projectorStyleSheet() {
         "QListWidget::item:selected, QTableWidget::item:selected { background: #ffff66; color: "
         "#000000; }"
         "QPushButton { border: 2px solid #ffffff; padding: 6px; }"
+        // the step's formula and numbers whole on a 1024x768 projector
+        "QTextBrowser { font-size: 18pt; }"
         "QHeaderView::section { background: #202020; color: #ffffff; }"
         // the whole tool bar on a 1024 px projector, in every language
         "QToolBar QToolButton { font-size: 14pt; }");
