@@ -20,6 +20,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED PATHS /usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx)
 find_package(assimp REQUIRED)
 find_package(Bullet REQUIRED)
+find_package(Qhull 8.0 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
 
 enable_testing()
 include(cmake/TriGraspTest.cmake)

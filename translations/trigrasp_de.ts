@@ -1404,6 +1404,49 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::quality</name>
+    <message>
+        <source>edges: expected an integer from %1 to %2, got %3</source>
+        <translation>Kanten: erwartet eine ganze Zahl von %1 bis %2, erhalten %3</translation>
+    </message>
+    <message>
+        <source>robust samples: expected at least 1, got %1</source>
+        <translation>robuste Stichproben: erwartet mindestens 1, erhalten %1</translation>
+    </message>
+    <message>
+        <source>dmu: expected a number from 0 up to mu (%1), not included, got %2</source>
+        <translation>dmu: erwartet eine Zahl von 0 bis unter mu (%1), erhalten %2</translation>
+    </message>
+    <message>
+        <source>dpos: expected a finite length &gt;= 0, got %1</source>
+        <translation>dpos: erwartet eine endliche Länge &gt;= 0, erhalten %1</translation>
+    </message>
+    <message>
+        <source>surface samples: expected a mesh with a positive finite area and a count &gt;= 0, got area %1 and count %2</source>
+        <translation>Oberflächenpunkte: erwartet ein Netz mit positiver endlicher Fläche und eine Anzahl &gt;= 0, erhalten Fläche %1 und Anzahl %2</translation>
+    </message>
+    <message>
+        <source>synthesis: expected at least one grasp to keep, three samples and a keep fraction in [0, 1], got %1 grasps, %2 samples and %3</source>
+        <translation>Synthese: erwartet mindestens einen zu behaltenden Griff, drei Stichproben und einen Anteil in [0, 1], erhalten %1 Griffe, %2 Stichproben und %3</translation>
+    </message>
+    <message>
+        <source>contact %1 %2: expected a finite non-zero vector, got %3</source>
+        <translation>Kontakt %1 %2: erwartet ein endlicher Vektor ungleich null, erhalten %3</translation>
+    </message>
+    <message>
+        <source>contact %1 %2: expected a finite vector, got %3</source>
+        <translation>Kontakt %1 %2: erwartet ein endlicher Vektor, erhalten %3</translation>
+    </message>
+    <message>
+        <source>%1: expected a positive finite number, got %2</source>
+        <translation>%1: erwartet eine positive endliche Zahl, erhalten %2</translation>
+    </message>
+    <message>
+        <source>centre of mass: expected a finite vector, got %1</source>
+        <translation>Schwerpunkt: erwartet ein endlicher Vektor, erhalten %1</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::scene</name>
     <message>
         <source>the mesh is not closed: volume, centre of mass and inertia are those of the surface closed by its origin cones, not of a solid</source>

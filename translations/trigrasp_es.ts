@@ -1404,6 +1404,49 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::quality</name>
+    <message>
+        <source>edges: expected an integer from %1 to %2, got %3</source>
+        <translation>aristas: se esperaba un entero de %1 a %2, se obtuvo %3</translation>
+    </message>
+    <message>
+        <source>robust samples: expected at least 1, got %1</source>
+        <translation>muestras robustas: se esperaba al menos 1, se obtuvo %1</translation>
+    </message>
+    <message>
+        <source>dmu: expected a number from 0 up to mu (%1), not included, got %2</source>
+        <translation>dmu: se esperaba un número de 0 hasta mu (%1), sin incluirlo, se obtuvo %2</translation>
+    </message>
+    <message>
+        <source>dpos: expected a finite length &gt;= 0, got %1</source>
+        <translation>dpos: se esperaba una longitud finita &gt;= 0, se obtuvo %1</translation>
+    </message>
+    <message>
+        <source>surface samples: expected a mesh with a positive finite area and a count &gt;= 0, got area %1 and count %2</source>
+        <translation>muestras de superficie: se esperaba una malla de área finita positiva y una cantidad &gt;= 0, se obtuvo área %1 y cantidad %2</translation>
+    </message>
+    <message>
+        <source>synthesis: expected at least one grasp to keep, three samples and a keep fraction in [0, 1], got %1 grasps, %2 samples and %3</source>
+        <translation>síntesis: se esperaba al menos un agarre que conservar, tres muestras y una fracción en [0, 1], se obtuvo %1 agarres, %2 muestras y %3</translation>
+    </message>
+    <message>
+        <source>contact %1 %2: expected a finite non-zero vector, got %3</source>
+        <translation>contacto %1 %2: se esperaba un vector finito no nulo, se obtuvo %3</translation>
+    </message>
+    <message>
+        <source>contact %1 %2: expected a finite vector, got %3</source>
+        <translation>contacto %1 %2: se esperaba un vector finito, se obtuvo %3</translation>
+    </message>
+    <message>
+        <source>%1: expected a positive finite number, got %2</source>
+        <translation>%1: se esperaba un número finito positivo, se obtuvo %2</translation>
+    </message>
+    <message>
+        <source>centre of mass: expected a finite vector, got %1</source>
+        <translation>centro de masa: se esperaba un vector finito, se obtuvo %1</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::scene</name>
     <message>
         <source>the mesh is not closed: volume, centre of mass and inertia are those of the surface closed by its origin cones, not of a solid</source>

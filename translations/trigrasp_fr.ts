@@ -1404,6 +1404,49 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::quality</name>
+    <message>
+        <source>edges: expected an integer from %1 to %2, got %3</source>
+        <translation>arêtes : entier de %1 à %2 attendu, reçu %3</translation>
+    </message>
+    <message>
+        <source>robust samples: expected at least 1, got %1</source>
+        <translation>échantillons robustes : au moins 1 attendu, reçu %1</translation>
+    </message>
+    <message>
+        <source>dmu: expected a number from 0 up to mu (%1), not included, got %2</source>
+        <translation>dmu : nombre de 0 jusqu&apos;à mu (%1) exclu attendu, reçu %2</translation>
+    </message>
+    <message>
+        <source>dpos: expected a finite length &gt;= 0, got %1</source>
+        <translation>dpos : longueur finie &gt;= 0 attendue, reçu %1</translation>
+    </message>
+    <message>
+        <source>surface samples: expected a mesh with a positive finite area and a count &gt;= 0, got area %1 and count %2</source>
+        <translation>échantillons de surface : maillage d&apos;aire finie positive et nombre &gt;= 0 attendus, reçu aire %1 et nombre %2</translation>
+    </message>
+    <message>
+        <source>synthesis: expected at least one grasp to keep, three samples and a keep fraction in [0, 1], got %1 grasps, %2 samples and %3</source>
+        <translation>synthèse : au moins une prise à garder, trois échantillons et une fraction dans [0, 1] attendus, reçu %1 prises, %2 échantillons et %3</translation>
+    </message>
+    <message>
+        <source>contact %1 %2: expected a finite non-zero vector, got %3</source>
+        <translation>contact %1 %2 : vecteur fini non nul attendu, reçu %3</translation>
+    </message>
+    <message>
+        <source>contact %1 %2: expected a finite vector, got %3</source>
+        <translation>contact %1 %2 : vecteur fini attendu, reçu %3</translation>
+    </message>
+    <message>
+        <source>%1: expected a positive finite number, got %2</source>
+        <translation>%1 : nombre fini positif attendu, reçu %2</translation>
+    </message>
+    <message>
+        <source>centre of mass: expected a finite vector, got %1</source>
+        <translation>centre de masse : vecteur fini attendu, reçu %1</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::scene</name>
     <message>
         <source>the mesh is not closed: volume, centre of mass and inertia are those of the surface closed by its origin cones, not of a solid</source>

@@ -1403,6 +1403,49 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::quality</name>
+    <message>
+        <source>edges: expected an integer from %1 to %2, got %3</source>
+        <translation>棱数：应为 %1 到 %2 之间的整数，实际为 %3</translation>
+    </message>
+    <message>
+        <source>robust samples: expected at least 1, got %1</source>
+        <translation>鲁棒采样数：应至少为 1，实际为 %1</translation>
+    </message>
+    <message>
+        <source>dmu: expected a number from 0 up to mu (%1), not included, got %2</source>
+        <translation>dmu：应为从 0 到 mu（%1，不含）之间的数，实际为 %2</translation>
+    </message>
+    <message>
+        <source>dpos: expected a finite length &gt;= 0, got %1</source>
+        <translation>dpos：应为有限长度 &gt;= 0，实际为 %1</translation>
+    </message>
+    <message>
+        <source>surface samples: expected a mesh with a positive finite area and a count &gt;= 0, got area %1 and count %2</source>
+        <translation>表面采样：应为面积为有限正数的网格且数量 &gt;= 0，实际面积为 %1，数量为 %2</translation>
+    </message>
+    <message>
+        <source>synthesis: expected at least one grasp to keep, three samples and a keep fraction in [0, 1], got %1 grasps, %2 samples and %3</source>
+        <translation>合成：应至少保留一个抓取、三个采样点且保留比例在 [0, 1] 内，实际为 %1 个抓取、%2 个采样点和 %3</translation>
+    </message>
+    <message>
+        <source>contact %1 %2: expected a finite non-zero vector, got %3</source>
+        <translation>接触点 %1 %2：应为有限的非零向量，实际为 %3</translation>
+    </message>
+    <message>
+        <source>contact %1 %2: expected a finite vector, got %3</source>
+        <translation>接触点 %1 %2：应为有限向量，实际为 %3</translation>
+    </message>
+    <message>
+        <source>%1: expected a positive finite number, got %2</source>
+        <translation>%1：应为有限正数，实际为 %2</translation>
+    </message>
+    <message>
+        <source>centre of mass: expected a finite vector, got %1</source>
+        <translation>质心：应为有限向量，实际为 %1</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::scene</name>
     <message>
         <source>the mesh is not closed: volume, centre of mass and inertia are those of the surface closed by its origin cones, not of a solid</source>
