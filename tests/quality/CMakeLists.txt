@@ -10,3 +10,6 @@ trigrasp_add_test(tst_quality_holding SOURCES tst_quality_holding.cpp
   LIBS trigrasp_quality trigrasp_quality_reference LABELS unit)
 trigrasp_add_test(tst_quality_synthesis SOURCES tst_quality_synthesis.cpp
   LIBS trigrasp_quality trigrasp_scene_testdata LABELS unit)
+trigrasp_add_test(tst_quality_cli SOURCES tst_quality_cli.cpp
+  LIBS trigrasp_quality_reference trigrasp_scene_testdata Qt6::Core LABELS cli)
+add_dependencies(tst_quality_cli trigrasp-cli)
