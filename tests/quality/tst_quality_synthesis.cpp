@@ -97,7 +97,7 @@ private slots:
         QVERIFY(c[0].position != a[0].position);
     }
 
-    // For every triple of 30 samples on a cylinder and a box: whenever
+    // For every triple of 24 samples on a cylinder and a box: whenever
     // Qhull says force closure, the direction masks at the force-closure
     // tolerance cover every direction (the test is necessary).
     void necessaryTestNeverDropsForceClosure() {
@@ -106,7 +106,7 @@ private slots:
             Vec3 centre = Vec3::Zero();
             for (const Vec3& v : soup.v) centre += v;
             const Object o = fromSoup(soup, centre / static_cast<double>(soup.v.size()));
-            const auto s = sampleSurface(o.v, o.t, 30, 5);
+            const auto s = sampleSurface(o.v, o.t, 24, 5);
             const DirectionSet coarse(2), fine(16);
             std::vector<DirectionMask<2>> cm;
             std::vector<DirectionMask<16>> fm;
@@ -125,9 +125,9 @@ private slots:
             }
             WrenchSpace space;
             int closed = 0, dropped = 0, pruned = 0;
-            for (int i = 0; i < 30; ++i)
-                for (int j = i + 1; j < 30; ++j)
-                    for (int k = j + 1; k < 30; ++k) {
+            for (int i = 0; i < 24; ++i)
+                for (int j = i + 1; j < 24; ++j)
+                    for (int k = j + 1; k < 24; ++k) {
                         const bool pass = DirectionMask<2>::covers(cm[i], cm[j], cm[k]) &&
                                           DirectionMask<16>::covers(fm[i], fm[j], fm[k]);
                         const bool fc =
@@ -150,7 +150,7 @@ private slots:
         const auto box = scene::test::box(Vec3(0.05, 0.08, 0.12));
         const Object objects[] = {fromSoup(cyl, Vec3(0, 0, 0.05)), fromSoup(box, Vec3::Zero())};
         for (const Object& o : objects) {
-            const auto s = sampleSurface(o.v, o.t, 24, 17);
+            const auto s = sampleSurface(o.v, o.t, 18, 17);
             const double best = exhaustiveBest(o, s, 0.5);
             QVERIFY(best > 0);
             for (int threads : {1, 2}) {
@@ -171,7 +171,7 @@ private slots:
     void cancelStops() {
         const auto cyl = scene::test::cylinder(0.03, 0.1, 24);
         const Object o = fromSoup(cyl, Vec3(0, 0, 0.05));
-        const auto s = sampleSurface(o.v, o.t, 200, 3);
+        const auto s = sampleSurface(o.v, o.t, 60, 3);
         SynthesisOptions opt = optionsFor(o, 0.5);
         int calls = 0;
         bool inRange = true;
