@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "WidgetLooks.h"
 #include "viewport/ViewState.h"
 
 class QUndoStack;
@@ -53,6 +54,10 @@ public:
         const QString& path);  ///< scene or mesh; a message box on failure, the warnings after
     /// After PATH was opened: the unit guessed for a bare mesh in the status
     /// bar, and the loader's warnings there and in a window that does not wait.
+    /// A file named on the command line that could not be opened: the
+    /// window opens without it and says why (the status bar and a warning
+    /// that does not wait).
+    void showOpenFailure(const QString& path, const QString& error);
     void showOpenNotes(const QString& path, const QString& unitGuess, const QStringList& warnings);
 
     /// Offers the autosaved work of a crashed session, if there is any.
@@ -109,6 +114,7 @@ private:
     void saveSettings();
     void setProjectorMode(bool on);
     void applyDefaultLayout();
+    void showPlotsOnceThereIsADrag();
     void restoreProjectorDocks();
 
     widgets::GraspDocument* document_;
@@ -129,11 +135,11 @@ private:
     QDockWidget* handDock_ = nullptr;
     std::vector<QDockWidget*> hiddenForProjector_;  ///< the docks projector mode put aside
     QByteArray layoutBeforeProjector_;              ///< saveState() when projector mode began
+    WidgetLooks looksBeforeProjector_;              ///< every widget's font and header sizes then
     bool layoutRestored_ = false;  ///< a saved layout was restored, or the default one is applied
     bool classroomMode_ = false;
     /// The view options before the classroom's first highlight, until it is left.
     std::optional<widgets::ViewOptions> optionsBeforeHighlight_;
-    bool highlightLeft_ = false;  ///< the classroom was left with a step highlighted
     widgets::ClassroomPanel* classroom_ = nullptr;
     widgets::HandPanel* hand_ = nullptr;
     HandLink* handLink_ = nullptr;

@@ -4,6 +4,7 @@
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QScrollBar>
 #include <QStyle>
 #include <QTableWidget>
@@ -13,6 +14,7 @@
 
 #include "document/GraspDocument.h"
 #include "panels/Format.h"
+#include "viewport/FingerStyle.h"
 
 namespace trigrasp::widgets {
 
@@ -80,6 +82,13 @@ void ResultsPanel::retranslate() {
     setCaption("residual", tr("Rigidity residual (mm)"));
 
     table_->setHorizontalHeaderLabels({tr("Finger 1"), tr("Finger 2"), tr("Finger 3")});
+    for (int j = 0; j < 3; ++j) {  // each finger's column in its colour, as its label in the view
+        QTableWidgetItem* h = table_->horizontalHeaderItem(j);
+        h->setForeground(fingerColor(j + 1));
+        QFont bold = h->font();
+        bold.setBold(true);
+        h->setFont(bold);
+    }
     table_->setVerticalHeaderLabels(
         {tr("Manipulation force fm (N)"), tr("|fm| (N)"),
          //: the internal (grasping) force k·fg at this finger
@@ -243,7 +252,15 @@ void ResultsPanel::showDocument(const GraspDocument* doc) {
             if (k == key) label->setText(text);
     };
     put("k", formatNumber(s.k, n));
-    const QString feasible = s.feasible ? tr("yes") : tr("no: %1").arg(doc->failureText());
+    QString feasible = s.feasible ? tr("yes") : tr("no: %1").arg(doc->failureText());
+    if (s.feasible && !doc->collisions().empty()) {
+        const scene::CollisionPair c = GraspDocument::fingerFirst(doc->collisions().front());
+        //: the forces are feasible but two bodies overlap: %1, %2 such as "finger 1", "the object";
+        //: %3 the depth
+        feasible = tr("yes, but %1 collides with %2 (%3 mm deep)")
+                       .arg(GraspDocument::bodyName(c.a), GraspDocument::bodyName(c.b))
+                       .arg(QLocale().toString(c.depth * 1e3, 'f', 1));
+    }
     const bool refit = feasible != summaryText("feasible");
     put("feasible", feasible);
     const grasp::Displacement& d = s.displacement;
