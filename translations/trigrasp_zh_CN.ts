@@ -589,6 +589,20 @@
         <source>%1 was opened, with these warnings:</source>
         <translation>%1 已打开，警告如下：</translation>
     </message>
+    <message>
+        <source>Undo</source>
+        <extracomment>the Undo tool bar button; its tooltip names the edit</extracomment>
+        <translation>撤销</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <extracomment>the Redo tool bar button; its tooltip names the edit</extracomment>
+        <translation>重做</translation>
+    </message>
+    <message>
+        <source>&amp;Legend Explanations</source>
+        <translation>图例说明(&amp;L)</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -663,14 +677,6 @@
         <translation>%1：应为严格位于接触点 %3 的安全锥（sf*mu0 = %2）内的力，实际裕度为 %4 N</translation>
     </message>
     <message>
-        <source>%1; contact %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle of %4 degrees, and internal forces lie in that plane</source>
-        <translation>%1；接触点 %2：其锥轴偏离接触平面 %3 度，超过锥的半角 %4 度，而内力位于该平面内</translation>
-    </message>
-    <message>
-        <source>%1; contact %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle (%4 degrees) of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
-        <translation>%1；接触点 %2 最差（每单位法向力的最佳裕度为 %3）：每个锥轴与接触平面的夹角都在其半角（%4 度）以内（最多偏离 %5 度），但沿接触点连线的任何夹紧量都无法同时指向三个锥内</translation>
-    </message>
-    <message>
         <source>the fingertips slip: their distances changed by %1 mm</source>
         <extracomment>The fingertips no longer move rigidly with the object; %1 is the largest change of a distance between two of them.</extracomment>
         <translation>指尖打滑：其间距变化了 %1 mm</translation>
@@ -696,6 +702,14 @@
     <message>
         <source>finger %1 needs %2 N, its limit is %3 N</source>
         <translation>手指 %1 需要 %2 N，其上限为 %3 N</translation>
+    </message>
+    <message>
+        <source>%1; finger %2: its cone axis leaves the contact plane by %3 degrees, more than the cone half-angle of %4 degrees, and internal forces lie in that plane</source>
+        <translation>%1；手指 %2：其锥轴偏离接触平面 %3 度，超过锥的半角 %4 度，而内力位于该平面内</translation>
+    </message>
+    <message>
+        <source>%1; finger %2 fails worst (best margin %3 per unit normal force): every cone axis is within its half-angle (%4 degrees) of the contact plane (at most %5 degrees out of it), but no squeeze along the lines between the contacts points into all three cones at once</source>
+        <translation>%1；手指 %2 最差（每单位法向力的最佳裕度为 %3）：每个锥轴与接触平面的夹角都在其半角（%4 度）以内（最多偏离 %5 度），但沿接触点连线的任何夹紧量都无法同时指向三个锥内</translation>
     </message>
 </context>
 <context>
@@ -1414,6 +1428,49 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::quality</name>
+    <message>
+        <source>edges: expected an integer from %1 to %2, got %3</source>
+        <translation>棱数：应为 %1 到 %2 之间的整数，实际为 %3</translation>
+    </message>
+    <message>
+        <source>robust samples: expected at least 1, got %1</source>
+        <translation>鲁棒采样数：应至少为 1，实际为 %1</translation>
+    </message>
+    <message>
+        <source>dmu: expected a number from 0 up to mu (%1), not included, got %2</source>
+        <translation>dmu：应为从 0 到 mu（%1，不含）之间的数，实际为 %2</translation>
+    </message>
+    <message>
+        <source>dpos: expected a finite length &gt;= 0, got %1</source>
+        <translation>dpos：应为有限长度 &gt;= 0，实际为 %1</translation>
+    </message>
+    <message>
+        <source>surface samples: expected a mesh with a positive finite area and a count &gt;= 0, got area %1 and count %2</source>
+        <translation>表面采样：应为面积为有限正数的网格且数量 &gt;= 0，实际面积为 %1，数量为 %2</translation>
+    </message>
+    <message>
+        <source>synthesis: expected at least one grasp to keep, three samples and a keep fraction in [0, 1], got %1 grasps, %2 samples and %3</source>
+        <translation>合成：应至少保留一个抓取、三个采样点且保留比例在 [0, 1] 内，实际为 %1 个抓取、%2 个采样点和 %3</translation>
+    </message>
+    <message>
+        <source>contact %1 %2: expected a finite non-zero vector, got %3</source>
+        <translation>接触点 %1 %2：应为有限的非零向量，实际为 %3</translation>
+    </message>
+    <message>
+        <source>contact %1 %2: expected a finite vector, got %3</source>
+        <translation>接触点 %1 %2：应为有限向量，实际为 %3</translation>
+    </message>
+    <message>
+        <source>%1: expected a positive finite number, got %2</source>
+        <translation>%1：应为有限正数，实际为 %2</translation>
+    </message>
+    <message>
+        <source>centre of mass: expected a finite vector, got %1</source>
+        <translation>质心：应为有限向量，实际为 %1</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::scene</name>
     <message>
         <source>the mesh is not closed: volume, centre of mass and inertia are those of the surface closed by its origin cones, not of a solid</source>
@@ -1520,18 +1577,6 @@
         <translation>自动接触点：%1 度方向的射线未击中物体</translation>
     </message>
     <message>
-        <source>%1.position: expected a point on the surface (within %2 m, %3% of the object&apos;s size), got one %4 m from it</source>
-        <translation>%1.position：应为表面上的点（距离不超过 %2 m，即物体尺寸的 %3%），实际距表面 %4 m</translation>
-    </message>
-    <message>
-        <source>%1.normal: expected a normal pointing into the object, got one pointing out of it (%2 degrees from the surface normal)</source>
-        <translation>%1.normal：应为指向物体内部的法向，实际指向外部（与表面法向相差 %2 度）</translation>
-    </message>
-    <message>
-        <source>%1.normal: expected a normal within %2 degrees of the surface normal, got one %3 degrees from it</source>
-        <translation>%1.normal：应为与表面法向相差不超过 %2 度的法向，实际相差 %3 度</translation>
-    </message>
-    <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -1604,6 +1649,26 @@
     <message>
         <source>an array of 3 contacts</source>
         <translation>由 3 个接触点组成的数组</translation>
+    </message>
+    <message>
+        <source>the grasp fails at the object&apos;s pose</source>
+        <translation>在物体当前位姿下抓取失败</translation>
+    </message>
+    <message>
+        <source>finger %1 (%2.position): expected a point on the surface (within %3 m, %4% of the object&apos;s size), got one %5 m from it</source>
+        <translation>手指 %1（%2.position）：应为表面上的点（距离不超过 %3 m，即物体尺寸的 %4%），实际距表面 %5 m</translation>
+    </message>
+    <message>
+        <source>finger %1 (%2.normal): expected a normal pointing into the object, got one pointing out of it (%3 degrees from the surface normal)</source>
+        <translation>手指 %1（%2.normal）：应为指向物体内部的法向，实际指向外部（与表面法向相差 %3 度）</translation>
+    </message>
+    <message>
+        <source>finger %1 (%2.normal): expected a normal within %3 degrees of the surface normal, got one %4 degrees from it</source>
+        <translation>手指 %1（%2.normal）：应为与表面法向相差不超过 %3 度的法向，实际相差 %4 度</translation>
+    </message>
+    <message>
+        <source>expected an angle from 0 to 180 degrees, got %1</source>
+        <translation>应为 0 到 180 度之间的角度，实际为 %1</translation>
     </message>
 </context>
 <context>
@@ -1779,6 +1844,16 @@
         <source>the grasp could not be computed at that size: %1</source>
         <extracomment>%1 why the grasp model refuses the rescaled contacts</extracomment>
         <translation>在该尺寸下无法计算抓取：%1</translation>
+    </message>
+    <message>
+        <source>in each of the %1 planes tried a ray misses the object</source>
+        <extracomment>automatic placement; %1 the number of planes tried</extracomment>
+        <translation>在尝试的全部 %1 个平面中，都有射线未击中物体</translation>
+    </message>
+    <message>
+        <source>none of the %1 placements tried works: %2 have no feasible grasp, %3 collide (first: %4)</source>
+        <extracomment>automatic placement; %1 placements tried, %2 of them infeasible, %3 colliding, %4 the first problem met</extracomment>
+        <translation>尝试的 %1 种放置都不可行：%2 种没有可行抓取，%3 种发生碰撞（首个：%4）</translation>
     </message>
 </context>
 <context>
@@ -2056,21 +2131,6 @@
         <translation>品红：最终力</translation>
     </message>
     <message>
-        <source>arrow scale: 1 N = %1 mm</source>
-        <extracomment>length of a force arrow on screen per newton of force</extracomment>
-        <translation>箭头比例：1 N = %1 mm</translation>
-    </message>
-    <message>
-        <source>cones: green room to spare, amber on the safety limit, red outside</source>
-        <extracomment>colours of the safety cones by each finger&apos;s margin</extracomment>
-        <translation>锥：绿色有余量，琥珀色在安全极限上，红色在外</translation>
-    </message>
-    <message>
-        <source>internal-force basis N1, N2, N3: λ = (%1, %2, %3)</source>
-        <extracomment>lambda are the coefficients of the internal force on the basis N1, N2, N3 (eq 6)</extracomment>
-        <translation>内力基 N1、N2、N3：λ = (%1, %2, %3)</translation>
-    </message>
-    <message>
         <source>screw axis: %1°, %2 mm along the axis</source>
         <extracomment>screw displacement of the object: rotation angle and translation along the axis (pitch)</extracomment>
         <translation>螺旋轴：%1°，沿轴 %2 mm</translation>
@@ -2079,6 +2139,21 @@
         <source>red tip: finger %1, named below</source>
         <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
         <translation>红色指尖：手指 %1，原因见下方</translation>
+    </message>
+    <message>
+        <source>arrows end at the contact they push on; 1 N = %1 mm</source>
+        <extracomment>force arrows are drawn pointing at the contact they act on; the scale is on-screen length per newton of force</extracomment>
+        <translation>箭头止于其推压的接触点；1 N = %1 mm</translation>
+    </message>
+    <message>
+        <source>cones open outward: green room to spare, amber on the safety limit, red outside</source>
+        <extracomment>the friction cones open away from the object; their colour is each finger&apos;s margin</extracomment>
+        <translation>锥向外张开：绿色有余量，琥珀色在安全极限上，红色在外</translation>
+    </message>
+    <message>
+        <source>teal triangle: internal-force basis N1, N2, N3, λ = (%1, %2, %3)</source>
+        <extracomment>the teal triangle joins the contacts; lambda are the coefficients of the internal force on the basis N1, N2, N3 along its edges (eq 6)</extracomment>
+        <translation>青色三角形：内力基 N1、N2、N3，λ = (%1, %2, %3)</translation>
     </message>
 </context>
 <context>
@@ -2292,6 +2367,11 @@
         <extracomment>the object&apos;s bounding-box sides along x, y and z, in metres</extracomment>
         <translation>%1 × %2 × %3</translation>
     </message>
+    <message>
+        <source>Legend explanations</source>
+        <extracomment>the legend over the 3D view: when off, only its first line (k) is shown</extracomment>
+        <translation>图例说明</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::PlotsPanel</name>
@@ -2462,6 +2542,11 @@
     <message>
         <source>axis parallel to an edge (eqs 34–35)</source>
         <translation>轴平行于一条边（式 34–35）</translation>
+    </message>
+    <message>
+        <source>yes, but %1 collides with %2 (%3 mm deep)</source>
+        <extracomment>the forces are feasible but two bodies overlap: %1, %2 such as &quot;finger 1&quot;, &quot;the object&quot;; %3 the depth</extracomment>
+        <translation>是，但%1与%2碰撞（深 %3 mm）</translation>
     </message>
 </context>
 </TS>

@@ -136,9 +136,11 @@ int main(int argc, char** argv) {
     // Opened as File > Open opens, with the same warnings (no undo yet, no dialog).
     const QString path = options.scenePath.isEmpty() ? options.meshPath : options.scenePath;
     app::FileController opener(&document, nullptr, nullptr);
-    if (!opener.open(path, &error, app::FileController::Remember::No)) {
+    const bool loaded = opener.open(path, &error, app::FileController::Remember::No);
+    if (!loaded) {
         std::fprintf(stderr, "trigrasp: %s\n", qPrintable(error));
-        return 2;
+        // The headless modes have nothing to show; the window opens and says why.
+        if (!options.screenshotPath.isEmpty() || options.benchFrames > 0) return 2;
     }
     const QStringList warnings = opener.lastOpenWarnings();
     for (const QString& w : warnings)
@@ -163,8 +165,10 @@ int main(int argc, char** argv) {
     const bool unattended = !options.windowScreenshotPath.isEmpty() || options.durationS > 0;
     app::MainWindow window(&document, nullptr, unattended ? ownRecovery.path() : QString());
     window.show();
-    if (options.windowScreenshotPath
-            .isEmpty())  // the user's window: the warnings printed above, where they are seen
+    if (!loaded)
+        window.showOpenFailure(path, error);
+    else if (options.windowScreenshotPath
+                 .isEmpty())  // the user's window: the warnings printed above, where they are seen
         window.showOpenNotes(path, opener.lastUnitGuess(), warnings);
     if (options.classroom) {
         window.setClassroomMode(true);

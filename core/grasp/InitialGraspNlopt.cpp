@@ -90,8 +90,7 @@ InitialGrasp solveInitialGraspNlopt(const Triple& positions, const Triple& norma
     InitialGrasp r;
     r.maxMargin = mm.margin;
     if (!(mm.margin > 0)) {
-        r.worstContact = mm.worstContact;
-        r.reason = infeasibleInitialGraspReason(mm, muG, positions, normals);
+        r.reason = infeasibleInitialGraspReason(mm, muG, positions, normals, r.worstContact);
         return r;
     }
     const Vec3 centre = normalised(p.basis, columns.cwiseProduct(mm.lambda));

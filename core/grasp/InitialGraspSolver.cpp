@@ -13,7 +13,7 @@ namespace trigrasp::grasp {
 // holds none, whatever the other contacts do (named first, as the cause);
 // otherwise the directions the three cones allow do not meet.
 Text infeasibleInitialGraspReason(const MaxMarginResult& mm, double muG, const Triple& positions,
-                                  const Triple& normals) {
+                                  const Triple& normals, int& finger) {
     const Vec3 plane =
         (positions[1] - positions[0]).cross(positions[2] - positions[0]).normalized();
     const double halfDeg = std::atan(muG) * 180 / M_PI;
@@ -32,16 +32,17 @@ Text infeasibleInitialGraspReason(const MaxMarginResult& mm, double muG, const T
     const Text none(TG_TEXT("trigrasp::grasp",
                             "no internal force lies inside all three grasp cones (sf^2*mu0 = %1)"),
                     {formatSignificant(muG)});
+    finger = steepestDeg > halfDeg ? steepest + 1 : mm.worstContact;
     if (steepestDeg > halfDeg)
         return Text(TG_TEXT("trigrasp::grasp",
-                            "%1; contact %2: its cone axis leaves the contact plane by %3 degrees, "
+                            "%1; finger %2: its cone axis leaves the contact plane by %3 degrees, "
                             "more than the cone half-angle of %4 degrees, and internal forces "
                             "lie in that plane"),
                     {none, std::to_string(steepest + 1), formatSignificant(steepestDeg),
                      formatSignificant(halfDeg)});
     return Text(
         TG_TEXT("trigrasp::grasp",
-                "%1; contact %2 fails worst (best margin %3 per unit normal force): every "
+                "%1; finger %2 fails worst (best margin %3 per unit normal force): every "
                 "cone axis is within its half-angle (%4 degrees) of the contact plane (at "
                 "most %5 degrees out of it), but no squeeze along the lines between the "
                 "contacts points into all three cones at once"),

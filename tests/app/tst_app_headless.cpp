@@ -7,6 +7,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "../support/ChildEnvironment.h"
 #include "../support/ImageCompare.h"
 
 class AppHeadlessTest : public QObject {
@@ -120,6 +121,33 @@ private slots:
         QVERIFY(QFile::exists(dir.filePath("tri.png")));
     }
 
+    // A broken file named on the command line (a file manager's "Open with")
+    // opens the window, which says why; it printed one line and exited 2.
+    // The headless modes have nothing to show and keep status 2.
+    void brokenFileOpensTheWindowWithTheError() {
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
+        QTemporaryDir home;
+        QProcessEnvironment env = trigrasp::test::childEnvironment(home.path());
+        const QString missing = home.filePath("missing.obj");
+        QByteArray err;
+        QCOMPARE(run({missing, "--screenshot", home.filePath("s.png")}, env, &err), 2);
+        QVERIFY2(err.contains("missing.obj"), err.constData());
+        QCOMPARE(run({missing, "--bench-frames", "2"}, env, &err), 2);
+        QCOMPARE(run({missing, "--screenshot-window", home.filePath("w.png"), "--size", "800x600"},
+                     env, &err),
+                 0);
+        const QImage shot(home.filePath("w.png"));
+        QVERIFY2(!shot.isNull() && shot.width() >= 800 && shot.height() >= 600, err.constData());
+        QProcess window;
+        window.setProcessEnvironment(env);
+        window.start(app, {missing});
+        QVERIFY(window.waitForStarted(10000));
+        QVERIFY2(!window.waitForFinished(4000),
+                 window.readAllStandardError().constData());  // still open
+        window.kill();
+        window.waitForFinished(10000);
+    }
+
     void screenshotShowsObject() {
         if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
         QTemporaryDir dir;
@@ -141,13 +169,7 @@ private slots:
         // from fresh settings so that no saved layout or recovery file leaks in.
         if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
         QTemporaryDir home;
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        env.insert("HOME", home.path());
-        env.insert("XDG_CONFIG_HOME", home.filePath("config"));
-        env.insert("XDG_DATA_HOME", home.filePath("data"));
-        env.insert("XDG_CACHE_HOME", home.filePath("cache"));
-        env.insert("LANG", "C.UTF-8");
-        env.insert("LC_ALL", "C.UTF-8");
+        QProcessEnvironment env = trigrasp::test::childEnvironment(home.path());
         // A crashed session's recovery is waiting: an unattended screenshot
         // must not stop at the dialog that offers it (it waited for a click),
         // and leaves it for the next interactive start.

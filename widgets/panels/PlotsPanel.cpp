@@ -8,12 +8,14 @@
 #include <QLineSeries>
 #include <QLocale>
 #include <QPainter>
+#include <QPen>
 #include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 
 #include "panels/SolutionExport.h"
 #include "panels/SolutionHistory.h"
+#include "viewport/FingerStyle.h"
 
 namespace trigrasp::widgets {
 
@@ -27,6 +29,13 @@ PlotsPanel::PlotsPanel(SolutionHistory* history, QWidget* parent)
         forces->addSeries(final_[j]);
         margins_[j] = new QLineSeries;
         margins->addSeries(margins_[j]);
+    }
+    // Each finger's series in its colour (viewport/FingerStyle.h), in both
+    // plots: the final force's solid, the margin's dashed as the cone's rim.
+    k_->setPen(QPen(QColor(30, 30, 30), 2));
+    for (int j = 0; j < 3; ++j) {
+        final_[j]->setPen(QPen(fingerColor(j + 1), 2));
+        margins_[j]->setPen(QPen(fingerColor(j + 1), 2));
     }
     forcesView_ = makeView(forces);
     marginsView_ = makeView(margins);

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "scene/Mesh.h"
+#include "scene/SmoothNormals.h"
 
 namespace trigrasp::widgets {
 
@@ -47,10 +48,13 @@ struct ViewOptions {
     bool axes = true;
     bool fingers = true;
     bool gizmo = false;
+    bool legendDetails = true;  ///< the legend's colour and shape explanations, not only k
 };
 
 struct ViewState {
     scene::MeshPtr mesh;
+    double creaseDeg = scene::kDefaultCreaseDeg;  ///< smooth shading keeps creases sharper than
+                                                  ///< this (scene/SmoothNormals.h)
     QMatrix4x4 worldFromObject;
     bool objectColliding = false;
     QVector3D objectCentre;  ///< world, for the trackball gizmo
@@ -69,6 +73,7 @@ struct ViewState {
     float muSafety = 0.54f;
     float coneHeight = 0.03f;  ///< metres, sized to the object
     float metresPerNewton = 0.01f;
+    float labelPixels = 22.0f;  ///< the fingers' number labels, framebuffer pixels across
 
     bool hasScrewAxis = false;
     QVector3D screwPoint, screwDirection;
