@@ -30,9 +30,12 @@ void DxlSession::onPacket(const Packet& p, qint64 receivedUs) {
 
 void DxlSession::frameTick() {
     const qint64 now = monotonicUs();
-    if (awaiting_ && now - readSentUs_ < statusDeadlineUs()) {
-        // Last frame's statuses are still coming (a busy host or bus): that
-        // frame finishes when they are in and this one starts right after it.
+    // Last frame's statuses still coming (none yet, or the last one just in:
+    // a busy host or bus): that frame finishes when they are in and this one
+    // starts right after it. Some in, then silence: one is lost; go on now.
+    const qint64 statusGapUs = std::max<qint64>(2000, 3LL * 210 * 1'000'000 / config_.baud);
+    if (awaiting_ && now - readSentUs_ < statusDeadlineUs() &&
+        (received_ == 0 || now - lastReplyUs_ < statusGapUs)) {
         if (!owed_) ++stats_.lateFrames;
         owed_ = true;
         if (now - lastCompleteUs_ > qint64(kMissingMs) * 1000)

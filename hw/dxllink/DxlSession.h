@@ -17,10 +17,11 @@
 // stream as with the TriGrasp backend), its targets and forces through
 // GoalPlanner, and one SYNC WRITE of Goal Current to Goal Position (102..119)
 // goes out at once. A frame whose statuses are still coming when the next
-// one is due delays it (the next SYNC READ goes out as soon as they are in);
-// one whose statuses are not all in after a period or kStatusDeadlineMs,
-// whichever is longer, is planned with the positions it has and its
-// missing statuses are counted.
+// one is due (none in yet, or the last one just in) delays it: the next SYNC
+// READ goes out as soon as they are in. One whose statuses stopped coming
+// with some missing, or are not all in after a period or kStatusDeadlineMs,
+// whichever is longer, is planned with the positions it has and its missing
+// statuses are counted.
 //
 // Safety: a status with the alert bit stops force commands (positions only)
 // and its Hardware Error Status is read and shown with the servo's ID and
