@@ -175,6 +175,39 @@
         <source>largest smallest grasp-cone margin = %1 (not positive)</source>
         <translation>größter kleinster Greifkegel-Abstand = %1 (nicht positiv)</translation>
     </message>
+    <message>
+        <source>finger %1: ff = %2 N, J =
+%3</source>
+        <extracomment>%1 a finger (1..3); %2 its final force ff (N); %3 its tip centre&apos;s Jacobian</extracomment>
+        <translation>Finger %1: ff = %2 N, J =
+%3</translation>
+    </message>
+    <message>
+        <source>finger %1 is out of reach (%2 mm short): J is at its nearest reach</source>
+        <extracomment>%1 a finger, %2 how far its tip stays from the contact, mm</extracomment>
+        <translation>Finger %1 ist außer Reichweite (%2 mm zu kurz): J gilt an seiner nächsten erreichbaren Stelle</translation>
+    </message>
+    <message>
+        <source>%1 of %2 %3 (%4 %)</source>
+        <translation>%1 von %2 %3 (%4 %)</translation>
+    </message>
+    <message>
+        <source>: over its limit</source>
+        <translation>: über seiner Grenze</translation>
+    </message>
+    <message>
+        <source>8. Joint torques</source>
+        <translation>8. Gelenkmomente</translation>
+    </message>
+    <message>
+        <source>virtual work</source>
+        <translation>virtuelle Arbeit</translation>
+    </message>
+    <message>
+        <source>τ = Jᵀ ff: τ · dq = ff · (J dq) for every small motion dq of the joints</source>
+        <extracomment>tau: the joints&apos; torques, J: a fingertip&apos;s Jacobian, ff: its final force</extracomment>
+        <translation>τ = Jᵀ ff: τ · dq = ff · (J dq) für jede kleine Bewegung dq der Gelenke</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -248,6 +281,14 @@
     <message>
         <source>%1 was not applied: %2</source>
         <translation>%1 wurde nicht übernommen: %2</translation>
+    </message>
+    <message>
+        <source>Move hand</source>
+        <translation>Hand verschieben</translation>
+    </message>
+    <message>
+        <source>Turn hand</source>
+        <translation>Hand drehen</translation>
     </message>
 </context>
 <context>
@@ -588,6 +629,15 @@
     <message>
         <source>%1 was opened, with these warnings:</source>
         <translation>%1 wurde geöffnet, mit diesen Warnungen:</translation>
+    </message>
+    <message>
+        <source>Move Hand</source>
+        <extracomment>drag the scene&apos;s hand by its base (Shift: turn it)</extracomment>
+        <translation>Hand verschieben</translation>
+    </message>
+    <message>
+        <source>Joints</source>
+        <translation>Gelenke</translation>
     </message>
 </context>
 <context>
@@ -1771,6 +1821,20 @@
         <extracomment>%1 why the grasp model refuses the rescaled contacts</extracomment>
         <translation>bei dieser Größe kann der Griff nicht berechnet werden: %1</translation>
     </message>
+    <message>
+        <source>a link of the hand</source>
+        <translation>ein Glied der Hand</translation>
+    </message>
+    <message>
+        <source>the scene&apos;s hand was not loaded: %1</source>
+        <extracomment>%1 why the scene&apos;s hand file could not be read</extracomment>
+        <translation>die Hand der Szene wurde nicht geladen: %1</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s link %1 collides with %2 (%3 mm deep)</source>
+        <extracomment>%1 a link&apos;s name in the hand&apos;s URDF, %2 a body such as &quot;the table&quot;, %3 the depth</extracomment>
+        <translation>Das Glied %1 der Hand kollidiert mit %2 (%3 mm tief)</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>
@@ -1964,6 +2028,63 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::widgets::JointsPanel</name>
+    <message>
+        <source>Joint</source>
+        <translation>Gelenk</translation>
+    </message>
+    <message>
+        <source>Finger</source>
+        <translation>Finger</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <extracomment>a joint&apos;s angle (or a prismatic joint&apos;s position)</extracomment>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Limits</source>
+        <translation>Grenzen</translation>
+    </message>
+    <message>
+        <source>Torque</source>
+        <extracomment>the torque tau = J^T ff the joint&apos;s motor needs</extracomment>
+        <translation>Moment</translation>
+    </message>
+    <message>
+        <source>Torque limit</source>
+        <translation>Momentgrenze</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <extracomment>the torque as a share of its limit</extracomment>
+        <translation>Last</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>no limits</source>
+        <extracomment>a continuous joint: it turns without limits</extracomment>
+        <translation>ohne Grenzen</translation>
+    </message>
+    <message>
+        <source>This scene has no hand. A scene&apos;s &quot;hand&quot; key names one (docs/hand-format.md).</source>
+        <translation>Diese Szene hat keine Hand. Der Schlüssel „hand“ einer Szene nennt eine (docs/hand-format.md).</translation>
+    </message>
+    <message>
+        <source>%1: %2 joints, torques for the final forces</source>
+        <extracomment>%1 the hand&apos;s name (from its URDF), %2 the number of moving joints</extracomment>
+        <translation>%1: %2 Gelenke, Momente für die Endkräfte</translation>
+    </message>
+    <message>
+        <source>Finger %1 is out of reach: %2 mm short</source>
+        <extracomment>%1 a finger (1..3), %2 how far its tip stays from its contact, in mm</extracomment>
+        <translation>Finger %1 ist außer Reichweite: %2 mm zu kurz</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::widgets::MatricesView</name>
     <message>
         <source>Place three contacts to see the matrices.</source>
@@ -2070,6 +2191,16 @@
         <source>red tip: finger %1, named below</source>
         <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
         <translation>rote Spitze: Finger %1, unten genannt</translation>
+    </message>
+    <message>
+        <source>finger %1 out of reach: %2 mm short</source>
+        <extracomment>a finger of the hand cannot reach its contact; %2 the distance left in mm</extracomment>
+        <translation>Finger %1 außer Reichweite: %2 mm zu kurz</translation>
+    </message>
+    <message>
+        <source>joint %1 over its torque limit: %2 %4 of %3 %4</source>
+        <extracomment>%1 a joint&apos;s name in the hand&apos;s URDF; %2 its torque, %3 its limit, %4 the unit</extracomment>
+        <translation>Gelenk %1 über seiner Momentgrenze: %2 %4 von %3 %4</translation>
     </message>
 </context>
 <context>
@@ -2282,6 +2413,11 @@
         <source>%1 × %2 × %3</source>
         <extracomment>the object&apos;s bounding-box sides along x, y and z, in metres</extracomment>
         <translation>%1 × %2 × %3</translation>
+    </message>
+    <message>
+        <source>Hand</source>
+        <extracomment>the scene&apos;s hand (its links, joint marks and reach lines) in the 3D view</extracomment>
+        <translation>Hand</translation>
     </message>
 </context>
 <context>

@@ -175,6 +175,39 @@
         <source>largest smallest grasp-cone margin = %1 (not positive)</source>
         <translation>抓取锥最小裕度的最大值 = %1（不为正）</translation>
     </message>
+    <message>
+        <source>finger %1: ff = %2 N, J =
+%3</source>
+        <extracomment>%1 a finger (1..3); %2 its final force ff (N); %3 its tip centre&apos;s Jacobian</extracomment>
+        <translation>手指 %1：ff = %2 N，J =
+%3</translation>
+    </message>
+    <message>
+        <source>finger %1 is out of reach (%2 mm short): J is at its nearest reach</source>
+        <extracomment>%1 a finger, %2 how far its tip stays from the contact, mm</extracomment>
+        <translation>手指 %1 够不到（差 %2 mm）：J 取自其最近可达位置</translation>
+    </message>
+    <message>
+        <source>%1 of %2 %3 (%4 %)</source>
+        <translation>%1，上限 %2 %3（%4 %）</translation>
+    </message>
+    <message>
+        <source>: over its limit</source>
+        <translation>：超过上限</translation>
+    </message>
+    <message>
+        <source>8. Joint torques</source>
+        <translation>8. 关节力矩</translation>
+    </message>
+    <message>
+        <source>virtual work</source>
+        <translation>虚功</translation>
+    </message>
+    <message>
+        <source>τ = Jᵀ ff: τ · dq = ff · (J dq) for every small motion dq of the joints</source>
+        <extracomment>tau: the joints&apos; torques, J: a fingertip&apos;s Jacobian, ff: its final force</extracomment>
+        <translation>τ = Jᵀ ff：对关节的任意微小运动 dq，τ · dq = ff · (J dq)</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -248,6 +281,14 @@
     <message>
         <source>%1 was not applied: %2</source>
         <translation>%1 未应用：%2</translation>
+    </message>
+    <message>
+        <source>Move hand</source>
+        <translation>移动手</translation>
+    </message>
+    <message>
+        <source>Turn hand</source>
+        <translation>转动手</translation>
     </message>
 </context>
 <context>
@@ -588,6 +629,15 @@
     <message>
         <source>%1 was opened, with these warnings:</source>
         <translation>%1 已打开，警告如下：</translation>
+    </message>
+    <message>
+        <source>Move Hand</source>
+        <extracomment>drag the scene&apos;s hand by its base (Shift: turn it)</extracomment>
+        <translation>移动手</translation>
+    </message>
+    <message>
+        <source>Joints</source>
+        <translation>关节</translation>
     </message>
 </context>
 <context>
@@ -1769,6 +1819,20 @@
         <extracomment>%1 why the grasp model refuses the rescaled contacts</extracomment>
         <translation>在该尺寸下无法计算抓取：%1</translation>
     </message>
+    <message>
+        <source>a link of the hand</source>
+        <translation>手的一个连杆</translation>
+    </message>
+    <message>
+        <source>the scene&apos;s hand was not loaded: %1</source>
+        <extracomment>%1 why the scene&apos;s hand file could not be read</extracomment>
+        <translation>场景中的手未能加载：%1</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s link %1 collides with %2 (%3 mm deep)</source>
+        <extracomment>%1 a link&apos;s name in the hand&apos;s URDF, %2 a body such as &quot;the table&quot;, %3 the depth</extracomment>
+        <translation>手的连杆 %1 与%2相撞（深 %3 mm）</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::HandPanel</name>
@@ -1962,6 +2026,63 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::widgets::JointsPanel</name>
+    <message>
+        <source>Joint</source>
+        <translation>关节</translation>
+    </message>
+    <message>
+        <source>Finger</source>
+        <translation>手指</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <extracomment>a joint&apos;s angle (or a prismatic joint&apos;s position)</extracomment>
+        <translation>数值</translation>
+    </message>
+    <message>
+        <source>Limits</source>
+        <translation>限位</translation>
+    </message>
+    <message>
+        <source>Torque</source>
+        <extracomment>the torque tau = J^T ff the joint&apos;s motor needs</extracomment>
+        <translation>力矩</translation>
+    </message>
+    <message>
+        <source>Torque limit</source>
+        <translation>力矩上限</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <extracomment>the torque as a share of its limit</extracomment>
+        <translation>负载</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>no limits</source>
+        <extracomment>a continuous joint: it turns without limits</extracomment>
+        <translation>无限位</translation>
+    </message>
+    <message>
+        <source>This scene has no hand. A scene&apos;s &quot;hand&quot; key names one (docs/hand-format.md).</source>
+        <translation>此场景没有手。场景的“hand”键可指定一只手（docs/hand-format.md）。</translation>
+    </message>
+    <message>
+        <source>%1: %2 joints, torques for the final forces</source>
+        <extracomment>%1 the hand&apos;s name (from its URDF), %2 the number of moving joints</extracomment>
+        <translation>%1：%2 个关节，最终力对应的力矩</translation>
+    </message>
+    <message>
+        <source>Finger %1 is out of reach: %2 mm short</source>
+        <extracomment>%1 a finger (1..3), %2 how far its tip stays from its contact, in mm</extracomment>
+        <translation>手指 %1 够不到：差 %2 mm</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::widgets::MatricesView</name>
     <message>
         <source>Place three contacts to see the matrices.</source>
@@ -2068,6 +2189,16 @@
         <source>red tip: finger %1, named below</source>
         <extracomment>the failing finger&apos;s tip is drawn larger and red; the banner below says why</extracomment>
         <translation>红色指尖：手指 %1，原因见下方</translation>
+    </message>
+    <message>
+        <source>finger %1 out of reach: %2 mm short</source>
+        <extracomment>a finger of the hand cannot reach its contact; %2 the distance left in mm</extracomment>
+        <translation>手指 %1 够不到：差 %2 mm</translation>
+    </message>
+    <message>
+        <source>joint %1 over its torque limit: %2 %4 of %3 %4</source>
+        <extracomment>%1 a joint&apos;s name in the hand&apos;s URDF; %2 its torque, %3 its limit, %4 the unit</extracomment>
+        <translation>关节 %1 超过力矩上限：%2 %4（上限 %3 %4）</translation>
     </message>
 </context>
 <context>
@@ -2280,6 +2411,11 @@
         <source>%1 × %2 × %3</source>
         <extracomment>the object&apos;s bounding-box sides along x, y and z, in metres</extracomment>
         <translation>%1 × %2 × %3</translation>
+    </message>
+    <message>
+        <source>Hand</source>
+        <extracomment>the scene&apos;s hand (its links, joint marks and reach lines) in the 3D view</extracomment>
+        <translation>手</translation>
     </message>
 </context>
 <context>

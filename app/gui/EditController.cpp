@@ -34,7 +34,11 @@ void EditController::retranslate() {
 }
 
 void EditController::applyScene(const scene::Scene& scene, const std::function<QString()>& label) {
-    record(label, [&] { doc_->setScene(scene); });
+    // The parameters do not place the hand: its base stays where a drag put
+    // it since the panel last read the scene.
+    scene::Scene next = scene;
+    next.hand = doc_->scene().hand;
+    record(label, [&] { doc_->setScene(next); });
 }
 
 void EditController::setUnitScale(double unitScale, const std::function<QString()>& label) {
@@ -69,6 +73,22 @@ void EditController::rotate(const Eigen::Vector3d& axis, double angle) {
     doc_->rotateAboutCentre(axis, angle);
     recordPose(
         before, [] { return tr("Rotate object"); }, drag_);
+}
+
+void EditController::translateHand(const Eigen::Vector3d& d) {
+    const Eigen::Isometry3d before = doc_->worldFromHand();
+    doc_->translateHand(d);
+    stack_->push(new PoseCommand(
+        doc_, before, doc_->worldFromHand(), drag_, [] { return tr("Move hand"); },
+        PoseCommand::Body::Hand));
+}
+
+void EditController::rotateHand(const Eigen::Vector3d& axis, double angle) {
+    const Eigen::Isometry3d before = doc_->worldFromHand();
+    doc_->rotateHand(axis, angle);
+    stack_->push(new PoseCommand(
+        doc_, before, doc_->worldFromHand(), drag_, [] { return tr("Turn hand"); },
+        PoseCommand::Body::Hand));
 }
 
 void EditController::dragFinished() { ++drag_; }

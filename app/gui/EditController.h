@@ -47,6 +47,8 @@ public slots:
     void resetPose();
     void translate(const Eigen::Vector3d& deltaWorld) override;
     void rotate(const Eigen::Vector3d& axisWorld, double angleRad) override;
+    void translateHand(const Eigen::Vector3d& deltaWorld) override;
+    void rotateHand(const Eigen::Vector3d& axisWorld, double angleRad) override;
     void dragFinished() override;
 
 private:

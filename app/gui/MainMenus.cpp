@@ -29,6 +29,7 @@
 #include "document/GraspDocument.h"
 #include "panels/ClassroomPanel.h"
 #include "panels/ComparisonsView.h"
+#include "panels/HandReport.h"
 #include "panels/PlotsPanel.h"
 #include "panels/SolutionExport.h"
 #include "panels/SolutionHistory.h"
@@ -211,6 +212,8 @@ void MainWindow::buildMenus() {
         {[] { return tr("Camera"); }, widgets::Viewport::Mode::Camera},
         {[] { return tr("Move Object"); }, widgets::Viewport::Mode::MoveObject},
         {[] { return tr("Rotate Object"); }, widgets::Viewport::Mode::RotateObject},
+        //: drag the scene's hand by its base (Shift: turn it)
+        {[] { return tr("Move Hand"); }, widgets::Viewport::Mode::MoveHand},
         {[] { return tr("Place Contacts"); }, widgets::Viewport::Mode::PlaceContacts}};
     for (const auto& [label, mode] : entries) {
         QAction* a = named(
@@ -228,7 +231,8 @@ void MainWindow::buildMenus() {
         const std::pair<const char*, QString> docks[] = {
             {"parametersDock", tr("Parameters")}, {"resultsDock", tr("Results")},
             {"matricesDock", tr("Matrices")},     {"plotsDock", tr("Plots")},
-            {"classroomDock", tr("Classroom")},   {"handDock", tr("Hand")}};
+            {"classroomDock", tr("Classroom")},   {"handDock", tr("Hand")},
+            {"jointsDock", tr("Joints")}};
         for (const auto& [name, title] : docks)
             if (auto* d = findChild<QDockWidget*>(QString::fromLatin1(name)))
                 d->setWindowTitle(title);
@@ -349,6 +353,7 @@ void MainWindow::exportReport() {
                          ? QJsonValue(widgets::solutionToJson(document_->solution()))
                          : QJsonValue()}};
     if (!document_->hasSolution()) report.insert("no_solution", document_->graspError());
+    if (document_->hand()) report.insert("hand", widgets::handToJson(*document_->hand()));
     if (error.isEmpty()) widgets::writeTextFile(path, QJsonDocument(report).toJson(), &error);
     if (!error.isEmpty()) QMessageBox::warning(this, tr("Export Report"), error);
 }

@@ -26,6 +26,7 @@
 #include "panels/ClassroomPanel.h"
 #include "panels/ComparisonsView.h"
 #include "panels/Format.h"
+#include "panels/JointsPanel.h"
 #include "panels/MatricesView.h"
 #include "panels/ParametersPanel.h"
 #include "panels/PlotsPanel.h"
@@ -108,8 +109,11 @@ void MainWindow::buildDocks() {
     handScroll->setFrameShape(QFrame::NoFrame);
     handDock_ = dock(handScroll, tr("Hand"), "handDock", Qt::RightDockWidgetArea);
     buildHandLink();
+    joints_ = new widgets::JointsPanel;
+    jointsDock_ = dock(joints_, tr("Joints"), "jointsDock", Qt::RightDockWidgetArea);
     tabifyDockWidget(resultsDock_, matricesDock_);
     tabifyDockWidget(matricesDock_, handDock_);
+    tabifyDockWidget(handDock_, jointsDock_);
     tabifyDockWidget(plotsDock_, classroomDock_);
     resultsDock_->raise();
     plotsDock_->raise();
@@ -222,6 +226,7 @@ void MainWindow::connectViewport() {
 
 void MainWindow::refreshPanels() {
     results_->showDocument(document_);
+    joints_->showDocument(document_);
     matrices_->showDocument(document_);
     classroom_->showDocument(document_);
     comparisons_->showDocument(document_);
@@ -326,7 +331,8 @@ void MainWindow::setProjectorMode(bool on) {
     // they step aside while the mode is on and come back when it is off (the
     // Results and Plots tabs in front).
     if (on && hiddenForProjector_.empty()) {
-        for (QDockWidget* d : {paramsDock_, resultsDock_, matricesDock_, handDock_, plotsDock_})
+        for (QDockWidget* d :
+             {paramsDock_, resultsDock_, matricesDock_, handDock_, jointsDock_, plotsDock_})
             if (!d->isHidden()) {
                 hiddenForProjector_.push_back(d);
                 d->hide();

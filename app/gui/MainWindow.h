@@ -23,6 +23,7 @@ class MatricesView;
 class ParametersPanel;
 class PlotsPanel;
 class ResultsPanel;
+class JointsPanel;
 class SolutionHistory;
 class Viewport;
 class ViewportBinding;
@@ -67,6 +68,7 @@ public:
     Autosave* autosave() const { return autosave_; }
     widgets::ParametersPanel* parameters() const { return parameters_; }
     widgets::ResultsPanel* results() const { return results_; }
+    widgets::JointsPanel* joints() const { return joints_; }
     widgets::MatricesView* matrices() const { return matrices_; }
     widgets::PlotsPanel* plots() const { return plots_; }
     widgets::ClassroomPanel* classroom() const { return classroom_; }
@@ -120,6 +122,7 @@ private:
     widgets::SolutionHistory* history_;
     widgets::ParametersPanel* parameters_ = nullptr;
     widgets::ResultsPanel* results_ = nullptr;
+    widgets::JointsPanel* joints_ = nullptr;
     widgets::MatricesView* matrices_ = nullptr;
     widgets::PlotsPanel* plots_ = nullptr;
     QDockWidget* paramsDock_ = nullptr;
@@ -127,6 +130,7 @@ private:
     QDockWidget* plotsDock_ = nullptr;
     QDockWidget* matricesDock_ = nullptr;
     QDockWidget* handDock_ = nullptr;
+    QDockWidget* jointsDock_ = nullptr;
     std::vector<QDockWidget*> hiddenForProjector_;  ///< the docks projector mode put aside
     QByteArray layoutBeforeProjector_;              ///< saveState() when projector mode began
     bool layoutRestored_ = false;  ///< a saved layout was restored, or the default one is applied

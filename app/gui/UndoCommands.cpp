@@ -36,17 +36,29 @@ void SnapshotCommand::redo() {
 }
 
 PoseCommand::PoseCommand(widgets::GraspDocument* doc, const Eigen::Isometry3d& before,
-                         const Eigen::Isometry3d& after, int drag, EditLabel label)
-    : LabelledCommand(std::move(label)), doc_(doc), before_(before), after_(after), drag_(drag) {}
+                         const Eigen::Isometry3d& after, int drag, EditLabel label, Body body)
+    : LabelledCommand(std::move(label)),
+      doc_(doc),
+      before_(before),
+      after_(after),
+      drag_(drag),
+      body_(body) {}
 
-void PoseCommand::undo() { doc_->setPose(before_); }
+void PoseCommand::apply(const Eigen::Isometry3d& pose) {
+    if (body_ == Body::Hand)
+        doc_->setHandPose(pose);
+    else
+        doc_->setPose(pose);
+}
+
+void PoseCommand::undo() { apply(before_); }
 
 void PoseCommand::redo() {
     if (applied_) {
         applied_ = false;
         return;
     }
-    doc_->setPose(after_);
+    apply(after_);
 }
 
 bool PoseCommand::mergeWith(const QUndoCommand* other) {

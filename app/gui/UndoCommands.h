@@ -56,21 +56,26 @@ private:
     bool applied_ = true;
 };
 
-/// A pose change; consecutive commands of the same drag merge into one.
+/// A pose change of the object or of the scene's hand (its base);
+/// consecutive commands of the same drag and body merge into one.
 class PoseCommand : public LabelledCommand {
 public:
+    enum class Body { Object = 1, Hand = 2 };
     PoseCommand(widgets::GraspDocument* doc, const Eigen::Isometry3d& before,
-                const Eigen::Isometry3d& after, int drag, EditLabel label);
+                const Eigen::Isometry3d& after, int drag, EditLabel label,
+                Body body = Body::Object);
     void undo() override;
     void redo() override;
-    int id() const override { return 1; }
+    int id() const override { return int(body_); }
     bool mergeWith(const QUndoCommand* other) override;
 
 private:
     widgets::GraspDocument* doc_;
     Eigen::Isometry3d before_, after_;
     int drag_;
+    Body body_;
     bool applied_ = true;
+    void apply(const Eigen::Isometry3d& pose);
 };
 
 }  // namespace trigrasp::app

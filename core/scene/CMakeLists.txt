@@ -5,6 +5,7 @@ add_library(trigrasp_scene STATIC
   MeshCleanup.h MeshCleanup.cpp AssimpScene.h AssimpScene.cpp MeshLoader.h MeshLoader.cpp
   MassProperties.h MassProperties.cpp
   Distance.h MeshTree.h MeshTree.cpp BulletMesh.h BulletMesh.cpp RayPicker.h RayPicker.cpp CollisionWorld.h CollisionWorld.cpp
+  LinkCollision.h LinkCollision.cpp BulletConvert.h
   Scene.h SceneIO.h SceneIO.cpp SceneGrasp.h SceneGrasp.cpp SceneChecks.h SceneChecks.cpp
 )
 target_include_directories(trigrasp_scene PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -5,27 +5,16 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scene/BulletConvert.h"
 #include "scene/Distance.h"
 
 namespace trigrasp::scene {
 namespace {
 
+using bullet::fromBt;
+using bullet::toBt;
+
 enum Group : int { kObjectGroup = 1, kEnvGroup = 2, kFingerGroup = 4 };
-
-btVector3 toBt(const Eigen::Vector3d& v) {
-    return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()),
-            static_cast<btScalar>(v.z())};
-}
-
-Eigen::Vector3d fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-
-btTransform toBt(const Eigen::Isometry3d& p) {
-    const Eigen::Matrix3d r = p.linear();
-    const btMatrix3x3 m(btScalar(r(0, 0)), btScalar(r(0, 1)), btScalar(r(0, 2)), btScalar(r(1, 0)),
-                        btScalar(r(1, 1)), btScalar(r(1, 2)), btScalar(r(2, 0)), btScalar(r(2, 1)),
-                        btScalar(r(2, 2)));
-    return btTransform(m, toBt(p.translation()));
-}
 
 /// Pose of a z-axis capsule whose rounded end touches TIP and which runs along OUTWARD.
 Eigen::Isometry3d capsulePose(const FingerPose& f, double radius, double segment) {
@@ -53,6 +42,8 @@ std::string describe(BodyId body) {
             return "box " + std::to_string(body.index);
         case BodyKind::Finger:
             return "finger " + std::to_string(body.index);
+        case BodyKind::HandLink:
+            return "hand link " + std::to_string(body.index);
     }
     return "?";
 }

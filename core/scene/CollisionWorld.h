@@ -19,7 +19,8 @@
 
 namespace trigrasp::scene {
 
-enum class BodyKind { Object, Table, Box, Finger };
+/// HandLink: a link of the scene's hand (LinkCollision.h), index its link index.
+enum class BodyKind { Object, Table, Box, Finger, HandLink };
 
 struct BodyId {
     BodyKind kind = BodyKind::Object;
@@ -27,7 +28,7 @@ struct BodyId {
     bool operator==(const BodyId&) const = default;
 };
 
-std::string describe(BodyId body);  ///< "object", "table", "box 2", "finger 1"
+std::string describe(BodyId body);  ///< "object", "table", "box 2", "finger 1", "hand link 4"
 
 struct CollisionPair {
     BodyId a, b;

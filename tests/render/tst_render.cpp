@@ -27,11 +27,38 @@ private:
         camera.frame(doc.viewState().objectCentre, doc.viewState().objectRadius * 1.3f);
         return view.render(doc.viewState(), camera);
     }
-    bool load(widgets::GraspDocument& doc, const char* scene) {
+    /// The object and the hand above it: the view framed on the middle of both.
+    QImage renderWithHand(widgets::GraspDocument& doc) {
+        const QSize size(640, 480);
+        widgets::OffscreenView view;
+        QString error;
+        if (!view.create(size, &error)) {
+            qWarning("%s", qPrintable(error));
+            return {};
+        }
+        doc.setViewSize(size);
+        widgets::Camera camera;
+        camera.yawDeg = float(doc.scene().camera.yawDeg);
+        camera.pitchDeg = float(doc.scene().camera.pitchDeg);
+        const Eigen::Vector3d base = doc.worldFromHand().translation();
+        const QVector3D mid = 0.5f * (doc.viewState().objectCentre +
+                                      QVector3D(float(base.x()), float(base.y()), float(base.z())));
+        camera.frame(mid, doc.viewState().objectRadius * 2.4f);
+        return view.render(doc.viewState(), camera);
+    }
+    /// The pictures of the grasp's display are taken without the scene's
+    /// hand (its links would hide the cones and arrows they are about); the
+    /// hand has pictures of its own (hand-default, hand-limits).
+    bool load(widgets::GraspDocument& doc, const char* scene, bool withHand = false) {
         QString error;
         const bool ok =
             doc.loadScene(QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/") + scene, &error);
         if (!ok) qWarning("%s", qPrintable(error));
+        if (ok && !withHand) {
+            scene::Scene s = doc.scene();
+            s.hand.reset();
+            doc.setScene(s);
+        }
         return ok;
     }
 
@@ -75,6 +102,39 @@ private slots:
         const QImage img = render(doc);
         QVERIFY(!img.isNull());
         const QString failure = test::checkBaseline(img, "default");
+        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    }
+
+    void handHoldsTheDefaultCan() {
+        widgets::GraspDocument doc;
+        QVERIFY(load(doc, "default.trigrasp.json", true));
+        QVERIFY(doc.hand());
+        for (int i = 0; i < 3; ++i) QVERIFY(doc.hand()->fingerReached(i));
+        const QImage img = renderWithHand(doc);
+        QVERIFY(!img.isNull());
+        const QString failure = test::checkBaseline(img, "hand-default");
+        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    }
+
+    void handWithAFingerOutOfReachAndAJointOverItsLimit() {
+        widgets::GraspDocument doc;
+        QVERIFY(load(doc, "default.trigrasp.json", true));
+        // 8 kg, no force limits: the first pitch joints need about 3.9 N·m of their 2.5.
+        scene::Scene s = doc.scene();
+        s.object.massKg = 8.0;
+        for (auto& f : s.fingers) f.maxForceNewton.reset();
+        doc.setScene(s);
+        // The base 4 cm along -y: finger 1 falls about 13 mm short of its contact.
+        doc.translateHand(Eigen::Vector3d(0, -0.04, 0));
+        const widgets::HandTrack& h = *doc.hand();
+        QVERIFY(!h.fingerReached(0));
+        QVERIFY(h.fingerReached(1) && h.fingerReached(2));
+        bool over = false;
+        for (int q = 0; q < h.model().dof(); ++q) over = over || h.overLimit(q);
+        QVERIFY(over);
+        const QImage img = renderWithHand(doc);
+        QVERIFY(!img.isNull());
+        const QString failure = test::checkBaseline(img, "hand-limits");
         QVERIFY2(failure.isEmpty(), qPrintable(failure));
     }
 
@@ -161,9 +221,10 @@ private slots:
     void paintingAllocatesNothing() {
         // Renderer::render for a state that changes pose, forces and text
         // between frames: after the first frame (mesh upload, overlay
-        // textures) a frame allocates nothing.
+        // textures, the hand's meshes) a frame allocates nothing.
         widgets::GraspDocument doc;
-        QVERIFY(load(doc, "default.trigrasp.json"));
+        QVERIFY(load(doc, "default.trigrasp.json", true));
+        QVERIFY(doc.viewState().hand.shown);
         widgets::OffscreenView view;
         QString error;
         QVERIFY2(view.create(QSize(320, 240), &error), qPrintable(error));

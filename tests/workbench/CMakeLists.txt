@@ -7,7 +7,7 @@ foreach(suite panels parameters)
     ENV QT_QPA_PLATFORM=offscreen)
 endforeach()
 # The main window by topic, on the shared fixture (tests/support/WindowFixture.h).
-foreach(topic undo files units classroom)
+foreach(topic undo files units classroom hand)
   trigrasp_add_test(tst_window_${topic}
     SOURCES tst_window_${topic}.cpp ../support/WindowFixture.h
     LIBS trigrasp_workbench

@@ -60,7 +60,7 @@ private slots:
         const int before = w.plots()->pointCount();
         for (int i = 0; i < 5; ++i) w.edits()->rotate({0, 1, 0}, 0.05);
         QCOMPARE(w.plots()->pointCount(), before + 5);
-        QCOMPARE(w.classroom()->stepCount(), 7);
+        QCOMPARE(w.classroom()->stepCount(), 8);  // the seven of the pipeline, the hand's torques
         QString error;
         QVERIFY2(w.plots()->exportCsv(test::scratch("history.csv"), &error), qPrintable(error));
         QVERIFY2(w.plots()->exportPng(test::scratch("plots.png"), &error), qPrintable(error));

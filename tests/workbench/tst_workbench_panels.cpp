@@ -14,6 +14,7 @@
 
 #include "../support/PanelsFixture.h"
 #include "document/GraspDocument.h"
+#include "document/HandTrack.h"
 #include "panels/ClassroomPanel.h"
 #include "panels/ComparisonsView.h"
 #include "panels/Format.h"
@@ -200,8 +201,16 @@ private slots:
     void stepThroughShowsTheSolutionNumbers() {
         widgets::ClassroomPanel panel;
         panel.showDocument(doc_.get());
-        QCOMPARE(panel.stepCount(), 7);
+        QCOMPARE(panel.stepCount(), 8);  // the default scene has a hand: step 8, its torques
         const grasp::ForceSolution& s = doc_->solution();
+        panel.setCurrentStep(7);
+        const widgets::HandTrack& hand = *doc_->hand();
+        for (int q = 0; q < hand.model().dof(); ++q)
+            QVERIFY2(panel.detailText().contains(
+                         QStringLiteral("%1: \u03c4 = %2 N·m")
+                             .arg(QString::fromStdString(hand.model().movingJoint(q).name),
+                                  num(hand.frame().torque[q], 3))),
+                     qPrintable(panel.detailText()));
         panel.setCurrentStep(6);
         QVERIFY2(panel.detailText().contains("k = " + num(s.k)), qPrintable(panel.detailText()));
         for (int j = 0; j < 3; ++j)

@@ -5,10 +5,11 @@ add_library(trigrasp_document STATIC
   CoreText.h
   ViewStateBuilder.h ViewStateBuilder.cpp
   OverlayText.h OverlayText.cpp
-  GraspDocument.h GraspDocument.cpp
+  GraspDocument.h GraspDocument.cpp GraspDocumentHand.cpp
+  HandTrack.h HandTrack.cpp
   EditSink.h ViewportBinding.h ViewportBinding.cpp
 )
 target_include_directories(trigrasp_document PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_link_libraries(trigrasp_document
-  PUBLIC trigrasp_viewport trigrasp_scene trigrasp_grasp Qt6::Widgets
+  PUBLIC trigrasp_viewport trigrasp_scene trigrasp_hand_file trigrasp_grasp Qt6::Widgets
   PRIVATE trigrasp_options)

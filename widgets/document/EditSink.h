@@ -16,6 +16,9 @@ public:
     virtual ~EditSink() = default;
     virtual void translate(const Eigen::Vector3d& deltaWorld) = 0;
     virtual void rotate(const Eigen::Vector3d& axisWorld, double angleRad) = 0;
+    /// The scene's hand by its base: moved, and turned about the base's origin.
+    virtual void translateHand(const Eigen::Vector3d& deltaWorld) = 0;
+    virtual void rotateHand(const Eigen::Vector3d& axisWorld, double angleRad) = 0;
     /// Contact FINGER (0..2) at a point of the object (object frame).
     virtual void placeContact(int finger, const grasp::Contact& contactObject) = 0;
     /// A drag (of the object or a contact) ended: what it did is one edit.
@@ -28,6 +31,8 @@ public:
     explicit DirectEdits(GraspDocument& document) : document_(document) {}
     void translate(const Eigen::Vector3d& deltaWorld) override;
     void rotate(const Eigen::Vector3d& axisWorld, double angleRad) override;
+    void translateHand(const Eigen::Vector3d& deltaWorld) override;
+    void rotateHand(const Eigen::Vector3d& axisWorld, double angleRad) override;
     void placeContact(int finger, const grasp::Contact& contactObject) override;
     void dragFinished() override {}
 

@@ -54,7 +54,9 @@ bool GraspDocument::loadMesh(const QString& path, QString* error, QStringList* w
 }
 
 QStringList GraspDocument::openWarnings(const scene::MeshLoadResult& load) const {
-    return toQt(scene::meshWarnings(load, massProperties_)) + contactWarnings();
+    QStringList out = toQt(scene::meshWarnings(load, massProperties_)) + contactWarnings();
+    if (!handProblem_.isEmpty()) out << handProblem_;
+    return out;
 }
 
 QStringList GraspDocument::contactWarnings() const {
@@ -83,8 +85,10 @@ void GraspDocument::setScene(const scene::Scene& s, scene::MeshPtr mesh, const Q
     path_ = path;
     placed_ = 3;
     worldFromObject_ = scene_.object.worldFromObject;
+    loadHand(scene_, path_);
     rebuildTracker();
     emit sceneReplaced();
+    emit handReplaced();
 }
 
 void GraspDocument::rebuildSceneServices(const scene::Scene& s, const scene::MeshPtr& mesh) {
@@ -93,13 +97,16 @@ void GraspDocument::rebuildSceneServices(const scene::Scene& s, const scene::Mes
     std::unique_ptr<scene::RayPicker> picker;
     std::unique_ptr<scene::CollisionWorld> world;
     scene::MassProperties mass;
+    scene::BulletMeshPtr bullet;
     if (mesh) {
-        auto bullet = std::make_shared<const scene::BulletMesh>(mesh);
+        bullet = std::make_shared<const scene::BulletMesh>(mesh);
         picker = std::make_unique<scene::RayPicker>(bullet);
         world = std::make_unique<scene::CollisionWorld>(bullet, s.environment, s.fingers);
         mass = scene::computeMassProperties(*mesh);
     }
     massProperties_ = mass;
+    bullet_ = std::move(bullet);
+    if (hand_) hand_->setWorld(bullet_, s.environment);
     collisions_ = &noCollisions_;
     picker_ = std::move(picker);
     collisionWorld_ = std::move(world);
@@ -125,6 +132,7 @@ void GraspDocument::setSceneAndMesh(const scene::Scene& s, scene::MeshPtr mesh) 
                           s.fingers[i].capsuleLength != scene_.fingers[i].capsuleLength;
     if (meshChanged || worldChanged || fingersChanged)
         rebuildSceneServices(s, mesh);  // may throw: then nothing has changed
+    updateHand(s);                      // before scene_ changes: it compares the hands
     scene_ = s;
     mesh_ = std::move(mesh);
     if (poseChanged) worldFromObject_ = scene_.object.worldFromObject;
@@ -230,6 +238,7 @@ void GraspDocument::recompute() {
     if (collisionWorld_ && placed_ == 3)
         collisions_ =
             &collisionWorld_->query(worldFromObject_, scene::fingerPoses(scene_, worldFromObject_));
+    followHand();  // the hand's links take the capsules' place
     refreshView();
     emit solutionChanged();
     if (resizePending_) {
@@ -345,6 +354,10 @@ void GraspDocument::refreshView() {
     buildViewState({scene_, mesh_, worldFromObject_, placed_, hasSolution() ? &solution_ : nullptr,
                     *collisions_},
                    view_);
+    if (hand_)
+        hand_->fillView(view_.hand);
+    else
+        view_.hand.shown = false;
     refreshOverlay();
     emit viewChanged();
 }
@@ -359,6 +372,8 @@ QString GraspDocument::bodyName(const scene::BodyId& b) {
             return tr("box %1").arg(b.index);
         case scene::BodyKind::Finger:
             return tr("finger %1").arg(b.index);
+        case scene::BodyKind::HandLink:
+            return tr("a link of the hand");
     }
     return {};
 }
@@ -378,8 +393,9 @@ QString GraspDocument::failureText() const {
 
 QString GraspDocument::bannerText() const {
     // What the Results panel and the status bar say, as a sentence.
-    const QString why = hasSolution() && !collisions_->empty() ? collisionText(collisions_->front())
-                                                               : failureText();
+    const QString why = hasSolution() && !collisions_->empty()
+                            ? describeCollision(collisions_->front())
+                            : failureText();
     return why.left(1).toUpper() + why.mid(1);
 }
 

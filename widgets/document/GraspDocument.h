@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 
+#include "document/HandTrack.h"
 #include "document/OverlayText.h"
 #include "grasp/GraspTracker.h"
 #include "scene/CollisionWorld.h"
@@ -103,11 +104,23 @@ public:
     /// The grasp as shown: tracker feasible at this pose and nothing collides.
     bool graspOk() const { return hasSolution() && solution_.feasible && collisions_->empty(); }
 
+    /// The scene's hand as it stands in this frame, or null when the scene
+    /// has none or it could not be loaded (handProblem() says why).
+    const HandTrack* hand() const { return hand_.get(); }
+    QString handProblem() const { return handProblem_; }
+    /// The hand's base in the world (the scene's hand.pose); identity without a hand.
+    Eigen::Isometry3d worldFromHand() const;
+
 public slots:
     void setPose(const Eigen::Isometry3d& worldFromObject);
     void translate(const Eigen::Vector3d& deltaWorld);
     void rotateAboutCentre(const Eigen::Vector3d& axisWorld, double angleRad);
     void resetPose();
+    /// Places the scene's hand's base (the scene's hand.pose); nothing without a hand.
+    void setHandPose(const Eigen::Isometry3d& worldFromHand);
+    void translateHand(const Eigen::Vector3d& deltaWorld);
+    /// Turns the hand about its base's origin.
+    void rotateHand(const Eigen::Vector3d& axisWorld, double angleRad);
     /// Replaces contact i (object frame); rebuilds the tracker.
     void setContact(int finger, const grasp::Contact& contactObject);
     void clearContacts();
@@ -161,6 +174,8 @@ signals:
     /// The mesh was replaced by the same object at another size (a unit
     /// change, its undo), after the view state shows the new size.
     void objectResized();
+    /// Another hand was loaded, or none (after sceneReplaced or a scene edit).
+    void handReplaced();
 
 private:
     void rebuildTracker();
@@ -168,6 +183,10 @@ private:
     void recompute();
     void refreshView();
     void refreshOverlay();
+    // GraspDocumentHand.cpp: the scene's hand in the document.
+    void loadHand(const scene::Scene& s, const QString& scenePath);
+    void updateHand(const scene::Scene& next);
+    void followHand();
 
 public:
     /// The view's banner: failureText() or the first collision, as a
@@ -176,6 +195,8 @@ public:
     /// Translated names for the view's feedback ("finger 3 collides with the table").
     static QString bodyName(const scene::BodyId& body);
     static QString collisionText(const scene::CollisionPair& pair);
+    /// As collisionText, with a hand link named by its URDF name.
+    QString describeCollision(const scene::CollisionPair& pair) const;
 
 private:
     scene::Scene scene_;
@@ -187,6 +208,10 @@ private:
     std::unique_ptr<scene::CollisionWorld> collisionWorld_;
     const std::vector<scene::CollisionPair>* collisions_ = &noCollisions_;
     std::vector<scene::CollisionPair> noCollisions_;
+    scene::BulletMeshPtr bullet_;  ///< the object's Bullet mesh, shared with the hand's collisions
+    std::unique_ptr<HandTrack> hand_;
+    QString handProblem_;
+    std::vector<scene::CollisionPair> withHand_;  ///< the object's pairs and the hand's links'
     Text graspProblem_;  ///< why there is no feasible initial grasp with three contacts
     grasp::ForceSolution solution_;
     Eigen::Isometry3d worldFromObject_ = Eigen::Isometry3d::Identity();

@@ -7,11 +7,45 @@
 #include "viewport/Palette.h"
 
 namespace trigrasp::widgets {
+namespace {
+
+/// The hand's fingers out of reach and its joints over their torque limit.
+void addHandLines(const GraspDocument& doc, std::vector<OverlayLine>& legend) {
+    const HandTrack* hand = doc.hand();
+    if (!hand || doc.placedContacts() < 3 || !doc.viewState().options.hand) return;
+    const QLocale loc;
+    for (int i = 0; i < 3; ++i)
+        if (!hand->fingerReached(i))
+            //: a finger of the hand cannot reach its contact; %2 the distance left in mm
+            legend.push_back(
+                {OverlayText::tr("finger %1 out of reach: %2 mm short")
+                     .arg(i + 1)
+                     .arg(loc.toString(hand->frame().fingers[i].distance * 1e3, 'f', 1)),
+                 palette::kOutOfReach.text});
+    const hand::HandModel& m = hand->model();
+    for (int q = 0; q < m.dof(); ++q)
+        if (hand->overLimit(q)) {
+            const hand::Joint& j = m.movingJoint(q);
+            const QString unit =
+                j.type == hand::JointType::Prismatic ? QStringLiteral("N") : QStringLiteral("N·m");
+            //: %1 a joint's name in the hand's URDF; %2 its torque, %3 its limit, %4 the unit
+            legend.push_back({OverlayText::tr("joint %1 over its torque limit: %2 %4 of %3 %4")
+                                  .arg(QString::fromStdString(j.name),
+                                       loc.toString(std::abs(hand->frame().torque[q]), 'f', 2),
+                                       loc.toString(*j.effortLimit, 'f', 2), unit),
+                              palette::kOverTorque.text});
+        }
+}
+
+}  // namespace
 
 OverlayText OverlayText::of(const GraspDocument& doc) {
     OverlayText out;
     out.banner = doc.bannerText();
-    if (!doc.hasSolution()) return out;
+    if (!doc.hasSolution()) {
+        addHandLines(doc, out.legend);
+        return out;
+    }
     const grasp::ForceSolution& s = doc.solution();
     const ViewOptions& o = doc.viewState().options;
     const QLocale loc;
@@ -55,6 +89,7 @@ OverlayText OverlayText::of(const GraspDocument& doc) {
     if (!s.feasible && s.failingFinger > 0)
         //: the failing finger's tip is drawn larger and red; the banner below says why
         add(tr("red tip: finger %1, named below").arg(s.failingFinger), palette::kFailingTip.text);
+    addHandLines(doc, out.legend);
     return out;
 }
 

@@ -36,6 +36,8 @@ void markCollisions(const std::vector<scene::CollisionPair>& pairs, ViewState& v
                 case scene::BodyKind::Finger:
                     if (b.index >= 1 && b.index <= 3) v.fingers[b.index - 1].colliding = true;
                     break;
+                case scene::BodyKind::HandLink:
+                    break;  // the hand's parts (HandTrack::fillView)
             }
         }
 }

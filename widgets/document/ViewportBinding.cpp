@@ -13,6 +13,10 @@ void DirectEdits::translate(const Eigen::Vector3d& d) { document_.translate(d); 
 void DirectEdits::rotate(const Eigen::Vector3d& axis, double angle) {
     document_.rotateAboutCentre(axis, angle);
 }
+void DirectEdits::translateHand(const Eigen::Vector3d& d) { document_.translateHand(d); }
+void DirectEdits::rotateHand(const Eigen::Vector3d& axis, double angle) {
+    document_.rotateHand(axis, angle);
+}
 void DirectEdits::placeContact(int finger, const grasp::Contact& c) {
     document_.setContact(finger, c);
 }
@@ -30,6 +34,10 @@ ViewportBinding::ViewportBinding(Viewport* viewport, GraspDocument* document, Ed
             [this](QVector3D d) { edits_->translate(toEigen(d)); });
     connect(viewport_, &Viewport::objectRotated, this,
             [this](QVector3D axis, float angle) { edits_->rotate(toEigen(axis), angle); });
+    connect(viewport_, &Viewport::handTranslated, this,
+            [this](QVector3D d) { edits_->translateHand(toEigen(d)); });
+    connect(viewport_, &Viewport::handRotated, this,
+            [this](QVector3D axis, float angle) { edits_->rotateHand(toEigen(axis), angle); });
     connect(viewport_, &Viewport::surfaceClicked, this, [this](QVector3D o, QVector3D d) {
         // Until the grasp has its three contacts a click places the first
         // missing one (after Clear Contacts: 1, 2, 3); then clicks replace

@@ -5,6 +5,7 @@ add_library(trigrasp_panels STATIC
   NumberField.h NumberField.cpp
   ParametersPanel.h ParametersPanel.cpp
   ResultsPanel.h ResultsPanel.cpp
+  JointsPanel.h JointsPanel.cpp HandReport.h HandReport.cpp HandStep.h HandStep.cpp
   MatricesView.h MatricesView.cpp
   SolutionHistory.h SolutionHistory.cpp
   SolutionExport.h SolutionExport.cpp

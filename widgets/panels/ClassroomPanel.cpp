@@ -91,6 +91,7 @@ void ClassroomPanel::showDocument(const GraspDocument* doc) {
         st.tipsNow = doc->tipsNow();
         st.wrench = doc->requiredWrench();
         st.solution = doc->hasSolution() ? &doc->solution() : nullptr;
+        st.hand = doc->hand();
     }
     steps_ = pipelineSteps(st);
     const QSignalBlocker block(list_);

@@ -139,7 +139,9 @@ void ParametersPanel::retranslate() {
         {"grid", tr("Ground grid")},
         {"axes", tr("Axes")},
         {"fingers", tr("Finger capsules")},
-        {"gizmo", tr("Rotation gizmo")}};
+        {"gizmo", tr("Rotation gizmo")},
+        //: the scene's hand (its links, joint marks and reach lines) in the 3D view
+        {"hand", tr("Hand")}};
     for (const auto& [key, label] : entries)
         if (QCheckBox* c = toggle(QString::fromLatin1(key))) c->setText(label);
 }
@@ -309,11 +311,17 @@ QWidget* ParametersPanel::displayGroup() {
     display_ = new QGroupBox;
     auto* column = new QVBoxLayout(display_);
     // The order of ViewOptions' flags below; the texts are set in retranslate().
-    const char* keys[] = {"cones",          "manipulationForces",
-                          "internalForces", "finalForces",
-                          "basis",          "screwAxis",
-                          "grid",           "axes",
-                          "fingers",        "gizmo"};
+    const char* keys[] = {"cones",
+                          "manipulationForces",
+                          "internalForces",
+                          "finalForces",
+                          "basis",
+                          "screwAxis",
+                          "grid",
+                          "axes",
+                          "fingers",
+                          "gizmo",
+                          "hand"};
     for (const char* key : keys) {
         auto* c = new QCheckBox;
         c->setObjectName(QString::fromLatin1(key));
@@ -321,11 +329,17 @@ QWidget* ParametersPanel::displayGroup() {
         toggles_.emplace_back(QString::fromLatin1(key), c);
         connect(c, &QCheckBox::toggled, this, [this] {
             ViewOptions o;
-            bool* flags[] = {&o.cones,          &o.manipulationForces,
-                             &o.internalForces, &o.finalForces,
-                             &o.basis,          &o.screwAxis,
-                             &o.grid,           &o.axes,
-                             &o.fingers,        &o.gizmo};
+            bool* flags[] = {&o.cones,
+                             &o.manipulationForces,
+                             &o.internalForces,
+                             &o.finalForces,
+                             &o.basis,
+                             &o.screwAxis,
+                             &o.grid,
+                             &o.axes,
+                             &o.fingers,
+                             &o.gizmo,
+                             &o.hand};
             for (std::size_t i = 0; i < toggles_.size(); ++i)
                 *flags[i] = toggles_[i].second->isChecked();
             options_ = o;
@@ -418,11 +432,17 @@ void ParametersPanel::showPlaceholders() {
 
 void ParametersPanel::showViewOptions(const ViewOptions& o) {
     options_ = o;
-    const bool flags[] = {o.cones,          o.manipulationForces,
-                          o.internalForces, o.finalForces,
-                          o.basis,          o.screwAxis,
-                          o.grid,           o.axes,
-                          o.fingers,        o.gizmo};
+    const bool flags[] = {o.cones,
+                          o.manipulationForces,
+                          o.internalForces,
+                          o.finalForces,
+                          o.basis,
+                          o.screwAxis,
+                          o.grid,
+                          o.axes,
+                          o.fingers,
+                          o.gizmo,
+                          o.hand};
     for (std::size_t i = 0; i < toggles_.size(); ++i) {
         const QSignalBlocker block(toggles_[i].second);
         toggles_[i].second->setChecked(flags[i]);

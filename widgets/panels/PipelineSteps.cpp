@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "panels/Format.h"
+#include "panels/HandStep.h"
 #include "panels/ResultsPanel.h"
 
 namespace trigrasp::widgets {
@@ -183,6 +184,7 @@ std::vector<PipelineStep> pipelineSteps(const PipelineState& st) {
          {StepBuilder::manipulationStep, StepBuilder::displacementStep, StepBuilder::graspForceStep,
           StepBuilder::boundsStep, StepBuilder::squeezeStep})
         steps.push_back(make(st));
+    if (st.hand) steps.push_back(jointTorqueStep(*st.hand, *st.solution));
     return steps;
 }
 

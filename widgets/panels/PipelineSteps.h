@@ -13,6 +13,8 @@
 
 namespace trigrasp::widgets {
 
+class HandTrack;
+
 struct PipelineStep {
     QString title;
     QString equations;  ///< "eqs 1, 2, 5"
@@ -27,6 +29,7 @@ struct PipelineState {
     grasp::Triple tipsNow{};
     grasp::Wrench wrench = grasp::Wrench::Zero();
     const grasp::ForceSolution* solution = nullptr;
+    const HandTrack* hand = nullptr;  ///< the scene's hand: step 8, its joint torques
 };
 
 std::vector<PipelineStep> pipelineSteps(const PipelineState& state);

@@ -31,6 +31,10 @@ inline const Pair kBasis{{0.05f, 0.55f, 0.5f}, QColor(10, 110, 100)};   ///< N1,
 inline const Pair kScrewAxis{{0.9f, 0.1f, 0.1f}, QColor(180, 20, 20)};  ///< the screw axis
 inline const Pair kFailingTip{{0.9f, 0.1f, 0.1f},
                               QColor(200, 20, 20)};  ///< the failing finger's tip
+/// A hand's finger that cannot reach its contact, drawn at its nearest reach.
+inline const Pair kOutOfReach{{0.9f, 0.1f, 0.1f}, QColor(200, 20, 20)};
+/// A hand's joint whose torque exceeds its limit: a ring about its axis.
+inline const Pair kOverTorque{{0.95f, 0.45f, 0.0f}, QColor(190, 80, 0)};
 
 inline const QColor kLegendText(20, 20, 30);  ///< k and the critical finger
 inline const QColor kLegendNote(60, 60, 70);  ///< the arrow scale, the cones' colours

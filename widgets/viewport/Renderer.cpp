@@ -212,6 +212,7 @@ void Renderer::release() {
     mesh_.vao.destroy();
     mesh_.vbo.destroy();
     mesh_.ibo.destroy();
+    releaseHand();
     grid_.vao.destroy();
     grid_.vbo.destroy();
     linesVao_.destroy();
@@ -431,7 +432,7 @@ void Renderer::drawCapsule(const FingerItem& f, float alpha) {
 }
 
 void Renderer::drawSeeThroughCapsules(const ViewState& s) {
-    if (!s.options.fingers || !capsulesSeeThrough(s)) return;
+    if (!s.options.fingers || s.hand.shown || !capsulesSeeThrough(s)) return;
     glDepthMask(GL_FALSE);
     for (const auto& f : s.fingers)
         if (f.placed) drawCapsule(f, 0.4f);
@@ -451,7 +452,7 @@ void Renderer::drawFingers(const ViewState& s) {
         tip.translate(f.tip);
         tip.scale(f.capsuleRadius * (f.failing ? 1.0f : 0.6f));
         drawShape(SmallSphere, tip, tipColor, Surface::LitClosed);
-        if (s.options.fingers && !capsulesSeeThrough(s)) drawCapsule(f, 1.0f);
+        if (s.options.fingers && !s.hand.shown && !capsulesSeeThrough(s)) drawCapsule(f, 1.0f);
         if (!f.hasForces) continue;
         const float scale = s.metresPerNewton;
         if (s.options.manipulationForces)
@@ -602,6 +603,7 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
         glLineWidth(1.0f);
     }
     drawFingers(s);
+    drawHand(s);
     if (flushBeforeObject_) glFlush();
     if (s.mesh && mesh_.indexCount > 0) {
         setLit(s.worldFromObject, s.objectColliding ? kCollidingColor : kObjectColor);
@@ -618,6 +620,7 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
     }
     drawCones(s);
     drawSeeThroughCapsules(s);
+    drawHandMarks(s);
     drawOverlay(s.legend, legendTexture_, true, w, h);
     drawOverlay(s.banner, bannerTexture_, false, w, h);
     glBindVertexArray(0);

@@ -75,6 +75,11 @@ private:
     void drawSeeThroughCapsules(const ViewState& s);
     void drawCones(const ViewState& s);
     void drawBasis(const ViewState& s);
+    // HandRenderer.cpp: the scene's hand, its joints over their limit, its fingers out of reach.
+    void drawHand(const ViewState& s);
+    void uploadHandMeshes(const HandView& hand);
+    void drawHandMarks(const ViewState& s);
+    void releaseHand();
     struct OverlayTexture {
         std::unique_ptr<QOpenGLTexture> texture;
         int version = -1;
@@ -108,6 +113,8 @@ private:
     OverlayTexture legendTexture_, bannerTexture_;
     int uOverlayRect_ = -1, uOverlayImage_ = -1;
     QMatrix4x4 viewProj_;
+    std::vector<std::unique_ptr<Shape>> handMeshes_;  ///< HandView::meshes on the GPU
+    const void* uploadedHandMeshes_ = nullptr;
 };
 
 }  // namespace trigrasp::widgets

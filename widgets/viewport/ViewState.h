@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "scene/Mesh.h"
+#include "viewport/HandView.h"
 
 namespace trigrasp::widgets {
 
@@ -47,6 +48,7 @@ struct ViewOptions {
     bool axes = true;
     bool fingers = true;
     bool gizmo = false;
+    bool hand = true;  ///< the scene's hand, when it has one
 };
 
 struct ViewState {
@@ -72,6 +74,8 @@ struct ViewState {
 
     bool hasScrewAxis = false;
     QVector3D screwPoint, screwDirection;
+
+    HandView hand;  ///< the scene's hand; hand.shown false without one
 
     ViewOptions options;
     /// Text drawn over the 3D view, painted into images outside the paint

@@ -182,6 +182,7 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
         return;
     }
     objectDrag_ = mode_ == Mode::MoveObject || mode_ == Mode::RotateObject ||
+                  mode_ == Mode::MoveHand ||
                   (e->modifiers() & (Qt::ControlModifier | Qt::ShiftModifier));
 }
 
@@ -198,7 +199,10 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
             const QVector3D a = trackballPoint(lastPos_), b = trackballPoint(pos);
             const QVector3D axis = QVector3D::crossProduct(a, b);
             const float angle = std::atan2(axis.length(), QVector3D::dotProduct(a, b));
-            if (axis.length() > 0) emit objectRotated(axis.normalized(), angle);
+            if (axis.length() > 0 && mode_ == Mode::MoveHand)
+                emit handRotated(axis.normalized(), angle);
+            else if (axis.length() > 0)
+                emit objectRotated(axis.normalized(), angle);
         } else {
             const float worldPerPixel = 2.0f * camera_.distance *
                                         std::tan(qDegreesToRadians(camera_.fovYDeg) / 2) /
@@ -206,7 +210,10 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
             const QVector3D delta = (float(d.x()) * camera_.right().normalized() -
                                      float(d.y()) * camera_.up().normalized()) *
                                     worldPerPixel;
-            emit objectTranslated(delta);
+            if (mode_ == Mode::MoveHand)
+                emit handTranslated(delta);
+            else
+                emit objectTranslated(delta);
         }
     } else if (dragButton_ == Qt::LeftButton) {
         camera_.orbit(-float(d.x()) * 0.4f, float(d.y()) * 0.4f);

@@ -18,7 +18,8 @@ namespace trigrasp::widgets {
 class Viewport : public QOpenGLWidget {
     Q_OBJECT
 public:
-    enum class Mode { Camera, MoveObject, RotateObject, PlaceContacts };
+    /// MoveHand: a drag moves the scene's hand by its base (Shift: turns it).
+    enum class Mode { Camera, MoveObject, RotateObject, PlaceContacts, MoveHand };
     Q_ENUM(Mode)
 
     explicit Viewport(QWidget* parent = nullptr);
@@ -54,6 +55,9 @@ signals:
     /// Object drag: translation (world metres) and rotation (axis-angle about the object centre).
     void objectTranslated(QVector3D deltaWorld);
     void objectRotated(QVector3D axisWorld, float angleRad);
+    /// Hand drag (MoveHand mode): translation, and rotation about the hand's base.
+    void handTranslated(QVector3D deltaWorld);
+    void handRotated(QVector3D axisWorld, float angleRad);
     void dragFinished();
     void glInitFailed(QString reason);
     void resized(QSize size);
