@@ -42,9 +42,11 @@ InitialGrasp solveInitialGrasp(const Triple& positions, const Triple& normals,
 InitialGrasp solveInitialGraspNlopt(const Triple& positions, const Triple& normals,
                                     const Friction& friction);
 
-/// Why no initial grasp exists, in words that hold for this grasp.
+/// Why no initial grasp exists, in words that hold for this grasp. FINGER
+/// is set to the finger the reason names (1..3), the one the banner and the
+/// results name too.
 Text infeasibleInitialGraspReason(const MaxMarginResult& mm, double muGrasp,
-                                  const Triple& positions, const Triple& normals);
+                                  const Triple& positions, const Triple& normals, int& finger);
 
 /// Validates a user-given initial grasping force (InputError naming
 /// initial_grasp_force when not in equilibrium or not strictly inside the

@@ -4,7 +4,7 @@ add_library(trigrasp_scene STATIC
   Mesh.h Mesh.cpp Units.h Units.cpp UnitChange.h UnitChange.cpp
   MeshCleanup.h MeshCleanup.cpp AssimpScene.h AssimpScene.cpp MeshLoader.h MeshLoader.cpp
   MassProperties.h MassProperties.cpp
-  Distance.h MeshTree.h MeshTree.cpp BulletMesh.h BulletMesh.cpp RayPicker.h RayPicker.cpp CollisionWorld.h CollisionWorld.cpp
+  Distance.h MeshTree.h MeshTree.cpp BulletMesh.h BulletMesh.cpp SmoothNormals.h SmoothNormals.cpp RayPicker.h RayPicker.cpp AutoPlacement.h AutoPlacement.cpp Decimate.h Decimate.cpp CollisionWorld.h CollisionWorld.cpp
   LinkCollision.h LinkCollision.cpp BulletConvert.h
   Scene.h SceneIO.h SceneIO.cpp SceneGrasp.h SceneGrasp.cpp SceneChecks.h SceneChecks.cpp
 )

@@ -144,6 +144,14 @@ Scene readScene(const QByteArray& bytes, const std::string& sourceName) {
         s.object.densityKgPerM3 = positive(obj["density_kg_m3"], "object.density_kg_m3");
     if (obj.contains("center_of_mass"))
         s.object.centerOfMassOverride = vec3(obj["center_of_mass"], "object.center_of_mass");
+    if (obj.contains("crease_angle_deg")) {
+        const double deg = number(obj["crease_angle_deg"], "object.crease_angle_deg");
+        if (!validCreaseAngle(deg))
+            fail("object.crease_angle_deg",
+                 Text(TG_TEXT("trigrasp::scene", "expected an angle from 0 to 180 degrees, got %1"),
+                      {formatNumber(deg)}));
+        s.object.creaseAngleDeg = deg;
+    }
 
     const QJsonArray cv = arrayOf(root["contacts"], "contacts", 3,
                                   Text(TG_TEXT("trigrasp::scene", "an array of 3 contacts")));
@@ -272,6 +280,7 @@ std::string serializeScene(const Scene& s) {
     if (s.object.densityKgPerM3) obj["density_kg_m3"] = *s.object.densityKgPerM3;
     if (s.object.centerOfMassOverride)
         obj["center_of_mass"] = toJson(*s.object.centerOfMassOverride);
+    if (s.object.creaseAngleDeg) obj["crease_angle_deg"] = *s.object.creaseAngleDeg;
     QJsonArray contacts, fingers, boxes, wrench;
     for (const auto& c : s.contacts)
         contacts.append(

@@ -16,17 +16,24 @@
 namespace trigrasp::widgets {
 namespace {
 
-QString stepHtml(const PipelineStep& s) {
+// In projector mode the step's title is the highlighted line of the list
+// just above, so the text leaves it out and gives its lines to the formula
+// and the numbers, which a 1024x768 projector then shows without scrolling.
+QString stepHtml(const PipelineStep& s, bool projector) {
     auto list = [](const QStringList& items) {
         QString out = QStringLiteral("<ul>");
         for (const QString& i : items) out += QStringLiteral("<li>%1</li>").arg(i.toHtmlEscaped());
         return out + QStringLiteral("</ul>");
     };
-    return QStringLiteral(
-               "<h2>%1</h2><p><i>%2</i></p><p><code>%3</code></p><h3>%4</h3>%5<h3>%6</h3>%7")
-        .arg(s.title.toHtmlEscaped(), s.equations.toHtmlEscaped(), s.formula.toHtmlEscaped(),
-             ClassroomPanel::tr("Inputs"), list(s.inputs), ClassroomPanel::tr("Numbers"),
-             list(s.numbers));
+    const QString title =
+        projector ? QString() : QStringLiteral("<h2>%1</h2>").arg(s.title.toHtmlEscaped());
+    const QString heading =
+        projector ? QStringLiteral("<p><b>%1</b></p>") : QStringLiteral("<h3>%1</h3>");
+    return title +
+           QStringLiteral("<p><i>%1</i></p><p><code>%2</code></p>")
+               .arg(s.equations.toHtmlEscaped(), s.formula.toHtmlEscaped()) +
+           heading.arg(ClassroomPanel::tr("Inputs")) + list(s.inputs) +
+           heading.arg(ClassroomPanel::tr("Numbers")) + list(s.numbers);
 }
 
 }  // namespace
@@ -106,7 +113,7 @@ void ClassroomPanel::showDocument(const GraspDocument* doc) {
                            list_->verticalScrollBar()->sizeHint().width());
     current_ = std::clamp(current_, 0, int(steps_.size()) - 1);
     list_->setCurrentRow(current_);
-    detail_->setHtml(stepHtml(steps_[current_]));
+    detail_->setHtml(stepHtml(steps_[current_], projector_->isChecked()));
     prev_->setEnabled(current_ > 0);
     next_->setEnabled(current_ + 1 < int(steps_.size()));
 }
@@ -122,7 +129,7 @@ void ClassroomPanel::showCurrent() {
         const QSignalBlocker block(list_);
         list_->setCurrentRow(current_);
     }
-    detail_->setHtml(stepHtml(steps_[current_]));
+    detail_->setHtml(stepHtml(steps_[current_], projector_->isChecked()));
     prev_->setEnabled(current_ > 0);
     next_->setEnabled(current_ + 1 < int(steps_.size()));
     emit highlightRequested(steps_[current_].highlight);
@@ -145,6 +152,9 @@ void ClassroomPanel::setProjectorMode(bool on) {
     // the split is given back as it was (measured then, the list's titles
     // were still in the large font and took half the width).
     if (on) splitBeforeProjector_ = split_->sizes();
+    // Beside the view the panel is tall and narrow: the steps above the
+    // step's text, which gets the full width.
+    split_->setOrientation(on ? Qt::Vertical : Qt::Horizontal);
     if (!on && splitBeforeProjector_.size() == 2 && split_->isVisible()) {
         split_->setSizes(splitBeforeProjector_);
         splitBeforeProjector_.clear();
@@ -152,6 +162,8 @@ void ClassroomPanel::setProjectorMode(bool on) {
         splitPending_ = true;
         fitSplit();
     }
+    if (current_ >= 0 && current_ < int(steps_.size()))
+        detail_->setHtml(stepHtml(steps_[current_], on));
     emit projectorModeChanged(on);
     // The view shows what the highlighted step is about from the start (it
     // showed every force until Next and Previous were pressed).
@@ -164,6 +176,11 @@ void ClassroomPanel::setProjectorMode(bool on) {
 void ClassroomPanel::fitSplit() {
     if (!splitPending_ || !split_->isVisible() || split_->width() < 200) return;
     splitPending_ = false;
+    if (split_->orientation() == Qt::Vertical) {  // projector mode: a few titles above the text
+        const int h = split_->height();
+        split_->setSizes({h / 4, h - h / 4});
+        return;
+    }
     const int w = split_->width();
     // The longest title on one line where it fits in half the width.
     const int titles = list_->sizeHintForColumn(0) + 2 * list_->frameWidth() +
@@ -188,7 +205,11 @@ QString ClassroomPanel::projectorStyleSheet() {
         "QListWidget::item:selected, QTableWidget::item:selected { background: #ffff66; color: "
         "#000000; }"
         "QPushButton { border: 2px solid #ffffff; padding: 6px; }"
-        "QHeaderView::section { background: #202020; color: #ffffff; }");
+        // the step's formula and numbers whole on a 1024x768 projector
+        "QTextBrowser { font-size: 18pt; }"
+        "QHeaderView::section { background: #202020; color: #ffffff; }"
+        // the whole tool bar on a 1024 px projector, in every language
+        "QToolBar QToolButton { font-size: 14pt; }");
 }
 
 }  // namespace trigrasp::widgets

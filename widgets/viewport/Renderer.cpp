@@ -4,6 +4,8 @@
 #include <QtMath>
 #include <cmath>
 
+#include "scene/Decimate.h"
+#include "scene/SmoothNormals.h"
 #include "viewport/MeshClusters.h"
 #include "viewport/OffscreenView.h"
 #include "viewport/Palette.h"
@@ -11,73 +13,6 @@
 
 namespace trigrasp::widgets {
 namespace {
-
-const char* kVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-uniform mat4 model;
-uniform mat4 viewProj;
-uniform mat3 normalMatrix;
-out vec3 worldPos;
-out vec3 worldNormal;
-void main() {
-    vec4 w = model * vec4(position, 1.0);
-    worldPos = w.xyz;
-    worldNormal = normalMatrix * normal;
-    gl_Position = viewProj * w;
-})";
-
-const char* kFragmentShader = R"(#version 330 core
-in vec3 worldPos;
-in vec3 worldNormal;
-uniform vec4 color;
-uniform vec3 eye;
-out vec4 fragColor;
-void main() {
-    vec3 n = normalize(worldNormal);
-    vec3 v = normalize(eye - worldPos);
-    if (dot(n, v) < 0.0) n = -n;  // two-sided: open meshes and translucent cones
-    vec3 key = normalize(v + vec3(0.3, 0.2, 0.6));
-    vec3 fill = normalize(vec3(-0.5, -0.3, 0.4));
-    float diffuse = 0.65 * max(dot(n, key), 0.0) + 0.25 * max(dot(n, fill), 0.0);
-    // x^40 by squaring: exact like pow(), without pow's exp2/log2 per fragment.
-    float h = max(dot(n, normalize(key + v)), 0.0);
-    float h5 = h * h;
-    h5 = h5 * h5 * h;
-    h5 *= h5;
-    h5 *= h5;
-    float spec = h5 * h5 * 0.35;
-    vec3 c = color.rgb * (0.22 + diffuse) + vec3(spec);
-    fragColor = vec4(c, color.a);
-})";
-
-// Unlit geometry (table, grid, lines) has no varyings to interpolate: on a
-// software rasteriser the table's many pixels cost a fraction of lit ones.
-const char* kFlatVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-uniform mat4 modelViewProj;
-void main() { gl_Position = modelViewProj * vec4(position, 1.0); })";
-
-const char* kFlatFragment = R"(#version 330 core
-uniform vec4 color;
-out vec4 fragColor;
-void main() { fragColor = color; })";
-
-const char* kOverlayVertex = R"(#version 330 core
-layout(location = 0) in vec2 position;
-uniform vec4 rect;  // x0 y0 x1 y1 in normalised device coordinates
-out vec2 uv;
-void main() {
-    vec2 t = position * 0.5 + 0.5;
-    uv = vec2(t.x, 1.0 - t.y);
-    gl_Position = vec4(mix(rect.xy, rect.zw, t), 0.0, 1.0);
-})";
-
-const char* kOverlayFragment = R"(#version 330 core
-in vec2 uv;
-uniform sampler2D image;
-out vec4 fragColor;
-void main() { fragColor = texture(image, uv); })";
 
 /// Model matrix taking the unit +z axis to `dir` (unit) at `origin`, scaled.
 QMatrix4x4 alongAxis(const QVector3D& origin, const QVector3D& dir, float length, float radius) {
@@ -106,182 +41,79 @@ QVector4D marginColor(float ratio, float alpha) {
 const QVector4D kObjectColor(0.72f, 0.74f, 0.78f, 1.0f);
 const QVector4D kCollidingColor(0.95f, 0.25f, 0.2f, 1.0f);
 
-/// Compiles and links one program; null with the log in *error on failure.
-std::unique_ptr<QOpenGLShaderProgram> buildProgram(const char* vertex, const char* fragment,
-                                                   QString* error) {
-    auto p = std::make_unique<QOpenGLShaderProgram>();
-    if (p->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) &&
-        p->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && p->link())
-        return p;
-    if (error) *error = p->log();
-    return nullptr;
-}
-
 }  // namespace
 
-Renderer::~Renderer() { release(); }
-
-void Renderer::uploadShape(Shape& shape, const std::vector<float>& v,
-                           const std::vector<unsigned>& i) {
-    if (!shape.vao.isCreated()) shape.vao.create();
-    shape.vao.bind();
-    if (!shape.vbo.isCreated()) shape.vbo.create();
-    shape.vbo.bind();
-    shape.vbo.allocate(v.data(), static_cast<int>(v.size() * sizeof(float)));
-    if (!shape.ibo.isCreated()) shape.ibo.create();
-    shape.ibo.bind();
-    shape.ibo.allocate(i.data(), static_cast<int>(i.size() * sizeof(unsigned)));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<void*>(3 * sizeof(float)));
-    shape.vao.release();
-    shape.indexCount = static_cast<int>(i.size());
-}
-
-bool Renderer::initialize(QString* error) {
-    if (initialized_) return true;
-    if (!initializeOpenGLFunctions()) {
-        if (error) *error = QStringLiteral("OpenGL 3.3 core functions are not available");
-        return false;
-    }
-    program_ = buildProgram(kVertexShader, kFragmentShader, error);
-    if (!program_) return false;
-    uModel_ = program_->uniformLocation("model");
-    uViewProj_ = program_->uniformLocation("viewProj");
-    uNormal_ = program_->uniformLocation("normalMatrix");
-    uColor_ = program_->uniformLocation("color");
-    uEye_ = program_->uniformLocation("eye");
-
-    flatProgram_ = buildProgram(kFlatVertex, kFlatFragment, error);
-    if (!flatProgram_) return false;
-    uFlatMvp_ = flatProgram_->uniformLocation("modelViewProj");
-    uFlatColor_ = flatProgram_->uniformLocation("color");
-
-    overlayProgram_ = buildProgram(kOverlayVertex, kOverlayFragment, error);
-    if (!overlayProgram_) return false;
-
-    // Small things get fewer triangles: on a software rasteriser every
-    // triangle costs front-end time whatever its size on screen.
-    const primitives::Geometry geoms[ShapeCount] = {
-        primitives::sphere(24, 16), primitives::cylinder(24), primitives::cone(48),
-        primitives::box(),          primitives::disc(64),     primitives::sphere(16, 10),
-        primitives::cylinder(12),   primitives::cone(16)};
-    for (int s = 0; s < ShapeCount; ++s)
-        uploadShape(shapes_[s], geoms[s].vertices, geoms[s].indices);
-
-    linesVao_.create();
-    linesVao_.bind();
-    linesVbo_.create();
-    linesVbo_.setUsagePattern(QOpenGLBuffer::DynamicDraw);
-    linesVbo_.bind();
-    linesVbo_.allocate(kMaxLinePoints * 6 * static_cast<int>(sizeof(float)));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<void*>(3 * sizeof(float)));
-    linesVao_.release();
-
-    overlayVao_.create();
-    overlayVao_.bind();
-    overlayVbo_.create();
-    overlayVbo_.bind();
-    const float quadCorners[] = {-1, -1, 1, -1, -1, 1, 1, 1};
-    overlayVbo_.allocate(quadCorners, sizeof(quadCorners));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-    overlayVao_.release();
-    uOverlayRect_ = overlayProgram_->uniformLocation("rect");
-    uOverlayImage_ = overlayProgram_->uniformLocation("image");
-    flushBeforeObject_ = isSoftwareRenderer(currentRendererName());
-    legendTexture_.texture = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
-    bannerTexture_.texture = std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D);
-    initialized_ = true;
-    return true;
-}
-
-void Renderer::release() {
-    if (!initialized_) return;
-    for (auto& s : shapes_) {
-        s.vao.destroy();
-        s.vbo.destroy();
-        s.ibo.destroy();
-    }
-    mesh_.vao.destroy();
-    mesh_.vbo.destroy();
-    mesh_.ibo.destroy();
-    releaseHand();
-    grid_.vao.destroy();
-    grid_.vbo.destroy();
-    linesVao_.destroy();
-    linesVbo_.destroy();
-    overlayVao_.destroy();
-    overlayVbo_.destroy();
-    legendTexture_ = {};
-    bannerTexture_ = {};
-    program_.reset();
-    flatProgram_.reset();
-    overlayProgram_.reset();
-    current_ = nullptr;
-    uploadedMesh_ = nullptr;
-    initialized_ = false;
-}
-
-void Renderer::uploadMesh(const scene::MeshPtr& mesh) {
+void Renderer::uploadMesh(const scene::MeshPtr& mesh, double creaseDeg) {
     uploadedMesh_ = mesh.get();
+    uploadedCrease_ = creaseDeg;
     meshCulled_ = mesh && mesh->watertight;
-    if (!mesh) return;
-    // Smooth shading with creases (TriangleMesh::smoothAt): a corner takes
-    // the smoothed vertex normal unless it leaves the face normal by more
-    // than 40 degrees (the rim of a can, the edges of a box), then the face
-    // normal. Smooth corners share the mesh vertex, so the vertex shader runs
-    // about once per vertex, not three times per triangle; creased corners
+    if (!mesh) {
+        surfaces_[0].triangles = surfaces_[1].triangles = 0;
+        return;
+    }
+    uploadSurface(surfaces_[0], mesh, creaseDeg);
+    // The drag-time copy (scene/Decimate.h), made once per mesh; a mesh no
+    // larger than it is drawn in full while dragging too.
+    const scene::Decimated coarse = scene::decimate(mesh, kDragTriangles);
+    if (coarse.mesh != mesh)
+        uploadSurface(surfaces_[1], coarse.mesh, creaseDeg);
+    else
+        surfaces_[1].triangles = 0;
+}
+
+void Renderer::uploadSurface(Surface3d& out, const scene::MeshPtr& mesh, double creaseDeg) {
+    // Crease-aware smooth shading (scene/SmoothNormals.h), the normals the
+    // picker gives. A corner whose normal equals the one already pushed for
+    // its vertex shares that vertex, so the vertex shader runs about once
+    // per vertex, not three times per triangle; other corners (at creases)
     // get a vertex of their own.
     constexpr unsigned kUnused = ~0u;
+    const scene::SmoothNormals normals(mesh);
     std::vector<float> v;
     v.reserve(mesh->vertices.size() * 6 + mesh->triangles.size() * 3);
     std::vector<unsigned> shared(mesh->vertices.size(), kUnused);
     std::vector<unsigned> idx(mesh->triangles.size() * 3);
-    const auto push = [&v](const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
-        v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()),
-                           float(n.z())});
+    const auto push = [&v](const Eigen::Vector3d& p, const Eigen::Vector3f& n) {
+        v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z()), n.x(), n.y(), n.z()});
         return unsigned(v.size() / 6 - 1);
+    };
+    const auto normalOf = [&v](unsigned i) {
+        return Eigen::Vector3f(v[6 * i + 3], v[6 * i + 4], v[6 * i + 5]);
     };
     for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
         const auto& tri = mesh->triangles[t];
-        const Eigen::Vector3d e = (mesh->vertices[tri[1]] - mesh->vertices[tri[0]])
-                                      .cross(mesh->vertices[tri[2]] - mesh->vertices[tri[0]]);
-        const Eigen::Vector3d face =
-            e.norm() > 0 ? Eigen::Vector3d(e.normalized()) : Eigen::Vector3d::UnitZ();
         for (int c = 0; c < 3; ++c) {
             const std::uint32_t vi = tri[c];
-            const Eigen::Vector3d& smooth = mesh->vertexNormals[vi];
-            if (mesh->smoothAt(face, vi)) {
-                if (shared[vi] == kUnused) shared[vi] = push(mesh->vertices[vi], smooth);
-                idx[3 * t + c] = shared[vi];
-            } else {
-                idx[3 * t + c] = push(mesh->vertices[vi], face);
-            }
+            const Eigen::Vector3f n =
+                normals.corner(static_cast<std::uint32_t>(t), c, creaseDeg).cast<float>();
+            if (shared[vi] == kUnused) shared[vi] = push(mesh->vertices[vi], n);
+            idx[3 * t + c] = normalOf(shared[vi]) == n ? shared[vi] : push(mesh->vertices[vi], n);
         }
     }
     std::vector<Eigen::Vector3f> positions(v.size() / 6);
     for (std::size_t i = 0; i < positions.size(); ++i)
         positions[i] = {v[6 * i], v[6 * i + 1], v[6 * i + 2]};
     ClusteredMesh clustered = clusterTriangles(positions, idx);
-    clusters_ = std::move(clustered.clusters);
-    drawCounts_.assign(clusters_.size(), 0);
-    drawOffsets_.assign(clusters_.size(), nullptr);
-    uploadShape(mesh_, v, clustered.indices);
+    out.clusters = std::move(clustered.clusters);
+    out.triangles = mesh->triangles.size();
+    drawCounts_.resize(std::max(drawCounts_.size(), out.clusters.size()), 0);
+    drawOffsets_.resize(std::max(drawOffsets_.size(), out.clusters.size()), nullptr);
+    uploadShape(out.shape, v, clustered.indices);
 }
 
-void Renderer::drawMesh(const ViewState& s, const QVector3D& eyeWorld) {
-    mesh_.vao.bind();
+std::size_t Renderer::meshTriangles(Detail detail) const {
+    return detail == Detail::Drag && surfaces_[1].triangles > 0 ? surfaces_[1].triangles
+                                                                : surfaces_[0].triangles;
+}
+
+void Renderer::drawMesh(const ViewState& s, const QVector3D& eyeWorld, Detail detail) {
+    Surface3d& surface =
+        detail == Detail::Drag && surfaces_[1].triangles > 0 ? surfaces_[1] : surfaces_[0];
+    surface.shape.vao.bind();
     // A rigid pose keeps facing; a mirroring or degenerate one would not.
     const bool cull = meshCulled_ && s.worldFromObject.determinant() > 0.0;
     if (!cull) {
-        glDrawElements(GL_TRIANGLES, mesh_.indexCount, GL_UNSIGNED_INT, nullptr);
+        glDrawElements(GL_TRIANGLES, surface.shape.indexCount, GL_UNSIGNED_INT, nullptr);
         return;
     }
     // A closed, consistently wound mesh never shows a back face. GL culling
@@ -292,7 +124,7 @@ void Renderer::drawMesh(const ViewState& s, const QVector3D& eyeWorld) {
     const Eigen::Vector3f eye(e.x(), e.y(), e.z());
     GLsizei runs = 0;
     std::uint32_t runEnd = ~0u;
-    for (const MeshCluster& c : clusters_) {
+    for (const MeshCluster& c : surface.clusters) {
         if (clusterFacesAway(c, eye)) continue;
         if (c.firstIndex == runEnd) {
             drawCounts_[std::size_t(runs - 1)] += GLsizei(c.indexCount);
@@ -308,29 +140,6 @@ void Renderer::drawMesh(const ViewState& s, const QVector3D& eyeWorld) {
     glMultiDrawElements(GL_TRIANGLES, drawCounts_.data(), GL_UNSIGNED_INT, drawOffsets_.data(),
                         runs);
     glDisable(GL_CULL_FACE);
-}
-
-void Renderer::buildGrid() {
-    // A 21 x 21 line grid whose spacing is a power of ten near the object size.
-    std::vector<float> v;
-    const int n = 10;
-    for (int i = -n; i <= n; ++i) {
-        const float a = float(i) * gridSpacing_, e = float(n) * gridSpacing_;
-        v.insert(v.end(),
-                 {a, -e, 0, 0, 0, 1, a, e, 0, 0, 0, 1, -e, a, 0, 0, 0, 1, e, a, 0, 0, 0, 1});
-    }
-    if (!grid_.vao.isCreated()) grid_.vao.create();
-    grid_.vao.bind();
-    if (!grid_.vbo.isCreated()) grid_.vbo.create();
-    grid_.vbo.bind();
-    grid_.vbo.allocate(v.data(), static_cast<int>(v.size() * sizeof(float)));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<void*>(3 * sizeof(float)));
-    grid_.vao.release();
-    gridVertexCount_ = static_cast<int>(v.size() / 6);
 }
 
 void Renderer::use(QOpenGLShaderProgram* program) {
@@ -527,6 +336,10 @@ void Renderer::drawOverlay(const ViewState::Overlay& o, OverlayTexture& t, bool 
     const float hy = 2.0f * float(o.image.height()) / float(h);
     const QVector4D rect =
         top ? QVector4D(-1.0f, 1.0f - hy, x1, 1.0f) : QVector4D(-1.0f, -1.0f, x1, -1.0f + hy);
+    drawTexturedRect(t, rect);
+}
+
+void Renderer::drawTexturedRect(OverlayTexture& t, const QVector4D& rect) {
     glDisable(GL_DEPTH_TEST);
     use(overlayProgram_.get());
     setBlending(true);
@@ -538,7 +351,7 @@ void Renderer::drawOverlay(const ViewState::Overlay& o, OverlayTexture& t, bool 
     glEnable(GL_DEPTH_TEST);
 }
 
-void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
+void Renderer::render(const ViewState& s, const Camera& camera, int w, int h, Detail detail) {
     glViewport(0, 0, w, h);
     glClearColor(0.93f, 0.94f, 0.96f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -552,7 +365,8 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
     blending_ = true;
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
-    if (s.mesh.get() != uploadedMesh_) uploadMesh(s.mesh);
+    if (s.mesh.get() != uploadedMesh_ || s.creaseDeg != uploadedCrease_)
+        uploadMesh(s.mesh, s.creaseDeg);
     const float spacing = std::pow(10.0f, std::floor(std::log10(std::max(s.objectRadius, 1e-4f))));
     if (spacing != gridSpacing_) {
         gridSpacing_ = spacing;
@@ -605,9 +419,9 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
     drawFingers(s);
     drawHand(s);
     if (flushBeforeObject_) glFlush();
-    if (s.mesh && mesh_.indexCount > 0) {
+    if (s.mesh && surfaces_[0].triangles > 0) {
         setLit(s.worldFromObject, s.objectColliding ? kCollidingColor : kObjectColor);
-        drawMesh(s, camera.eye());
+        drawMesh(s, camera.eye(), detail);
     }
     drawBasis(s);
     if (s.options.gizmo) {
@@ -619,8 +433,10 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h) {
         glDepthMask(GL_TRUE);
     }
     drawCones(s);
+    drawConeRims(s);
     drawSeeThroughCapsules(s);
     drawHandMarks(s);
+    drawFingerLabels(s, w, h);
     drawOverlay(s.legend, legendTexture_, true, w, h);
     drawOverlay(s.banner, bannerTexture_, false, w, h);
     glBindVertexArray(0);

@@ -12,6 +12,7 @@
 
 #include "scene/Mesh.h"
 #include "viewport/HandView.h"
+#include "scene/SmoothNormals.h"
 
 namespace trigrasp::widgets {
 
@@ -49,10 +50,13 @@ struct ViewOptions {
     bool fingers = true;
     bool gizmo = false;
     bool hand = true;  ///< the scene's hand, when it has one
+    bool legendDetails = true;  ///< the legend's colour and shape explanations, not only k
 };
 
 struct ViewState {
     scene::MeshPtr mesh;
+    double creaseDeg = scene::kDefaultCreaseDeg;  ///< smooth shading keeps creases sharper than
+                                                  ///< this (scene/SmoothNormals.h)
     QMatrix4x4 worldFromObject;
     bool objectColliding = false;
     QVector3D objectCentre;  ///< world, for the trackball gizmo
@@ -71,6 +75,7 @@ struct ViewState {
     float muSafety = 0.54f;
     float coneHeight = 0.03f;  ///< metres, sized to the object
     float metresPerNewton = 0.01f;
+    float labelPixels = 22.0f;  ///< the fingers' number labels, framebuffer pixels across
 
     bool hasScrewAxis = false;
     QVector3D screwPoint, screwDirection;
