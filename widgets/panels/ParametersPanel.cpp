@@ -318,7 +318,7 @@ QWidget* ParametersPanel::displayGroup() {
                           "basis",          "screwAxis",
                           "grid",           "axes",
                           "fingers",        "gizmo",
-                          "legendDetails", "hand"};
+                          "legendDetails",  "hand"};
     for (const char* key : keys) {
         auto* c = new QCheckBox;
         c->setObjectName(QString::fromLatin1(key));
@@ -331,7 +331,7 @@ QWidget* ParametersPanel::displayGroup() {
                              &o.basis,          &o.screwAxis,
                              &o.grid,           &o.axes,
                              &o.fingers,        &o.gizmo,
-                             &o.legendDetails, &o.hand};
+                             &o.legendDetails,  &o.hand};
             for (std::size_t i = 0; i < toggles_.size(); ++i)
                 *flags[i] = toggles_[i].second->isChecked();
             options_ = o;
@@ -429,7 +429,7 @@ void ParametersPanel::showViewOptions(const ViewOptions& o) {
                           o.basis,          o.screwAxis,
                           o.grid,           o.axes,
                           o.fingers,        o.gizmo,
-                          o.legendDetails, o.hand};
+                          o.legendDetails,  o.hand};
     for (std::size_t i = 0; i < toggles_.size(); ++i) {
         const QSignalBlocker block(toggles_[i].second);
         toggles_[i].second->setChecked(flags[i]);

@@ -11,8 +11,8 @@
 #include <limits>
 
 #include "scene/Mesh.h"
-#include "viewport/HandView.h"
 #include "scene/SmoothNormals.h"
+#include "viewport/HandView.h"
 
 namespace trigrasp::widgets {
 
@@ -49,7 +49,7 @@ struct ViewOptions {
     bool axes = true;
     bool fingers = true;
     bool gizmo = false;
-    bool hand = true;  ///< the scene's hand, when it has one
+    bool hand = true;           ///< the scene's hand, when it has one
     bool legendDetails = true;  ///< the legend's colour and shape explanations, not only k
 };
 
