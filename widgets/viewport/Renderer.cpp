@@ -241,7 +241,7 @@ void Renderer::drawCapsule(const FingerItem& f, float alpha) {
 }
 
 void Renderer::drawSeeThroughCapsules(const ViewState& s) {
-    if (!s.options.fingers || !capsulesSeeThrough(s)) return;
+    if (!s.options.fingers || s.hand.shown || !capsulesSeeThrough(s)) return;
     glDepthMask(GL_FALSE);
     for (const auto& f : s.fingers)
         if (f.placed) drawCapsule(f, 0.4f);
@@ -261,7 +261,7 @@ void Renderer::drawFingers(const ViewState& s) {
         tip.translate(f.tip);
         tip.scale(f.capsuleRadius * (f.failing ? 1.0f : 0.6f));
         drawShape(SmallSphere, tip, tipColor, Surface::LitClosed);
-        if (s.options.fingers && !capsulesSeeThrough(s)) drawCapsule(f, 1.0f);
+        if (s.options.fingers && !s.hand.shown && !capsulesSeeThrough(s)) drawCapsule(f, 1.0f);
         if (!f.hasForces) continue;
         const float scale = s.metresPerNewton;
         if (s.options.manipulationForces)
@@ -417,6 +417,7 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h, De
         glLineWidth(1.0f);
     }
     drawFingers(s);
+    drawHand(s);
     if (flushBeforeObject_) glFlush();
     if (s.mesh && surfaces_[0].triangles > 0) {
         setLit(s.worldFromObject, s.objectColliding ? kCollidingColor : kObjectColor);
@@ -434,6 +435,7 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h, De
     drawCones(s);
     drawConeRims(s);
     drawSeeThroughCapsules(s);
+    drawHandMarks(s);
     drawFingerLabels(s, w, h);
     drawOverlay(s.legend, legendTexture_, true, w, h);
     drawOverlay(s.banner, bannerTexture_, false, w, h);

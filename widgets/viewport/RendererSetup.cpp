@@ -186,6 +186,7 @@ void Renderer::release() {
         m.shape.ibo.destroy();
         m.triangles = 0;
     }
+    releaseHand();
     grid_.vao.destroy();
     grid_.vbo.destroy();
     linesVao_.destroy();

@@ -12,6 +12,7 @@
 
 #include "scene/Mesh.h"
 #include "scene/SmoothNormals.h"
+#include "viewport/HandView.h"
 
 namespace trigrasp::widgets {
 
@@ -48,6 +49,7 @@ struct ViewOptions {
     bool axes = true;
     bool fingers = true;
     bool gizmo = false;
+    bool hand = true;           ///< the scene's hand, when it has one
     bool legendDetails = true;  ///< the legend's colour and shape explanations, not only k
 };
 
@@ -77,6 +79,8 @@ struct ViewState {
 
     bool hasScrewAxis = false;
     QVector3D screwPoint, screwDirection;
+
+    HandView hand;  ///< the scene's hand; hand.shown false without one
 
     ViewOptions options;
     /// Text drawn over the 3D view, painted into images outside the paint
