@@ -2,7 +2,7 @@
 # No Qt here. Qhull's reentrant library (Debian libqhull-dev) for the 6-D hulls.
 add_library(trigrasp_quality STATIC
   QualityTypes.h FrictionCone.h FrictionCone.cpp
-  WrenchHull.h WrenchHull.cpp WrenchSpace.h WrenchSpace.cpp MinkowskiEpsilon.h MinkowskiEpsilon.cpp
+  WrenchHull.h WrenchHull.cpp WrenchSpace.h WrenchSpace.cpp MinkowskiEpsilon.h MinkowskiEpsilon.cpp UnionEpsilon.h UnionEpsilon.cpp
   HoldingMeasure.h HoldingMeasure.cpp Measure.h Measure.cpp RobustQuality.h RobustQuality.cpp
   SurfaceSamples.h SurfaceSamples.cpp DirectionBound.h DirectionBound.cpp
   GraspPool.h GraspPool.cpp Synthesis.h Synthesis.cpp

@@ -11,6 +11,7 @@
 #include "quality/DirectionBound.h"
 #include "quality/FrictionCone.h"
 #include "quality/GraspPool.h"
+#include "quality/UnionEpsilon.h"
 #include "quality/WrenchHull.h"
 #include "quality/WrenchSpace.h"
 
@@ -42,6 +43,7 @@ struct Prepared {
     std::vector<double> coarse;    // n * 128 supports
     std::vector<double> fine;      // n * 1024 supports
     std::vector<Vec3> positions;
+    std::vector<ContactPolygon> polygons;  // n
 };
 
 Prepared prepare(const std::vector<SurfacePoint>& samples, const SynthesisOptions& o) {
@@ -63,6 +65,8 @@ Prepared prepare(const std::vector<SurfacePoint>& samples, const SynthesisOption
         coarse.support(w, p.m, p.coarse.data() + static_cast<std::size_t>(s) * coarse.size());
         fine.support(w, p.m, p.fine.data() + static_cast<std::size_t>(s) * fine.size());
         p.positions.push_back(samples[s].position);
+        p.polygons.push_back(
+            contactPolygon(samples[s].position, n, o.mu, o.centerOfMass, o.characteristicLength));
     }
     return p;
 }
@@ -89,11 +93,21 @@ public:
           points_(static_cast<std::size_t>(3 * s.p.m * 6)) {}
 
     double evaluate(int i, int j, int k) {
+        ++evaluated_;
+        ConePolygons polygons;
+        polygons.m = s_.p.m;
+        const int idx3[3] = {i, j, k};
+        for (int c = 0; c < 3; ++c) {
+            const ContactPolygon& q = s_.p.polygons[idx3[c]];
+            polygons.a[c] = q.a;
+            polygons.b[c] = q.b;
+            polygons.c[c] = q.c;
+        }
+        if (const auto d = unionInsideDistance(polygons)) return *d;
         const std::size_t block = static_cast<std::size_t>(s_.p.m) * 6;
         const int idx[3] = {i, j, k};
         for (int c = 0; c < 3; ++c)
             std::copy_n(s_.p.wrenches.data() + idx[c] * block, block, points_.data() + c * block);
-        ++evaluated_;
         const HullResult h = hull_.compute(points_.data(), 3 * s_.p.m, false);
         return h.fullDimensional ? h.insideDistance : 0.0;
     }

@@ -2,9 +2,11 @@
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <optional>
 
 #include "quality/FrictionCone.h"
 #include "quality/MinkowskiEpsilon.h"
+#include "quality/UnionEpsilon.h"
 
 namespace trigrasp::quality {
 
@@ -67,17 +69,28 @@ void WrenchSpace::buildEdges(const WrenchGrasp& g, WrenchQuality& q) {
     }
 }
 
-double WrenchSpace::epsilonLinf(const WrenchGrasp& g) {
+ContactPolygon contactPolygon(const Vec3& position, const Vec3& normal, double mu, const Vec3& c,
+                              double length) {
+    const Vec3 n = normal.normalized(), t1 = firstEdgeTangent(n), t2 = n.cross(t1);
+    return {contactWrench(n, position, c, length), contactWrench(mu * t1, position, c, length),
+            contactWrench(mu * t2, position, c, length)};
+}
+
+ConePolygons conePolygons(const WrenchGrasp& g) {
     ConePolygons polygons;
     polygons.m = g.edges;
     for (int i = 0; i < 3; ++i) {
-        const Vec3 n = g.contacts[i].normalInward.normalized();
-        const Vec3 &p = g.contacts[i].position, &c = g.centerOfMass;
-        const Vec3 t1 = firstEdgeTangent(n), t2 = n.cross(t1);
-        polygons.a[i] = contactWrench(n, p, c, g.characteristicLength);
-        polygons.b[i] = contactWrench(g.mu * t1, p, c, g.characteristicLength);
-        polygons.c[i] = contactWrench(g.mu * t2, p, c, g.characteristicLength);
+        const ContactPolygon p = contactPolygon(g.contacts[i].position, g.contacts[i].normalInward,
+                                                g.mu, g.centerOfMass, g.characteristicLength);
+        polygons.a[i] = p.a;
+        polygons.b[i] = p.b;
+        polygons.c[i] = p.c;
     }
+    return polygons;
+}
+
+double WrenchSpace::epsilonLinf(const WrenchGrasp& g) {
+    const ConePolygons polygons = conePolygons(g);
     if (const auto d = minkowskiInsideDistance(polygons))
         return *d > kForceClosureTolerance ? *d : 0.0;
     return epsilonLinfHull(g.edges);
@@ -109,7 +122,14 @@ WrenchQuality WrenchSpace::evaluate(const WrenchGrasp& g, const MeasureSet& whic
     WrenchQuality q;
     buildEdges(g, q);
     const int m = g.edges;
-    if (which.epsilonL1 || which.volume) {
+    // Epsilon alone from the candidate facet normals (UnionEpsilon.h); the
+    // volume, and positions that are not general, by Qhull.
+    const std::optional<double> fast =
+        which.epsilonL1 && !which.volume ? unionInsideDistance(conePolygons(g)) : std::nullopt;
+    if (fast) {
+        q.forceClosure = *fast > kForceClosureTolerance;
+        q.epsilonL1 = q.forceClosure ? *fast : 0.0;
+    } else if (which.epsilonL1 || which.volume) {
         const HullResult h = hull_.compute(l1_.data(), 3 * m, which.volume);
         q.forceClosure = h.fullDimensional && h.insideDistance > kForceClosureTolerance;
         q.epsilonL1 = q.forceClosure ? h.insideDistance : 0.0;

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "quality/MinkowskiEpsilon.h"
 #include "quality/QualityTypes.h"
 #include "quality/WrenchHull.h"
 
@@ -17,6 +18,15 @@ inline Wrench6 contactWrench(const Vec3& f, const Vec3& p, const Vec3& c, double
     w.tail<3>() = (p - c).cross(f) / length;
     return w;
 }
+
+/// One contact's polygon of edge wrenches: corner j is a + cos(2 pi j/m) b + sin(2 pi j/m) c.
+struct ContactPolygon {
+    Wrench6 a, b, c;
+};
+ContactPolygon contactPolygon(const Vec3& position, const Vec3& normal, double mu, const Vec3& c,
+                              double length);
+/// The three contacts' polygons of G.
+ConePolygons conePolygons(const WrenchGrasp& g);
 
 /// The largest distance from C to the vertices: the default characteristic length.
 double characteristicLength(const std::vector<Vec3>& vertices, const Vec3& c);
