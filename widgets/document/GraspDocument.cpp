@@ -55,7 +55,9 @@ bool GraspDocument::loadMesh(const QString& path, QString* error, QStringList* w
 }
 
 QStringList GraspDocument::openWarnings(const scene::MeshLoadResult& load) const {
-    return toQt(scene::meshWarnings(load, massProperties_)) + contactWarnings();
+    QStringList out = toQt(scene::meshWarnings(load, massProperties_)) + contactWarnings();
+    if (!handProblem_.isEmpty()) out << handProblem_;
+    return out;
 }
 
 QStringList GraspDocument::contactWarnings() const {
@@ -84,8 +86,10 @@ void GraspDocument::setScene(const scene::Scene& s, scene::MeshPtr mesh, const Q
     path_ = path;
     placed_ = 3;
     worldFromObject_ = scene_.object.worldFromObject;
+    loadHand(scene_, path_);
     rebuildTracker();
     emit sceneReplaced();
+    emit handReplaced();
 }
 
 void GraspDocument::rebuildSceneServices(const scene::Scene& s, const scene::MeshPtr& mesh) {
@@ -94,13 +98,16 @@ void GraspDocument::rebuildSceneServices(const scene::Scene& s, const scene::Mes
     std::unique_ptr<scene::RayPicker> picker;
     std::unique_ptr<scene::CollisionWorld> world;
     scene::MassProperties mass;
+    scene::BulletMeshPtr bullet;
     if (mesh) {
-        auto bullet = std::make_shared<const scene::BulletMesh>(mesh);
+        bullet = std::make_shared<const scene::BulletMesh>(mesh);
         picker = std::make_unique<scene::RayPicker>(bullet);
         world = std::make_unique<scene::CollisionWorld>(bullet, s.environment, s.fingers);
         mass = scene::computeMassProperties(*mesh);
     }
     massProperties_ = mass;
+    bullet_ = std::move(bullet);
+    if (hand_) hand_->setWorld(bullet_, s.environment);
     collisions_ = &noCollisions_;
     picker_ = std::move(picker);
     collisionWorld_ = std::move(world);
@@ -126,6 +133,7 @@ void GraspDocument::setSceneAndMesh(const scene::Scene& s, scene::MeshPtr mesh) 
                           s.fingers[i].capsuleLength != scene_.fingers[i].capsuleLength;
     if (meshChanged || worldChanged || fingersChanged)
         rebuildSceneServices(s, mesh);  // may throw: then nothing has changed
+    updateHand(s);                      // before scene_ changes: it compares the hands
     scene_ = s;
     mesh_ = std::move(mesh);
     if (poseChanged) worldFromObject_ = scene_.object.worldFromObject;
@@ -231,6 +239,7 @@ void GraspDocument::recompute() {
     if (collisionWorld_ && placed_ == 3)
         collisions_ =
             &collisionWorld_->query(worldFromObject_, scene::fingerPoses(scene_, worldFromObject_));
+    followHand();  // the hand's links take the capsules' place
     refreshView();
     emit solutionChanged();
     if (resizePending_) {
@@ -363,6 +372,10 @@ void GraspDocument::refreshView() {
     buildViewState({scene_, mesh_, worldFromObject_, placed_, hasSolution() ? &solution_ : nullptr,
                     *collisions_},
                    view_);
+    if (hand_)
+        hand_->fillView(view_.hand);
+    else
+        view_.hand.shown = false;
     view_.creaseDeg = scene_.object.creaseDeg();
     refreshOverlay();
     emit viewChanged();
@@ -378,6 +391,8 @@ QString GraspDocument::bodyName(const scene::BodyId& b) {
             return tr("box %1").arg(b.index);
         case scene::BodyKind::Finger:
             return tr("finger %1").arg(b.index);
+        case scene::BodyKind::HandLink:
+            return tr("a link of the hand");
     }
     return {};
 }
@@ -405,8 +420,9 @@ QString GraspDocument::failureText() const {
 
 QString GraspDocument::bannerText() const {
     // What the Results panel and the status bar say, as a sentence.
-    const QString why = hasSolution() && !collisions_->empty() ? collisionText(collisions_->front())
-                                                               : failureText();
+    const QString why = hasSolution() && !collisions_->empty()
+                            ? describeCollision(collisions_->front())
+                            : failureText();
     return why.left(1).toUpper() + why.mid(1);
 }
 

@@ -141,7 +141,9 @@ void ParametersPanel::retranslate() {
         {"fingers", tr("Finger capsules")},
         {"gizmo", tr("Rotation gizmo")},
         //: the legend over the 3D view: when off, only its first line (k) is shown
-        {"legendDetails", tr("Legend explanations")}};
+        {"legendDetails", tr("Legend explanations")},
+        //: the scene's hand (its links, joint marks and reach lines) in the 3D view
+        {"hand", tr("Hand")}};
     for (const auto& [key, label] : entries)
         if (QCheckBox* c = toggle(QString::fromLatin1(key))) c->setText(label);
 }
@@ -316,7 +318,7 @@ QWidget* ParametersPanel::displayGroup() {
                           "basis",          "screwAxis",
                           "grid",           "axes",
                           "fingers",        "gizmo",
-                          "legendDetails"};
+                          "legendDetails",  "hand"};
     for (const char* key : keys) {
         auto* c = new QCheckBox;
         c->setObjectName(QString::fromLatin1(key));
@@ -329,7 +331,7 @@ QWidget* ParametersPanel::displayGroup() {
                              &o.basis,          &o.screwAxis,
                              &o.grid,           &o.axes,
                              &o.fingers,        &o.gizmo,
-                             &o.legendDetails};
+                             &o.legendDetails,  &o.hand};
             for (std::size_t i = 0; i < toggles_.size(); ++i)
                 *flags[i] = toggles_[i].second->isChecked();
             options_ = o;
@@ -427,7 +429,7 @@ void ParametersPanel::showViewOptions(const ViewOptions& o) {
                           o.basis,          o.screwAxis,
                           o.grid,           o.axes,
                           o.fingers,        o.gizmo,
-                          o.legendDetails};
+                          o.legendDetails,  o.hand};
     for (std::size_t i = 0; i < toggles_.size(); ++i) {
         const QSignalBlocker block(toggles_[i].second);
         toggles_[i].second->setChecked(flags[i]);
