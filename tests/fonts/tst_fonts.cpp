@@ -230,8 +230,9 @@ private slots:
             }
             panel.setProjectorMode(false);
         }
-        // Every stage of the pipeline was shown (a scene with a solution has all seven).
-        QCOMPARE(longest, 7);
+        // Every stage of the pipeline was shown (a scene with a solution has all
+        // seven, and the default scene's hand an eighth: its joint torques).
+        QCOMPARE(longest, 8);
         QVERIFY(steps >= 2 * 2 * int(scenes().size()));
         problems.removeDuplicates();
         QVERIFY2(problems.isEmpty(), qPrintable(problems.join('\n')));

@@ -76,6 +76,8 @@ private slots:
         QVERIFY2(doc.loadScene(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json", &error),
                  qPrintable(error));
         scene::Scene s = doc.scene();
+        // The capsules are the fingers of a scene without a hand (with one, its links are).
+        s.hand.reset();
         scene::BoxDesc box;  // a box through finger 1's capsule, away from the object
         box.worldFromBox.translation() =
             s.object.worldFromObject * (s.contacts[0].position - 0.05 * s.contacts[0].normalInward);
