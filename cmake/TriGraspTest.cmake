@@ -3,8 +3,9 @@
 #  * FONTCONFIG_FILE: tests/fonts/fonts.conf.in, which sees only the font files
 #    below (Debian packages fonts-dejavu-core and fonts-wqy-microhei, installed
 #    by ./dev setup), with its cache in the build directory;
-#  * HOME and the XDG directories: build/test-home/NAME, so that no user
-#    setting leaks in and nothing is written outside the build directory.
+#  * HOME, the XDG directories and TMPDIR: build/test-home/NAME, so that no
+#    user setting leaks in and nothing is written outside the build directory
+#    (a QTemporaryDir goes to TMPDIR).
 set(TRIGRASP_TEST_FONTS
   /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
   /usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf
@@ -48,7 +49,7 @@ function(trigrasp_add_test name)
     TRIGRASP_BINARY_DIR="${CMAKE_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set(_home ${CMAKE_BINARY_DIR}/test-home/${name})
-  file(MAKE_DIRECTORY ${_home})
+  file(MAKE_DIRECTORY ${_home} ${_home}/tmp)
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600
-    ENVIRONMENT "FONTCONFIG_FILE=${TRIGRASP_FONTCONFIG_FILE};HOME=${_home};XDG_CONFIG_HOME=${_home}/config;XDG_DATA_HOME=${_home}/data;XDG_CACHE_HOME=${_home}/cache;${T_ENV}")
+    ENVIRONMENT "FONTCONFIG_FILE=${TRIGRASP_FONTCONFIG_FILE};HOME=${_home};XDG_CONFIG_HOME=${_home}/config;XDG_DATA_HOME=${_home}/data;XDG_CACHE_HOME=${_home}/cache;TMPDIR=${_home}/tmp;${T_ENV}")
 endfunction()
