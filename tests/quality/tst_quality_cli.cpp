@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "../support/CliRun.h"
 #include "ReferenceHull.h"
 #include "TestMeshes.h"
 
@@ -18,22 +19,9 @@ using namespace trigrasp::quality;
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QJsonObject json;
-    QString err;
-};
+using Run = trigrasp::test::CliRun;
 
-Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(QString(TRIGRASP_BINARY_DIR) + "/bin/trigrasp-cli", args);
-    p.waitForFinished(300000);
-    Run r;
-    r.code = p.exitCode();
-    r.json = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
+Run cli(const QStringList& args) { return trigrasp::test::runCli(args, 300000); }
 
 Eigen::Vector3d vec(const QJsonValue& v) {
     const QJsonArray a = v.toArray();

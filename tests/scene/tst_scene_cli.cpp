@@ -8,28 +8,16 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "../support/CliRun.h"
 #include "TestMeshes.h"
 
 namespace t = trigrasp::scene::test;
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QJsonObject json;
-    QString err;
-};
+using Run = trigrasp::test::CliRun;
 
-Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(QString(TRIGRASP_BINARY_DIR) + "/bin/trigrasp-cli", args);
-    p.waitForFinished(60000);
-    Run r;
-    r.code = p.exitCode();
-    r.json = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
+Run cli(const QStringList& args) { return trigrasp::test::runCli(args, 60000); }
 
 }  // namespace
 
