@@ -21,10 +21,11 @@ using namespace trigrasp;
 constexpr const char* kUsage =
     "Usage: trigrasp-cli synthesize --mesh FILE [--units auto|mm|cm|m|in] | --scene FILE\n"
     "         [--samples N] [--top K] [--measure NAME] [--seed S] [--threads T] [--edges M]\n"
-    "         [--mu X] [--min-distance D] [--spread D] [--write-scene FILE]\n"
-    "The best K grasps (default 5) over every triple of N surface samples (default 2000,\n"
-    "area-weighted, seeded), ranked by NAME (default epsilon_l1), as JSON; --write-scene\n"
-    "writes a scene with the best one. See docs/quality.md.\n";
+    "         [--mu X] [--min-distance D] [--spread D] [--exhaustive E] [--write-scene FILE]\n"
+    "The best K grasps (default 5) over the triples of N surface samples (default 2000,\n"
+    "area-weighted, seeded), ranked by NAME (default epsilon_l1), as JSON: every triple\n"
+    "when N <= E (default 240), else every triple of E samples spread evenly, refined\n"
+    "over all N; --write-scene writes a scene with the best one. See docs/quality.md.\n";
 
 // A path written in a scene is relative to the scene file's folder.
 std::string relativeTo(const std::string& scenePath, const std::string& target) {
@@ -50,11 +51,11 @@ int run(const QStringList& args) {
         return cli::kOk;
     }
     try {
-        const cli::OptionReader opt(
-            args,
-            {"--mesh", "--scene", "--units", "--samples", "--top", "--measure", "--seed",
-             "--threads", "--edges", "--mu", "--min-distance", "--spread", "--write-scene"},
-            {});
+        const cli::OptionReader opt(args,
+                                    {"--mesh", "--scene", "--units", "--samples", "--top",
+                                     "--measure", "--seed", "--threads", "--edges", "--mu",
+                                     "--min-distance", "--spread", "--exhaustive", "--write-scene"},
+                                    {});
         if (!opt.positional().isEmpty())
             throw cli::BadOption{"unexpected argument '" + opt.positional()[0].toStdString() + "'"};
         if (opt.has("--mesh") == opt.has("--scene"))
@@ -80,6 +81,8 @@ int run(const QStringList& args) {
         o.edges = cli::edgesOption(opt);
         o.minDistance = opt.number("--min-distance", 0.0, 0.0, 1e6);
         o.spread = opt.number("--spread", -1.0, 0.0, 1e6);
+        o.exhaustiveSamples =
+            static_cast<int>(opt.integer("--exhaustive", o.exhaustiveSamples, 3, 20000));
 
         const auto clock = std::chrono::steady_clock::now();
         const cli::QualityObject object =
@@ -121,6 +124,7 @@ int run(const QStringList& args) {
             {"triples", static_cast<double>(r.triples)},
             {"bounded", static_cast<double>(r.bounded)},
             {"evaluated", static_cast<double>(r.evaluated)},
+            {"searched_samples", r.searchedSamples},
             {"seconds", seconds},
             {"grasps", grasps},
         };

@@ -43,4 +43,18 @@ void DirectionSet::support(const double* wrenches, int count, double* out) const
     }
 }
 
+bool pairAxis(const Vec3& p, const Vec3& q, const Vec3& c, double length, Wrench6& u) {
+    const Vec3 d = q - p;
+    const double norm = d.norm();
+    if (!(norm > 0.0)) return false;
+    // The moment of f at x about the axis (p, e) is e . ((x - p) x f), zero
+    // for x on the axis; as a wrench component it is f . ((p - c) x e) plus
+    // (L e) . ((x - c) x f / L).
+    const Vec3 e = d / norm;
+    u.head<3>() = (p - c).cross(e);
+    u.tail<3>() = length * e;
+    u.normalize();
+    return true;
+}
+
 }  // namespace trigrasp::quality

@@ -8,11 +8,18 @@
 // too. A bitmask per contact (bit d: h_i(u_d) > T) makes the test for a
 // triple three ORs and a compare; T = kForceClosureTolerance is the
 // force-closure test, which therefore never drops a force-closure triple.
+//
+// One direction per pair of contacts is better still: the moment about the
+// axis through the two points. Every wrench at either point has zero
+// component along it, so the hull's support along it and its opposite is the
+// third contact's alone, and the smaller of the two bounds the triple.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <vector>
+
+#include "quality/QualityTypes.h"
 
 namespace trigrasp::quality {
 
@@ -48,5 +55,10 @@ DirectionMask<Words> maskAbove(const double* support, double threshold) {
         if (support[d] > threshold) m.bits[d / 64] |= std::uint64_t{1} << (d % 64);
     return m;
 }
+
+/// The unit wrench direction of the moment about the axis through P and Q
+/// (torques divided by LENGTH about the centre of mass C): every wrench
+/// applied at P or Q has zero component along it. False when P == Q.
+bool pairAxis(const Vec3& p, const Vec3& q, const Vec3& c, double length, Wrench6& u);
 
 }  // namespace trigrasp::quality

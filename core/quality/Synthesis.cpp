@@ -11,6 +11,7 @@
 #include "quality/DirectionBound.h"
 #include "quality/FrictionCone.h"
 #include "quality/GraspPool.h"
+#include "quality/SynthesisSearch.h"
 #include "quality/UnionEpsilon.h"
 #include "quality/WrenchHull.h"
 #include "quality/WrenchSpace.h"
@@ -31,206 +32,109 @@ double graspDistance(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b)
 
 namespace {
 
-constexpr int kCoarseWords = 2;  // 128 directions: the test every triple meets
-constexpr int kFineWords = 16;   // 1024 directions: for the coarse test's survivors
-using Coarse = DirectionMask<kCoarseWords>;
-using Fine = DirectionMask<kFineWords>;
-
-// What every worker reads: each sample's edge wrenches and supports.
-struct Prepared {
-    int n = 0, m = 0;
-    std::vector<double> wrenches;  // n * m rows of 6
-    std::vector<double> coarse;    // n * 128 supports
-    std::vector<double> fine;      // n * 1024 supports
-    std::vector<Vec3> positions;
-    std::vector<ContactPolygon> polygons;  // n
-};
-
-Prepared prepare(const std::vector<SurfacePoint>& samples, const SynthesisOptions& o) {
-    Prepared p;
-    p.n = static_cast<int>(samples.size());
-    p.m = o.edges;
-    const DirectionSet coarse(kCoarseWords), fine(kFineWords);
-    p.wrenches.resize(static_cast<std::size_t>(p.n) * p.m * 6);
-    p.coarse.resize(static_cast<std::size_t>(p.n) * coarse.size());
-    p.fine.resize(static_cast<std::size_t>(p.n) * fine.size());
-    std::array<Vec3, kMaxEdges> edges;
-    for (int s = 0; s < p.n; ++s) {
-        const Vec3 n = samples[s].normalInward.normalized();
-        coneEdges(n, firstEdgeTangent(n), o.mu, p.m, edges.data());
-        double* w = p.wrenches.data() + static_cast<std::size_t>(s) * p.m * 6;
-        for (int j = 0; j < p.m; ++j)
-            Eigen::Map<Wrench6>(w + 6 * j) = contactWrench(edges[j], samples[s].position,
-                                                           o.centerOfMass, o.characteristicLength);
-        coarse.support(w, p.m, p.coarse.data() + static_cast<std::size_t>(s) * coarse.size());
-        fine.support(w, p.m, p.fine.data() + static_cast<std::size_t>(s) * fine.size());
-        p.positions.push_back(samples[s].position);
-        p.polygons.push_back(
-            contactPolygon(samples[s].position, n, o.mu, o.centerOfMass, o.characteristicLength));
-    }
-    return p;
-}
-
-struct Shared {
-    Shared(const Prepared& prepared, const SynthesisOptions& options, GraspPool& graspPool)
-        : p(prepared), o(options), pool(graspPool) {}
-    const Prepared& p;
-    const SynthesisOptions& o;
-    GraspPool& pool;
-    std::atomic<int> next{0};
-    std::atomic<bool> cancel{false};
-    std::atomic<std::int64_t> done{0}, bounded{0}, evaluated{0};
-    std::mutex progressMutex;
-    std::int64_t total = 0;
-};
-
-class Worker {
-public:
-    explicit Worker(Shared& s)
-        : s_(s),
-          coarse_(static_cast<std::size_t>(s.p.n)),
-          fine_(static_cast<std::size_t>(s.p.n)),
-          points_(static_cast<std::size_t>(3 * s.p.m * 6)) {}
-
-    double evaluate(int i, int j, int k) {
-        ++evaluated_;
-        ConePolygons polygons;
-        polygons.m = s_.p.m;
-        const int idx3[3] = {i, j, k};
-        for (int c = 0; c < 3; ++c) {
-            const ContactPolygon& q = s_.p.polygons[idx3[c]];
-            polygons.a[c] = q.a;
-            polygons.b[c] = q.b;
-            polygons.c[c] = q.c;
-        }
-        if (const auto d = unionInsideDistance(polygons)) return *d;
-        const std::size_t block = static_cast<std::size_t>(s_.p.m) * 6;
-        const int idx[3] = {i, j, k};
-        for (int c = 0; c < 3; ++c)
-            std::copy_n(s_.p.wrenches.data() + idx[c] * block, block, points_.data() + c * block);
-        const HullResult h = hull_.compute(points_.data(), 3 * s_.p.m, false);
-        return h.fullDimensional ? h.insideDistance : 0.0;
-    }
-
-    void offer(int i, int j, int k, double value) {
-        s_.pool.offer(
-            {{i, j, k}, {s_.p.positions[i], s_.p.positions[j], s_.p.positions[k]}, value});
-    }
-
-    void run() {
-        const int n = s_.p.n;
-        for (;;) {
-            const int i = s_.next.fetch_add(1);
-            if (i >= n - 2 || s_.cancel.load()) break;
-            remask();
-            const Coarse ci = coarse_[i];
-            for (int j = i + 1; j < n - 1; ++j) {
-                if (tooClose(i, j)) continue;
-                const Coarse cj = coarse_[j];
-                for (int k = j + 1; k < n; ++k) {
-                    if (!Coarse::covers(ci, cj, coarse_[k])) continue;
-                    ++bounded_;
-                    if (!Fine::covers(fine_[i], fine_[j], fine_[k]) || tooClose(i, k) ||
-                        tooClose(j, k))
-                        continue;
-                    const double v = evaluate(i, j, k);
-                    if (v > s_.pool.threshold()) offer(i, j, k, v);
-                }
-            }
-            const std::int64_t rest = n - i - 1;
-            report(rest * (rest - 1) / 2);
-        }
-        s_.bounded += bounded_;
-        s_.evaluated += evaluated_;
-    }
-
-private:
-    bool tooClose(int a, int b) const {
-        return s_.o.minDistance > 0.0 &&
-               (s_.p.positions[a] - s_.p.positions[b]).norm() < s_.o.minDistance;
-    }
-
-    // Masks at the pool's threshold; rebuilt when it has grown by 1 %
-    // (a stale, lower threshold only lets more triples through).
-    void remask() {
-        const double t = s_.pool.threshold();
-        if (maskedAt_ >= 0.0 && t <= maskedAt_ * 1.01) return;
-        maskedAt_ = t;
-        for (int s = 0; s < s_.p.n; ++s) {
-            coarse_[s] = maskAbove<kCoarseWords>(s_.p.coarse.data() + s * 64 * kCoarseWords, t);
-            fine_[s] = maskAbove<kFineWords>(s_.p.fine.data() + s * 64 * kFineWords, t);
-        }
-    }
-
-    void report(std::int64_t triples) {
-        const std::int64_t done = s_.done += triples;
-        if (!s_.o.progress) return;
-        const std::lock_guard lock(s_.progressMutex);
-        if (!s_.o.progress(s_.total ? static_cast<double>(done) / s_.total : 1.0)) s_.cancel = true;
-    }
-
-    Shared& s_;
-    std::vector<Coarse> coarse_;
-    std::vector<Fine> fine_;
-    std::vector<double> points_;
-    WrenchHull hull_;
-    double maskedAt_ = -1.0;
-    std::int64_t bounded_ = 0, evaluated_ = 0;
-};
-
 void checkOptions(const std::vector<SurfacePoint>& samples, const SynthesisOptions& o) {
     checkEdges(o.edges);
-    if (o.top < 1 || samples.size() < 3 || !(o.keepFraction >= 0.0 && o.keepFraction <= 1.0))
+    if (o.top < 1 || samples.size() < 3 || !(o.keepFraction >= 0.0 && o.keepFraction <= 1.0) ||
+        o.exhaustiveSamples < 3)
         throw grasp::InputError(
             Text(TG_TEXT("trigrasp::quality",
-                         "synthesis: expected at least one grasp to keep, three samples and a keep "
-                         "fraction in [0, 1], got %1 grasps, %2 samples and %3"),
+                         "synthesis: expected at least one grasp to keep, three samples, a keep "
+                         "fraction in [0, 1] and at least three samples to search exhaustively, "
+                         "got %1 grasps, %2 samples, %3 and %4"),
                  {std::to_string(o.top), std::to_string(samples.size()),
-                  grasp::formatNumber(o.keepFraction)}));
+                  grasp::formatNumber(o.keepFraction), std::to_string(o.exhaustiveSamples)}));
+}
+
+}  // namespace
+
+namespace {
+
+int threadCount(const SynthesisOptions& o) {
+    return o.threads > 0 ? o.threads
+                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+// Branch and bound over every triple of P's samples into POOL; progress
+// from FROM to TO of the whole.
+void exhaustive(const detail::Prepared& p, const SynthesisOptions& o, GraspPool& pool,
+                SynthesisResult& r, double from, double to) {
+    SynthesisOptions scaled = o;
+    if (o.progress) scaled.progress = [&](double f) { return o.progress(from + (to - from) * f); };
+    detail::Shared shared(p, scaled, pool);
+    const std::int64_t n = p.n;
+    shared.total = n * (n - 1) * (n - 2) / 6;
+    detail::seedPool(shared);
+    std::vector<std::thread> team;
+    for (int t = 0; t < threadCount(o); ++t)
+        team.emplace_back([&shared] {
+            detail::Worker w(shared);
+            w.run();
+        });
+    for (auto& t : team) t.join();
+    r.cancelled = shared.cancel.load();
+    r.bounded += shared.bounded;
+    r.evaluated += shared.evaluated;
+}
+
+// The exhaustive search over an evenly spread subset, then a local search
+// over all samples around each of the subset's best grasps (kept in a pool
+// of at least 32, so that the local search starts from many places).
+void spreadThenRefine(const std::vector<SurfacePoint>& samples, const SynthesisOptions& o,
+                      GraspPool& pool, int capacity, double spread, SynthesisResult& r) {
+    double radius = 0.0;
+    const std::vector<int> chosen =
+        detail::spreadSubset(samples, o.exhaustiveSamples, o.characteristicLength, radius);
+    std::vector<SurfacePoint> subset;
+    for (const int c : chosen) subset.push_back(samples[c]);
+    GraspPool coarse(std::max(capacity, 32), spread, o.keepFraction);
+    exhaustive(detail::prepare(subset, o), o, coarse, r, 0.0, 0.8);
+    if (r.cancelled) return;
+    const detail::Prepared p = detail::prepare(samples, o);
+    detail::Shared shared(p, o, pool);
+    const std::vector<PoolEntry> starts = coarse.sorted();
+    std::vector<std::thread> team;
+    for (int t = 0; t < threadCount(o); ++t)
+        team.emplace_back([&] {
+            detail::Worker w(shared);
+            for (int e; (e = shared.next.fetch_add(1)) < static_cast<int>(starts.size()) &&
+                        !shared.cancel.load();) {
+                const auto& s = starts[e].samples;
+                const std::array<int, 3> t{chosen[s[0]], chosen[s[1]], chosen[s[2]]};
+                w.offer(t[0], t[1], t[2], starts[e].value);
+                detail::refine(w, t, starts[e].value, radius);
+                if (o.progress) {
+                    const std::lock_guard lock(shared.progressMutex);
+                    if (!o.progress(0.8 + 0.2 * (e + 1) / static_cast<double>(starts.size())))
+                        shared.cancel = true;
+                }
+            }
+            w.publish();
+        });
+    for (auto& t : team) t.join();
+    r.cancelled = shared.cancel.load();
+    r.bounded += shared.bounded;
+    r.evaluated += shared.evaluated;
 }
 
 }  // namespace
 
 SynthesisResult synthesize(const std::vector<SurfacePoint>& samples, const SynthesisOptions& o) {
     checkOptions(samples, o);
-    const Prepared p = prepare(samples, o);
     const bool byEpsilon = o.measure == Measure::EpsilonL1;
     // Other measures are ranked over a larger pool of the best grasps by epsilon L1.
     const int capacity = byEpsilon ? o.top : std::max(50, 10 * o.top);
     const double spread = o.spread >= 0.0 ? o.spread : 0.1 * o.characteristicLength;
     GraspPool pool(capacity, spread, o.keepFraction);
-    Shared shared(p, o, pool);
-    const std::int64_t n = p.n;
-    shared.total = n * (n - 1) * (n - 2) / 6;
-    {
-        // A head start for the threshold: a few hundred triples drawn at random.
-        Worker seed(shared);
-        std::mt19937_64 rng(0x5eedULL + static_cast<std::uint64_t>(n));
-        for (int t = 0; t < 500; ++t) {
-            std::array<int, 3> idx{static_cast<int>(rng() % n), static_cast<int>(rng() % n),
-                                   static_cast<int>(rng() % n)};
-            std::sort(idx.begin(), idx.end());
-            if (idx[0] == idx[1] || idx[1] == idx[2]) continue;
-            const double v = seed.evaluate(idx[0], idx[1], idx[2]);
-            if (v > pool.threshold()) seed.offer(idx[0], idx[1], idx[2], v);
-        }
-    }
-    const int threads = o.threads > 0
-                            ? o.threads
-                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    std::vector<std::thread> team;
-    for (int t = 0; t < threads; ++t)
-        team.emplace_back([&shared] {
-            Worker w(shared);
-            w.run();
-        });
-    for (auto& t : team) t.join();
-
     SynthesisResult r;
-    r.cancelled = shared.cancel.load();
-    r.triples = shared.total;
-    r.bounded = shared.bounded;
-    r.evaluated = shared.evaluated;
+    const std::int64_t n = static_cast<std::int64_t>(samples.size());
+    r.triples = n * (n - 1) * (n - 2) / 6;
+    if (n <= o.exhaustiveSamples) {
+        r.searchedSamples = static_cast<int>(n);
+        exhaustive(detail::prepare(samples, o), o, pool, r, 0.0, 1.0);
+    } else {
+        r.searchedSamples = o.exhaustiveSamples;
+        spreadThenRefine(samples, o, pool, capacity, spread, r);
+    }
     WrenchSpace space;
     for (const PoolEntry& e : pool.sorted()) {
         SynthesisGrasp g;

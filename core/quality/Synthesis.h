@@ -1,9 +1,12 @@
-// Grasp synthesis (docs/quality.md, "Synthesis"): over every triple of
+// Grasp synthesis (docs/quality.md, "Synthesis"): over the triples of
 // surface samples, the best K grasps by a measure, spread over the surface.
-// Epsilon L1 is searched exactly by branch and bound (DirectionBound.h): a
-// triple is evaluated by Qhull only when its bound beats the current
-// threshold, so the best grasp is the one an exhaustive search over the same
-// samples finds. Multi-threaded, with progress and cancel.
+// Up to SynthesisOptions::exhaustiveSamples samples, epsilon L1 is searched
+// exactly by branch and bound (DirectionBound.h): a triple is evaluated only
+// when its bounds beat the current threshold, so the best grasp is the one
+// an exhaustive search over the same samples finds. Beyond that, the
+// exhaustive search runs over that many samples spread evenly over the
+// surface and is refined over all samples around each of its best grasps.
+// Multi-threaded, with progress and cancel.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +35,10 @@ struct SynthesisOptions {
     /// Grasps whose epsilon L1 is below this fraction of the best are not
     /// listed (it bounds the search); the best is always found.
     double keepFraction = 0.5;
+    /// Up to this many samples every triple is searched (the exact best);
+    /// with more, an evenly spread subset of this many is, then refined
+    /// around its best grasps over every sample (docs/quality.md).
+    int exhaustiveSamples = 240;
     int threads = 0;  ///< 0: the machine's cores
     /// Fraction done, from the worker threads one at a time; false cancels.
     std::function<bool(double fraction)> progress;
@@ -52,6 +59,7 @@ struct SynthesisResult {
     std::int64_t triples = 0;    ///< triples with i < j < k
     std::int64_t bounded = 0;    ///< passed the coarse bound
     std::int64_t evaluated = 0;  ///< hulls computed
+    int searchedSamples = 0;     ///< the samples searched exhaustively (all, or the spread subset)
 };
 
 /// Throws InputError for bad options (K < 1, edges out of range, no samples).

@@ -9,6 +9,7 @@
 // directions are dependent (positions not general), the caller uses Qhull.
 #pragma once
 
+#include <limits>
 #include <optional>
 
 #include "quality/MinkowskiEpsilon.h"
@@ -17,7 +18,12 @@ namespace trigrasp::quality {
 
 /// The least support of the hull of the three polygons over its candidate
 /// facet normals (> 0: the origin is strictly inside, by that much), or none
-/// when the positions are not general.
-std::optional<double> unionInsideDistance(const ConePolygons& p);
+/// when the positions are not general. With BELOW, the search stops at the
+/// first candidate whose support is at most BELOW and returns that support
+/// (an upper bound of epsilon, at most BELOW): what branch and bound needs
+/// to drop a triple. The two-polygon candidates (the axis through two
+/// contacts, about which they give no moment) come first, being the cheapest.
+std::optional<double> unionInsideDistance(const ConePolygons& p,
+                                          double below = -std::numeric_limits<double>::infinity());
 
 }  // namespace trigrasp::quality

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 
+#include "TestMeshes.h"
 #include "quality/Synthesis.h"
 #include "quality/WrenchSpace.h"
 
@@ -91,5 +92,43 @@ void BM_QualitySynthesisSphere(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(synthesize(samples, o));
 }
 BENCHMARK(BM_QualitySynthesisSphere)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+namespace {
+
+// N samples of a UV sphere of radius 40 mm with 99 856 triangles (316
+// segments, 159 rings): the 100k-triangle mesh.
+std::vector<SurfacePoint> sphere100kSamples(int n) {
+    const auto soup = trigrasp::scene::test::uvSphere(0.04, 316, 159);
+    return sampleSurface(soup.v, soup.t, n, 1);
+}
+
+SynthesisOptions sphereOptions() {
+    SynthesisOptions o;
+    o.threads = 2;
+    o.mu = 0.6;
+    o.characteristicLength = 0.04;
+    return o;
+}
+
+// The baseline: every triple of 300 samples by branch and bound (the exact
+// best), against the default search over the same samples (every triple of
+// 240 spread ones, refined over all 300): the ratio of the two is the gain.
+void BM_QualitySynthesisExhaustive(benchmark::State& state) {
+    const auto samples = sphere100kSamples(static_cast<int>(state.range(0)));
+    SynthesisOptions o = sphereOptions();
+    o.exhaustiveSamples = static_cast<int>(samples.size());
+    for (auto _ : state) benchmark::DoNotOptimize(synthesize(samples, o));
+}
+BENCHMARK(BM_QualitySynthesisExhaustive)->Arg(300)->Unit(benchmark::kMillisecond);
+
+void BM_QualitySynthesisSpread(benchmark::State& state) {
+    const auto samples = sphere100kSamples(static_cast<int>(state.range(0)));
+    const SynthesisOptions o = sphereOptions();
+    for (auto _ : state) benchmark::DoNotOptimize(synthesize(samples, o));
+}
+// 2 000 samples: the target, at most 10 s on 2 cores.
+BENCHMARK(BM_QualitySynthesisSpread)->Arg(300)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -168,6 +168,36 @@ private slots:
         }
     }
 
+    // Beyond SynthesisOptions::exhaustiveSamples samples, the exhaustive
+    // search runs over an evenly spread subset and is refined over all
+    // samples; the issue asks its best to be at least 95 % of the exhaustive
+    // best over the same samples. 300 samples and a subset of 100 on a
+    // cylinder, a box and a sphere (the subset is coarser than the default
+    // 240, which is the harder case: with 40 of 150 the box's best was
+    // missed by 6 %); the exhaustive best is the branch and bound's, which
+    // bestEqualsExhaustiveSearch checks against every triple.
+    void spreadSearchWithinFivePercent() {
+        const Object objects[] = {fromSoup(scene::test::cylinder(0.03, 0.1, 24), Vec3(0, 0, 0.05)),
+                                  fromSoup(scene::test::box(Vec3(0.05, 0.08, 0.12)), Vec3::Zero()),
+                                  fromSoup(scene::test::uvSphere(0.04, 24, 12), Vec3::Zero())};
+        for (const Object& o : objects) {
+            const auto s = sampleSurface(o.v, o.t, 300, 7);
+            SynthesisOptions opt = optionsFor(o, 0.5);
+            opt.exhaustiveSamples = 300;
+            const SynthesisResult exact = synthesize(s, opt);
+            opt.exhaustiveSamples = 100;
+            const SynthesisResult spread = synthesize(s, opt);
+            QCOMPARE(exact.searchedSamples, 300);
+            QCOMPARE(spread.searchedSamples, 100);
+            QVERIFY(!exact.grasps.empty() && !spread.grasps.empty());
+            const double best = exact.grasps[0].quality.epsilonL1,
+                         found = spread.grasps[0].quality.epsilonL1;
+            QVERIFY2(found >= 0.95 * best && found <= best * (1 + 1e-12),
+                     qPrintable(QString("%1 vs exhaustive %2").arg(found).arg(best)));
+            QVERIFY(spread.evaluated < exact.evaluated);
+        }
+    }
+
     void cancelStops() {
         const auto cyl = scene::test::cylinder(0.03, 0.1, 24);
         const Object o = fromSoup(cyl, Vec3(0, 0, 0.05));
