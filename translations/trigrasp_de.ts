@@ -238,6 +238,56 @@
     </message>
 </context>
 <context>
+    <name>QualityMeasures</name>
+    <message>
+        <source>ε (L1)</source>
+        <comment>Ferrari-Canny epsilon, L1 form</comment>
+        <translation>ε (L1)</translation>
+    </message>
+    <message>
+        <source>ε (L∞)</source>
+        <comment>Ferrari-Canny epsilon, L-infinity form</comment>
+        <translation>ε (L∞)</translation>
+    </message>
+    <message>
+        <source>GWS volume</source>
+        <comment>volume of the grasp wrench space</comment>
+        <translation>GWS-Volumen</translation>
+    </message>
+    <message>
+        <source>σ min</source>
+        <comment>smallest singular value of the grasp matrix</comment>
+        <translation>σ min</translation>
+    </message>
+    <message>
+        <source>Isotropy</source>
+        <translation>Isotropie</translation>
+    </message>
+    <message>
+        <source>k* / weight</source>
+        <comment>the paper&apos;s squeeze per unit weight</comment>
+        <translation>k* / Gewicht</translation>
+    </message>
+    <message>
+        <source>Largest force / weight</source>
+        <comment>largest final fingertip force per unit weight</comment>
+        <translation>Größte Kraft / Gewicht</translation>
+    </message>
+    <message>
+        <source>Holding margin</source>
+        <comment>factor by which the weight may grow and still be held</comment>
+        <translation>Haltereserve</translation>
+    </message>
+    <message>
+        <source>Smaller is better.</source>
+        <translation>Kleiner ist besser.</translation>
+    </message>
+    <message>
+        <source>Larger is better.</source>
+        <translation>Größer ist besser.</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::Autosave</name>
     <message>
         <source>cannot create the recovery folder %1</source>
@@ -652,6 +702,10 @@
     <message>
         <source>Joints</source>
         <translation>Gelenke</translation>
+    </message>
+    <message>
+        <source>Quality</source>
+        <translation>Qualität</translation>
     </message>
 </context>
 <context>
@@ -2546,6 +2600,105 @@
     <message>
         <source>step</source>
         <translation>Schritt</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::QualityPanel</name>
+    <message>
+        <source>Force closure</source>
+        <translation>Kraftschluss</translation>
+    </message>
+    <message>
+        <source>Characteristic length</source>
+        <extracomment>the length torques are divided by in the wrench-space measures</extracomment>
+        <translation>Charakteristische Länge</translation>
+    </message>
+    <message>
+        <source>Torques are divided by this length: the largest distance from the centre of mass to the mesh&apos;s vertices.</source>
+        <translation>Die Momente werden durch diese Länge geteilt: der größte Abstand vom Schwerpunkt zu den Eckpunkten des Netzes.</translation>
+    </message>
+    <message>
+        <source>Cone edges</source>
+        <translation>Kegelkanten</translation>
+    </message>
+    <message>
+        <source>Robust measures</source>
+        <translation>Robuste Maße</translation>
+    </message>
+    <message>
+        <source>Measure</source>
+        <translation>Maß</translation>
+    </message>
+    <message>
+        <source>Samples N</source>
+        <translation>Stichproben N</translation>
+    </message>
+    <message>
+        <source>Friction ±Δμ</source>
+        <extracomment>the friction coefficient is drawn from mu0 - dmu to mu0 + dmu (the robust measures)</extracomment>
+        <translation>Reibung ±Δμ</translation>
+    </message>
+    <message>
+        <source>Position ±δ (mm)</source>
+        <extracomment>contacts are moved up to delta along the surface, millimetres</extracomment>
+        <translation>Position ±δ (mm)</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>Compute Robust Measures</source>
+        <translation>Robuste Maße berechnen</translation>
+    </message>
+    <message>
+        <source>P(force closure)</source>
+        <translation>P(Kraftschluss)</translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation>Mittelwert</translation>
+    </message>
+    <message>
+        <source>5 % quantile</source>
+        <translation>5-%-Quantil</translation>
+    </message>
+    <message>
+        <source>Place three contacts to measure the grasp.</source>
+        <translation>Setzen Sie drei Kontakte, um den Griff zu bewerten.</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>Kein Objekt ist geöffnet.</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <extracomment>a length in millimetres</extracomment>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s measure: the object cannot be held at rest with these contacts.</source>
+        <translation>Maß des Artikels: Mit diesen Kontakten kann das Objekt nicht in Ruhe gehalten werden.</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>Wird berechnet…</translation>
+    </message>
+    <message>
+        <source>%1 of %2 samples define the measure.</source>
+        <translation>%1 von %2 Stichproben definieren das Maß.</translation>
+    </message>
+    <message>
+        <source>Friction μ₀</source>
+        <translation>Reibung μ₀</translation>
     </message>
 </context>
 <context>

@@ -238,6 +238,56 @@
     </message>
 </context>
 <context>
+    <name>QualityMeasures</name>
+    <message>
+        <source>ε (L1)</source>
+        <comment>Ferrari-Canny epsilon, L1 form</comment>
+        <translation>ε (L1)</translation>
+    </message>
+    <message>
+        <source>ε (L∞)</source>
+        <comment>Ferrari-Canny epsilon, L-infinity form</comment>
+        <translation>ε (L∞)</translation>
+    </message>
+    <message>
+        <source>GWS volume</source>
+        <comment>volume of the grasp wrench space</comment>
+        <translation>Volumen del GWS</translation>
+    </message>
+    <message>
+        <source>σ min</source>
+        <comment>smallest singular value of the grasp matrix</comment>
+        <translation>σ mín</translation>
+    </message>
+    <message>
+        <source>Isotropy</source>
+        <translation>Isotropía</translation>
+    </message>
+    <message>
+        <source>k* / weight</source>
+        <comment>the paper&apos;s squeeze per unit weight</comment>
+        <translation>k* / peso</translation>
+    </message>
+    <message>
+        <source>Largest force / weight</source>
+        <comment>largest final fingertip force per unit weight</comment>
+        <translation>Fuerza máxima / peso</translation>
+    </message>
+    <message>
+        <source>Holding margin</source>
+        <comment>factor by which the weight may grow and still be held</comment>
+        <translation>Margen de sujeción</translation>
+    </message>
+    <message>
+        <source>Smaller is better.</source>
+        <translation>Menor es mejor.</translation>
+    </message>
+    <message>
+        <source>Larger is better.</source>
+        <translation>Mayor es mejor.</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::Autosave</name>
     <message>
         <source>cannot create the recovery folder %1</source>
@@ -652,6 +702,10 @@
     <message>
         <source>Joints</source>
         <translation>Articulaciones</translation>
+    </message>
+    <message>
+        <source>Quality</source>
+        <translation>Calidad</translation>
     </message>
 </context>
 <context>
@@ -2546,6 +2600,105 @@
     <message>
         <source>step</source>
         <translation>paso</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::QualityPanel</name>
+    <message>
+        <source>Force closure</source>
+        <translation>Cierre de fuerza</translation>
+    </message>
+    <message>
+        <source>Characteristic length</source>
+        <extracomment>the length torques are divided by in the wrench-space measures</extracomment>
+        <translation>Longitud característica</translation>
+    </message>
+    <message>
+        <source>Torques are divided by this length: the largest distance from the centre of mass to the mesh&apos;s vertices.</source>
+        <translation>Los momentos se dividen por esta longitud: la mayor distancia del centro de masa a los vértices de la malla.</translation>
+    </message>
+    <message>
+        <source>Cone edges</source>
+        <translation>Aristas del cono</translation>
+    </message>
+    <message>
+        <source>Robust measures</source>
+        <translation>Medidas robustas</translation>
+    </message>
+    <message>
+        <source>Measure</source>
+        <translation>Medida</translation>
+    </message>
+    <message>
+        <source>Samples N</source>
+        <translation>Muestras N</translation>
+    </message>
+    <message>
+        <source>Friction ±Δμ</source>
+        <extracomment>the friction coefficient is drawn from mu0 - dmu to mu0 + dmu (the robust measures)</extracomment>
+        <translation>Fricción ±Δμ</translation>
+    </message>
+    <message>
+        <source>Position ±δ (mm)</source>
+        <extracomment>contacts are moved up to delta along the surface, millimetres</extracomment>
+        <translation>Posición ±δ (mm)</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Semilla</translation>
+    </message>
+    <message>
+        <source>Compute Robust Measures</source>
+        <translation>Calcular medidas robustas</translation>
+    </message>
+    <message>
+        <source>P(force closure)</source>
+        <translation>P(cierre de fuerza)</translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation>Media</translation>
+    </message>
+    <message>
+        <source>5 % quantile</source>
+        <translation>Cuantil del 5 %</translation>
+    </message>
+    <message>
+        <source>Place three contacts to measure the grasp.</source>
+        <translation>Coloque tres contactos para medir el agarre.</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>No hay ningún objeto abierto.</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>sí</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <extracomment>a length in millimetres</extracomment>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s measure: the object cannot be held at rest with these contacts.</source>
+        <translation>Medida del artículo: el objeto no puede sostenerse en reposo con estos contactos.</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>Calculando…</translation>
+    </message>
+    <message>
+        <source>%1 of %2 samples define the measure.</source>
+        <translation>%1 de %2 muestras definen la medida.</translation>
+    </message>
+    <message>
+        <source>Friction μ₀</source>
+        <translation>Fricción μ₀</translation>
     </message>
 </context>
 <context>

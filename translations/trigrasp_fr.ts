@@ -238,6 +238,56 @@
     </message>
 </context>
 <context>
+    <name>QualityMeasures</name>
+    <message>
+        <source>ε (L1)</source>
+        <comment>Ferrari-Canny epsilon, L1 form</comment>
+        <translation>ε (L1)</translation>
+    </message>
+    <message>
+        <source>ε (L∞)</source>
+        <comment>Ferrari-Canny epsilon, L-infinity form</comment>
+        <translation>ε (L∞)</translation>
+    </message>
+    <message>
+        <source>GWS volume</source>
+        <comment>volume of the grasp wrench space</comment>
+        <translation>Volume du GWS</translation>
+    </message>
+    <message>
+        <source>σ min</source>
+        <comment>smallest singular value of the grasp matrix</comment>
+        <translation>σ min</translation>
+    </message>
+    <message>
+        <source>Isotropy</source>
+        <translation>Isotropie</translation>
+    </message>
+    <message>
+        <source>k* / weight</source>
+        <comment>the paper&apos;s squeeze per unit weight</comment>
+        <translation>k* / poids</translation>
+    </message>
+    <message>
+        <source>Largest force / weight</source>
+        <comment>largest final fingertip force per unit weight</comment>
+        <translation>Force maximale / poids</translation>
+    </message>
+    <message>
+        <source>Holding margin</source>
+        <comment>factor by which the weight may grow and still be held</comment>
+        <translation>Marge de maintien</translation>
+    </message>
+    <message>
+        <source>Smaller is better.</source>
+        <translation>Plus petit est meilleur.</translation>
+    </message>
+    <message>
+        <source>Larger is better.</source>
+        <translation>Plus grand est meilleur.</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::Autosave</name>
     <message>
         <source>cannot create the recovery folder %1</source>
@@ -652,6 +702,10 @@
     <message>
         <source>Joints</source>
         <translation>Articulations</translation>
+    </message>
+    <message>
+        <source>Quality</source>
+        <translation>Qualité</translation>
     </message>
 </context>
 <context>
@@ -2546,6 +2600,105 @@
     <message>
         <source>step</source>
         <translation>pas</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::QualityPanel</name>
+    <message>
+        <source>Force closure</source>
+        <translation>Fermeture en force</translation>
+    </message>
+    <message>
+        <source>Characteristic length</source>
+        <extracomment>the length torques are divided by in the wrench-space measures</extracomment>
+        <translation>Longueur caractéristique</translation>
+    </message>
+    <message>
+        <source>Torques are divided by this length: the largest distance from the centre of mass to the mesh&apos;s vertices.</source>
+        <translation>Les moments sont divisés par cette longueur : la plus grande distance du centre de masse aux sommets du maillage.</translation>
+    </message>
+    <message>
+        <source>Cone edges</source>
+        <translation>Arêtes du cône</translation>
+    </message>
+    <message>
+        <source>Robust measures</source>
+        <translation>Mesures robustes</translation>
+    </message>
+    <message>
+        <source>Measure</source>
+        <translation>Mesure</translation>
+    </message>
+    <message>
+        <source>Samples N</source>
+        <translation>Échantillons N</translation>
+    </message>
+    <message>
+        <source>Friction ±Δμ</source>
+        <extracomment>the friction coefficient is drawn from mu0 - dmu to mu0 + dmu (the robust measures)</extracomment>
+        <translation>Frottement ±Δμ</translation>
+    </message>
+    <message>
+        <source>Position ±δ (mm)</source>
+        <extracomment>contacts are moved up to delta along the surface, millimetres</extracomment>
+        <translation>Position ±δ (mm)</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Graine</translation>
+    </message>
+    <message>
+        <source>Compute Robust Measures</source>
+        <translation>Calculer les mesures robustes</translation>
+    </message>
+    <message>
+        <source>P(force closure)</source>
+        <translation>P(fermeture en force)</translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation>Moyenne</translation>
+    </message>
+    <message>
+        <source>5 % quantile</source>
+        <translation>Quantile à 5 %</translation>
+    </message>
+    <message>
+        <source>Place three contacts to measure the grasp.</source>
+        <translation>Placez trois contacts pour mesurer la prise.</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>Aucun objet n&apos;est ouvert.</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>oui</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>non</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <extracomment>a length in millimetres</extracomment>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s measure: the object cannot be held at rest with these contacts.</source>
+        <translation>Mesure de l&apos;article : l&apos;objet ne peut pas être tenu au repos avec ces contacts.</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>Calcul en cours…</translation>
+    </message>
+    <message>
+        <source>%1 of %2 samples define the measure.</source>
+        <translation>%1 échantillons sur %2 définissent la mesure.</translation>
+    </message>
+    <message>
+        <source>Friction μ₀</source>
+        <translation>Frottement μ₀</translation>
     </message>
 </context>
 <context>

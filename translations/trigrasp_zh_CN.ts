@@ -238,6 +238,56 @@
     </message>
 </context>
 <context>
+    <name>QualityMeasures</name>
+    <message>
+        <source>ε (L1)</source>
+        <comment>Ferrari-Canny epsilon, L1 form</comment>
+        <translation>ε (L1)</translation>
+    </message>
+    <message>
+        <source>ε (L∞)</source>
+        <comment>Ferrari-Canny epsilon, L-infinity form</comment>
+        <translation>ε (L∞)</translation>
+    </message>
+    <message>
+        <source>GWS volume</source>
+        <comment>volume of the grasp wrench space</comment>
+        <translation>GWS 体积</translation>
+    </message>
+    <message>
+        <source>σ min</source>
+        <comment>smallest singular value of the grasp matrix</comment>
+        <translation>σ 最小值</translation>
+    </message>
+    <message>
+        <source>Isotropy</source>
+        <translation>各向同性</translation>
+    </message>
+    <message>
+        <source>k* / weight</source>
+        <comment>the paper&apos;s squeeze per unit weight</comment>
+        <translation>k* / 重量</translation>
+    </message>
+    <message>
+        <source>Largest force / weight</source>
+        <comment>largest final fingertip force per unit weight</comment>
+        <translation>最大力 / 重量</translation>
+    </message>
+    <message>
+        <source>Holding margin</source>
+        <comment>factor by which the weight may grow and still be held</comment>
+        <translation>保持裕度</translation>
+    </message>
+    <message>
+        <source>Smaller is better.</source>
+        <translation>越小越好。</translation>
+    </message>
+    <message>
+        <source>Larger is better.</source>
+        <translation>越大越好。</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::Autosave</name>
     <message>
         <source>cannot create the recovery folder %1</source>
@@ -652,6 +702,10 @@
     <message>
         <source>Joints</source>
         <translation>关节</translation>
+    </message>
+    <message>
+        <source>Quality</source>
+        <translation>质量</translation>
     </message>
 </context>
 <context>
@@ -2544,6 +2598,105 @@
     <message>
         <source>step</source>
         <translation>步</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::QualityPanel</name>
+    <message>
+        <source>Force closure</source>
+        <translation>力封闭</translation>
+    </message>
+    <message>
+        <source>Characteristic length</source>
+        <extracomment>the length torques are divided by in the wrench-space measures</extracomment>
+        <translation>特征长度</translation>
+    </message>
+    <message>
+        <source>Torques are divided by this length: the largest distance from the centre of mass to the mesh&apos;s vertices.</source>
+        <translation>力矩除以此长度：质心到网格顶点的最大距离。</translation>
+    </message>
+    <message>
+        <source>Cone edges</source>
+        <translation>锥棱数</translation>
+    </message>
+    <message>
+        <source>Robust measures</source>
+        <translation>鲁棒度量</translation>
+    </message>
+    <message>
+        <source>Measure</source>
+        <translation>度量</translation>
+    </message>
+    <message>
+        <source>Samples N</source>
+        <translation>样本数 N</translation>
+    </message>
+    <message>
+        <source>Friction ±Δμ</source>
+        <extracomment>the friction coefficient is drawn from mu0 - dmu to mu0 + dmu (the robust measures)</extracomment>
+        <translation>摩擦 ±Δμ</translation>
+    </message>
+    <message>
+        <source>Position ±δ (mm)</source>
+        <extracomment>contacts are moved up to delta along the surface, millimetres</extracomment>
+        <translation>位置 ±δ (mm)</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>随机种子</translation>
+    </message>
+    <message>
+        <source>Compute Robust Measures</source>
+        <translation>计算鲁棒度量</translation>
+    </message>
+    <message>
+        <source>P(force closure)</source>
+        <translation>P(力封闭)</translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation>均值</translation>
+    </message>
+    <message>
+        <source>5 % quantile</source>
+        <translation>5% 分位数</translation>
+    </message>
+    <message>
+        <source>Place three contacts to measure the grasp.</source>
+        <translation>请放置三个接触点以评估抓取。</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>没有打开的物体。</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <extracomment>a length in millimetres</extracomment>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s measure: the object cannot be held at rest with these contacts.</source>
+        <translation>论文的度量：使用这些接触点无法静止地保持物体。</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>正在计算…</translation>
+    </message>
+    <message>
+        <source>%1 of %2 samples define the measure.</source>
+        <translation>%2 个样本中有 %1 个定义了该度量。</translation>
+    </message>
+    <message>
+        <source>Friction μ₀</source>
+        <translation>摩擦系数 μ₀</translation>
     </message>
 </context>
 <context>

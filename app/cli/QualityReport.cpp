@@ -4,10 +4,8 @@
 #include <cmath>
 
 #include "CliJson.h"
-#include "quality/HoldingMeasure.h"
-#include "quality/WrenchSpace.h"
-#include "scene/SceneGrasp.h"
 #include "scene/SceneIO.h"
+#include "scenequality/SceneQuality.h"
 
 namespace trigrasp::cli {
 
@@ -15,10 +13,10 @@ namespace {
 
 void finish(QualityObject& o) {
     o.props = scene::computeMassProperties(*o.loaded.mesh);
-    o.centerOfMass = scene::objectCenterOfMass(o.scene.object, o.props);
-    o.characteristicLength = quality::characteristicLength(o.loaded.mesh->vertices, o.centerOfMass);
-    o.weightNewton =
-        scene::objectMass(o.scene.object, o.props) * o.scene.environment.gravity.norm();
+    const quality::SceneObject measured = quality::sceneObject(o.scene, *o.loaded.mesh, o.props);
+    o.centerOfMass = measured.centerOfMass;
+    o.characteristicLength = measured.characteristicLength;
+    o.weightNewton = measured.weightNewton;
 }
 
 QJsonValue orNull(const std::optional<double>& v) {
@@ -61,25 +59,19 @@ QualityObject loadMeshObject(const std::string& meshPath, scene::Units units) {
     return o;
 }
 
+quality::SceneObject measuredObject(const QualityObject& object) {
+    return {object.scene, object.centerOfMass, object.characteristicLength, object.weightNewton};
+}
+
 quality::WrenchGrasp wrenchGrasp(const QualityObject& object,
                                  const std::array<grasp::Contact, 3>& contacts, double mu,
                                  int edges) {
-    quality::WrenchGrasp g;
-    g.contacts = contacts;
-    g.centerOfMass = object.centerOfMass;
-    g.mu = mu;
-    g.characteristicLength = object.characteristicLength;
-    g.edges = edges;
-    return g;
+    return quality::wrenchGrasp(measuredObject(object), contacts, mu, edges);
 }
 
 quality::HoldingQuality holding(const QualityObject& object,
                                 const std::array<grasp::Contact, 3>& contacts) {
-    scene::Scene s = object.scene;
-    s.contacts = contacts;
-    const grasp::GraspSpec spec = scene::graspSpec(s);
-    const quality::Vec3 com = s.object.worldFromObject * object.centerOfMass;
-    return quality::holdingQuality(spec, com, s.environment.gravity, object.weightNewton);
+    return quality::sceneHolding(measuredObject(object), contacts);
 }
 
 QJsonObject measuresJson(const quality::WrenchGrasp& g, const quality::WrenchQuality& q,

@@ -13,6 +13,7 @@
 #include "scene/MassProperties.h"
 #include "scene/MeshLoader.h"
 #include "scene/Scene.h"
+#include "scenequality/SceneQuality.h"
 
 namespace trigrasp::cli {
 
@@ -30,6 +31,8 @@ struct QualityObject {
 QualityObject loadSceneObject(const std::string& scenePath);
 QualityObject loadMeshObject(const std::string& meshPath, scene::Units units);
 
+/// What quality::sceneHolding and wrenchGrasp take.
+quality::SceneObject measuredObject(const QualityObject& object);
 /// The wrench-space input for CONTACTS (object frame) on OBJECT.
 quality::WrenchGrasp wrenchGrasp(const QualityObject& object,
                                  const std::array<grasp::Contact, 3>& contacts, double mu,

@@ -3,7 +3,6 @@
 // every grasp-quality measure of the scene's contacts as JSON
 // (docs/quality.md, docs/cli.md).
 #include <cstdio>
-#include <limits>
 
 #include "CliJson.h"
 #include "CliOptions.h"
@@ -11,8 +10,8 @@
 #include "quality/Measure.h"
 #include "quality/RobustQuality.h"
 #include "quality/WrenchSpace.h"
-#include "scene/Distance.h"
 #include "scene/MeshTree.h"
+#include "scenequality/SceneQuality.h"
 
 namespace {
 
@@ -25,23 +24,6 @@ constexpr const char* kUsage =
     "probability of force closure and the mean and 5 % quantile of --measure (default\n"
     "epsilon_l1) over N grasps with friction mu0 +- X and contacts moved up to Y metres\n"
     "on the surface. M from 4 to 64 (default 8). See docs/quality.md.\n";
-
-// The nearest surface point to P within RADIUS, with the triangle's inward normal.
-quality::SurfaceProjector projector(std::shared_ptr<scene::MeshTree> tree, double radius) {
-    return [tree, radius](const quality::Vec3& p, grasp::Contact& out) {
-        double best = std::numeric_limits<double>::infinity();
-        tree->forEachNearSegment(p, p, radius, [&](const scene::MeshTree::Tri& t) {
-            const quality::Vec3 q = scene::geom::closestOnTriangle(p, t.a, t.b, t.c);
-            const double d = (q - p).squaredNorm();
-            const quality::Vec3 n = (t.b - t.a).cross(t.c - t.a);
-            if (d < best && n.squaredNorm() > 0.0) {
-                best = d;
-                out = {q, -n.normalized()};
-            }
-        });
-        return best < std::numeric_limits<double>::infinity();
-    };
-}
 
 int run(const QStringList& args) {
     if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
@@ -72,15 +54,9 @@ int run(const QStringList& args) {
             r.dmu = opt.number("--dmu", 0.0, 0.0, mu);
             r.dpos = opt.number("--dpos", 0.0, 0.0, 1e6);
             r.seed = opt.seed("--seed", 1);
-            auto tree = std::make_shared<scene::MeshTree>(*object.loaded.mesh);
-            const auto project = projector(tree, 2.0 * r.dpos + 1e-6 * object.characteristicLength);
-            const auto holdingAt = [&](const quality::WrenchGrasp& p) {
-                cli::QualityObject o = object;  // the perturbed friction enters the cones
-                o.scene.friction.mu0 = p.mu;
-                return quality::holdingValue(cli::holding(o, p.contacts), *measure);
-            };
-            const quality::RobustResult res =
-                quality::robustQuality(g, *measure, r, project, holdingAt);
+            const quality::RobustResult res = quality::sceneRobustQuality(
+                cli::measuredObject(object), std::make_shared<scene::MeshTree>(*object.loaded.mesh),
+                contacts, *measure, r, edges);
             out["robust"] = QJsonObject{
                 {"measure", quality::measureName(*measure)},
                 {"samples", res.samples},

@@ -15,7 +15,7 @@ target_include_directories(trigrasp_workbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(trigrasp_workbench PRIVATE TRIGRASP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
                                                      TRIGRASP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(trigrasp_workbench
-  PUBLIC trigrasp_panels trigrasp_handpanel trigrasp_document trigrasp_viewport trigrasp_scene trigrasp_translations Qt6::Widgets
+  PUBLIC trigrasp_panels trigrasp_handpanel trigrasp_qualitywin trigrasp_document trigrasp_viewport trigrasp_scene trigrasp_translations Qt6::Widgets
   PRIVATE trigrasp_options)
 
 add_executable(trigrasp

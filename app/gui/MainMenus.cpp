@@ -265,7 +265,7 @@ void MainWindow::buildMenus() {
             {"parametersDock", tr("Parameters")}, {"resultsDock", tr("Results")},
             {"matricesDock", tr("Matrices")},     {"plotsDock", tr("Plots")},
             {"classroomDock", tr("Classroom")},   {"handDock", tr("Hand")},
-            {"jointsDock", tr("Joints")}};
+            {"jointsDock", tr("Joints")},         {"qualityDock", tr("Quality")}};
         for (const auto& [name, title] : docks)
             if (auto* d = findChild<QDockWidget*>(QString::fromLatin1(name)))
                 d->setWindowTitle(title);

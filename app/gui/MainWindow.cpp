@@ -32,6 +32,7 @@
 #include "panels/PlotsPanel.h"
 #include "panels/ResultsPanel.h"
 #include "panels/SolutionHistory.h"
+#include "qualityview/QualityPanel.h"
 #include "viewport/Viewport.h"
 
 namespace trigrasp::app {
@@ -111,7 +112,15 @@ void MainWindow::buildDocks() {
     buildHandLink();
     joints_ = new widgets::JointsPanel;
     jointsDock_ = dock(joints_, tr("Joints"), "jointsDock", Qt::RightDockWidgetArea);
-    tabifyDockWidget(resultsDock_, matricesDock_);
+    quality_ = new widgets::QualityPanel;
+    quality_->setDocument(document_);
+    auto* qualityScroll = new QScrollArea;  // as the Hand panel: its form is tall
+    qualityScroll->setWidget(quality_);
+    qualityScroll->setWidgetResizable(true);
+    qualityScroll->setFrameShape(QFrame::NoFrame);
+    qualityDock_ = dock(qualityScroll, tr("Quality"), "qualityDock", Qt::RightDockWidgetArea);
+    tabifyDockWidget(resultsDock_, qualityDock_);
+    tabifyDockWidget(qualityDock_, matricesDock_);
     tabifyDockWidget(matricesDock_, handDock_);
     tabifyDockWidget(handDock_, jointsDock_);
     tabifyDockWidget(plotsDock_, classroomDock_);
@@ -368,8 +377,8 @@ void MainWindow::setProjectorMode(bool on) {
     // they step aside while the mode is on and come back when it is off (the
     // Results and Plots tabs in front).
     if (on && hiddenForProjector_.empty()) {
-        for (QDockWidget* d :
-             {paramsDock_, resultsDock_, matricesDock_, handDock_, jointsDock_, plotsDock_})
+        for (QDockWidget* d : {paramsDock_, resultsDock_, qualityDock_, matricesDock_, handDock_,
+                               jointsDock_, plotsDock_})
             if (!d->isHidden()) {
                 hiddenForProjector_.push_back(d);
                 d->hide();

@@ -23,6 +23,7 @@ class GraspDocument;
 class MatricesView;
 class ParametersPanel;
 class PlotsPanel;
+class QualityPanel;
 class ResultsPanel;
 class JointsPanel;
 class SolutionHistory;
@@ -80,6 +81,8 @@ public:
     widgets::ComparisonsView* comparisons() const { return comparisons_; }
     widgets::SolutionHistory* history() const { return history_; }
     widgets::HandPanel* handPanel() const { return hand_; }
+    widgets::QualityPanel* quality() const { return quality_; }
+    QDockWidget* qualityDock() const { return qualityDock_; }
     /// The Hand dock in front (trigrasp --connect).
     void showHandDock();
     void setClassroomMode(bool on);
@@ -137,6 +140,8 @@ private:
     QDockWidget* matricesDock_ = nullptr;
     QDockWidget* handDock_ = nullptr;
     QDockWidget* jointsDock_ = nullptr;
+    widgets::QualityPanel* quality_ = nullptr;
+    QDockWidget* qualityDock_ = nullptr;
     std::vector<QDockWidget*> hiddenForProjector_;  ///< the docks projector mode put aside
     QByteArray layoutBeforeProjector_;              ///< saveState() when projector mode began
     WidgetLooks looksBeforeProjector_;              ///< every widget's font and header sizes then

@@ -1,0 +1,7 @@
+# The window's quality tools (docs/quality.md): the Quality panel against
+# trigrasp-cli quality, under xvfb.
+trigrasp_add_test(tst_window_quality
+  SOURCES tst_window_quality.cpp ../support/WindowFixture.h ../support/CliRun.h
+  LIBS trigrasp_workbench
+  LABELS gui)
+add_dependencies(tst_window_quality trigrasp-cli)

@@ -1,0 +1,62 @@
+// The quality measures' view of the open grasp (docs/quality.md): the
+// document's scene and object as core/scenequality takes them, the mesh's
+// search tree for the robust measures and its surface samples for the
+// quality map, each made again only when what it depends on changed.
+#pragma once
+
+#include <QString>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "quality/SurfaceSamples.h"
+#include "quality/WrenchSpace.h"
+#include "scenequality/SceneQuality.h"
+
+namespace trigrasp::scene {
+class MeshTree;
+struct TriangleMesh;
+}  // namespace trigrasp::scene
+
+namespace trigrasp::widgets {
+
+class GraspDocument;
+
+/// Every measure of one grasp, or why there is none.
+struct QualityReading {
+    bool ok = false;
+    QString error;  ///< translated, when not ok
+    quality::WrenchGrasp grasp;
+    quality::WrenchQuality wrench;
+    quality::HoldingQuality holding;
+};
+
+/// Every measure of OBJECT's scene contacts with EDGES cone edges and the
+/// scene's mu0, the values trigrasp-cli quality gives. SPACE: the caller's
+/// evaluator (one per thread).
+QualityReading measureSceneGrasp(const quality::SceneObject& object, int edges,
+                                 quality::WrenchSpace& space);
+
+class DocumentQuality {
+public:
+    /// The document's scene and object; null without a mesh or three placed contacts.
+    std::shared_ptr<const quality::SceneObject> object(const GraspDocument& doc);
+    /// The mesh's search tree (built once per mesh); null without a mesh.
+    std::shared_ptr<const scene::MeshTree> tree(const GraspDocument& doc);
+    /// COUNT area-weighted samples of the mesh's surface (seed 1), made once per mesh.
+    std::shared_ptr<const std::vector<quality::SurfacePoint>> samples(const GraspDocument& doc,
+                                                                      int count);
+
+private:
+    std::shared_ptr<const scene::TriangleMesh> lengthMesh_;  ///< held: an address may be reused
+    quality::Vec3 lengthCom_ = quality::Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    double length_ = 0.0;
+    std::shared_ptr<const scene::MeshTree> tree_;
+    std::shared_ptr<const scene::TriangleMesh> treeMesh_;
+    std::shared_ptr<const std::vector<quality::SurfacePoint>> samples_;
+    std::shared_ptr<const scene::TriangleMesh> samplesMesh_;
+    int samplesCount_ = 0;
+};
+
+}  // namespace trigrasp::widgets
