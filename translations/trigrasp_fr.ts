@@ -709,6 +709,25 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::app::QualityTools</name>
+    <message>
+        <source>Quality &amp;Map</source>
+        <translation>Carte de &amp;qualité</translation>
+    </message>
+    <message>
+        <source>Colour the surface by the measure the dragged contact would give there</source>
+        <translation>Colorer la surface selon la mesure que le contact déplacé y donnerait</translation>
+    </message>
+    <message>
+        <source>Quality Map Mea&amp;sure</source>
+        <translation>Me&amp;sure de la carte de qualité</translation>
+    </message>
+    <message>
+        <source>%1 (slow)</source>
+        <translation>%1 (lent)</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::RecentFiles</name>
     <message>
         <source>&amp;%1 %2</source>
@@ -2600,6 +2619,18 @@
     <message>
         <source>step</source>
         <translation>pas</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::QualityMapBar</name>
+    <message>
+        <source>%1, finger %2</source>
+        <extracomment>the quality map&apos;s title: %1 the measure, %2 the finger (1..3) it is for</extracomment>
+        <translation>%1, doigt %2</translation>
+    </message>
+    <message>
+        <source>updating…</source>
+        <translation>mise à jour…</translation>
     </message>
 </context>
 <context>

@@ -10,6 +10,7 @@ add_library(trigrasp_workbench STATIC
   Autosave.h Autosave.cpp
   AssetsDir.h AssetsDir.cpp
   HandLink.h HandLink.cpp
+  QualityTools.h QualityTools.cpp
 )
 target_include_directories(trigrasp_workbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(trigrasp_workbench PRIVATE TRIGRASP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
@@ -22,5 +23,6 @@ add_executable(trigrasp
   main.cpp
   Headless.h Headless.cpp
   FrameBench.h FrameBench.cpp
+  QualityMapBench.h QualityMapBench.cpp
 )
 target_link_libraries(trigrasp PRIVATE trigrasp_options trigrasp_workbench trigrasp_document trigrasp_viewport trigrasp_scene Qt6::Widgets)

@@ -90,6 +90,18 @@ bool parseOptions(const QStringList& args, Options& out, QString& error) {
                     QStringLiteral("--bench-frames expects a positive integer, got '%1'").arg(s);
                 return false;
             }
+        } else if (a == "--bench-quality-map") {
+            QString s;
+            if (!value(s)) return false;
+            bool ok = false;
+            out.benchQualityMap = s.toInt(&ok);
+            if (!ok || out.benchQualityMap <= 0) {
+                error = QStringLiteral("--bench-quality-map expects a positive integer, got '%1'")
+                            .arg(s);
+                return false;
+            }
+        } else if (a == "--map-measure") {
+            if (!value(out.mapMeasure)) return false;
         } else if (!a.startsWith('-') && out.scenePath.isEmpty() && out.meshPath.isEmpty()) {
             // A file given without a flag: a scene or a mesh by its name.
             (a.endsWith(".trigrasp.json") ? out.scenePath : out.meshPath) = a;
@@ -104,13 +116,17 @@ bool parseOptions(const QStringList& args, Options& out, QString& error) {
                     .arg(out.scenePath, out.meshPath);
         return false;
     }
-    const int jobs =
-        !out.screenshotPath.isEmpty() + !out.windowScreenshotPath.isEmpty() + (out.benchFrames > 0);
+    const int jobs = !out.screenshotPath.isEmpty() + !out.windowScreenshotPath.isEmpty() +
+                     (out.benchFrames > 0) + (out.benchQualityMap > 0);
     if (jobs > 1) {
         error = QStringLiteral(
-                    "expected one of --screenshot, --screenshot-window and --bench-frames, got %1 "
-                    "of them")
+                    "expected one of --screenshot, --screenshot-window, --bench-frames and "
+                    "--bench-quality-map, got %1 of them")
                     .arg(jobs);
+        return false;
+    }
+    if (!out.mapMeasure.isEmpty() && out.benchQualityMap == 0) {
+        error = QStringLiteral("--map-measure goes with --bench-quality-map N");
         return false;
     }
     if (out.connectPort.isEmpty()) {

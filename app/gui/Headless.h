@@ -13,7 +13,9 @@ struct Options {
     QString windowScreenshotPath;
     QSize size{1280, 720};
     int benchFrames = 0;
-    bool classroom = false;  ///< open with the classroom step-through shown
+    int benchQualityMap = 0;  ///< --bench-quality-map N: map refreshes to time
+    QString mapMeasure;       ///< --map-measure NAME, with --bench-quality-map
+    bool classroom = false;   ///< open with the classroom step-through shown
     QString connectPort;     ///< --connect: the hand's serial port, connected when the window opens
     int baud = 115200;       ///< --baud, with --connect
     bool stream = false;     ///< --stream: approach and stream once the hand answers

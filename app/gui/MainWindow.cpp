@@ -19,6 +19,7 @@
 #include "EditController.h"
 #include "FileController.h"
 #include "HandLink.h"
+#include "QualityTools.h"
 #include "document/GraspDocument.h"
 #include "document/ViewportBinding.h"
 #include "hand/HandPanel.h"
@@ -53,6 +54,7 @@ MainWindow::MainWindow(widgets::GraspDocument* document, QWidget* parent,
     setAcceptDrops(true);
     buildDocks();
     buildMenus();
+    qualityTools_ = new QualityTools(this);
     connectDocument();
     connectViewport();
     resize(1280, 800);

@@ -35,6 +35,7 @@ namespace trigrasp::app {
 
 class Autosave;
 class HandLink;
+class QualityTools;
 class EditController;
 class FileController;
 
@@ -83,6 +84,7 @@ public:
     widgets::HandPanel* handPanel() const { return hand_; }
     widgets::QualityPanel* quality() const { return quality_; }
     QDockWidget* qualityDock() const { return qualityDock_; }
+    QualityTools* qualityTools() const { return qualityTools_; }
     /// The Hand dock in front (trigrasp --connect).
     void showHandDock();
     void setClassroomMode(bool on);
@@ -142,6 +144,7 @@ private:
     QDockWidget* jointsDock_ = nullptr;
     widgets::QualityPanel* quality_ = nullptr;
     QDockWidget* qualityDock_ = nullptr;
+    QualityTools* qualityTools_ = nullptr;
     std::vector<QDockWidget*> hiddenForProjector_;  ///< the docks projector mode put aside
     QByteArray layoutBeforeProjector_;              ///< saveState() when projector mode began
     WidgetLooks looksBeforeProjector_;              ///< every widget's font and header sizes then

@@ -15,6 +15,7 @@
 #include "Headless.h"
 #include "Language.h"
 #include "MainWindow.h"
+#include "QualityMapBench.h"
 #include "document/GraspDocument.h"
 #include "hand/HandPanel.h"
 #include "hw/link/LinkReport.h"
@@ -28,7 +29,8 @@ namespace {
 constexpr const char* kUsage =
     "Usage: trigrasp [--scene FILE.trigrasp.json] [--mesh FILE]\n"
     "                [--screenshot OUT.png] [--screenshot-window OUT.png] [--size WxH]\n"
-    "                [--bench-frames N] [--classroom]\n"
+    "                [--bench-frames N] [--bench-quality-map N [--map-measure NAME]]\n"
+    "                [--classroom]\n"
     "                [--connect PORT [--baud B] [--stream] [--duration S]]\n"
     "--connect opens the window connected to the hand on PORT (holding: heartbeats only);\n"
     "--stream then approaches and streams forces; --duration closes the window after S seconds\n"
@@ -140,13 +142,16 @@ int main(int argc, char** argv) {
     if (!loaded) {
         std::fprintf(stderr, "trigrasp: %s\n", qPrintable(error));
         // The headless modes have nothing to show; the window opens and says why.
-        if (!options.screenshotPath.isEmpty() || options.benchFrames > 0) return 2;
+        if (!options.screenshotPath.isEmpty() || options.benchFrames > 0 ||
+            options.benchQualityMap > 0)
+            return 2;
     }
     const QStringList warnings = opener.lastOpenWarnings();
     for (const QString& w : warnings)
         std::fprintf(stderr, "trigrasp: warning: %s\n", qPrintable(w));
     if (!options.screenshotPath.isEmpty()) return screenshot(document, options);
     if (options.benchFrames > 0) return app::runFrameBench(document, options);
+    if (options.benchQualityMap > 0) return app::runQualityMapBench(document, options);
 
     QOpenGLContext probe;
     if (!probe.create()) return noOpenGl(QStringLiteral("no OpenGL context could be created"));

@@ -2,6 +2,8 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QSet>
 #include <QTemporaryDir>
@@ -83,9 +85,10 @@ private slots:
                       "--screenshot-window", dir.filePath("b.png")},
                      env, &err),
                  2);
-        QVERIFY2(err.contains(
-                     "expected one of --screenshot, --screenshot-window and --bench-frames, got 2"),
-                 err.constData());
+        QVERIFY2(
+            err.contains("expected one of --screenshot, --screenshot-window, --bench-frames and "
+                         "--bench-quality-map, got 2"),
+            err.constData());
         QCOMPARE(run({"--scene", scene, "--mesh", "box.stl", "--screenshot", dir.filePath("a.png")},
                      env, &err),
                  2);
@@ -100,6 +103,32 @@ private slots:
                  2);
         QVERIFY2(err.contains("--bench-frames given twice"), err.constData());
         QVERIFY(!QFile::exists(dir.filePath("a.png")) && !QFile::exists(dir.filePath("b.png")));
+    }
+
+    // The quality map's frame bench (docs/cli.md): its JSON, the default
+    // measure, and a measure it cannot map refused with status 2.
+    void qualityMapBench() {
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
+        const auto env = QProcessEnvironment::systemEnvironment();
+        QProcess p;
+        p.setProcessEnvironment(env);
+        p.start(app, {"--scene", scene, "--bench-quality-map", "3", "--size", "320x240"});
+        QVERIFY(p.waitForFinished(120000));
+        QCOMPARE(p.exitCode(), 0);
+        const QJsonObject o = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+        QCOMPARE(o["refreshes"].toInt(), 3);
+        QCOMPARE(o["samples"].toInt(), 3000);
+        QCOMPARE(o["measure"].toString(), QStringLiteral("epsilon_linf"));
+        QVERIFY(o["map_median_ms"].toDouble() > 0.0);
+        QVERIFY(o["refreshes_per_s"].toDouble() > 0.0);
+        QByteArray err;
+        QCOMPARE(
+            run({"--scene", scene, "--bench-quality-map", "2", "--map-measure", "holding_margin"},
+                env, &err),
+            2);
+        QVERIFY2(err.contains("--map-measure expects epsilon_l1"), err.constData());
+        QCOMPARE(run({"--scene", scene, "--map-measure", "sigma_min"}, env, &err), 2);
+        QVERIFY2(err.contains("--map-measure goes with --bench-quality-map N"), err.constData());
     }
 
     // A mesh where no three contacts can be placed automatically (one flat

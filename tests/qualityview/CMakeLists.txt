@@ -5,3 +5,7 @@ trigrasp_add_test(tst_window_quality
   LIBS trigrasp_workbench
   LABELS gui)
 add_dependencies(tst_window_quality trigrasp-cli)
+trigrasp_add_test(tst_window_quality_map
+  SOURCES tst_window_quality_map.cpp ../support/WindowFixture.h
+  LIBS trigrasp_workbench
+  LABELS gui)

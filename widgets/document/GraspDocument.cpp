@@ -346,6 +346,16 @@ void GraspDocument::setViewOptions(const ViewOptions& o) {
     emit viewChanged();
 }
 
+void GraspDocument::setQualityMap(const QualityMapItem& map) {
+    view_.qualityMap = map;
+    emit viewChanged();
+}
+
+void GraspDocument::setGraspPreview(const GraspPreviewItem& preview) {
+    view_.preview = preview;
+    emit viewChanged();
+}
+
 void GraspDocument::retranslate() {
     overlayValid_ = false;
     refreshOverlay();

@@ -160,6 +160,9 @@ public slots:
     /// (its contacts outside the size range the grasp is computed in).
     void setUnitScale(double unitScale);
     void setViewOptions(const ViewOptions& options);
+    /// The quality map and the previewed grasp the view draws (widgets/qualityview).
+    void setQualityMap(const QualityMapItem& map);
+    void setGraspPreview(const GraspPreviewItem& preview);
     void setViewSize(QSize size);
     /// Redraws the view's legend and banner in the current language and
     /// locale (after a language switch).

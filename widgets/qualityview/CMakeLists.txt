@@ -5,6 +5,8 @@ add_library(trigrasp_qualitywin STATIC
   MeasureText.h MeasureText.cpp
   DocumentQuality.h DocumentQuality.cpp
   QualityPanel.h QualityPanel.cpp
+  QualityMap.h QualityMap.cpp QualityMapController.h QualityMapController.cpp
+  QualityMapBar.h QualityMapBar.cpp
 )
 target_include_directories(trigrasp_qualitywin PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_link_libraries(trigrasp_qualitywin

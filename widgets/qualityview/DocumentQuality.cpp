@@ -1,6 +1,8 @@
 #include "qualityview/DocumentQuality.h"
 
 #include <QCoreApplication>
+#include <algorithm>
+#include <cmath>
 
 #include "document/CoreText.h"
 #include "document/GraspDocument.h"
@@ -61,8 +63,28 @@ std::shared_ptr<const std::vector<quality::SurfacePoint>> DocumentQuality::sampl
             quality::sampleSurface(doc.mesh()->vertices, doc.mesh()->triangles, count, 1));
         samplesMesh_ = doc.mesh();
         samplesCount_ = count;
+        double area = 0.0;
+        const auto& v = doc.mesh()->vertices;
+        for (const auto& t : doc.mesh()->triangles)
+            area += 0.5 * (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).norm();
+        // Splats twice as wide as a sample's share of the area (random samples
+        // leave gaps between them at less), so that
+        // neighbours overlap and the surface reads as coloured.
+        splatRadius_ = float(2.0 * std::sqrt(area / (M_PI * std::max(count, 1))));
     }
     return samples_;
+}
+
+std::optional<QualityMapInput> DocumentQuality::mapInput(const GraspDocument& doc, int finger,
+                                                         quality::Measure measure, int edges) {
+    const auto o = object(doc);
+    if (!o) return std::nullopt;
+    QualityMapInput in;
+    in.samples = samples(doc, kMapSamples);
+    in.grasp = quality::wrenchGrasp(*o, o->scene.contacts, o->scene.friction.mu0, edges);
+    in.finger = finger;
+    in.measure = measure;
+    return in;
 }
 
 }  // namespace trigrasp::widgets

@@ -8,10 +8,12 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "quality/SurfaceSamples.h"
 #include "quality/WrenchSpace.h"
+#include "qualityview/QualityMap.h"
 #include "scenequality/SceneQuality.h"
 
 namespace trigrasp::scene {
@@ -47,6 +49,17 @@ public:
     /// COUNT area-weighted samples of the mesh's surface (seed 1), made once per mesh.
     std::shared_ptr<const std::vector<quality::SurfacePoint>> samples(const GraspDocument& doc,
                                                                       int count);
+    /// The quality map's input: kMapSamples samples, the scene's contacts, mu0
+    /// and EDGES, contact FINGER the one that moves; none without an object.
+    std::optional<QualityMapInput> mapInput(const GraspDocument& doc, int finger,
+                                            quality::Measure measure, int edges);
+    /// A splat's radius: about the share of the surface of one of the samples
+    /// (after samples() or mapInput()).
+    float splatRadius() const { return splatRadius_; }
+    /// How far the splats stand off the surface, outward (after object()).
+    double mapOffset() const { return 0.004 * length_; }
+
+    static constexpr int kMapSamples = 3000;
 
 private:
     std::shared_ptr<const scene::TriangleMesh> lengthMesh_;  ///< held: an address may be reused
@@ -57,6 +70,7 @@ private:
     std::shared_ptr<const std::vector<quality::SurfacePoint>> samples_;
     std::shared_ptr<const scene::TriangleMesh> samplesMesh_;
     int samplesCount_ = 0;
+    float splatRadius_ = 0.0f;
 };
 
 }  // namespace trigrasp::widgets

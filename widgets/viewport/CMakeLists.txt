@@ -5,7 +5,7 @@ add_library(trigrasp_viewport STATIC
   Primitives.h Primitives.cpp
   MeshClusters.h MeshClusters.cpp
   ViewState.h Palette.h
-  Renderer.h Renderer.cpp HandView.h HandRenderer.cpp RendererSetup.cpp RendererMarks.cpp
+  Renderer.h Renderer.cpp HandView.h HandRenderer.cpp RendererSetup.cpp RendererMarks.cpp RendererQuality.cpp
   FingerStyle.h FingerStyle.cpp
   OffscreenView.h OffscreenView.cpp
   OverlayPainter.h OverlayPainter.cpp

@@ -373,7 +373,9 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h, De
         buildGrid();
     }
 
-    viewProj_ = camera.projection(float(w) / float(std::max(h, 1))) * camera.view();
+    const QMatrix4x4 projection = camera.projection(float(w) / float(std::max(h, 1)));
+    projY_ = projection(1, 1);
+    viewProj_ = projection * camera.view();
     current_ = nullptr;
     use(program_.get());
     program_->setUniformValue(uViewProj_, viewProj_);
@@ -422,7 +424,9 @@ void Renderer::render(const ViewState& s, const Camera& camera, int w, int h, De
     if (s.mesh && surfaces_[0].triangles > 0) {
         setLit(s.worldFromObject, s.objectColliding ? kCollidingColor : kObjectColor);
         drawMesh(s, camera.eye(), detail);
+        drawQualityMap(s, h);
     }
+    drawGraspPreview(s);
     drawBasis(s);
     if (s.options.gizmo) {
         glDepthMask(GL_FALSE);

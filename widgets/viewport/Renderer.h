@@ -106,6 +106,20 @@ private:
     void drawConeRims(const ViewState& s);
     void drawFingerLabels(const ViewState& s, int w, int h);
 
+    // RendererQuality.cpp: the quality map's splats and a previewed grasp.
+    void drawQualityMap(const ViewState& s, int h);
+    void drawGraspPreview(const ViewState& s);
+    void releaseQualityMap();
+    struct MapBuffer {
+        std::unique_ptr<QOpenGLShaderProgram> program;
+        QOpenGLVertexArrayObject vao;
+        QOpenGLBuffer vbo{QOpenGLBuffer::VertexBuffer};
+        int capacityFloats = 0, count = 0, version = -1;
+        const void* uploaded = nullptr;
+        int uMvp = -1, uScale = -1, uRadius = -1;
+        bool failed = false;  ///< the program did not build: no map, the rest draws
+    } map_;
+
     bool initialized_ = false;
     std::unique_ptr<QOpenGLShaderProgram> program_, flatProgram_, overlayProgram_;
     QOpenGLShaderProgram* current_ = nullptr;  ///< bound program, to skip redundant binds
@@ -133,6 +147,7 @@ private:
     std::array<OverlayTexture, 3> labelTextures_;
     int uOverlayRect_ = -1, uOverlayImage_ = -1;
     QMatrix4x4 viewProj_;
+    float projY_ = 1.0f;  ///< the projection's y scale, for sizes in pixels
     std::vector<std::unique_ptr<Shape>> handMeshes_;  ///< HandView::meshes on the GPU
     const void* uploadedHandMeshes_ = nullptr;
 };

@@ -187,6 +187,7 @@ void Renderer::release() {
         m.triangles = 0;
     }
     releaseHand();
+    releaseQualityMap();
     grid_.vao.destroy();
     grid_.vbo.destroy();
     linesVao_.destroy();

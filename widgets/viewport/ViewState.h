@@ -9,6 +9,8 @@
 #include <QVector4D>
 #include <array>
 #include <limits>
+#include <memory>
+#include <vector>
 
 #include "scene/Mesh.h"
 #include "scene/SmoothNormals.h"
@@ -36,6 +38,27 @@ struct BoxItem {
     QMatrix4x4 worldFromBox;
     QVector3D halfExtents;
     bool colliding = false;
+};
+
+/// The quality map (docs/quality.md, "In the window"): the measure the
+/// dragged contact would give at each surface sample, drawn as splats of
+/// the sample's colour on the object.
+struct QualityMapItem {
+    bool shown = false;
+    /// Per sample x y z (object frame, just off the surface) and r g b. Set
+    /// whole by the map's owner and never written after; the renderer
+    /// uploads it when the version changes.
+    std::shared_ptr<const std::vector<float>> points;
+    int version = 0;
+    float splatRadius = 0.002f;  ///< metres: a splat covers about its sample's share of the surface
+};
+
+/// A grasp shown without being applied (Find Grasps, on hover): its three
+/// contacts in the object frame, drawn in the fingers' colours.
+struct GraspPreviewItem {
+    bool shown = false;
+    std::array<QVector3D, 3> position{};
+    std::array<QVector3D, 3> normalInward{};
 };
 
 struct ViewOptions {
@@ -81,6 +104,9 @@ struct ViewState {
     QVector3D screwPoint, screwDirection;
 
     HandView hand;  ///< the scene's hand; hand.shown false without one
+
+    QualityMapItem qualityMap;  ///< set by its owner (widgets/qualityview), not by buildViewState
+    GraspPreviewItem preview;   ///< likewise
 
     ViewOptions options;
     /// Text drawn over the 3D view, painted into images outside the paint
