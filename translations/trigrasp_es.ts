@@ -720,7 +720,7 @@
     </message>
     <message>
         <source>Quality Map Mea&amp;sure</source>
-        <translation>Medida del mapa de &amp;calidad</translation>
+        <translation>Me&amp;dida del mapa de calidad</translation>
     </message>
     <message>
         <source>%1 (slow)</source>
