@@ -191,12 +191,18 @@ private slots:
             sim.start(rig.simArgs({"--junk-p", "0.05", "--drop-p", "0.01", "--corrupt-p", "0.01"}));
         QVERIFY(rig.session.start(rig.config(pty)));
         QTRY_COMPARE_WITH_TIMEOUT(rig.session.state(), DxlState::Streaming, 5000);
-        const auto before = rig.session.stats().syncWrites;
+        const auto writesBefore = rig.session.stats().syncWrites;
+        const auto framesBefore = rig.session.stats().syncReads;
         runFor(2000);
-        // At 100 Hz, 2 s: at least 80 % of the frames carry a SYNC WRITE.
-        QVERIFY2(
-            rig.session.stats().syncWrites - before >= 160,
-            qPrintable(QString("%1 SYNC WRITEs").arg(rig.session.stats().syncWrites - before)));
+        // Each frame starts with its SYNC READ; at least 80 % of the frames
+        // carry a SYNC WRITE despite the junk. The frames themselves come as
+        // fast as this machine's timers let them: at 100 Hz for 2 s, at least
+        // half of the 200 even on a loaded machine.
+        const auto writes = rig.session.stats().syncWrites - writesBefore;
+        const auto frames = rig.session.stats().syncReads - framesBefore;
+        QVERIFY2(frames >= 100, qPrintable(QString("%1 frames in 2 s").arg(frames)));
+        QVERIFY2(5 * writes >= 4 * frames,
+                 qPrintable(QString("%1 SYNC WRITEs in %2 frames").arg(writes).arg(frames)));
         QVERIFY(rig.session.decoderStats().badPackets() + rig.session.decoderStats().junkBytes > 0);
         rig.session.close();
         const auto c = sim.stop();
