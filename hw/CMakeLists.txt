@@ -29,6 +29,7 @@ add_library(trigrasp_handsim_model STATIC
   sim/HandModel.h sim/HandModel.cpp
   sim/SimOptions.h sim/SimOptions.cpp
   sim/SimPort.h sim/SimPort.cpp
+  sim/SimProcess.h sim/SimProcess.cpp
 )
 target_link_libraries(trigrasp_handsim_model PUBLIC trigrasp_hw_codec PRIVATE trigrasp_options)
 add_executable(trigrasp-handsim sim/handsim_main.cpp)
@@ -55,7 +56,7 @@ add_library(trigrasp_hw STATIC
   link/LinkThread.h link/LinkThread.cpp link/LinkWorker.h link/LinkWorker.cpp
   link/LinkReport.h link/LinkReport.cpp
   teleop/TeleopLoad.h teleop/TeleopLoop.h teleop/TeleopLoop.cpp
-  teleop/CsvLog.h teleop/CsvLog.cpp
+  teleop/CsvFile.h teleop/CsvFile.cpp teleop/CsvLog.h teleop/CsvLog.cpp
 )
 target_link_libraries(trigrasp_hw PUBLIC trigrasp_hw_codec trigrasp_grasp Qt6::Core Qt6::SerialPort
   PRIVATE trigrasp_options)

@@ -931,17 +931,10 @@
     </message>
 </context>
 <context>
-    <name>trigrasp::hw::CsvLog</name>
+    <name>trigrasp::hw::CsvFile</name>
     <message>
         <source>cannot write the log %1: %2</source>
         <translation>kann das Protokoll %1 nicht schreiben: %2</translation>
-    </message>
-</context>
-<context>
-    <name>trigrasp::hw::DxlCsvLog</name>
-    <message>
-        <source>cannot write the log %1: %2</source>
-        <translation>das Protokoll %1 kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
 <context>

@@ -931,14 +931,7 @@
     </message>
 </context>
 <context>
-    <name>trigrasp::hw::CsvLog</name>
-    <message>
-        <source>cannot write the log %1: %2</source>
-        <translation>无法写入日志 %1：%2</translation>
-    </message>
-</context>
-<context>
-    <name>trigrasp::hw::DxlCsvLog</name>
+    <name>trigrasp::hw::CsvFile</name>
     <message>
         <source>cannot write the log %1: %2</source>
         <translation>无法写入日志 %1：%2</translation>

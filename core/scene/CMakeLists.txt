@@ -5,7 +5,7 @@ add_library(trigrasp_scene STATIC
   MeshCleanup.h MeshCleanup.cpp AssimpScene.h AssimpScene.cpp MeshLoader.h MeshLoader.cpp
   MassProperties.h MassProperties.cpp
   Distance.h MeshTree.h MeshTree.cpp BulletMesh.h BulletMesh.cpp SmoothNormals.h SmoothNormals.cpp RayPicker.h RayPicker.cpp AutoPlacement.h AutoPlacement.cpp Decimate.h Decimate.cpp CollisionWorld.h CollisionWorld.cpp
-  LinkCollision.h LinkCollision.cpp BulletConvert.h
+  LinkCollision.h LinkCollision.cpp BulletConvert.h BulletBodies.h BulletBodies.cpp
   Scene.h SceneIO.h SceneIO.cpp SceneGrasp.h SceneGrasp.cpp SceneChecks.h SceneChecks.cpp
 )
 target_include_directories(trigrasp_scene PUBLIC ${PROJECT_SOURCE_DIR}/core)

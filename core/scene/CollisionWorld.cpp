@@ -5,12 +5,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scene/BulletBodies.h"
 #include "scene/BulletConvert.h"
 #include "scene/Distance.h"
 
 namespace trigrasp::scene {
 namespace {
 
+using bullet::bodyOf;
 using bullet::fromBt;
 using bullet::toBt;
 
@@ -24,10 +26,6 @@ Eigen::Isometry3d capsulePose(const FingerPose& f, double radius, double segment
         Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), out).toRotationMatrix();
     p.translation() = f.tip + (radius + 0.5 * segment) * out;
     return p;
-}
-
-BodyId bodyOf(const btCollisionObject* o) {
-    return {static_cast<BodyKind>(o->getUserIndex()), o->getUserIndex2()};
 }
 
 }  // namespace
@@ -53,15 +51,7 @@ struct CollisionWorld::Impl {
     CollisionSettings settings;
     EnvironmentDesc env;
     std::array<FingerDesc, 3> fingerDesc;
-    btDefaultCollisionConfiguration config;
-    btCollisionDispatcher dispatcher{&config};
-    btDbvtBroadphase broadphase;
-    btCollisionWorld world{&dispatcher, &broadphase, &config};
-    btCollisionObject object;
-    btStaticPlaneShape tableShape{btVector3(0, 0, 1), 0};
-    btCollisionObject table;
-    std::vector<std::unique_ptr<btBoxShape>> boxShapes;
-    std::vector<std::unique_ptr<btCollisionObject>> boxes;
+    bullet::BulletBodies bt;
     std::array<std::unique_ptr<btCapsuleShapeZ>, 3> capsuleShapes;
     std::array<btCollisionObject, 3> capsules;
     std::array<Eigen::Vector3d, 3> tipsObject{};
@@ -145,14 +135,6 @@ struct CollisionWorld::Impl {
             }
     }
 
-    void add(btCollisionObject& o, btCollisionShape* shape, BodyKind kind, int index, int group,
-             int mask) {
-        o.setCollisionShape(shape);
-        o.setUserIndex(static_cast<int>(kind));
-        o.setUserIndex2(index);
-        world.addCollisionObject(&o, group, mask);
-    }
-
     bool ownContact(const CollisionPair& p, const Eigen::Vector3d& onObject) const {
         const int finger = p.a.kind == BodyKind::Finger ? p.a.index : p.b.index;
         const double r = fingerDesc[finger - 1].capsuleRadius;
@@ -222,20 +204,11 @@ CollisionWorld::CollisionWorld(BulletMeshPtr object, const EnvironmentDesc& envi
     w.bulletNeeded = !w.exact || !environment.boxes.empty();
     // Exact: Bullet sees the object and the fingers against boxes only.
     const int fingerMask = w.exact ? kEnvGroup : kObjectGroup | kEnvGroup | kFingerGroup;
-    w.add(w.object, w.mesh->shape(), BodyKind::Object, 0, kObjectGroup,
-          w.exact ? kEnvGroup : kEnvGroup | kFingerGroup);
+    w.bt.add(w.bt.object, w.mesh->shape(), BodyKind::Object, 0, kObjectGroup,
+             w.exact ? kEnvGroup : kEnvGroup | kFingerGroup);
     if (environment.hasTable && !w.exact)
-        w.add(w.table, &w.tableShape, BodyKind::Table, 0, kEnvGroup, kFingerGroup);
-    for (std::size_t i = 0; i < environment.boxes.size(); ++i) {
-        const Eigen::Vector3d h = environment.boxes[i].halfExtents;
-        if (!(h.minCoeff() > 0))
-            throw std::invalid_argument("environment.boxes: expected positive half extents");
-        w.boxShapes.push_back(std::make_unique<btBoxShape>(toBt(h)));
-        w.boxShapes.back()->setMargin(static_cast<btScalar>(std::min(1e-3, 0.1 * h.minCoeff())));
-        w.boxes.push_back(std::make_unique<btCollisionObject>());
-        w.add(*w.boxes.back(), w.boxShapes.back().get(), BodyKind::Box, static_cast<int>(i + 1),
-              kEnvGroup, kObjectGroup | kFingerGroup);
-    }
+        w.bt.add(w.bt.table, &w.bt.tableShape, BodyKind::Table, 0, kEnvGroup, kFingerGroup);
+    w.bt.addBoxes(environment, kEnvGroup, kObjectGroup | kFingerGroup);
     for (int i = 0; i < 3; ++i) {
         const double r = fingers[i].capsuleRadius, len = fingers[i].capsuleLength;
         if (!(r > 0) || !(len >= 2 * r))
@@ -244,29 +217,21 @@ CollisionWorld::CollisionWorld(BulletMeshPtr object, const EnvironmentDesc& envi
                 "]: expected capsule_radius > 0 and capsule_length >= 2 * capsule_radius");
         w.capsuleShapes[i] = std::make_unique<btCapsuleShapeZ>(static_cast<btScalar>(r),
                                                                static_cast<btScalar>(len - 2 * r));
-        w.add(w.capsules[i], w.capsuleShapes[i].get(), BodyKind::Finger, i + 1, kFingerGroup,
-              fingerMask);
+        w.bt.add(w.capsules[i], w.capsuleShapes[i].get(), BodyKind::Finger, i + 1, kFingerGroup,
+                 fingerMask);
     }
     const std::size_t bodies = 2 + environment.boxes.size() + 3;
     w.pairs.reserve(bodies * bodies);
 }
 
-CollisionWorld::~CollisionWorld() {
-    auto& w = *impl_;
-    for (int i = w.world.getNumCollisionObjects() - 1; i >= 0; --i)
-        w.world.removeCollisionObject(w.world.getCollisionObjectArray()[i]);
-}
+CollisionWorld::~CollisionWorld() { impl_->bt.removeAll(); }
 
 const std::vector<CollisionPair>& CollisionWorld::query(const Eigen::Isometry3d& worldFromObject,
                                                         const std::array<FingerPose, 3>& fingers) {
     Impl& w = *impl_;
     w.pairs.clear();
     const Eigen::Isometry3d objectFromWorld = worldFromObject.inverse();
-    Eigen::Isometry3d tableWorld = Eigen::Isometry3d::Identity();
-    tableWorld.translation().z() = w.env.tableHeight;
-    w.table.setWorldTransform(toBt(objectFromWorld * tableWorld));
-    for (std::size_t i = 0; i < w.boxes.size(); ++i)
-        w.boxes[i]->setWorldTransform(toBt(objectFromWorld * w.env.boxes[i].worldFromBox));
+    w.bt.placeEnvironment(w.env, objectFromWorld);
     for (int i = 0; i < 3; ++i) {
         const FingerDesc& d = w.fingerDesc[i];
         const FingerPose local{objectFromWorld * fingers[i].tip,
@@ -283,12 +248,10 @@ const std::vector<CollisionPair>& CollisionWorld::query(const Eigen::Isometry3d&
         w.fingersWorld(fingers);
     }
     if (!w.bulletNeeded) return w.pairs;
-    for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i)
-        w.dispatcher.getManifoldByIndexInternal(i)->clearManifold();
-    w.world.performDiscreteCollisionDetection();
+    w.bt.detect();
 
-    for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) {
-        const btPersistentManifold* m = w.dispatcher.getManifoldByIndexInternal(i);
+    for (int i = 0; i < w.bt.dispatcher.getNumManifolds(); ++i) {
+        const btPersistentManifold* m = w.bt.dispatcher.getManifoldByIndexInternal(i);
         CollisionPair pair{bodyOf(m->getBody0()), bodyOf(m->getBody1()), 0.0, {}};
         const bool fingerObject =
             (pair.a.kind == BodyKind::Object) != (pair.b.kind == BodyKind::Object) &&

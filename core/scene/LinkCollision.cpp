@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "scene/BulletBodies.h"
 #include "scene/BulletConvert.h"
 
 namespace trigrasp::scene {
@@ -61,27 +62,11 @@ struct LinkCollisions::Impl {
     BulletMeshPtr mesh;
     CollisionSettings settings;
     EnvironmentDesc env;
-    btDefaultCollisionConfiguration config;
-    btCollisionDispatcher dispatcher{&config};
-    btDbvtBroadphase broadphase;
-    btCollisionWorld world{&dispatcher, &broadphase, &config};
-    btCollisionObject object;
-    btStaticPlaneShape tableShape{btVector3(0, 0, 1), 0};
-    btCollisionObject table;
-    std::vector<std::unique_ptr<btBoxShape>> boxShapes;
-    std::vector<std::unique_ptr<btCollisionObject>> boxes;
+    bullet::BulletBodies bt;
     std::vector<LinkShape> shapes;  ///< without their points once built
     std::vector<std::unique_ptr<btCollisionShape>> linkShapes;
     std::vector<std::unique_ptr<btCollisionObject>> links;
     std::vector<CollisionPair> pairs;
-
-    void add(btCollisionObject& o, btCollisionShape* shape, BodyKind kind, int index, int group,
-             int mask) {
-        o.setCollisionShape(shape);
-        o.setUserIndex(int(kind));
-        o.setUserIndex2(index);
-        world.addCollisionObject(&o, group, mask);
-    }
 
     /// The pair of LINK and BODY, made when first met, deepened after.
     void record(BodyId link, BodyId body, double depth, const Eigen::Vector3d& pointWorld) {
@@ -119,24 +104,15 @@ LinkCollisions::LinkCollisions(BulletMeshPtr object, const EnvironmentDesc& envi
     w.mesh = std::move(object);
     w.settings = settings;
     w.env = environment;
-    w.add(w.object, w.mesh->shape(), BodyKind::Object, 0, kObjectGroup, kLinkGroup);
+    w.bt.add(w.bt.object, w.mesh->shape(), BodyKind::Object, 0, kObjectGroup, kLinkGroup);
     if (environment.hasTable)
-        w.add(w.table, &w.tableShape, BodyKind::Table, 0, kEnvGroup, kLinkGroup);
-    for (std::size_t i = 0; i < environment.boxes.size(); ++i) {
-        const Eigen::Vector3d h = environment.boxes[i].halfExtents;
-        if (!(h.minCoeff() > 0))
-            throw std::invalid_argument("environment.boxes: expected positive half extents");
-        w.boxShapes.push_back(std::make_unique<btBoxShape>(toBt(h)));
-        w.boxShapes.back()->setMargin(btScalar(std::min(1e-3, 0.1 * h.minCoeff())));
-        w.boxes.push_back(std::make_unique<btCollisionObject>());
-        w.add(*w.boxes.back(), w.boxShapes.back().get(), BodyKind::Box, int(i + 1), kEnvGroup,
-              kLinkGroup);
-    }
+        w.bt.add(w.bt.table, &w.bt.tableShape, BodyKind::Table, 0, kEnvGroup, kLinkGroup);
+    w.bt.addBoxes(environment, kEnvGroup, kLinkGroup);
     for (std::size_t i = 0; i < shapes.size(); ++i) {
         w.linkShapes.push_back(makeShape(shapes[i], i));
         w.links.push_back(std::make_unique<btCollisionObject>());
-        w.add(*w.links.back(), w.linkShapes.back().get(), BodyKind::HandLink, shapes[i].link,
-              kLinkGroup, kObjectGroup | kEnvGroup);
+        w.bt.add(*w.links.back(), w.linkShapes.back().get(), BodyKind::HandLink, shapes[i].link,
+                 kLinkGroup, kObjectGroup | kEnvGroup);
         LinkShape kept = shapes[i];
         kept.points = {};
         w.shapes.push_back(std::move(kept));
@@ -144,11 +120,7 @@ LinkCollisions::LinkCollisions(BulletMeshPtr object, const EnvironmentDesc& envi
     w.pairs.reserve(shapes.size() * (2 + environment.boxes.size()));
 }
 
-LinkCollisions::~LinkCollisions() {
-    auto& w = *impl_;
-    for (int i = w.world.getNumCollisionObjects() - 1; i >= 0; --i)
-        w.world.removeCollisionObject(w.world.getCollisionObjectArray()[i]);
-}
+LinkCollisions::~LinkCollisions() { impl_->bt.removeAll(); }
 
 const std::vector<CollisionPair>& LinkCollisions::query(
     const Eigen::Isometry3d& worldFromObject, const std::vector<Eigen::Isometry3d>& worldFromLink,
@@ -156,31 +128,25 @@ const std::vector<CollisionPair>& LinkCollisions::query(
     Impl& w = *impl_;
     w.pairs.clear();
     const Eigen::Isometry3d objectFromWorld = worldFromObject.inverse();
-    Eigen::Isometry3d tableWorld = Eigen::Isometry3d::Identity();
-    tableWorld.translation().z() = w.env.tableHeight;
-    w.table.setWorldTransform(toBt(objectFromWorld * tableWorld));
-    for (std::size_t i = 0; i < w.boxes.size(); ++i)
-        w.boxes[i]->setWorldTransform(toBt(objectFromWorld * w.env.boxes[i].worldFromBox));
+    w.bt.placeEnvironment(w.env, objectFromWorld);
     for (std::size_t i = 0; i < w.links.size(); ++i) {
         const int link = w.shapes[i].link;
         if (link < 0 || std::size_t(link) >= worldFromLink.size()) continue;
         w.links[i]->setWorldTransform(
             toBt(objectFromWorld * worldFromLink[std::size_t(link)] * w.shapes[i].linkFromShape));
     }
-    for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i)
-        w.dispatcher.getManifoldByIndexInternal(i)->clearManifold();
-    w.world.performDiscreteCollisionDetection();
+    w.bt.detect();
     std::array<Eigen::Vector3d, 3> contactsObject;
     for (int f = 0; f < 3; ++f) contactsObject[f] = objectFromWorld * tips[f].contactWorld;
 
-    for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) {
-        const btPersistentManifold* m = w.dispatcher.getManifoldByIndexInternal(i);
+    for (int i = 0; i < w.bt.dispatcher.getNumManifolds(); ++i) {
+        const btPersistentManifold* m = w.bt.dispatcher.getManifoldByIndexInternal(i);
         const btCollisionObject* b0 = m->getBody0();
         const bool linkFirst = b0->getUserIndex() == int(BodyKind::HandLink);
         const btCollisionObject* l = linkFirst ? b0 : m->getBody1();
         const btCollisionObject* o = linkFirst ? m->getBody1() : b0;
         const BodyId link{BodyKind::HandLink, l->getUserIndex2()};
-        const BodyId body{static_cast<BodyKind>(o->getUserIndex()), o->getUserIndex2()};
+        const BodyId body = bullet::bodyOf(o);
         for (int k = 0; k < m->getNumContacts(); ++k) {
             const btManifoldPoint& pt = m->getContactPoint(k);
             const double depth = -pt.getDistance();

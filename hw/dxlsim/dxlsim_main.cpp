@@ -5,8 +5,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <deque>
@@ -17,21 +15,14 @@
 #include "hw/dxlsim/ServoBus.h"
 #include "hw/dynamixel/PacketDecoder.h"
 #include "hw/sim/SimPort.h"
+#include "hw/sim/SimProcess.h"
 
 using namespace trigrasp::hw;
 using namespace trigrasp::hw::dxlsim;
+using trigrasp::hw::sim::processUs;
+using trigrasp::hw::sim::stopRequested;
 
 namespace {
-
-volatile std::sig_atomic_t gStop = 0;
-void onSignal(int) { gStop = 1; }
-
-std::uint64_t nowUs() {
-    static const auto start = std::chrono::steady_clock::now();
-    return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                          std::chrono::steady_clock::now() - start)
-                                          .count());
-}
 
 /// Replies onto the line in order, each at its due time, with the faults asked for.
 class LineSink : public ReplySink {
@@ -63,7 +54,7 @@ public:
                 static_cast<std::uint8_t>(1u << std::uniform_int_distribution<int>(0, 7)(rng_));
             ++corrupted;
         }
-        std::uint64_t due = nowUs();
+        std::uint64_t due = processUs();
         if (o_.slowMs > 0 && chance() < o_.slowP) {
             due += static_cast<std::uint64_t>(o_.slowMs * 1e3);
             ++slow;
@@ -72,7 +63,7 @@ public:
             due = queue_.back().dueUs;  // the bus keeps order
         p.dueUs = due;
         queue_.push_back(std::move(p));
-        flush(nowUs());
+        flush(processUs());
     }
     void flush(std::uint64_t now) {
         while (!queue_.empty() && queue_.front().dueUs <= now) {
@@ -142,9 +133,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "trigrasp-dxlsim: %s\n%s", error.c_str(), dxlSimUsage());
         return 2;
     }
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    std::signal(SIGPIPE, SIG_IGN);
+    sim::installStopSignals();
     std::FILE* record = nullptr;
     if (!opts->record.empty()) {
         record = std::fopen(opts->record.c_str(), "w");
@@ -156,14 +145,8 @@ int main(int argc, char** argv) {
         std::fputs("us,id,goal_current,goal_position,present_position,torque\n", record);
     }
     sim::SimPort port;
-    const bool opened =
-        opts->pty ? port.openPty(opts->link) : port.openDevice(opts->port, opts->baud);
-    if (!opened) {
-        std::fprintf(stderr, "trigrasp-dxlsim: %s\n", port.error().c_str());
+    if (!sim::openSimLine(port, opts->pty, opts->link, opts->port, opts->baud, "trigrasp-dxlsim"))
         return 1;
-    }
-    std::printf("%s\n", opts->link.empty() ? port.path().c_str() : opts->link.c_str());
-    std::fflush(stdout);
     ServoBus bus(opts->servos, opts->tauMs, opts->currentLimit);
     bus.setRecord(record);
     LineSink sink(*opts, port);
@@ -172,8 +155,8 @@ int main(int argc, char** argv) {
     std::uint64_t firstPingUs = 0;
     bool silenced = false, faulted = false;
     std::uint8_t in[4096];
-    while (!gStop) {
-        const std::uint64_t now = nowUs();
+    while (!stopRequested()) {
+        const std::uint64_t now = processUs();
         if (opts->quitAfterS > 0 && now > opts->quitAfterS * 1e6) break;
         if (firstPingUs == 0 && bus.anyPinged()) firstPingUs = now;
         const double sincePingS = firstPingUs ? double(now - firstPingUs) * 1e-6 : -1.0;
@@ -197,14 +180,14 @@ int main(int argc, char** argv) {
         pollfd p{port.fd(), POLLIN, 0};
         ::poll(&p, 1, 1);
         const ssize_t got = (p.revents & POLLIN) ? ::read(port.fd(), in, sizeof in) : 0;
-        const std::uint64_t at = nowUs();
+        const std::uint64_t at = processUs();
         bus.tick(at);
         std::size_t used = 0;
         while (got > 0 && used < std::size_t(got)) {
             used += decoder.feed(in + used, std::size_t(got) - used);
             while (decoder.next(packet)) bus.onPacket(packet, at, sink);
         }
-        sink.flush(nowUs());
+        sink.flush(processUs());
     }
     printStats(bus, decoder, sink);
     if (record) std::fclose(record);

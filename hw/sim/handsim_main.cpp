@@ -7,7 +7,6 @@
 
 #include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <random>
@@ -17,21 +16,12 @@
 #include "hw/sim/HandModel.h"
 #include "hw/sim/SimOptions.h"
 #include "hw/sim/SimPort.h"
+#include "hw/sim/SimProcess.h"
 
 using namespace trigrasp::hw;
 using namespace trigrasp::hw::sim;
 
 namespace {
-
-volatile std::sig_atomic_t gStop = 0;
-void onSignal(int) { gStop = 1; }
-
-std::uint64_t nowUs() {
-    static const auto start = std::chrono::steady_clock::now();
-    return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                          std::chrono::steady_clock::now() - start)
-                                          .count());
-}
 
 /// Encodes frames onto the line, dropping or corrupting some when asked.
 class LineSink : public FrameSink {
@@ -65,14 +55,7 @@ private:
 };
 
 bool openLine(const SimOptions& o, SimPort& port) {
-    const bool ok = o.pty ? port.openPty(o.link) : port.openDevice(o.port, o.baud);
-    if (!ok) {
-        std::fprintf(stderr, "trigrasp-handsim: %s\n", port.error().c_str());
-        return false;
-    }
-    std::printf("%s\n", o.link.empty() ? port.path().c_str() : o.link.c_str());
-    std::fflush(stdout);
-    return true;
+    return openSimLine(port, o.pty, o.link, o.port, o.baud, "trigrasp-handsim");
 }
 
 void printStats(const HandModel& hand, const FrameDecoder& dec, const LineSink& sink) {
@@ -109,9 +92,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "trigrasp-handsim: %s\n%s", error.c_str(), simUsage());
         return 2;
     }
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    std::signal(SIGPIPE, SIG_IGN);
+    installStopSignals();
     // A hand's firmware keeps its own time: at real-time priority where the
     // system allows it, the gaps it counts are the host's, not its own
     // scheduling delays on a busy machine.
@@ -132,8 +113,8 @@ int main(int argc, char** argv) {
     bool stalled = false, muted = false, stoppedReading = false, disconnected = false,
          wasStalling = false;
     std::uint8_t in[4096];
-    while (!gStop) {
-        const std::uint64_t now = nowUs();
+    while (!stopRequested()) {
+        const std::uint64_t now = processUs();
         if (opts->quitAfterS > 0 && now > opts->quitAfterS * 1e6) break;
         if (firstHelloUs == 0 && hand.stats().hellos > 0) firstHelloUs = now;
         const double sinceHelloS = firstHelloUs ? double(now - firstHelloUs) * 1e-6 : -1.0;
@@ -167,12 +148,12 @@ int main(int argc, char** argv) {
         if (stalling || notReading) {
             // Not reading: what the host sends queues up in the line, as in a UART's buffer.
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
-            if (notReading) hand.holdWatchdog(nowUs());
+            if (notReading) hand.holdWatchdog(processUs());
         } else {
             ::poll(&p, 1, 1);
             got = ::read(port.fd(), in, sizeof in);
         }
-        const std::uint64_t at = nowUs();
+        const std::uint64_t at = processUs();
         // Coming out of a stall the hand's own clock runs first: its
         // watchdog sees the silence before it reads what queued up
         // meanwhile (the host's HELLOs would otherwise re-arm it unseen).

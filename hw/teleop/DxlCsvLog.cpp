@@ -1,28 +1,11 @@
 #include "hw/teleop/DxlCsvLog.h"
 
-#include <cerrno>
-#include <cstring>
+#include <cstdio>
 #include <string>
-
-#include "hw/link/Clock.h"
 
 namespace trigrasp::hw {
 
-DxlCsvLog::DxlCsvLog(QObject* parent) : QObject(parent) {
-    connect(&flushTimer_, &QTimer::timeout, this, &DxlCsvLog::flush);
-}
-
-DxlCsvLog::~DxlCsvLog() { close(); }
-
 bool DxlCsvLog::open(const QString& path, const std::vector<ServoChannel>& servos, QString& error) {
-    close();
-    file_ = std::fopen(path.toLocal8Bit().constData(), "w");
-    if (!file_) {
-        error = tr("cannot write the log %1: %2")
-                    .arg(path, QString::fromLocal8Bit(std::strerror(errno)));
-        return false;
-    }
-    std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
     // Appended piece by piece: GCC 12 warns (-Wrestrict, wrongly) on chains of string +.
     std::string h = "host_us,forces";
     const char* axes[] = {"_x", "_y", "_z"};
@@ -34,10 +17,7 @@ bool DxlCsvLog::open(const QString& path, const std::vector<ServoChannel>& servo
     for (const char* what : {"q_", "goal_current_", "present_current_"})
         for (const ServoChannel& s : servos) h.append(",").append(what).append(s.joint);
     h += '\n';
-    std::fputs(h.c_str(), file_);
-    startUs_ = monotonicUs();
-    flushTimer_.start(100);
-    return true;
+    return openWithHeader(path, h.c_str(), error);
 }
 
 void DxlCsvLog::attach(DxlSession& session) {
@@ -45,11 +25,11 @@ void DxlCsvLog::attach(DxlSession& session) {
 }
 
 void DxlCsvLog::write(const DxlFrame& f) {
-    if (!file_) return;
+    if (!isOpen()) return;
     char line[4096];
     std::size_t n =
         std::size_t(std::snprintf(line, sizeof line, "%lld,%d",
-                                  static_cast<long long>(f.hostUs - startUs_), f.forces ? 1 : 0));
+                                  static_cast<long long>(sinceOpenUs(f.hostUs)), f.forces ? 1 : 0));
     auto put = [&](double v) {
         if (n + 32 < sizeof line)
             n += std::size_t(std::snprintf(line + n, sizeof line - n, ",%.9g", v));
@@ -61,18 +41,7 @@ void DxlCsvLog::write(const DxlFrame& f) {
     for (int i = 0; i < f.count; ++i) put(f.goalCurrentA[i]);
     for (int i = 0; i < f.count; ++i) put(f.presentCurrentA[i]);
     line[n++] = '\n';
-    std::fwrite(line, 1, n, file_);
-    ++lines_;
-}
-
-void DxlCsvLog::flush() {
-    if (file_) std::fflush(file_);
-}
-
-void DxlCsvLog::close() {
-    flushTimer_.stop();
-    if (file_) std::fclose(file_);
-    file_ = nullptr;
+    writeLine(line, n);
 }
 
 }  // namespace trigrasp::hw

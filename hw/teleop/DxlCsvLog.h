@@ -1,41 +1,28 @@
 // CSV log of the DYNAMIXEL backend: one line per frame after its SYNC WRITE
 // went out: the fingertips measured (forward kinematics), the targets and
 // forces sent, and for each servo its joint position (rad), goal current and
-// present current (A). Formatted into a fixed buffer; flushed every 100 ms
-// and on close.
+// present current (A). Formatted into a fixed buffer; see CsvFile.
 #pragma once
 
-#include <QObject>
 #include <QString>
-#include <QTimer>
-#include <cstdio>
 #include <vector>
 
 #include "hw/dxllink/DxlSession.h"
+#include "hw/teleop/CsvFile.h"
 
 namespace trigrasp::hw {
 
-class DxlCsvLog : public QObject {
-    Q_OBJECT
+class DxlCsvLog : public CsvFile {
 public:
-    explicit DxlCsvLog(QObject* parent = nullptr);
-    ~DxlCsvLog() override;
+    using CsvFile::CsvFile;
 
     /// Creates or truncates path and writes the header (columns named after
     /// the servos' joints); false with error set.
     bool open(const QString& path, const std::vector<ServoChannel>& servos, QString& error);
     void attach(DxlSession& session);
-    void flush();
-    void close();
-    std::uint64_t lines() const { return lines_; }
 
 private:
     void write(const DxlFrame& f);
-
-    std::FILE* file_ = nullptr;
-    QTimer flushTimer_;
-    std::uint64_t lines_ = 0;
-    qint64 startUs_ = 0;
 };
 
 }  // namespace trigrasp::hw
