@@ -12,7 +12,7 @@ the fingers; seen from the back of the palm (looking along +z) the fingers
 follow each other clockwise, so that with the palm facing down they are
 counter-clockwise seen from above, as the scenes' contacts are.
 
-Standard library only; the mesh helpers come from generate.py.
+Standard library only; the mesh helpers come from meshgen.py.
 Usage: python3 assets/generate_hand.py
 """
 
@@ -21,7 +21,7 @@ import math
 import os
 import sys
 
-from generate import box, revolve, write_stl_ascii
+from meshgen import box, revolve, write_stl_ascii
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 HAND_DIR = os.path.join(HERE, "hands")
