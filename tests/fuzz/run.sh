@@ -29,7 +29,32 @@ run() {  # target, max input length, seed directories
   "$BUILD/fuzz/$target" -seed="$SEED" -max_total_time="$SECONDS_TO_RUN" -max_len="$maxlen" -print_final_stats=1 \
     "$corpus"
 }
-run fuzz_hw_decoder 4096 "$ROOT/tests/fuzz/corpus"
-run fuzz_dxl_decoder 4096 "$ROOT/tests/fuzz/corpus-dxl"
-run fuzz_problem 16384 "$ROOT/tests/data/grasp" "$ROOT/tests/fuzz/corpus-problem"
-run fuzz_hand 16384 "$ROOT/assets/hands" "$ROOT/tests/fuzz/corpus-hand"
+# As many targets at once as there are cores, each on a core of its own for
+# the whole time; each one's output is shown when it ends, and any failure
+# fails the run.
+JOBS=$(nproc)
+status=0
+pids=()
+logs=()
+finish() {  # waits for the running targets and shows their output
+  local i
+  for i in "${!pids[@]}"; do
+    wait "${pids[$i]}" || status=1
+    cat "${logs[$i]}"
+  done
+  pids=()
+  logs=()
+}
+start() {  # like run, in the background
+  local log="$BUILD/fuzz/$1.log"
+  run "$@" >"$log" 2>&1 &
+  pids+=($!)
+  logs+=("$log")
+  [ ${#pids[@]} -lt "$JOBS" ] || finish
+}
+start fuzz_hw_decoder 4096 "$ROOT/tests/fuzz/corpus"
+start fuzz_dxl_decoder 4096 "$ROOT/tests/fuzz/corpus-dxl"
+start fuzz_problem 16384 "$ROOT/tests/data/grasp" "$ROOT/tests/fuzz/corpus-problem"
+start fuzz_hand 16384 "$ROOT/assets/hands" "$ROOT/tests/fuzz/corpus-hand"
+finish
+exit $status
