@@ -23,6 +23,7 @@ class GraspDocument;
 class MatricesView;
 class ParametersPanel;
 class PlotsPanel;
+class QualityPanel;
 class ResultsPanel;
 class JointsPanel;
 class SolutionHistory;
@@ -34,6 +35,7 @@ namespace trigrasp::app {
 
 class Autosave;
 class HandLink;
+class QualityTools;
 class EditController;
 class FileController;
 
@@ -80,6 +82,9 @@ public:
     widgets::ComparisonsView* comparisons() const { return comparisons_; }
     widgets::SolutionHistory* history() const { return history_; }
     widgets::HandPanel* handPanel() const { return hand_; }
+    widgets::QualityPanel* quality() const { return quality_; }
+    QDockWidget* qualityDock() const { return qualityDock_; }
+    QualityTools* qualityTools() const { return qualityTools_; }
     /// The Hand dock in front (trigrasp --connect).
     void showHandDock();
     void setClassroomMode(bool on);
@@ -137,6 +142,9 @@ private:
     QDockWidget* matricesDock_ = nullptr;
     QDockWidget* handDock_ = nullptr;
     QDockWidget* jointsDock_ = nullptr;
+    widgets::QualityPanel* quality_ = nullptr;
+    QDockWidget* qualityDock_ = nullptr;
+    QualityTools* qualityTools_ = nullptr;
     std::vector<QDockWidget*> hiddenForProjector_;  ///< the docks projector mode put aside
     QByteArray layoutBeforeProjector_;              ///< saveState() when projector mode began
     WidgetLooks looksBeforeProjector_;              ///< every widget's font and header sizes then
