@@ -25,6 +25,7 @@
 #include <QXmlStreamReader>
 #include <QtTest>
 
+#include "../support/LanguageRows.h"
 #include "../support/WidgetTexts.h"
 #include "Language.h"
 #include "document/GraspDocument.h"
@@ -170,11 +171,7 @@ private slots:
         QVERIFY2(missing.isEmpty(), qPrintable(missing.join('\n')));
     }
 
-    void stepThroughRendersInEveryLanguage_data() {
-        QTest::addColumn<QString>("language");
-        for (const char* l : {"en", "de", "es", "fr", "zh_CN"})
-            QTest::newRow(l) << QString::fromLatin1(l);
-    }
+    void stepThroughRendersInEveryLanguage_data() { test::languageRows(); }
     void stepThroughRendersInEveryLanguage() {
         QFETCH(QString, language);
         QVERIFY(app::Language::instance().apply(language));

@@ -18,8 +18,8 @@ class TestGraspAtan : public QObject {
     Q_OBJECT
 private slots:
     void withinTwoUlpOfStdAtan2() {
-        std::mt19937 g(31);
         int64_t worst = 0;
+        std::mt19937 g(31);
         for (int i = 0; i < 2000000; ++i) {
             const auto [y, x] = atan2Arguments(g, i);
             const int64_t d = ulps(fastAtan2(y, x), std::atan2(y, x));

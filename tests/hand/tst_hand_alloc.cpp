@@ -15,8 +15,8 @@ class TestHandAlloc : public QObject {
     Q_OBJECT
 private slots:
     void frameDoesNotAllocate() {
-        std::mt19937 g(41);
         std::uniform_real_distribution<double> u(-1, 1);
+        std::mt19937 g(41);
         const RandomHand h = randomHand(g, 4, true);
         const HandModel m = modelOf(h);
         const Eigen::Isometry3d base = randomPose(g);

@@ -10,24 +10,18 @@
 #include <QtTest>
 #include <cmath>
 
+#include "../support/CliRun.h"
+
 namespace {
 
 const QString kHand = QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/hands/trihand.hand.json");
 const QString kUrdf = QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/hands/trihand.urdf");
 const QString kScene = QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json");
-const QString kCli = QStringLiteral(TRIGRASP_BINARY_DIR "/bin/trigrasp-cli");
 
-struct Run {
-    int code = -1;
-    QByteArray out, err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
+using Run = trigrasp::test::CliOutput;
 
 Run hand(const QStringList& args) {
-    QProcess p;
-    p.start(kCli, QStringList{"hand"} + args);
-    p.waitForFinished(60000);
-    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+    return trigrasp::test::runCliBytes(QStringList{"hand"} + args);
 }
 
 Eigen::Vector3d vec(const QJsonValue& v) {

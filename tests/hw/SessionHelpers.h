@@ -17,6 +17,14 @@ inline trigrasp::hw::SessionConfig configFor(const QString& port, int rateHz = 1
     return c;
 }
 
+/// PORT's configuration for a session that connects and holds (heartbeats
+/// only) until it is asked to stream.
+inline trigrasp::hw::SessionConfig holdingConfigFor(const QString& port) {
+    trigrasp::hw::SessionConfig c = configFor(port);
+    c.streamOnConnect = false;
+    return c;
+}
+
 inline void runFor(int ms) {
     QElapsedTimer t;
     t.start();

@@ -9,31 +9,19 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "../support/CliRun.h"
+#include "ServoSetupChecks.h"
 #include "SimProcess.h"
 
 namespace {
 
-const QString kCli = QStringLiteral(TRIGRASP_BINARY_DIR "/bin/trigrasp-cli");
 const QString kHand = QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/hands/trihand.hand.json");
 const QString kScene = QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/box.trigrasp.json");
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out, err;
-};
+using Run = trigrasp::test::CliOutput;
 
 Run cli(const QStringList& args, int timeoutMs = 30000) {
-    QProcess p;
-    p.start(kCli, args);
-    Run r;
-    if (!p.waitForFinished(timeoutMs)) {
-        p.kill();
-        p.waitForFinished();
-    }
-    r.exitCode = p.exitCode();
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return trigrasp::test::runCliBytes(args, timeoutMs);
 }
 
 }  // namespace
@@ -56,16 +44,14 @@ private slots:
         const Run r = cli({"teleop", "--backend", "dynamixel", "--port", pty, "--baud", "1000000",
                            "--hand", kHand, "--scene", kScene, "--mode", "drive", "--rate", "100",
                            "--duration", "3", "--log", log});
-        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY2(r.code == 0, r.err.constData());
         const QJsonObject s = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(s.value("backend").toString(), QString("dynamixel"));
         QVERIFY2(s.value("force_frames").toDouble() > 50, r.out.constData());
         QVERIFY(s.value("reply_to_write_median_us").toDouble() < 1000.0);
         const auto c = sim.stop();
-        QCOMPARE(c.value("pings"), 9);
-        QCOMPARE(c.value("goals_before_setup"), 0);
-        QCOMPARE(c.value("torque_on_without_watchdog"), 0);
-        QCOMPARE(c.value("goal_current_over_limit"), 0);
+        compareSafeServoSetup(c);
+        if (QTest::currentTestFailed()) return;
         QCOMPARE(c.value("torque_on_at_exit"), 0);
         QCOMPARE(c.value("sync_writes"),
                  qint64(s.value("sync_writes").toDouble()) + 2);  // + the close's two
@@ -105,7 +91,7 @@ private slots:
             all << "--backend"
                 << "dynamixel";
         const Run r = cli(all + args);
-        QCOMPARE(r.exitCode, 2);
+        QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains(message.toUtf8()), r.err.constData());
     }
 
@@ -123,7 +109,7 @@ private slots:
         out.close();
         const Run r = cli({"teleop", "--backend", "dynamixel", "--port", "/dev/null", "--hand",
                            hand, "--scene", kScene});
-        QCOMPARE(r.exitCode, 2);
+        QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains("servos.f1_yaw.model: expected one of XM430-W350, XM430-W210, "
                                 "XL430-W250, got \"AX-12A\""),
                  r.err.constData());

@@ -12,6 +12,7 @@
 #include <algorithm>
 
 #include "BoxGrasp.h"
+#include "ServoSetupChecks.h"
 #include "SimProcess.h"
 #include "ToyHand.h"
 #include "hw/dxllink/DxlSession.h"
@@ -59,6 +60,10 @@ struct Rig {
         c.rateHz = rate;
         return c;
     }
+    /// SIM started with simArgs(EXTRA), then the session on its port.
+    bool start(SimProcess& sim, const QStringList& extra = {}) {
+        return session.start(config(sim.start(simArgs(extra))));
+    }
     bool said(const QString& part) const {
         for (const QString& n : notices)
             if (n.contains(part)) return true;
@@ -99,10 +104,8 @@ private slots:
                  "a SYNC WRITE follows its SYNC READ at once");
         rig.session.close();
         const auto c = sim.stop();
-        QCOMPARE(c.value("pings"), 9);
-        QCOMPARE(c.value("goals_before_setup"), 0);
-        QCOMPARE(c.value("torque_on_without_watchdog"), 0);
-        QCOMPARE(c.value("goal_current_over_limit"), 0);
+        compareSafeServoSetup(c);
+        if (QTest::currentTestFailed()) return;
         QCOMPARE(c.value("bad_packets"), 0);
         QCOMPARE(c.value("torque_on"), 9);
         QCOMPARE(c.value("torque_on_at_exit"), 0);
@@ -116,8 +119,7 @@ private slots:
         const QString record = dir.filePath("goals.csv");
         SimProcess sim("trigrasp-dxlsim");
         Rig rig;
-        const QString pty = sim.start(rig.simArgs({"--record", record}));
-        QVERIFY(rig.session.start(rig.config(pty)));
+        QVERIFY(rig.start(sim, {"--record", record}));
         QTRY_VERIFY_WITH_TIMEOUT(rig.session.stats().forceFrames > 100, 4000);
         rig.session.close();
         sim.stop();
@@ -187,9 +189,7 @@ private slots:
     void survivesJunkAndLostBytes() {
         SimProcess sim("trigrasp-dxlsim");
         Rig rig;
-        const QString pty =
-            sim.start(rig.simArgs({"--junk-p", "0.05", "--drop-p", "0.01", "--corrupt-p", "0.01"}));
-        QVERIFY(rig.session.start(rig.config(pty)));
+        QVERIFY(rig.start(sim, {"--junk-p", "0.05", "--drop-p", "0.01", "--corrupt-p", "0.01"}));
         QTRY_COMPARE_WITH_TIMEOUT(rig.session.state(), DxlState::Streaming, 5000);
         const auto writesBefore = rig.session.stats().syncWrites;
         const auto framesBefore = rig.session.stats().syncReads;
@@ -213,8 +213,7 @@ private slots:
     void hardwareErrorStopsForcesAndNamesTheServo() {
         SimProcess sim("trigrasp-dxlsim");
         Rig rig;
-        const QString pty = sim.start(rig.simArgs({"--hw-error-id", "5", "--hw-error-at", "3.0"}));
-        QVERIFY(rig.session.start(rig.config(pty)));
+        QVERIFY(rig.start(sim, {"--hw-error-id", "5", "--hw-error-at", "3.0"}));
         QTRY_VERIFY_WITH_TIMEOUT(rig.said("servo 5 (joint f2_j2): hardware error (Overload Error)"),
                                  6000);
         const auto forces = rig.session.stats().forceFrames;
@@ -234,8 +233,7 @@ private slots:
     void silentServoMakesItReconnect() {
         SimProcess sim("trigrasp-dxlsim");
         Rig rig;
-        const QString pty = sim.start(rig.simArgs({"--silent-id", "7", "--silent-at", "3.0"}));
-        QVERIFY(rig.session.start(rig.config(pty)));
+        QVERIFY(rig.start(sim, {"--silent-id", "7", "--silent-at", "3.0"}));
         QTRY_COMPARE_WITH_TIMEOUT(rig.session.state(), DxlState::Streaming, 3000);
         QTRY_VERIFY_WITH_TIMEOUT(rig.said("servo 7 (joint f3_j1) missed 3 frames in a row"), 6000);
         QTRY_COMPARE_WITH_TIMEOUT(rig.session.state(), DxlState::Reconnecting, 1000);

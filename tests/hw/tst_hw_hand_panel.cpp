@@ -60,6 +60,21 @@ bool waitClosed(widgets::HandPanel& panel) {
     return !panel.snapshot().sessionOpen;
 }
 
+/// PANEL, on the box grasp, connected to a new simulator at LINK until it
+/// streams, LINGERMS more, then the simulator stopped: its counters.
+QMap<QString, qint64> streamOnce(widgets::HandPanel& panel, const QString& link, int lingerMs) {
+    panel.setTeleopLoop(boxLoop());
+    SimProcess sim;
+    [&] {
+        QCOMPARE(sim.start({"--pty", "--link", link}), link);
+        panel.connectTo(link, 115200, true);
+        QTRY_COMPARE_WITH_TIMEOUT(panel.state(), SessionState::Streaming, 3000);
+    }();
+    if (QTest::currentTestFailed()) return {};
+    if (lingerMs > 0) QTest::qWait(lingerMs);
+    return sim.stop();
+}
+
 }  // namespace
 
 class TestHandPanel : public QObject {
@@ -130,15 +145,9 @@ private slots:
         QTemporaryDir dir;
         const QString link = dir.filePath("hand");
         widgets::HandPanel panel;
-        panel.setTeleopLoop(boxLoop());
-        {
-            SimProcess first;
-            QCOMPARE(first.start({"--pty", "--link", link}), link);
-            panel.connectTo(link, 115200, true);
-            QTRY_COMPARE_WITH_TIMEOUT(panel.state(), SessionState::Streaming, 3000);
-            QTest::qWait(300);
-            QVERIFY(first.stop().value("forces") > 0);
-        }
+        const auto first = streamOnce(panel, link, 300);
+        if (QTest::currentTestFailed()) return;
+        QVERIFY(first.value("forces") > 0);
         // Another simulator at the same path: it may be another hand, or this
         // one after a power cycle with the object gone.
         SimProcess second;
@@ -173,14 +182,8 @@ private slots:
         QTemporaryDir dir;
         const QString link = dir.filePath("hand");
         widgets::HandPanel panel;
-        panel.setTeleopLoop(boxLoop());
-        {
-            SimProcess first;
-            QCOMPARE(first.start({"--pty", "--link", link}), link);
-            panel.connectTo(link, 115200, true);
-            QTRY_COMPARE_WITH_TIMEOUT(panel.state(), SessionState::Streaming, 3000);
-            first.stop();
-        }
+        streamOnce(panel, link, 0);
+        if (QTest::currentTestFailed()) return;
         SimProcess second;
         QCOMPARE(second.start({"--pty", "--link", link}), link);
         QTRY_VERIFY_WITH_TIMEOUT(

@@ -34,6 +34,21 @@ Command commandAt(const Floats9& tips, const Floats9& forces, bool feasible) {
     return c;
 }
 
+/// A COMMAND (TIPS, FORCES, FEASIBLE) sent TIMES times over C, each
+/// followed by 10 ms of reading; LAST keeps the last TELEMETRY read.
+void sendFor(RawClient& c, Telemetry& last, const Floats9& tips, const Floats9& forces,
+             bool feasible, int times) {
+    for (int i = 0; i < times; ++i) {
+        c.send(makeCommand(commandAt(tips, forces, feasible)));
+        c.readUntil(
+            [&](const Message& m) {
+                if (m.type == MsgType::Telemetry) last = std::get<Telemetry>(m.body);
+                return false;
+            },
+            10);
+    }
+}
+
 }  // namespace
 
 class TestHandSim : public QObject {
@@ -82,20 +97,9 @@ private slots:
         SimProcess sim;
         RawClient c(sim.start({"--pty", "--max-force", "3"}));
         QVERIFY(handshake(c));
-        const Floats9 targets{0.05f, 0.01f, 0.04f, -0.03f, 0.05f, 0.04f, -0.03f, -0.05f, 0.04f};
         Telemetry last;
-        auto keep = [&](const Message& m) {
-            if (m.type == MsgType::Telemetry) last = std::get<Telemetry>(m.body);
-        };
-        for (int i = 0; i < 30; ++i) {
-            c.send(makeCommand(commandAt(targets, {}, false)));
-            c.readUntil(
-                [&](const Message& m) {
-                    keep(m);
-                    return false;
-                },
-                10);
-        }
+        const Floats9 targets{0.05f, 0.01f, 0.04f, -0.03f, 0.05f, 0.04f, -0.03f, -0.05f, 0.04f};
+        sendFor(c, last, targets, {}, false, 30);
         for (int i = 0; i < 9; ++i) QCOMPARE(last.tipsM[i], targets[i]);
         const Floats9 over{0, 0, 0, 3.0f, 0.1f, 0, 0, 0, 0};  // |f2| = 3.0017 N > 3 N
         c.send(makeCommand(commandAt(targets, over, true)));
@@ -121,20 +125,9 @@ private slots:
         QVERIFY(handshake(c));
         const Floats9 targets{0.03f, 0.0f, 0.05f, -0.015f, 0.025f, 0.05f, -0.015f, -0.025f, 0.05f};
         Telemetry last;
-        auto sendFor = [&](const Floats9& tips, const Floats9& forces, bool feasible, int times) {
-            for (int i = 0; i < times; ++i) {
-                c.send(makeCommand(commandAt(tips, forces, feasible)));
-                c.readUntil(
-                    [&](const Message& m) {
-                        if (m.type == MsgType::Telemetry) last = std::get<Telemetry>(m.body);
-                        return false;
-                    },
-                    10);
-            }
-        };
         // From rest (x = 60 mm) finger 1 stops 1.5 mm short of its first target; the others reach
         // theirs.
-        sendFor(targets, {}, false, 30);
+        sendFor(c, last, targets, {}, false, 30);
         const float blockedX = targets[0] + 0.0015f;
         QCOMPARE(last.tipsM[0], blockedX);
         for (int i = 1; i < 9; ++i) QCOMPARE(last.tipsM[i], targets[i]);
@@ -142,20 +135,20 @@ private slots:
         // (An offset added to every target would move it 1.5 mm per COMMAND.)
         const Floats9 measured = last.tipsM;
         const Floats9 forces{-0.5f, 0, 0, 0.25f, -0.43f, 0, 0.25f, 0.43f, 0};
-        sendFor(measured, forces, true, 20);
+        sendFor(c, last, measured, forces, true, 20);
         QCOMPARE(last.tipsM[0], blockedX);
         QCOMPARE(last.forcesN[0], forces[0]);
         // Sent further into the object, it stays at the object; sent back out, it goes.
         Floats9 deeper = measured, out = measured;
         deeper[0] = targets[0] - 0.002f;
         out[0] = blockedX + 0.003f;
-        sendFor(deeper, {}, false, 10);
+        sendFor(c, last, deeper, {}, false, 10);
         QCOMPARE(last.tipsM[0], blockedX);
-        sendFor(out, {}, false, 10);
+        sendFor(c, last, out, {}, false, 10);
         QCOMPARE(last.tipsM[0], out[0]);
         // The object stays where it is across a new HELLO: sent deeper first, it stops there again.
         QVERIFY(handshake(c));
-        sendFor(deeper, {}, false, 10);
+        sendFor(c, last, deeper, {}, false, 10);
         QCOMPARE(last.tipsM[0], blockedX);
         const auto counters = sim.stop();
         QCOMPARE(counters.value("forces"), 20);  // the COMMANDs with flags bit0, no others

@@ -14,6 +14,7 @@
 #include "SessionHelpers.h"
 #include "SessionProbe.h"
 #include "SimProcess.h"
+#include "SimSession.h"
 #include "hw/codec/ForceLimit.h"
 #include "hw/link/Session.h"
 
@@ -57,14 +58,9 @@ private slots:
     }
 
     void heartbeatsKeepEveryGapUnder50ms() {
-        SimProcess sim;
-        const QString pty = sim.start({"--pty"});
-        FixedSource source;
-        Session session(source);
-        SessionConfig config = configFor(pty);
-        config.streamOnConnect =
-            false;  // heartbeats only: the case with no COMMAND to fill the gaps
-        QVERIFY(session.start(config));
+        auto&& [sim, pty, source, session, probe] = SimSession({"--pty"});
+        // Heartbeats only: the case with no COMMAND to fill the gaps.
+        QVERIFY(session.start(holdingConfigFor(pty)));
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Holding, 2000);
         runFor(2000);
         const auto heartbeats = session.stats().heartbeatsSent;
@@ -273,13 +269,8 @@ private slots:
     }
 
     void connectThenStream() {
-        SimProcess sim;
-        const QString pty = sim.start({"--pty"});
-        FixedSource source;
-        Session session(source);
-        SessionConfig config = configFor(pty);
-        config.streamOnConnect = false;
-        QVERIFY(session.start(config));
+        auto&& [sim, pty, source, session, probe] = SimSession({"--pty"});
+        QVERIFY(session.start(holdingConfigFor(pty)));
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Holding, 2000);
         QTest::qWait(300);  // connected and idle: heartbeats only
         QCOMPARE(session.stats().commandsSent, std::uint64_t(0));
@@ -305,14 +296,9 @@ private slots:
     void incompatibleHandRefusesToStream() {
         QFETCH(QStringList, simArgs);
         QFETCH(QString, reason);
-        SimProcess sim;
-        const QString pty = sim.start(QStringList{"--pty"} + simArgs);
-        FixedSource source;
-        Session session(source);
-        SessionProbe probe(session);
-        SessionConfig config = configFor(pty);
-        config.streamOnConnect = false;  // as the GUI connects: Stream comes from the user
-        QVERIFY(session.start(config));
+        auto&& [sim, pty, source, session, probe] = SimSession(QStringList{"--pty"} + simArgs);
+        // As the GUI connects: Stream comes from the user.
+        QVERIFY(session.start(holdingConfigFor(pty)));
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Incompatible, 2000);
         QVERIFY2(probe.said(reason), qPrintable(probe.notices.join('\n')));
         QVERIFY(session.incompatibility().contains(reason));

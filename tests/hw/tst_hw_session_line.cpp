@@ -12,6 +12,7 @@
 #include "SessionHelpers.h"
 #include "SessionProbe.h"
 #include "SimProcess.h"
+#include "SimSession.h"
 #include "hw/codec/ForceLimit.h"
 #include "hw/link/Session.h"
 
@@ -21,14 +22,11 @@ class TestSessionLine : public QObject {
     Q_OBJECT
 private slots:
     void aLineThatDoesNotDrainSkipsCommands() {
-        SimProcess sim;
         // 0.5 s after HELLO the hand stops reading for 2 s; it keeps streaming
         // TELEMETRY. The pty holds about 20 KB (250 COMMANDs): at the 1000 Hz
         // asked for (250-1000 Hz on a busy machine) it is full within 1 s.
-        const QString pty = sim.start({"--pty", "--noread-at", "0.5", "--noread-ms", "2000"});
-        FixedSource source;
-        Session session(source);
-        SessionProbe probe(session);
+        auto&& [sim, pty, source, session, probe] =
+            SimSession({"--pty", "--noread-at", "0.5", "--noread-ms", "2000"});
         QVERIFY(session.start(configFor(pty, 1000, 1000000)));
         QCOMPARE(session.rateHz(), 1000);
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
@@ -51,11 +49,8 @@ private slots:
     }
 
     void estopGoesBeforeWhatIsQueued() {
-        SimProcess sim;
-        const QString pty = sim.start({"--pty", "--noread-at", "0.5", "--noread-ms", "1500"});
-        FixedSource source;
-        Session session(source);
-        SessionProbe probe(session);
+        auto&& [sim, pty, source, session, probe] =
+            SimSession({"--pty", "--noread-at", "0.5", "--noread-ms", "1500"});
         QVERIFY(session.start(configFor(pty, 1000, 1000000)));
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
         QTRY_VERIFY_WITH_TIMEOUT(probe.said("the line is not draining"), 2500);

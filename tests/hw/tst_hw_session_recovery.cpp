@@ -9,6 +9,7 @@
 #include "SessionHelpers.h"
 #include "SessionProbe.h"
 #include "SimProcess.h"
+#include "SimSession.h"
 #include "hw/codec/ForceLimit.h"
 #include "hw/link/Session.h"
 
@@ -18,12 +19,9 @@ class TestSessionRecovery : public QObject {
     Q_OBJECT
 private slots:
     void hostWatchdogAndReconnect() {
-        SimProcess sim;
         // The hand goes silent for 600 ms, 0.5 s after the first HELLO.
-        const QString pty = sim.start({"--pty", "--stall-at", "0.5", "--stall-ms", "600"});
-        FixedSource source;
-        Session session(source);
-        SessionProbe probe(session);
+        auto&& [sim, pty, source, session, probe] =
+            SimSession({"--pty", "--stall-at", "0.5", "--stall-ms", "600"});
         QVERIFY(session.start(configFor(pty)));
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Reconnecting, 2000);
@@ -51,13 +49,10 @@ private slots:
     }
 
     void hostWatchdogReleasesTheHand() {
-        SimProcess sim;
         // 0.5 s after the first HELLO the hand's frames stop reaching the host
         // for 800 ms; the hand still hears the host (its watchdog stays fed).
-        const QString pty = sim.start({"--pty", "--mute-at", "0.5", "--mute-ms", "800"});
-        FixedSource source;
-        Session session(source);
-        SessionProbe probe(session);
+        auto&& [sim, pty, source, session, probe] =
+            SimSession({"--pty", "--mute-at", "0.5", "--mute-ms", "800"});
         QVERIFY(session.start(configFor(pty)));
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Streaming, 3000);
         QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Reconnecting, 2000);

@@ -17,6 +17,7 @@
 #include "BoxGrasp.h"
 #include "SessionProbe.h"
 #include "SimProcess.h"
+#include "SimSession.h"
 #include "hw/codec/ForceLimit.h"
 #include "hw/link/Session.h"
 #include "hw/teleop/CsvLog.h"
@@ -25,12 +26,6 @@
 using namespace trigrasp::hw;
 
 namespace {
-
-SessionConfig configFor(const QString& port) {
-    SessionConfig c;
-    c.port = port;
-    return c;
-}
 
 QString cli() { return QStringLiteral(TRIGRASP_BINARY_DIR "/bin/trigrasp-cli"); }
 QString boxScene() {
@@ -43,10 +38,8 @@ class TestTeleop : public QObject {
     Q_OBJECT
 private slots:
     void followsTheMovingHand() {
-        SimProcess sim;
-        const QString pty = sim.start({"--pty", "--motion", "turn", "--motion-period", "1"});
-        TeleopLoop loop(boxGraspSpec(), boxLoad());
-        Session session(loop);
+        auto&& [sim, pty, loop, session, probe] = SimRig<TeleopLoop>(
+            {"--pty", "--motion", "turn", "--motion-period", "1"}, boxGraspSpec(), boxLoad());
         int withForces = 0;
         double firstF1x = 0, maxChange = 0;
         connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
@@ -67,11 +60,8 @@ private slots:
     }
 
     void weakHandGetsNoForce() {
-        SimProcess sim;
-        const QString pty = sim.start({"--pty", "--max-force", "0.05"});
-        TeleopLoop loop(boxGraspSpec(), boxLoad());
-        Session session(loop);
-        SessionProbe probe(session);
+        auto&& [sim, pty, loop, session, probe] =
+            SimRig<TeleopLoop>({"--pty", "--max-force", "0.05"}, boxGraspSpec(), boxLoad());
         int withForces = 0;
         connect(&session, &Session::commandSent, [&](const Command& c, qint64) {
             withForces += (c.flags & kFlagFeasible) ? 1 : 0;
@@ -90,12 +80,9 @@ private slots:
     }
 
     void nonFiniteTipsRefusedAtTheDoor() {
-        SimProcess sim;
         // From 0.6 s after HELLO the hand reports finger 1's x as NaN.
-        const QString pty = sim.start({"--pty", "--nan-tip-at", "0.6"});
-        TeleopLoop loop(boxGraspSpec(), boxLoad());
-        Session session(loop);
-        SessionProbe probe(session);
+        auto&& [sim, pty, loop, session, probe] =
+            SimRig<TeleopLoop>({"--pty", "--nan-tip-at", "0.6"}, boxGraspSpec(), boxLoad());
         bool refused = false;
         int forcesAfter = 0;
         connect(&session, &Session::notice, [&](NoticeLevel, const QString& text) {
@@ -221,14 +208,11 @@ private slots:
     }
 
     void unblockedHandTakesTheGraspWhereItStopped() {
-        SimProcess sim;
         // TELEMETRY at 500 Hz: a finger on its way moves 0.5 mm per frame at
         // 0.25 m/s, so the approach ends (the last finger within 2 mm) 1.5 to
         // 2 mm short and the fingers need four more frames to arrive.
-        const QString pty = sim.start({"--pty", "--telemetry-hz", "500"});
-        TeleopLoop loop(boxGraspSpec(), boxLoad());
-        Session session(loop);
-        SessionProbe probe(session);
+        auto&& [sim, pty, loop, session, probe] =
+            SimRig<TeleopLoop>({"--pty", "--telemetry-hz", "500"}, boxGraspSpec(), boxLoad());
         Telemetry atStreaming;
         bool streaming = false;
         connect(&session, &Session::stateChanged, [&](SessionState s) {

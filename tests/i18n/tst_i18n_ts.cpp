@@ -100,44 +100,21 @@ private slots:
         QTest::addColumn<QString>("lang");
         QTest::addColumn<QString>("source");
         QTest::addColumn<QString>("expected");
-        QTest::newRow("de cone") << "de"
-                                 << "Friction cones"
-                                 << "Reibkegel";
-        QTest::newRow("fr cone") << "fr"
-                                 << "Friction cones" << QString::fromUtf8("Cônes de frottement");
-        QTest::newRow("es cone") << "es"
-                                 << "Friction cones" << QString::fromUtf8("Conos de fricción");
-        QTest::newRow("zh cone") << "zh_CN"
-                                 << "Friction cones" << QString::fromUtf8("摩擦锥");
-        QTest::newRow("de W") << "de" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:")
-                              << "Greifmatrix";
-        QTest::newRow("fr W") << "fr" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:")
-                              << QString::fromUtf8("matrice de préhension");
-        QTest::newRow("es W") << "es" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:")
-                              << "matriz de agarre";
-        QTest::newRow("zh W") << "zh_CN" << QString::fromUtf8("W, grasp matrix (eq 1), 6×9:")
-                              << QString::fromUtf8("抓取矩阵");
-        QTest::newRow("de internal") << "de"
-                                     << "Internal forces" << QString::fromUtf8("Innere Kräfte");
-        QTest::newRow("fr internal") << "fr"
-                                     << "Internal forces"
-                                     << "Forces internes";
-        QTest::newRow("es internal") << "es"
-                                     << "Internal forces"
-                                     << "Fuerzas internas";
-        QTest::newRow("zh internal") << "zh_CN"
-                                     << "Internal forces" << QString::fromUtf8("内力");
-        QTest::newRow("de screw") << "de"
-                                  << "Screw axis"
-                                  << "Schraubenachse";
-        QTest::newRow("fr screw") << "fr"
-                                  << "Screw axis"
-                                  << "Axe de vissage";
-        QTest::newRow("es screw") << "es"
-                                  << "Screw axis"
-                                  << "Eje helicoidal";
-        QTest::newRow("zh screw") << "zh_CN"
-                                  << "Screw axis" << QString::fromUtf8("螺旋轴");
+        // A term of the classroom, its source text, and what its translations
+        // must contain in de, fr, es and zh_CN.
+        const char* const terms[] = {
+            "cone|Friction cones|Reibkegel|Cônes de frottement|Conos de fricción|摩擦锥",
+            "W|W, grasp matrix (eq 1), 6×9:|Greifmatrix|matrice de préhension|matriz de agarre|"
+            "抓取矩阵",
+            "internal|Internal forces|Innere Kräfte|Forces internes|Fuerzas internas|内力",
+            "screw|Screw axis|Schraubenachse|Axe de vissage|Eje helicoidal|螺旋轴"};
+        const QStringList langs{"de", "fr", "es", "zh_CN"};
+        for (const char* term : terms) {
+            const QStringList f = QString::fromUtf8(term).split(QLatin1Char('|'));
+            for (int l = 0; l < langs.size(); ++l)
+                QTest::addRow("%s %s", qPrintable(langs[l].left(2)), qPrintable(f[0]))
+                    << langs[l] << f[1] << f[2 + l];
+        }
     }
     void vocabulary() {
         QFETCH(QString, lang);

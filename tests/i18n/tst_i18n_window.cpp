@@ -19,7 +19,9 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
+#include <functional>
 
+#include "../support/LanguageRows.h"
 #include "../support/WindowFixture.h"
 #include "EditController.h"
 #include "Language.h"
@@ -40,16 +42,20 @@ namespace {
 
 const char* const kScene = test::kDefaultScene;
 
-QStringList menuTitles(const QMainWindow& w) {
+/// TEXT of each of ITEMS, in their order.
+template <class Items, class Text>
+QStringList textsOf(const Items& items, Text text) {
     QStringList out;
-    for (QAction* a : w.menuBar()->actions()) out << a->text();
+    for (const auto* i : items) out << std::invoke(text, i);
     return out;
 }
 
+QStringList menuTitles(const QMainWindow& w) {
+    return textsOf(w.menuBar()->actions(), &QAction::text);
+}
+
 QStringList groupTitles(const QWidget* panel) {
-    QStringList out;
-    for (const QGroupBox* g : panel->findChildren<QGroupBox*>()) out << g->title();
-    return out;
+    return textsOf(panel->findChildren<QGroupBox*>(), &QGroupBox::title);
 }
 
 QString dockTitle(const QMainWindow& w, const char* name) {
@@ -57,14 +63,14 @@ QString dockTitle(const QMainWindow& w, const char* name) {
     return d ? d->windowTitle() : QStringLiteral("<no dock %1>").arg(QString::fromLatin1(name));
 }
 
+QString itemText(const QTableWidgetItem* item) { return item ? item->text() : QString(); }
+
 QString rowHeader(const widgets::ResultsPanel* p, int row) {
-    const QTableWidgetItem* item = p->table()->verticalHeaderItem(row);
-    return item ? item->text() : QString();
+    return itemText(p->table()->verticalHeaderItem(row));
 }
 
 QString columnHeader(const widgets::ResultsPanel* p, int column) {
-    const QTableWidgetItem* item = p->table()->horizontalHeaderItem(column);
-    return item ? item->text() : QString();
+    return itemText(p->table()->horizontalHeaderItem(column));
 }
 
 // The caption of a parameter field: the label of its row in the group's form.
@@ -75,23 +81,15 @@ QString fieldCaption(const widgets::ParametersPanel* p, const QString& key) {
     return label ? label->text() : QStringLiteral("<no caption for %1>").arg(key);
 }
 
-QStringList texts(const QList<QLabel*>& labels) {
-    QStringList out;
-    for (const QLabel* l : labels) out << l->text();
-    return out;
-}
+QStringList texts(const QList<QLabel*>& labels) { return textsOf(labels, &QLabel::text); }
 
 QStringList buttonTexts(const QWidget* panel) {
-    QStringList out;
-    for (const QPushButton* b : panel->findChildren<QPushButton*>()) out << b->text();
-    return out;
+    return textsOf(panel->findChildren<QPushButton*>(), &QPushButton::text);
 }
 
 QStringList actionTexts(const QMainWindow& w, const char* menu) {
-    QStringList out;
-    if (const auto* m = w.findChild<QMenu*>(QString::fromLatin1(menu)))
-        for (const QAction* a : m->actions()) out << a->text();
-    return out;
+    const auto* m = w.findChild<QMenu*>(QString::fromLatin1(menu));
+    return m ? textsOf(m->actions(), &QAction::text) : QStringList();
 }
 
 /// The accelerator letter of a menu text ("&File" -> 'f', "Zoom (&Z)" -> 'z'), or 0.
@@ -228,11 +226,7 @@ private slots:
 
     // A window built in English follows a run-time switch to German: the
     // panels' own texts set at construction, not only menus and docks.
-    void acceleratorsAreUniqueInEveryMenu_data() {
-        QTest::addColumn<QString>("language");
-        for (const char* l : {"en", "de", "es", "fr", "zh_CN"})
-            QTest::newRow(l) << QString::fromLatin1(l);
-    }
+    void acceleratorsAreUniqueInEveryMenu_data() { test::languageRows(); }
     void acceleratorsAreUniqueInEveryMenu() {
         QFETCH(QString, language);
         QVERIFY(Language::instance().choose(language));

@@ -13,7 +13,10 @@ using namespace trigrasp;
 class RenderTest : public QObject {
     Q_OBJECT
 private:
-    QImage render(widgets::GraspDocument& doc, QSize size = QSize(640, 480)) {
+    /// DOC from its scene's camera, framed on the object (or, with FRAMEHAND,
+    /// on the middle of the object and the hand above it).
+    QImage render(widgets::GraspDocument& doc, QSize size = QSize(640, 480),
+                  bool frameHand = false) {
         widgets::OffscreenView view;
         QString error;
         if (!view.create(size, &error)) {
@@ -24,27 +27,20 @@ private:
         widgets::Camera camera;
         camera.yawDeg = float(doc.scene().camera.yawDeg);
         camera.pitchDeg = float(doc.scene().camera.pitchDeg);
-        camera.frame(doc.viewState().objectCentre, doc.viewState().objectRadius * 1.3f);
+        if (frameHand) {
+            const Eigen::Vector3d base = doc.worldFromHand().translation();
+            const QVector3D mid =
+                0.5f * (doc.viewState().objectCentre +
+                        QVector3D(float(base.x()), float(base.y()), float(base.z())));
+            camera.frame(mid, doc.viewState().objectRadius * 2.4f);
+        } else {
+            camera.frame(doc.viewState().objectCentre, doc.viewState().objectRadius * 1.3f);
+        }
         return view.render(doc.viewState(), camera);
     }
     /// The object and the hand above it: the view framed on the middle of both.
     QImage renderWithHand(widgets::GraspDocument& doc) {
-        const QSize size(640, 480);
-        widgets::OffscreenView view;
-        QString error;
-        if (!view.create(size, &error)) {
-            qWarning("%s", qPrintable(error));
-            return {};
-        }
-        doc.setViewSize(size);
-        widgets::Camera camera;
-        camera.yawDeg = float(doc.scene().camera.yawDeg);
-        camera.pitchDeg = float(doc.scene().camera.pitchDeg);
-        const Eigen::Vector3d base = doc.worldFromHand().translation();
-        const QVector3D mid = 0.5f * (doc.viewState().objectCentre +
-                                      QVector3D(float(base.x()), float(base.y()), float(base.z())));
-        camera.frame(mid, doc.viewState().objectRadius * 2.4f);
-        return view.render(doc.viewState(), camera);
+        return render(doc, QSize(640, 480), true);
     }
     /// The pictures of the grasp's display are taken without the scene's
     /// hand (its links would hide the cones and arrows they are about); the
@@ -62,6 +58,13 @@ private:
         return ok;
     }
 
+    /// IMG, a picture, against the baseline NAME.
+    static void compareToBaseline(const QImage& img, const char* name) {
+        QVERIFY(!img.isNull());
+        const QString failure = test::checkBaseline(img, name);
+        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    }
+
     static widgets::ViewOptions only(bool widgets::ViewOptions::*field) {
         widgets::ViewOptions o;
         o.cones = o.basis = o.screwAxis = o.fingers = false;
@@ -77,10 +80,7 @@ private:
             doc.rotateAboutCentre(Eigen::Vector3d(1, 1, 0).normalized(), 0.5);
         }
         doc.setViewOptions(only(field));
-        const QImage img = render(doc);
-        QVERIFY(!img.isNull());
-        const QString failure = test::checkBaseline(img, name);
-        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+        compareToBaseline(render(doc), name);
     }
 
 private slots:
@@ -99,10 +99,7 @@ private slots:
     void defaultScene() {
         widgets::GraspDocument doc;
         QVERIFY(load(doc, "default.trigrasp.json"));
-        const QImage img = render(doc);
-        QVERIFY(!img.isNull());
-        const QString failure = test::checkBaseline(img, "default");
-        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+        compareToBaseline(render(doc), "default");
     }
 
     void handHoldsTheDefaultCan() {
@@ -110,10 +107,7 @@ private slots:
         QVERIFY(load(doc, "default.trigrasp.json", true));
         QVERIFY(doc.hand());
         for (int i = 0; i < 3; ++i) QVERIFY(doc.hand()->fingerReached(i));
-        const QImage img = renderWithHand(doc);
-        QVERIFY(!img.isNull());
-        const QString failure = test::checkBaseline(img, "hand-default");
-        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+        compareToBaseline(renderWithHand(doc), "hand-default");
     }
 
     void handWithAFingerOutOfReachAndAJointOverItsLimit() {
@@ -132,10 +126,7 @@ private slots:
         bool over = false;
         for (int q = 0; q < h.model().dof(); ++q) over = over || h.overLimit(q);
         QVERIFY(over);
-        const QImage img = renderWithHand(doc);
-        QVERIFY(!img.isNull());
-        const QString failure = test::checkBaseline(img, "hand-limits");
-        QVERIFY2(failure.isEmpty(), qPrintable(failure));
+        compareToBaseline(renderWithHand(doc), "hand-limits");
     }
 
     void conesOnly() { overlayBaseline(&widgets::ViewOptions::cones, "cones", false); }

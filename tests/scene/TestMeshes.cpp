@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -114,6 +115,16 @@ std::string zipStored(const std::vector<std::pair<std::string, std::string>>& fi
     return out;
 }
 
+/// The file ending of a text format.
+std::string textEnding(Format f) {
+    static const std::map<Format, std::string> endings{{Format::Obj, ".obj"},
+                                                       {Format::StlAscii, ".stl"},
+                                                       {Format::PlyAscii, ".ply"},
+                                                       {Format::Off, ".off"},
+                                                       {Format::Collada, ".dae"}};
+    return endings.at(f);
+}
+
 std::string text(const Soup& s, Format f) {
     std::ostringstream o;
     o.precision(9);
@@ -222,18 +233,20 @@ Soup cylinder(double radius, double height, int n) {
     return s;
 }
 
-Soup uvSphere(double radius, int n, int rings) {
+Soup uvSurface(const std::function<double(double phi, double a)>& radius, double pole, int n,
+               int rings) {
     Soup s;
-    s.v.emplace_back(0, 0, -radius);
+    s.v.emplace_back(0, 0, -pole);
     for (int i = 1; i < rings; ++i) {
         const double phi = std::numbers::pi * i / rings;
         for (int k = 0; k < n; ++k) {
             const double a = 2 * std::numbers::pi * k / n;
-            s.v.emplace_back(radius * std::sin(phi) * std::cos(a),
-                             radius * std::sin(phi) * std::sin(a), -radius * std::cos(phi));
+            const double r = radius(phi, a);
+            s.v.emplace_back(r * std::sin(phi) * std::cos(a), r * std::sin(phi) * std::sin(a),
+                             -r * std::cos(phi));
         }
     }
-    s.v.emplace_back(0, 0, radius);
+    s.v.emplace_back(0, 0, pole);
     const auto top = static_cast<std::uint32_t>(s.v.size() - 1);
     auto at = [n](int ring, int k) {
         return static_cast<std::uint32_t>(1 + (ring - 1) * n + (k % n));
@@ -244,6 +257,19 @@ Soup uvSphere(double radius, int n, int rings) {
         for (int i = 1; i < rings - 1; ++i)
             quad(s, at(i, k), at(i, k + 1), at(i + 1, k + 1), at(i + 1, k));
     }
+    return s;
+}
+
+Soup uvSphere(double radius, int n, int rings) {
+    return uvSurface([radius](double, double) { return radius; }, radius, n, rings);
+}
+
+Soup hollowBox(const Eigen::Vector3d& size, const Eigen::Vector3d& cavitySize) {
+    Soup s = box(size);
+    const Soup cavity = box(cavitySize);
+    const auto base = static_cast<std::uint32_t>(s.v.size());
+    s.v.insert(s.v.end(), cavity.v.begin(), cavity.v.end());
+    for (const auto& tri : cavity.t) s.t.push_back({tri[0] + base, tri[2] + base, tri[1] + base});
     return s;
 }
 
@@ -270,20 +296,14 @@ std::string write(const Soup& s, Format f, const std::string& dir, const std::st
     const std::string stem = dir + "/" + base;
     switch (f) {
         case Format::Obj:
-            writeBytes(stem + ".obj", text(s, f));
-            return stem + ".obj";
         case Format::StlAscii:
-            writeBytes(stem + ".stl", text(s, f));
-            return stem + ".stl";
         case Format::PlyAscii:
-            writeBytes(stem + ".ply", text(s, f));
-            return stem + ".ply";
         case Format::Off:
-            writeBytes(stem + ".off", text(s, f));
-            return stem + ".off";
-        case Format::Collada:
-            writeBytes(stem + ".dae", text(s, f));
-            return stem + ".dae";
+        case Format::Collada: {
+            const std::string path = stem + textEnding(f);
+            writeBytes(path, text(s, f));
+            return path;
+        }
         case Format::StlBinary: {
             std::string b(80, ' ');
             put(b, static_cast<std::uint32_t>(s.t.size()));

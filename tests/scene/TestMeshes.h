@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,14 @@ Soup cylinder(double radius, double height,
               int segments);  ///< axis z, base at z = 0, inscribed polygon
 Soup uvSphere(double radius, int segments,
               int rings);  ///< centred on the origin, vertices on the sphere
+/// A closed surface on a UV sphere's grid of SEGMENTS by RINGS: the vertex at
+/// polar angle phi (from -z) and azimuth a lies RADIUS(phi, a) from the
+/// origin, the poles at (0, 0, -POLE) and (0, 0, POLE).
+Soup uvSurface(const std::function<double(double phi, double a)>& radius, double pole, int segments,
+               int rings);
+/// A box of SIZE with a box of CAVITYSIZE inside it, wound into the cavity
+/// (its faces turned towards the material); both centred on the origin.
+Soup hollowBox(const Eigen::Vector3d& size, const Eigen::Vector3d& cavitySize);
 
 enum class Format {
     Obj,

@@ -304,23 +304,17 @@ private slots:
                     p.a.kind == BodyKind::Object || p.b.kind == BodyKind::Object;
                 const bool isFingerObject =
                     fingerObject && (p.a.kind == BodyKind::Finger || p.b.kind == BodyKind::Finger);
+                const QString depths = QString("trial %1: %2 - %3 depth %4 vs Bullet %5")
+                                           .arg(trial)
+                                           .arg(describe(p.a).c_str())
+                                           .arg(describe(p.b).c_str())
+                                           .arg(depth)
+                                           .arg(p.depth);
                 if (isFingerObject) {
                     deeper += depth > p.depth + 1e-5;
-                    QVERIFY2(depth > p.depth - 1e-5,
-                             qPrintable(QString("trial %1: %2 - %3 depth %4 vs Bullet %5")
-                                            .arg(trial)
-                                            .arg(describe(p.a).c_str())
-                                            .arg(describe(p.b).c_str())
-                                            .arg(depth)
-                                            .arg(p.depth)));
+                    QVERIFY2(depth > p.depth - 1e-5, qPrintable(depths));
                 } else {
-                    QVERIFY2(std::abs(depth - p.depth) < 1e-5,
-                             qPrintable(QString("trial %1: %2 - %3 depth %4 vs Bullet %5")
-                                            .arg(trial)
-                                            .arg(describe(p.a).c_str())
-                                            .arg(describe(p.b).c_str())
-                                            .arg(depth)
-                                            .arg(p.depth)));
+                    QVERIFY2(std::abs(depth - p.depth) < 1e-5, qPrintable(depths));
                 }
             }
             for (const auto& p : a) {

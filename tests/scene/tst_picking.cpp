@@ -3,24 +3,15 @@
 #include <QtTest>
 #include <numbers>
 
+#include "BulletOf.h"
 #include "TestMeshes.h"
 #include "grasp/GraspTracker.h"
 #include "scene/MassProperties.h"
-#include "scene/MeshCleanup.h"
 #include "scene/RayPicker.h"
 
 using namespace trigrasp::scene;
 namespace t = trigrasp::scene::test;
-
-namespace {
-
-BulletMeshPtr bulletOf(const t::Soup& s) {
-    CleanupReport r;
-    return std::make_shared<BulletMesh>(
-        std::make_shared<TriangleMesh>(cleanupMesh(RawMesh{s.v, s.t}, r)));
-}
-
-}  // namespace
+using t::bulletOf;
 
 class TestPicking : public QObject {
     Q_OBJECT
@@ -67,12 +58,7 @@ private slots:
         // cavity. A finger inside the cavity pressing on its wall pushes into
         // the material: from the cavity's centre towards +x the wall is at
         // x = 0.01 and the inward normal is +x (flat and smooth).
-        t::Soup s = t::box({0.04, 0.03, 0.02});
-        const t::Soup cavity = t::box({0.02, 0.01, 0.01});
-        const auto base = static_cast<std::uint32_t>(s.v.size());
-        s.v.insert(s.v.end(), cavity.v.begin(), cavity.v.end());
-        for (const auto& tri : cavity.t)
-            s.t.push_back({tri[0] + base, tri[2] + base, tri[1] + base});
+        const t::Soup s = t::hollowBox({0.04, 0.03, 0.02}, {0.02, 0.01, 0.01});
         const RayPicker picker(bulletOf(s));
         for (auto mode : {NormalMode::Flat, NormalMode::Smooth}) {
             const auto hit = picker.pick({0, 0.001, 0.002}, {1, 0, 0}, mode);

@@ -4,21 +4,16 @@
 #include <QtTest>
 #include <cmath>
 
+#include "BulletOf.h"
 #include "TestMeshes.h"
-#include "scene/MeshCleanup.h"
 #include "scene/SceneChecks.h"
 #include "scene/SceneIO.h"
 
 using namespace trigrasp::scene;
 namespace t = trigrasp::scene::test;
+using t::bulletOf;
 
 namespace {
-
-BulletMeshPtr bulletOf(const t::Soup& s) {
-    CleanupReport r;
-    return std::make_shared<BulletMesh>(
-        std::make_shared<TriangleMesh>(cleanupMesh(RawMesh{s.v, s.t}, r)));
-}
 
 /// 60 x 50 x 100 mm box centred on the origin (diagonal 0.1269 m: 1 % is 1.27 mm),
 /// with three contacts on its faces and inward normals.
@@ -117,12 +112,7 @@ private slots:
 
     void cavityWallNormalPointsIntoTheMaterial() {
         // 40 x 30 x 20 mm with a 20 x 10 x 10 mm cavity wound into the cavity.
-        t::Soup s = t::box({0.04, 0.03, 0.02});
-        const t::Soup cavity = t::box({0.02, 0.01, 0.01});
-        const auto base = static_cast<std::uint32_t>(s.v.size());
-        s.v.insert(s.v.end(), cavity.v.begin(), cavity.v.end());
-        for (const auto& tri : cavity.t)
-            s.t.push_back({tri[0] + base, tri[2] + base, tri[1] + base});
+        const t::Soup s = t::hollowBox({0.04, 0.03, 0.02}, {0.02, 0.01, 0.01});
         const BulletMeshPtr hollow = bulletOf(s);
         Scene scene;
         scene.contacts[0] = {{0.02, 0.0, 0.0}, {-1, 0, 0}};

@@ -1,9 +1,12 @@
 // What the panel suites share: the default scene moved away from its initial
 // grasp (so displacement and k are not trivial), the panels' own number
-// formatting, and a text committed into a parameter field.
+// formatting, a text committed into a parameter field, and the suite's
+// set-up (German decimals, a new moved document before each test).
 #pragma once
 
 #include <QLineEdit>
+#include <QLocale>
+#include <QObject>
 #include <QtTest>
 #include <memory>
 
@@ -34,5 +37,21 @@ inline void commit(widgets::ParametersPanel& p, const QString& key, const QStrin
     e->setText(text);
     emit e->editingFinished();
 }
+
+/// The base of a panel suite: German number formatting for the whole suite,
+/// and before each test doc_, the moved default scene with its solution.
+class PanelSuite : public QObject {
+    Q_OBJECT
+
+protected:
+    std::unique_ptr<widgets::GraspDocument> doc_;
+
+private slots:
+    void initTestCase() { QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany)); }
+    void init() {
+        doc_ = movedDefault();
+        QVERIFY(doc_->hasSolution());
+    }
+};
 
 }  // namespace trigrasp::test

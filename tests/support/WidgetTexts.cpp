@@ -18,6 +18,7 @@
 #include <QTextDocumentFragment>
 #include <QTextEdit>
 #include <QTreeView>
+#include <utility>
 
 namespace trigrasp::test {
 
@@ -86,26 +87,18 @@ private:
         return rich ? QTextDocumentFragment::fromHtml(l->text()).toPlainText() : l->text();
     }
 
+    /// The property that holds the one text a widget of each class shows
+    /// (its class's own, for a QLabel and a QStatusBar below).
+    static constexpr std::pair<const char*, const char*> kTextProperty[] = {
+        {"QAbstractButton", "text"}, {"QGroupBox", "title"},         {"QDockWidget", "windowTitle"},
+        {"QLineEdit", "text"},       {"QComboBox", "currentText"},   {"QAbstractSpinBox", "text"},
+        {"QTextEdit", "plainText"},  {"QPlainTextEdit", "plainText"}};
+
     void own(const QWidget* w, const QString& path) {
-        if (const auto* l = qobject_cast<const QLabel*>(w))
-            add(path, labelText(l));
-        else if (const auto* b = qobject_cast<const QAbstractButton*>(w))
-            add(path, b->text());
-        else if (const auto* g = qobject_cast<const QGroupBox*>(w))
-            add(path, g->title());
-        else if (const auto* d = qobject_cast<const QDockWidget*>(w))
-            add(path, d->windowTitle());
-        else if (const auto* e = qobject_cast<const QLineEdit*>(w))
-            add(path, e->text());
-        else if (const auto* c = qobject_cast<const QComboBox*>(w))
-            add(path, c->currentText());
-        else if (const auto* s = qobject_cast<const QAbstractSpinBox*>(w))
-            add(path, s->text());
-        else if (const auto* t = qobject_cast<const QTextEdit*>(w))
-            add(path, t->toPlainText());
-        else if (const auto* p = qobject_cast<const QPlainTextEdit*>(w))
-            add(path, p->toPlainText());
-        else if (const auto* s = qobject_cast<const QStatusBar*>(w))
+        if (const auto* l = qobject_cast<const QLabel*>(w)) return add(path, labelText(l));
+        for (const auto& [cls, property] : kTextProperty)
+            if (w->inherits(cls)) return add(path, w->property(property).toString());
+        if (const auto* s = qobject_cast<const QStatusBar*>(w))
             add(path, s->currentMessage());
         else if (const auto* tb = qobject_cast<const QTabBar*>(w)) {
             for (int i = 0; i < tb->count(); ++i)

@@ -85,3 +85,22 @@ inline void editMu(app::MainWindow& w, double mu) {
         Suite t;                                                                     \
         return QTest::qExec(&t, argc, argv);                                         \
     }
+
+namespace trigrasp::test {
+
+/// The base of a window suite of this folder's organisation: the suite's
+/// set-up, and before each test doc, the default scene in a new document
+/// (a test that needs it loaded later loads it again).
+class WindowSuite : public QObject {
+    Q_OBJECT
+
+protected:
+    std::unique_ptr<widgets::GraspDocument> doc;
+
+private slots:
+    void initTestCase() { TRIGRASP_WINDOW_SUITE("TriGraspTest"); }
+    void init() { doc = loadDefault(); }
+    void cleanup() { doc.reset(); }
+};
+
+}  // namespace trigrasp::test

@@ -6,6 +6,7 @@
 #include <QSurfaceFormat>
 #include <QtTest>
 
+#include "../support/SendMouse.h"
 #include "document/EditSink.h"
 #include "document/GraspDocument.h"
 #include "document/ViewportBinding.h"
@@ -13,6 +14,7 @@
 #include "viewport/Viewport.h"
 
 using namespace trigrasp;
+using test::sendMouse;
 
 namespace {
 
@@ -21,13 +23,6 @@ QPointF project(const widgets::Viewport& v, const QVector3D& world) {
         v.camera().projection(float(v.width()) / float(v.height())) * v.camera().view();
     const QVector3D ndc = vp.map(world);
     return {(ndc.x() + 1) * 0.5 * v.width(), (1 - ndc.y()) * 0.5 * v.height()};
-}
-
-void sendMouse(QWidget* w, QEvent::Type type, const QPointF& pos, Qt::MouseButtons buttons,
-               Qt::KeyboardModifiers mods = Qt::NoModifier) {
-    const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
-    QMouseEvent e(type, pos, w->mapToGlobal(pos), button, buttons, mods);
-    QApplication::sendEvent(w, &e);
 }
 
 }  // namespace

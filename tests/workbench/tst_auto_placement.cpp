@@ -13,6 +13,8 @@ using widgets::GraspDocument;
 namespace {
 
 const QString kMeshes = QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/meshes/");
+const QString kDefaultScene =
+    QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json");
 
 QString collisionsOf(const GraspDocument& doc) {
     QStringList out;
@@ -51,8 +53,7 @@ private slots:
     void noPlacementSaysWhy() {
         GraspDocument doc;
         QString error;
-        QVERIFY2(doc.loadScene(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json", &error),
-                 qPrintable(error));
+        QVERIFY2(doc.loadScene(kDefaultScene, &error), qPrintable(error));
         scene::Scene s = doc.scene();
         scene::BoxDesc box;
         box.worldFromBox.translation() = Eigen::Vector3d(0, 0, 0.06);
@@ -73,8 +74,7 @@ private slots:
     void feasibleButCollidingSaysSo() {
         GraspDocument doc;
         QString error;
-        QVERIFY2(doc.loadScene(TRIGRASP_SOURCE_DIR "/assets/scenes/default.trigrasp.json", &error),
-                 qPrintable(error));
+        QVERIFY2(doc.loadScene(kDefaultScene, &error), qPrintable(error));
         scene::Scene s = doc.scene();
         // The capsules are the fingers of a scene without a hand (with one, its links are).
         s.hand.reset();

@@ -20,6 +20,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include "../support/ShowAt.h"
 #include "../support/WindowFixture.h"
 #include "AssetsDir.h"
 #include "Autosave.h"
@@ -42,18 +43,13 @@
 #include "viewport/Viewport.h"
 
 using namespace trigrasp;
-using test::editMu;
 using test::loadDefault;
-using widgets::GraspDocument;
 
-class WindowClassroom : public QObject {
+class WindowClassroom : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase() { TRIGRASP_WINDOW_SUITE("TriGraspTest"); }
-
     void classroomAndPlotsFollowTheDrag() {
-        auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("plots"));
         w.setClassroomMode(true);
         w.show();
@@ -72,7 +68,6 @@ private slots:
     // or closing its dock) gives the view its own options back. Cones and
     // forces stayed hidden after step 1.
     void leavingTheClassroomRestoresTheView() {
-        auto doc = loadDefault();
         widgets::ViewOptions own = doc->viewState().options;
         own.internalForces = false;  // one of the user's own choices, which must come back too
         doc->setViewOptions(own);
@@ -114,12 +109,10 @@ private slots:
         // In the large font the work docks made the window 1423x977; the
         // mode puts them aside, fits 1024x768, and brings them back after.
         QSettings().clear();
-        auto doc = loadDefault();
+        doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("projector"));
         w.setClassroomMode(true);
-        w.resize(1024, 768);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(test::showAt(w, QSize(1024, 768)));
         QVERIFY(w.parameters()->isVisible());
         w.classroom()->setCurrentStep(0);  // the legend of the step projector mode shows
         QCoreApplication::processEvents();
@@ -162,12 +155,10 @@ private slots:
     // "Mar / forc" with the parameters dock 480 px wide).
     void projectorModeOffRestoresTheLayout() {
         QSettings().clear();
-        auto doc = loadDefault();
+        doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("projector-off"));
         w.setClassroomMode(true);
-        w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(test::showAt(w, QSize(1280, 800)));
         QTest::qWait(100);
         auto layout = [&] {
             QHeaderView* h = w.results()->table()->verticalHeader();
@@ -199,7 +190,7 @@ private slots:
     // until Next and Previous were pressed.
     void projectorModeShowsTheStepsView() {
         QSettings().clear();
-        auto doc = loadDefault();
+        doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("projector-step"));
         w.show();
         QVERIFY(doc->viewState().options.finalForces &&
@@ -221,12 +212,10 @@ private slots:
         // table fit their numbers, and the parameters form needs no
         // sideways scrolling.
         QSettings().clear();
-        auto doc = loadDefault();
+        doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("layout"));
         w.setClassroomMode(true);  // the classroom's step list is the widest bottom dock
-        w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(test::showAt(w, QSize(1280, 800)));
         QTest::qWait(50);
         const double share = double(w.viewport()->height()) / w.height();
         QVERIFY2(share > 0.5, qPrintable(QString::number(share)));

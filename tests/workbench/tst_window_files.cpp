@@ -54,14 +54,11 @@ const char* const kScene = test::kDefaultScene;
 
 }  // namespace
 
-class WindowFiles : public QObject {
+class WindowFiles : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase() { TRIGRASP_WINDOW_SUITE("TriGraspTest"); }
-
     void saveAndLoadRoundTrip() {
-        auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("save"));
         editMu(w, 0.7);
         w.edits()->translate({0.0, 0.0, 0.02});
@@ -91,7 +88,7 @@ private slots:
         const QString folder = test::scratch("recovery");
         Fingerprint before{};
         {
-            auto doc = loadDefault();
+            doc = loadDefault();
             auto* w = new app::MainWindow(doc.get(), nullptr, folder);
             editMu(*w, 0.65);
             w->edits()->rotate({1, 0, 0}, 0.3);
@@ -136,7 +133,7 @@ private slots:
             f.write(sides);
             if (path == closed) f.write("f 5 6 7 8\n");  // the top, missing from the open one
         }
-        auto doc = loadDefault();
+        doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("recovery-open-mesh"));
         w.show();
         QVERIFY(w.openScene(closed));
@@ -180,7 +177,7 @@ private slots:
     void undoneWorkLeavesNoRecovery() {
         const QString folder = test::scratch("recovery-undone");
         {
-            auto doc = loadDefault();
+            doc = loadDefault();
             app::MainWindow w(doc.get(), nullptr, folder);
             editMu(w, 0.65);
             w.autosave()->tick();
@@ -193,7 +190,7 @@ private slots:
             w.autosave()->tick();
             QVERIFY(w.autosave()->hasRecovery());
         }  // a crash: no closeEvent, the recovery stays
-        auto doc = loadDefault();
+        doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, folder);
         QVERIFY(w.autosave()->hasRecovery());
         w.autosave()->tick();  // unmodified, but the recovery is the crashed session's
@@ -213,7 +210,7 @@ private slots:
         QString error;
         QVERIFY2(first->autosave()->writeNow(&error), qPrintable(error));
         {
-            auto doc = loadDefault();
+            doc = loadDefault();
             app::MainWindow second(doc.get(), nullptr, folder);
             QVERIFY(!second.autosave()->ownsFolder());
             QVERIFY(!second.autosave()->hasRecovery());
@@ -223,7 +220,7 @@ private slots:
         }
         QVERIFY(first->autosave()->hasRecovery());
         first.reset();  // as after a crash: the recovery stays, the lock goes
-        auto doc = loadDefault();
+        doc = loadDefault();
         app::MainWindow third(doc.get(), nullptr, folder);
         QVERIFY(third.autosave()->ownsFolder());
         QVERIFY(third.autosave()->hasRecovery());
@@ -234,7 +231,7 @@ private slots:
     // stayed, and the next start offered saved work back as lost).
     void savingRemovesTheRecovery() {
         const QString scene = test::scratch("saved.trigrasp.json");
-        auto doc = loadDefault();
+        doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("recovery-save"));
         QString error;
         QVERIFY2(w.files()->save(scene, &error),
@@ -257,7 +254,6 @@ private slots:
     // them on a plain X11 session), and the bundled examples are not saved
     // over.
     void shortcutsAndExamples() {
-        auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("recovery-keys"));
         QStringList keys;
         for (QAction* a : w.findChild<QMenu*>("fileMenu")->actions())
@@ -273,7 +269,6 @@ private slots:
 
     // Help > About says what the program is, its version and the paper.
     void helpMenuHasAbout() {
-        auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("recovery-help"));
         auto* help = w.findChild<QMenu*>("helpMenu");
         QVERIFY(help);
@@ -286,7 +281,6 @@ private slots:
 
     // No solution, no forces to export: the CSV was three rows of zeros.
     void forcesExportNeedsASolution() {
-        auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("recovery-export"));
         auto* menu = w.findChild<QMenu*>("exportMenu");
         auto* forces = w.findChild<QAction*>("exportForces");
@@ -315,7 +309,7 @@ private slots:
         s.camera.pitchDeg = 70;
         const QString path = test::scratch("camera.trigrasp.json");
         scene::saveScene(s, path.toStdString());
-        auto doc = loadDefault();
+        doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("recovery-camera"));
         QVERIFY(w.openScene(path));
         const widgets::Camera& c = w.viewport()->camera();

@@ -10,33 +10,22 @@
 #include <QTableWidget>
 #include <QUndoStack>
 
+#include "../support/SendMouse.h"
+#include "../support/ShowAt.h"
 #include "../support/WindowFixture.h"
 #include "EditController.h"
 #include "panels/JointsPanel.h"
 #include "viewport/Viewport.h"
 
 using namespace trigrasp;
+using test::sendMouse;
 using widgets::JointsPanel;
 
-namespace {
-
-void sendMouse(QWidget* w, QEvent::Type type, const QPointF& pos, Qt::MouseButtons buttons,
-               Qt::KeyboardModifiers mods = Qt::NoModifier) {
-    const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
-    QMouseEvent e(type, pos, w->mapToGlobal(pos), button, buttons, mods);
-    QApplication::sendEvent(w, &e);
-}
-
-}  // namespace
-
-class WindowHand : public QObject {
+class WindowHand : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase() { TRIGRASP_WINDOW_SUITE("TriGraspTest"); }
-
     void jointsDockListsTheHandsJoints() {
-        auto doc = test::loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("hand-joints"));
         w.show();
         QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("jointsDock")));
@@ -59,11 +48,8 @@ private slots:
     }
 
     void handDragIsOneUndoableCommand() {
-        auto doc = test::loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("hand-undo"));
-        w.resize(1200, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(test::showAt(w, QSize(1200, 800)));
         const Eigen::Isometry3d start = doc->worldFromHand();
         const hand::JointVector q0 = doc->hand()->frame().q;
         widgets::Viewport* view = w.viewport();
@@ -104,7 +90,6 @@ private slots:
     }
 
     void panelMarksOverLimitAndOutOfReach() {
-        auto doc = test::loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("hand-marks"));
         w.show();
         scene::Scene s = doc->scene();

@@ -19,6 +19,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include "../support/ShowAt.h"
 #include "EditController.h"
 #include "MainWindow.h"
 #include "document/GraspDocument.h"
@@ -92,9 +93,7 @@ private slots:
     void toolBarButtonsKeepTheirPlaces() {
         auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, tmp_.filePath("toolbar"));
-        w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(test::showAt(w, QSize(1280, 800)));
         const QList<QRect> before = buttonPlaces(w);
         QVERIFY(before.size() >= 6);
         w.edits()->translate({0.01, 0, 0});
@@ -137,9 +136,7 @@ private slots:
     void projectorModeRestoresEveryWidget() {
         auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, tmp_.filePath("projector"));
-        w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(test::showAt(w, QSize(1280, 800)));
         QTest::qWait(50);
         const auto before = fontsAndSizes(w);
         w.classroom()->setProjectorMode(true);
@@ -184,9 +181,7 @@ private slots:
     void legendExplainsAndCollapses() {
         auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, tmp_.filePath("legend"));
-        w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(test::showAt(w, QSize(1280, 800)));
         QVERIFY(doc->solution().feasible);
         const auto texts = [&] {
             QStringList out;

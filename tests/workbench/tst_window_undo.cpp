@@ -20,6 +20,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include "../support/ShowAt.h"
 #include "../support/WindowFixture.h"
 #include "AssetsDir.h"
 #include "Autosave.h"
@@ -44,18 +45,14 @@
 using namespace trigrasp;
 using test::editMu;
 using test::Fingerprint;
-using test::loadDefault;
 using test::print;
 using widgets::GraspDocument;
 
-class WindowUndo : public QObject {
+class WindowUndo : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase() { TRIGRASP_WINDOW_SUITE("TriGraspTest"); }
-
     void undoRedoRestoreExactly() {
-        auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("undo"));
         w.show();
         const Fingerprint start = print(*doc);
@@ -95,7 +92,6 @@ private slots:
     // said in the status bar; an exception out of the edit's slot ended the
     // program.
     void refusedEditIsUndoneAndSaid() {
-        auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("recovery-refused"));
         w.show();
         w.edits()->translate({0.01, 0, 0});
@@ -125,7 +121,6 @@ private slots:
     // grasp needs all three: the first click placed contact 2, and the grasp
     // was completed with the cleared contact 1.
     void clicksAfterAClearPlaceOneTwoThree() {
-        auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("recovery-clicks"));
         w.show();
         const Eigen::Vector3d centre = doc->worldFromObject() * doc->centreOfMassObject();
@@ -167,7 +162,6 @@ private slots:
     }
 
     void statusLineSurvivesStatusTips() {
-        auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("recovery-status"));
         w.show();
         auto* line = w.findChild<QLabel*>("statusSolution");
@@ -186,7 +180,6 @@ private slots:
     // the restored k. It gave two, the first at the scene's starting pose,
     // which the grasp never had at that time.
     void undoIsOnePointOnThePlots() {
-        auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("undo-plot"));
         w.edits()->rotate({0, 1, 0}, 0.2);
         const double kRotated = doc->solution().k;
@@ -210,11 +203,9 @@ private slots:
     // In the window's Results dock too, a long reason gets all its lines.
     void longReasonIsShownWholeInTheDock() {
         QSettings().clear();
-        auto doc = loadDefault();
+        doc = test::loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("long-reason"));
-        w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(test::showAt(w, QSize(1280, 800)));
         scene::Scene sc = doc->scene();
         sc.fingers[0].maxForceNewton = 0.5;
         doc->setScene(sc);
@@ -233,7 +224,6 @@ private slots:
     // keys and undid nothing); while a number is being typed it undoes the
     // typing.
     void undoKeysFromAField() {
-        auto doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("undo-keys"));
         w.show();
         w.activateWindow();

@@ -49,14 +49,23 @@ namespace {
 
 const char* const kScene = test::kDefaultScene;
 
+/// The OBJ text of a box from (-X, -Y, -Z) to (X, Y, Z), its faces as quads.
+QByteArray boxObj(const QByteArray& x, const QByteArray& y, const QByteArray& z) {
+    const QByteArray minus("-");
+    QByteArray obj;
+    for (const QByteArray& zs : {minus + z, z})  // the bottom, then the top
+        for (const char* c : {"--", "+-", "++", "-+"})
+            obj += "v " + (c[0] == '-' ? minus + x : x) + ' ' + (c[1] == '-' ? minus + y : y) +
+                   ' ' + zs + '\n';
+    return obj + "f 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\nf 1 4 3 2\nf 5 6 7 8\n";
+}
+
 }  // namespace
 
-class WindowUnits : public QObject {
+class WindowUnits : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase() { TRIGRASP_WINDOW_SUITE("TriGraspTest"); }
-
     // A mesh whose unit was guessed wrong is corrected in Parameters >
     // Object > Unit of the mesh file, as one undoable edit: a box 4 x 3 x 2
     // inches is guessed as centimetres (4 units across) and set to inches.
@@ -70,12 +79,9 @@ private slots:
         {
             QFile f(path);
             QVERIFY(f.open(QIODevice::WriteOnly));
-            f.write(
-                "v -2 -1.5 -1\nv 2 -1.5 -1\nv 2 1.5 -1\nv -2 1.5 -1\n"
-                "v -2 -1.5 1\nv 2 -1.5 1\nv 2 1.5 1\nv -2 1.5 1\n"
-                "f 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\nf 1 4 3 2\nf 5 6 7 8\n");
+            f.write(boxObj("2", "1.5", "1"));
         }
-        auto doc = loadDefault();
+        doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("recovery-unit"));
         w.show();
         QVERIFY(w.openScene(path));
@@ -227,10 +233,7 @@ private slots:
         {
             QFile f(mesh);
             QVERIFY(f.open(QIODevice::WriteOnly));
-            f.write(
-                "v -0.04 -0.03 -0.02\nv 0.04 -0.03 -0.02\nv 0.04 0.03 -0.02\nv -0.04 0.03 -0.02\n"
-                "v -0.04 -0.03 0.02\nv 0.04 -0.03 0.02\nv 0.04 0.03 0.02\nv -0.04 0.03 0.02\n"
-                "f 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\nf 1 4 3 2\nf 5 6 7 8\n");
+            f.write(boxObj("0.04", "0.03", "0.02"));
         }
         scene::Scene s = scene::loadScene(kScene);
         s.object.meshPath = mesh.toStdString();
@@ -242,7 +245,7 @@ private slots:
         }
         const QString path = test::scratch("tiny-grasp.trigrasp.json");
         scene::saveScene(s, path.toStdString());
-        auto doc = loadDefault();
+        doc = loadDefault();
         app::MainWindow w(doc.get(), nullptr, test::scratch("recovery-custom-unit"));
         w.show();
         QVERIFY(w.openScene(path));

@@ -29,17 +29,9 @@ using namespace trigrasp;
 using test::num;
 using widgets::GraspDocument;
 
-class WorkbenchPanels : public QObject {
+class WorkbenchPanels : public test::PanelSuite {
     Q_OBJECT
-    std::unique_ptr<GraspDocument> doc_;
-
 private slots:
-    void initTestCase() { QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany)); }
-    void init() {
-        doc_ = test::movedDefault();
-        QVERIFY(doc_->hasSolution());
-    }
-
     void resultsShowTheSolution() {
         widgets::ResultsPanel panel;
         panel.showDocument(doc_.get());

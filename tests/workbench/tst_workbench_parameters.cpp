@@ -27,19 +27,10 @@
 using namespace trigrasp;
 using test::commit;
 using test::num;
-using widgets::GraspDocument;
 
-class WorkbenchParameters : public QObject {
+class WorkbenchParameters : public test::PanelSuite {
     Q_OBJECT
-    std::unique_ptr<GraspDocument> doc_;
-
 private slots:
-    void initTestCase() { QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany)); }
-    void init() {
-        doc_ = test::movedDefault();
-        QVERIFY(doc_->hasSolution());
-    }
-
     void parameterEditsChangeTheSolution() {
         widgets::ParametersPanel panel;
         panel.showScene(doc_->scene());
