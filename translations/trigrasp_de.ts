@@ -726,6 +726,18 @@
         <source>%1 (slow)</source>
         <translation>%1 (langsam)</translation>
     </message>
+    <message>
+        <source>Apply found grasp</source>
+        <translation>Gefundenen Griff anwenden</translation>
+    </message>
+    <message>
+        <source>&amp;Find Grasps…</source>
+        <translation>Griffe &amp;suchen…</translation>
+    </message>
+    <message>
+        <source>Search the surface for the best grasps by a quality measure and apply one</source>
+        <translation>Die Oberfläche nach den besten Griffen gemäß einem Qualitätsmaß durchsuchen und einen anwenden</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -1913,6 +1925,57 @@
         <source>total: the manipulation force, the worst of the paper&apos;s four rotation cases, the grasping force and the internal force, as the paper&apos;s Table 1 adds them. Not in it: rotation_triad (the fallback for tips that are not rigid to round-off, as measured tips are) and diagnostics (screw axis, residual, margins).</source>
         <extracomment>rotation_triad and diagnostics are row names of the table</extracomment>
         <translation>total: die Manipulationskraft, der ungünstigste der vier Rotationsfälle des Artikels, die Greifkraft und die innere Kraft, so wie Tabelle 1 des Artikels sie addiert. Nicht enthalten: rotation_triad (der Ausweg für Fingerspitzen, die nicht bis auf Rundungsfehler starr sind, wie gemessene) und diagnostics (Schraubenachse, Residuum, Abstände).</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::FindGraspsDialog</name>
+    <message>
+        <source>Find Grasps</source>
+        <translation>Griffe suchen</translation>
+    </message>
+    <message>
+        <source>Surface samples</source>
+        <translation>Oberflächenpunkte</translation>
+    </message>
+    <message>
+        <source>Best K</source>
+        <translation>Beste K</translation>
+    </message>
+    <message>
+        <source>Rank by</source>
+        <translation>Sortieren nach</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Suchen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>Kein Objekt ist geöffnet.</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Suche läuft…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Abgebrochen.</translation>
+    </message>
+    <message>
+        <source>No force-closure grasp among these samples.</source>
+        <translation>Unter diesen Punkten gibt es keinen kraftschlüssigen Griff.</translation>
+    </message>
+    <message>
+        <source>%1 grasps found; point at one to see it, click to apply it.</source>
+        <translation>%1 Griffe gefunden; zeigen Sie auf einen, um ihn zu sehen, und klicken Sie, um ihn anzuwenden.</translation>
     </message>
 </context>
 <context>

@@ -726,6 +726,18 @@
         <source>%1 (slow)</source>
         <translation>%1 (lento)</translation>
     </message>
+    <message>
+        <source>Apply found grasp</source>
+        <translation>Aplicar el agarre encontrado</translation>
+    </message>
+    <message>
+        <source>&amp;Find Grasps…</source>
+        <translation>&amp;Buscar agarres…</translation>
+    </message>
+    <message>
+        <source>Search the surface for the best grasps by a quality measure and apply one</source>
+        <translation>Buscar en la superficie los mejores agarres según una medida de calidad y aplicar uno</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -1913,6 +1925,57 @@
         <source>total: the manipulation force, the worst of the paper&apos;s four rotation cases, the grasping force and the internal force, as the paper&apos;s Table 1 adds them. Not in it: rotation_triad (the fallback for tips that are not rigid to round-off, as measured tips are) and diagnostics (screw axis, residual, margins).</source>
         <extracomment>rotation_triad and diagnostics are row names of the table</extracomment>
         <translation>total: la fuerza de manipulación, el peor de los cuatro casos de rotación del artículo, la fuerza de agarre y la fuerza interna, como los suma la tabla 1 del artículo. No incluye: rotation_triad (el recurso para yemas que no son rígidas hasta el redondeo, como las medidas) ni diagnostics (eje helicoidal, residuo, márgenes).</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::FindGraspsDialog</name>
+    <message>
+        <source>Find Grasps</source>
+        <translation>Buscar agarres</translation>
+    </message>
+    <message>
+        <source>Surface samples</source>
+        <translation>Muestras de la superficie</translation>
+    </message>
+    <message>
+        <source>Best K</source>
+        <translation>Mejores K</translation>
+    </message>
+    <message>
+        <source>Rank by</source>
+        <translation>Ordenar por</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Semilla</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Buscar</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>No hay ningún objeto abierto.</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Buscando…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message>
+        <source>No force-closure grasp among these samples.</source>
+        <translation>No hay ningún agarre con cierre de fuerza entre estas muestras.</translation>
+    </message>
+    <message>
+        <source>%1 grasps found; point at one to see it, click to apply it.</source>
+        <translation>%1 agarres encontrados; señale uno para verlo y haga clic para aplicarlo.</translation>
     </message>
 </context>
 <context>

@@ -726,6 +726,18 @@
         <source>%1 (slow)</source>
         <translation>%1 (lent)</translation>
     </message>
+    <message>
+        <source>Apply found grasp</source>
+        <translation>Appliquer la prise trouvée</translation>
+    </message>
+    <message>
+        <source>&amp;Find Grasps…</source>
+        <translation>&amp;Trouver des prises…</translation>
+    </message>
+    <message>
+        <source>Search the surface for the best grasps by a quality measure and apply one</source>
+        <translation>Chercher sur la surface les meilleures prises selon une mesure de qualité et en appliquer une</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -1913,6 +1925,57 @@
         <source>total: the manipulation force, the worst of the paper&apos;s four rotation cases, the grasping force and the internal force, as the paper&apos;s Table 1 adds them. Not in it: rotation_triad (the fallback for tips that are not rigid to round-off, as measured tips are) and diagnostics (screw axis, residual, margins).</source>
         <extracomment>rotation_triad and diagnostics are row names of the table</extracomment>
         <translation>total : la force de manipulation, le pire des quatre cas de rotation de l’article, la force de serrage et la force interne, comme les additionne le tableau 1 de l’article. N’y figurent pas : rotation_triad (le recours pour des bouts de doigts qui ne sont pas rigides à l’arrondi près, comme ceux mesurés) et diagnostics (axe de vissage, résidu, marges).</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::FindGraspsDialog</name>
+    <message>
+        <source>Find Grasps</source>
+        <translation>Trouver des prises</translation>
+    </message>
+    <message>
+        <source>Surface samples</source>
+        <translation>Échantillons de surface</translation>
+    </message>
+    <message>
+        <source>Best K</source>
+        <translation>K meilleures</translation>
+    </message>
+    <message>
+        <source>Rank by</source>
+        <translation>Classer par</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Graine</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Chercher</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>Aucun objet n&apos;est ouvert.</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Recherche en cours…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Annulé.</translation>
+    </message>
+    <message>
+        <source>No force-closure grasp among these samples.</source>
+        <translation>Aucune prise en fermeture de force parmi ces échantillons.</translation>
+    </message>
+    <message>
+        <source>%1 grasps found; point at one to see it, click to apply it.</source>
+        <translation>%1 prises trouvées ; pointez-en une pour la voir, cliquez pour l&apos;appliquer.</translation>
     </message>
 </context>
 <context>

@@ -726,6 +726,18 @@
         <source>%1 (slow)</source>
         <translation>%1（较慢）</translation>
     </message>
+    <message>
+        <source>Apply found grasp</source>
+        <translation>应用找到的抓取</translation>
+    </message>
+    <message>
+        <source>&amp;Find Grasps…</source>
+        <translation>查找抓取(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>Search the surface for the best grasps by a quality measure and apply one</source>
+        <translation>按质量度量在表面上搜索最佳抓取并应用其中之一</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -1912,6 +1924,57 @@
         <source>total: the manipulation force, the worst of the paper&apos;s four rotation cases, the grasping force and the internal force, as the paper&apos;s Table 1 adds them. Not in it: rotation_triad (the fallback for tips that are not rigid to round-off, as measured tips are) and diagnostics (screw axis, residual, margins).</source>
         <extracomment>rotation_triad and diagnostics are row names of the table</extracomment>
         <translation>total：操作力、论文四种旋转情形中最差者、抓持力与内力之和，与论文表 1 的加法相同。不包括：rotation_triad（指尖在舍入误差内不刚性时的后备方法，测得的指尖即如此）与 diagnostics（螺旋轴、残差、裕度）。</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::FindGraspsDialog</name>
+    <message>
+        <source>Find Grasps</source>
+        <translation>查找抓取</translation>
+    </message>
+    <message>
+        <source>Surface samples</source>
+        <translation>表面采样点</translation>
+    </message>
+    <message>
+        <source>Best K</source>
+        <translation>最佳 K 个</translation>
+    </message>
+    <message>
+        <source>Rank by</source>
+        <translation>排序依据</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>随机种子</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>搜索</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>没有打开的物体。</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>正在搜索…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>已取消。</translation>
+    </message>
+    <message>
+        <source>No force-closure grasp among these samples.</source>
+        <translation>这些采样点中没有力封闭的抓取。</translation>
+    </message>
+    <message>
+        <source>%1 grasps found; point at one to see it, click to apply it.</source>
+        <translation>找到 %1 个抓取；指向其中一个可预览，单击即可应用。</translation>
     </message>
 </context>
 <context>

@@ -5,8 +5,10 @@
 #include <QMenu>
 #include <QMenuBar>
 
+#include "EditController.h"
 #include "MainWindow.h"
 #include "document/GraspDocument.h"
+#include "qualityview/FindGraspsDialog.h"
 #include "qualityview/MeasureText.h"
 #include "qualityview/QualityMapBar.h"
 #include "qualityview/QualityMapController.h"
@@ -44,8 +46,39 @@ QualityTools::QualityTools(MainWindow* window)
         connect(a, &QAction::triggered, map_, [this, m] { map_->setMeasure(m); });
     }
     view->insertMenu(before, measureMenu_);
+    // Edit > Find Grasps, after the automatic placement.
+    auto* edit = window->menuBar()->findChild<QMenu*>(QStringLiteral("editMenu"));
+    findAction_ = new QAction(this);
+    findAction_->setObjectName(QStringLiteral("findGraspsAction"));
+    connect(findAction_, &QAction::triggered, this, &QualityTools::showFindGrasps);
+    edit->addAction(findAction_);
     window->installEventFilter(this);
     retranslate();
+}
+
+widgets::FindGraspsDialog* QualityTools::findGraspsDialog() {
+    if (!find_) {
+        find_ = new widgets::FindGraspsDialog(window_->document(), window_);
+        // A grasp chosen in the list is one edit: its three contacts at once.
+        connect(find_, &widgets::FindGraspsDialog::applyRequested, this,
+                [this](const std::array<grasp::Contact, 3>& contacts) {
+                    widgets::GraspDocument* doc = window_->document();
+                    window_->edits()->record([] { return tr("Apply found grasp"); },
+                                             [&] {
+                                                 const widgets::GraspDocument::Batch once(*doc);
+                                                 for (int i = 0; i < 3; ++i)
+                                                     doc->setContact(i, contacts[i]);
+                                             });
+                });
+    }
+    return find_;
+}
+
+void QualityTools::showFindGrasps() {
+    widgets::FindGraspsDialog* d = findGraspsDialog();
+    d->show();
+    d->raise();
+    d->activateWindow();
 }
 
 bool QualityTools::eventFilter(QObject* watched, QEvent* e) {
@@ -58,6 +91,9 @@ void QualityTools::retranslate() {
     mapAction_->setStatusTip(
         tr("Colour the surface by the measure the dragged contact would give there"));
     measureMenu_->setTitle(tr("Quality Map Mea&sure"));
+    findAction_->setText(tr("&Find Grasps\u2026"));
+    findAction_->setStatusTip(
+        tr("Search the surface for the best grasps by a quality measure and apply one"));
     for (QAction* a : measureMenu_->actions()) {
         const auto m = quality::Measure(a->data().toInt());
         // epsilon L1 takes a hull per sample: say that its map is slow.

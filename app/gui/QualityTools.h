@@ -14,6 +14,7 @@ namespace trigrasp::widgets {
 class GraspDocument;
 class QualityMapBar;
 class QualityMapController;
+class FindGraspsDialog;
 class Viewport;
 }  // namespace trigrasp::widgets
 
@@ -31,6 +32,12 @@ public:
     QAction* mapAction() const { return mapAction_; }
     /// The map's measure actions, in the order of widgets::kMapMeasures.
     QMenu* mapMeasureMenu() const { return measureMenu_; }
+    QAction* findGraspsAction() const { return findAction_; }
+    /// Edit > Find Grasps' dialog, made the first time it is opened.
+    widgets::FindGraspsDialog* findGraspsDialog();
+
+public slots:
+    void showFindGrasps();
 
 protected:
     bool eventFilter(QObject* watched, QEvent* e) override;
@@ -43,6 +50,8 @@ private:
     widgets::QualityMapBar* bar_;
     QAction* mapAction_ = nullptr;
     QMenu* measureMenu_ = nullptr;
+    QAction* findAction_ = nullptr;
+    widgets::FindGraspsDialog* find_ = nullptr;
 };
 
 }  // namespace trigrasp::app

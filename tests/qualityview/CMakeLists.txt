@@ -9,3 +9,7 @@ trigrasp_add_test(tst_window_quality_map
   SOURCES tst_window_quality_map.cpp ../support/WindowFixture.h
   LIBS trigrasp_workbench
   LABELS gui)
+trigrasp_add_test(tst_window_find_grasps
+  SOURCES tst_window_find_grasps.cpp ../support/WindowFixture.h
+  LIBS trigrasp_workbench
+  LABELS gui)

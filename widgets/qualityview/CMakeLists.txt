@@ -7,6 +7,7 @@ add_library(trigrasp_qualitywin STATIC
   QualityPanel.h QualityPanel.cpp
   QualityMap.h QualityMap.cpp QualityMapController.h QualityMapController.cpp
   QualityMapBar.h QualityMapBar.cpp
+  FindGraspsDialog.h FindGraspsDialog.cpp
 )
 target_include_directories(trigrasp_qualitywin PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_link_libraries(trigrasp_qualitywin

@@ -25,9 +25,10 @@ QualityReading measureSceneGrasp(const quality::SceneObject& object, int edges,
     return r;
 }
 
-std::shared_ptr<const quality::SceneObject> DocumentQuality::object(const GraspDocument& doc) {
+std::shared_ptr<const quality::SceneObject> DocumentQuality::object(const GraspDocument& doc,
+                                                                    bool withContacts) {
     const scene::MeshPtr& mesh = doc.mesh();
-    if (!mesh || doc.placedContacts() < 3) return nullptr;
+    if (!mesh || (withContacts && doc.placedContacts() < 3)) return nullptr;
     auto o = std::make_shared<quality::SceneObject>();
     o->scene = doc.scene();
     o->centerOfMass = doc.centreOfMassObject();

@@ -42,8 +42,10 @@ QualityReading measureSceneGrasp(const quality::SceneObject& object, int edges,
 
 class DocumentQuality {
 public:
-    /// The document's scene and object; null without a mesh or three placed contacts.
-    std::shared_ptr<const quality::SceneObject> object(const GraspDocument& doc);
+    /// The document's scene and object; null without a mesh, or without
+    /// three placed contacts when WITHCONTACTS.
+    std::shared_ptr<const quality::SceneObject> object(const GraspDocument& doc,
+                                                       bool withContacts = true);
     /// The mesh's search tree (built once per mesh); null without a mesh.
     std::shared_ptr<const scene::MeshTree> tree(const GraspDocument& doc);
     /// COUNT area-weighted samples of the mesh's surface (seed 1), made once per mesh.
