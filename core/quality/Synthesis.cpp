@@ -125,6 +125,10 @@ public:
             remask();
             const Coarse ci = coarse_[i];
             for (int j = i + 1; j < n - 1; ++j) {
+                if (s_.o.cancel && s_.o.cancel->load(std::memory_order_relaxed)) {
+                    s_.cancel = true;
+                    break;
+                }
                 if (tooClose(i, j)) continue;
                 const Coarse cj = coarse_[j];
                 for (int k = j + 1; k < n; ++k) {

@@ -6,6 +6,7 @@
 // samples finds. Multi-threaded, with progress and cancel.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -35,6 +36,9 @@ struct SynthesisOptions {
     int threads = 0;  ///< 0: the machine's cores
     /// Fraction done, from the worker threads one at a time; false cancels.
     std::function<bool(double fraction)> progress;
+    /// When set and true, the search stops within one pair of a row (the
+    /// window's Cancel); progress() returning false stops it when a row ends.
+    const std::atomic<bool>* cancel = nullptr;
     /// The value of a holding measure for one grasp (needed for those).
     std::function<std::optional<double>(const WrenchGrasp&)> holding;
 };

@@ -86,8 +86,8 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         FindGraspsDialog& d = *w.qualityTools()->findGraspsDialog();
         d.show();
-        // 400 samples: 1.1e7 triples; Cancel comes before the first of the
-        // 400 rows of the search is done (the core looks at it between rows).
+        // 400 samples: 1.1e7 triples, minutes at today's speed; Cancel is
+        // looked at between pairs of the triple loop.
         d.samplesBox()->setValue(400);
         QSignalSpy finished(&d, &FindGraspsDialog::searchFinished);
         QTest::mouseClick(d.searchButton(), Qt::LeftButton);

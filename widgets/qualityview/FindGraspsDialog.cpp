@@ -166,6 +166,7 @@ void FindGraspsDialog::startSearch() {
     o.characteristicLength = object->characteristicLength;
     o.centerOfMass = object->centerOfMass;
     listedMeasure_ = o.measure;
+    o.cancel = &cancel_flag_;
     o.progress = [this](double f) {
         fraction_.store(f);
         return !cancel_flag_.load();
