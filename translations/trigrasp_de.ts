@@ -709,6 +709,37 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::app::QualityTools</name>
+    <message>
+        <source>Quality &amp;Map</source>
+        <translation>Qualitäts&amp;karte</translation>
+    </message>
+    <message>
+        <source>Colour the surface by the measure the dragged contact would give there</source>
+        <translation>Die Oberfläche nach dem Maß färben, das der gezogene Kontakt dort ergäbe</translation>
+    </message>
+    <message>
+        <source>Quality Map Mea&amp;sure</source>
+        <translation>&amp;Maß der Qualitätskarte</translation>
+    </message>
+    <message>
+        <source>%1 (slow)</source>
+        <translation>%1 (langsam)</translation>
+    </message>
+    <message>
+        <source>Apply found grasp</source>
+        <translation>Gefundenen Griff anwenden</translation>
+    </message>
+    <message>
+        <source>&amp;Find Grasps…</source>
+        <translation>Griffe &amp;suchen…</translation>
+    </message>
+    <message>
+        <source>Search the surface for the best grasps by a quality measure and apply one</source>
+        <translation>Die Oberfläche nach den besten Griffen gemäß einem Qualitätsmaß durchsuchen und einen anwenden</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::RecentFiles</name>
     <message>
         <source>&amp;%1 %2</source>
@@ -1897,6 +1928,57 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::widgets::FindGraspsDialog</name>
+    <message>
+        <source>Find Grasps</source>
+        <translation>Griffe suchen</translation>
+    </message>
+    <message>
+        <source>Surface samples</source>
+        <translation>Oberflächenpunkte</translation>
+    </message>
+    <message>
+        <source>Best K</source>
+        <translation>Beste K</translation>
+    </message>
+    <message>
+        <source>Rank by</source>
+        <translation>Sortieren nach</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Suchen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>Kein Objekt ist geöffnet.</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Suche läuft…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Abgebrochen.</translation>
+    </message>
+    <message>
+        <source>No force-closure grasp among these samples.</source>
+        <translation>Unter diesen Punkten gibt es keinen kraftschlüssigen Griff.</translation>
+    </message>
+    <message>
+        <source>%1 grasps found; point at one to see it, click to apply it.</source>
+        <translation>%1 Griffe gefunden; zeigen Sie auf einen, um ihn zu sehen, und klicken Sie, um ihn anzuwenden.</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::widgets::GraspDocument</name>
     <message numerus="yes">
         <source>Place %n more contact(s) on the object</source>
@@ -2593,6 +2675,18 @@
     <message>
         <source>step</source>
         <translation>Schritt</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::QualityMapBar</name>
+    <message>
+        <source>%1, finger %2</source>
+        <extracomment>the quality map&apos;s title: %1 the measure, %2 the finger (1..3) it is for</extracomment>
+        <translation>%1, Finger %2</translation>
+    </message>
+    <message>
+        <source>updating…</source>
+        <translation>wird aktualisiert…</translation>
     </message>
 </context>
 <context>

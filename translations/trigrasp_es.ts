@@ -709,6 +709,37 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::app::QualityTools</name>
+    <message>
+        <source>Quality &amp;Map</source>
+        <translation>&amp;Mapa de calidad</translation>
+    </message>
+    <message>
+        <source>Colour the surface by the measure the dragged contact would give there</source>
+        <translation>Colorear la superficie según la medida que daría allí el contacto arrastrado</translation>
+    </message>
+    <message>
+        <source>Quality Map Mea&amp;sure</source>
+        <translation>Me&amp;dida del mapa de calidad</translation>
+    </message>
+    <message>
+        <source>%1 (slow)</source>
+        <translation>%1 (lento)</translation>
+    </message>
+    <message>
+        <source>Apply found grasp</source>
+        <translation>Aplicar el agarre encontrado</translation>
+    </message>
+    <message>
+        <source>&amp;Find Grasps…</source>
+        <translation>&amp;Buscar agarres…</translation>
+    </message>
+    <message>
+        <source>Search the surface for the best grasps by a quality measure and apply one</source>
+        <translation>Buscar en la superficie los mejores agarres según una medida de calidad y aplicar uno</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::RecentFiles</name>
     <message>
         <source>&amp;%1 %2</source>
@@ -1897,6 +1928,57 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::widgets::FindGraspsDialog</name>
+    <message>
+        <source>Find Grasps</source>
+        <translation>Buscar agarres</translation>
+    </message>
+    <message>
+        <source>Surface samples</source>
+        <translation>Muestras de la superficie</translation>
+    </message>
+    <message>
+        <source>Best K</source>
+        <translation>Mejores K</translation>
+    </message>
+    <message>
+        <source>Rank by</source>
+        <translation>Ordenar por</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Semilla</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Buscar</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>No hay ningún objeto abierto.</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Buscando…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message>
+        <source>No force-closure grasp among these samples.</source>
+        <translation>No hay ningún agarre con cierre de fuerza entre estas muestras.</translation>
+    </message>
+    <message>
+        <source>%1 grasps found; point at one to see it, click to apply it.</source>
+        <translation>%1 agarres encontrados; señale uno para verlo y haga clic para aplicarlo.</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::widgets::GraspDocument</name>
     <message numerus="yes">
         <source>Place %n more contact(s) on the object</source>
@@ -2593,6 +2675,18 @@
     <message>
         <source>step</source>
         <translation>paso</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::QualityMapBar</name>
+    <message>
+        <source>%1, finger %2</source>
+        <extracomment>the quality map&apos;s title: %1 the measure, %2 the finger (1..3) it is for</extracomment>
+        <translation>%1, dedo %2</translation>
+    </message>
+    <message>
+        <source>updating…</source>
+        <translation>actualizando…</translation>
     </message>
 </context>
 <context>

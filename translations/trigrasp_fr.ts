@@ -709,6 +709,37 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::app::QualityTools</name>
+    <message>
+        <source>Quality &amp;Map</source>
+        <translation>Carte de &amp;qualité</translation>
+    </message>
+    <message>
+        <source>Colour the surface by the measure the dragged contact would give there</source>
+        <translation>Colorer la surface selon la mesure que le contact déplacé y donnerait</translation>
+    </message>
+    <message>
+        <source>Quality Map Mea&amp;sure</source>
+        <translation>Me&amp;sure de la carte de qualité</translation>
+    </message>
+    <message>
+        <source>%1 (slow)</source>
+        <translation>%1 (lent)</translation>
+    </message>
+    <message>
+        <source>Apply found grasp</source>
+        <translation>Appliquer la prise trouvée</translation>
+    </message>
+    <message>
+        <source>&amp;Find Grasps…</source>
+        <translation>&amp;Trouver des prises…</translation>
+    </message>
+    <message>
+        <source>Search the surface for the best grasps by a quality measure and apply one</source>
+        <translation>Chercher sur la surface les meilleures prises selon une mesure de qualité et en appliquer une</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::RecentFiles</name>
     <message>
         <source>&amp;%1 %2</source>
@@ -1897,6 +1928,57 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::widgets::FindGraspsDialog</name>
+    <message>
+        <source>Find Grasps</source>
+        <translation>Trouver des prises</translation>
+    </message>
+    <message>
+        <source>Surface samples</source>
+        <translation>Échantillons de surface</translation>
+    </message>
+    <message>
+        <source>Best K</source>
+        <translation>K meilleures</translation>
+    </message>
+    <message>
+        <source>Rank by</source>
+        <translation>Classer par</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Graine</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Chercher</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>Aucun objet n&apos;est ouvert.</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Recherche en cours…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Annulé.</translation>
+    </message>
+    <message>
+        <source>No force-closure grasp among these samples.</source>
+        <translation>Aucune prise en fermeture de force parmi ces échantillons.</translation>
+    </message>
+    <message>
+        <source>%1 grasps found; point at one to see it, click to apply it.</source>
+        <translation>%1 prises trouvées ; pointez-en une pour la voir, cliquez pour l&apos;appliquer.</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::widgets::GraspDocument</name>
     <message numerus="yes">
         <source>Place %n more contact(s) on the object</source>
@@ -2593,6 +2675,18 @@
     <message>
         <source>step</source>
         <translation>pas</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::QualityMapBar</name>
+    <message>
+        <source>%1, finger %2</source>
+        <extracomment>the quality map&apos;s title: %1 the measure, %2 the finger (1..3) it is for</extracomment>
+        <translation>%1, doigt %2</translation>
+    </message>
+    <message>
+        <source>updating…</source>
+        <translation>mise à jour…</translation>
     </message>
 </context>
 <context>

@@ -709,6 +709,37 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::app::QualityTools</name>
+    <message>
+        <source>Quality &amp;Map</source>
+        <translation>质量图(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Colour the surface by the measure the dragged contact would give there</source>
+        <translation>按被拖动接触点在各处会得到的度量为表面着色</translation>
+    </message>
+    <message>
+        <source>Quality Map Mea&amp;sure</source>
+        <translation>质量图度量(&amp;S)</translation>
+    </message>
+    <message>
+        <source>%1 (slow)</source>
+        <translation>%1（较慢）</translation>
+    </message>
+    <message>
+        <source>Apply found grasp</source>
+        <translation>应用找到的抓取</translation>
+    </message>
+    <message>
+        <source>&amp;Find Grasps…</source>
+        <translation>查找抓取(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>Search the surface for the best grasps by a quality measure and apply one</source>
+        <translation>按质量度量在表面上搜索最佳抓取并应用其中之一</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::app::RecentFiles</name>
     <message>
         <source>&amp;%1 %2</source>
@@ -1896,6 +1927,57 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::widgets::FindGraspsDialog</name>
+    <message>
+        <source>Find Grasps</source>
+        <translation>查找抓取</translation>
+    </message>
+    <message>
+        <source>Surface samples</source>
+        <translation>表面采样点</translation>
+    </message>
+    <message>
+        <source>Best K</source>
+        <translation>最佳 K 个</translation>
+    </message>
+    <message>
+        <source>Rank by</source>
+        <translation>排序依据</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>随机种子</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>搜索</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>没有打开的物体。</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>正在搜索…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>已取消。</translation>
+    </message>
+    <message>
+        <source>No force-closure grasp among these samples.</source>
+        <translation>这些采样点中没有力封闭的抓取。</translation>
+    </message>
+    <message>
+        <source>%1 grasps found; point at one to see it, click to apply it.</source>
+        <translation>找到 %1 个抓取；指向其中一个可预览，单击即可应用。</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::widgets::GraspDocument</name>
     <message numerus="yes">
         <source>Place %n more contact(s) on the object</source>
@@ -2591,6 +2673,18 @@
     <message>
         <source>step</source>
         <translation>步</translation>
+    </message>
+</context>
+<context>
+    <name>trigrasp::widgets::QualityMapBar</name>
+    <message>
+        <source>%1, finger %2</source>
+        <extracomment>the quality map&apos;s title: %1 the measure, %2 the finger (1..3) it is for</extracomment>
+        <translation>%1，手指 %2</translation>
+    </message>
+    <message>
+        <source>updating…</source>
+        <translation>正在更新…</translation>
     </message>
 </context>
 <context>
