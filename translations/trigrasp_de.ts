@@ -2787,6 +2787,11 @@
         <source>Friction μ₀</source>
         <translation>Reibung μ₀</translation>
     </message>
+    <message>
+        <source>Finger %1, first cone edge</source>
+        <extracomment>%1 the finger (1..3): the unit tangent of its friction cone&apos;s first edge</extracomment>
+        <translation>Finger %1, erste Kegelkante</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::ResultsPanel</name>

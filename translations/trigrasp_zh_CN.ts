@@ -2785,6 +2785,11 @@
         <source>Friction μ₀</source>
         <translation>摩擦系数 μ₀</translation>
     </message>
+    <message>
+        <source>Finger %1, first cone edge</source>
+        <extracomment>%1 the finger (1..3): the unit tangent of its friction cone&apos;s first edge</extracomment>
+        <translation>手指 %1，第一条锥棱</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::ResultsPanel</name>

@@ -15,6 +15,7 @@
 #include "../support/WindowFixture.h"
 #include "EditController.h"
 #include "FileController.h"
+#include "panels/Format.h"
 #include "qualityview/MeasureText.h"
 #include "qualityview/QualityPanel.h"
 
@@ -58,6 +59,9 @@ void compareWithCli(QualityPanel& panel, const QJsonObject& cli) {
         const QJsonArray t =
             cli["contacts"].toArray()[c].toObject()["first_edge_tangent"].toArray();
         for (int k = 0; k < 3; ++k) QCOMPARE(r.wrench.firstEdgeTangent[c][k], t[k].toDouble());
+        const Eigen::Vector3d v(t[0].toDouble(), t[1].toDouble(), t[2].toDouble());
+        QCOMPARE(panel.valueText(QStringLiteral("first_edge_tangent_%1").arg(c + 1)),
+                 widgets::formatVector(v, 3));
     }
 }
 

@@ -11,5 +11,5 @@ add_library(trigrasp_qualitywin STATIC
 )
 target_include_directories(trigrasp_qualitywin PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_link_libraries(trigrasp_qualitywin
-  PUBLIC trigrasp_document trigrasp_scene_quality Qt6::Widgets
+  PUBLIC trigrasp_document trigrasp_panels trigrasp_scene_quality Qt6::Widgets
   PRIVATE trigrasp_options)

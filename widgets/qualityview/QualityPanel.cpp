@@ -12,13 +12,17 @@
 
 #include "document/CoreText.h"
 #include "document/GraspDocument.h"
+#include "panels/Format.h"
 #include "qualityview/MeasureText.h"
 #include "scene/MeshTree.h"
+#include "viewport/FingerStyle.h"
 
 namespace trigrasp::widgets {
 
 namespace {
 constexpr const char* kRobustKeys[] = {"force_closure_probability", "mean", "quantile_05"};
+constexpr const char* kTangentKeys[] = {"first_edge_tangent_1", "first_edge_tangent_2",
+                                        "first_edge_tangent_3"};
 }  // namespace
 
 QualityPanel::QualityPanel(QWidget* parent) : QWidget(parent) {
@@ -29,6 +33,9 @@ QualityPanel::QualityPanel(QWidget* parent) : QWidget(parent) {
     for (quality::Measure m : kAllMeasures) addRow(form, quality::measureName(m));
     addRow(form, "characteristic_length");
     addRow(form, "mu");
+    // Each contact's first cone edge, so that the numbers can be reproduced
+    // (trigrasp-cli quality's first_edge_tangent), in its finger's colour.
+    for (const char* key : kTangentKeys) addRow(form, key);
     edges_ = new QSpinBox;
     edges_->setObjectName("qualityEdges");
     edges_->setRange(quality::kMinEdges, quality::kMaxEdges);
@@ -142,6 +149,12 @@ void QualityPanel::retranslate() {
         tr("Torques are divided by this length: the largest distance from the centre of mass "
            "to the mesh's vertices."));
     captions_["mu"]->setText(tr("Friction \u03bc\u2080"));
+    for (int i = 0; i < 3; ++i) {
+        QLabel* c = captions_[QString::fromLatin1(kTangentKeys[i])];
+        //: %1 the finger (1..3): the unit tangent of its friction cone's first edge
+        c->setText(tr("Finger %1, first cone edge").arg(i + 1));
+        c->setStyleSheet(QStringLiteral("color: %1").arg(fingerColor(i + 1).name()));
+    }
     captions_["edges"]->setText(tr("Cone edges"));
     robustTitle_->setText(tr("Robust measures"));
     for (int i = 0; i < robustMeasure_->count(); ++i)
@@ -216,6 +229,7 @@ void QualityPanel::show(const QualityReading& r, int generation) {
     setRow("characteristic_length",
            tr("%1 mm").arg(QLocale().toString(r.grasp.characteristicLength * 1000.0, 'f', 2)));
     setRow("mu", QLocale().toString(r.grasp.mu, 'g', 4));
+    for (int i = 0; i < 3; ++i) setRow(kTangentKeys[i], formatVector(q.firstEdgeTangent[i], 3));
     status_->setText(!h.feasible ? tr("The paper's measure: the object cannot be held at rest "
                                       "with these contacts.")
                                  : QString());
