@@ -9,7 +9,7 @@ if(TRIGRASP_BENCH)
   add_executable(trigrasp-bench ${TRIGRASP_BENCH_SOURCES})
   set_target_properties(trigrasp-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   target_link_libraries(trigrasp-bench PRIVATE benchmark::benchmark_main trigrasp_options trigrasp_grasp trigrasp_quality trigrasp_scene
-    trigrasp_hand_file trigrasp_hw trigrasp_dxl_link trigrasp_dxlsim_model)
+    trigrasp_hand_file trigrasp_hw trigrasp_dxl_link trigrasp_dxlsim_model trigrasp_scene_testdata)
   target_compile_definitions(trigrasp-bench PRIVATE TRIGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(TARGET trigrasp_python)
     target_link_libraries(trigrasp-bench PRIVATE pybind11::embed)

@@ -15,7 +15,11 @@
 #include <cstdlib>
 #include <vector>
 
+#include "../hw/BoxGrasp.h"
 #include "../hw/ToyHand.h"
+#include "BenchPty.h"
+#include "FrameTimes.h"
+#include "ServosAtGrasp.h"
 #include "hw/dxllink/GoalPlanner.h"
 #include "hw/dxlsim/ServoBus.h"
 #include "hw/dynamixel/Packet.h"
@@ -26,16 +30,6 @@ using namespace trigrasp::hw;
 
 namespace {
 
-trigrasp::grasp::GraspSpec spec() {
-    using trigrasp::grasp::Vec3;
-    trigrasp::grasp::GraspSpec s;
-    s.contacts[0] = {Vec3(0.03, 0.0, 0.05), Vec3(-1, 0, 0)};
-    s.contacts[1] = {Vec3(-0.014434, 0.025, 0.05), Vec3(0, -1, 0)};
-    s.contacts[2] = {Vec3(-0.014434, -0.025, 0.05), Vec3(0, 1, 0)};
-    s.friction.mu0 = 0.8;
-    return s;
-}
-
 class Collect : public dxlsim::ReplySink {
 public:
     void reply(const std::uint8_t* b, std::size_t n) override {
@@ -45,24 +39,16 @@ public:
 };
 
 void BM_DxlSyncReadToSyncWrite(benchmark::State& state) {
-    TeleopLoad load;
-    load.massKg = 0.1;
-    load.centerOfMassInitial = trigrasp::grasp::Vec3(0, 0, 0.05);
-    TeleopLoop loop(spec(), load);
+    TeleopLoop loop(boxGraspSpec(), boxLoad());
     loop.setMode(TeleopMode::Drive);
-    const ToyHand hand(spec());
+    const ToyHand hand(boxGraspSpec());
     const std::vector<ServoChannel> servos = ToyHand::servos();
     GoalPlanner planner(servos, hand);
     std::uint16_t limits[9];
     std::fill(limits, limits + 9, std::uint16_t(1193));
     planner.setCurrentLimits(limits);
     // The servos at the grasp, torque on; replies for frames with the object turning a little.
-    double q0[9];
-    int bad = -1;
-    hand.reach(loop.planned().tipsInitial(), q0, bad);
-    std::vector<dxlsim::ServoSpec> specs;
-    for (const ServoChannel& s : servos)
-        specs.push_back({s.id, s.model, std::int32_t(std::lround(s.ticksOf(q0[s.qIndex])))});
+    const std::vector<dxlsim::ServoSpec> specs = servosAtGrasp(hand, servos, loop);
     dxlsim::ServoBus bus(specs, 10.0, 1193);
     std::uint8_t ids[9];
     for (int i = 0; i < 9; ++i) ids[i] = std::uint8_t(i + 1);
@@ -81,14 +67,7 @@ void BM_DxlSyncReadToSyncWrite(benchmark::State& state) {
             r = c.bytes;
         }
     }
-    int pts = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
-    grantpt(pts);
-    unlockpt(pts);
-    const int slave = ::open(ptsname(pts), O_RDWR | O_NOCTTY | O_NONBLOCK);
-    termios t{};
-    tcgetattr(slave, &t);
-    cfmakeraw(&t);
-    tcsetattr(slave, TCSANOW, &t);
+    BenchPty pty;
     dxl::PacketDecoder decoder;
     dxl::Packet packet;
     std::array<std::int32_t, 9> ticks{};
@@ -97,8 +76,7 @@ void BM_DxlSyncReadToSyncWrite(benchmark::State& state) {
     Telemetry tel;
     Command cmd;
     JointGoals goals;
-    std::vector<double> samplesUs;
-    samplesUs.reserve(1 << 20);
+    FrameTimes times;
     std::uint8_t records[9 * 19];
     std::uint8_t out[dxl::kMaxWirePacket];
     int i = 0, withheld = 0;
@@ -136,21 +114,11 @@ void BM_DxlSyncReadToSyncWrite(benchmark::State& state) {
         }
         const std::size_t n = dxl::encodeSyncWrite(dxl::kFrameWriteAddress, dxl::kFrameWriteLength,
                                                    records, 9, out, sizeof out);
-        benchmark::DoNotOptimize(::write(slave, out, n));
-        samplesUs.push_back(
-            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
-                .count());
-        if ((i & 31) == 0) {
-            std::uint8_t sink[4096];
-            while (::read(pts, sink, sizeof sink) > 0) {
-            }
-        }
+        benchmark::DoNotOptimize(::write(pty.slave, out, n));
+        times.addSince(t0);
+        if ((i & 31) == 0) pty.drain();
     }
-    ::close(slave);
-    ::close(pts);
-    std::sort(samplesUs.begin(), samplesUs.end());
-    state.counters["median_us"] = samplesUs[samplesUs.size() / 2];
-    state.counters["p99_us"] = samplesUs[samplesUs.size() * 99 / 100];
+    times.report(state);
     state.counters["withheld"] = withheld;
 }
 BENCHMARK(BM_DxlSyncReadToSyncWrite)->MinTime(1.0);

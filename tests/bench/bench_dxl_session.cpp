@@ -25,6 +25,8 @@
 
 #include "../hw/BoxGrasp.h"
 #include "../hw/ToyHand.h"
+#include "FrameTimes.h"
+#include "ServosAtGrasp.h"
 #include "hw/dxllink/DxlSession.h"
 #include "hw/dxlsim/ServoBus.h"
 #include "hw/dynamixel/PacketDecoder.h"
@@ -100,12 +102,7 @@ void BM_DxlSessionReplyToWrite(benchmark::State& state) {
     const std::vector<ServoChannel> servos = ToyHand::servos();
     TeleopLoop loop(boxGraspSpec(), boxLoad());
     loop.setMode(TeleopMode::Drive);
-    double q[9];
-    int bad = -1;
-    hand.reach(loop.planned().tipsInitial(), q, bad);
-    std::vector<dxlsim::ServoSpec> specs;
-    for (const ServoChannel& s : servos)
-        specs.push_back({s.id, s.model, std::int32_t(std::lround(s.ticksOf(q[s.qIndex])))});
+    const std::vector<dxlsim::ServoSpec> specs = servosAtGrasp(hand, servos, loop);
     SimulatedBus bus(specs);
     DxlSession session(loop, hand, servos);
     DxlConfig config;
@@ -130,8 +127,7 @@ void BM_DxlSessionReplyToWrite(benchmark::State& state) {
         state.SkipWithError("no frame with forces within 10 s");
         return;
     }
-    std::vector<double> samples;
-    samples.reserve(1 << 16);
+    FrameTimes times(16);
     QTimer guard;  // a bus that stops answering ends the run instead of hanging it
     QObject::connect(&guard, &QTimer::timeout, &events, &QEventLoop::quit);
     for (auto _ : state) {
@@ -143,13 +139,11 @@ void BM_DxlSessionReplyToWrite(benchmark::State& state) {
             break;
         }
         state.SetIterationTime(latencyUs * 1e-6);
-        samples.push_back(latencyUs);
+        times.add(latencyUs);
     }
     session.close();
-    if (samples.empty()) return;
-    std::sort(samples.begin(), samples.end());
-    state.counters["median_us"] = samples[samples.size() / 2];
-    state.counters["p99_us"] = samples[samples.size() * 99 / 100];
+    if (times.empty()) return;
+    times.report(state);
     state.counters["incomplete_frames"] = double(session.stats().incompleteFrames);
 }
 BENCHMARK(BM_DxlSessionReplyToWrite)->UseManualTime()->MinTime(2.0)->Unit(benchmark::kMicrosecond);

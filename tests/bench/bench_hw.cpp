@@ -12,53 +12,15 @@
 #include <cstdlib>
 #include <vector>
 
+#include "../hw/BoxGrasp.h"
+#include "BenchPty.h"
+#include "FrameTimes.h"
 #include "hw/codec/FrameDecoder.h"
 #include "hw/teleop/TeleopLoop.h"
 
 using namespace trigrasp::hw;
 
 namespace {
-
-trigrasp::grasp::GraspSpec boxSpec() {
-    using trigrasp::grasp::Vec3;
-    trigrasp::grasp::GraspSpec spec;
-    spec.contacts[0] = {Vec3(0.03, 0.0, 0.05), Vec3(-1, 0, 0)};
-    spec.contacts[1] = {Vec3(-0.014434, 0.025, 0.05), Vec3(0, -1, 0)};
-    spec.contacts[2] = {Vec3(-0.014434, -0.025, 0.05), Vec3(0, 1, 0)};
-    spec.friction.mu0 = 0.8;
-    return spec;
-}
-
-TeleopLoad boxLoad() {
-    TeleopLoad load;
-    load.massKg = 0.1;
-    load.centerOfMassInitial = trigrasp::grasp::Vec3(0, 0, 0.05);
-    return load;
-}
-
-/// A pty pair: the host writes COMMANDs into the slave, the master is drained.
-struct Pty {
-    int master = -1, slave = -1;
-    Pty() {
-        master = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
-        grantpt(master);
-        unlockpt(master);
-        slave = ::open(ptsname(master), O_RDWR | O_NOCTTY | O_NONBLOCK);
-        termios t{};
-        tcgetattr(slave, &t);
-        cfmakeraw(&t);
-        tcsetattr(slave, TCSANOW, &t);
-    }
-    ~Pty() {
-        ::close(slave);
-        ::close(master);
-    }
-    void drain() {
-        std::uint8_t sink[4096];
-        while (::read(master, sink, sizeof sink) > 0) {
-        }
-    }
-};
 
 Telemetry turnedTelemetry(const Floats9& tips0, int i) {
     Telemetry t;
@@ -72,9 +34,9 @@ Telemetry turnedTelemetry(const Floats9& tips0, int i) {
 }
 
 void BM_HwTelemetryToCommand(benchmark::State& state) {
-    TeleopLoop loop(boxSpec(), boxLoad());
+    TeleopLoop loop(boxGraspSpec(), boxLoad());
     loop.onConnected({10.f, 10.f, 10.f});
-    Pty pty;
+    BenchPty pty;
     FrameDecoder decoder;
     const Floats9 tips0 = loop.approachTargets();
     // Telemetry frames prepared up front: the clock starts when their bytes arrive.
@@ -84,8 +46,7 @@ void BM_HwTelemetryToCommand(benchmark::State& state) {
         frames[i].resize(encodeFrame(makeTelemetry(turnedTelemetry(tips0, i)), std::uint16_t(i),
                                      frames[i].data()));
     }
-    std::vector<double> samplesUs;
-    samplesUs.reserve(1 << 20);
+    FrameTimes times;
     Command cmd;
     std::uint8_t out[kMaxWireFrame];
     int i = 0, withheld = 0;
@@ -101,15 +62,11 @@ void BM_HwTelemetryToCommand(benchmark::State& state) {
         } else {
             ++withheld;
         }
-        samplesUs.push_back(
-            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
-                .count());
+        times.addSince(t0);
         if ((i & 31) == 0) pty.drain();
     }
-    std::sort(samplesUs.begin(), samplesUs.end());
-    state.counters["median_us"] = samplesUs[samplesUs.size() / 2];
-    state.counters["p99_us"] = samplesUs[samplesUs.size() * 99 / 100];
     state.counters["withheld"] = withheld;
+    times.report(state);
 }
 BENCHMARK(BM_HwTelemetryToCommand)->MinTime(1.0);
 

@@ -35,14 +35,20 @@ std::vector<WrenchGrasp> benchGrasps(int edges) {
     return out;
 }
 
-void BM_QualityEpsilonL1(benchmark::State& state) {
-    const auto grasps = benchGrasps(static_cast<int>(state.range(0)));
+/// WHICH measures of the bench grasps with EDGES cone edges, one grasp a
+/// frame, in turn.
+void evaluateInTurn(benchmark::State& state, int edges, const MeasureSet& which) {
+    const auto grasps = benchGrasps(edges);
     WrenchSpace space;
     std::size_t i = 0;
     for (auto _ : state) {
-        benchmark::DoNotOptimize(space.evaluate(grasps[i], {true, false, false, false}));
+        benchmark::DoNotOptimize(space.evaluate(grasps[i], which));
         i = (i + 1) % grasps.size();
     }
+}
+
+void BM_QualityEpsilonL1(benchmark::State& state) {
+    evaluateInTurn(state, static_cast<int>(state.range(0)), {true, false, false, false});
 }
 BENCHMARK(BM_QualityEpsilonL1)
     ->Arg(4)
@@ -53,25 +59,11 @@ BENCHMARK(BM_QualityEpsilonL1)
     ->Unit(benchmark::kMicrosecond);
 
 void BM_QualityEpsilonLinf(benchmark::State& state) {
-    const auto grasps = benchGrasps(static_cast<int>(state.range(0)));
-    WrenchSpace space;
-    std::size_t i = 0;
-    for (auto _ : state) {
-        benchmark::DoNotOptimize(space.evaluate(grasps[i], {false, true, false, false}));
-        i = (i + 1) % grasps.size();
-    }
+    evaluateInTurn(state, static_cast<int>(state.range(0)), {false, true, false, false});
 }
 BENCHMARK(BM_QualityEpsilonLinf)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
 
-void BM_QualityAll(benchmark::State& state) {
-    const auto grasps = benchGrasps(kDefaultEdges);
-    WrenchSpace space;
-    std::size_t i = 0;
-    for (auto _ : state) {
-        benchmark::DoNotOptimize(space.evaluate(grasps[i]));
-        i = (i + 1) % grasps.size();
-    }
-}
+void BM_QualityAll(benchmark::State& state) { evaluateInTurn(state, kDefaultEdges, {}); }
 BENCHMARK(BM_QualityAll)->Unit(benchmark::kMicrosecond);
 
 // Synthesis over N samples of a unit sphere (area-weighted points of an

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "../scene/TestMeshes.h"
 #include "scene/CollisionWorld.h"
 #include "scene/MassProperties.h"
 #include "scene/MeshCleanup.h"
@@ -27,32 +28,11 @@ using namespace trigrasp::scene;
 
 /// A closed bumpy UV sphere (radius 4 cm +- 2 mm) with 2 n (rings - 1) triangles.
 RawMesh bumpySphere(int n, int rings) {
-    RawMesh m;
-    const double pi = std::numbers::pi;
-    auto radius = [&](double phi, double a) {
+    auto radius = [](double phi, double a) {
         return 0.04 + 0.002 * std::sin(7 * a) * std::sin(5 * phi);
     };
-    m.positions.emplace_back(0, 0, -0.04);
-    for (int i = 1; i < rings; ++i)
-        for (int k = 0; k < n; ++k) {
-            const double phi = pi * i / rings, a = 2 * pi * k / n, r = radius(phi, a);
-            m.positions.emplace_back(r * std::sin(phi) * std::cos(a),
-                                     r * std::sin(phi) * std::sin(a), -r * std::cos(phi));
-        }
-    m.positions.emplace_back(0, 0, 0.04);
-    const auto top = static_cast<std::uint32_t>(m.positions.size() - 1);
-    auto at = [n](int ring, int k) {
-        return static_cast<std::uint32_t>(1 + (ring - 1) * n + (k % n));
-    };
-    for (int k = 0; k < n; ++k) {
-        m.triangles.push_back({0, at(1, k + 1), at(1, k)});
-        m.triangles.push_back({top, at(rings - 1, k), at(rings - 1, k + 1)});
-        for (int i = 1; i < rings - 1; ++i) {
-            m.triangles.push_back({at(i, k), at(i, k + 1), at(i + 1, k + 1)});
-            m.triangles.push_back({at(i, k), at(i + 1, k + 1), at(i + 1, k)});
-        }
-    }
-    return m;
+    const test::Soup s = test::uvSurface(radius, 0.04, n, rings);
+    return RawMesh{s.v, s.t};
 }
 
 std::atomic<long> bulletAllocations{0};
