@@ -726,6 +726,18 @@
         <source>%1 (slow)</source>
         <translation>%1 (langsam)</translation>
     </message>
+    <message>
+        <source>Apply found grasp</source>
+        <translation>Gefundenen Griff anwenden</translation>
+    </message>
+    <message>
+        <source>&amp;Find Grasps…</source>
+        <translation>Griffe &amp;suchen…</translation>
+    </message>
+    <message>
+        <source>Search the surface for the best grasps by a quality measure and apply one</source>
+        <translation>Die Oberfläche nach den besten Griffen gemäß einem Qualitätsmaß durchsuchen und einen anwenden</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -1916,6 +1928,57 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::widgets::FindGraspsDialog</name>
+    <message>
+        <source>Find Grasps</source>
+        <translation>Griffe suchen</translation>
+    </message>
+    <message>
+        <source>Surface samples</source>
+        <translation>Oberflächenpunkte</translation>
+    </message>
+    <message>
+        <source>Best K</source>
+        <translation>Beste K</translation>
+    </message>
+    <message>
+        <source>Rank by</source>
+        <translation>Sortieren nach</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Suchen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>Kein Objekt ist geöffnet.</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Suche läuft…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Abgebrochen.</translation>
+    </message>
+    <message>
+        <source>No force-closure grasp among these samples.</source>
+        <translation>Unter diesen Punkten gibt es keinen kraftschlüssigen Griff.</translation>
+    </message>
+    <message>
+        <source>%1 grasps found; point at one to see it, click to apply it.</source>
+        <translation>%1 Griffe gefunden; zeigen Sie auf einen, um ihn zu sehen, und klicken Sie, um ihn anzuwenden.</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::widgets::GraspDocument</name>
     <message numerus="yes">
         <source>Place %n more contact(s) on the object</source>
@@ -2723,6 +2786,11 @@
     <message>
         <source>Friction μ₀</source>
         <translation>Reibung μ₀</translation>
+    </message>
+    <message>
+        <source>Finger %1, first cone edge</source>
+        <extracomment>%1 the finger (1..3): the unit tangent of its friction cone&apos;s first edge</extracomment>
+        <translation>Finger %1, erste Kegelkante</translation>
     </message>
 </context>
 <context>

@@ -726,6 +726,18 @@
         <source>%1 (slow)</source>
         <translation>%1 (lento)</translation>
     </message>
+    <message>
+        <source>Apply found grasp</source>
+        <translation>Aplicar el agarre encontrado</translation>
+    </message>
+    <message>
+        <source>&amp;Find Grasps…</source>
+        <translation>&amp;Buscar agarres…</translation>
+    </message>
+    <message>
+        <source>Search the surface for the best grasps by a quality measure and apply one</source>
+        <translation>Buscar en la superficie los mejores agarres según una medida de calidad y aplicar uno</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -1916,6 +1928,57 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::widgets::FindGraspsDialog</name>
+    <message>
+        <source>Find Grasps</source>
+        <translation>Buscar agarres</translation>
+    </message>
+    <message>
+        <source>Surface samples</source>
+        <translation>Muestras de la superficie</translation>
+    </message>
+    <message>
+        <source>Best K</source>
+        <translation>Mejores K</translation>
+    </message>
+    <message>
+        <source>Rank by</source>
+        <translation>Ordenar por</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Semilla</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Buscar</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>No hay ningún objeto abierto.</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Buscando…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message>
+        <source>No force-closure grasp among these samples.</source>
+        <translation>No hay ningún agarre con cierre de fuerza entre estas muestras.</translation>
+    </message>
+    <message>
+        <source>%1 grasps found; point at one to see it, click to apply it.</source>
+        <translation>%1 agarres encontrados; señale uno para verlo y haga clic para aplicarlo.</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::widgets::GraspDocument</name>
     <message numerus="yes">
         <source>Place %n more contact(s) on the object</source>
@@ -2723,6 +2786,11 @@
     <message>
         <source>Friction μ₀</source>
         <translation>Fricción μ₀</translation>
+    </message>
+    <message>
+        <source>Finger %1, first cone edge</source>
+        <extracomment>%1 the finger (1..3): the unit tangent of its friction cone&apos;s first edge</extracomment>
+        <translation>Dedo %1, primera arista del cono</translation>
     </message>
 </context>
 <context>

@@ -34,15 +34,13 @@ namespace {
 
 void checkOptions(const std::vector<SurfacePoint>& samples, const SynthesisOptions& o) {
     checkEdges(o.edges);
-    if (o.top < 1 || samples.size() < 3 || !(o.keepFraction >= 0.0 && o.keepFraction <= 1.0) ||
-        o.exhaustiveSamples < 3)
+    if (o.top < 1 || samples.size() < 3 || !(o.keepFraction >= 0.0 && o.keepFraction <= 1.0))
         throw grasp::InputError(
             Text(TG_TEXT("trigrasp::quality",
-                         "synthesis: expected at least one grasp to keep, three samples, a keep "
-                         "fraction in [0, 1] and at least three samples to search exhaustively, "
-                         "got %1 grasps, %2 samples, %3 and %4"),
+                         "synthesis: expected at least one grasp to keep, three samples and a keep "
+                         "fraction in [0, 1], got %1 grasps, %2 samples and %3"),
                  {std::to_string(o.top), std::to_string(samples.size()),
-                  grasp::formatNumber(o.keepFraction), std::to_string(o.exhaustiveSamples)}));
+                  grasp::formatNumber(o.keepFraction)}));
 }
 
 }  // namespace
@@ -82,8 +80,8 @@ void exhaustive(const detail::Prepared& p, const SynthesisOptions& o, GraspPool&
 void spreadThenRefine(const std::vector<SurfacePoint>& samples, const SynthesisOptions& o,
                       GraspPool& pool, int capacity, double spread, SynthesisResult& r) {
     double radius = 0.0;
-    const std::vector<int> chosen =
-        detail::spreadSubset(samples, o.exhaustiveSamples, o.characteristicLength, radius);
+    const std::vector<int> chosen = detail::spreadSubset(samples, std::max(3, o.exhaustiveSamples),
+                                                         o.characteristicLength, radius);
     std::vector<SurfacePoint> subset;
     for (const int c : chosen) subset.push_back(samples[c]);
     GraspPool coarse(std::max(capacity, 32), spread, o.keepFraction);
@@ -98,6 +96,10 @@ void spreadThenRefine(const std::vector<SurfacePoint>& samples, const SynthesisO
             detail::Worker w(shared);
             for (int e; (e = shared.next.fetch_add(1)) < static_cast<int>(starts.size()) &&
                         !shared.cancel.load();) {
+                if (o.cancel && o.cancel->load(std::memory_order_relaxed)) {
+                    shared.cancel = true;
+                    break;
+                }
                 const auto& s = starts[e].samples;
                 const std::array<int, 3> t{chosen[s[0]], chosen[s[1]], chosen[s[2]]};
                 w.offer(t[0], t[1], t[2], starts[e].value);
@@ -128,11 +130,11 @@ SynthesisResult synthesize(const std::vector<SurfacePoint>& samples, const Synth
     SynthesisResult r;
     const std::int64_t n = static_cast<std::int64_t>(samples.size());
     r.triples = n * (n - 1) * (n - 2) / 6;
-    if (n <= o.exhaustiveSamples) {
+    if (n <= std::max(3, o.exhaustiveSamples)) {
         r.searchedSamples = static_cast<int>(n);
         exhaustive(detail::prepare(samples, o), o, pool, r, 0.0, 1.0);
     } else {
-        r.searchedSamples = o.exhaustiveSamples;
+        r.searchedSamples = std::max(3, o.exhaustiveSamples);
         spreadThenRefine(samples, o, pool, capacity, spread, r);
     }
     WrenchSpace space;

@@ -192,6 +192,10 @@ void Worker::run() {
         for (int k = i + 1; k < n; ++k)
             axisOk_[k] = pairAxis(s_.p.positions[i], s_.p.positions[k], c, length, axisI_[k]);
         for (int j = i + 1; j < n - 1; ++j) {
+            if (s_.o.cancel && s_.o.cancel->load(std::memory_order_relaxed)) {
+                s_.cancel = true;
+                break;
+            }
             if (tooClose(i, j) || !candidates(i, j)) continue;
             const Wrench6& axisIJ = axisI_[j];
             for (int w = (j + 1) / 64; w < words_; ++w)
