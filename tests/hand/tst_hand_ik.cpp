@@ -104,6 +104,38 @@ private slots:
         QVERIFY(reached >= 0.999 * cases);
     }
 
+    /// Targets on the edge of the workspace: each of the finger's joints at
+    /// one of its limits with probability 1/2 (the tip on a boundary of what
+    /// it reaches, where the IK's joints are held at their limits).
+    void targetsOnTheWorkspaceEdgeAreReached() {
+        std::mt19937 g(24);
+        std::bernoulli_distribution atLimit(0.5), upper(0.5);
+        int cases = 0, reached = 0;
+        for (int trial = 0; trial < 400; ++trial) {
+            const RandomHand h = randomHand(g, 4, trial % 4 == 0);
+            const HandModel m = modelOf(h);
+            const Eigen::Isometry3d base =
+                trial % 2 ? randomPose(g) : Eigen::Isometry3d::Identity();
+            for (int f = 0; f < 3; ++f) {
+                JointVector q = m.neutralPose(), truth = q;
+                const JointVector any = randomQ(m, g);
+                for (int i : m.fingerJoints(f)) {
+                    truth[i] = any[i];
+                    if (atLimit(g) && std::isfinite(m.lowerLimits()[i]))
+                        truth[i] = upper(g) ? m.upperLimits()[i] : m.lowerLimits()[i];
+                }
+                const Eigen::Vector3d target = m.tipCentre(f, truth, base);
+                const IkResult r = reachFinger(m, f, target, base, q);
+                ++cases;
+                QVERIFY(withinLimits(m, q));
+                QCOMPARE(r.reached, r.distance <= 1e-9);
+                if (r.reached) ++reached;
+            }
+        }
+        qInfo("reached %d of %d targets on the workspace edge", reached, cases);
+        QVERIFY(reached >= 0.999 * cases);
+    }
+
     void unreachableTargetsGiveTheNearestDistance() {
         std::mt19937 g(22);
         std::uniform_real_distribution<double> u(-1, 1);
