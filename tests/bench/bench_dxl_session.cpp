@@ -2,8 +2,9 @@
 // (event loop, TtyPort, decoder, kinematics, the grasp tracker, GoalPlanner,
 // SYNC WRITE) against trigrasp-dxlsim's nine servos, which run on a thread of
 // their own at the other end of a pseudo-terminal. Each iteration is one
-// frame with forces; its time is the session's own: from the moment the
-// last status of a SYNC READ was read off the pty to the SYNC WRITE written
+// frame (from the first with forces on); its time is the session's own: from
+// the moment the last status of a SYNC READ was read off the pty to the SYNC
+// WRITE written
 // (target: median <= 1 ms, docs/dynamixel.md). BM_DxlSyncReadToSyncWrite
 // (bench_dxl.cpp) times the same steps without the session and its event
 // loop: the baseline of the ratio.
@@ -118,40 +119,71 @@ void BM_DxlSessionReplyToWrite(benchmark::State& state) {
     }
     QEventLoop events;
     double latencyUs = -1.0;
+    bool started = false, withForces = false;
     QObject::connect(&session, &DxlSession::frameWritten, [&](const DxlFrame& f) {
-        if (!f.forces) return;
+        // Timed from the first frame with forces on: every frame after it, with
+        // forces or withheld (positions only: the simulated servos have no
+        // object to press on, and a tracker that sees the fingertips move
+        // under the currents may withhold a frame as slip); both are counted.
+        started = started || f.forces;
+        if (!started) return;
+        withForces = f.forces;
         // The frame's TELEMETRY time is when its last status was read (32-bit microseconds).
         latencyUs = double(std::uint32_t(f.hostUs) - f.measured.tUs);
         events.quit();
     });
-    QTimer::singleShot(10000, &events, &QEventLoop::quit);
-    events.exec();  // connected, approached, settled: the first frame with forces
+    // A bus that stops answering ends the run instead of hanging it: 10 s
+    // for the first frame with forces (connected, approached, settled), then
+    // 1 s for each next one. One timer, stopped once a frame came, so that
+    // it cannot end a later wait.
+    QTimer guard;
+    guard.setSingleShot(true);
+    bool timedOut = false;
+    QObject::connect(&guard, &QTimer::timeout, [&] {
+        timedOut = true;
+        events.quit();
+    });
+    guard.start(10000);
+    events.exec();
+    guard.stop();
     if (latencyUs < 0) {
         state.SkipWithError("no frame with forces within 10 s");
         return;
     }
-    std::vector<double> samples;
-    samples.reserve(1 << 16);
-    QTimer guard;  // a bus that stops answering ends the run instead of hanging it
-    QObject::connect(&guard, &QTimer::timeout, &events, &QEventLoop::quit);
+    std::vector<double> samples, forceSamples;
+    samples.reserve(std::size_t(state.max_iterations));
+    forceSamples.reserve(std::size_t(state.max_iterations));
     for (auto _ : state) {
         latencyUs = -1.0;
+        timedOut = false;
         guard.start(1000);
-        events.exec();
+        while (latencyUs < 0 && !timedOut) events.exec();
+        guard.stop();
         if (latencyUs < 0) {
-            state.SkipWithError("no frame with forces for 1 s");
+            state.SkipWithError("no frame for 1 s");
             break;
         }
         state.SetIterationTime(latencyUs * 1e-6);
         samples.push_back(latencyUs);
+        if (withForces) forceSamples.push_back(latencyUs);
     }
     session.close();
     if (samples.empty()) return;
     std::sort(samples.begin(), samples.end());
     state.counters["median_us"] = samples[samples.size() / 2];
     state.counters["p99_us"] = samples[samples.size() * 99 / 100];
+    state.counters["force_frames"] = double(forceSamples.size());
+    if (!forceSamples.empty()) {
+        std::sort(forceSamples.begin(), forceSamples.end());
+        state.counters["force_median_us"] = forceSamples[forceSamples.size() / 2];
+    }
     state.counters["incomplete_frames"] = double(session.stats().incompleteFrames);
 }
-BENCHMARK(BM_DxlSessionReplyToWrite)->UseManualTime()->MinTime(2.0)->Unit(benchmark::kMicrosecond);
+// 2 000 frames: 10 s at the session's 200 Hz (a minimum time would count
+// only the microseconds each frame takes, and wait for hundreds of seconds).
+BENCHMARK(BM_DxlSessionReplyToWrite)
+    ->UseManualTime()
+    ->Iterations(2000)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
