@@ -51,6 +51,7 @@ add_library(trigrasp_hw STATIC
   link/TtyPort.h link/TtyPort.cpp link/TtyTermios.cpp
   link/SerialLink.h link/SerialLink.cpp
   link/Session.h link/Session.cpp link/SessionFrames.cpp link/SessionTimers.cpp
+  link/LinkBackend.h link/SessionBackend.h link/SessionBackend.cpp
   link/TripleBuffer.h link/LinkSnapshot.h
   link/RealtimePriority.h link/RealtimePriority.cpp
   link/LinkThread.h link/LinkThread.cpp link/LinkWorker.h link/LinkWorker.cpp
@@ -72,5 +73,6 @@ add_library(trigrasp_dxl_link STATIC
 target_link_libraries(trigrasp_dxl_link PUBLIC trigrasp_dxl_codec trigrasp_hw PRIVATE trigrasp_options)
 
 # The DYNAMIXEL backend on the URDF hand: servo channels from the hand file, kinematics (QtCore for its JSON).
-add_library(trigrasp_dxl_hand STATIC dxlhand/HandServos.h dxlhand/HandServos.cpp)
+add_library(trigrasp_dxl_hand STATIC dxlhand/HandServos.h dxlhand/HandServos.cpp
+  dxlhand/DxlBackend.h dxlhand/DxlBackend.cpp)
 target_link_libraries(trigrasp_dxl_hand PUBLIC trigrasp_dxl_link trigrasp_hand_file Qt6::Core PRIVATE trigrasp_options)

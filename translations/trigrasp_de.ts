@@ -992,6 +992,17 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::hw::DxlBackend</name>
+    <message>
+        <source>%1: servos: missing; the DYNAMIXEL backend needs a servo for every finger joint (docs/dynamixel.md)</source>
+        <translation>%1: servos: fehlt; das DYNAMIXEL-Backend braucht für jedes Fingergelenk einen Servo (docs/dynamixel.md)</translation>
+    </message>
+    <message>
+        <source>%1: palm down above the contacts, at no height from 1 to 30 cm do the fingers reach all three</source>
+        <translation>%1: mit der Handfläche nach unten über den Kontakten erreichen die Finger in keiner Höhe von 1 bis 30 cm alle drei</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::hw::DxlPort</name>
     <message>
         <source>baud rate %1: expected %2 to %3 for a DYNAMIXEL bus</source>
@@ -1124,6 +1135,14 @@
     <message>
         <source>%1: goals stopped, connecting again</source>
         <translation>%1: Sollwerte gestoppt, neue Verbindung</translation>
+    </message>
+    <message>
+        <source>holding: the servos are back; press Stream to approach and command forces again</source>
+        <translation>halten: die Servos sind zurück; „Senden“ drücken, um wieder anzufahren und Kräfte zu senden</translation>
+    </message>
+    <message>
+        <source>holding: press Stream to approach and command forces</source>
+        <translation>halten: „Senden“ drücken, um anzufahren und Kräfte zu senden</translation>
     </message>
 </context>
 <context>
@@ -2158,6 +2177,32 @@
     <message>
         <source>Hand link: no TELEMETRY for %1</source>
         <translation>Verbindung zur Hand: seit %1 keine TELEMETRY</translation>
+    </message>
+    <message>
+        <source>Backend</source>
+        <translation>Backend</translation>
+    </message>
+    <message>
+        <source>TriGrasp protocol</source>
+        <extracomment>The hand has its own controller and speaks TriGrasp&apos;s protocol (docs/protocol.md).</extracomment>
+        <translation>TriGrasp-Protokoll</translation>
+    </message>
+    <message>
+        <source>DYNAMIXEL servo bus</source>
+        <extracomment>The hand is a bus of DYNAMIXEL servos driven directly (docs/dynamixel.md).</extracomment>
+        <translation>DYNAMIXEL-Servobus</translation>
+    </message>
+    <message>
+        <source>How the hand is driven: its own controller over the TriGrasp protocol, or the DYNAMIXEL servos of the scene&apos;s hand file, with joint positions and currents from the grasp</source>
+        <translation>Wie die Hand angesteuert wird: ihr eigener Regler über das TriGrasp-Protokoll oder die DYNAMIXEL-Servos aus der Handdatei der Szene, mit Gelenkpositionen und -strömen aus dem Griff</translation>
+    </message>
+    <message>
+        <source>Each frame: one SYNC READ of every servo&apos;s position and current, and one SYNC WRITE of their goal positions and currents.</source>
+        <translation>Jeder Frame: ein SYNC READ von Position und Strom aller Servos und ein SYNC WRITE ihrer Zielpositionen und -ströme.</translation>
+    </message>
+    <message>
+        <source>the scene has no hand: the DYNAMIXEL backend drives the servos its hand file names</source>
+        <translation>die Szene hat keine Hand: das DYNAMIXEL-Backend steuert die Servos, die ihre Handdatei nennt</translation>
     </message>
 </context>
 <context>

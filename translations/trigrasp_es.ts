@@ -992,6 +992,17 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::hw::DxlBackend</name>
+    <message>
+        <source>%1: servos: missing; the DYNAMIXEL backend needs a servo for every finger joint (docs/dynamixel.md)</source>
+        <translation>%1: servos: falta; el backend DYNAMIXEL necesita un servo para cada articulación de dedo (docs/dynamixel.md)</translation>
+    </message>
+    <message>
+        <source>%1: palm down above the contacts, at no height from 1 to 30 cm do the fingers reach all three</source>
+        <translation>%1: con la palma hacia abajo sobre los contactos, a ninguna altura de 1 a 30 cm alcanzan los dedos los tres</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::hw::DxlPort</name>
     <message>
         <source>baud rate %1: expected %2 to %3 for a DYNAMIXEL bus</source>
@@ -1124,6 +1135,14 @@
     <message>
         <source>%1: goals stopped, connecting again</source>
         <translation>%1: consignas detenidas, reconectando</translation>
+    </message>
+    <message>
+        <source>holding: the servos are back; press Stream to approach and command forces again</source>
+        <translation>en espera: los servos han vuelto; pulse «Transmitir» para aproximarse y volver a enviar fuerzas</translation>
+    </message>
+    <message>
+        <source>holding: press Stream to approach and command forces</source>
+        <translation>en espera: pulse «Transmitir» para aproximarse y enviar fuerzas</translation>
     </message>
 </context>
 <context>
@@ -2158,6 +2177,32 @@
     <message>
         <source>Hand link: no TELEMETRY for %1</source>
         <translation>Enlace con la mano: sin TELEMETRY durante %1</translation>
+    </message>
+    <message>
+        <source>Backend</source>
+        <translation>Backend</translation>
+    </message>
+    <message>
+        <source>TriGrasp protocol</source>
+        <extracomment>The hand has its own controller and speaks TriGrasp&apos;s protocol (docs/protocol.md).</extracomment>
+        <translation>Protocolo TriGrasp</translation>
+    </message>
+    <message>
+        <source>DYNAMIXEL servo bus</source>
+        <extracomment>The hand is a bus of DYNAMIXEL servos driven directly (docs/dynamixel.md).</extracomment>
+        <translation>Bus de servos DYNAMIXEL</translation>
+    </message>
+    <message>
+        <source>How the hand is driven: its own controller over the TriGrasp protocol, or the DYNAMIXEL servos of the scene&apos;s hand file, with joint positions and currents from the grasp</source>
+        <translation>Cómo se acciona la mano: su propio controlador mediante el protocolo TriGrasp, o los servos DYNAMIXEL del archivo de mano de la escena, con posiciones y corrientes articulares obtenidas del agarre</translation>
+    </message>
+    <message>
+        <source>Each frame: one SYNC READ of every servo&apos;s position and current, and one SYNC WRITE of their goal positions and currents.</source>
+        <translation>Cada trama: un SYNC READ de la posición y la corriente de cada servo, y un SYNC WRITE de sus posiciones y corrientes objetivo.</translation>
+    </message>
+    <message>
+        <source>the scene has no hand: the DYNAMIXEL backend drives the servos its hand file names</source>
+        <translation>la escena no tiene mano: el backend DYNAMIXEL acciona los servos que nombra su archivo de mano</translation>
     </message>
 </context>
 <context>

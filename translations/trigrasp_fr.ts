@@ -992,6 +992,17 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::hw::DxlBackend</name>
+    <message>
+        <source>%1: servos: missing; the DYNAMIXEL backend needs a servo for every finger joint (docs/dynamixel.md)</source>
+        <translation>%1 : servos : absent ; le backend DYNAMIXEL a besoin d’un servo pour chaque articulation de doigt (docs/dynamixel.md)</translation>
+    </message>
+    <message>
+        <source>%1: palm down above the contacts, at no height from 1 to 30 cm do the fingers reach all three</source>
+        <translation>%1 : paume vers le bas au-dessus des contacts, les doigts n’atteignent les trois à aucune hauteur de 1 à 30 cm</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::hw::DxlPort</name>
     <message>
         <source>baud rate %1: expected %2 to %3 for a DYNAMIXEL bus</source>
@@ -1124,6 +1135,14 @@
     <message>
         <source>%1: goals stopped, connecting again</source>
         <translation>%1 : consignes arrêtées, nouvelle connexion</translation>
+    </message>
+    <message>
+        <source>holding: the servos are back; press Stream to approach and command forces again</source>
+        <translation>maintien : les servos sont revenus ; appuyez sur « Diffuser » pour approcher et commander à nouveau des forces</translation>
+    </message>
+    <message>
+        <source>holding: press Stream to approach and command forces</source>
+        <translation>maintien : appuyez sur « Diffuser » pour approcher et commander des forces</translation>
     </message>
 </context>
 <context>
@@ -2158,6 +2177,32 @@
     <message>
         <source>Hand link: no TELEMETRY for %1</source>
         <translation>Liaison avec la main : aucune TELEMETRY depuis %1</translation>
+    </message>
+    <message>
+        <source>Backend</source>
+        <translation>Backend</translation>
+    </message>
+    <message>
+        <source>TriGrasp protocol</source>
+        <extracomment>The hand has its own controller and speaks TriGrasp&apos;s protocol (docs/protocol.md).</extracomment>
+        <translation>Protocole TriGrasp</translation>
+    </message>
+    <message>
+        <source>DYNAMIXEL servo bus</source>
+        <extracomment>The hand is a bus of DYNAMIXEL servos driven directly (docs/dynamixel.md).</extracomment>
+        <translation>Bus de servos DYNAMIXEL</translation>
+    </message>
+    <message>
+        <source>How the hand is driven: its own controller over the TriGrasp protocol, or the DYNAMIXEL servos of the scene&apos;s hand file, with joint positions and currents from the grasp</source>
+        <translation>Comment la main est commandée : son propre contrôleur par le protocole TriGrasp, ou les servos DYNAMIXEL du fichier de main de la scène, avec les positions et courants articulaires tirés de la prise</translation>
+    </message>
+    <message>
+        <source>Each frame: one SYNC READ of every servo&apos;s position and current, and one SYNC WRITE of their goal positions and currents.</source>
+        <translation>À chaque trame : un SYNC READ de la position et du courant de chaque servo, et un SYNC WRITE de leurs positions et courants de consigne.</translation>
+    </message>
+    <message>
+        <source>the scene has no hand: the DYNAMIXEL backend drives the servos its hand file names</source>
+        <translation>la scène n’a pas de main : le backend DYNAMIXEL commande les servos que nomme son fichier de main</translation>
     </message>
 </context>
 <context>

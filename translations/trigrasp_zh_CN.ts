@@ -992,6 +992,17 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::hw::DxlBackend</name>
+    <message>
+        <source>%1: servos: missing; the DYNAMIXEL backend needs a servo for every finger joint (docs/dynamixel.md)</source>
+        <translation>%1：servos：缺失；DYNAMIXEL 后端需要每个手指关节都有一个舵机（docs/dynamixel.md）</translation>
+    </message>
+    <message>
+        <source>%1: palm down above the contacts, at no height from 1 to 30 cm do the fingers reach all three</source>
+        <translation>%1：手掌朝下位于接触点上方时，在 1 到 30 cm 的任何高度手指都无法同时到达三个接触点</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::hw::DxlPort</name>
     <message>
         <source>baud rate %1: expected %2 to %3 for a DYNAMIXEL bus</source>
@@ -1123,6 +1134,14 @@
     <message>
         <source>%1: goals stopped, connecting again</source>
         <translation>%1：已停止目标值，正在重新连接</translation>
+    </message>
+    <message>
+        <source>holding: the servos are back; press Stream to approach and command forces again</source>
+        <translation>保持：舵机已恢复；按“传输”以重新接近并发送力指令</translation>
+    </message>
+    <message>
+        <source>holding: press Stream to approach and command forces</source>
+        <translation>保持：按“传输”以接近并发送力指令</translation>
     </message>
 </context>
 <context>
@@ -2156,6 +2175,32 @@
     <message>
         <source>Hand link: no TELEMETRY for %1</source>
         <translation>与机械手的连接：%1 内没有 TELEMETRY</translation>
+    </message>
+    <message>
+        <source>Backend</source>
+        <translation>后端</translation>
+    </message>
+    <message>
+        <source>TriGrasp protocol</source>
+        <extracomment>The hand has its own controller and speaks TriGrasp&apos;s protocol (docs/protocol.md).</extracomment>
+        <translation>TriGrasp 协议</translation>
+    </message>
+    <message>
+        <source>DYNAMIXEL servo bus</source>
+        <extracomment>The hand is a bus of DYNAMIXEL servos driven directly (docs/dynamixel.md).</extracomment>
+        <translation>DYNAMIXEL 舵机总线</translation>
+    </message>
+    <message>
+        <source>How the hand is driven: its own controller over the TriGrasp protocol, or the DYNAMIXEL servos of the scene&apos;s hand file, with joint positions and currents from the grasp</source>
+        <translation>手的驱动方式：通过 TriGrasp 协议由其自带控制器驱动，或直接驱动场景手文件中的 DYNAMIXEL 舵机，关节位置和电流由抓取计算得出</translation>
+    </message>
+    <message>
+        <source>Each frame: one SYNC READ of every servo&apos;s position and current, and one SYNC WRITE of their goal positions and currents.</source>
+        <translation>每帧：一次 SYNC READ 读取所有舵机的位置和电流，一次 SYNC WRITE 写入它们的目标位置和电流。</translation>
+    </message>
+    <message>
+        <source>the scene has no hand: the DYNAMIXEL backend drives the servos its hand file names</source>
+        <translation>场景中没有手：DYNAMIXEL 后端驱动的是其手文件中列出的舵机</translation>
     </message>
 </context>
 <context>

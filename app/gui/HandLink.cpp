@@ -17,6 +17,13 @@ HandLink::HandLink(widgets::GraspDocument* document, widgets::HandPanel* panel, 
                 document_->setPose(displacement * document_->scene().object.worldFromObject);
                 applyingHandPose_ = false;
             });
+    // The DYNAMIXEL backend drives the scene's hand where it stands at Connect.
+    connect(panel_, &widgets::HandPanel::connecting, this, [this] {
+        const widgets::HandTrack* hand = document_->hand();
+        const auto& ref = document_->scene().hand;
+        panel_->setServoHand(hand ? QString::fromStdString(hand->path()) : QString(),
+                             ref ? std::optional(ref->worldFromHand) : std::nullopt);
+    });
     rebuildLoop();
 }
 

@@ -1,5 +1,7 @@
 // DxlSession: connecting to the servos, reconnecting, relaxing at close and
 // E-stop (see DxlSession.h for the sequence).
+#include <utility>
+
 #include "hw/dxllink/DxlSession.h"
 #include "hw/dynamixel/Packet.h"
 #include "hw/dynamixel/StatusError.h"
@@ -262,12 +264,46 @@ void DxlSession::connected() {
     for (std::size_t i = 0; i < servos_.size(); ++i) missedInRow_[i] = 0;
     const qint64 now = monotonicUs();
     lastCompleteUs_ = now;
-    approachStartUs_ = now;
+    frameTimer_.start(std::max(1, 1000 / std::max(1, config_.rateHz)));
+    if (config_.holdUntilStream && !std::exchange(streamAsked_, false)) {
+        heldAfterLoss_ = stats_.reconnects > 0;
+        setState(DxlState::Holding);
+        say(NoticeLevel::Info, heldAfterLoss_ ? tr("holding: the servos are back; press Stream to "
+                                                   "approach and command forces again")
+                                              : tr("holding: press Stream to approach and "
+                                                   "command forces"));
+        frameTick();
+        return;
+    }
+    beginApproach();
+}
+
+void DxlSession::beginApproach() {
+    heldAfterLoss_ = false;
+    approachStartUs_ = monotonicUs();
     havePrevious_ = false;
     source_.onApproach();
     setState(DxlState::Approaching);
-    frameTimer_.start(std::max(1, 1000 / std::max(1, config_.rateHz)));
+    if (!frameTimer_.isActive()) frameTimer_.start(std::max(1, 1000 / std::max(1, config_.rateHz)));
     frameTick();
+}
+
+void DxlSession::stream() {
+    switch (state_) {
+        case DxlState::Holding:
+            if (!faulted_) beginApproach();
+            return;
+        case DxlState::Stopped:
+            streamAsked_ = true;
+            restart();
+            return;
+        case DxlState::Connecting:
+        case DxlState::Reconnecting:
+            streamAsked_ = true;
+            return;
+        default:
+            return;
+    }
 }
 
 void DxlSession::relax(bool closing) {

@@ -113,6 +113,8 @@ void DxlSession::finishFrame(qint64 nowUs) {
     telemetry_.tUs = static_cast<std::uint32_t>(nowUs);
     telemetry_.forcesN.fill(std::nanf(""));
     telemetry_.status = 0;
+    ++framesMeasured_;
+    emit measured();
     bool withForces = false;
     targetsAndForces(nowUs, withForces);
     if (state_ == DxlState::Holding || state_ == DxlState::Closed || state_ == DxlState::Stopped)
@@ -259,6 +261,7 @@ void DxlSession::reportAlert(int servo, std::uint8_t hwError) {
 void DxlSession::lose(const QString& why) {
     frameTimer_.stop();
     awaiting_ = false;
+    streamAsked_ = false;  // a bus that comes back waits for the user (holdUntilStream)
     if (state_ == DxlState::Closed || state_ == DxlState::Stopped) return;
     say(NoticeLevel::Error, tr("%1: goals stopped, connecting again").arg(why));
     sayWithheld(Verdict{}, QString());

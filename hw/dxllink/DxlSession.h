@@ -51,6 +51,12 @@ struct DxlConfig {
     double approachToleranceM = 0.002;
     double settleToleranceM = 0.00005;
     int approachTimeoutMs = 5000;
+    /// The window's way: once the servos are set up (at first and after
+    /// every reconnection) they hold, torque on and read every frame but
+    /// given no goal, until stream(). A bus that came back may be another
+    /// hand, or the same one with the object gone. false (the CLI's way):
+    /// the approach begins as soon as the servos are ready.
+    bool holdUntilStream = false;
 };
 
 enum class DxlState {
@@ -113,12 +119,23 @@ public:
     void close();
     /// Connects again after emergencyStop() (or a failed approach).
     void restart();
+    /// From holding: the approach, then forces. After an E-stop: connects
+    /// again and then approaches. While connecting: approaches once ready.
+    void stream();
 
     DxlState state() const { return state_; }
     const DxlStats& stats() const { return stats_; }
     const dxl::DecoderStats& decoderStats() const { return port_.decoderStats(); }
     const Verdict& withheld() const { return withheld_; }
     const DxlFrame& lastFrame() const { return frame_; }
+    /// The fingertips of the last complete SYNC READ (forward kinematics),
+    /// with its host time in tUs; frames measured so far.
+    const Telemetry& lastMeasured() const { return telemetry_; }
+    qint64 lastMeasuredUs() const { return lastCompleteUs_; }
+    std::uint64_t framesMeasured() const { return framesMeasured_; }
+    /// Holding after the bus was lost and came back (stream() again to go on).
+    bool heldAfterLoss() const { return heldAfterLoss_; }
+    int rateHz() const { return config_.rateHz; }
     static QString stateName(DxlState s);
     /// "servo 4 (joint index_1)"
     QString servoName(int servo) const;
@@ -127,6 +144,8 @@ signals:
     void stateChanged(trigrasp::hw::DxlState s);
     void notice(trigrasp::hw::NoticeLevel level, const QString& text);
     void frameWritten(const trigrasp::hw::DxlFrame& f);
+    /// A SYNC READ came back whole (holding too): lastMeasured() is new.
+    void measured();
     void approachFailed();
     /// The first connection failed (it is tried again every 500 ms).
     void firstConnectFailed(const QString& why);
@@ -155,6 +174,7 @@ private:
     void nextStep();
     void connectFailed(const QString& why);
     void connected();
+    void beginApproach();
     bool writeByte(std::uint8_t id, std::uint16_t address, std::uint8_t value);
     void relax(bool closing);
     // Frames (DxlFrames.cpp)
@@ -190,6 +210,9 @@ private:
     Step step_ = Step::Ping;
     int stepAttempt_ = 0;
     bool firstConnect_ = true;
+    bool streamAsked_ = false;  ///< holdUntilStream: stream() came while connecting
+    bool heldAfterLoss_ = false;
+    std::uint64_t framesMeasured_ = 0;
     // per servo
     std::array<std::uint16_t, kMaxServos> servoLimit_{};
     std::array<std::uint32_t, kMaxServos> profileAcc_{}, profileVel_{};

@@ -25,11 +25,18 @@ struct LinkCounters {
     std::uint64_t sendGapP50Ms = 0, sendGapP90Ms = 0, sendGapP99Ms = 0, sendGapMaxUs = 0;
 };
 
-/// The link thread's view of the hand, published after each TELEMETRY, each
-/// state change and at least every 50 ms.
+/// Which protocol the link speaks.
+enum class LinkBackendKind : std::uint8_t {
+    TriGrasp,   ///< a hand with its own controller (docs/protocol.md)
+    Dynamixel,  ///< a bus of DYNAMIXEL servos (docs/dynamixel.md)
+};
+
+/// The link thread's view of the hand, published after each TELEMETRY (or
+/// SYNC READ), each state change and at least every 50 ms.
 struct HandSnapshot {
     std::uint64_t serial = 0;  ///< publications so far (0: none yet)
     bool sessionOpen = false;  ///< a session exists (Connect was pressed and it opened)
+    LinkBackendKind backend = LinkBackendKind::TriGrasp;
     SessionState state = SessionState::Closed;
     bool commanding = false;
     bool heldAfterLoss = false;

@@ -1,6 +1,7 @@
 #include "hw/link/LinkThread.h"
 
 #include "hw/link/LinkWorker.h"
+#include "hw/link/SessionBackend.h"
 
 namespace trigrasp::hw {
 
@@ -33,8 +34,14 @@ void LinkThread::setSource(std::shared_ptr<TeleopLoop> loop) {
 }
 
 void LinkThread::open(const SessionConfig& config) {
+    open([config](CommandSource& source, const TeleopLoop&) -> std::unique_ptr<LinkBackend> {
+        return std::make_unique<SessionBackend>(source, config);
+    });
+}
+
+void LinkThread::open(LinkBackendFactory makeBackend) {
     QMetaObject::invokeMethod(
-        worker_, [w = worker_, config] { w->open(config); }, Qt::QueuedConnection);
+        worker_, [w = worker_, f = std::move(makeBackend)] { w->open(f); }, Qt::QueuedConnection);
 }
 
 void LinkThread::close() {

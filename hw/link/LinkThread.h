@@ -18,6 +18,7 @@
 #include <QThread>
 #include <memory>
 
+#include "hw/link/LinkBackend.h"
 #include "hw/link/LinkSnapshot.h"
 #include "hw/link/TripleBuffer.h"
 
@@ -39,6 +40,9 @@ public:
     void setSource(std::shared_ptr<TeleopLoop> loop);
     /// Opens config.port and says HELLO; closed() when it cannot.
     void open(const SessionConfig& config);
+    /// The same with the backend makeBackend makes on the link thread (a
+    /// DYNAMIXEL bus, say); closed() when it throws or cannot start.
+    void open(LinkBackendFactory makeBackend);
     /// ESTOP first when commanding; the port is released.
     void close();
     void stream();

@@ -1,6 +1,7 @@
 #include "hw/link/LinkWorker.h"
 
 #include "hw/link/Clock.h"
+#include "widgets/document/CoreText.h"
 
 namespace trigrasp::hw {
 
@@ -72,19 +73,14 @@ void LinkWorker::init() {
 }
 
 void LinkWorker::setSource(std::shared_ptr<TeleopLoop> loop) {
-    const bool wasOpen = session_ != nullptr;
-    session_.reset();  // ESTOP first when commanding
+    const bool wasOpen = backend_ != nullptr;
+    backend_.reset();  // the hand stopped first
     source_.setLoop(std::move(loop));
     publish();
     if (wasOpen) emit owner_.closed();
 }
 
-void LinkWorker::open(const SessionConfig& config) {
-    session_.reset();
-    if (!source_.loop()) {
-        emit owner_.closed();
-        return;
-    }
+void LinkWorker::sayPriority() {
     switch (priority_.kind) {
         case PriorityResult::Fifo:
             emit owner_.notice(
@@ -110,12 +106,31 @@ void LinkWorker::open(const SessionConfig& config) {
                     .arg(priority_.failure));
             break;
     }
-    session_ = std::make_unique<Session>(source_);
-    connect(session_.get(), &Session::notice, &owner_, &LinkThread::notice);  // queued to the GUI
-    connect(session_.get(), &Session::stateChanged, this, &LinkWorker::onState);
-    connect(session_.get(), &Session::telemetryReceived, this, &LinkWorker::publish);
-    if (!session_->start(config)) {
-        session_.reset();
+}
+
+void LinkWorker::open(const LinkBackendFactory& makeBackend) {
+    backend_.reset();
+    const TeleopLoop* loop = source_.loop();
+    if (!loop) {
+        emit owner_.closed();
+        return;
+    }
+    sayPriority();
+    try {
+        backend_ = makeBackend(source_, *loop);
+    } catch (const std::exception& e) {
+        emit owner_.notice(NoticeLevel::Error, widgets::errorText(e));
+    }
+    if (!backend_) {
+        publish();
+        emit owner_.closed();
+        return;
+    }
+    connect(backend_.get(), &LinkBackend::notice, &owner_, &LinkThread::notice);  // queued
+    connect(backend_.get(), &LinkBackend::stateChanged, this, &LinkWorker::onState);
+    connect(backend_.get(), &LinkBackend::measured, this, &LinkWorker::publish);
+    if (!backend_->start()) {
+        backend_.reset();
         publish();
         emit owner_.closed();
         return;
@@ -129,23 +144,23 @@ void LinkWorker::onState(SessionState s) {
 }
 
 void LinkWorker::close() {
-    if (!session_) return;
-    session_.reset();  // ESTOP first when commanding; the port is released
+    if (!backend_) return;
+    backend_.reset();  // the hand stopped first; the port is released
     publish();
     emit owner_.closed();
 }
 
 void LinkWorker::stream() {
-    if (session_) session_->stream();
+    if (backend_) backend_->stream();
 }
 
 void LinkWorker::emergencyStop() {
-    if (session_) session_->emergencyStop();
+    if (backend_) backend_->emergencyStop();
     publish();
 }
 
 void LinkWorker::shutdown() {
-    session_.reset();
+    backend_.reset();
     delete timer_;
     timer_ = nullptr;
 }
@@ -153,7 +168,7 @@ void LinkWorker::shutdown() {
 void LinkWorker::publish() {
     HandSnapshot& s = owner_.snapshots_.back();
     s.serial = ++serial_;
-    s.sessionOpen = session_ != nullptr;
+    s.sessionOpen = backend_ != nullptr;
     s.priorityKind = timer_ ? int(priority_.kind) : -1;
     s.priorityValue = priority_.value;
     const TeleopLoop* loop = source_.loop();
@@ -165,7 +180,7 @@ void LinkWorker::publish() {
     } else {
         s.hasDisplacement = false;
     }
-    if (!session_) {
+    if (!backend_) {
         s.state = SessionState::Closed;
         s.commanding = s.heldAfterLoss = false;
         s.telemetryCount = 0;
@@ -174,44 +189,7 @@ void LinkWorker::publish() {
         owner_.snapshots_.publish();
         return;
     }
-    const Session& x = *session_;
-    s.state = x.state();
-    s.commanding = x.commanding();
-    s.heldAfterLoss = x.heldAfterLoss();
-    s.rateHz = x.rateHz();
-    const LinkStats& k = x.stats();
-    s.telemetryCount = k.telemetryReceived;
-    s.telemetryUs = x.lastTelemetryAtUs();
-    s.telemetry = x.lastTelemetry();
-    s.withheld = x.withheld();
-    s.maxForceN = x.hand().maxForceN;
-    s.name = x.handNameBytes();
-    s.nameLen = x.handNameLength();
-    LinkCounters& c = s.counters;
-    c.framesSent = k.framesSent;
-    c.commandsSent = k.commandsSent;
-    c.heartbeatsSent = k.heartbeatsSent;
-    c.hellosSent = k.hellosSent;
-    c.estopsSent = k.estopsSent;
-    c.framesReceived = k.framesReceived;
-    c.telemetryReceived = k.telemetryReceived;
-    c.telemetryRefused = k.telemetryRefused;
-    c.lost = k.lost;
-    c.crcErrors = k.crcErrors;
-    c.badFrames = k.badFrames;
-    c.commandsWithheld = k.commandsWithheld;
-    c.commandsSkipped = k.commandsSkipped;
-    c.reconnects = k.reconnects;
-    c.handWatchdogTrips = k.handWatchdogTrips;
-    c.latencyMedianUs = k.processingUs.median();
-    c.latencyMaxUs = k.processingUs.max();
-    const GapHistogram& g = x.sendGaps();
-    c.sendGaps = g.count();
-    c.sendLate = g.late();
-    c.sendGapP50Ms = g.quantileMs(0.5);
-    c.sendGapP90Ms = g.quantileMs(0.9);
-    c.sendGapP99Ms = g.quantileMs(0.99);
-    c.sendGapMaxUs = g.maxUs();
+    backend_->fill(s);
     const Verdict v = s.withheld;
     owner_.snapshots_.publish();
     // Explained only when the reason changes (explain() may allocate; not per frame).

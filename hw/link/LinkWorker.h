@@ -6,6 +6,7 @@
 #include <QTimer>
 #include <memory>
 
+#include "hw/link/LinkBackend.h"
 #include "hw/link/LinkThread.h"
 #include "hw/link/RealtimePriority.h"
 
@@ -48,7 +49,7 @@ public:
     // Each runs on the link thread (posted there by LinkThread).
     void init();
     void setSource(std::shared_ptr<TeleopLoop> loop);
-    void open(const SessionConfig& config);
+    void open(const LinkBackendFactory& makeBackend);
     void close();
     void stream();
     void emergencyStop();
@@ -57,10 +58,11 @@ public:
 private:
     void publish();
     void onState(SessionState s);
+    void sayPriority();
 
     LinkThread& owner_;
     InputSource source_;
-    std::unique_ptr<Session> session_;
+    std::unique_ptr<LinkBackend> backend_;
     QTimer* timer_ = nullptr;
     PriorityResult priority_;
     Verdict explained_;

@@ -60,7 +60,7 @@ const QVector4D kLinkCollidingColor(0.95f, 0.25f, 0.2f, 1.0f);  ///< as the rend
 }  // namespace
 
 HandTrack::HandTrack(const std::string& handPath)
-    : hand_(hand::loadHand(handPath)), frame_(hand_.model) {
+    : path_(handPath), hand_(hand::loadHand(handPath)), frame_(hand_.model) {
     const hand::HandModel& m = hand_.model;
     linkNames_ = m.linkNames();
     linkFinger_.assign(linkNames_.size(), -1);

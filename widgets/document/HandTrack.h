@@ -29,6 +29,8 @@ public:
     ~HandTrack();
 
     const hand::HandModel& model() const { return hand_.model; }
+    /// The hand file, as it was opened.
+    const std::string& path() const { return path_; }
     const hand::HandFile& file() const { return hand_.file; }
     const hand::HandFrame& frame() const { return frame_; }
     /// World pose of every link (HandModel::linkNames order) in this frame.
@@ -67,6 +69,7 @@ public:
     void fillView(HandView& out) const;
 
 private:
+    std::string path_;
     hand::LoadedHand hand_;
     hand::HandFrame frame_;
     hand::Forces forces_{};

@@ -7,5 +7,5 @@ add_library(trigrasp_handpanel STATIC
 )
 target_include_directories(trigrasp_handpanel PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_link_libraries(trigrasp_handpanel
-  PUBLIC trigrasp_hw Qt6::Widgets Qt6::SerialPort
+  PUBLIC trigrasp_hw trigrasp_dxl_hand Qt6::Widgets Qt6::SerialPort
   PRIVATE trigrasp_options)

@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 
 #include "hw/codec/Throughput.h"
+#include "hw/dxlhand/DxlBackend.h"
 
 namespace trigrasp::widgets {
 
@@ -42,6 +43,15 @@ void HandPanel::changeEvent(QEvent* e) {
 }
 
 void HandPanel::retranslate() {
+    backendLabel_->setText(tr("Backend"));
+    //: The hand has its own controller and speaks TriGrasp's protocol (docs/protocol.md).
+    backend_->setItemText(0, tr("TriGrasp protocol"));
+    //: The hand is a bus of DYNAMIXEL servos driven directly (docs/dynamixel.md).
+    backend_->setItemText(1, tr("DYNAMIXEL servo bus"));
+    backend_->setToolTip(
+        tr("How the hand is driven: its own controller over the TriGrasp "
+           "protocol, or the DYNAMIXEL servos of the scene's hand file, "
+           "with joint positions and currents from the grasp"));
     port_->setToolTip(tr("Serial port of the hand, or a path such as /dev/pts/3"));
     refresh_->setText(tr("Refresh"));
     //: Hz: commands per second sent to the hand.
@@ -87,6 +97,7 @@ void HandPanel::buildUi() {
     rateLimit_ = new QLabel(this);
 
     mode_ = new QComboBox(this);
+    mode_->setObjectName(QStringLiteral("handMode"));
     mode_->addItem(QString(), int(hw::TeleopMode::FollowHand));
     mode_->addItem(QString(), int(hw::TeleopMode::Drive));
     connect(mode_, &QComboBox::currentIndexChanged, this, [this] {
@@ -94,7 +105,15 @@ void HandPanel::buildUi() {
         emit modeChanged(mode());
     });
 
+    // After the port, baud and mode fields (their order among the children is kept).
+    backend_ = new QComboBox(this);
+    backend_->setObjectName(QStringLiteral("handBackend"));
+    backend_->addItem(QString(), int(hw::LinkBackendKind::TriGrasp));
+    backend_->addItem(QString(), int(hw::LinkBackendKind::Dynamixel));
+    connect(backend_, &QComboBox::currentIndexChanged, this, &HandPanel::updateRateLimit);
+
     connect_ = new QPushButton(this);
+    connect_->setObjectName(QStringLiteral("handConnect"));
     connect(connect_, &QPushButton::clicked, this, &HandPanel::toggleConnect);
     stream_ = new QPushButton(this);
     connect(stream_, &QPushButton::clicked, this, &HandPanel::startStreaming);
@@ -124,6 +143,9 @@ void HandPanel::buildUi() {
     log_->setMaximumBlockCount(300);
 
     auto* form = new QFormLayout;
+    backendLabel_ = new QLabel(this);
+    backendLabel_->setBuddy(backend_);
+    form->addRow(backendLabel_, backend_);
     portLabel_ = new QLabel(this);
     baudLabel_ = new QLabel(this);
     rateLabel_ = new QLabel(this);
@@ -215,7 +237,27 @@ void HandPanel::refreshPorts() {
 
 int HandPanel::baud() const { return baud_->currentText().toInt(); }
 
+hw::LinkBackendKind HandPanel::backend() const {
+    return static_cast<hw::LinkBackendKind>(backend_->currentData().toInt());
+}
+
+void HandPanel::setBackend(hw::LinkBackendKind kind) {
+    backend_->setCurrentIndex(backend_->findData(int(kind)));
+}
+
+void HandPanel::setServoHand(const QString& handFile,
+                             const std::optional<Eigen::Isometry3d>& worldFromHand) {
+    servoHand_ = handFile;
+    servoMount_ = worldFromHand;
+}
+
 void HandPanel::updateRateLimit() {
+    if (backend() == hw::LinkBackendKind::Dynamixel) {
+        rateLimit_->setText(
+            tr("Each frame: one SYNC READ of every servo's position and current, "
+               "and one SYNC WRITE of their goal positions and currents."));
+        return;
+    }
     const hw::RateChoice c = hw::chooseRate(rate_->value(), baud());
     rateLimit_->setText(
         c.capped
@@ -241,6 +283,30 @@ void HandPanel::toggleConnect() {
 
 void HandPanel::open(bool streamOnConnect) {
     if (!hasLoop_ || connected_) return;
+    emit connecting();
+    if (backend() == hw::LinkBackendKind::Dynamixel) {
+        if (servoHand_.isEmpty()) {
+            onNotice(hw::NoticeLevel::Error,
+                     tr("the scene has no hand: the DYNAMIXEL backend drives the servos its "
+                        "hand file names"));
+            return;
+        }
+        hw::DxlLinkConfig config;
+        config.bus.port = port_->currentText().trimmed();
+        config.bus.baud = baud();
+        config.bus.rateHz = rate_->value();
+        config.handFile = servoHand_.toStdString();
+        config.worldFromHand = servoMount_;
+        pushInput();
+        link_->open([config](hw::CommandSource& source, const hw::TeleopLoop& loop) {
+            return std::unique_ptr<hw::LinkBackend>(
+                std::make_unique<hw::DxlBackend>(source, loop, config));
+        });
+        if (streamOnConnect) link_->stream();  // approaches once the servos are ready
+        connected_ = true;                     // until the link thread says closed()
+        updateButtons();
+        return;
+    }
     hw::SessionConfig config;
     config.port = port_->currentText().trimmed();
     config.baud = baud();
@@ -283,6 +349,7 @@ void HandPanel::updateButtons() {
     connect_->setText(connected ? tr("Disconnect") : tr("Connect"));
     connect_->setEnabled(hasLoop_);
     stream_->setEnabled(connected && s.sessionOpen && !s.commanding);
+    backend_->setEnabled(!connected);
     port_->setEnabled(!connected);
     baud_->setEnabled(!connected);
     rate_->setEnabled(!connected);

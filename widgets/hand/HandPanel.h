@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <QWidget>
 #include <memory>
+#include <optional>
 
 #include "hw/link/LinkThread.h"
 
@@ -36,6 +37,14 @@ public:
     /// used on the link thread from here on. Replacing it closes a running
     /// session first (ESTOP when commanding). nullptr disables connecting.
     void setTeleopLoop(std::shared_ptr<hw::TeleopLoop> loop);
+    /// The hand the DYNAMIXEL backend drives: the scene's *.hand.json (with
+    /// its "servos") and where the scene puts its base (none: palm down
+    /// above the contacts). An empty path: the scene has no hand.
+    void setServoHand(const QString& handFile,
+                      const std::optional<Eigen::Isometry3d>& worldFromHand);
+    /// The protocol Connect speaks (the Backend field).
+    hw::LinkBackendKind backend() const;
+    void setBackend(hw::LinkBackendKind kind);
     bool hasTeleopLoop() const { return hasLoop_; }
     hw::TeleopMode mode() const;
     /// Connect pressed and not yet undone (Disconnect, a failed open, a new grasp).
@@ -66,6 +75,8 @@ signals:
     /// The link was lost or is held after a loss (text for a banner and the
     /// status bar), or is fine again (empty). Emitted when the text changes.
     void alarmChanged(const QString& text);
+    /// Connect was pressed: the last moment to call setServoHand() for it.
+    void connecting();
 
 protected:
     void changeEvent(QEvent* e) override;
@@ -86,6 +97,8 @@ private:
     int baud() const;
 
     std::unique_ptr<hw::LinkThread> link_;
+    QString servoHand_;  ///< the scene's hand file, for the DYNAMIXEL backend
+    std::optional<Eigen::Isometry3d> servoMount_;
     bool hasLoop_ = false;
     bool connected_ = false;
     QString withheldText_;
@@ -93,6 +106,8 @@ private:
     Eigen::Isometry3d driven_ = Eigen::Isometry3d::Identity();
     std::uint64_t telemetrySeen_ = 0;
     qint64 lastPoseEmitUs_ = 0;
+    QLabel* backendLabel_ = nullptr;
+    QComboBox* backend_ = nullptr;
     QLabel* portLabel_ = nullptr;
     QLabel* baudLabel_ = nullptr;
     QLabel* rateLabel_ = nullptr;
