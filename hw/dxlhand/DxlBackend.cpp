@@ -1,6 +1,6 @@
 #include "hw/dxlhand/DxlBackend.h"
 
-#include <QCoreApplication>
+#include <iterator>
 
 #include "hand/HandTypes.h"
 #include "hw/teleop/TeleopLoop.h"
@@ -49,25 +49,13 @@ DxlBackend::~DxlBackend() {
 bool DxlBackend::start() { return session_->start(config_); }
 
 SessionState DxlBackend::stateOf(DxlState s) {
-    switch (s) {
-        case DxlState::Closed:
-            return SessionState::Closed;
-        case DxlState::Connecting:
-            return SessionState::Connecting;
-        case DxlState::Approaching:
-            return SessionState::Approaching;
-        case DxlState::Settling:
-            return SessionState::Settling;
-        case DxlState::Streaming:
-            return SessionState::Streaming;
-        case DxlState::Holding:
-            return SessionState::Holding;
-        case DxlState::Reconnecting:
-            return SessionState::Reconnecting;
-        case DxlState::Stopped:
-            return SessionState::Stopped;
-    }
-    return SessionState::Closed;
+    // In DxlState's order; the bus has no HELLO to refuse and no port to wait for.
+    static constexpr SessionState kStates[] = {SessionState::Closed,       SessionState::Connecting,
+                                               SessionState::Approaching,  SessionState::Settling,
+                                               SessionState::Streaming,    SessionState::Holding,
+                                               SessionState::Reconnecting, SessionState::Stopped};
+    static_assert(std::size(kStates) == std::size_t(DxlState::Stopped) + 1);
+    return kStates[std::size_t(s)];
 }
 
 void DxlBackend::fill(HandSnapshot& s) const {
