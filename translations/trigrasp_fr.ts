@@ -726,6 +726,18 @@
         <source>%1 (slow)</source>
         <translation>%1 (lent)</translation>
     </message>
+    <message>
+        <source>Apply found grasp</source>
+        <translation>Appliquer la prise trouvée</translation>
+    </message>
+    <message>
+        <source>&amp;Find Grasps…</source>
+        <translation>&amp;Trouver des prises…</translation>
+    </message>
+    <message>
+        <source>Search the surface for the best grasps by a quality measure and apply one</source>
+        <translation>Chercher sur la surface les meilleures prises selon une mesure de qualité et en appliquer une</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::app::RecentFiles</name>
@@ -1935,6 +1947,57 @@
     </message>
 </context>
 <context>
+    <name>trigrasp::widgets::FindGraspsDialog</name>
+    <message>
+        <source>Find Grasps</source>
+        <translation>Trouver des prises</translation>
+    </message>
+    <message>
+        <source>Surface samples</source>
+        <translation>Échantillons de surface</translation>
+    </message>
+    <message>
+        <source>Best K</source>
+        <translation>K meilleures</translation>
+    </message>
+    <message>
+        <source>Rank by</source>
+        <translation>Classer par</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Graine</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Chercher</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>No object is open.</source>
+        <translation>Aucun objet n&apos;est ouvert.</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Recherche en cours…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Annulé.</translation>
+    </message>
+    <message>
+        <source>No force-closure grasp among these samples.</source>
+        <translation>Aucune prise en fermeture de force parmi ces échantillons.</translation>
+    </message>
+    <message>
+        <source>%1 grasps found; point at one to see it, click to apply it.</source>
+        <translation>%1 prises trouvées ; pointez-en une pour la voir, cliquez pour l&apos;appliquer.</translation>
+    </message>
+</context>
+<context>
     <name>trigrasp::widgets::GraspDocument</name>
     <message numerus="yes">
         <source>Place %n more contact(s) on the object</source>
@@ -2768,6 +2831,11 @@
     <message>
         <source>Friction μ₀</source>
         <translation>Frottement μ₀</translation>
+    </message>
+    <message>
+        <source>Finger %1, first cone edge</source>
+        <extracomment>%1 the finger (1..3): the unit tangent of its friction cone&apos;s first edge</extracomment>
+        <translation>Doigt %1, première arête du cône</translation>
     </message>
 </context>
 <context>
