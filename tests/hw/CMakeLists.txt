@@ -32,6 +32,7 @@ trigrasp_add_test(tst_hw_dxl_session SOURCES tst_hw_dxl_session.cpp ToyHand.h Bo
   LIBS trigrasp_dxl_link LABELS hw)
 add_dependencies(tst_hw_dxl_session trigrasp-dxlsim)
 trigrasp_add_test(tst_hw_dxl_panel SOURCES tst_hw_dxl_panel.cpp BoxGrasp.h SimProcess.h
+  ServoSetupChecks.h
   LIBS trigrasp_handpanel LABELS hw ENV QT_QPA_PLATFORM=offscreen)
 add_dependencies(tst_hw_dxl_panel trigrasp-dxlsim)
 trigrasp_add_test(tst_hw_dxl_cli SOURCES tst_hw_dxl_cli.cpp SimProcess.h ServoSetupChecks.h LIBS Qt6::Core LABELS hw cli)

@@ -9,6 +9,7 @@
 #include <QTest>
 
 #include "BoxGrasp.h"
+#include "ServoSetupChecks.h"
 #include "SimProcess.h"
 #include "hand/HandPanel.h"
 
@@ -61,9 +62,8 @@ private slots:
         QTest::mouseClick(panel.findChild<QPushButton*>("handConnect"), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(!panel.snapshot().sessionOpen, 3000);  // the port is closed
         const auto c = sim.stop();
-        QCOMPARE(c.value("pings"), 9);
-        QCOMPARE(c.value("goals_before_setup"), 0);
-        QCOMPARE(c.value("torque_on_without_watchdog"), 0);
+        compareSafeServoSetup(c);
+        if (QTest::currentTestFailed()) return;
         // Only the close's two: goal current 0, then torque off.
         QCOMPARE(c.value("sync_writes"), 2);
         QCOMPARE(c.value("torque_on_at_exit"), 0);
