@@ -1,10 +1,13 @@
 // The scene document: round trip, atomic save, validation errors naming the
 // field, newer versions refused; every asset scene is a feasible grasp.
 #include <QDir>
+#include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <type_traits>
 
 #include "grasp/FailureText.h"
 #include "grasp/GraspTracker.h"
@@ -31,6 +34,50 @@ std::string edited(const std::function<void(QJsonObject&)>& patch) {
     QJsonObject root = QJsonDocument::fromJson(QByteArray::fromStdString(defaultText())).object();
     patch(root);
     return QJsonDocument(root).toJson().toStdString();
+}
+
+QJsonValue changed(const QJsonValue& v, QStringList path, const QJsonValue& to);
+
+/// C (an object or an array) with its entry KEY changed at REST (see changed()).
+template <class Container, class Key>
+QJsonValue changedIn(Container c, const Key& key, const QStringList& rest, const QJsonValue& to) {
+    if (!rest.isEmpty())
+        c[key] = changed(c[key], rest, to);
+    else if (!to.isUndefined())
+        c[key] = to;
+    else if constexpr (std::is_same_v<Container, QJsonArray>)
+        c.removeAt(key);
+    else
+        c.remove(key);
+    return c;
+}
+
+/// V with the value at PATH (a JSON pointer's parts) set to TO, or removed
+/// when TO is undefined.
+QJsonValue changed(const QJsonValue& v, QStringList path, const QJsonValue& to) {
+    const QString key = path.takeFirst();
+    if (v.isArray()) return changedIn(v.toArray(), key.toLongLong(), path, to);
+    return changedIn(v.toObject(), key, path, to);
+}
+
+/// The rows of the table TABLE of tests/data/scenes/edits-refused.json: the
+/// default scene with the row's edit, and the row's TABLE entry (what the
+/// error must say).
+void refusedEditRows(const char* table) {
+    QFile f(QStringLiteral(TRIGRASP_SOURCE_DIR "/tests/data/scenes/edits-refused.json"));
+    if (!f.open(QIODevice::ReadOnly)) qFatal("cannot read %s", qPrintable(f.fileName()));
+    const QJsonObject tables = QJsonDocument::fromJson(f.readAll()).object();
+    for (const QJsonValue& v : tables[QLatin1String(table)].toArray()) {
+        const QJsonObject row = v.toObject();
+        const bool remove = row.contains("remove");
+        const QStringList path =
+            row[remove ? "remove" : "set"].toString().split('/', Qt::SkipEmptyParts);
+        const QJsonValue to = remove ? QJsonValue(QJsonValue::Undefined) : row["to"];
+        QTest::newRow(qPrintable(row["row"].toString()))
+            << QByteArray::fromStdString(
+                   edited([&](QJsonObject& r) { r = changed(r, path, to).toObject(); }))
+            << row[QLatin1String(table)].toString();
+    }
 }
 
 }  // namespace
@@ -123,128 +170,7 @@ private slots:
     void errorsNameTheField_data() {
         QTest::addColumn<QByteArray>("json");
         QTest::addColumn<QString>("field");
-        auto row = [](const char* name, const std::function<void(QJsonObject&)>& patch,
-                      const char* field) {
-            QTest::newRow(name) << QByteArray::fromStdString(edited(patch)) << field;
-        };
-        row(
-            "newer version", [](QJsonObject& r) { r["format"] = "trigrasp.scene/2"; }, "newer");
-        row(
-            "no format", [](QJsonObject& r) { r.remove("format"); }, "format: expected");
-        row(
-            "no mesh",
-            [](QJsonObject& r) {
-                auto o = r["object"].toObject();
-                o.remove("mesh");
-                r["object"] = o;
-            },
-            "object.mesh");
-        row(
-            "bad scale",
-            [](QJsonObject& r) {
-                auto o = r["object"].toObject();
-                o["unit_scale"] = -1;
-                r["object"] = o;
-            },
-            "object.unit_scale");
-        row(
-            "negative mass",
-            [](QJsonObject& r) {
-                auto o = r["object"].toObject();
-                o["mass_kg"] = -2;
-                r["object"] = o;
-            },
-            "object.mass_kg");
-        row(
-            "two contacts",
-            [](QJsonObject& r) {
-                auto a = r["contacts"].toArray();
-                a.removeLast();
-                r["contacts"] = a;
-            },
-            "contacts: expected an array of 3 contacts, got 2");
-        row(
-            "string position",
-            [](QJsonObject& r) {
-                auto a = r["contacts"].toArray();
-                auto c = a[1].toObject();
-                c["position"] = "x";
-                a[1] = c;
-                r["contacts"] = a;
-            },
-            "contacts[1].position");
-        row(
-            "zero normal",
-            [](QJsonObject& r) {
-                auto a = r["contacts"].toArray();
-                auto c = a[2].toObject();
-                c["normal"] = QJsonArray{0, 0, 0};
-                a[2] = c;
-                r["contacts"] = a;
-            },
-            "contacts[2].normal");
-        row(
-            "sf 1",
-            [](QJsonObject& r) {
-                r["friction"] = QJsonObject{{"mu0", 0.8}, {"safety_factor", 1.0}};
-            },
-            "friction.safety_factor");
-        row(
-            "fingers object", [](QJsonObject& r) { r["fingers"] = QJsonObject(); },
-            "fingers: expected an array");
-        row(
-            "short capsule",
-            [](QJsonObject& r) {
-                auto a = r["fingers"].toArray();
-                auto f = a[0].toObject();
-                f["capsule_length"] = 0.01;
-                a[0] = f;
-                r["fingers"] = a;
-            },
-            "fingers[0].capsule_length");
-        row(
-            "wrench length",
-            [](QJsonObject& r) {
-                r["external_wrench"] = QJsonArray{1, 2};
-            },
-            "external_wrench: expected 6 entries, got 2");
-        row(
-            "table string",
-            [](QJsonObject& r) {
-                auto e = r["environment"].toObject();
-                e["table"] = "yes";
-                r["environment"] = e;
-            },
-            "environment.table");
-        row(
-            "box extents",
-            [](QJsonObject& r) {
-                auto e = r["environment"].toObject();
-                e["boxes"] = QJsonArray{QJsonObject{{"half_extents", QJsonArray{1, 0, 1}}}};
-                r["environment"] = e;
-            },
-            "environment.boxes[0].half_extents");
-        row(
-            "rotation",
-            [](QJsonObject& r) {
-                auto o = r["object"].toObject();
-                o["pose"] = QJsonObject{{"rotation_axis_angle", QJsonArray{0, 0, 1, "a"}}};
-                r["object"] = o;
-            },
-            "object.pose.rotation_axis_angle[3]");
-        row(
-            "hand without file",
-            [](QJsonObject& r) {
-                r["hand"] = QJsonObject{{"pose", QJsonObject()}};
-            },
-            "hand.file");
-        row(
-            "hand pose",
-            [](QJsonObject& r) {
-                r["hand"] = QJsonObject{{"file", "h.hand.json"},
-                                        {"pose", QJsonObject{{"position", QJsonArray{0, 1}}}}};
-            },
-            "hand.pose.position");
+        refusedEditRows("field");
         QTest::newRow("not json") << QByteArray("{ nope")
                                   << "test.trigrasp.json: expected valid JSON, got ";
         QTest::newRow("array") << QByteArray("[]") << "JSON object";
@@ -263,111 +189,7 @@ private slots:
     void errorsSayWhatCame_data() {
         QTest::addColumn<QByteArray>("json");
         QTest::addColumn<QString>("message");
-        auto row = [](const char* name, const std::function<void(QJsonObject&)>& patch,
-                      const char* message) {
-            QTest::newRow(name) << QByteArray::fromStdString(edited(patch)) << message;
-        };
-        auto object = [](QJsonObject& r, const char* key, const QJsonValue& v) {
-            auto o = r["object"].toObject();
-            o[key] = v;
-            r["object"] = o;
-        };
-        auto contact = [](QJsonObject& r, int i, const char* key, const QJsonValue& v) {
-            auto a = r["contacts"].toArray();
-            auto c = a[i].toObject();
-            c[key] = v;
-            a[i] = c;
-            r["contacts"] = a;
-        };
-        auto finger = [](QJsonObject& r, const QJsonObject& f) {
-            auto a = r["fingers"].toArray();
-            a[0] = f;
-            r["fingers"] = a;
-        };
-        row(
-            "tiny negative mass", [&](QJsonObject& r) { object(r, "mass_kg", -1e-9); },
-            "object.mass_kg: expected a positive number, got -1e-09");
-        row(
-            "scale", [&](QJsonObject& r) { object(r, "unit_scale", -0.001); },
-            "object.unit_scale: expected a positive scale, got -0.001");
-        row(
-            "tiny capsule",
-            [&](QJsonObject& r) {
-                finger(r, {{"capsule_radius", 4e-7}, {"capsule_length", 7e-7}});
-            },
-            "fingers[0].capsule_length: expected at least twice capsule_radius, 8e-07, got 7e-07 "
-            "(radius 4e-07)");
-        row(
-            "two numbers",
-            [&](QJsonObject& r) {
-                contact(r, 1, "position", QJsonArray{0.1, 0.2});
-            },
-            "contacts[1].position: expected an array of 3 numbers, got 2 numbers");
-        row(
-            "one number", [&](QJsonObject& r) { contact(r, 1, "position", QJsonArray{0.1}); },
-            "contacts[1].position: expected an array of 3 numbers, got 1 number");
-        row(
-            "mixed array",
-            [&](QJsonObject& r) {
-                contact(r, 1, "position", QJsonArray{0.1, "y"});
-            },
-            "contacts[1].position: expected an array of 3 numbers, got an array of 2 entries");
-        row(
-            "number for a vector", [&](QJsonObject& r) { contact(r, 0, "normal", 0.5); },
-            "contacts[0].normal: expected an array of 3 numbers, got 0.5");
-        row(
-            "zero normal",
-            [&](QJsonObject& r) {
-                contact(r, 2, "normal", QJsonArray{0, 0, 0});
-            },
-            "contacts[2].normal: expected a non-zero normal, got [0, 0, 0]");
-        row(
-            "mu0",
-            [](QJsonObject& r) {
-                r["friction"] = QJsonObject{{"mu0", -0.25}, {"safety_factor", 0.9}};
-            },
-            "friction.mu0: expected a positive number, got -0.25");
-        row(
-            "sf 1",
-            [](QJsonObject& r) {
-                r["friction"] = QJsonObject{{"mu0", 0.8}, {"safety_factor", 1.0}};
-            },
-            "friction.safety_factor: expected a number strictly between 0 and 1, got 1");
-        row(
-            "box extents",
-            [](QJsonObject& r) {
-                auto e = r["environment"].toObject();
-                e["boxes"] = QJsonArray{QJsonObject{{"half_extents", QJsonArray{1, 0, 0.125}}}};
-                r["environment"] = e;
-            },
-            "environment.boxes[0].half_extents: expected three positive numbers, got [1, 0, "
-            "0.125]");
-        row(
-            "zero axis",
-            [&](QJsonObject& r) {
-                object(r, "pose", QJsonObject{{"rotation_axis_angle", QJsonArray{0, 0, 0, 1}}});
-            },
-            "object.pose.rotation_axis_angle: expected a non-zero axis, got [0, 0, 0]");
-        row(
-            "three rotation numbers",
-            [&](QJsonObject& r) {
-                object(r, "pose", QJsonObject{{"rotation_axis_angle", QJsonArray{0, 0, 1}}});
-            },
-            "object.pose.rotation_axis_angle: expected [x, y, z, angle_rad], got 3 numbers");
-        row(
-            "table number",
-            [](QJsonObject& r) {
-                auto e = r["environment"].toObject();
-                e["table"] = 1;
-                r["environment"] = e;
-            },
-            "environment.table: expected true or false, got 1");
-        row(
-            "format string", [](QJsonObject& r) { r["format"] = "trigrasp.scene/0"; },
-            "format: expected \"trigrasp.scene/1\", got \"trigrasp.scene/0\"");
-        row(
-            "mesh number", [&](QJsonObject& r) { object(r, "mesh", 3); },
-            "object.mesh: expected a file path, got 3");
+        refusedEditRows("message");
         QTest::newRow("empty file")
             << QByteArray()
             << "test.trigrasp.json: expected a scene document (a JSON object), got an empty file";
