@@ -60,10 +60,12 @@ QJsonValue changed(const QJsonValue& v, QStringList path, const QJsonValue& to) 
     return changedIn(v.toObject(), key, path, to);
 }
 
-/// The rows of the table TABLE of tests/data/scenes/edits-refused.json: the
-/// default scene with the row's edit, and the row's TABLE entry (what the
-/// error must say).
+/// The columns "json" and TABLE, and the rows of the table TABLE of
+/// tests/data/scenes/edits-refused.json: the default scene with the row's
+/// edit, and the row's TABLE entry (what the error must say).
 void refusedEditRows(const char* table) {
+    QTest::addColumn<QByteArray>("json");
+    QTest::addColumn<QString>(table);
     QFile f(QStringLiteral(TRIGRASP_SOURCE_DIR "/tests/data/scenes/edits-refused.json"));
     if (!f.open(QIODevice::ReadOnly)) qFatal("cannot read %s", qPrintable(f.fileName()));
     const QJsonObject tables = QJsonDocument::fromJson(f.readAll()).object();
@@ -168,8 +170,6 @@ private slots:
     }
 
     void errorsNameTheField_data() {
-        QTest::addColumn<QByteArray>("json");
-        QTest::addColumn<QString>("field");
         refusedEditRows("field");
         QTest::newRow("not json") << QByteArray("{ nope")
                                   << "test.trigrasp.json: expected valid JSON, got ";
@@ -187,8 +187,6 @@ private slots:
     }
 
     void errorsSayWhatCame_data() {
-        QTest::addColumn<QByteArray>("json");
-        QTest::addColumn<QString>("message");
         refusedEditRows("message");
         QTest::newRow("empty file")
             << QByteArray()
