@@ -26,6 +26,8 @@
 
 #include "../hw/BoxGrasp.h"
 #include "../hw/ToyHand.h"
+#include "FrameTimes.h"
+#include "ServosAtGrasp.h"
 #include "hw/dxllink/DxlSession.h"
 #include "hw/dxlsim/ServoBus.h"
 #include "hw/dynamixel/PacketDecoder.h"
@@ -101,12 +103,7 @@ void BM_DxlSessionReplyToWrite(benchmark::State& state) {
     const std::vector<ServoChannel> servos = ToyHand::servos();
     TeleopLoop loop(boxGraspSpec(), boxLoad());
     loop.setMode(TeleopMode::Drive);
-    double q[9];
-    int bad = -1;
-    hand.reach(loop.planned().tipsInitial(), q, bad);
-    std::vector<dxlsim::ServoSpec> specs;
-    for (const ServoChannel& s : servos)
-        specs.push_back({s.id, s.model, std::int32_t(std::lround(s.ticksOf(q[s.qIndex])))});
+    const std::vector<dxlsim::ServoSpec> specs = servosAtGrasp(hand, servos, loop);
     SimulatedBus bus(specs);
     DxlSession session(loop, hand, servos);
     DxlConfig config;
@@ -150,9 +147,8 @@ void BM_DxlSessionReplyToWrite(benchmark::State& state) {
         state.SkipWithError("no frame with forces within 10 s");
         return;
     }
-    std::vector<double> samples, forceSamples;
-    samples.reserve(std::size_t(state.max_iterations));
-    forceSamples.reserve(std::size_t(state.max_iterations));
+    FrameTimes times(12);  // room for the 2 000 frames
+    int forceFrames = 0;
     for (auto _ : state) {
         latencyUs = -1.0;
         timedOut = false;
@@ -164,19 +160,13 @@ void BM_DxlSessionReplyToWrite(benchmark::State& state) {
             break;
         }
         state.SetIterationTime(latencyUs * 1e-6);
-        samples.push_back(latencyUs);
-        if (withForces) forceSamples.push_back(latencyUs);
+        times.add(latencyUs);
+        forceFrames += withForces ? 1 : 0;
     }
     session.close();
-    if (samples.empty()) return;
-    std::sort(samples.begin(), samples.end());
-    state.counters["median_us"] = samples[samples.size() / 2];
-    state.counters["p99_us"] = samples[samples.size() * 99 / 100];
-    state.counters["force_frames"] = double(forceSamples.size());
-    if (!forceSamples.empty()) {
-        std::sort(forceSamples.begin(), forceSamples.end());
-        state.counters["force_median_us"] = forceSamples[forceSamples.size() / 2];
-    }
+    if (times.empty()) return;
+    times.report(state);
+    state.counters["force_frames"] = forceFrames;
     state.counters["incomplete_frames"] = double(session.stats().incompleteFrames);
 }
 // 2 000 frames: 10 s at the session's 200 Hz (a minimum time would count
