@@ -105,6 +105,35 @@ private slots:
         QVERIFY(!QFile::exists(dir.filePath("a.png")) && !QFile::exists(dir.filePath("b.png")));
     }
 
+    // The frame bench of a scene with a hand measures it without the hand
+    // too, in the same run (docs/cli.md); a scene without one has no such keys.
+    void frameBenchComparesWithoutTheHand() {
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("needs a display (run under xvfb-run)");
+        auto bench = [&](const QString& file) {
+            QProcess p;
+            p.start(app, {"--scene", file, "--bench-frames", "4", "--size", "320x240"});
+            const bool done = p.waitForFinished(120000);
+            return std::make_pair(done && p.exitCode() == 0,
+                                  QJsonDocument::fromJson(p.readAllStandardOutput()).object());
+        };
+        const auto [withOk, with] = bench(scene);
+        QVERIFY(withOk);
+        const double without = with["without_hand_median_ms"].toDouble();
+        QVERIFY(without > 0.0);
+        // Each of the three is printed to 3 decimals: the ratio of the printed
+        // times (a millisecond or more each) is off by far less than 0.002.
+        const double ratio = with["median_ms"].toDouble() / without;
+        QVERIFY2(std::abs(with["hand_ratio"].toDouble() - ratio) <= 0.002 * std::max(1.0, ratio),
+                 qPrintable(QString("hand_ratio %1, medians give %2")
+                                .arg(with["hand_ratio"].toDouble())
+                                .arg(ratio)));
+        const auto [boxOk, box] =
+            bench(QStringLiteral(TRIGRASP_SOURCE_DIR "/assets/scenes/box.trigrasp.json"));
+        QVERIFY(boxOk);
+        QVERIFY(box["median_ms"].toDouble() > 0.0);
+        QVERIFY(!box.contains("hand_ratio") && !box.contains("without_hand_median_ms"));
+    }
+
     // The quality map's frame bench (docs/cli.md): its JSON, the default
     // measure, and a measure it cannot map refused with status 2.
     void qualityMapBench() {
