@@ -93,9 +93,9 @@ private slots:
         s.object.worldFromObject =
             Eigen::Translation3d(0.1, 0.2, 0.0) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ());
         s.externalWrench << 1, 2, 3, 0.1, 0.2, 0.3;
-        BoxDesc box;
-        box.halfExtents = {0.1, 0.2, 0.3};
-        s.environment.boxes.push_back(box);
+        // Made in place: GCC 12 at -O2 under the sanitizers takes the copy of a
+        // box's empty optional for a read of uninitialised storage.
+        s.environment.boxes.emplace_back().halfExtents = {0.1, 0.2, 0.3};
         const std::string text = serializeScene(s);
         const Scene back = parseScene(text, "round trip");
         for (int k = 0; k < 3; ++k) {
