@@ -69,37 +69,49 @@ double gridNearest(const HandModel& m, int finger, const Eigen::Vector3d& target
     return best.front().first;
 }
 
+/// IK to reachable targets on 400 random hands (every other one on a random
+/// base), REPEATS per finger: the finger's own joints anywhere in their
+/// limits, each at one of its limits with probability AT_LIMIT, the others (a
+/// shared wrist) where the IK holds them. Checks each result; counts the
+/// targets reached to 1e-9 m.
+void reachRandomTargets(unsigned seed, int repeats, double atLimit, int& cases, int& reached) {
+    std::mt19937 g(seed);
+    std::bernoulli_distribution toLimit(atLimit), upper(0.5);
+    for (int trial = 0; trial < 400; ++trial) {
+        const RandomHand h = randomHand(g, 4, trial % 4 == 0);
+        const HandModel m = modelOf(h);
+        const Eigen::Isometry3d base = trial % 2 ? randomPose(g) : Eigen::Isometry3d::Identity();
+        for (int k = 0; k < repeats; ++k)
+            for (int f = 0; f < 3; ++f) {
+                JointVector q = m.neutralPose(), truth = q;
+                const JointVector any = randomQ(m, g);
+                for (int i : m.fingerJoints(f)) {
+                    truth[i] = any[i];
+                    if (atLimit > 0 && toLimit(g) && std::isfinite(m.lowerLimits()[i]))
+                        truth[i] = upper(g) ? m.upperLimits()[i] : m.lowerLimits()[i];
+                }
+                const Eigen::Vector3d target = m.tipCentre(f, truth, base);
+                const IkResult r = reachFinger(m, f, target, base, q);
+                ++cases;
+                const double d = (m.tipCentre(f, q, base) - target).norm();
+                QVERIFY(withinLimits(m, q));
+                QVERIFY2(std::abs(d - r.distance) <= 1e-12,
+                         qPrintable(QString("%1 vs %2").arg(d).arg(r.distance)));
+                QCOMPARE(r.reached, r.distance <= 1e-9);
+                if (r.reached) ++reached;
+            }
+    }
+}
+
 }  // namespace
 
 class TestHandIk : public QObject {
     Q_OBJECT
 private slots:
     void reachableTargetsAreReached() {
-        std::mt19937 g(21);
         int cases = 0, reached = 0;
-        for (int trial = 0; trial < 400; ++trial) {
-            const RandomHand h = randomHand(g, 4, trial % 4 == 0);
-            const HandModel m = modelOf(h);
-            const Eigen::Isometry3d base =
-                trial % 2 ? randomPose(g) : Eigen::Isometry3d::Identity();
-            for (int k = 0; k < 3; ++k)
-                for (int f = 0; f < 3; ++f) {
-                    // the finger's own joints anywhere in their limits, the others
-                    // (a shared wrist) where the IK holds them
-                    JointVector q = m.neutralPose(), truth = q;
-                    const JointVector any = randomQ(m, g);
-                    for (int i : m.fingerJoints(f)) truth[i] = any[i];
-                    const Eigen::Vector3d target = m.tipCentre(f, truth, base);
-                    const IkResult r = reachFinger(m, f, target, base, q);
-                    ++cases;
-                    const double d = (m.tipCentre(f, q, base) - target).norm();
-                    QVERIFY(withinLimits(m, q));
-                    QVERIFY2(std::abs(d - r.distance) <= 1e-12,
-                             qPrintable(QString("%1 vs %2").arg(d).arg(r.distance)));
-                    QCOMPARE(r.reached, r.distance <= 1e-9);
-                    if (r.reached) ++reached;
-                }
-        }
+        reachRandomTargets(21, 3, 0.0, cases, reached);
+        if (QTest::currentTestFailed()) return;
         qInfo("reached %d of %d reachable targets", reached, cases);
         QVERIFY(reached >= 0.999 * cases);
     }
@@ -108,30 +120,9 @@ private slots:
     /// one of its limits with probability 1/2 (the tip on a boundary of what
     /// it reaches, where the IK's joints are held at their limits).
     void targetsOnTheWorkspaceEdgeAreReached() {
-        std::mt19937 g(24);
-        std::bernoulli_distribution atLimit(0.5), upper(0.5);
         int cases = 0, reached = 0;
-        for (int trial = 0; trial < 400; ++trial) {
-            const RandomHand h = randomHand(g, 4, trial % 4 == 0);
-            const HandModel m = modelOf(h);
-            const Eigen::Isometry3d base =
-                trial % 2 ? randomPose(g) : Eigen::Isometry3d::Identity();
-            for (int f = 0; f < 3; ++f) {
-                JointVector q = m.neutralPose(), truth = q;
-                const JointVector any = randomQ(m, g);
-                for (int i : m.fingerJoints(f)) {
-                    truth[i] = any[i];
-                    if (atLimit(g) && std::isfinite(m.lowerLimits()[i]))
-                        truth[i] = upper(g) ? m.upperLimits()[i] : m.lowerLimits()[i];
-                }
-                const Eigen::Vector3d target = m.tipCentre(f, truth, base);
-                const IkResult r = reachFinger(m, f, target, base, q);
-                ++cases;
-                QVERIFY(withinLimits(m, q));
-                QCOMPARE(r.reached, r.distance <= 1e-9);
-                if (r.reached) ++reached;
-            }
-        }
+        reachRandomTargets(24, 1, 0.5, cases, reached);
+        if (QTest::currentTestFailed()) return;
         qInfo("reached %d of %d targets on the workspace edge", reached, cases);
         QVERIFY(reached >= 0.999 * cases);
     }
