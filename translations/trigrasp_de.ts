@@ -2286,6 +2286,18 @@
         <source>the scene has no hand: the DYNAMIXEL backend drives the servos its hand file names</source>
         <translation>die Szene hat keine Hand: das DYNAMIXEL-Backend steuert die Servos, die ihre Handdatei nennt</translation>
     </message>
+    <message>
+        <source>Servo bus: each joint&apos;s force bounded by its servo&apos;s current limit; status: %1</source>
+        <translation>Servobus: die Kraft jedes Gelenks ist durch die Stromgrenze seines Servos begrenzt; Status: %1</translation>
+    </message>
+    <message>
+        <source>commanding forces</source>
+        <translation>Kräfte werden gesendet</translation>
+    </message>
+    <message>
+        <source>no forces</source>
+        <translation>keine Kräfte</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::JointsPanel</name>

@@ -2286,6 +2286,18 @@
         <source>the scene has no hand: the DYNAMIXEL backend drives the servos its hand file names</source>
         <translation>la escena no tiene mano: el backend DYNAMIXEL acciona los servos que nombra su archivo de mano</translation>
     </message>
+    <message>
+        <source>Servo bus: each joint&apos;s force bounded by its servo&apos;s current limit; status: %1</source>
+        <translation>Bus de servos: la fuerza de cada articulación está limitada por el límite de corriente de su servo; estado: %1</translation>
+    </message>
+    <message>
+        <source>commanding forces</source>
+        <translation>enviando fuerzas</translation>
+    </message>
+    <message>
+        <source>no forces</source>
+        <translation>sin fuerzas</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::JointsPanel</name>

@@ -2286,6 +2286,18 @@
         <source>the scene has no hand: the DYNAMIXEL backend drives the servos its hand file names</source>
         <translation>la scène n’a pas de main : le backend DYNAMIXEL commande les servos que nomme son fichier de main</translation>
     </message>
+    <message>
+        <source>Servo bus: each joint&apos;s force bounded by its servo&apos;s current limit; status: %1</source>
+        <translation>Bus de servos : la force de chaque articulation est bornée par la limite de courant de son servo ; état : %1</translation>
+    </message>
+    <message>
+        <source>commanding forces</source>
+        <translation>forces commandées</translation>
+    </message>
+    <message>
+        <source>no forces</source>
+        <translation>aucune force</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::JointsPanel</name>

@@ -2284,6 +2284,18 @@
         <source>the scene has no hand: the DYNAMIXEL backend drives the servos its hand file names</source>
         <translation>场景中没有手：DYNAMIXEL 后端驱动的是其手文件中列出的舵机</translation>
     </message>
+    <message>
+        <source>Servo bus: each joint&apos;s force bounded by its servo&apos;s current limit; status: %1</source>
+        <translation>舵机总线：每个关节的力受其舵机电流上限限制；状态：%1</translation>
+    </message>
+    <message>
+        <source>commanding forces</source>
+        <translation>正在发送力指令</translation>
+    </message>
+    <message>
+        <source>no forces</source>
+        <translation>无力指令</translation>
+    </message>
 </context>
 <context>
     <name>trigrasp::widgets::JointsPanel</name>

@@ -4,6 +4,7 @@
 // written), Stream approaches and sends forces, Disconnect sets every goal
 // current to 0 and torque off. A scene without a hand cannot connect.
 #include <QComboBox>
+#include <QLabel>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTest>
@@ -78,6 +79,15 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(panel.state(), SessionState::Streaming, 10000);
         QTRY_VERIFY_WITH_TIMEOUT(panel.snapshot().counters.commandsSent > 50, 3000);
         QVERIFY(panel.snapshot().commanding);
+        // No hand name or force limit of its own on a servo bus: none is shown.
+        auto labelWith = [&](const QString& text) {
+            for (QLabel* l : panel.findChildren<QLabel*>())
+                if (l->text().contains(text)) return true;
+            return false;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(labelWith("Servo bus: each joint's force bounded"), 1000);
+        QVERIFY(labelWith("status: commanding forces"));
+        QVERIFY(!labelWith("max force"));
         const auto log = panel.findChild<QPlainTextEdit*>()->toPlainText();
         QVERIFY2(log.contains("servo(s) ready"), qPrintable(log));
         QTest::mouseClick(panel.findChild<QPushButton*>("handConnect"), Qt::LeftButton);

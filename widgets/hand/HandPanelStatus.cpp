@@ -77,15 +77,25 @@ void HandPanel::updateStatus() {
         if (st & hw::kStatusWatchdog) bits << tr("watchdog tripped");
         if (st & hw::kStatusOverForce) bits << tr("refused an over-force command");
         const QString name = QString::fromUtf8(s.name.data(), s.nameLen);
-        showAged(handStatus_,
-                 tr("Hand: %1, max force %2 / %3 / %4 N; status: %5")
-                     // One pass in the user's locale: a "%2" in the hand's own name stays as it is.
-                     .arg(name.isEmpty() ? tr("(none yet)") : name,
-                          loc.toString(double(s.maxForceN[0]), 'g', 6),
-                          loc.toString(double(s.maxForceN[1]), 'g', 6),
-                          loc.toString(double(s.maxForceN[2]), 'g', 6),
-                          bits.isEmpty() ? tr("armed") : bits.join(QStringLiteral(", "))),
-                 ageUs);
+        if (s.backend == hw::LinkBackendKind::Dynamixel)
+            // No HELLO_ACK on a servo bus: no name, and no force limit of
+            // its own (each servo's current limit bounds its joint instead).
+            showAged(handStatus_,
+                     tr("Servo bus: each joint's force bounded by its servo's current limit; "
+                        "status: %1")
+                         .arg(s.commanding ? tr("commanding forces") : tr("no forces")),
+                     ageUs);
+        else
+            showAged(
+                handStatus_,
+                tr("Hand: %1, max force %2 / %3 / %4 N; status: %5")
+                    // One pass in the user's locale: a "%2" in the hand's own name stays as it is.
+                    .arg(name.isEmpty() ? tr("(none yet)") : name,
+                         loc.toString(double(s.maxForceN[0]), 'g', 6),
+                         loc.toString(double(s.maxForceN[1]), 'g', 6),
+                         loc.toString(double(s.maxForceN[2]), 'g', 6),
+                         bits.isEmpty() ? tr("armed") : bits.join(QStringLiteral(", "))),
+                ageUs);
         QStringList measured;
         for (int f = 0; f < 3; ++f) {
             const double m = hw::forceMagnitudeN(s.telemetry.forcesN, f);
